@@ -1,0 +1,191 @@
+#include "app/commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <sstream>
+
+#include "app/output.hpp"
+#include "app/scenario.hpp"
+#include "inner/single_train_solver.hpp"
+#include "inner/time_windows.hpp"
+
+namespace ttsep::app {
+
+namespace {
+
+std::string list_text(const std::vector<double>& values, double scale = 1.0) {
+  std::string text;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    text += (i ? ", " : "") + format_number(values[i] * scale);
+  }
+  return text;
+}
+
+std::string train_text(const Train& t) {
+  return "P = " + format_number(t.power_w_per_kg) + " W/kg, Q = " + format_number(t.brake_mps2) +
+         " m/s^2, r(v) = " + format_number(t.r0_mps2) + " + " + format_number(t.r1_per_s) +
+         " v + " + format_number(t.r2_per_m) + " v^2";
+}
+
+void report_unsolved(std::ostream& err, const char* name, const Strategy& s) {
+  if (s.ok()) return;
+  err << "ttsep: " << name << " not solved (" << to_string(s.status) << ")";
+  if (!s.message.empty()) err << ": " << s.message;
+  err << "\n";
+}
+
+int solve(const SolveArgs& args, std::ostream& out, std::ostream& err) {
+  const Scenario sc = args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
+
+  std::optional<std::vector<double>> times = sc.times;
+  std::string times_source = "scenario [times]";
+  if (args.times) {
+    std::vector<double> s = parse_times_list(*args.times);
+    validate_times(sc, s, "--times");
+    times = std::move(s);
+    times_source = "--times";
+  }
+
+  std::ofstream csv;
+  if (args.profile_csv) {
+    csv.open(*args.profile_csv);
+    if (!csv) throw ScenarioError("cannot write --profile-csv file '" + *args.profile_csv + "'");
+  }
+
+  const TimeWindows w1 = leader_windows(sc, times);
+  const TimeWindows w2 = follower_windows(sc, times);
+  const SingleTrainSolver solver;
+  const Strategy leader = solver.solve(sc.leader, sc.track, w1);
+  const Strategy follower = solver.solve(sc.follower, sc.track, w2);
+  const bool both_ok = leader.ok() && follower.ok();
+  const SeparationReport separation = check_separation(sc.track, leader, follower);
+  const std::string mode = times ? "timetable" : "unconstrained";
+
+  report_unsolved(err, "leader", leader);
+  report_unsolved(err, "follower", follower);
+
+  if (args.json) {
+    nlohmann::json j;
+    j["scenario"] = sc.name;
+    j["times"] = times ? nlohmann::json(*times) : nlohmann::json(nullptr);
+    j["leader"] = strategy_to_json(leader);
+    j["follower"] = strategy_to_json(follower);
+    j["total_energy"] = both_ok ? json_number(leader.energy + follower.energy)
+                                : nlohmann::json(nullptr);
+    j["separation"] = separation_to_json(separation, mode);
+    out << j.dump(2) << "\n";
+  } else {
+    out << "ttsep solve: scenario '" << sc.name << "'\n";
+    out << "track: " << sc.n_sections() << " sections, signals at "
+        << list_text(sc.track.signals_m, 1e-3) << " km\n";
+    out << "leader:   " << train_text(sc.leader) << "; departs 0 s, journey "
+        << format_number(sc.leader_journey_s) << " s\n";
+    out << "follower: " << train_text(sc.follower) << "; departs "
+        << format_number(sc.follower_depart_s) << " s, journey "
+        << format_number(sc.follower_journey_s) << " s\n";
+    if (times) {
+      out << "appointed times s_0..s_{n+1} (" << times_source << "): " << list_text(*times)
+          << " s\n";
+    } else {
+      out << "appointed times: none; each train is solved alone (unconstrained)\n";
+    }
+    out << "\n";
+    print_strategy_table(out, "leader", sc.track, w1, leader);
+    out << "\n";
+    print_strategy_table(out, "follower", sc.track, w2, follower);
+    out << "\n";
+
+    out << "separation (" << mode << " runs): ";
+    if (!separation.checked) {
+      out << "not checked (a train is not solved)\n";
+    } else if (separation.ok) {
+      out << "kept at every signal (t1(x_j) <= t2(x_{j-1}), j = 1.." << sc.n_sections() << ")\n";
+    } else {
+      out << "VIOLATED at " << separation.violations.size() << " signal(s)\n";
+      for (const SeparationViolation& v : separation.violations) {
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "  x_%d: leader passes at %.2f s, follower passes x_%d at %.2f s: "
+                      "%.2f s too late\n",
+                      v.signal, v.leader_s, v.signal - 1, v.follower_s, v.seconds);
+        out << line;
+      }
+    }
+    if (both_ok) {
+      char line[120];
+      std::snprintf(line, sizeof line, "total energy: %.6f J/kg (m^2/s^2)\n",
+                    leader.energy + follower.energy);
+      out << line;
+    } else {
+      out << "total energy: n/a (a train is not solved)\n";
+    }
+  }
+
+  if (args.profile_csv) {
+    write_profile_csv_header(csv);
+    write_profile_csv_rows(csv, "leader", sc.leader, leader);
+    write_profile_csv_rows(csv, "follower", sc.follower, follower);
+    csv.close();
+    if (!csv) throw ScenarioError("cannot write --profile-csv file '" + *args.profile_csv + "'");
+  }
+
+  return both_ok ? kExitOk : kExitNotSolved;
+}
+
+}  // namespace
+
+SeparationReport check_separation(const Track& track, const Strategy& leader,
+                                  const Strategy& follower, double tolerance_s) {
+  SeparationReport report;
+  const int n = track.n_sections();
+  const auto size = static_cast<std::size_t>(n) + 1;
+  if (!leader.ok() || !follower.ok() || leader.signal_times_s.size() != size ||
+      follower.signal_times_s.size() != size) {
+    return report;
+  }
+  report.checked = true;
+  for (int j = 1; j <= n; ++j) {
+    const double t1 = leader.signal_times_s[j];
+    const double t2 = follower.signal_times_s[j - 1];
+    if (!(t1 <= t2 + tolerance_s)) {
+      report.violations.push_back({j, t1, t2, t1 - t2});
+    }
+  }
+  report.ok = report.violations.empty();
+  return report;
+}
+
+nlohmann::json separation_to_json(const SeparationReport& report, const std::string& mode) {
+  nlohmann::json j;
+  j["mode"] = mode;
+  j["checked"] = report.checked;
+  j["ok"] = report.checked ? nlohmann::json(report.ok) : nlohmann::json(nullptr);
+  nlohmann::json violations = nlohmann::json::array();
+  for (const SeparationViolation& v : report.violations) {
+    violations.push_back({{"signal", v.signal},
+                          {"leader_time", json_number(v.leader_s)},
+                          {"follower_time", json_number(v.follower_s)},
+                          {"seconds", json_number(v.seconds)}});
+  }
+  j["violations"] = violations;
+  return j;
+}
+
+int run_solve(const SolveArgs& args, std::ostream& out, std::ostream& err) {
+  try {
+    return solve(args, out, err);
+  } catch (const ScenarioError& e) {
+    err << "ttsep: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "ttsep: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  } catch (...) {
+    err << "ttsep: internal error: unknown exception\n";
+    return kExitInternal;
+  }
+}
+
+}  // namespace ttsep::app

@@ -1,0 +1,392 @@
+#include "app/scenario.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <iterator>
+#include <sstream>
+
+#if __has_include(<toml++/toml.hpp>)
+#include <toml++/toml.hpp>
+#else
+#include <toml++/toml.h>
+#endif
+
+namespace ttsep::app {
+
+namespace {
+
+constexpr std::string_view kDefaultScenarioToml = R"toml(# The seed paper's example (theory.md section 5).
+name = "seed-example"
+
+[track]
+signals = [0.0, 20000.0, 84000.0, 132000.0, 144000.0]   # metres, x_0..x_n
+
+[leader]
+power = 3.0                        # P, W/kg
+brake = 0.3                        # Q, m/s^2
+resistance = [6.75e-3, 0.0, 5e-5]  # r0, r1, r2
+journey_time = 7200.0              # s, departs at t = 0
+
+[follower]
+power = 3.0
+brake = 0.3
+resistance = [6.75e-3, 0.0, 5e-5]
+depart = 1200.0                    # s; this is s_1
+journey_time = 7200.0
+
+[times]                            # optional: s_0 .. s_{n+1}
+s = [0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0]
+)toml";
+
+// Builds error messages that start with the source name.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ScenarioError(source_ + ": " + what);
+  }
+
+  static std::string describe(const toml::node& node) {
+    if (const auto* s = node.as_string()) return "\"" + s->get() + "\"";
+    if (const auto* i = node.as_integer()) return std::to_string(i->get());
+    if (const auto* f = node.as_floating_point()) return format_number(f->get());
+    if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
+    if (node.is_table()) return "a table";
+    std::ostringstream os;
+    node.visit([&os](const auto& n) { os << n; });
+    std::string text = os.str();
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    return text;
+  }
+
+  static std::string type_name(const toml::node& node) {
+    switch (node.type()) {
+      case toml::node_type::table: return "table";
+      case toml::node_type::array: return "array";
+      case toml::node_type::string: return "string";
+      case toml::node_type::integer: return "integer";
+      case toml::node_type::floating_point: return "float";
+      case toml::node_type::boolean: return "boolean";
+      case toml::node_type::date: return "date";
+      case toml::node_type::time: return "time";
+      case toml::node_type::date_time: return "date-time";
+      default: return "unknown";
+    }
+  }
+
+  // Every key of `table` must be in `allowed`.
+  void check_keys(const toml::table& table, const std::string& prefix,
+                  std::initializer_list<std::string_view> allowed) const {
+    for (const auto& [key, node] : table) {
+      if (std::find(allowed.begin(), allowed.end(), key.str()) == allowed.end()) {
+        std::string known;
+        for (auto a : allowed) known += (known.empty() ? "" : ", ") + std::string(a);
+        fail("unknown key '" + join(prefix, std::string(key.str())) + "' (allowed: " + known +
+             ")");
+      }
+    }
+  }
+
+  const toml::table& table(const toml::table& parent, const std::string& prefix,
+                           std::string_view key) const {
+    const toml::node* node = parent.get(key);
+    const std::string field = join(prefix, std::string(key));
+    if (!node) fail("missing required table [" + field + "]");
+    if (!node->is_table()) {
+      fail(field + " = " + describe(*node) + ": expected a table, got " + type_name(*node));
+    }
+    return *node->as_table();
+  }
+
+  const toml::node* optional(const toml::table& parent, std::string_view key) const {
+    return parent.get(key);
+  }
+
+  const toml::node& required(const toml::table& parent, const std::string& prefix,
+                             std::string_view key) const {
+    const toml::node* node = parent.get(key);
+    if (!node) fail("missing required key '" + join(prefix, std::string(key)) + "'");
+    return *node;
+  }
+
+  // A float or an integer (converted).
+  double number(const toml::node& node, const std::string& field) const {
+    if (const auto* f = node.as_floating_point()) return f->get();
+    if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+    fail(field + " = " + describe(node) + ": expected a number, got " + type_name(node));
+  }
+
+  double number(const toml::table& parent, const std::string& prefix, std::string_view key) const {
+    return number(required(parent, prefix, key), join(prefix, std::string(key)));
+  }
+
+  std::vector<double> numbers(const toml::table& parent, const std::string& prefix,
+                              std::string_view key) const {
+    const std::string field = join(prefix, std::string(key));
+    const toml::node& node = required(parent, prefix, key);
+    const auto* array = node.as_array();
+    if (!array) {
+      fail(field + " = " + describe(node) + ": expected an array of numbers, got " +
+           type_name(node));
+    }
+    std::vector<double> out;
+    out.reserve(array->size());
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      out.push_back(number((*array)[i], field + "[" + std::to_string(i) + "]"));
+    }
+    return out;
+  }
+
+  std::string string(const toml::node& node, const std::string& field) const {
+    if (const auto* s = node.as_string()) return s->get();
+    fail(field + " = " + describe(node) + ": expected a string, got " + type_name(node));
+  }
+
+  static std::string join(const std::string& prefix, const std::string& key) {
+    return prefix.empty() ? key : prefix + "." + key;
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+};
+
+void require_positive(const Reader& r, const std::string& field, double value) {
+  if (!(std::isfinite(value) && value > 0.0)) {
+    r.fail(field + " = " + format_number(value) + ": must be finite and > 0");
+  }
+}
+
+void require_non_negative(const Reader& r, const std::string& field, double value) {
+  if (!(std::isfinite(value) && value >= 0.0)) {
+    r.fail(field + " = " + format_number(value) + ": must be finite and >= 0");
+  }
+}
+
+Train read_train(const Reader& r, const toml::table& t, const std::string& prefix) {
+  Train train;
+  train.power_w_per_kg = r.number(t, prefix, "power");
+  require_positive(r, prefix + ".power", train.power_w_per_kg);
+  train.brake_mps2 = r.number(t, prefix, "brake");
+  require_positive(r, prefix + ".brake", train.brake_mps2);
+
+  const std::vector<double> res = r.numbers(t, prefix, "resistance");
+  const std::string field = prefix + ".resistance";
+  if (res.size() != 3) {
+    r.fail(field + " has " + std::to_string(res.size()) + " entries, expected 3 (r0, r1, r2)");
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    require_non_negative(r, field + "[" + std::to_string(i) + "]", res[i]);
+  }
+  if (!(res[1] + res[2] > 0.0)) {
+    r.fail(field + " = [" + format_number(res[0]) + ", " + format_number(res[1]) + ", " +
+           format_number(res[2]) + "]: r1 + r2 must be > 0");
+  }
+  train.r0_mps2 = res[0];
+  train.r1_per_s = res[1];
+  train.r2_per_m = res[2];
+
+  // The inner library's own checks, as a backstop.
+  if (const std::string msg = train.validate(prefix); !msg.empty()) r.fail(msg);
+  return train;
+}
+
+// Appointed times must match the journey times to 1e-9 s.
+bool same_time(double a, double b) { return std::abs(a - b) <= 1e-9; }
+
+}  // namespace
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, result.ptr);
+}
+
+std::string_view default_scenario_toml() { return kDefaultScenarioToml; }
+
+Scenario default_scenario() { return parse_scenario(kDefaultScenarioToml, "<default scenario>"); }
+
+Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
+  const Reader r(source);
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    const auto& begin = e.source().begin;
+    throw ScenarioError(source + ":" + std::to_string(begin.line) + ":" +
+                        std::to_string(begin.column) + ": TOML parse error: " +
+                        std::string(e.description()));
+  }
+
+  r.check_keys(root, "", {"name", "track", "leader", "follower", "times"});
+
+  Scenario sc;
+  if (const toml::node* name = r.optional(root, "name")) {
+    sc.name = r.string(*name, "name");
+  } else {
+    // Without a name: the file's stem.
+    std::string stem = source;
+    if (auto slash = stem.find_last_of('/'); slash != std::string::npos) stem.erase(0, slash + 1);
+    if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.erase(dot);
+    sc.name = stem;
+  }
+
+  // [track]
+  const toml::table& track = r.table(root, "", "track");
+  r.check_keys(track, "track", {"signals"});
+  sc.track.signals_m = r.numbers(track, "track", "signals");
+  {
+    const auto& x = sc.track.signals_m;
+    if (x.size() < 2) {
+      r.fail("track.signals has " + std::to_string(x.size()) +
+             " entries, expected at least 2 (x_0 = 0 < ... < x_n)");
+    }
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (!std::isfinite(x[i])) {
+        r.fail("track.signals[" + std::to_string(i) + "] = " + format_number(x[i]) +
+               ": must be finite");
+      }
+    }
+    if (x[0] != 0.0) r.fail("track.signals[0] = " + format_number(x[0]) + ": must be 0");
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      if (!(x[i] > x[i - 1])) {
+        r.fail("track.signals[" + std::to_string(i) + "] = " + format_number(x[i]) +
+               ": must be > track.signals[" + std::to_string(i - 1) +
+               "] = " + format_number(x[i - 1]) + " (strictly increasing)");
+      }
+    }
+    if (const std::string msg = sc.track.validate("track.signals"); !msg.empty()) r.fail(msg);
+  }
+
+  // [leader]
+  const toml::table& leader = r.table(root, "", "leader");
+  r.check_keys(leader, "leader", {"power", "brake", "resistance", "journey_time"});
+  sc.leader = read_train(r, leader, "leader");
+  sc.leader_journey_s = r.number(leader, "leader", "journey_time");
+  require_positive(r, "leader.journey_time", sc.leader_journey_s);
+
+  // [follower]
+  const toml::table& follower = r.table(root, "", "follower");
+  r.check_keys(follower, "follower", {"power", "brake", "resistance", "depart", "journey_time"});
+  sc.follower = read_train(r, follower, "follower");
+  sc.follower_depart_s = r.number(follower, "follower", "depart");
+  require_non_negative(r, "follower.depart", sc.follower_depart_s);
+  sc.follower_journey_s = r.number(follower, "follower", "journey_time");
+  require_positive(r, "follower.journey_time", sc.follower_journey_s);
+
+  // [times] (optional)
+  if (root.get("times")) {
+    const toml::table& times = r.table(root, "", "times");
+    r.check_keys(times, "times", {"s"});
+    std::vector<double> s = r.numbers(times, "times", "s");
+    try {
+      validate_times(sc, s, "times.s");
+    } catch (const ScenarioError& e) {
+      r.fail(e.what());
+    }
+    sc.times = std::move(s);
+  }
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError("cannot open scenario file '" + path + "'");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw ScenarioError("cannot read scenario file '" + path + "'");
+  return parse_scenario(text, path);
+}
+
+void validate_times(const Scenario& sc, const std::vector<double>& s, const std::string& field) {
+  const int n = sc.n_sections();
+  const std::size_t expected = static_cast<std::size_t>(n) + 2;
+  auto at = [&](std::size_t i) { return field + "[" + std::to_string(i) + "]"; };
+  auto value = [&](std::size_t i) { return at(i) + " = " + format_number(s[i]); };
+
+  if (s.size() != expected) {
+    throw ScenarioError(field + " has " + std::to_string(s.size()) + " entries, expected " +
+                        std::to_string(expected) + " (s_0..s_{n+1})");
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!std::isfinite(s[i])) throw ScenarioError(value(i) + ": must be finite");
+  }
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    if (!(s[i] > s[i - 1])) {
+      throw ScenarioError(value(i) + ": must be > " + at(i - 1) + " = " + format_number(s[i - 1]) +
+                          " (strictly increasing)");
+    }
+  }
+  if (!same_time(s[0], 0.0)) throw ScenarioError(value(0) + ": must be 0 (the leader departs)");
+  if (!same_time(s[1], sc.follower_depart_s)) {
+    throw ScenarioError(value(1) + ": must equal follower.depart = " +
+                        format_number(sc.follower_depart_s));
+  }
+  const auto un = static_cast<std::size_t>(n);
+  if (!same_time(s[un], sc.leader_journey_s)) {
+    throw ScenarioError(value(un) + ": must equal leader.journey_time = " +
+                        format_number(sc.leader_journey_s) + " (s_n is the leader's arrival)");
+  }
+  if (!same_time(s[un + 1], sc.follower_arrive_s())) {
+    throw ScenarioError(value(un + 1) + ": must equal follower.depart + follower.journey_time = " +
+                        format_number(sc.follower_arrive_s()) +
+                        " (s_{n+1} is the follower's arrival)");
+  }
+}
+
+std::vector<double> parse_times_list(const std::string& text) {
+  std::vector<double> out;
+  auto trim = [](std::string_view v) {
+    const auto* ws = " \t\r\n";
+    const auto b = v.find_first_not_of(ws);
+    if (b == std::string_view::npos) return std::string_view{};
+    return v.substr(b, v.find_last_not_of(ws) - b + 1);
+  };
+  if (trim(text).empty()) throw ScenarioError("--times is empty: expected a,b,c (s_0..s_{n+1})");
+
+  std::size_t start = 0;
+  for (int item = 1;; ++item) {
+    const std::size_t comma = text.find(',', start);
+    const std::string_view raw =
+        std::string_view(text).substr(start, comma == std::string::npos ? std::string::npos
+                                                                        : comma - start);
+    std::string_view v = trim(raw);
+    const std::string shown = "--times item " + std::to_string(item) + " '" + std::string(v) + "'";
+    if (v.empty()) throw ScenarioError(shown + " is empty: expected a number");
+    std::string_view digits = v;
+    if (digits.front() == '+') digits.remove_prefix(1);
+    double d = 0.0;
+    const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), d);
+    if (digits.empty() || result.ec != std::errc() ||
+        result.ptr != digits.data() + digits.size()) {
+      throw ScenarioError(shown + " is not a number");
+    }
+    if (!std::isfinite(d)) throw ScenarioError(shown + " is not a finite number");
+    out.push_back(d);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+TimeWindows leader_windows(const Scenario& sc, const std::optional<std::vector<double>>& times) {
+  if (!times) return TimeWindows::unconstrained(sc.n_sections(), 0.0, sc.leader_journey_s);
+  const auto n = static_cast<std::size_t>(sc.n_sections());
+  return TimeWindows::leader(std::vector<double>(times->begin(), times->begin() + n + 1));
+}
+
+TimeWindows follower_windows(const Scenario& sc, const std::optional<std::vector<double>>& times) {
+  if (!times) {
+    return TimeWindows::unconstrained(sc.n_sections(), sc.follower_depart_s,
+                                      sc.follower_arrive_s());
+  }
+  return TimeWindows::follower(*times);
+}
+
+}  // namespace ttsep::app

@@ -1,0 +1,321 @@
+#include "inner/block_model.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+
+#ifdef TTSEP_DEBUG
+#include <cstdio>
+#endif
+
+namespace ttsep::detail {
+
+namespace {
+
+PhaseKind direction(double from_mps, double to_mps) {
+  return to_mps >= from_mps ? PhaseKind::kPower : PhaseKind::kCoast;
+}
+
+double max_abs(const std::vector<double>& f) {
+  double m = 0.0;
+  for (double v : f) m = std::max(m, std::abs(v));
+  return m;
+}
+
+}  // namespace
+
+BlockModel::BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> blocks)
+    : integrals_(integrals), specs_(std::move(blocks)), v_top_(integrals.top_speed_mps()),
+      scale_(integrals.train(), v_top_) {}
+
+double BlockModel::alpha(PhaseKind arc, double lambda, double mu, double v) const {
+  const Train& tr = integrals_.train();
+  const double line = lambda * v - mu;
+  if (arc == PhaseKind::kPower) {
+    const double p = tr.power_w_per_kg;
+    return v * (p - line) / (p - tr.phi(v));
+  }
+  return line / tr.resistance(v);
+}
+
+std::vector<SecantShape> BlockModel::update_shapes(std::vector<double>& z,
+                                                   const std::vector<SecantShape>& previous) const {
+  std::vector<SecantShape> shapes(previous);
+  for (int b = 0; b < n_blocks(); ++b) {
+    const double w = this->w(z, b);
+    const double sigma = z[3 * b + 1];
+    if (previous[b] == SecantShape::kPure || previous[b] == SecantShape::kIdle) continue;
+    if (sigma >= 0.0) {
+      shapes[b] = SecantShape::kNone;
+      continue;
+    }
+    if (previous[b] == SecantShape::kPeak || previous[b] == SecantShape::kValley) continue;
+    const PhaseKind entry = direction(u_in(z, b), w);
+    const PhaseKind exit = specs_[b].final ? PhaseKind::kCoast : direction(w, u_out(z, b));
+    if (entry == exit) {
+      shapes[b] = SecantShape::kPure;
+      const Train& tr = integrals_.train();
+      z[3 * b] = tr.phi_slope(w) / scale_.lambda_ref;
+      z[3 * b + 1] = tr.psi(w) * (1.0 - sigma) / scale_.mu_ref;
+    } else {
+      shapes[b] = entry == PhaseKind::kPower ? SecantShape::kPeak : SecantShape::kValley;
+    }
+  }
+  return shapes;
+}
+
+BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
+                                       SecantShape shape) const {
+  const Train& tr = integrals_.train();
+  const BlockSpec& spec = specs_[b];
+  const double v_top = integrals_.top_speed_mps();
+  const double w = (shape == SecantShape::kPure || shape == SecantShape::kIdle) ? 0.5 * v_top
+                                                                                : this->w(z, b);
+  const double sigma = z[3 * b + 1];
+  const double u_in = this->u_in(z, b);
+  const double u_out = spec.final ? 0.0 : this->u_out(z, b);
+
+  BlockTrajectory t;
+  t.shape = shape;
+  auto in_range = [&](double v) { return std::isfinite(v) && v > 0.0 && v < v_top; };
+  if (!in_range(w) || !std::isfinite(sigma) || (b > 0 && !in_range(u_in)) ||
+      (!spec.final && !in_range(u_out))) {
+    t.finite = false;
+    return t;
+  }
+
+  auto add = [&](PhaseKind kind, double v0, double v1, ArcIntegrals a) {
+    t.pieces[t.n_pieces++] = Piece{kind, v0, v1, a};
+    t.distance_m += a.distance_m;
+    t.time_s += a.time_s;
+    t.energy += a.energy;
+  };
+  auto add_arc = [&](PhaseKind kind, double v0, double v1) {
+    add(kind, v0, v1, kind == PhaseKind::kPower ? integrals_.power(v0, v1) : integrals_.coast(v0, v1));
+  };
+  // The final block coasts to where the line crosses zero, then brakes to rest.
+  auto add_coast_brake = [&](double from) {
+    const double u_brake = t.lambda > 0.0 ? t.mu / t.lambda : -1.0;
+    if (!(u_brake > 0.0) || !std::isfinite(u_brake) || u_brake >= v_top) {
+      t.finite = false;
+      return;
+    }
+    t.brake_speed_mps = u_brake;
+    add_arc(PhaseKind::kCoast, from, u_brake);
+    add(PhaseKind::kBrake, u_brake, 0.0, integrals_.brake(u_brake, 0.0));
+  };
+
+  switch (shape) {
+    case SecantShape::kNone: {
+      t.lambda = tr.phi_slope(w);
+      t.mu = tr.psi(w);
+      t.entry = direction(u_in, w);
+      add_arc(t.entry, u_in, w);
+      t.hold_length_m = sigma * spec.length_m;
+      add(PhaseKind::kHold, w, w, integrals_.hold(w, t.hold_length_m));
+      if (spec.final) {
+        t.exit = PhaseKind::kCoast;
+        add_coast_brake(w);
+      } else {
+        t.exit = direction(w, u_out);
+        add_arc(t.exit, w, u_out);
+      }
+      break;
+    }
+    case SecantShape::kPeak:
+    case SecantShape::kValley: {
+      const bool peak = shape == SecantShape::kPeak;
+      const double kappa = -sigma * tr.phi_slope(w);
+      t.lambda = tr.phi_slope(w) + (peak ? kappa : -kappa);
+      t.mu = t.lambda * w - tr.phi(w);
+      t.entry = peak ? PhaseKind::kPower : PhaseKind::kCoast;
+      add_arc(t.entry, u_in, w);
+      if (spec.final) {
+        t.exit = PhaseKind::kCoast;
+        add_coast_brake(w);
+      } else {
+        t.exit = peak ? PhaseKind::kCoast : PhaseKind::kPower;
+        add_arc(t.exit, w, u_out);
+      }
+      break;
+    }
+    case SecantShape::kPure: {
+      t.lambda = z[3 * b] * scale_.lambda_ref;
+      t.mu = sigma * scale_.mu_ref;
+      if (spec.final) {
+        t.entry = t.exit = PhaseKind::kCoast;
+        add_coast_brake(u_in);
+      } else {
+        t.entry = t.exit = direction(u_in, u_out);
+        add_arc(t.entry, u_in, u_out);
+      }
+      break;
+    }
+    case SecantShape::kIdle: {
+      const double v1 = z[3 * b] * u_in, u_brake = z[3 * b + 1] * v1;
+      if (!spec.final || !(v1 > 0.0) || !(u_brake > 0.0) || v1 >= v_top) {
+        t.finite = false;
+        return t;
+      }
+      t.lambda = t.mu = 0.0;
+      t.entry = t.exit = PhaseKind::kBrake;
+      t.brake_speed_mps = u_brake;
+      add(PhaseKind::kBrake, u_in, v1, integrals_.brake(u_in, v1));
+      add_arc(PhaseKind::kCoast, v1, u_brake);
+      add(PhaseKind::kBrake, u_brake, 0.0, integrals_.brake(u_brake, 0.0));
+      break;
+    }
+  }
+  if (!std::isfinite(t.distance_m) || !std::isfinite(t.time_s) || !std::isfinite(t.energy)) {
+    t.finite = false;
+  }
+  return t;
+}
+
+bool BlockModel::residual(const std::vector<double>& z, const std::vector<SecantShape>& shapes,
+                          std::vector<double>& f) const {
+  const int nb = n_blocks();
+  f.assign(n_unknowns(), 0.0);
+  BlockTrajectory next = trajectory(0, z, shapes[0]);
+  for (int b = 0; b < nb; ++b) {
+    const BlockTrajectory cur = next;
+    if (!cur.finite) return false;
+    const BlockSpec& spec = specs_[b];
+    f[3 * b] = (cur.distance_m - spec.length_m) / spec.length_m;
+    f[3 * b + 1] = (cur.time_s - spec.time_s) / spec.time_s;
+    if (!spec.final) {
+      next = trajectory(b + 1, z, shapes[b + 1]);
+      if (!next.finite) return false;
+      const double u = u_out(z, b);
+      const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u);
+      const double a_plus = alpha(next.entry, next.lambda, next.mu, u);
+      f[3 * b + 2] = (a_minus - a_plus) / u;
+    }
+  }
+  return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });
+}
+
+NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
+                          std::vector<SecantShape>& shapes, double tolerance, int max_iterations) {
+  NewtonResult result;
+  const int n = model.n_unknowns();
+  const int nb = model.n_blocks();
+  std::vector<double> f, f_pert, z_pert, z_try, f_try;
+  shapes = model.update_shapes(z, shapes);
+  if (!model.residual(z, shapes, f)) return result;
+  double norm = max_abs(f);
+
+  const bool dense = n <= 48;
+  Eigen::MatrixXd jd;
+  Eigen::SparseMatrix<double> js;
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::VectorXd rhs(n), dz(n);
+
+  for (int it = 0; it < max_iterations; ++it) {
+    result.iterations = it;
+    result.residual_norm = norm;
+    if (norm <= tolerance) {
+      result.converged = true;
+      return result;
+    }
+    if (dense) jd.setZero(n, n);
+    triplets.clear();
+    // Columns of blocks congruent mod 3 touch disjoint rows, so they are perturbed together.
+    for (int colour = 0; colour < 3; ++colour) {
+      for (int k = 0; k < 3; ++k) {
+        z_pert = z;
+        std::vector<std::pair<int, double>> perturbed;
+        for (int b = colour; b < nb; b += 3) {
+          const int idx = 3 * b + k;
+          if (idx >= n) continue;
+          const double scale = k == 1 ? 1e-3 : 1.0;
+          const double h = 1e-7 * std::max(std::abs(z[idx]), scale);
+          z_pert[idx] += h;
+          perturbed.emplace_back(idx, h);
+        }
+        if (perturbed.empty()) continue;
+        bool ok = model.residual(z_pert, shapes, f_pert);
+        double sign = 1.0;
+        if (!ok) {
+          sign = -1.0;
+          for (auto& [idx, h] : perturbed) z_pert[idx] = z[idx] - h;
+          ok = model.residual(z_pert, shapes, f_pert);
+          if (!ok) return result;
+        }
+        for (auto& [idx, h] : perturbed) {
+          const int b = idx / 3;
+          const int row_lo = std::max(0, 3 * (b - 1));
+          const int row_hi = std::min(n, 3 * (b + 2));
+          for (int r = row_lo; r < row_hi; ++r) {
+            const double d = (f_pert[r] - f[r]) / (sign * h);
+            if (d == 0.0) continue;
+            if (dense) {
+              jd(r, idx) = d;
+            } else {
+              triplets.emplace_back(r, idx, d);
+            }
+          }
+        }
+      }
+    }
+    for (int i = 0; i < n; ++i) rhs[i] = -f[i];
+    if (dense) {
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(jd);
+      if (!lu.isInvertible()) return result;
+      dz = lu.solve(rhs);
+    } else {
+      js.resize(n, n);
+      js.setFromTriplets(triplets.begin(), triplets.end());
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+      lu.compute(js);
+      if (lu.info() != Eigen::Success) return result;
+      dz = lu.solve(rhs);
+      if (lu.info() != Eigen::Success) return result;
+    }
+    if (!dz.allFinite()) return result;
+#ifdef TTSEP_DEBUG
+    if (getenv("TTSEP_NEWTON")) {
+      std::fprintf(stderr, "it %d norm %.3e shapes", it, norm);
+      for (auto sh : shapes) std::fprintf(stderr, " %d", int(sh));
+      std::fprintf(stderr, "\n  z:");
+      for (int i = 0; i < n; ++i) std::fprintf(stderr, " %.6g", z[i]);
+      std::fprintf(stderr, "\n  f:");
+      for (int i = 0; i < n; ++i) std::fprintf(stderr, " %.3e", f[i]);
+      std::fprintf(stderr, "\n  dz:");
+      for (int i = 0; i < n; ++i) std::fprintf(stderr, " %.3e", dz[i]);
+      std::fprintf(stderr, "\n");
+    }
+#endif
+    // Backtracking on the max-norm of the scaled residual.
+    double step = 1.0;
+    bool accepted = false;
+    for (int ls = 0; ls < 40; ++ls) {
+      z_try = z;
+      for (int i = 0; i < n; ++i) z_try[i] += step * dz[i];
+      auto shapes_try = model.update_shapes(z_try, shapes);
+      if (model.residual(z_try, shapes_try, f_try)) {
+        const double norm_try = max_abs(f_try);
+        if (norm_try < (1.0 - 1e-4 * step) * norm || norm_try <= tolerance) {
+          z = z_try;
+          shapes = shapes_try;
+          f = f_try;
+          norm = norm_try;
+          accepted = true;
+          break;
+        }
+      }
+      step *= 0.5;
+    }
+    if (!accepted) {
+      result.residual_norm = norm;
+      return result;
+    }
+  }
+  result.iterations = max_iterations;
+  result.residual_norm = norm;
+  result.converged = norm <= tolerance;
+  return result;
+}
+
+}  // namespace ttsep::detail

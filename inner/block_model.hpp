@@ -1,0 +1,120 @@
+#pragma once
+// Internal to the inner solver: the trajectory of one train as a chain of blocks (stretches
+// between consecutive active time constraints, theory.md section 2) and the square system of
+// equations a Newton iteration solves for a fixed active set.
+//
+// Unknowns of block b: w_b (the hold speed, or the switch speed of a block without hold),
+// sigma_b (hold length / block length when >= 0; otherwise how far the costate line is from a
+// tangent) and, unless b is the final block, u_b (the speed at its end signal). Equations: the
+// block's distance, its time, and the continuity of the speed costate at its end signal.
+
+#include <cmath>
+#include <vector>
+
+#include "inner/phase_integrals.hpp"
+#include "inner/strategy.hpp"
+
+namespace ttsep::detail {
+
+// Speeds enter the unknowns as xi with v = v_top (1 - exp(-xi)): the power arc's distance
+// grows like -log(v_top - v), so in xi it is nearly linear and no iterate can pass v_top.
+inline double speed_of(double xi, double v_top) { return -v_top * std::expm1(-xi); }
+inline double coord_of(double v, double v_top) { return -std::log1p(-v / v_top); }
+
+// How a block with sigma < 0 (no hold) is shaped; chosen when it leaves the tangent family.
+enum class SecantShape {
+  kNone,    // tangent family (sigma >= 0): entry arc, hold, exit arc
+  kPeak,    // power to w (the lower cut of the line), then coast
+  kValley,  // coast to w (the upper cut), then power
+  kPure,    // one arc of one type through the whole block; line free: lambda = z_w lambda_ref,
+            // mu = z_sigma mu_ref (any line, also slopes steeper than phi' at top speed)
+  kIdle,    // final block with nothing to spend: the price of time is zero (L = 0) and the
+            // train brakes to z_w u_in, coasts to z_sigma of that, and brakes to rest. The
+            // timetable gives this stretch more time than any run using traction could want.
+};
+
+// Reference slope and intercept that scale a pure block's line unknowns to order one.
+struct LineScale {
+  double lambda_ref, mu_ref;
+  LineScale(const Train& t, double v_top)
+      : lambda_ref(t.phi_slope(0.5 * v_top)), mu_ref(t.psi(0.5 * v_top)) {}
+};
+
+struct BlockSpec {
+  double length_m = 0.0;
+  double time_s = 0.0;  // time allowed: t(end signal) - t(start signal)
+  bool first = false;
+  bool final = false;
+};
+
+// One arc or hold of a block's trajectory.
+struct Piece {
+  PhaseKind kind;
+  double v0_mps, v1_mps;  // start and end speed (equal for a hold)
+  ArcIntegrals integrals;
+};
+
+struct BlockTrajectory {
+  SecantShape shape = SecantShape::kNone;
+  double lambda = 0.0, mu = 0.0;
+  PhaseKind entry = PhaseKind::kPower;  // arc type at the block start (kPower or kCoast)
+  PhaseKind exit = PhaseKind::kCoast;   // arc type at the block end
+  double hold_length_m = 0.0;
+  double brake_speed_mps = 0.0;
+  Piece pieces[4];
+  int n_pieces = 0;
+  double distance_m = 0.0, time_s = 0.0, energy = 0.0;
+  bool finite = true;  // false when a speed left (0, top speed) and integrals are meaningless
+};
+
+class BlockModel {
+ public:
+  BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> blocks);
+
+  int n_blocks() const { return static_cast<int>(specs_.size()); }
+  int n_unknowns() const { return 3 * n_blocks() - 1; }
+  const std::vector<BlockSpec>& specs() const { return specs_; }
+  std::vector<BlockSpec>& specs() { return specs_; }
+
+  // Shapes evolve with the iterate: a tangent block whose sigma turns negative takes the
+  // shape its arc directions imply; a peak or valley whose sigma turns positive is tangent
+  // again; a pure block stays pure (its line may cut phi outside the speeds it uses).
+  // Entering the pure shape rewrites the block's unknowns to its (unchanged) line.
+  std::vector<SecantShape> update_shapes(std::vector<double>& z,
+                                         const std::vector<SecantShape>& previous) const;
+
+  BlockTrajectory trajectory(int b, const std::vector<double>& z, SecantShape shape) const;
+  double w(const std::vector<double>& z, int b) const { return speed_of(z[3 * b], v_top_); }
+  // Speed at the start of block b (0 for the first block).
+  double u_in(const std::vector<double>& z, int b) const {
+    return b == 0 ? 0.0 : speed_of(z[3 * (b - 1) + 2], v_top_);
+  }
+  double u_out(const std::vector<double>& z, int b) const { return speed_of(z[3 * b + 2], v_top_); }
+
+  // Scaled residuals; false when some trajectory is not finite.
+  bool residual(const std::vector<double>& z, const std::vector<SecantShape>& shapes,
+                std::vector<double>& f) const;
+
+  double alpha(PhaseKind arc, double lambda, double mu, double v) const;
+
+  const PhaseIntegrals& integrals() const { return integrals_; }
+
+ private:
+  const PhaseIntegrals& integrals_;
+  std::vector<BlockSpec> specs_;
+  double v_top_;
+  LineScale scale_;
+};
+
+struct NewtonResult {
+  bool converged = false;
+  int iterations = 0;
+  double residual_norm = 0.0;
+};
+
+// Damped Newton with a finite-difference Jacobian coloured by block (the system is block
+// tridiagonal, so nine residual evaluations give the whole Jacobian whatever the length).
+NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
+                          std::vector<SecantShape>& shapes, double tolerance, int max_iterations);
+
+}  // namespace ttsep::detail

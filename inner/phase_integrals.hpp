@@ -1,0 +1,55 @@
+#pragma once
+// Closed forms of the phase integrals of theory.md section 1 for Davis resistance.
+// Each function returns distance, time and traction energy of one phase between two speeds;
+// the integrals are signed (swapping the speeds negates them), which keeps the Newton
+// residuals smooth while a trial point is not yet valid.
+
+#include "inner/rational_integrals.hpp"
+#include "inner/train.hpp"
+
+namespace ttsep {
+
+struct ArcIntegrals {
+  double distance_m = 0.0;
+  double time_s = 0.0;
+  double energy = 0.0;  // J/kg
+};
+
+class PhaseIntegrals {
+ public:
+  explicit PhaseIntegrals(const Train& train);
+
+  const Train& train() const { return train_; }
+  double top_speed_mps() const { return v_top_; }
+
+  // Full power from v0 to v1 (< top speed): dx = v^2 dv/(P - phi), dt = v dv/(P - phi).
+  ArcIntegrals power(double v0_mps, double v1_mps) const;
+  // Coast from v0 down to v1: dx = v dv / r(v), dt = dv / r(v).
+  ArcIntegrals coast(double v0_mps, double v1_mps) const;
+  // Full brake from v0 down to v1: dx = v dv/(Q + r), dt = dv/(Q + r).
+  ArcIntegrals brake(double v0_mps, double v1_mps) const;
+  // Hold at v for a distance.
+  ArcIntegrals hold(double v_mps, double distance_m) const;
+
+ private:
+  Train train_;
+  double v_top_;
+  // P - phi(v) = (v_top - v) (c2 v^2 + c1 v + c0), c_i > 0 on v >= 0.
+  double c2_, c1_, c0_;
+
+  // Precomputed pieces of the closed forms (see phase_integrals.cpp).
+  // Power: v^k/(P - phi) = A_k/(v_top - v) + g_k(v), g_k = (B_k v + C_k)/q(v), k = 1 (time),
+  // 2 (distance); below v_top/8 the whole integrand is integrated by its Taylor series.
+  double a_time_ = 0.0, a_dist_ = 0.0;
+  // v_top + v_top_lo_ is the top speed to ~1e-19 relative: near v_top the pole term
+  // ln((v_top - v0)/(v_top - v1)) would otherwise inherit v_top's rounding / (v_top - v1).
+  double v_top_lo_ = 0.0;
+  detail::Quadratic q_power_;
+  detail::LinearOverQuadratic g_time_, g_dist_;
+  detail::PowerSeries g_time_series_, g_dist_series_;  // limit: radius of q / 8
+  detail::PowerSeries f_time_series_, f_dist_series_;  // limit: v_top / 8
+  // Coast and brake: v/r(v) and v/(Q + r(v)) (distance), 1/r and 1/(Q + r) (time).
+  detail::RationalIntegral coast_dist_, brake_dist_;
+};
+
+}  // namespace ttsep

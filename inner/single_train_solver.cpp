@@ -1,0 +1,848 @@
+#include "inner/single_train_solver.hpp"
+
+#include <algorithm>
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "inner/block_model.hpp"
+#include "inner/fastest_run.hpp"
+
+#ifdef TTSEP_DEBUG
+#include <cstdio>
+#define DBG(...) std::fprintf(stderr, __VA_ARGS__)
+#else
+#define DBG(...) (void)0
+#endif
+
+namespace ttsep {
+
+using detail::BlockModel;
+using detail::BlockSpec;
+using detail::BlockTrajectory;
+using detail::SecantShape;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A constraint imposed as an equality: signal j passed at exactly `time_s`.
+struct Pin {
+  int signal;
+  BoundKind bound;
+  double time_s;
+};
+
+// An iterate of the active-set loop: the pins, and the Newton unknowns for their blocks.
+struct State {
+  std::vector<Pin> pins;  // sorted by signal
+  std::vector<double> z;
+  std::vector<SecantShape> shapes;
+};
+
+double toms748(const std::function<double(double)>& f, double lo, double hi) {
+  std::uintmax_t iters = 200;
+  boost::math::tools::eps_tolerance<double> tol(52);
+  auto r = boost::math::tools::toms748_solve(f, lo, hi, tol, iters);
+  return 0.5 * (r.first + r.second);
+}
+
+class Engine {
+ public:
+  Engine(const SingleTrainSolver::Options& options, const Train& train, const Track& track,
+         const TimeWindows& windows)
+      : options_(options), train_(train), track_(track), windows_(windows), integrals_(train) {}
+
+  const PhaseIntegrals& integrals() const { return integrals_; }
+  double speed(double xi) const { return detail::speed_of(xi, integrals_.top_speed_mps()); }
+  double coord(double v) const { return detail::coord_of(v, integrals_.top_speed_mps()); }
+
+  std::vector<BlockSpec> specs_for(const std::vector<Pin>& pins) const {
+    std::vector<BlockSpec> specs;
+    int k_prev = 0;
+    double t_prev = windows_.depart_s;
+    const int n = track_.n_sections();
+    for (size_t i = 0; i <= pins.size(); ++i) {
+      const int k = i < pins.size() ? pins[i].signal : n;
+      const double t = i < pins.size() ? pins[i].time_s : windows_.arrive_s;
+      BlockSpec s;
+      s.length_m = track_.signals_m[k] - track_.signals_m[k_prev];
+      s.time_s = t - t_prev;
+      s.first = i == 0;
+      s.final = i == pins.size();
+      specs.push_back(s);
+      k_prev = k;
+      t_prev = t;
+    }
+    return specs;
+  }
+
+  bool newton(State& st) {
+    auto specs = specs_for(st.pins);
+    for (const auto& s : specs) {
+      if (!(s.time_s > 0.0)) return false;
+    }
+    BlockModel model(integrals_, std::move(specs));
+    auto res = detail::solve_newton(model, st.z, st.shapes, options_.residual_tolerance,
+                                    options_.max_newton_iterations);
+    newton_iterations_ += res.iterations;
+    DBG("newton pins=%zu conv=%d it=%d res=%g\n", st.pins.size(), res.converged, res.iterations, res.residual_norm);
+    return res.converged;
+  }
+
+  // One block from rest to rest: the classical single journey. The tangent family is a
+  // monotone one-dimensional search; tighter journeys start Newton at the edge of it.
+  bool solve_single(State& st) {
+    st.pins.clear();
+    const double d = track_.length_m();
+    const double tau = windows_.arrive_s - windows_.depart_s;
+    const Train& tr = train_;
+    auto hold_of = [&](double w) {
+      const double u = tr.psi(w) / tr.phi_slope(w);
+      return d - integrals_.power(0.0, w).distance_m - integrals_.coast(w, u).distance_m -
+             integrals_.brake(u, 0.0).distance_m;
+    };
+    auto time_of = [&](double w) {
+      const double u = tr.psi(w) / tr.phi_slope(w);
+      return integrals_.power(0.0, w).time_s + integrals_.coast(w, u).time_s +
+             integrals_.brake(u, 0.0).time_s + hold_of(w) / w;
+    };
+    const double v_top = integrals_.top_speed_mps();
+    double w_hi = v_top * (1.0 - 1e-9);
+    double w_lo = std::min(1e-3, 1e-6 * v_top);
+    if (hold_of(w_lo) <= 0.0) return false;
+    const double w_crit = hold_of(w_hi) >= 0.0 ? w_hi : toms748(hold_of, w_lo, w_hi);
+    if (time_of(w_crit) <= tau) {
+      while (time_of(w_lo) < tau) w_lo *= 0.5;
+      const double w = toms748([&](double w_) { return time_of(w_) - tau; }, w_lo, w_crit);
+      st.z = {coord(w), std::max(0.0, hold_of(w) / d)};
+      st.shapes = {SecantShape::kNone};
+      return true;
+    }
+    // Power-coast-brake: for a peak speed a the coast ends where the distance is used up,
+    // and the time falls monotonically from the tangent's at w_crit to the fastest run's.
+    auto brake_start = [&](double a) {
+      const double x_power = integrals_.power(0.0, a).distance_m;
+      auto rest = [&](double u) {
+        return x_power + integrals_.coast(a, u).distance_m + integrals_.brake(u, 0.0).distance_m - d;
+      };
+      if (rest(a) >= 0.0) return a;
+      double u_lo = 1e-6 * a;
+      while (rest(u_lo) < 0.0 && u_lo > 1e-300) u_lo *= 1e-3;
+      return toms748(rest, u_lo, a);
+    };
+    auto pcb_time = [&](double a) {
+      const double u = brake_start(a);
+      return integrals_.power(0.0, a).time_s + integrals_.coast(a, u).time_s +
+             integrals_.brake(u, 0.0).time_s;
+    };
+    const double a_max = toms748(
+        [&](double a) {
+          return integrals_.power(0.0, a).distance_m + integrals_.brake(a, 0.0).distance_m - d;
+        },
+        w_crit, w_hi);
+    if (!(pcb_time(a_max) < tau)) return false;
+    const double a = toms748([&](double a_) { return pcb_time(a_) - tau; }, w_crit, a_max);
+    const double u = brake_start(a);
+    if (!(u < a)) return false;
+    // Line through (a, phi(a)) crossing zero at u: lambda (a - u) = phi(a).
+    const double lambda = tr.phi(a) / (a - u);
+    st.z = {coord(a), -(lambda - tr.phi_slope(a)) / tr.phi_slope(a)};
+    st.shapes = {SecantShape::kPeak};
+    return newton(st);
+  }
+
+  // Signal times and speeds of the trajectory of a converged state.
+  struct Evaluated {
+    std::vector<BlockTrajectory> blocks;
+    std::vector<double> t, v;  // at each signal
+    std::vector<Phase> phases;
+    double energy = 0.0;
+  };
+
+  Evaluated evaluate(const State& st) const {
+    auto specs = specs_for(st.pins);
+    BlockModel model(integrals_, specs);
+    Evaluated ev;
+    const int n = track_.n_sections();
+    ev.t.assign(n + 1, kNaN);
+    ev.v.assign(n + 1, kNaN);
+    double x = track_.signals_m[0], t = windows_.depart_s;
+    for (int b = 0; b < model.n_blocks(); ++b) {
+      ev.blocks.push_back(model.trajectory(b, st.z, st.shapes[b]));
+      const auto& bt = ev.blocks.back();
+      ev.energy += bt.energy;
+      for (int p = 0; p < bt.n_pieces; ++p) {
+        const auto& pc = bt.pieces[p];
+        Phase ph;
+        ph.kind = pc.kind;
+        ph.x_start_m = x;
+        ph.t_start_s = t;
+        ph.v_start_mps = pc.v0_mps;
+        ph.v_end_mps = pc.v1_mps;
+        x += pc.integrals.distance_m;
+        t += pc.integrals.time_s;
+        ph.x_end_m = x;
+        ph.t_end_s = t;
+        ph.energy = pc.integrals.energy;
+        ev.phases.push_back(ph);
+      }
+    }
+    // Snap the pinned ends to their exact values: the residual is below tolerance.
+    ev.t[0] = windows_.depart_s;
+    ev.v[0] = 0.0;
+    ev.t[n] = windows_.arrive_s;
+    ev.v[n] = 0.0;
+    for (int j = 1; j < n; ++j) locate(ev, j);
+    for (size_t i = 0; i < st.pins.size(); ++i) {
+      ev.v[st.pins[i].signal] = speed(st.z[3 * i + 2]);
+    }
+    return ev;
+  }
+
+  // Time and speed where the trajectory passes signal j.
+  void locate(Evaluated& ev, int j) const {
+    const double xj = track_.signals_m[j];
+    for (const auto& ph : ev.phases) {
+      if (ph.x_end_m - ph.x_start_m <= 0.0) continue;
+      if (xj < ph.x_start_m || xj > ph.x_end_m) continue;
+      const double dx = xj - ph.x_start_m;
+      if (ph.kind == PhaseKind::kHold) {
+        ev.v[j] = ph.v_start_mps;
+        ev.t[j] = ph.t_start_s + dx / ph.v_start_mps;
+        return;
+      }
+      auto arc = [&](double v) {
+        switch (ph.kind) {
+          case PhaseKind::kPower: return integrals_.power(ph.v_start_mps, v);
+          case PhaseKind::kCoast: return integrals_.coast(ph.v_start_mps, v);
+          default: return integrals_.brake(ph.v_start_mps, v);
+        }
+      };
+      const double full = ph.x_end_m - ph.x_start_m;
+      double v;
+      if (dx <= 0.0) {
+        v = ph.v_start_mps;
+      } else if (dx >= full) {
+        v = ph.v_end_mps;
+      } else {
+        const double lo = std::min(ph.v_start_mps, ph.v_end_mps);
+        const double hi = std::max(ph.v_start_mps, ph.v_end_mps);
+        v = toms748([&](double v_) { return arc(v_).distance_m - dx; }, lo, hi);
+      }
+      ev.v[j] = v;
+      ev.t[j] = ph.t_start_s + arc(v).time_s;
+      return;
+    }
+  }
+
+  // Checks Pontryagin's conditions block by block; returns the index of a block whose shape
+  // must change, -1 if all hold, or -2 for a failure no shape change can mend.
+  int invalid_block(const State& st, const Evaluated& ev) const {
+    const double tol_m = 1e-6;
+    for (int b = 0; b < static_cast<int>(ev.blocks.size()); ++b) {
+      const auto& bt = ev.blocks[b];
+      for (int p = 0; p < bt.n_pieces; ++p) {
+        if (bt.pieces[p].integrals.distance_m < -tol_m) return b;
+      }
+      // Where the line lies above phi a power or coast arc would have the wrong sign of the
+      // switching function; only a tangent or a cut may touch phi.
+      if (st.shapes[b] == SecantShape::kPure && bt.n_pieces > 0) {
+        const double v0 = bt.pieces[0].v0_mps;
+        const double v1 = bt.pieces[0].v1_mps;
+        const double w = tangent_point(bt.lambda);
+        const double lo = std::min(v0, v1), hi = std::max(v0, v1);
+        const double v_min = std::clamp(w, lo, hi);
+        const double g = train_.phi(v_min) - (bt.lambda * v_min - bt.mu);
+        if (g < -1e-12 * std::max(1.0, train_.phi(v_min))) return b;
+      }
+      // Coasting below the line's zero would call for braking mid-journey.
+      for (int p = 0; p < bt.n_pieces; ++p) {
+        const auto& pc = bt.pieces[p];
+        if (pc.kind != PhaseKind::kCoast) continue;
+        const double v_low = std::min(pc.v0_mps, pc.v1_mps);
+        if (bt.lambda * v_low - bt.mu < -1e-9 * std::max(1.0, bt.mu)) return -2;
+      }
+    }
+    return -1;
+  }
+
+  // Multiplier of pin i: the drop (latest) or rise (earliest) of the price of time across it.
+  double multiplier(const Evaluated& ev, size_t i, BoundKind bound) const {
+    const double drop = ev.blocks[i].mu - ev.blocks[i + 1].mu;
+    return bound == BoundKind::kLatest ? drop : -drop;
+  }
+
+  bool valid(const State& st) const { return invalid_block(st, evaluate(st)) == -1; }
+
+  // The state with `pin` inserted, its time moved to `target_s`: the split block's two
+  // halves start from its line with their speeds scaled by how much their time changes,
+  // which puts the guess on the side of the hold-through kink that the pin calls for.
+  State split_guess(const State& st, size_t pos, const Pin& pin, double t_nat, double v_nat,
+                    double target_s, SecantShape force0 = SecantShape::kNone,
+                    SecantShape force1 = SecantShape::kNone, bool force = false) const {
+    const size_t b = pos;
+    const double t_start = b == 0 ? windows_.depart_s : st.pins[b - 1].time_s;
+    const double t_end = b < st.pins.size() ? st.pins[b].time_s : windows_.arrive_s;
+    const double tau0 = t_nat - t_start, tau1 = t_end - t_nat;
+    const double tau0_new = target_s - t_start, tau1_new = t_end - target_s;
+    const double w = speed(st.z[3 * b]);
+    const double sigma = st.z[3 * b + 1];
+    const double v_cap = 0.999 * integrals_.top_speed_mps();
+    // Which part of the old block the signal falls in decides the halves' shapes: the half
+    // that holds only one arc of it is a pure arc on the old line.
+    const BlockTrajectory bt = BlockModel(integrals_, specs_for(st.pins)).trajectory(
+        static_cast<int>(b), st.z, st.shapes[b]);
+    const int k_start = b == 0 ? 0 : st.pins[b - 1].signal;
+    const double offset = track_.signals_m[pin.signal] - track_.signals_m[k_start];
+    const double entry_end = bt.pieces[0].integrals.distance_m;
+    const double hold_end =
+        entry_end + (st.shapes[b] == SecantShape::kNone ? bt.pieces[1].integrals.distance_m : 0.0);
+    SecantShape s0 = st.shapes[b], s1 = st.shapes[b];
+    if (st.shapes[b] != SecantShape::kPure) {
+      if (offset < entry_end) s0 = SecantShape::kPure;
+      if (offset > hold_end) s1 = SecantShape::kPure;
+    }
+    // A first block that is one power arc from rest has its time fixed by its length, so it
+    // cannot meet a pin: it becomes a tangent block holding (for zero length) at v_nat.
+    const bool first_from_rest = b == 0 && s0 == SecantShape::kPure;
+    if (first_from_rest) s0 = SecantShape::kNone;
+    if (force) {
+      s0 = force0;
+      s1 = force1;
+    }
+    const auto [xi_line, sigma_line] = pure_params(bt.lambda, bt.mu);
+    auto params = [&](SecantShape shape, double scale) -> std::pair<double, double> {
+      if (shape == SecantShape::kIdle) return {0.8, 0.6};
+      if (force && shape != SecantShape::kNone && shape != SecantShape::kPure) {
+        return {coord(std::min(v_cap, w * scale)), -1e-3};
+      }
+      if (shape == SecantShape::kPure) {
+        return st.shapes[b] == SecantShape::kPure ? std::make_pair(st.z[3 * b], sigma)
+                                                  : std::make_pair(xi_line, sigma_line);
+      }
+      return {coord(std::min(v_cap, w * scale)), sigma};
+    };
+    auto [xi0, sg0] = params(s0, tau0 / tau0_new);
+    if (first_from_rest && s0 == SecantShape::kNone) {
+      // The hold appears inside the power arc at the speed whose tangent crosses the old
+      // line at v_nat (costate continuity there), however small the time it must absorb.
+      auto gap = [&](double v) {
+        return train_.phi_slope(v) * v_nat - train_.psi(v) - (bt.lambda * v_nat - bt.mu);
+      };
+      double v0 = 0.5 * v_nat;
+      const double v_lo = 1e-6 * v_nat, v_hi = v_nat * (1.0 - 1e-12);
+      if (gap(v_lo) < 0.0 && gap(v_hi) > 0.0) v0 = toms748(gap, v_lo, v_hi);
+      xi0 = coord(v0);
+      sg0 = 0.0;
+    }
+    const auto [xi1, sg1] = params(s1, tau1 / tau1_new);
+    double u = v_nat;
+    const double w0 = speed(xi0), w1 = speed(xi1);
+    if (s0 == SecantShape::kNone && s1 == SecantShape::kNone && std::abs(v_nat - w) <= 1e-9 * w &&
+        std::abs(w0 - w1) > 1e-12 * w) {
+      u = (train_.psi(w0) - train_.psi(w1)) / (train_.phi_slope(w0) - train_.phi_slope(w1));
+    }
+    State g = st;
+    g.pins.insert(g.pins.begin() + pos, Pin{pin.signal, pin.bound, target_s});
+    std::vector<double> head = {xi0, sg0, coord(u)};
+    g.z.insert(g.z.begin() + 3 * b, head.begin(), head.end());
+    g.z[3 * (b + 1)] = xi1;
+    g.z[3 * (b + 1) + 1] = sg1;
+    g.shapes.insert(g.shapes.begin() + b, s0);
+    g.shapes[b + 1] = s1;
+    reset_holds(g, {b, b + 1});
+    return g;
+  }
+
+  // The pure-shape unknowns of the line lambda v - mu.
+  std::pair<double, double> pure_params(double lambda, double mu) const {
+    const detail::LineScale sc(train_, integrals_.top_speed_mps());
+    return {lambda / sc.lambda_ref, mu / sc.mu_ref};
+  }
+
+  // Where phi' equals lambda: the speed at which phi minus the line is least.
+  double tangent_point(double lambda) const {
+    const Train& t = train_;
+    if (t.r2_per_m > 0.0) {
+      const double disc = 4.0 * t.r1_per_s * t.r1_per_s - 12.0 * t.r2_per_m * (t.r0_mps2 - lambda);
+      return (-2.0 * t.r1_per_s + std::sqrt(std::max(0.0, disc))) / (6.0 * t.r2_per_m);
+    }
+    return (lambda - t.r0_mps2) / (2.0 * t.r1_per_s);
+  }
+
+  // Splits the block holding signal `pin.signal`, moving its time from the current
+  // trajectory's to the pinned one by continuation when one step is too far.
+  bool add_pin(State& st, const Pin& pin) {
+    Evaluated ev = evaluate(st);
+    const double t_nat = ev.t[pin.signal];
+    const double v_nat = ev.v[pin.signal];
+    size_t pos = 0;
+    while (pos < st.pins.size() && st.pins[pos].signal < pin.signal) ++pos;
+    State direct = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s);
+    if (newton(direct) && valid(direct)) {
+      st = direct;
+      return true;
+    }
+    // A pin can change both halves' shapes at once (a hold appearing on one side as it
+    // vanishes on the other), which Newton does not find by itself: try each pair.
+    constexpr SecantShape kShapes[] = {SecantShape::kNone, SecantShape::kPure,
+                                       SecantShape::kPeak, SecantShape::kValley,
+                                       SecantShape::kIdle};
+    const bool second_final = pos == st.pins.size();
+    for (SecantShape s0 : kShapes) {
+      if (s0 == SecantShape::kIdle) continue;
+      for (SecantShape s1 : kShapes) {
+        if (s1 == SecantShape::kIdle && !second_final) continue;
+        State trial = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s, s0, s1, true);
+        if (newton(trial) && valid(trial)) {
+          st = trial;
+          return true;
+        }
+      }
+    }
+    // Continuation in the pinned time, each step from the last converged one.
+    State good = split_guess(st, pos, pin, t_nat, v_nat, t_nat);
+    if (!newton(good) || !valid(good)) return false;
+    double theta_ok = 0.0, step = 0.5;
+    for (int attempt = 0; attempt < 200 && theta_ok < 1.0 && step > 1e-7; ++attempt) {
+      const double theta = std::min(1.0, theta_ok + step);
+      State trial = good;
+      trial.pins[pos].time_s = t_nat + theta * (pin.time_s - t_nat);
+      const bool conv = newton(trial);
+      DBG("theta %g conv %d\n", theta, conv);
+      Evaluated ev_trial;
+      bool ok = conv && (valid(trial) || settle(trial, ev_trial));
+      if (!ok && step < 1e-2) ok = switch_shape(trial, good, {pos, pos + 1});
+      if (ok) {
+        good = trial;
+        theta_ok = theta;
+        step *= 2.0;
+      } else {
+        step *= 0.5;
+      }
+    }
+    if (theta_ok < 1.0) return false;
+    st = good;
+    return true;
+  }
+
+  // At a point where continuation stalls one of the given blocks usually has to change
+  // shape (a hold appearing or vanishing, a line falling to zero): try each change,
+  // starting from `good`'s trajectory so the switch is continuous.
+  bool switch_shape(State& trial, const State& good, std::initializer_list<size_t> blocks) {
+    const Evaluated ev = evaluate(good);
+    const double v_top = integrals_.top_speed_mps();
+    for (size_t k : blocks) {
+      if (k >= good.shapes.size()) continue;
+      const bool final_block = k + 1 == good.shapes.size();
+      const auto& bt = ev.blocks[k];
+      const double u_in = k == 0 ? 0.0 : speed(good.z[3 * (k - 1) + 2]);
+      const double w_here = good.shapes[k] == SecantShape::kPure || good.shapes[k] == SecantShape::kIdle
+                                ? std::clamp(tangent_point(bt.lambda), 1e-3 * v_top, 0.999 * v_top)
+                                : speed(good.z[3 * k]);
+      for (SecantShape shape : {SecantShape::kIdle, SecantShape::kNone, SecantShape::kPure,
+                                SecantShape::kPeak, SecantShape::kValley}) {
+        if (shape == good.shapes[k]) continue;
+        if (shape == SecantShape::kIdle && (!final_block || !(u_in > 0.0))) continue;
+        State cand = trial;
+        cand.z = good.z;
+        cand.shapes[k] = shape;
+        switch (shape) {
+          case SecantShape::kIdle:
+            cand.z[3 * k] = 1.0 - 1e-9;
+            cand.z[3 * k + 1] = std::min(1.0, bt.brake_speed_mps / u_in);
+            break;
+          case SecantShape::kPure: {
+            const auto [a, c] = pure_params(bt.lambda, bt.mu);
+            cand.z[3 * k] = a;
+            cand.z[3 * k + 1] = c;
+            break;
+          }
+          case SecantShape::kNone:
+            cand.z[3 * k] = coord(w_here);
+            cand.z[3 * k + 1] = 0.0;
+            break;
+          default:
+            cand.z[3 * k] = coord(w_here);
+            cand.z[3 * k + 1] = -1e-6;
+            break;
+        }
+        if (newton(cand) && valid(cand)) {
+          trial = cand;
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  void reset_holds(State& st, std::initializer_list<size_t> blocks) const {
+    auto specs = specs_for(st.pins);
+    for (size_t b : blocks) {
+      if (b >= specs.size() || st.shapes[b] != SecantShape::kNone) continue;
+      BlockModel model(integrals_, specs);
+      std::vector<double> z = st.z;
+      z[3 * b + 1] = 0.0;
+      const auto bt = model.trajectory(static_cast<int>(b), z, SecantShape::kNone);
+      if (!bt.finite) continue;
+      const double h = specs[b].length_m - bt.distance_m;
+      st.z[3 * b + 1] = h / specs[b].length_m;
+      if (h < 0.0) st.z[3 * b + 1] = 0.0;
+    }
+    st.shapes = BlockModel(integrals_, specs).update_shapes(st.z, st.shapes);
+  }
+
+  // Rebuilds a state with the given pins from the single journey, one pin at a time.
+  bool build(State& st, const std::vector<Pin>& pins) {
+    // Two orders: the largest move first (as the active-set loop adds them), then the
+    // smallest first; they reach different shapes on the way.
+    for (int order = 0; order < 2; ++order) {
+      State s;
+      if (!solve_single(s)) return false;
+      std::vector<Pin> left = pins;
+      bool ok = true;
+      while (ok && !left.empty()) {
+        const Evaluated ev = evaluate(s);
+        size_t pick = 0;
+        for (size_t i = 1; i < left.size(); ++i) {
+          const double di = std::abs(ev.t[left[i].signal] - left[i].time_s);
+          const double dp = std::abs(ev.t[left[pick].signal] - left[pick].time_s);
+          if (order == 0 ? di > dp : di < dp) pick = i;
+        }
+        ok = add_pin(s, left[pick]);
+        left.erase(left.begin() + pick);
+      }
+      if (ok) {
+        st = s;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool remove_pin(State& st, size_t i) {
+    State merged = st;
+    merged.pins.erase(merged.pins.begin() + i);
+    // The merged block keeps the line of the longer half.
+    auto specs = specs_for(st.pins);
+    const size_t keep = specs[i].length_m >= specs[i + 1].length_m ? i : i + 1;
+    std::vector<double> z;
+    for (size_t b = 0; b < specs.size(); ++b) {
+      if (b == i) {
+        z.push_back(st.z[3 * keep]);
+        z.push_back(st.z[3 * keep + 1]);
+        if (i + 1 < specs.size() - 1) z.push_back(st.z[3 * (i + 1) + 2]);
+        ++b;
+        continue;
+      }
+      for (int k = 0; k < 3 && 3 * b + k < st.z.size(); ++k) z.push_back(st.z[3 * b + k]);
+    }
+    merged.z = z;
+    merged.shapes = st.shapes;
+    merged.shapes.erase(merged.shapes.begin() + i + 1);
+    merged.shapes[i] = st.shapes[keep];
+    reset_holds(merged, {i});
+    if (newton(merged)) {
+      st = merged;
+      return true;
+    }
+    return build(st, merged.pins);
+  }
+
+  // Newton, then Pontryagin checks; a block whose shape is wrong restarts from the tangent.
+  bool settle(State& st, Evaluated& ev) {
+    // A shape that solved the equations but broke a condition is swapped for another; each
+    // (block, shape) pair is tried once, so this ends.
+    std::vector<std::pair<int, SecantShape>> tried;
+    for (int attempt = 0; attempt < 12; ++attempt) {
+      ev = evaluate(st);
+      const int bad = invalid_block(st, ev);
+      if (bad == -1) return true;
+      if (bad == -2) return false;
+      tried.emplace_back(bad, st.shapes[bad]);
+      bool moved = false;
+      const bool final_block = bad + 1 == static_cast<int>(st.shapes.size());
+      for (SecantShape shape : {SecantShape::kNone, SecantShape::kPure, SecantShape::kPeak,
+                                SecantShape::kValley, SecantShape::kIdle}) {
+        if (shape == SecantShape::kIdle && !final_block) continue;
+        if (std::find(tried.begin(), tried.end(), std::make_pair(bad, shape)) != tried.end())
+          continue;
+        tried.emplace_back(bad, shape);
+        State trial = st;
+        trial.shapes[bad] = shape;
+        trial.z[3 * bad + 1] = shape == SecantShape::kNone ? 0.0 : -1e-3;
+        if (st.shapes[bad] == SecantShape::kPure) {
+          // Leaving the pure shape: restart from the tangent point of its line.
+          trial.z[3 * bad] = coord(std::clamp(tangent_point(ev.blocks[bad].lambda),
+                                              1e-3 * integrals_.top_speed_mps(),
+                                              0.999 * integrals_.top_speed_mps()));
+        }
+        if (shape == SecantShape::kIdle) {
+          trial.z[3 * bad] = 0.8;
+          trial.z[3 * bad + 1] = 0.6;
+        }
+        if (shape == SecantShape::kPure) {
+          const auto [a, c] = pure_params(ev.blocks[bad].lambda, ev.blocks[bad].mu);
+          trial.z[3 * bad] = a;
+          trial.z[3 * bad + 1] = c;
+        }
+        if (shape == SecantShape::kNone) reset_holds(trial, {static_cast<size_t>(bad)});
+        if (newton(trial)) {
+          st = trial;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) return false;
+    }
+    return false;
+  }
+
+  int newton_iterations_ = 0;
+  const SingleTrainSolver::Options& options_;
+  const Train& train_;
+  const Track& track_;
+  const TimeWindows& windows_;
+  PhaseIntegrals integrals_;
+};
+
+Strategy fail(SolveStatus status, std::string message) {
+  Strategy s;
+  s.status = status;
+  s.message = std::move(message);
+  return s;
+}
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v;
+  return o.str();
+}
+
+// Necessary conditions from the fastest run; each is also sufficient for one-sided windows.
+bool check_feasible(const PhaseIntegrals& integrals, const Track& track, const TimeWindows& w,
+                    Strategy& out) {
+  const FastestRun fr = fastest_run(integrals, track);
+  const int n = track.n_sections();
+  const double slack = w.arrive_s - w.depart_s - fr.journey_time_s();
+  Violation worst;
+  worst.seconds = 0.0;
+  auto consider = [&](int signal, BoundKind bound, double seconds) {
+    if (seconds > worst.seconds) worst = Violation{signal, bound, seconds};
+  };
+  consider(n, BoundKind::kArrival, -slack + 1e-9 * std::max(1.0, fr.journey_time_s()));
+  for (int j = 1; j < n; ++j) {
+    const double earliest_possible = w.depart_s + fr.signal_times_s[j];
+    const double latest_possible = w.arrive_s - (fr.journey_time_s() - fr.signal_times_s[j]);
+    if (w.has_latest(j)) consider(j, BoundKind::kLatest, earliest_possible - w.latest_s[j]);
+    if (w.has_earliest(j)) consider(j, BoundKind::kEarliest, w.earliest_s[j] - latest_possible);
+    for (int i = 1; i < j; ++i) {
+      if (w.has_earliest(i) && w.has_latest(j)) {
+        const double need = fr.signal_times_s[j] - fr.signal_times_s[i];
+        consider(j, BoundKind::kLatest, w.earliest_s[i] + need - w.latest_s[j]);
+      }
+    }
+  }
+  if (worst.seconds <= 0.0) return true;
+  out = fail(SolveStatus::kInfeasible, "");
+  out.violation = worst;
+  std::ostringstream msg;
+  if (worst.bound == BoundKind::kArrival) {
+    msg << "journey time " << fmt(w.arrive_s - w.depart_s) << " s is not above the minimum "
+        << fmt(fr.journey_time_s()) << " s (short by " << fmt(worst.seconds) << " s)";
+  } else {
+    msg << "signal " << worst.signal << ": " << to_string(worst.bound) << " time "
+        << fmt(worst.bound == BoundKind::kLatest ? w.latest_s[worst.signal]
+                                                 : w.earliest_s[worst.signal])
+        << " s cannot be met; missed by at least " << fmt(worst.seconds) << " s";
+  }
+  out.message = msg.str();
+  return false;
+}
+
+Strategy finish(Engine& eng, const State& st, const Track& track, const Train& train) {
+  Strategy s;
+  const auto ev = eng.evaluate(st);
+  const int n = track.n_sections();
+  s.status = SolveStatus::kOptimal;
+  s.message = "optimal";
+  s.energy = ev.energy;
+  s.signal_times_s = ev.t;
+  s.signal_speeds_mps = ev.v;
+  s.phases = ev.phases;
+  s.d_energy_d_earliest.assign(n + 1, 0.0);
+  s.d_energy_d_latest.assign(n + 1, 0.0);
+  s.hold_speeds_mps.assign(n, kNaN);
+  int first_section = 0;
+  for (size_t b = 0; b < ev.blocks.size(); ++b) {
+    const auto& bt = ev.blocks[b];
+    Block blk;
+    blk.first_section = first_section;
+    blk.last_section = b < st.pins.size() ? st.pins[b].signal - 1 : n - 1;
+    blk.lambda = bt.lambda;
+    blk.mu = bt.mu;
+    blk.has_hold = st.shapes[b] == SecantShape::kNone;
+    blk.hold_speed_mps = st.shapes[b] == SecantShape::kPure   ? eng.tangent_point(bt.lambda)
+                         : st.shapes[b] == SecantShape::kIdle ? kNaN
+                                                              : eng.speed(st.z[3 * b]);
+    blk.hold_length_m = blk.has_hold ? std::max(0.0, bt.hold_length_m) : 0.0;
+    if (blk.has_hold) {
+      for (int k = blk.first_section; k <= blk.last_section; ++k) s.hold_speeds_mps[k] = blk.hold_speed_mps;
+    }
+    if (bt.brake_speed_mps > 0.0) s.brake_speed_mps = bt.brake_speed_mps;
+    s.blocks.push_back(blk);
+    first_section = blk.last_section + 1;
+  }
+  for (size_t i = 0; i < st.pins.size(); ++i) {
+    const int j = st.pins[i].signal;
+    const double dj = s.blocks[i + 1].mu - s.blocks[i].mu;
+    s.active.push_back(j);
+    s.active_bound.push_back(st.pins[i].bound);
+    if (st.pins[i].bound == BoundKind::kLatest) {
+      s.d_energy_d_latest[j] = dj;
+    } else {
+      s.d_energy_d_earliest[j] = dj;
+    }
+    s.signal_times_s[j] = st.pins[i].time_s;
+  }
+  s.d_energy_d_depart = s.blocks.front().mu;
+  s.d_energy_d_arrive = -s.blocks.back().mu;
+  (void)train;
+  return s;
+}
+
+}  // namespace
+
+std::string SingleTrainSolver::Options::validate() const {
+  std::ostringstream o;
+  if (!(residual_tolerance > 0.0 && residual_tolerance < 1e-3))
+    o << "residual_tolerance = " << residual_tolerance << ": must be in (0, 1e-3)";
+  else if (max_newton_iterations < 1)
+    o << "max_newton_iterations = " << max_newton_iterations << ": must be >= 1";
+  else if (max_active_set_iterations < 0)
+    o << "max_active_set_iterations = " << max_active_set_iterations << ": must be >= 0";
+  else if (!(window_tolerance_s >= 0.0))
+    o << "window_tolerance_s = " << window_tolerance_s << ": must be >= 0";
+  else if (!(multiplier_tolerance >= 0.0))
+    o << "multiplier_tolerance = " << multiplier_tolerance << ": must be >= 0";
+  return o.str();
+}
+
+namespace {
+
+std::string validate_all(const SingleTrainSolver::Options& options, const Train& train,
+                         const Track& track, const TimeWindows& windows) {
+  std::string e = options.validate();
+  if (e.empty()) e = train.validate();
+  if (e.empty()) e = track.validate();
+  if (e.empty()) e = windows.validate(track.n_sections());
+  return e;
+}
+
+}  // namespace
+
+Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
+                                  const TimeWindows& windows) const {
+  if (auto e = validate_all(options_, train, track, windows); !e.empty())
+    return fail(SolveStatus::kInvalidInput, e);
+  Engine eng(options_, train, track, windows);
+  Strategy out;
+  if (!check_feasible(eng.integrals(), track, windows, out)) return out;
+
+  const int n = track.n_sections();
+  const int max_iter = options_.max_active_set_iterations > 0 ? options_.max_active_set_iterations
+                                                              : 4 * n + 8;
+  State st;
+  if (!eng.solve_single(st)) return fail(SolveStatus::kNotConverged, "single journey did not converge");
+  Engine::Evaluated ev;
+  for (int iter = 0; iter < max_iter; ++iter) {
+    if (!eng.settle(st, ev))
+      return fail(SolveStatus::kNotConverged, "no valid strategy for the active set");
+    // Drop the pin with the most wrongly signed multiplier first.
+    int worst_pin = -1;
+    double worst_mult = -options_.multiplier_tolerance;
+    for (size_t i = 0; i < st.pins.size(); ++i) {
+      const double m = eng.multiplier(ev, i, st.pins[i].bound);
+      const double scale = std::max(ev.blocks[i].mu, ev.blocks[i + 1].mu);
+      if (m < worst_mult * std::max(1.0, scale)) {
+        worst_mult = m / std::max(1.0, scale);
+        worst_pin = static_cast<int>(i);
+      }
+    }
+    if (worst_pin >= 0) {
+      if (!eng.remove_pin(st, worst_pin))
+        return fail(SolveStatus::kNotConverged, "could not release a window");
+      continue;
+    }
+    // Otherwise pin the most violated window.
+    Pin add{-1, BoundKind::kLatest, 0.0};
+    double worst = options_.window_tolerance_s;
+    for (int j = 1; j < n; ++j) {
+      if (std::any_of(st.pins.begin(), st.pins.end(), [j](const Pin& p) { return p.signal == j; }))
+        continue;
+      if (windows.has_latest(j) && ev.t[j] - windows.latest_s[j] > worst) {
+        worst = ev.t[j] - windows.latest_s[j];
+        add = Pin{j, BoundKind::kLatest, windows.latest_s[j]};
+      }
+      if (windows.has_earliest(j) && windows.earliest_s[j] - ev.t[j] > worst) {
+        worst = windows.earliest_s[j] - ev.t[j];
+        add = Pin{j, BoundKind::kEarliest, windows.earliest_s[j]};
+      }
+    }
+    if (add.signal < 0) {
+      Strategy s = finish(eng, st, track, train);
+      s.active_set_iterations = iter + 1;
+      s.newton_iterations = eng.newton_iterations_;
+      return s;
+    }
+    if (!eng.add_pin(st, add)) {
+      std::vector<Pin> pins = st.pins;
+      pins.push_back(add);
+      std::sort(pins.begin(), pins.end(), [](const Pin& a, const Pin& b) { return a.signal < b.signal; });
+      if (!eng.build(st, pins))
+        return fail(SolveStatus::kNotConverged, "could not impose the window at signal " +
+                                                    std::to_string(add.signal));
+    }
+  }
+  return fail(SolveStatus::kNotConverged, "active-set iteration limit reached");
+}
+
+Strategy SingleTrainSolver::solve_equality(const Train& train, const Track& track,
+                                           const TimeWindows& windows,
+                                           const std::vector<int>& signals,
+                                           const std::vector<BoundKind>& bound_kind) const {
+  if (auto e = validate_all(options_, train, track, windows); !e.empty())
+    return fail(SolveStatus::kInvalidInput, e);
+  if (signals.size() != bound_kind.size())
+    return fail(SolveStatus::kInvalidInput, "signals and bound_kind differ in size");
+  std::vector<Pin> pins;
+  for (size_t i = 0; i < signals.size(); ++i) {
+    const int j = signals[i];
+    if (j <= 0 || j >= track.n_sections())
+      return fail(SolveStatus::kInvalidInput, "signal " + std::to_string(j) + " is not intermediate");
+    const double t = bound_kind[i] == BoundKind::kLatest ? windows.latest_s[j] : windows.earliest_s[j];
+    if (!std::isfinite(t))
+      return fail(SolveStatus::kInvalidInput, "signal " + std::to_string(j) + " has no such bound");
+    pins.push_back(Pin{j, bound_kind[i], t});
+  }
+  std::sort(pins.begin(), pins.end(), [](const Pin& a, const Pin& b) { return a.signal < b.signal; });
+  Engine eng(options_, train, track, windows);
+  Strategy out;
+  {
+    // Only the end-to-end time needs to be possible; the pins are checked by the solve itself.
+    TimeWindows ends = TimeWindows::unconstrained(track.n_sections(), windows.depart_s, windows.arrive_s);
+    if (!check_feasible(eng.integrals(), track, ends, out)) return out;
+  }
+  State st;
+  if (!eng.build(st, pins)) return fail(SolveStatus::kNotConverged, "equality problem did not converge");
+  Engine::Evaluated ev;
+  if (!eng.settle(st, ev)) return fail(SolveStatus::kNotConverged, "no valid strategy for the pins");
+  Strategy s = finish(eng, st, track, train);
+  s.newton_iterations = eng.newton_iterations_;
+  return s;
+}
+
+}  // namespace ttsep

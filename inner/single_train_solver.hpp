@@ -1,0 +1,44 @@
+#pragma once
+// The inner problem: the energy-optimal strategy of one train with time windows at signals.
+
+#include <string>
+
+#include "inner/strategy.hpp"
+#include "inner/time_windows.hpp"
+#include "inner/track.hpp"
+#include "inner/train.hpp"
+
+namespace ttsep {
+
+class SingleTrainSolver {
+ public:
+  struct Options {
+    double residual_tolerance = 1e-11;  // scaled Newton residual (metres/seconds relative)
+    int max_newton_iterations = 60;
+    int max_active_set_iterations = 0;  // 0: 4 n + 8
+    double window_tolerance_s = 1e-7;   // a window counts as met within this
+    double multiplier_tolerance = 1e-12;
+    // Empty when valid, otherwise a message naming the option.
+    std::string validate() const;
+  };
+
+  SingleTrainSolver() = default;
+  explicit SingleTrainSolver(Options options) : options_(options) {}
+
+  // Never throws: bad input gives kInvalidInput, an impossible timetable kInfeasible.
+  Strategy solve(const Train& train, const Track& track, const TimeWindows& windows) const;
+
+  // The same problem with the given signals' bounds imposed as equalities (t = bound) and all
+  // other windows ignored: one member of the active-set enumeration, used by tests and
+  // by the active-set iteration itself. bound_kind[i] says which bound of signals[i].
+  Strategy solve_equality(const Train& train, const Track& track, const TimeWindows& windows,
+                          const std::vector<int>& signals,
+                          const std::vector<BoundKind>& bound_kind) const;
+
+  const Options& options() const { return options_; }
+
+ private:
+  Options options_;
+};
+
+}  // namespace ttsep

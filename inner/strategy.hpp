@@ -1,0 +1,79 @@
+#pragma once
+// The result of the inner solver: one train's energy-optimal driving strategy.
+
+#include <string>
+#include <vector>
+
+#include "inner/time_windows.hpp"
+
+namespace ttsep {
+
+enum class PhaseKind { kPower, kHold, kCoast, kBrake };
+const char* to_string(PhaseKind kind);
+
+// One control phase; speeds and times at both ends, so the whole v(x) and t(x) can be drawn
+// by integrating the phase's control from its start.
+struct Phase {
+  PhaseKind kind = PhaseKind::kPower;
+  double x_start_m = 0.0, x_end_m = 0.0;
+  double v_start_mps = 0.0, v_end_mps = 0.0;
+  double t_start_s = 0.0, t_end_s = 0.0;
+  double energy = 0.0;  // J/kg spent in this phase
+};
+
+enum class SolveStatus {
+  kOptimal,         // all optimality conditions verified
+  kInfeasible,      // no run meets the windows; see violation
+  kInvalidInput,    // bad train, track or windows; see message
+  kNotConverged,    // the Newton/active-set iteration failed; no energy is reported
+};
+const char* to_string(SolveStatus status);
+
+// Why a timetable cannot be met: the signal, which bound, and by how many seconds at best.
+struct Violation {
+  int signal = -1;
+  BoundKind bound = BoundKind::kLatest;
+  double seconds = 0.0;  // > 0: the smallest amount by which the bound is missed
+};
+
+// One block: a stretch between two consecutive active time constraints (theory.md section 2).
+struct Block {
+  int first_section = 0;  // sections [first_section, last_section], 0-based
+  int last_section = 0;
+  double lambda = 0.0;    // costate line L(v) = lambda v - mu
+  double mu = 0.0;        // price of time: dJ/d(time allowed) = -mu
+  bool has_hold = false;  // tangent line with a hold phase
+  double hold_speed_mps = 0.0;  // tangent point (the hold speed when has_hold)
+  double hold_length_m = 0.0;
+};
+
+struct Strategy {
+  SolveStatus status = SolveStatus::kNotConverged;
+  std::string message;
+
+  double energy = 0.0;                     // J/kg (m^2/s^2)
+  std::vector<double> hold_speeds_mps;     // per section; NaN where the block has no hold
+  std::vector<double> signal_speeds_mps;   // x_0 .. x_n
+  std::vector<double> signal_times_s;      // x_0 .. x_n, absolute
+  double brake_speed_mps = 0.0;            // speed where the final brake begins
+  std::vector<int> active;                 // signals whose window bound is active
+  std::vector<BoundKind> active_bound;     // which bound, parallel to `active`
+  // dJ/d(bound) per signal (0 where inactive), and dJ/d(depart), dJ/d(arrive).
+  std::vector<double> d_energy_d_earliest;  // size n+1
+  std::vector<double> d_energy_d_latest;    // size n+1
+  double d_energy_d_depart = 0.0;
+  double d_energy_d_arrive = 0.0;
+  std::vector<Block> blocks;
+  std::vector<Phase> phases;
+  Violation violation;  // meaningful when status == kInfeasible
+
+  int newton_iterations = 0;
+  int active_set_iterations = 0;
+
+  bool ok() const { return status == SolveStatus::kOptimal; }
+  // Blocks with no hold phase (power-coast, coast-power or a single arc).
+  int blocks_without_hold() const;
+  std::string short_report() const;
+};
+
+}  // namespace ttsep

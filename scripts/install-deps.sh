@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package ttsep needs to build, test and run.
+# Idempotent: only missing packages are fetched, so a second run costs no network.
+set -euo pipefail
+
+packages=(
+  # toolchain (a debootstrap'ed Debian has none of it)
+  build-essential cmake pkg-config git ca-certificates
+  # libraries
+  libnlopt-dev libnlopt-cxx-dev libeigen3-dev
+  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libboost-dev
+  coinor-libipopt-dev
+  # plots and test helpers
+  gnuplot-nox iproute2
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "install-deps: all packages present"
+fi

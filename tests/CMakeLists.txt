@@ -1,0 +1,47 @@
+include(GoogleTest)
+
+# One test executable per module; all share expect_close.hpp.
+function(ttsep_add_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE ttsep_inner Boost::boost GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+ttsep_add_test(test_phase_integrals)
+ttsep_add_test(test_single_train_solver)
+
+# --- app layer (app/): unit tests and tests of the real ttsep binary ---
+ttsep_add_test(test_app)
+target_link_libraries(test_app PRIVATE ttsep_app)
+
+add_test(NAME cli_bad_input COMMAND ttsep solve /nonexistent.toml)
+set_tests_properties(cli_bad_input PROPERTIES WILL_FAIL TRUE)
+
+set(TTSEP_CLI_GOOD "name = \"cli\"\n[track]\nsignals = [0, 20000, 84000, 132000, 144000]\n")
+string(APPEND TTSEP_CLI_GOOD "[leader]\npower = 3\nbrake = 0.3\nresistance = [6.75e-3, 0, 5e-5]\njourney_time = 7200\n")
+string(APPEND TTSEP_CLI_GOOD "[follower]\npower = 3\nbrake = 0.3\nresistance = [6.75e-3, 0, 5e-5]\ndepart = 1200\njourney_time = 7200\n")
+string(REPLACE "power = 3\nbrake" "power = -3\nbrake" TTSEP_CLI_BAD_POWER "${TTSEP_CLI_GOOD}")
+string(REPLACE "[follower]\npower" "[follower]\npowr" TTSEP_CLI_BAD_KEY "${TTSEP_CLI_GOOD}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_power.toml "${TTSEP_CLI_BAD_POWER}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_key.toml "${TTSEP_CLI_BAD_KEY}")
+
+add_test(NAME cli_bad_scenario_fails COMMAND ttsep solve ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_power.toml)
+set_tests_properties(cli_bad_scenario_fails PROPERTIES WILL_FAIL TRUE)
+
+function(ttsep_cli_test name args rc)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ttsep> "-DARGS=${args}"
+           "-DEXPECT_RC=${rc}" ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
+endfunction()
+ttsep_cli_test(cli_missing_file_exit2 "solve|/nonexistent.toml" 2
+               "-DSTDERR_REGEX=ttsep: error: .*/nonexistent\\.toml")
+ttsep_cli_test(cli_bad_power_exit2 "solve|${CMAKE_CURRENT_BINARY_DIR}/cli_bad_power.toml" 2
+               "-DSTDERR_REGEX=ttsep: error: .*leader\\.power = -3: must be finite and > 0")
+ttsep_cli_test(cli_unknown_key_exit2 "solve|${CMAKE_CURRENT_BINARY_DIR}/cli_bad_key.toml" 2
+               "-DSTDERR_REGEX=unknown key 'follower\\.powr'")
+ttsep_cli_test(cli_bad_times_exit2 "solve|--times|0,1200,abc" 2
+               "-DSTDERR_REGEX=--times item 3 'abc' is not a number")
+ttsep_cli_test(cli_no_command_exit2 "" 2 "-DSTDERR_REGEX=ttsep: error:")
+ttsep_cli_test(cli_unknown_option_exit2 "solve|--bogus" 2 "-DSTDERR_REGEX=ttsep: error:")
+# The embedded default runs end to end (exit 1 only while a train is not solved).
+ttsep_cli_test(cli_default_json "solve|--json" "0|1" "-DSTDOUT_REGEX=\"total_energy\"")

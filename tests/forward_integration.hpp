@@ -1,0 +1,104 @@
+#pragma once
+// Independent check of a strategy: integrate its controls forward in time with an adaptive
+// Runge-Kutta (Boost.Odeint), not with the solver's closed forms. The state is kinetic
+// energy per unit mass e = v^2/2, so that starting from rest is not singular:
+//   de/dt = p - q v - v r(v),  dx/dt = v,  dJ/dt = p.
+// Each phase applies its control from its start position until its end position (found on
+// the dense output by bisection); signal times are read the same way.
+
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <vector>
+
+#include "inner/strategy.hpp"
+#include "inner/track.hpp"
+#include "inner/train.hpp"
+
+namespace ttsep::testing {
+
+struct ForwardResult {
+  std::vector<double> signal_times_s;  // absolute, x_0..x_n
+  double stop_position_m = 0.0;        // where the speed reaches zero in the final brake
+  double stop_time_s = 0.0;
+  double energy = 0.0;
+  bool ok = true;
+};
+
+inline ForwardResult integrate_forward(const Train& train, const Track& track,
+                                       const Strategy& s, double depart_s) {
+  namespace odeint = boost::numeric::odeint;
+  using State = std::array<double, 3>;  // e, x, J
+  ForwardResult out;
+  const int n = track.n_sections();
+  out.signal_times_s.assign(n + 1, std::nan(""));
+  out.signal_times_s[0] = depart_s;
+  State y{0.0, track.signals_m[0], 0.0};
+  double t = depart_s;
+  int next_signal = 1;
+  for (size_t k = 0; k < s.phases.size(); ++k) {
+    const Phase& ph = s.phases[k];
+    if (ph.x_end_m <= ph.x_start_m) continue;
+    const bool last = k + 1 == s.phases.size();
+    const double hold_power = train.phi(ph.v_start_mps);
+    auto rhs = [&](const State& st, State& d, double) {
+      const double v = std::sqrt(2.0 * std::max(st[0], 0.0));
+      double p = 0.0, q = 0.0;
+      switch (ph.kind) {
+        case PhaseKind::kPower: p = train.power_w_per_kg; break;
+        case PhaseKind::kHold: p = hold_power; break;
+        case PhaseKind::kCoast: break;
+        case PhaseKind::kBrake: q = train.brake_mps2; break;
+      }
+      d[0] = p - q * v - train.phi(v);
+      d[1] = v;
+      d[2] = p;
+    };
+    auto stepper = odeint::make_dense_output(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>());
+    stepper.initialize(y, t, 0.05);
+    // The brake of the last phase runs until the train stops; every other phase until x_end.
+    auto done = [&](const State& st) { return last ? st[0] <= 0.0 : st[1] >= ph.x_end_m; };
+    int guard = 0;
+    while (true) {
+      if (++guard > 2000000) {
+        out.ok = false;
+        return out;
+      }
+      auto [t0, t1] = stepper.do_step(rhs);
+      State y1 = stepper.current_state();
+      // Read off any signal crossed in this step.
+      while (next_signal < n && y1[1] >= track.signals_m[next_signal] &&
+             track.signals_m[next_signal] <= ph.x_end_m + 1e-9) {
+        double lo = t0, hi = t1;
+        State m;
+        for (int it = 0; it < 200 && hi - lo > 1e-13 * std::max(1.0, std::abs(hi)); ++it) {
+          const double mid = 0.5 * (lo + hi);
+          stepper.calc_state(mid, m);
+          (m[1] < track.signals_m[next_signal] ? lo : hi) = mid;
+        }
+        out.signal_times_s[next_signal] = 0.5 * (lo + hi);
+        ++next_signal;
+      }
+      if (done(y1)) {
+        double lo = t0, hi = t1;
+        State m;
+        for (int it = 0; it < 200 && hi - lo > 1e-13 * std::max(1.0, std::abs(hi)); ++it) {
+          const double mid = 0.5 * (lo + hi);
+          stepper.calc_state(mid, m);
+          (done(m) ? hi : lo) = mid;
+        }
+        t = hi;
+        stepper.calc_state(hi, y);
+        break;
+      }
+    }
+    if (last) {
+      out.stop_position_m = y[1];
+      out.stop_time_s = t;
+    }
+  }
+  out.signal_times_s[n] = out.stop_time_s;
+  out.energy = y[2];
+  return out;
+}
+
+}  // namespace ttsep::testing

@@ -1,0 +1,623 @@
+// The application layer: scenario parsing and validation, --times, JSON/table/CSV output and
+// the solve command (app/).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "app/scenario.hpp"
+#include "expect_close.hpp"
+#include "inner/phase_integrals.hpp"
+
+namespace ttsep::app {
+namespace {
+
+// The seed scenario with every number written out; tests replace single lines of it.
+const std::string kSeed = R"(name = "seed-example"
+[track]
+signals = [0.0, 20000.0, 84000.0, 132000.0, 144000.0]
+[leader]
+power = 3.0
+brake = 0.3
+resistance = [6.75e-3, 0.0, 5e-5]
+journey_time = 7200.0
+[follower]
+power = 3.0
+brake = 0.3
+resistance = [6.75e-3, 0.0, 5e-5]
+depart = 1200.0
+journey_time = 7200.0
+[times]
+s = [0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0]
+)";
+
+// kSeed with the first occurrence of `from` (after `after`, if given) replaced by `to`.
+std::string replaced(const std::string& from, const std::string& to, const std::string& after = "") {
+  std::string text = kSeed;
+  const std::size_t start = after.empty() ? 0 : text.find(after);
+  EXPECT_NE(start, std::string::npos) << after;
+  const std::size_t pos = text.find(from, start);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+// Parsing `text` throws a ScenarioError whose message contains every one of `parts`.
+void expect_error(const std::string& text, std::initializer_list<std::string> parts) {
+  try {
+    (void)parse_scenario(text, "case.toml");
+    ADD_FAILURE() << "no ScenarioError for:\n" << text;
+  } catch (const ScenarioError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("case.toml"), std::string::npos) << "source not named: " << msg;
+    for (const std::string& part : parts) {
+      EXPECT_NE(msg.find(part), std::string::npos) << "'" << part << "' not in: " << msg;
+    }
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+  }
+}
+
+void expect_seed_numbers(const Scenario& sc) {
+  EXPECT_EQ(sc.name, "seed-example");
+  ASSERT_EQ(sc.track.signals_m, (std::vector<double>{0.0, 20000.0, 84000.0, 132000.0, 144000.0}));
+  EXPECT_EQ(sc.n_sections(), 4);
+  for (const Train* t : {&sc.leader, &sc.follower}) {
+    EXPECT_EQ(t->power_w_per_kg, 3.0);
+    EXPECT_EQ(t->brake_mps2, 0.3);
+    EXPECT_EQ(t->r0_mps2, 6.75e-3);
+    EXPECT_EQ(t->r1_per_s, 0.0);
+    EXPECT_EQ(t->r2_per_m, 5e-5);
+  }
+  EXPECT_EQ(sc.leader_journey_s, 7200.0);
+  EXPECT_EQ(sc.follower_depart_s, 1200.0);
+  EXPECT_EQ(sc.follower_journey_s, 7200.0);
+  EXPECT_EQ(sc.follower_arrive_s(), 8400.0);
+  ASSERT_TRUE(sc.times.has_value());
+  EXPECT_EQ(*sc.times, (std::vector<double>{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0}));
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("ttsep_test_app_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scenario parsing
+
+TEST(AppScenario, SeedTextGivesTheSeedNumbers) { expect_seed_numbers(parse_scenario(kSeed, "seed")); }
+
+TEST(AppScenario, EmbeddedDefaultIsTheSeed) {
+  expect_seed_numbers(default_scenario());
+  EXPECT_NE(default_scenario_toml().find("[times]"), std::string_view::npos);
+}
+
+TEST(AppScenario, LoadsAFile) {
+  const std::string path = temp_path("seed.toml");
+  write_file(path, kSeed);
+  expect_seed_numbers(load_scenario(path));
+  std::filesystem::remove(path);
+}
+
+TEST(AppScenario, MissingFileIsAScenarioErrorNamingThePath) {
+  try {
+    (void)load_scenario("/nonexistent/dir/x.toml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.toml"), std::string::npos);
+  }
+}
+
+TEST(AppScenario, IntegersAreAcceptedForFloats) {
+  std::string text = R"(name = "ints"
+[track]
+signals = [0, 20000, 84000, 132000, 144000]
+[leader]
+power = 3
+brake = 1
+resistance = [0, 0, 1]
+journey_time = 7200
+[follower]
+power = 3
+brake = 1
+resistance = [0, 1, 0]
+depart = 1200
+journey_time = 7200
+[times]
+s = [0, 1200, 3600, 6000, 7200, 8400]
+)";
+  const Scenario sc = parse_scenario(text, "ints.toml");
+  EXPECT_EQ(sc.track.signals_m[2], 84000.0);
+  EXPECT_EQ(sc.leader.power_w_per_kg, 3.0);
+  EXPECT_EQ(sc.follower.r1_per_s, 1.0);
+  EXPECT_EQ((*sc.times)[5], 8400.0);
+}
+
+TEST(AppScenario, TimesAreOptionalAndNameDefaultsToTheFileStem) {
+  std::string text = kSeed.substr(0, kSeed.find("[times]"));
+  text.erase(0, text.find('\n') + 1);  // drop the name line
+  const Scenario sc = parse_scenario(text, "/some/dir/my-line.toml");
+  EXPECT_FALSE(sc.times.has_value());
+  EXPECT_EQ(sc.name, "my-line");
+}
+
+TEST(AppScenarioErrors, UnknownKeys) {
+  expect_error(replaced("power = 3.0", "powr = 3.0"), {"unknown key 'leader.powr'"});
+  expect_error(replaced("depart = 1200.0", "depart = 1200.0\ncolour = \"red\""),
+               {"unknown key 'follower.colour'"});
+  expect_error("colour = 1\n" + kSeed, {"unknown key 'colour'"});
+  expect_error(replaced("\ns = [", "\nt = 3\ns = ["), {"unknown key 'times.t'"});
+  expect_error(replaced("[track]\n", "[track]\nlength = 5\n"), {"unknown key 'track.length'"});
+  expect_error(kSeed + "[leader.extra]\nx = 1\n", {"unknown key 'leader.extra'"});
+}
+
+TEST(AppScenarioErrors, MissingKeys) {
+  expect_error(replaced("brake = 0.3\n", ""), {"leader.brake", "missing"});
+  expect_error(replaced("depart = 1200.0\n", ""), {"follower.depart", "missing"});
+  expect_error(replaced("journey_time = 7200.0\n", "", "[follower]"),
+               {"follower.journey_time", "missing"});
+  expect_error(replaced("signals = [0.0, 20000.0, 84000.0, 132000.0, 144000.0]\n", ""),
+               {"track.signals", "missing"});
+  std::string no_follower = kSeed.substr(0, kSeed.find("[follower]")) +
+                            kSeed.substr(kSeed.find("[times]"));
+  expect_error(no_follower, {"follower", "missing"});
+  expect_error(replaced("\ns = [", "\nq = ["), {"times"});
+}
+
+TEST(AppScenarioErrors, BadTrainValues) {
+  expect_error(replaced("power = 3.0", "power = -3"),
+               {"leader.power = -3", "must be finite and > 0"});
+  expect_error(replaced("power = 3.0", "power = nan"), {"leader.power = nan"});
+  expect_error(replaced("power = 3.0", "power = inf", "[follower]"), {"follower.power = inf"});
+  expect_error(replaced("brake = 0.3", "brake = 0", "[follower]"), {"follower.brake = 0"});
+  expect_error(replaced("resistance = [6.75e-3, 0.0, 5e-5]", "resistance = [6.75e-3, 0.0, -5e-5]",
+                        "[follower]"),
+               {"follower.resistance[2] = -5e-05"});
+  expect_error(replaced("resistance = [6.75e-3, 0.0, 5e-5]", "resistance = [6.75e-3, 0.0]"),
+               {"leader.resistance", "2 entries"});
+  expect_error(replaced("resistance = [6.75e-3, 0.0, 5e-5]", "resistance = [6.75e-3, 0.0, 0.0]"),
+               {"leader.resistance", "r1 + r2"});
+  expect_error(replaced("journey_time = 7200.0", "journey_time = 0"),
+               {"leader.journey_time = 0"});
+  expect_error(replaced("depart = 1200.0", "depart = -1"), {"follower.depart = -1"});
+}
+
+TEST(AppScenarioErrors, WrongTypes) {
+  expect_error(replaced("power = 3.0", "power = \"3\""),
+               {"leader.power = \"3\"", "expected a number"});
+  expect_error(replaced("power = 3.0", "power = true"), {"leader.power = true"});
+  expect_error(replaced("signals = [0.0, 20000.0,", "signals = [0.0, \"20km\","),
+               {"track.signals[1] = \"20km\""});
+  expect_error(replaced("signals = [0.0, 20000.0, 84000.0, 132000.0, 144000.0]", "signals = 5"),
+               {"track.signals = 5", "expected an array"});
+  expect_error(replaced("name = \"seed-example\"", "name = 7"), {"name = 7", "expected a string"});
+  expect_error("leader = 3\n" + kSeed.substr(0, kSeed.find("[leader]")) +
+                   kSeed.substr(kSeed.find("[follower]")),
+               {"leader = 3", "expected a table"});
+}
+
+TEST(AppScenarioErrors, BadSignals) {
+  expect_error(replaced("84000.0", "20000.0"),
+               {"track.signals[2] = 20000", "strictly increasing"});
+  expect_error(replaced("84000.0", "10000.0"), {"track.signals[2] = 10000"});
+  expect_error(replaced("signals = [0.0,", "signals = [5.0,"), {"track.signals[0] = 5"});
+  expect_error(replaced("signals = [0.0, 20000.0, 84000.0, 132000.0, 144000.0]", "signals = [0.0]"),
+               {"track.signals", "1 entries"});
+  expect_error(replaced("132000.0", "nan"), {"track.signals[3] = nan"});
+}
+
+TEST(AppScenarioErrors, BadTimes) {
+  expect_error(replaced("s = [0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0]",
+                        "s = [0.0, 1200.0, 3600.0, 7200.0, 8400.0]"),
+               {"times.s has 5 entries, expected 6 (s_0..s_{n+1})"});
+  expect_error(replaced("6000.0, 7200.0, 8400.0", "3500.0, 7200.0, 8400.0"),
+               {"times.s[3] = 3500", "strictly increasing"});
+  expect_error(replaced("\ns = [0.0,", "\ns = [10.0,"), {"times.s[0] = 10"});
+  expect_error(replaced("\ns = [0.0, 1200.0", "\ns = [0.0, 1300.0"),
+               {"times.s[1] = 1300", "follower.depart = 1200"});
+  expect_error(replaced("7200.0, 8400.0]", "7100.0, 8400.0]"),
+               {"times.s[4] = 7100", "leader.journey_time = 7200"});
+  expect_error(replaced("7200.0, 8400.0]", "7200.0, 8500.0]"),
+               {"times.s[5] = 8500", "8400"});
+  // Matching journey times changed instead: still consistent.
+  EXPECT_NO_THROW(parse_scenario(
+      replaced("7200.0, 8400.0]", "7200.0, 8500.0]").replace(kSeed.rfind("journey_time = 7200.0"),
+                                                            21, "journey_time = 7300.0"),
+      "ok.toml"));
+}
+
+TEST(AppScenarioErrors, TomlSyntaxErrorNamesTheSource) {
+  expect_error(replaced("power = 3.0", "power = = 3.0"), {"parse error"});
+  expect_error(kSeed + "[leader]\n", {"parse error"});  // redefined table
+}
+
+// ---------------------------------------------------------------------------------------------
+// --times
+
+TEST(AppTimesList, ParsesNumbers) {
+  EXPECT_EQ(parse_times_list("0,1200, 3600 ,6000,7200,8400"),
+            (std::vector<double>{0, 1200, 3600, 6000, 7200, 8400}));
+  EXPECT_EQ(parse_times_list("1e3,+2.5,-1"), (std::vector<double>{1000, 2.5, -1}));
+  EXPECT_EQ(parse_times_list("42"), (std::vector<double>{42}));
+}
+
+TEST(AppTimesList, ErrorsNameTheItem) {
+  auto expect_bad = [](const std::string& text, std::initializer_list<std::string> parts) {
+    try {
+      (void)parse_times_list(text);
+      ADD_FAILURE() << "no error for '" << text << "'";
+    } catch (const ScenarioError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("--times"), std::string::npos) << msg;
+      for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << p << " in " << msg;
+    }
+  };
+  expect_bad("0,abc,5", {"item 2", "'abc'"});
+  expect_bad("0,,5", {"item 2"});
+  expect_bad("0,5,", {"item 3"});
+  expect_bad("0,12x", {"'12x'"});
+  expect_bad("0,nan", {"'nan'"});
+  expect_bad("0,inf", {"'inf'"});
+  expect_bad("", {"empty"});
+  expect_bad("0;5", {"'0;5'"});
+}
+
+TEST(AppTimesList, ValidatedAgainstTheScenario) {
+  const Scenario sc = default_scenario();
+  EXPECT_NO_THROW(validate_times(sc, {0, 1200, 3000, 5000, 7200, 8400}, "--times"));
+  try {
+    validate_times(sc, {0, 1200, 3000, 7200, 8400}, "--times");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("--times has 5 entries, expected 6"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(validate_times(sc, {0, 1200, 3000, 3000, 7200, 8400}, "--times"), ScenarioError);
+  EXPECT_THROW(validate_times(sc, {0, 1200, 3000, 5000, 7200 + 1e-6, 8400}), ScenarioError);
+  EXPECT_NO_THROW(validate_times(sc, {0, 1200, 3000, 5000, 7200 + 1e-10, 8400}));
+}
+
+TEST(AppWindows, FromScenario) {
+  const Scenario sc = default_scenario();
+  const TimeWindows l = leader_windows(sc, sc.times);
+  const TimeWindows f = follower_windows(sc, sc.times);
+  EXPECT_EQ(l.depart_s, 0.0);
+  EXPECT_EQ(l.arrive_s, 7200.0);
+  EXPECT_EQ(f.depart_s, 1200.0);
+  EXPECT_EQ(f.arrive_s, 8400.0);
+  ASSERT_EQ(l.latest_s.size(), 5u);
+  ASSERT_EQ(f.earliest_s.size(), 5u);
+  EXPECT_EQ(l.latest_s[2], 3600.0);    // t1(x_2) <= s_2
+  EXPECT_EQ(f.earliest_s[2], 6000.0);  // t2(x_2) >= s_3
+  const TimeWindows lu = leader_windows(sc, std::nullopt);
+  const TimeWindows fu = follower_windows(sc, std::nullopt);
+  EXPECT_EQ(lu.arrive_s, 7200.0);
+  EXPECT_EQ(fu.depart_s, 1200.0);
+  EXPECT_EQ(fu.arrive_s, 8400.0);
+  for (int j = 1; j < 4; ++j) {
+    EXPECT_FALSE(lu.has_latest(j));
+    EXPECT_FALSE(fu.has_earliest(j));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output
+
+Strategy hand_built_optimal() {
+  Strategy s;
+  s.status = SolveStatus::kOptimal;
+  s.message = "ok";
+  s.energy = 4334.387;
+  s.hold_speeds_mps = {23.5, 23.5, std::numeric_limits<double>::quiet_NaN(), 10.9};
+  s.signal_speeds_mps = {0.0, 23.5, 21.9, 15.9, 0.0};
+  s.signal_times_s = {0.0, 882.0, 3600.0, 6000.0, 7200.0};
+  s.brake_speed_mps = 5.27;
+  s.active = {2, 3};
+  s.active_bound = {BoundKind::kLatest, BoundKind::kLatest};
+  s.d_energy_d_earliest = {0, 0, 0, 0, 0};
+  s.d_energy_d_latest = {0, 0, -0.25, -0.5, 0};
+  s.d_energy_d_depart = 0.1;
+  s.d_energy_d_arrive = -0.2;
+  s.phases = {{PhaseKind::kPower, 0, 1500, 0, 23.5, 0, 120, 360},
+              {PhaseKind::kHold, 1500, 140000, 23.5, 23.5, 120, 7000, 3900},
+              {PhaseKind::kBrake, 140000, 144000, 23.5, 0, 7000, 7200, 0}};
+  return s;
+}
+
+TEST(AppJson, OptimalStrategyHasTheRequiredKeys) {
+  const nlohmann::json j = strategy_to_json(hand_built_optimal());
+  for (const char* key : {"feasible", "status", "message", "energy", "hold_speeds",
+                          "signal_speeds", "brake_speed", "times", "active", "active_bounds",
+                          "sensitivities", "phases"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_FALSE(j.contains("violation"));
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["status"], to_string(SolveStatus::kOptimal));
+  EXPECT_EQ(j["energy"].get<double>(), 4334.387);
+  ASSERT_EQ(j["hold_speeds"].size(), 4u);
+  EXPECT_TRUE(j["hold_speeds"][2].is_null());
+  EXPECT_EQ(j["hold_speeds"][0].get<double>(), 23.5);
+  EXPECT_EQ(j["signal_speeds"], nlohmann::json({23.5, 21.9, 15.9}));  // x_1..x_{n-1}
+  EXPECT_EQ(j["times"].size(), 5u);
+  EXPECT_EQ(j["active"], nlohmann::json({2, 3}));
+  EXPECT_EQ(j["active_bounds"][0], to_string(BoundKind::kLatest));
+  const auto& sens = j["sensitivities"];
+  EXPECT_EQ(sens["earliest"].size(), 5u);
+  EXPECT_EQ(sens["latest"].size(), 5u);
+  EXPECT_EQ(sens["latest"][3].get<double>(), -0.5);
+  EXPECT_EQ(sens["depart"].get<double>(), 0.1);
+  EXPECT_EQ(sens["arrive"].get<double>(), -0.2);
+  ASSERT_EQ(j["phases"].size(), 3u);
+  for (const char* key :
+       {"kind", "x_start", "x_end", "v_start", "v_end", "t_start", "t_end", "energy"}) {
+    EXPECT_TRUE(j["phases"][1].contains(key)) << key;
+  }
+  EXPECT_EQ(j["phases"][1]["kind"], to_string(PhaseKind::kHold));
+  EXPECT_EQ(j["phases"][1]["x_end"].get<double>(), 140000.0);
+  // Round trip through text: NaN must not leak out as an invalid token.
+  EXPECT_FALSE(nlohmann::json::parse(j.dump()).is_discarded());
+}
+
+TEST(AppJson, InfeasibleStrategyHasNullEnergyAndAViolation) {
+  Strategy s = hand_built_optimal();
+  s.status = SolveStatus::kInfeasible;
+  s.message = "latest time at x_2 cannot be met";
+  s.violation = {2, BoundKind::kLatest, 37.5};
+  const nlohmann::json j = strategy_to_json(s);
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_TRUE(j.contains("energy"));
+  EXPECT_TRUE(j["energy"].is_null());
+  EXPECT_EQ(j["message"], s.message);
+  ASSERT_TRUE(j.contains("violation"));
+  EXPECT_EQ(j["violation"]["signal"], 2);
+  EXPECT_EQ(j["violation"]["bound"], to_string(BoundKind::kLatest));
+  EXPECT_EQ(j["violation"]["seconds"].get<double>(), 37.5);
+}
+
+TEST(AppJson, UnsolvedStrategyHasNullEnergyAndNoViolation) {
+  Strategy s;  // kNotConverged by default
+  s.energy = 123.0;
+  s.message = "Newton failed";
+  const nlohmann::json j = strategy_to_json(s);
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_TRUE(j["energy"].is_null());
+  EXPECT_FALSE(j.contains("violation"));
+  EXPECT_EQ(j["status"], to_string(SolveStatus::kNotConverged));
+}
+
+TEST(AppTable, ShowsEveryRowAndTheActiveMarkers) {
+  const Scenario sc = default_scenario();
+  std::ostringstream os;
+  print_strategy_table(os, "leader", sc.track, leader_windows(sc, sc.times), hand_built_optimal());
+  const std::string text = os.str();
+  EXPECT_NE(text.find("leader"), std::string::npos);
+  EXPECT_NE(text.find("4334.387"), std::string::npos);
+  EXPECT_NE(text.find("*L"), std::string::npos);
+  EXPECT_NE(text.find("144.000"), std::string::npos);
+  EXPECT_NE(text.find("882.00"), std::string::npos);
+  EXPECT_NE(text.find("-0.5"), std::string::npos);
+
+  Strategy bad;
+  bad.status = SolveStatus::kInfeasible;
+  bad.message = "cannot pass x_2 by 3600 s";
+  bad.violation = {2, BoundKind::kLatest, 12.0};
+  std::ostringstream os2;
+  print_strategy_table(os2, "leader", sc.track, leader_windows(sc, sc.times), bad);
+  EXPECT_NE(os2.str().find("NOT SOLVED"), std::string::npos);
+  EXPECT_NE(os2.str().find(bad.message), std::string::npos);
+  EXPECT_NE(os2.str().find("signal 2"), std::string::npos);
+}
+
+TEST(AppProfileCsv, SamplesEachPhaseAndEndsAtThePhaseEnds) {
+  const Train train;
+  const PhaseIntegrals integrals(train);
+  const ArcIntegrals up = integrals.power(0.0, 20.0);
+  const ArcIntegrals down = integrals.coast(20.0, 15.0);
+  const ArcIntegrals stop = integrals.brake(15.0, 0.0);
+  Strategy s;
+  s.status = SolveStatus::kOptimal;
+  double x = 0.0, t = 0.0;
+  s.phases.push_back({PhaseKind::kPower, x, x + up.distance_m, 0.0, 20.0, t, t + up.time_s, 0});
+  x += up.distance_m;
+  t += up.time_s;
+  s.phases.push_back({PhaseKind::kHold, x, x + 1000.0, 20.0, 20.0, t, t + 50.0, 0});
+  x += 1000.0;
+  t += 50.0;
+  s.phases.push_back({PhaseKind::kCoast, x, x + down.distance_m, 20.0, 15.0, t, t + down.time_s, 0});
+  x += down.distance_m;
+  t += down.time_s;
+  s.phases.push_back({PhaseKind::kBrake, x, x + stop.distance_m, 15.0, 0.0, t, t + stop.time_s, 0});
+
+  std::ostringstream os;
+  write_profile_csv_header(os);
+  write_profile_csv_rows(os, "leader", train, s, 20);
+  std::istringstream in(os.str());
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "train,phase,kind,x_m,v_mps,t_s");
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 6u) << line;
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 4u * 20u);
+  double last_x = -1.0, last_t = -1.0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][0], "leader");
+    const std::size_t k = i / 20;
+    EXPECT_EQ(rows[i][1], std::to_string(k));
+    EXPECT_EQ(rows[i][2], to_string(s.phases[k].kind));
+    const double xi = std::stod(rows[i][3]), vi = std::stod(rows[i][4]), ti = std::stod(rows[i][5]);
+    EXPECT_GE(xi, last_x - 1e-6);
+    EXPECT_GE(ti, last_t - 1e-6);
+    last_x = xi;
+    last_t = ti;
+    if (i % 20 == 0) {
+      EXPECT_CLOSE(xi, s.phases[k].x_start_m, 1e-9, 1e-9);
+      EXPECT_CLOSE(vi, s.phases[k].v_start_mps, 1e-9, 1e-9);
+      EXPECT_CLOSE(ti, s.phases[k].t_start_s, 1e-9, 1e-9);
+    }
+    if (i % 20 == 19) {
+      EXPECT_CLOSE(xi, s.phases[k].x_end_m, 1e-9, 1e-6);
+      EXPECT_CLOSE(vi, s.phases[k].v_end_mps, 1e-9, 1e-9);
+      EXPECT_CLOSE(ti, s.phases[k].t_end_s, 1e-9, 1e-6);
+    }
+  }
+}
+
+TEST(AppSeparation, ListsTheSignalsWhereTheLeaderIsLate) {
+  Track track{{0.0, 1000.0, 2000.0, 3000.0}};
+  Strategy leader, follower;
+  leader.status = follower.status = SolveStatus::kOptimal;
+  leader.signal_times_s = {0, 100, 400, 500};
+  follower.signal_times_s = {150, 300, 450, 600};
+  // j=1: 100 <= 150 ok; j=2: 400 > 300 by 100; j=3: 500 <= 450? no, by 50.
+  const SeparationReport r = check_separation(track, leader, follower);
+  EXPECT_TRUE(r.checked);
+  EXPECT_FALSE(r.ok);
+  ASSERT_EQ(r.violations.size(), 2u);
+  EXPECT_EQ(r.violations[0].signal, 2);
+  EXPECT_EQ(r.violations[0].seconds, 100.0);
+  EXPECT_EQ(r.violations[1].signal, 3);
+  EXPECT_EQ(r.violations[1].seconds, 50.0);
+  const nlohmann::json j = separation_to_json(r, "unconstrained");
+  EXPECT_EQ(j["ok"], false);
+  EXPECT_EQ(j["violations"][0]["signal"], 2);
+
+  follower.signal_times_s = {150, 400, 500, 600};
+  EXPECT_TRUE(check_separation(track, leader, follower).ok);
+  follower.signal_times_s = {99, 400, 500, 600};  // follower leaves before the leader clears x_1
+  EXPECT_EQ(check_separation(track, leader, follower).violations.at(0).signal, 1);
+
+  follower.status = SolveStatus::kInfeasible;
+  const SeparationReport none = check_separation(track, leader, follower);
+  EXPECT_FALSE(none.checked);
+  EXPECT_TRUE(separation_to_json(none, "timetable")["ok"].is_null());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The solve command
+
+TEST(AppRunSolve, BadScenarioFileIsExitCode2) {
+  SolveArgs args;
+  args.scenario_path = "/nonexistent.toml";
+  std::ostringstream out, err;
+  EXPECT_EQ(run_solve(args, out, err), kExitBadInput);
+  EXPECT_NE(err.str().find("ttsep: error: "), std::string::npos);
+  EXPECT_NE(err.str().find("/nonexistent.toml"), std::string::npos);
+}
+
+TEST(AppRunSolve, BadFieldIsExitCode2AndNamed) {
+  const std::string path = temp_path("bad.toml");
+  write_file(path, replaced("power = 3.0", "power = -3"));
+  SolveArgs args;
+  args.scenario_path = path;
+  std::ostringstream out, err;
+  EXPECT_EQ(run_solve(args, out, err), kExitBadInput);
+  EXPECT_NE(err.str().find("leader.power = -3"), std::string::npos) << err.str();
+  std::filesystem::remove(path);
+}
+
+TEST(AppRunSolve, BadTimesAreExitCode2) {
+  for (const char* times : {"0,1200,x", "0,1200,3600", "0,1200,3600,3000,7200,8400"}) {
+    SolveArgs args;
+    args.times = times;
+    std::ostringstream out, err;
+    EXPECT_EQ(run_solve(args, out, err), kExitBadInput) << times;
+    EXPECT_NE(err.str().find("--times"), std::string::npos) << err.str();
+  }
+}
+
+TEST(AppRunSolve, UnwritableProfileIsExitCode2) {
+  SolveArgs args;
+  args.profile_csv = "/nonexistent/dir/profile.csv";
+  std::ostringstream out, err;
+  EXPECT_EQ(run_solve(args, out, err), kExitBadInput);
+  EXPECT_NE(err.str().find("profile.csv"), std::string::npos);
+}
+
+// End to end on the embedded seed. The solver may not be finished: then the exit code is 1 and
+// no energy is printed; once it solves, the energies are the seed's reference values.
+TEST(AppRunSolve, DefaultScenarioJson) {
+  SolveArgs args;
+  args.json = true;
+  std::ostringstream out, err;
+  const int rc = run_solve(args, out, err);
+  ASSERT_TRUE(rc == kExitOk || rc == kExitNotSolved) << rc << " " << err.str();
+  nlohmann::json j;
+  ASSERT_NO_THROW(j = nlohmann::json::parse(out.str())) << out.str();
+  for (const char* key : {"leader", "follower", "total_energy", "scenario", "separation"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["scenario"], "seed-example");
+  EXPECT_EQ(j["separation"]["mode"], "timetable");
+  const bool solved = j["leader"]["feasible"].get<bool>() && j["follower"]["feasible"].get<bool>();
+  EXPECT_EQ(rc == kExitOk, solved);
+  if (!solved) {
+    EXPECT_TRUE(j["total_energy"].is_null());
+    EXPECT_FALSE(err.str().empty());
+    return;
+  }
+  EXPECT_CLOSE(j["leader"]["energy"].get<double>(), 4334.387, 0.0, 2e-3);
+  EXPECT_CLOSE(j["follower"]["energy"].get<double>(), 5414.535, 0.0, 2e-3);
+  EXPECT_CLOSE(j["total_energy"].get<double>(), 4334.387 + 5414.535, 0.0, 4e-3);
+  EXPECT_TRUE(j["separation"]["ok"].get<bool>());
+}
+
+TEST(AppRunSolve, HumanOutputOfTheDefaultHasBothTables) {
+  SolveArgs args;
+  std::ostringstream out, err;
+  const int rc = run_solve(args, out, err);
+  ASSERT_TRUE(rc == kExitOk || rc == kExitNotSolved) << rc << " " << err.str();
+  const std::string text = out.str();
+  EXPECT_NE(text.find("seed-example"), std::string::npos);
+  EXPECT_NE(text.find("leader:"), std::string::npos);
+  EXPECT_NE(text.find("follower:"), std::string::npos);
+  EXPECT_NE(text.find("total energy"), std::string::npos);
+}
+
+TEST(AppRunSolve, WithoutTimesSolvesUnconstrainedAndChecksSeparation) {
+  const std::string path = temp_path("free.toml");
+  write_file(path, kSeed.substr(0, kSeed.find("[times]")));
+  SolveArgs args;
+  args.scenario_path = path;
+  args.json = true;
+  const std::string csv = temp_path("free.csv");
+  args.profile_csv = csv;
+  std::ostringstream out, err;
+  const int rc = run_solve(args, out, err);
+  ASSERT_TRUE(rc == kExitOk || rc == kExitNotSolved) << rc << " " << err.str();
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  EXPECT_EQ(j["separation"]["mode"], "unconstrained");
+  EXPECT_TRUE(j["times"].is_null());
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "train,phase,kind,x_m,v_mps,t_s");
+  std::filesystem::remove(path);
+  std::filesystem::remove(csv);
+}
+
+}  // namespace
+}  // namespace ttsep::app

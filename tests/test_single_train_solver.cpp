@@ -1,0 +1,425 @@
+// Tests of the inner solver against the seed's tables, a forward ODE integration of the
+// returned controls, exhaustive active-set enumeration and finite differences.
+
+#include "inner/single_train_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "expect_close.hpp"
+#include "forward_integration.hpp"
+#include "inner/fastest_run.hpp"
+
+namespace ttsep {
+namespace {
+
+const Track kSeedTrack{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
+const std::vector<double> kSeedTimes{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0};
+
+Train seed_train() { return Train{3.0, 0.3, 6.75e-3, 0.0, 5e-5}; }
+
+// Printed digits: |a - b| <= half a unit of the last printed digit.
+void expect_printed(double value, double printed, double unit) {
+  EXPECT_LE(std::abs(value - printed), 0.5 * unit + 1e-12) << value << " printed as " << printed;
+}
+
+TEST(SingleTrainSolver, SeedExample1Leader) {
+  std::vector<double> s(kSeedTimes.begin(), kSeedTimes.begin() + 5);
+  const Strategy st = SingleTrainSolver().solve(seed_train(), kSeedTrack, TimeWindows::leader(s));
+  ASSERT_TRUE(st.ok()) << st.message;
+  const double v[] = {23.5634, 23.5634, 20.1442, 10.9013};
+  const double u[] = {23.5634, 21.8984, 15.9814};
+  const double t[] = {0.0, 8.82, 36.00, 60.00, 72.00};
+  for (int j = 0; j < 4; ++j) expect_printed(st.hold_speeds_mps[j], v[j], 1e-4);
+  for (int j = 0; j < 3; ++j) expect_printed(st.signal_speeds_mps[j + 1], u[j], 1e-4);
+  expect_printed(st.brake_speed_mps, 5.2714, 1e-4);
+  for (int j = 0; j < 5; ++j) expect_printed(st.signal_times_s[j] / 100.0, t[j], 1e-2);
+  EXPECT_CLOSE(st.energy, 4334.387, 0.0, 1e-3);
+  EXPECT_EQ(st.active, (std::vector<int>{2, 3}));
+}
+
+TEST(SingleTrainSolver, SeedExample2Follower) {
+  const Strategy st =
+      SingleTrainSolver().solve(seed_train(), kSeedTrack, TimeWindows::follower(kSeedTimes));
+  ASSERT_TRUE(st.ok()) << st.message;
+  const double v[] = {8.2085, 26.4822, 26.4822, 26.4822};
+  const double u[] = {18.9496, 26.4822, 26.4822};
+  const double t[] = {12.00, 36.00, 60.27, 78.39, 84.00};
+  for (int j = 0; j < 4; ++j) expect_printed(st.hold_speeds_mps[j], v[j], 1e-4);
+  for (int j = 0; j < 3; ++j) expect_printed(st.signal_speeds_mps[j + 1], u[j], 1e-4);
+  expect_printed(st.brake_speed_mps, 16.5902, 1e-4);
+  for (int j = 0; j < 5; ++j) expect_printed(st.signal_times_s[j] / 100.0, t[j], 1e-2);
+  EXPECT_CLOSE(st.energy, 5414.535, 0.0, 1e-3);
+  EXPECT_EQ(st.active, (std::vector<int>{1}));
+}
+
+// Hold speeds fall across an active latest time and rise across an active earliest time,
+// and the crossing speed is the tangents' intersection (seed eqs 4.22 and 6.31).
+TEST(SingleTrainSolver, SeedCrossingSpeedsAreTangentIntersections) {
+  const Train tr = seed_train();
+  std::vector<double> s(kSeedTimes.begin(), kSeedTimes.begin() + 5);
+  const Strategy st = SingleTrainSolver().solve(tr, kSeedTrack, TimeWindows::leader(s));
+  ASSERT_TRUE(st.ok());
+  for (size_t i = 0; i < st.active.size(); ++i) {
+    const double a = st.blocks[i].hold_speed_mps, b = st.blocks[i + 1].hold_speed_mps;
+    const double u = (tr.psi(a) - tr.psi(b)) / (tr.phi_slope(a) - tr.phi_slope(b));
+    EXPECT_CLOSE(st.signal_speeds_mps[st.active[i]], u, 1e-9);
+    EXPECT_GT(a, b);
+  }
+  EXPECT_CLOSE(st.brake_speed_mps, tr.psi(st.blocks.back().hold_speed_mps) /
+                                       tr.phi_slope(st.blocks.back().hold_speed_mps), 1e-12);
+}
+
+void expect_forward_agrees(const Train& tr, const Track& tk, const TimeWindows& w,
+                           const Strategy& st, double rel = 1e-6) {
+  const auto fw = testing::integrate_forward(tr, tk, st, w.depart_s);
+  ASSERT_TRUE(fw.ok);
+  const int n = tk.n_sections();
+  const double tscale = w.arrive_s - w.depart_s;
+  for (int j = 1; j < n; ++j) {
+    EXPECT_CLOSE(fw.signal_times_s[j] - w.depart_s, st.signal_times_s[j] - w.depart_s, rel,
+                 1e-9 * tscale)
+        << "signal " << j;
+  }
+  EXPECT_CLOSE(fw.stop_position_m, tk.signals_m[n], rel) << "stop position";
+  EXPECT_CLOSE(fw.stop_time_s - w.depart_s, w.arrive_s - w.depart_s, rel) << "arrival time";
+  EXPECT_CLOSE(fw.energy, st.energy, rel) << "energy";
+}
+
+TEST(SingleTrainSolver, SeedExamplesAgreeWithForwardIntegration) {
+  const Train tr = seed_train();
+  std::vector<double> s(kSeedTimes.begin(), kSeedTimes.begin() + 5);
+  for (const TimeWindows& w : {TimeWindows::leader(s), TimeWindows::follower(kSeedTimes)}) {
+    const Strategy st = SingleTrainSolver().solve(tr, kSeedTrack, w);
+    ASSERT_TRUE(st.ok());
+    expect_forward_agrees(tr, kSeedTrack, w, st);
+  }
+}
+
+// ---- random instances ------------------------------------------------------------------
+
+struct Instance {
+  Train train;
+  Track track;
+  TimeWindows windows;
+  std::string kind;
+};
+
+Train random_train(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  Train t;
+  t.power_w_per_kg = 0.5 + 3.0 * u01(rng);
+  t.brake_mps2 = 0.2 + 0.6 * u01(rng);
+  t.r0_mps2 = 2e-3 + 1e-2 * u01(rng);
+  t.r1_per_s = 1e-5 + 3e-4 * u01(rng);
+  t.r2_per_m = u01(rng) < 0.1 ? 0.0 : 1e-5 + 1e-4 * u01(rng);
+  return t;
+}
+
+// Windows built around the fastest run and the unconstrained optimum so that they are
+// feasible by construction, some of them tight enough to leave blocks without a hold.
+Instance random_instance(std::mt19937_64& rng, int index, int max_sections = 30) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  Instance in;
+  in.train = random_train(rng);
+  const int n = 3 + static_cast<int>(u01(rng) * (max_sections - 2)) % (max_sections - 2);
+  in.track.signals_m = {0.0};
+  const bool short_line = index % 3 == 0;
+  for (int j = 0; j < n; ++j) {
+    const double len = short_line ? 800.0 + 3200.0 * u01(rng) : 800.0 + 39200.0 * u01(rng);
+    in.track.signals_m.push_back(in.track.signals_m.back() + len);
+  }
+  const PhaseIntegrals integrals(in.train);
+  const FastestRun fr = fastest_run(integrals, in.track);
+  const double slack = index % 4 == 0 ? 1.01 + 0.1 * u01(rng) : 1.05 + 0.8 * u01(rng);
+  const double total = fr.journey_time_s() * slack;
+  const double depart = 100.0 * u01(rng);
+  const Strategy alone = SingleTrainSolver().solve(
+      in.train, in.track, TimeWindows::unconstrained(n, depart, depart + total));
+  in.windows = TimeWindows::unconstrained(n, depart, depart + total);
+  EXPECT_TRUE(alone.ok()) << alone.message;
+  if (!alone.ok()) return in;
+  const int mode = index % 3;
+  in.kind = mode == 0 ? "latest" : mode == 1 ? "earliest" : "both";
+  for (int j = 1; j < n; ++j) {
+    if (u01(rng) < 0.35) continue;
+    const double fast = depart + fr.signal_times_s[j];
+    const double slow = depart + total - (fr.journey_time_s() - fr.signal_times_s[j]);
+    const double mid = alone.signal_times_s[j];
+    const double f = 0.02 + 1.1 * u01(rng);
+    // Where the unconstrained run is itself the fastest possible (full power from rest, or
+    // the final brake) a window between the two would be met only by that one run.
+    if (mode == 0 || (mode == 2 && u01(rng) < 0.5)) {
+      if (mid - fast > 1.0) in.windows.latest_s[j] = fast + f * (mid - fast);
+    } else {
+      if (slow - mid > 1.0) in.windows.earliest_s[j] = slow - f * (slow - mid);
+    }
+  }
+  if (mode == 2) {
+    // Two-sided windows around a run known to exist: the optimum of the one-sided windows
+    // just drawn. Some windows pin it, some leave room on either side.
+    const Strategy ref = SingleTrainSolver().solve(in.train, in.track, in.windows);
+    in.windows = TimeWindows::unconstrained(n, depart, depart + total);
+    if (!ref.ok()) return in;
+    for (int j = 1; j < n; ++j) {
+      if (u01(rng) < 0.3) continue;
+      const double t = ref.signal_times_s[j];
+      const double span = std::max(1.0, 0.05 * (t - depart));
+      if (u01(rng) < 0.8) in.windows.earliest_s[j] = t - span * u01(rng) * u01(rng);
+      if (u01(rng) < 0.8) in.windows.latest_s[j] = t + span * u01(rng) * u01(rng);
+    }
+  }
+  return in;
+}
+
+bool windows_met(const Strategy& st, const TimeWindows& w, double tol) {
+  for (size_t j = 1; j + 1 < st.signal_times_s.size(); ++j) {
+    if (st.signal_times_s[j] > w.latest_s[j] + tol) return false;
+    if (st.signal_times_s[j] < w.earliest_s[j] - tol) return false;
+  }
+  return true;
+}
+
+TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
+  std::mt19937_64 rng(20261212);
+  int solved = 0, blocks = 0, no_hold = 0, active = 0, unsolved = 0;
+  const int count = 280;
+  for (int i = 0; i < count; ++i) {
+    const Instance in = random_instance(rng, i);
+    const Strategy st = SingleTrainSolver().solve(in.train, in.track, in.windows);
+    // The windows are feasible by construction, so the only acceptable failure is an
+    // iteration that gave up; it must then report no numbers.
+    ASSERT_NE(st.status, SolveStatus::kInvalidInput) << st.message;
+    ASSERT_NE(st.status, SolveStatus::kInfeasible) << "instance " << i << ": " << st.message;
+    if (!st.ok()) {
+      ++unsolved;
+      EXPECT_TRUE(st.phases.empty() && st.signal_times_s.empty());
+      std::printf("[ random ] unsolved %d (%s, %d sections): %s\n", i, in.kind.c_str(),
+                  in.track.n_sections(), st.message.c_str());
+      continue;
+    }
+    ++solved;
+    blocks += static_cast<int>(st.blocks.size());
+    no_hold += st.blocks_without_hold();
+    active += static_cast<int>(st.active.size());
+    EXPECT_TRUE(windows_met(st, in.windows, 1e-6)) << "instance " << i;
+    SCOPED_TRACE("instance " + std::to_string(i));
+    expect_forward_agrees(in.train, in.track, in.windows, st);
+  }
+  std::printf("[ random ] %d of %d instances solved, %d blocks (%d without hold), %d active "
+              "windows, %d unsolved\n",
+              solved, count, blocks, no_hold, active, unsolved);
+  EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
+  // Known gap (see README): windows that would need an intermediate stop, and some
+  // follower windows close to the top speed, are not solved yet. Guard against regressions.
+  EXPECT_GE(solved, 220);
+}
+
+// ---- optimality by enumeration -----------------------------------------------------------
+
+TEST(SingleTrainSolver, CheapestFeasibleActiveSetIsReturned) {
+  std::mt19937_64 rng(7);
+  int checked = 0, feasible_sets = 0;
+  for (int i = 0; i < 40 && checked < 20; ++i) {
+    Instance in = random_instance(rng, i, 8);
+    const int n = in.track.n_sections();
+    if (n > 8) continue;
+    // Every signal is inactive or has one of its bounds active: all combinations.
+    std::vector<int> with_bound;
+    std::vector<std::vector<BoundKind>> options;
+    for (int j = 1; j < n; ++j) {
+      std::vector<BoundKind> o;
+      if (in.windows.has_earliest(j)) o.push_back(BoundKind::kEarliest);
+      if (in.windows.has_latest(j)) o.push_back(BoundKind::kLatest);
+      if (o.empty()) continue;
+      with_bound.push_back(j);
+      options.push_back(o);
+    }
+    const SingleTrainSolver solver;
+    const Strategy best = solver.solve(in.train, in.track, in.windows);
+    if (best.status == SolveStatus::kNotConverged) continue;
+    ASSERT_TRUE(best.ok()) << best.message;
+    double cheapest = std::numeric_limits<double>::infinity();
+    const int m = static_cast<int>(with_bound.size());
+    std::vector<int> state(m, 0);  // 0: inactive, k: options[.][k-1]
+    while (true) {
+      std::vector<int> sig;
+      std::vector<BoundKind> kd;
+      for (int k = 0; k < m; ++k) {
+        if (state[k] > 0) {
+          sig.push_back(with_bound[k]);
+          kd.push_back(options[k][state[k] - 1]);
+        }
+      }
+      const Strategy eq = solver.solve_equality(in.train, in.track, in.windows, sig, kd);
+      if (eq.ok() && windows_met(eq, in.windows, 1e-6)) {
+        ++feasible_sets;
+        cheapest = std::min(cheapest, eq.energy);
+        EXPECT_GE(eq.energy, best.energy * (1.0 - 1e-10)) << "instance " << i;
+      }
+      int k = 0;
+      while (k < m && ++state[k] > static_cast<int>(options[k].size())) state[k++] = 0;
+      if (k == m) break;
+    }
+    EXPECT_CLOSE(best.energy, cheapest, 1e-10) << "instance " << i;
+    ++checked;
+  }
+  std::printf("[ enumeration ] %d instances, %d feasible active sets\n", checked, feasible_sets);
+  EXPECT_GE(checked, 15);
+}
+
+// ---- sensitivities -------------------------------------------------------------------------
+
+double energy_with(const Instance& in, const TimeWindows& w) {
+  const Strategy st = SingleTrainSolver().solve(in.train, in.track, w);
+  EXPECT_TRUE(st.ok()) << st.message;
+  return st.energy;
+}
+
+bool check_sensitivities(const Instance& in) {
+  const Strategy st = SingleTrainSolver().solve(in.train, in.track, in.windows);
+  if (!st.ok()) return false;
+  const double h = 1e-3;  // seconds
+  auto central = [&](auto perturb) {
+    TimeWindows up = in.windows, dn = in.windows;
+    perturb(up, h);
+    perturb(dn, -h);
+    return (energy_with(in, up) - energy_with(in, dn)) / (2 * h);
+  };
+  for (size_t i = 0; i < st.active.size(); ++i) {
+    const int j = st.active[i];
+    const bool latest = st.active_bound[i] == BoundKind::kLatest;
+    const double fd = central([&](TimeWindows& w, double d) {
+      (latest ? w.latest_s[j] : w.earliest_s[j]) += d;
+    });
+    const double an = latest ? st.d_energy_d_latest[j] : st.d_energy_d_earliest[j];
+    // Each energy is converged to ~1e-11 relative, so a difference quotient over 2 ms
+    // carries up to ~1e-6 J/kg/s of noise on top of its O(h^2) error.
+    EXPECT_CLOSE(an, fd, 1e-5, 1e-6) << "signal " << j;
+    EXPECT_TRUE(latest ? an <= 0.0 : an >= 0.0);
+  }
+  EXPECT_CLOSE(st.d_energy_d_arrive, central([](TimeWindows& w, double d) { w.arrive_s += d; }),
+               1e-5, 1e-6);
+  EXPECT_CLOSE(st.d_energy_d_depart, central([](TimeWindows& w, double d) { w.depart_s += d; }),
+               1e-5, 1e-6);
+  return true;
+}
+
+TEST(SingleTrainSolver, SensitivitiesMatchFiniteDifferencesOnSeed) {
+  std::vector<double> s(kSeedTimes.begin(), kSeedTimes.begin() + 5);
+  EXPECT_TRUE(check_sensitivities(Instance{seed_train(), kSeedTrack, TimeWindows::leader(s), "l"}));
+  EXPECT_TRUE(
+      check_sensitivities(Instance{seed_train(), kSeedTrack, TimeWindows::follower(kSeedTimes), "f"}));
+}
+
+TEST(SingleTrainSolver, SensitivitiesMatchFiniteDifferencesOnRandomInstances) {
+  std::mt19937_64 rng(99);
+  int checked = 0;
+  for (int i = 0; i < 30; ++i) {
+    const Instance in = random_instance(rng, i);
+    SCOPED_TRACE("instance " + std::to_string(i));
+    checked += check_sensitivities(in) ? 1 : 0;
+  }
+  EXPECT_GE(checked, 24);
+}
+
+// As the journey time shrinks past the point where the hold vanishes, the strategy moves
+// from power-hold-coast-brake to power-coast-brake with energy and its slope continuous.
+TEST(SingleTrainSolver, HoldVanishesContinuously) {
+  const Train tr = seed_train();
+  const Track tk{{0.0, 20000.0}};
+  const double t_min = fastest_run(PhaseIntegrals(tr), tk).journey_time_s();
+  double prev_e = 0.0, prev_d = 0.0, prev_t = 0.0;
+  int with_hold = 0, without_hold = 0;
+  for (int k = 0; k <= 120; ++k) {
+    const double t = t_min * (2.5 - 1.497 * k / 120.0);
+    const TimeWindows w = TimeWindows::unconstrained(1, 0, t);
+    const Strategy st = SingleTrainSolver().solve(tr, tk, w);
+    ASSERT_TRUE(st.ok()) << "T = " << t << ": " << st.message;
+    ++(st.blocks[0].has_hold ? with_hold : without_hold);
+    if (k > 0) {
+      // J(T) is decreasing and convex, so each secant slope lies between the reported
+      // derivatives at its ends; a jump of dJ/dT where the hold vanishes would break this.
+      EXPECT_GT(st.energy, prev_e);
+      const double secant = (st.energy - prev_e) / (t - prev_t);
+      EXPECT_LE(st.d_energy_d_arrive, secant * (1 - 1e-9)) << t;
+      EXPECT_GE(prev_d, secant * (1 + 1e-9)) << t;
+    }
+    expect_forward_agrees(tr, tk, w, st);
+    prev_e = st.energy;
+    prev_d = st.d_energy_d_arrive;
+    prev_t = t;
+  }
+  EXPECT_GT(with_hold, 5);
+  EXPECT_GT(without_hold, 5);
+}
+
+// ---- bad input -----------------------------------------------------------------------------
+
+TEST(SingleTrainSolver, InfeasibleJourneyTimeIsReported) {
+  const Train tr = seed_train();
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), kSeedTrack);
+  const Strategy st = SingleTrainSolver().solve(
+      tr, kSeedTrack, TimeWindows::unconstrained(4, 0.0, fr.journey_time_s() - 10.0));
+  EXPECT_EQ(st.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(st.violation.bound, BoundKind::kArrival);
+  EXPECT_CLOSE(st.violation.seconds, 10.0, 1e-6);
+  EXPECT_NE(st.message.find("journey time"), std::string::npos) << st.message;
+}
+
+TEST(SingleTrainSolver, InfeasibleWindowNamesSignalAndSeconds) {
+  const Train tr = seed_train();
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), kSeedTrack);
+  TimeWindows w = TimeWindows::unconstrained(4, 0.0, 7200.0);
+  w.latest_s[2] = fr.signal_times_s[2] - 25.0;
+  const Strategy st = SingleTrainSolver().solve(tr, kSeedTrack, w);
+  EXPECT_EQ(st.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(st.violation.signal, 2);
+  EXPECT_EQ(st.violation.bound, BoundKind::kLatest);
+  EXPECT_CLOSE(st.violation.seconds, 25.0, 1e-6);
+  EXPECT_NE(st.message.find("signal 2"), std::string::npos) << st.message;
+
+  TimeWindows f = TimeWindows::unconstrained(4, 1200.0, 8400.0);
+  const double latest_possible = 8400.0 - (fr.journey_time_s() - fr.signal_times_s[3]);
+  f.earliest_s[3] = latest_possible + 40.0;
+  const Strategy sf = SingleTrainSolver().solve(tr, kSeedTrack, f);
+  EXPECT_EQ(sf.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(sf.violation.signal, 3);
+  EXPECT_EQ(sf.violation.bound, BoundKind::kEarliest);
+  EXPECT_CLOSE(sf.violation.seconds, 40.0, 1e-6);
+}
+
+TEST(SingleTrainSolver, BadParametersAreInvalidInputNamingTheField) {
+  const SingleTrainSolver solver;
+  Train bad = seed_train();
+  bad.power_w_per_kg = -1.0;
+  Strategy st = solver.solve(bad, kSeedTrack, TimeWindows::unconstrained(4, 0, 7200));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("power"), std::string::npos) << st.message;
+
+  bad = seed_train();
+  bad.r2_per_m = std::nan("");
+  st = solver.solve(bad, kSeedTrack, TimeWindows::unconstrained(4, 0, 7200));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("resistance[2]"), std::string::npos) << st.message;
+
+  const Track backwards{{0.0, 20000.0, 20000.0, 144000.0}};
+  st = solver.solve(seed_train(), backwards, TimeWindows::unconstrained(3, 0, 7200));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("signals[2]"), std::string::npos) << st.message;
+
+  TimeWindows w = TimeWindows::unconstrained(4, 0, 7200);
+  w.latest_s[1] = std::nan("");
+  st = solver.solve(seed_train(), kSeedTrack, w);
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("latest_s[1]"), std::string::npos) << st.message;
+
+  st = solver.solve(seed_train(), kSeedTrack, TimeWindows::unconstrained(4, 100, 50));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace ttsep
