@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 
 #include "inner/fastest_run.hpp"
@@ -27,12 +28,37 @@ void BM_SeedTwoTrainEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_SeedTwoTrainEvaluation)->Unit(benchmark::kMicrosecond);
 
+// As inside an outer search: each evaluation moves the free times a little and restarts
+// both trains from the previous evaluation's strategies.
+void BM_SeedTwoTrainEvaluationWarm(benchmark::State& state) {
+  const Train tr{3.0, 0.3, 6.75e-3, 0.0, 5e-5};
+  const Track tk{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
+  std::vector<double> s{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0};
+  const SingleTrainSolver solver;
+  Strategy lead = solver.solve(tr, tk, TimeWindows::leader({s.begin(), s.begin() + 5}));
+  Strategy follow = solver.solve(tr, tk, TimeWindows::follower(s));
+  long k = 0;
+  for (auto _ : state) {
+    std::vector<double> t = s;
+    t[2] += 5.0 * std::sin(0.7 * static_cast<double>(k));
+    t[3] += 5.0 * std::cos(0.3 * static_cast<double>(k++));
+    lead = solver.solve(tr, tk, TimeWindows::leader({t.begin(), t.begin() + 5}), lead.warm_start);
+    follow = solver.solve(tr, tk, TimeWindows::follower(t), follow.warm_start);
+    benchmark::DoNotOptimize(lead.energy + follow.energy);
+  }
+}
+BENCHMARK(BM_SeedTwoTrainEvaluationWarm)->Unit(benchmark::kMicrosecond);
+
 // A line of n sections of 1.5-3 km, a journey 30 % above the fastest, and a latest time at
-// every fourth signal a third of the way from the unconstrained run's time to the fastest.
+// every signal that asks for a little more speed early on than the unconstrained run has
+// (half-way between the fastest and the unconstrained time at the start, the unconstrained
+// time at the end): hold speeds fall block by block, as for a leading train, and about
+// four in five windows end up active.
 struct Line {
   Train train{3.0, 0.3, 6.75e-3, 1e-4, 5e-5};
   Track track;
   TimeWindows windows;
+  std::vector<double> fastest_s;
 };
 
 Line make_line(int n) {
@@ -42,12 +68,15 @@ Line make_line(int n) {
   l.track.signals_m = {0.0};
   for (int j = 0; j < n; ++j) l.track.signals_m.push_back(l.track.signals_m.back() + len(rng));
   const FastestRun fr = fastest_run(PhaseIntegrals(l.train), l.track);
+  l.fastest_s = fr.signal_times_s;
   const double total = 1.3 * fr.journey_time_s();
   const Strategy alone =
       SingleTrainSolver().solve(l.train, l.track, TimeWindows::unconstrained(n, 0.0, total));
   l.windows = TimeWindows::unconstrained(n, 0.0, total);
-  for (int j = 4; j < n; j += 4) {
-    l.windows.latest_s[j] = alone.signal_times_s[j] - (alone.signal_times_s[j] - fr.signal_times_s[j]) / 3.0;
+  for (int j = 1; j < n; ++j) {
+    const double q = l.track.signals_m[j] / l.track.length_m();
+    l.windows.latest_s[j] = fr.signal_times_s[j] +
+                            (alone.signal_times_s[j] - fr.signal_times_s[j]) * (0.5 + 0.5 * q * q);
   }
   return l;
 }
@@ -64,7 +93,28 @@ void BM_SingleTrainSections(benchmark::State& state) {
   state.counters["ok"] = st.ok() ? 1.0 : 0.0;
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_SingleTrainSections)->Arg(4)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->Complexity();
+// The same lines re-solved after every window moved by up to 1 % of its slack over the
+// fastest run, from the previous strategy: the cost an outer search pays per evaluation.
+void BM_SingleTrainSectionsWarm(benchmark::State& state) {
+  const Line l = make_line(static_cast<int>(state.range(0)));
+  const SingleTrainSolver solver;
+  Strategy st = solver.solve(l.train, l.track, l.windows);
+  long k = 0;
+  for (auto _ : state) {
+    TimeWindows w = l.windows;
+    for (size_t j = 1; j + 1 < w.latest_s.size(); ++j)
+      w.latest_s[j] += 0.01 * (w.latest_s[j] - l.fastest_s[j]) * std::sin(0.37 * static_cast<double>(j + k));
+    ++k;
+    st = solver.solve(l.train, l.track, w, st.warm_start);
+    benchmark::DoNotOptimize(st.energy);
+  }
+  state.counters["active"] = static_cast<double>(st.active.size());
+  state.counters["ok"] = st.ok() ? 1.0 : 0.0;
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_SingleTrainSectionsWarm)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond)->Complexity();
+
+BENCHMARK(BM_SingleTrainSections)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond)->Complexity();
 
 }  // namespace
 

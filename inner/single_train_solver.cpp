@@ -161,7 +161,9 @@ class Engine {
     double energy = 0.0;
   };
 
-  Evaluated evaluate(const State& st) const {
+  // Trajectory of a state; locating the inactive signals (a root solve each) is skipped
+  // when only the blocks are needed.
+  Evaluated evaluate(const State& st, bool locate_signals = true) const {
     auto specs = specs_for(st.pins);
     BlockModel model(integrals_, specs);
     Evaluated ev;
@@ -194,7 +196,9 @@ class Engine {
     ev.v[0] = 0.0;
     ev.t[n] = windows_.arrive_s;
     ev.v[n] = 0.0;
-    for (int j = 1; j < n; ++j) locate(ev, j);
+    if (locate_signals) {
+      for (int j = 1; j < n; ++j) locate(ev, j);
+    }
     for (size_t i = 0; i < st.pins.size(); ++i) {
       ev.v[st.pins[i].signal] = speed(st.z[3 * i + 2]);
     }
@@ -274,7 +278,7 @@ class Engine {
     return bound == BoundKind::kLatest ? drop : -drop;
   }
 
-  bool valid(const State& st) const { return invalid_block(st, evaluate(st)) == -1; }
+  bool valid(const State& st) const { return invalid_block(st, evaluate(st, false)) == -1; }
 
   // The state with `pin` inserted, its time moved to `target_s`: the split block's two
   // halves start from its line with their speeds scaled by how much their time changes,
@@ -375,7 +379,8 @@ class Engine {
   // Splits the block holding signal `pin.signal`, moving its time from the current
   // trajectory's to the pinned one by continuation when one step is too far.
   bool add_pin(State& st, const Pin& pin) {
-    Evaluated ev = evaluate(st);
+    Evaluated ev = evaluate(st, false);
+    locate(ev, pin.signal);
     const double t_nat = ev.t[pin.signal];
     const double v_nat = ev.v[pin.signal];
     size_t pos = 0;
@@ -432,7 +437,7 @@ class Engine {
   // shape (a hold appearing or vanishing, a line falling to zero): try each change,
   // starting from `good`'s trajectory so the switch is continuous.
   bool switch_shape(State& trial, const State& good, std::initializer_list<size_t> blocks) {
-    const Evaluated ev = evaluate(good);
+    const Evaluated ev = evaluate(good, false);
     const double v_top = integrals_.top_speed_mps();
     for (size_t k : blocks) {
       if (k >= good.shapes.size()) continue;
@@ -623,9 +628,8 @@ std::string fmt(double v) {
 }
 
 // Necessary conditions from the fastest run; each is also sufficient for one-sided windows.
-bool check_feasible(const PhaseIntegrals& integrals, const Track& track, const TimeWindows& w,
-                    Strategy& out) {
-  const FastestRun fr = fastest_run(integrals, track);
+bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows& w,
+                    double tolerance_s, Strategy& out) {
   const int n = track.n_sections();
   const double slack = w.arrive_s - w.depart_s - fr.journey_time_s();
   Violation worst;
@@ -646,7 +650,8 @@ bool check_feasible(const PhaseIntegrals& integrals, const Track& track, const T
       }
     }
   }
-  if (worst.seconds <= 0.0) return true;
+  // A window met by the fastest run to within rounding is met.
+  if (worst.seconds <= tolerance_s) return true;
   out = fail(SolveStatus::kInfeasible, "");
   out.violation = worst;
   std::ostringstream msg;
@@ -746,17 +751,47 @@ std::string validate_all(const SingleTrainSolver::Options& options, const Train&
 
 Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows) const {
+  return solve(train, track, windows, WarmStart{});
+}
+
+Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
+                                  const TimeWindows& windows, const WarmStart& start) const {
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return fail(SolveStatus::kInvalidInput, e);
   Engine eng(options_, train, track, windows);
   Strategy out;
-  if (!check_feasible(eng.integrals(), track, windows, out)) return out;
-
+  // The fastest run depends on the train and track only: a warm start carries it.
   const int n = track.n_sections();
+  FastestRun fr;
+  if (start.fastest_times_s.size() == static_cast<size_t>(n + 1)) {
+    fr.signal_times_s = start.fastest_times_s;
+  } else {
+    fr = fastest_run(eng.integrals(), track);
+  }
+  if (!check_feasible(fr, track, windows, options_.window_tolerance_s, out)) return out;
+
   const int max_iter = options_.max_active_set_iterations > 0 ? options_.max_active_set_iterations
                                                               : 4 * n + 8;
   State st;
-  if (!eng.solve_single(st)) return fail(SolveStatus::kNotConverged, "single journey did not converge");
+  bool warm = false;
+  if (!start.empty() && start.unknowns.size() == 3 * start.signals.size() + 2 &&
+      start.shapes.size() == start.signals.size() + 1) {
+    warm = true;
+    for (size_t i = 0; i < start.signals.size() && warm; ++i) {
+      const int j = start.signals[i];
+      const bool latest = start.bounds[i] == BoundKind::kLatest;
+      warm = j > 0 && j < n && (latest ? windows.has_latest(j) : windows.has_earliest(j)) &&
+             (i == 0 || start.signals[i - 1] < j);
+      if (warm) st.pins.push_back(Pin{j, start.bounds[i], latest ? windows.latest_s[j] : windows.earliest_s[j]});
+    }
+    if (warm) {
+      st.z = start.unknowns;
+      for (int sh : start.shapes) st.shapes.push_back(static_cast<SecantShape>(sh));
+      warm = eng.newton(st);
+    }
+  }
+  if (!warm && !eng.solve_single(st))
+    return fail(SolveStatus::kNotConverged, "single journey did not converge");
   Engine::Evaluated ev;
   for (int iter = 0; iter < max_iter; ++iter) {
     if (!eng.settle(st, ev))
@@ -794,6 +829,13 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
     }
     if (add.signal < 0) {
       Strategy s = finish(eng, st, track, train);
+      for (const Pin& p : st.pins) {
+        s.warm_start.signals.push_back(p.signal);
+        s.warm_start.bounds.push_back(p.bound);
+      }
+      s.warm_start.unknowns = st.z;
+      s.warm_start.fastest_times_s = fr.signal_times_s;
+      for (SecantShape sh : st.shapes) s.warm_start.shapes.push_back(static_cast<int>(sh));
       s.active_set_iterations = iter + 1;
       s.newton_iterations = eng.newton_iterations_;
       return s;
@@ -834,7 +876,9 @@ Strategy SingleTrainSolver::solve_equality(const Train& train, const Track& trac
   {
     // Only the end-to-end time needs to be possible; the pins are checked by the solve itself.
     TimeWindows ends = TimeWindows::unconstrained(track.n_sections(), windows.depart_s, windows.arrive_s);
-    if (!check_feasible(eng.integrals(), track, ends, out)) return out;
+    if (!check_feasible(fastest_run(eng.integrals(), track), track, ends,
+                        options_.window_tolerance_s, out))
+      return out;
   }
   State st;
   if (!eng.build(st, pins)) return fail(SolveStatus::kNotConverged, "equality problem did not converge");

@@ -27,6 +27,10 @@ class SingleTrainSolver {
 
   // Never throws: bad input gives kInvalidInput, an impossible timetable kInfeasible.
   Strategy solve(const Train& train, const Track& track, const TimeWindows& windows) const;
+  // The same, starting from an earlier result for the same train and track (its
+  // `warm_start`); the answer does not depend on the start, only the work does.
+  Strategy solve(const Train& train, const Track& track, const TimeWindows& windows,
+                 const WarmStart& start) const;
 
   // The same problem with the given signals' bounds imposed as equalities (t = bound) and all
   // other windows ignored: one member of the active-set enumeration, used by tests and

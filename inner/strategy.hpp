@@ -47,6 +47,17 @@ struct Block {
   double hold_length_m = 0.0;
 };
 
+// What the solver needs to restart from a strategy when the windows move a little (as in
+// an outer search): its active set and its Newton unknowns. Opaque to callers.
+struct WarmStart {
+  std::vector<int> signals;
+  std::vector<BoundKind> bounds;
+  std::vector<double> unknowns;
+  std::vector<int> shapes;
+  std::vector<double> fastest_times_s;  // the train's fastest run at each signal
+  bool empty() const { return unknowns.empty(); }
+};
+
 struct Strategy {
   SolveStatus status = SolveStatus::kNotConverged;
   std::string message;
@@ -69,6 +80,7 @@ struct Strategy {
 
   int newton_iterations = 0;
   int active_set_iterations = 0;
+  WarmStart warm_start;
 
   bool ok() const { return status == SolveStatus::kOptimal; }
   // Blocks with no hold phase (power-coast, coast-power or a single arc).

@@ -45,3 +45,4 @@ ttsep_cli_test(cli_no_command_exit2 "" 2 "-DSTDERR_REGEX=ttsep: error:")
 ttsep_cli_test(cli_unknown_option_exit2 "solve|--bogus" 2 "-DSTDERR_REGEX=ttsep: error:")
 # The embedded default runs end to end (exit 1 only while a train is not solved).
 ttsep_cli_test(cli_default_json "solve|--json" "0|1" "-DSTDOUT_REGEX=\"total_energy\"")
+

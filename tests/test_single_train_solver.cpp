@@ -357,6 +357,33 @@ TEST(SingleTrainSolver, HoldVanishesContinuously) {
   EXPECT_GT(without_hold, 5);
 }
 
+// A warm start changes the work, not the answer: on windows moved from the seed's, in both
+// directions and far enough to change the active set, warm and cold solves agree.
+TEST(SingleTrainSolver, WarmStartGivesTheColdAnswer) {
+  const Train tr = seed_train();
+  const SingleTrainSolver solver;
+  std::vector<double> base(kSeedTimes.begin(), kSeedTimes.begin() + 5);
+  const Strategy first = solver.solve(tr, kSeedTrack, TimeWindows::leader(base));
+  ASSERT_TRUE(first.ok());
+  int changed_active = 0;
+  for (double shift : {-300.0, -30.0, -1.0, 0.5, 20.0, 400.0, 900.0}) {
+    std::vector<double> s = base;
+    s[2] += shift;
+    s[1] += 0.3 * shift;
+    const TimeWindows w = TimeWindows::leader(s);
+    const Strategy cold = solver.solve(tr, kSeedTrack, w);
+    const Strategy warm = solver.solve(tr, kSeedTrack, w, first.warm_start);
+    ASSERT_EQ(cold.status, warm.status) << shift;
+    if (!cold.ok()) continue;
+    EXPECT_CLOSE(warm.energy, cold.energy, 1e-11) << shift;
+    EXPECT_EQ(warm.active, cold.active) << shift;
+    for (size_t j = 0; j < cold.signal_times_s.size(); ++j)
+      EXPECT_CLOSE(warm.signal_times_s[j], cold.signal_times_s[j], 1e-10) << shift;
+    changed_active += cold.active != first.active ? 1 : 0;
+  }
+  EXPECT_GT(changed_active, 0);
+}
+
 // ---- bad input -----------------------------------------------------------------------------
 
 TEST(SingleTrainSolver, InfeasibleJourneyTimeIsReported) {
