@@ -21,6 +21,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 
 add_subdirectory(inner)
+add_subdirectory(lcmtypes)
+add_subdirectory(outer)
 add_subdirectory(app)
 
 if(TTSEP_BUILD_TESTS)

@@ -46,10 +46,11 @@ add_library(ttsep_app
   scenario.cpp
   output.cpp
   commands.cpp
+  optimize_command.cpp
 )
 target_include_directories(ttsep_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ttsep_app
-  PUBLIC ttsep_inner nlohmann_json::nlohmann_json
+  PUBLIC ttsep_inner ttsep_outer nlohmann_json::nlohmann_json
   PRIVATE ${TTSEP_TOML_TARGET})
 
 add_executable(ttsep main.cpp)

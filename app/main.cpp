@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/optimize_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace ttsep::app;
@@ -27,12 +28,34 @@ int main(int argc, char** argv) {
     solve->add_option("--profile-csv", profile_csv,
                       "Write the sampled speed/time profile of both trains to this CSV file");
 
+    OptimizeArgs opt_args;
+    std::string opt_scenario, lcm_url;
+    CLI::App* optimize = app.add_subcommand(
+        "optimize", "Find the energy-optimal appointed times s_2..s_{n-1} (default: the seed example)");
+    optimize->add_option("scenario", opt_scenario, "Scenario TOML file (omit for the embedded default)");
+    optimize->add_option("--strategy", opt_args.strategy,
+                         "Search strategy: cobyla, sbplx, bobyqa, neldermead, praxis, direct-l, crs2, "
+                         "slsqp, mma, lbfgs")
+        ->capture_default_str();
+    optimize->add_option("--starts", opt_args.starts, "Number of starts (multi-start)")->capture_default_str();
+    optimize->add_option("--threads", opt_args.threads, "Worker threads (0: all cores)")->capture_default_str();
+    optimize->add_option("--max-evals", opt_args.max_evals, "Evaluations per start")->capture_default_str();
+    optimize->add_option("--max-time", opt_args.max_time_s, "Seconds per start")->capture_default_str();
+    optimize->add_option("--xtol-rel", opt_args.xtol_rel, "Relative tolerance on the times")
+        ->capture_default_str();
+    optimize->add_flag("--json", opt_args.json, "Print one JSON object instead of tables");
+    optimize->add_option("--lcm-url", lcm_url, "LCM URL for progress messages (default: LCM's default)");
+    optimize->add_option("--lcm-every", opt_args.lcm_every,
+                         "Publish every N-th evaluation (0: rate-limited + every new best)")
+        ->capture_default_str();
+    optimize->add_flag("--no-lcm", opt_args.no_lcm, "Do not broadcast progress over LCM");
+
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
       if (e.get_exit_code() == 0) return app.exit(e);  // --help
       std::cerr << "ttsep: error: " << e.what() << "\n"
-                << "Run 'ttsep --help' or 'ttsep solve --help' for usage.\n";
+                << "Run 'ttsep --help', 'ttsep solve --help' or 'ttsep optimize --help' for usage.\n";
       return kExitBadInput;
     }
 
@@ -41,6 +64,11 @@ int main(int argc, char** argv) {
       if (solve->count("--times")) solve_args.times = times;
       if (solve->count("--profile-csv")) solve_args.profile_csv = profile_csv;
       return run_solve(solve_args, std::cout, std::cerr);
+    }
+    if (optimize->parsed()) {
+      if (optimize->count("scenario")) opt_args.scenario_path = opt_scenario;
+      if (optimize->count("--lcm-url")) opt_args.lcm_url = lcm_url;
+      return run_optimize(opt_args, std::cout, std::cerr);
     }
     std::cerr << "ttsep: error: no command given\n";
     return kExitBadInput;

@@ -46,3 +46,20 @@ ttsep_cli_test(cli_unknown_option_exit2 "solve|--bogus" 2 "-DSTDERR_REGEX=ttsep:
 # The embedded default runs end to end (exit 1 only while a train is not solved).
 ttsep_cli_test(cli_default_json "solve|--json" "0|1" "-DSTDOUT_REGEX=\"total_energy\"")
 
+# --- outer search (outer/) ---
+ttsep_add_test(test_outer_search)
+target_link_libraries(test_outer_search PRIVATE ttsep_outer ttsep_app)
+if(TTSEP_HAVE_LCM)
+  ttsep_add_test(test_outer_lcm)
+  target_link_libraries(test_outer_lcm PRIVATE ttsep_outer ttsep_app ttsep_lcmtypes)
+endif()
+
+# --- ttsep optimize (never the default LCM URL in tests: --no-lcm or memq://) ---
+ttsep_cli_test(cli_optimize_json "optimize|--json|--lcm-url|memq://" 0
+               "-DSTDOUT_REGEX=\"kkt_residual\": [0-9]")
+ttsep_cli_test(cli_optimize_tables "optimize|--no-lcm|--strategy|sbplx" 0
+               "-DSTDOUT_REGEX=vs the scenario's \\[times\\]")
+ttsep_cli_test(cli_optimize_bad_strategy_exit2 "optimize|--no-lcm|--strategy|simplex" 2
+               "-DSTDERR_REGEX=strategy 'simplex' is unknown")
+ttsep_cli_test(cli_optimize_bad_scenario_exit2 "optimize|--no-lcm|${CMAKE_CURRENT_BINARY_DIR}/cli_bad_power.toml" 2
+               "-DSTDERR_REGEX=leader\\.power = -3")

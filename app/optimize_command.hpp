@@ -1,0 +1,29 @@
+#pragma once
+// `ttsep optimize`: the outer search over the free appointed times s_2..s_{n-1} (outer/), with
+// the optimal times, both trains' tables and the energy saved, or one JSON object.
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace ttsep::app {
+
+struct OptimizeArgs {
+  std::optional<std::string> scenario_path;  // none: default_scenario()
+  std::string strategy = "cobyla";
+  int starts = 1;
+  int threads = 0;       // 0: all cores (never more than starts)
+  int max_evals = 2000;  // per start
+  double max_time_s = 60.0;
+  double xtol_rel = 1e-9;
+  bool json = false;
+  std::optional<std::string> lcm_url;  // none: LCM's own default
+  bool no_lcm = false;                 // do not broadcast at all
+  int lcm_every = 0;                   // 0: rate-limited; N: every N-th evaluation
+};
+
+// Returns an ExitCode (commands.hpp): 0 with a usable optimum, 1 when the scenario is
+// infeasible or the search failed, 2 for bad input (scenario file, options), 3 on a bug.
+int run_optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace ttsep::app

@@ -1,0 +1,88 @@
+#include "outer/certificate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace ttsep::outer {
+
+std::string CertificateOptions::validate() const {
+  if (!(bound_tolerance_s >= 0.0) || !std::isfinite(bound_tolerance_s)) {
+    return "certificate.bound_tolerance_s must be finite and >= 0";
+  }
+  if (!(probe_step_s > 0.0) || !std::isfinite(probe_step_s)) {
+    return "certificate.probe_step_s must be finite and > 0";
+  }
+  if (!(probe_tolerance_rel >= 0.0) || !std::isfinite(probe_tolerance_rel)) {
+    return "certificate.probe_tolerance_rel must be finite and >= 0";
+  }
+  return {};
+}
+
+std::string Certificate::short_report() const {
+  if (!computed) return "certificate: not computed (no feasible point)";
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "KKT residual %.3g J/kg/s (%.3g relative); probe %s: %d probes, worst change %+.3g J/kg",
+                kkt_residual, kkt_residual_rel, probe_ok ? "passed" : "FAILED", probes,
+                probe_worst_change);
+  return line;
+}
+
+Certificate certify(const SeparationProblem& problem, const SeparationEvaluation& at,
+                    const CertificateOptions& options) {
+  Certificate c;
+  if (!at.feasible) return c;
+  c.computed = true;
+  const int n = problem.n_sections();
+  const std::vector<double> x = problem.free_times(at.s);
+  const FreeBounds& b = problem.bounds();
+  double scale = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const int j = static_cast<int>(i) + 2;
+    const double g = at.gradient[i];
+    double r = std::abs(g);
+    if (x[i] <= b.lower_s[i] + options.bound_tolerance_s) r = std::max(0.0, -g);
+    if (x[i] >= b.upper_s[i] - options.bound_tolerance_s) r = std::max(0.0, g);
+    c.kkt_components.push_back(r);
+    c.kkt_residual = std::max(c.kkt_residual, r);
+    if (static_cast<std::size_t>(j) < at.leader.d_energy_d_latest.size()) {
+      scale = std::max(scale, std::abs(at.leader.d_energy_d_latest[j]));
+    }
+    if (static_cast<std::size_t>(j - 1) < at.follower.d_energy_d_earliest.size()) {
+      scale = std::max(scale, std::abs(at.follower.d_energy_d_earliest[j - 1]));
+    }
+  }
+  (void)n;
+  c.kkt_residual_rel = c.kkt_residual / (scale > 0.0 ? scale : 1.0);
+
+  const double tolerance = options.probe_tolerance_rel * std::max(std::abs(at.total_energy), 1.0);
+  c.probe_worst_change = 0.0;
+  bool first = true;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (double sign : {-1.0, 1.0}) {
+      std::vector<double> y = x;
+      y[i] += sign * options.probe_step_s;
+      bool inside = y[i] >= b.lower_s[i] && y[i] <= b.upper_s[i];
+      if (i > 0) inside = inside && y[i] > y[i - 1];
+      if (i + 1 < y.size()) inside = inside && y[i] < y[i + 1];
+      if (!inside) {
+        ++c.probes_skipped;
+        continue;
+      }
+      const SeparationEvaluation e = problem.evaluate(y);
+      if (!e.feasible) {
+        ++c.probes_skipped;
+        continue;
+      }
+      ++c.probes;
+      const double change = e.total_energy - at.total_energy;
+      if (first || change < c.probe_worst_change) c.probe_worst_change = change;
+      first = false;
+    }
+  }
+  c.probe_ok = c.probe_worst_change >= -tolerance;
+  return c;
+}
+
+}  // namespace ttsep::outer

@@ -1,0 +1,39 @@
+#pragma once
+// The optimality certificate of a claimed outer optimum (theory.md section 3): the KKT residual
+// from the sensitivities and a perturbation probe.
+
+#include <string>
+#include <vector>
+
+#include "outer/separation_problem.hpp"
+
+namespace ttsep::outer {
+
+struct CertificateOptions {
+  double bound_tolerance_s = 1e-6;  // a free time this close to a bound counts as at the bound
+  double probe_step_s = 0.5;        // +-delta on each free time
+  double probe_tolerance_rel = 1e-9;  // a probe may be lower by this times |J| (round-off)
+  std::string validate() const;
+};
+
+struct Certificate {
+  bool computed = false;  // false when the point is not feasible
+  // Per free time: |dJ/ds_j| when interior; the wrong-signed part at a bound (at the lower
+  // bound dJ/ds_j must be >= 0, at the upper <= 0). J/kg per second.
+  std::vector<double> kkt_components;
+  double kkt_residual = 0.0;      // max of the components
+  // kkt_residual over the scale of the sensitivities involved (max of |leader dJ/ds_j|,
+  // |follower dJ/ds_j| over j, or 1 when all are 0): near 0 means the trains' prices cancel.
+  double kkt_residual_rel = 0.0;
+  int probes = 0;                  // feasible probes evaluated
+  int probes_skipped = 0;          // outside the bounds / ordering, or infeasible
+  double probe_worst_change = 0.0;  // min over probes of J(probe) - J(result), J/kg
+  bool probe_ok = false;           // no probe lower than the tolerance allows
+  std::string short_report() const;
+};
+
+// `at` must be a feasible evaluation of `problem` (otherwise computed = false).
+Certificate certify(const SeparationProblem& problem, const SeparationEvaluation& at,
+                    const CertificateOptions& options = {});
+
+}  // namespace ttsep::outer

@@ -1,0 +1,46 @@
+#pragma once
+// Internal to outer/: one local (or global) run of one strategy from one start. The only
+// implementation is the NLopt adapter, nlopt_strategies.cpp; no NLopt type appears here.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "outer/outer_search.hpp"
+#include "outer/separation_problem.hpp"
+#include "outer/strategy_registry.hpp"
+
+namespace ttsep::outer::detail {
+
+// Called once per objective evaluation, feasible or not, in the calling thread.
+using EvaluationCallback = std::function<void(const SeparationEvaluation& evaluation)>;
+
+struct LocalSearchInput {
+  const SeparationProblem* problem = nullptr;
+  const StrategyInfo* strategy = nullptr;
+  const OuterSearchOptions* options = nullptr;
+  std::vector<double> x0;   // feasible, increasing free times
+  std::uint64_t seed = 0;   // NLopt's generator for this start
+  EvaluationCallback on_evaluation;
+};
+
+// Status of one start, on top of the StartResult fields.
+enum class LocalStop { kConverged, kLimit, kFailed };
+
+struct LocalSearchOutput {
+  StartResult result;
+  LocalStop stop = LocalStop::kFailed;
+};
+
+LocalSearchOutput run_local_search(const LocalSearchInput& input);
+
+// The one-to-one map of the unit box onto the ordered feasible set (Formulation::kUnitBox),
+// its inverse and the chain rule of a gradient; exposed for tests.
+std::vector<double> unit_box_to_times(const SeparationProblem& problem, const std::vector<double>& u,
+                                      double min_gap_s);
+std::vector<double> times_to_unit_box(const SeparationProblem& problem, const std::vector<double>& x,
+                                      double min_gap_s);
+std::vector<double> unit_box_gradient(const SeparationProblem& problem, const std::vector<double>& u,
+                                      const std::vector<double>& grad_x, double min_gap_s);
+
+}  // namespace ttsep::outer::detail

@@ -1,0 +1,268 @@
+#include "outer/outer_search.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <random>
+
+#include "outer/local_search.hpp"
+#include "outer/speed_profile.hpp"
+#include "outer/strategy_registry.hpp"
+#include "outer/thread_pool.hpp"
+
+namespace ttsep::outer {
+
+namespace {
+
+std::string number(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+std::int64_t now_us() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// splitmix64: a well-mixed seed per start from the run's seed and the start index.
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (index + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Start k: k = 0 is the scenario's default start; k >= 1 a point drawn uniformly in the unit
+// box (interior 5..95 %) mapped onto the ordered feasible set.
+std::vector<double> start_point(const SeparationProblem& problem, const OuterSearchOptions& o,
+                                int k) {
+  if (k == 0) return problem.default_start(o.min_gap_s);
+  std::mt19937_64 rng(mix_seed(o.seed, static_cast<std::uint64_t>(k)));
+  std::vector<double> u(static_cast<std::size_t>(problem.n_free()));
+  for (double& ui : u) {
+    const double r = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), platform-exact
+    ui = 0.05 + 0.9 * r;
+  }
+  std::vector<double> x = detail::unit_box_to_times(problem, u, o.min_gap_s);
+  // A start must be feasible: where the inner solver cannot solve the drawn point, move it
+  // halfway towards the default start (convex combinations of ordered points stay ordered
+  // and inside the bounds), at most 12 times.
+  const std::vector<double> home = problem.default_start(o.min_gap_s);
+  for (int i = 0; i < 12 && !problem.evaluate(x).feasible; ++i) {
+    for (std::size_t j = 0; j < x.size(); ++j) x[j] = 0.5 * (x[j] + home[j]);
+  }
+  return x;
+}
+
+}  // namespace
+
+std::string OuterSearchOptions::validate() const {
+  if (!find_strategy(strategy)) {
+    return "strategy '" + strategy + "' is unknown (known: " + strategy_names() + ")";
+  }
+  if (starts < 1) return "starts = " + std::to_string(starts) + ": must be >= 1";
+  if (threads < 0) return "threads = " + std::to_string(threads) + ": must be >= 0 (0: all cores)";
+  if (max_evals < 1) return "max_evals = " + std::to_string(max_evals) + ": must be >= 1";
+  if (!(max_time_s > 0.0) || !std::isfinite(max_time_s)) {
+    return "max_time_s = " + number(max_time_s) + ": must be finite and > 0";
+  }
+  if (!(xtol_rel >= 0.0) || !std::isfinite(xtol_rel)) {
+    return "xtol_rel = " + number(xtol_rel) + ": must be finite and >= 0";
+  }
+  if (!(ftol_rel >= 0.0) || !std::isfinite(ftol_rel)) {
+    return "ftol_rel = " + number(ftol_rel) + ": must be finite and >= 0";
+  }
+  if (xtol_rel == 0.0 && ftol_rel == 0.0) {
+    return "xtol_rel and ftol_rel are both 0: the search would only stop at max_evals";
+  }
+  if (!(min_gap_s >= 0.0) || !std::isfinite(min_gap_s)) {
+    return "min_gap_s = " + number(min_gap_s) + ": must be finite and >= 0";
+  }
+  if (!(bound_margin_s >= 0.0) || !std::isfinite(bound_margin_s)) {
+    return "bound_margin_s = " + number(bound_margin_s) + ": must be finite and >= 0";
+  }
+  if (!(initial_step_rel > 0.0 && initial_step_rel <= 0.5)) {
+    return "initial_step_rel = " + number(initial_step_rel) + ": must be in (0, 0.5]";
+  }
+  if (std::string e = certificate.validate(); !e.empty()) return e;
+  if (std::string e = inner.validate(); !e.empty()) return "inner: " + e;
+  return {};
+}
+
+const char* to_string(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kConverged: return "converged";
+    case SearchStatus::kLimitReached: return "limit_reached";
+    case SearchStatus::kInfeasible: return "infeasible";
+    case SearchStatus::kInvalidInput: return "invalid_input";
+    case SearchStatus::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+bool usable(SearchStatus status) {
+  return status == SearchStatus::kConverged || status == SearchStatus::kLimitReached;
+}
+
+std::string SearchSummary::short_report() const {
+  std::string text = "outer search (" + strategy + "): " + to_string(status);
+  if (!message.empty()) text += ": " + message;
+  if (usable(status)) {
+    char line[200];
+    std::snprintf(line, sizeof line, "; J = %.9f J/kg after %lld evaluations in %.3f s", best.total_energy,
+                  static_cast<long long>(evaluations), wall_s);
+    text += line;
+    text += "; " + certificate.short_report();
+  }
+  return text;
+}
+
+SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSearchOptions& options,
+                               ProgressSink* sink) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  SearchSummary summary;
+  summary.strategy = options.strategy;
+  summary.run_id = options.run_id.empty()
+                       ? options.strategy + "-" + std::to_string(now_us())
+                       : options.run_id;
+
+  auto publish_result = [&]() {
+    summary.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
+    if (!sink) return;
+    ResultEvent r;
+    r.run_id = summary.run_id;
+    r.strategy = summary.strategy;
+    r.status = to_string(summary.status);
+    r.message = summary.message;
+    r.s = summary.s;
+    r.feasible = usable(summary.status) && summary.best.feasible;
+    if (r.feasible) {
+      r.leader_energy = summary.best.leader_energy;
+      r.follower_energy = summary.best.follower_energy;
+      r.total_energy = summary.best.total_energy;
+    }
+    r.evaluations = summary.evaluations;
+    r.wall_s = summary.wall_s;
+    r.kkt_residual = summary.certificate.kkt_residual;
+    r.kkt_residual_rel = summary.certificate.kkt_residual_rel;
+    r.probe_ok = summary.certificate.probe_ok;
+    r.probe_worst_change = summary.certificate.probe_worst_change;
+    r.leader_profile = sample_speed_profile(problem.line().leader, summary.best.leader);
+    r.follower_profile = sample_speed_profile(problem.line().follower, summary.best.follower);
+    r.timestamp_us = now_us();
+    sink->on_result(r);
+  };
+
+  if (std::string e = options.validate(); !e.empty()) {
+    summary.status = SearchStatus::kInvalidInput;
+    summary.message = e;
+    publish_result();
+    return summary;
+  }
+  if (!problem.feasibility().ok) {
+    summary.status = SearchStatus::kInfeasible;
+    summary.message = problem.feasibility().message;
+    publish_result();
+    return summary;
+  }
+  const StrategyInfo* strategy = find_strategy(options.strategy);
+
+  // Shared progress state (only for the messages; results never depend on it).
+  std::mutex progress_mutex;
+  std::int64_t evaluation_counter = 0;
+  double best_so_far = 0.0;
+  bool has_best = false;
+
+  std::vector<detail::LocalSearchOutput> outputs(static_cast<std::size_t>(options.starts));
+  auto run_start = [&](int k) {
+    detail::LocalSearchInput in;
+    in.problem = &problem;
+    in.strategy = strategy;
+    in.options = &options;
+    in.x0 = start_point(problem, options, k);
+    in.seed = mix_seed(options.seed ^ 0x5EEDull, static_cast<std::uint64_t>(k));
+    std::int64_t start_evaluations = 0;
+    in.on_evaluation = [&, k](const SeparationEvaluation& e) {
+      ++start_evaluations;
+      if (!sink) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        ++evaluation_counter;
+        return;
+      }
+      ProgressEvent p;
+      {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        p.evaluation = ++evaluation_counter;
+        if (e.feasible && (!has_best || e.total_energy < best_so_far)) {
+          best_so_far = e.total_energy;
+          has_best = true;
+          p.new_best = true;
+        }
+        p.best_total_energy = has_best ? best_so_far : 0.0;
+        p.has_best = has_best;
+      }
+      p.run_id = summary.run_id;
+      p.strategy = options.strategy;
+      p.start_index = k;
+      p.start_evaluation = start_evaluations;
+      p.s = e.s;
+      p.feasible = e.feasible;
+      if (e.feasible) {
+        p.leader_energy = e.leader_energy;
+        p.follower_energy = e.follower_energy;
+        p.total_energy = e.total_energy;
+      }
+      p.violation_s = e.violation_s;
+      p.elapsed_s = std::chrono::duration<double>(clock::now() - t0).count();
+      p.timestamp_us = now_us();
+      sink->on_progress(p);
+    };
+    outputs[static_cast<std::size_t>(k)] = detail::run_local_search(in);
+    outputs[static_cast<std::size_t>(k)].result.start_index = k;
+  };
+  summary.threads_used = parallel_for(options.starts, options.threads, run_start);
+
+  // The best start by energy, ties to the lowest index: independent of the thread count.
+  bool any_limit = false;
+  bool best_converged = false;
+  for (int k = 0; k < options.starts; ++k) {
+    const detail::LocalSearchOutput& o = outputs[static_cast<std::size_t>(k)];
+    summary.starts.push_back(o.result);
+    summary.evaluations += o.result.evaluations;
+    if (!o.result.feasible) continue;
+    if (summary.best_start < 0 ||
+        o.result.total_energy < summary.starts[static_cast<std::size_t>(summary.best_start)].total_energy) {
+      summary.best_start = k;
+      best_converged = o.stop == detail::LocalStop::kConverged;
+      any_limit = o.stop == detail::LocalStop::kLimit;
+    }
+  }
+  if (summary.best_start < 0) {
+    summary.status = SearchStatus::kFailed;
+    summary.message = outputs.empty() ? "no start" : outputs.front().result.message;
+    if (summary.message.empty()) summary.message = "no start found a feasible point";
+    publish_result();
+    return summary;
+  }
+  const StartResult& best = summary.starts[static_cast<std::size_t>(summary.best_start)];
+  summary.best = problem.evaluate(best.x);
+  if (!summary.best.feasible) {  // cannot happen for a deterministic inner solver
+    summary.status = SearchStatus::kFailed;
+    summary.message = "the best point is not feasible on re-evaluation: " + summary.best.message;
+    publish_result();
+    return summary;
+  }
+  summary.s = summary.best.s;
+  summary.status = best_converged ? SearchStatus::kConverged
+                                  : (any_limit ? SearchStatus::kLimitReached : SearchStatus::kFailed);
+  summary.message = best.message;
+  summary.certificate = certify(problem, summary.best, options.certificate);
+  publish_result();
+  return summary;
+}
+
+}  // namespace ttsep::outer

@@ -1,0 +1,78 @@
+#pragma once
+// The outer search: minimise J_1 + J_2 over the free appointed times with a strategy from the
+// registry, from one or several starts run on a small std::thread pool, and certify the result.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "outer/certificate.hpp"
+#include "outer/progress_sink.hpp"
+#include "outer/separation_problem.hpp"
+
+namespace ttsep::outer {
+
+struct OuterSearchOptions {
+  std::string strategy = "cobyla";
+  int starts = 1;          // start 0: SeparationProblem::default_start(); others: random, seeded
+  int threads = 0;         // 0: hardware concurrency; never more than `starts`
+  int max_evals = 2000;    // per start
+  double max_time_s = 60.0;  // per start; guards max_evals
+  double xtol_rel = 1e-9;
+  double ftol_rel = 0.0;   // 0: off
+  std::uint64_t seed = 20240501;  // starts k >= 1 and NLopt's generator derive from seed and k
+  double min_gap_s = 1e-3;        // ordering constraints s_j + min_gap_s <= s_{j+1}
+  double bound_margin_s = 1e-3;   // see SeparationProblem
+  double initial_step_rel = 0.1;  // initial step as a fraction of each variable's range
+  std::string run_id;             // names the run in progress messages; empty: generated
+  CertificateOptions certificate;
+  SingleTrainSolver::Options inner;
+  // Empty when valid, otherwise a message naming the option and value.
+  std::string validate() const;
+};
+
+enum class SearchStatus {
+  kConverged,      // a stopping tolerance was met (NLopt success, xtol/ftol; roundoff-limited
+                   // counts too when the point is usable)
+  kLimitReached,   // max_evals or max_time_s stopped it; the best point found is reported
+  kInfeasible,     // the scenario has no feasible appointed times (message says where)
+  kInvalidInput,   // bad options or strategy name
+  kFailed,         // no start produced a feasible point (or the algorithm failed)
+};
+const char* to_string(SearchStatus status);
+bool usable(SearchStatus status);  // kConverged or kLimitReached: s and energies are meaningful
+
+struct StartResult {
+  int start_index = 0;
+  std::vector<double> x0;      // starting free times
+  std::vector<double> x;       // best feasible free times of this start
+  bool feasible = false;
+  double total_energy = 0.0;   // at x, if feasible
+  int evaluations = 0;
+  int infeasible_evaluations = 0;
+  std::string nlopt_result;    // NLopt's return code name, or "exception"
+  std::string message;
+  double wall_s = 0.0;
+};
+
+struct SearchSummary {
+  SearchStatus status = SearchStatus::kFailed;
+  std::string message;
+  std::string strategy;
+  std::string run_id;
+  std::vector<double> s;  // s_0 .. s_{n+1} at the best feasible point (empty when not usable)
+  SeparationEvaluation best;  // the evaluation at s (trains' strategies, energies, gradient)
+  Certificate certificate;
+  std::vector<StartResult> starts;
+  int best_start = -1;
+  std::int64_t evaluations = 0;  // over all starts (certificate probes not included)
+  double wall_s = 0.0;
+  int threads_used = 0;
+  std::string short_report() const;
+};
+
+// Runs the search. Never throws for a valid problem; progress goes to `sink` (may be null).
+SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSearchOptions& options,
+                               ProgressSink* sink = nullptr);
+
+}  // namespace ttsep::outer

@@ -1,0 +1,38 @@
+#pragma once
+// The outer strategies selectable by name (`--strategy NAME`), without any NLopt type: the
+// adapter (nlopt_strategies.cpp) maps each entry to an NLopt algorithm.
+
+#include <string>
+#include <vector>
+
+namespace ttsep::outer {
+
+// How a strategy sees the problem.
+enum class Formulation {
+  // Variables s_2..s_{n-1} with their feasibility bounds; the ordering s_j < s_{j+1} and the
+  // inner solver's violation measure are inequality constraints (COBYLA, SLSQP, MMA).
+  kConstrained,
+  // Variables u in the unit box, mapped one-to-one onto the ordered feasible set:
+  //   s_j = a_j + u_j (hi_j - a_j), a_j = max(lo_j, s_{j-1}),
+  // so every point an algorithm may try is feasible and ordered (bound-only algorithms).
+  kUnitBox,
+};
+const char* to_string(Formulation formulation);
+
+struct StrategyInfo {
+  std::string name;
+  std::string description;
+  Formulation formulation = Formulation::kConstrained;
+  bool uses_gradient = false;  // uses the exact sensitivities
+  bool global = false;         // a global (space-filling) method: slow, for comparison
+  bool random = false;         // uses NLopt's random generator (seeded per start)
+};
+
+// Every strategy, in a fixed order (the first is the default).
+const std::vector<StrategyInfo>& strategy_registry();
+// nullptr when unknown.
+const StrategyInfo* find_strategy(const std::string& name);
+// "cobyla, sbplx, ..." for messages and --help.
+std::string strategy_names();
+
+}  // namespace ttsep::outer

@@ -1,0 +1,327 @@
+// The outer search (outer/): the separation problem's gradient, bounds and infeasibility
+// reports, the strategies' optima and certificates, multi-start reproducibility.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "app/scenario.hpp"
+#include "expect_close.hpp"
+#include "outer/local_search.hpp"
+#include "outer/outer_search.hpp"
+#include "outer/progress_sink.hpp"
+#include "outer/separation_problem.hpp"
+#include "outer/strategy_registry.hpp"
+
+namespace {
+
+using namespace ttsep;
+using namespace ttsep::outer;
+
+TwoTrainLine seed_line() {
+  const app::Scenario sc = app::default_scenario();
+  TwoTrainLine line;
+  line.track = sc.track;
+  line.leader = sc.leader;
+  line.follower = sc.follower;
+  line.leader_journey_s = sc.leader_journey_s;
+  line.follower_depart_s = sc.follower_depart_s;
+  line.follower_journey_s = sc.follower_journey_s;
+  line.reference_times_s = sc.times;
+  return line;
+}
+
+const SeparationProblem& seed_problem() {
+  static const SeparationProblem problem(seed_line());
+  return problem;
+}
+
+SearchSummary search(const SeparationProblem& p, const std::string& strategy, int max_evals = 2000,
+                     ProgressSink* sink = nullptr) {
+  OuterSearchOptions o;
+  o.strategy = strategy;
+  o.max_evals = max_evals;
+  return run_outer_search(p, o, sink);
+}
+
+TEST(SeparationProblem, SeedIsFeasibleWithOrderedBounds) {
+  const SeparationProblem& p = seed_problem();
+  ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
+  ASSERT_EQ(p.n_free(), 2);
+  const FreeBounds& b = p.bounds();
+  for (int i = 0; i < 2; ++i) EXPECT_LT(b.lower_s[i], b.upper_s[i]);
+  EXPECT_LT(b.lower_s[0], b.lower_s[1]);
+  EXPECT_LT(b.upper_s[0], b.upper_s[1]);
+  // The leader's fastest run bounds s_j from below, the follower's latest run from above.
+  EXPECT_CLOSE(b.lower_s[0], p.leader_fastest().signal_times_s[2] + 1e-3, 1e-12);
+  const double s_end = p.line().follower_arrive_s();
+  const auto& tau2 = p.follower_fastest().signal_times_s;
+  EXPECT_CLOSE(b.upper_s[1], s_end - tau2[4] + tau2[2] - 1e-3, 1e-12);
+}
+
+TEST(SeparationProblem, SeedTimetableEnergyMatchesTheory) {
+  const SeparationEvaluation e = seed_problem().evaluate({3600.0, 6000.0});
+  ASSERT_TRUE(e.feasible) << e.message;
+  EXPECT_CLOSE(e.leader_energy, 4334.387, 0.0, 1e-3);
+  EXPECT_CLOSE(e.follower_energy, 5414.535, 0.0, 1e-3);
+  EXPECT_CLOSE(e.total_energy, e.leader_energy + e.follower_energy, 1e-15);
+}
+
+TEST(SeparationProblem, DefaultStartIsFeasibleAndIncreasing) {
+  const SeparationProblem& p = seed_problem();
+  const std::vector<double> x0 = p.default_start();
+  ASSERT_EQ(x0.size(), 2u);
+  EXPECT_LE(p.bound_violation_s(x0), 0.0);
+  EXPECT_LT(x0[0], x0[1]);
+  EXPECT_TRUE(p.evaluate(x0).feasible);
+}
+
+// dJ/ds_j from the sensitivities against central differences of J_1 + J_2.
+TEST(SeparationProblem, GradientMatchesCentralDifferences) {
+  const SeparationProblem& p = seed_problem();
+  const std::vector<std::vector<double>> points = {
+      p.default_start(), {3600.0, 6000.0}, {3000.0, 5500.0}, {4000.0, 6500.0}};
+  const double h = 0.05;  // seconds
+  for (const std::vector<double>& x : points) {
+    const SeparationEvaluation e = p.evaluate(x);
+    ASSERT_TRUE(e.feasible) << e.message;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      std::vector<double> up = x, down = x;
+      up[i] += h;
+      down[i] -= h;
+      const SeparationEvaluation eu = p.evaluate(up), ed = p.evaluate(down);
+      ASSERT_TRUE(eu.feasible && ed.feasible);
+      const double fd = (eu.total_energy - ed.total_energy) / (2.0 * h);
+      EXPECT_CLOSE(e.gradient[i], fd, 1e-4, 1e-6) << "at s_" << i + 2 << " = " << x[i];
+    }
+  }
+}
+
+TEST(SeparationProblem, InfeasibleTimesAreReportedNotPriced) {
+  const SeparationProblem& p = seed_problem();
+  // s_2 before the leader can possibly reach x_2.
+  const double early = p.leader_fastest().signal_times_s[2] - 100.0;
+  const SeparationEvaluation e = p.evaluate({early, 6000.0});
+  EXPECT_FALSE(e.feasible);
+  EXPECT_GT(e.violation_s, 0.0);
+  EXPECT_EQ(e.total_energy, 0.0);
+  EXPECT_NE(e.message.find("leader"), std::string::npos) << e.message;
+  EXPECT_GT(p.bound_violation_s({early, 6000.0}), 99.0);
+}
+
+TEST(SeparationProblem, InfeasibleScenarioGivesAClearError) {
+  TwoTrainLine line = seed_line();
+  line.leader_journey_s = 3000.0;  // far shorter than the fastest run over 144 km
+  const SeparationProblem p(line);
+  EXPECT_FALSE(p.feasibility().ok);
+  EXPECT_NE(p.feasibility().message.find("leader: journey_time 3000"), std::string::npos)
+      << p.feasibility().message;
+  const SearchSummary r = search(p, "cobyla");
+  EXPECT_EQ(r.status, SearchStatus::kInfeasible);
+  EXPECT_FALSE(usable(r.status));
+  EXPECT_TRUE(r.s.empty());
+  EXPECT_NE(r.message.find("fastest run"), std::string::npos) << r.message;
+
+  TwoTrainLine tight = seed_line();
+  tight.follower_depart_s = 60.0;  // the leader cannot have passed x_1 by then
+  const SeparationProblem q(tight);
+  EXPECT_FALSE(q.feasibility().ok);
+  EXPECT_NE(q.feasibility().message.find("x_1"), std::string::npos) << q.feasibility().message;
+}
+
+TEST(UnitBoxTransformation, RoundTripAndChainRule) {
+  const SeparationProblem& p = seed_problem();
+  const double gap = 1e-3;
+  const std::vector<double> u = {0.3, 0.6};
+  const std::vector<double> x = outer::detail::unit_box_to_times(p, u, gap);
+  EXPECT_LE(p.bound_violation_s(x), 0.0);
+  EXPECT_LT(x[0], x[1]);
+  const std::vector<double> back = outer::detail::times_to_unit_box(p, x, gap);
+  for (int i = 0; i < 2; ++i) EXPECT_CLOSE(back[i], u[i], 1e-12, 1e-14);
+  const SeparationEvaluation e = p.evaluate(x);
+  ASSERT_TRUE(e.feasible);
+  const std::vector<double> g = outer::detail::unit_box_gradient(p, u, e.gradient, gap);
+  for (int i = 0; i < 2; ++i) {
+    std::vector<double> up = u, down = u;
+    const double h = 1e-5;
+    up[i] += h;
+    down[i] -= h;
+    const double fd = (p.evaluate(outer::detail::unit_box_to_times(p, up, gap)).total_energy -
+                       p.evaluate(outer::detail::unit_box_to_times(p, down, gap)).total_energy) /
+                      (2.0 * h);
+    EXPECT_CLOSE(g[i], fd, 1e-4, 1e-3);
+  }
+}
+
+TEST(OuterSearchOptions, ValidateNamesTheOption) {
+  OuterSearchOptions o;
+  EXPECT_EQ(o.validate(), "");
+  o.strategy = "simplex";
+  EXPECT_NE(o.validate().find("strategy 'simplex' is unknown"), std::string::npos);
+  EXPECT_NE(o.validate().find("cobyla"), std::string::npos);
+  o = {};
+  o.starts = 0;
+  EXPECT_NE(o.validate().find("starts = 0"), std::string::npos);
+  o = {};
+  o.max_evals = 0;
+  EXPECT_NE(o.validate().find("max_evals"), std::string::npos);
+  OuterSearchOptions bad;
+  bad.strategy = "x";
+  const SearchSummary r = run_outer_search(seed_problem(), bad);
+  EXPECT_EQ(r.status, SearchStatus::kInvalidInput);
+}
+
+TEST(StrategyRegistry, HasTheRequiredStrategies) {
+  for (const char* name : {"cobyla", "sbplx", "bobyqa", "neldermead", "praxis", "direct-l", "crs2",
+                           "slsqp", "mma", "lbfgs"}) {
+    EXPECT_NE(find_strategy(name), nullptr) << name;
+  }
+  EXPECT_EQ(find_strategy("nope"), nullptr);
+  EXPECT_EQ(strategy_registry().front().name, "cobyla");
+}
+
+// The two strategies the user asked for reach the same optimum, certified.
+TEST(OuterSearch, CobylaAndSbplxAgreeAndAreCertified) {
+  const SearchSummary a = search(seed_problem(), "cobyla");
+  const SearchSummary b = search(seed_problem(), "sbplx");
+  ASSERT_EQ(a.status, SearchStatus::kConverged) << a.short_report();
+  ASSERT_EQ(b.status, SearchStatus::kConverged) << b.short_report();
+  EXPECT_CLOSE(a.best.total_energy, b.best.total_energy, 1e-8);
+  for (const SearchSummary* r : {&a, &b}) {
+    EXPECT_TRUE(r->certificate.computed);
+    EXPECT_LT(r->certificate.kkt_residual_rel, 1e-5) << r->short_report();
+    EXPECT_TRUE(r->certificate.probe_ok) << r->short_report();
+    EXPECT_GT(r->certificate.probes, 0);
+    ASSERT_EQ(r->s.size(), 6u);
+    for (std::size_t j = 0; j + 1 < r->s.size(); ++j) EXPECT_LT(r->s[j], r->s[j + 1]);
+    EXPECT_LT(r->best.total_energy, 9748.92);  // below the scenario's timetable
+  }
+  // The separation binds at both free times: the leader's and follower's prices cancel.
+  for (int j = 2; j <= 3; ++j) {
+    const double l = a.best.leader.d_energy_d_latest[j];
+    const double f = a.best.follower.d_energy_d_earliest[j - 1];
+    EXPECT_LT(l, -0.01);
+    EXPECT_GT(f, 0.01);
+    EXPECT_CLOSE(-l, f, 1e-5);
+  }
+}
+
+// No strategy beats the certified optimum, and the local ones all reach it.
+TEST(OuterSearch, NoStrategyBeatsTheOptimum) {
+  const SearchSummary ref = search(seed_problem(), "lbfgs");
+  ASSERT_EQ(ref.status, SearchStatus::kConverged) << ref.short_report();
+  for (const StrategyInfo& s : strategy_registry()) {
+    const SearchSummary r = search(seed_problem(), s.name, s.global ? 60 : 2000);
+    ASSERT_TRUE(usable(r.status)) << s.name << ": " << r.short_report();
+    EXPECT_GE(r.best.total_energy, ref.best.total_energy * (1.0 - 1e-10)) << s.name;
+    if (!s.global) {
+      EXPECT_CLOSE(r.best.total_energy, ref.best.total_energy, 1e-8) << s.name;
+      EXPECT_EQ(r.status, SearchStatus::kConverged) << s.name;
+    }
+  }
+}
+
+TEST(OuterSearch, MultiStartIsIndependentOfThreadCount) {
+  OuterSearchOptions o;
+  o.strategy = "cobyla";
+  o.starts = 5;
+  o.threads = 1;
+  const SearchSummary one = run_outer_search(seed_problem(), o);
+  o.threads = 3;
+  const SearchSummary three = run_outer_search(seed_problem(), o);
+  ASSERT_TRUE(usable(one.status));
+  EXPECT_EQ(one.threads_used, 1);
+  EXPECT_EQ(three.threads_used, 3);
+  EXPECT_EQ(one.s, three.s);
+  EXPECT_EQ(one.best.total_energy, three.best.total_energy);
+  EXPECT_EQ(one.best_start, three.best_start);
+  EXPECT_EQ(one.evaluations, three.evaluations);
+  ASSERT_EQ(one.starts.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(one.starts[k].x0, three.starts[k].x0);
+    EXPECT_EQ(one.starts[k].x, three.starts[k].x);
+    EXPECT_EQ(one.starts[k].evaluations, three.starts[k].evaluations);
+  }
+  // Different starts, one optimum.
+  EXPECT_NE(one.starts[0].x0, one.starts[1].x0);
+  for (const StartResult& s : one.starts) {
+    ASSERT_TRUE(s.feasible);
+    EXPECT_CLOSE(s.total_energy, one.best.total_energy, 1e-8) << "start " << s.start_index;
+  }
+}
+
+TEST(OuterSearch, RandomStrategyIsReproducible) {
+  OuterSearchOptions o;
+  o.strategy = "crs2";
+  o.max_evals = 25;
+  o.starts = 2;
+  o.threads = 2;
+  const SearchSummary a = run_outer_search(seed_problem(), o);
+  o.threads = 1;
+  const SearchSummary b = run_outer_search(seed_problem(), o);
+  ASSERT_TRUE(usable(a.status)) << a.short_report();
+  EXPECT_EQ(a.s, b.s);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+}
+
+TEST(OuterSearch, ProgressEventsMatchEvaluations) {
+  RecordingProgressSink sink;
+  const SearchSummary r = search(seed_problem(), "cobyla", 2000, &sink);
+  ASSERT_TRUE(usable(r.status));
+  const std::vector<ProgressEvent> events = sink.progress();
+  ASSERT_EQ(static_cast<std::int64_t>(events.size()), r.evaluations);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(events[i].evaluation, static_cast<std::int64_t>(i) + 1);
+    EXPECT_EQ(events[i].s.size(), 6u);
+  }
+  EXPECT_EQ(events.back().best_total_energy, r.best.total_energy);
+  ASSERT_EQ(sink.results().size(), 1u);
+  EXPECT_EQ(sink.results().front().total_energy, r.best.total_energy);
+  EXPECT_FALSE(sink.results().front().leader_profile.x_m.empty());
+}
+
+TEST(OuterSearch, MaxEvalsIsALimitWithAUsablePoint) {
+  const SearchSummary r = search(seed_problem(), "cobyla", 8);
+  EXPECT_EQ(r.status, SearchStatus::kLimitReached) << r.short_report();
+  EXPECT_LE(r.evaluations, 8);
+  EXPECT_TRUE(r.best.feasible);
+}
+
+// Random lines (fixed seed): the certificate holds and cobyla agrees with the gradient method.
+TEST(OuterSearch, RandomScenariosAreCertified) {
+  std::mt19937_64 rng(7);
+  auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  int solved = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    TwoTrainLine line = seed_line();
+    line.reference_times_s.reset();
+    const int n = 3 + trial % 3;
+    line.track.signals_m = {0.0};
+    for (int j = 0; j < n; ++j) line.track.signals_m.push_back(line.track.signals_m.back() + uniform(2e3, 6e3));
+    const SeparationProblem probe(line);
+    const double fastest = probe.leader_fastest().journey_time_s();
+    line.leader_journey_s = fastest * uniform(1.2, 1.5);
+    line.follower_journey_s = fastest * uniform(1.2, 1.5);
+    line.follower_depart_s = line.leader_journey_s * uniform(0.25, 0.4);
+    const SeparationProblem p(line);
+    if (!p.feasibility().ok) continue;
+    const SearchSummary a = search(p, "cobyla");
+    const SearchSummary b = search(p, "lbfgs");
+    ASSERT_TRUE(usable(a.status)) << "trial " << trial << ": " << a.short_report();
+    ASSERT_TRUE(usable(b.status)) << "trial " << trial << ": " << b.short_report();
+    EXPECT_CLOSE(a.best.total_energy, b.best.total_energy, 1e-8) << "trial " << trial;
+    for (const SearchSummary* r : {&a, &b}) {
+      EXPECT_TRUE(r->certificate.probe_ok) << "trial " << trial << ": " << r->short_report();
+      EXPECT_LT(r->certificate.kkt_residual_rel, 1e-4) << "trial " << trial << ": " << r->short_report();
+    }
+    ++solved;
+  }
+  EXPECT_GE(solved, 2);
+}
+
+}  // namespace
