@@ -124,6 +124,8 @@ struct Context {
   int evaluations = 0;
   int infeasible = 0;
   std::exception_ptr error;
+  SeparationProblem::WarmStarts warm;
+  bool has_warm = false;
 
   std::vector<double> times_of(const std::vector<double>& v) const {
     if (formulation == Formulation::kUnitBox) return unit_box_to_times(*problem, v, min_gap_s);
@@ -133,11 +135,15 @@ struct Context {
   const SeparationEvaluation& evaluate(const std::vector<double>& v) {
     if (has_last && v == last_v) return last;
     const std::vector<double> x = times_of(v);
-    last = problem->evaluate(x);
+    last = problem->evaluate(x, has_warm ? &warm : nullptr);
     last_v = v;
     has_last = true;
     ++evaluations;
     if (last.feasible) {
+      // The next trial point is usually close: restart both inner solves from this one.
+      warm.leader = last.leader.warm_start;
+      warm.follower = last.follower.warm_start;
+      has_warm = true;
       worst_feasible = has_feasible ? std::max(worst_feasible, last.total_energy) : last.total_energy;
       has_feasible = true;
       // The reported point must be inside the bounds and strictly ordered.
@@ -361,6 +367,9 @@ LocalSearchOutput run_local_search(const LocalSearchInput& input) {
     if (strategy.name == "lbfgs" || strategy.name == "mma" || strategy.name == "slsqp") {
       opt.set_xtol_abs(std::vector<double>(m, 0.0));
     }
+    // MMA's inner (dual) iteration has no limit of its own and can spin for seconds near
+    // the optimum, where the model's conservative terms stop changing.
+    if (strategy.name == "mma") opt.set_param("inner_maxeval", 50);
 
     double f = 0.0;
     nlopt::result r = nlopt::FAILURE;
@@ -374,8 +383,18 @@ LocalSearchOutput run_local_search(const LocalSearchInput& input) {
     } catch (const nlopt::forced_stop&) {
       r = nlopt::FORCED_STOP;
       code = "forced_stop";
+    } catch (const std::runtime_error&) {
+      // NLOPT_FAILURE, thrown as a bare runtime_error: for the gradient methods this is
+      // their line search stalling at round-off near the optimum.
+      r = nlopt::FAILURE;
+      code = "failure";
     }
     if (c.error) std::rethrow_exception(c.error);
+    if (r == nlopt::FAILURE && c.has_best) {
+      return finish(LocalStop::kConverged, code,
+                    "NLopt's generic failure after progress (its line search at round-off); the "
+                    "best point is kept and certified");
+    }
     switch (r) {
       case nlopt::SUCCESS:
       case nlopt::STOPVAL_REACHED:

@@ -150,11 +150,13 @@ std::vector<double> SeparationProblem::default_start(double min_gap_s) const {
   return x;
 }
 
-SeparationEvaluation SeparationProblem::evaluate(const std::vector<double>& x) const {
-  return evaluate_full(full_times(x));
+SeparationEvaluation SeparationProblem::evaluate(const std::vector<double>& x,
+                                                const WarmStarts* warm) const {
+  return evaluate_full(full_times(x), warm);
 }
 
-SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>& s) const {
+SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>& s,
+                                                     const WarmStarts* warm) const {
   SeparationEvaluation e;
   e.s = s;
   const int n = n_sections();
@@ -179,8 +181,10 @@ SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>&
   const double box = bound_violation_s(x);
 
   const std::vector<double> s_leader(s.begin(), s.end() - 1);  // s_0 .. s_n
-  e.leader = solver_.solve(line_.leader, line_.track, TimeWindows::leader(s_leader));
-  e.follower = solver_.solve(line_.follower, line_.track, TimeWindows::follower(s));
+  const WarmStarts none;
+  const WarmStarts& w = warm ? *warm : none;
+  e.leader = solver_.solve(line_.leader, line_.track, TimeWindows::leader(s_leader), w.leader);
+  e.follower = solver_.solve(line_.follower, line_.track, TimeWindows::follower(s), w.follower);
 
   bool measured = true;
   auto describe = [&measured](const char* name, const Strategy& st, double& violation) -> std::string {

@@ -100,10 +100,18 @@ class SeparationProblem {
   const Strategy& leader_alone() const { return leader_alone_; }
   const Strategy& follower_alone() const { return follower_alone_; }
 
+  // Where both inner solves may restart from (an earlier evaluation's strategies); it
+  // changes the work only, never the result.
+  struct WarmStarts {
+    WarmStart leader, follower;
+  };
+
   // J and its gradient at free times x (size n_free()). Never throws for finite x.
-  SeparationEvaluation evaluate(const std::vector<double>& x) const;
+  SeparationEvaluation evaluate(const std::vector<double>& x,
+                                const WarmStarts* warm = nullptr) const;
   // The same at a full s (size n + 2); the fixed entries are taken from s as given.
-  SeparationEvaluation evaluate_full(const std::vector<double>& s) const;
+  SeparationEvaluation evaluate_full(const std::vector<double>& s,
+                                     const WarmStarts* warm = nullptr) const;
 
  private:
   TwoTrainLine line_;
