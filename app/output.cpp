@@ -1,5 +1,7 @@
 #include "app/output.hpp"
 
+#include "inner/speed_profile.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
@@ -190,35 +192,14 @@ void write_profile_csv_header(std::ostream& out) { out << "train,phase,kind,x_m,
 
 void write_profile_csv_rows(std::ostream& out, const std::string& train_name, const Train& train,
                             const Strategy& strategy, int samples) {
-  samples = std::max(samples, 2);
-  const PhaseIntegrals integrals(train);
+  const SpeedProfile p = sample_speed_profile(train, strategy, samples);
   const auto old_flags = out.flags();
   const auto old_precision = out.precision();
   out << std::setprecision(12);
-  for (std::size_t k = 0; k < strategy.phases.size(); ++k) {
-    const Phase& p = strategy.phases[k];
-    for (int i = 0; i < samples; ++i) {
-      const double f = static_cast<double>(i) / (samples - 1);
-      double x = p.x_start_m + f * (p.x_end_m - p.x_start_m);
-      double v = p.v_start_mps + f * (p.v_end_mps - p.v_start_mps);
-      double t = p.t_start_s + f * (p.t_end_s - p.t_start_s);
-      // Hold phases (and degenerate ones with equal end speeds) are linear in x.
-      if (p.kind != PhaseKind::kHold && p.v_start_mps != p.v_end_mps) {
-        ArcIntegrals a;
-        if (i > 0) {
-          switch (p.kind) {
-            case PhaseKind::kPower: a = integrals.power(p.v_start_mps, v); break;
-            case PhaseKind::kCoast: a = integrals.coast(p.v_start_mps, v); break;
-            case PhaseKind::kBrake: a = integrals.brake(p.v_start_mps, v); break;
-            case PhaseKind::kHold: break;
-          }
-        }
-        x = p.x_start_m + a.distance_m;
-        t = p.t_start_s + a.time_s;
-      }
-      out << train_name << ',' << k << ',' << to_string(p.kind) << ',' << x << ',' << v << ','
-          << t << '\n';
-    }
+  for (std::size_t i = 0; i < p.x_m.size(); ++i) {
+    const int k = p.phase[i];
+    out << train_name << ',' << k << ',' << to_string(strategy.phases[k].kind) << ',' << p.x_m[i]
+        << ',' << p.v_mps[i] << ',' << p.t_s[i] << '\n';
   }
   out.flags(old_flags);
   out.precision(old_precision);

@@ -190,6 +190,15 @@ class Engine {
         ph.energy = pc.integrals.energy;
         ev.phases.push_back(ph);
       }
+      // Each block ends exactly at its signal and pinned time: Newton leaves a residual
+      // below its tolerance there, which must not show as 143999.99999997 m in the output.
+      const bool last_block = b + 1 == model.n_blocks();
+      x = track_.signals_m[last_block ? n : st.pins[b].signal];
+      t = last_block ? windows_.arrive_s : st.pins[b].time_s;
+      if (bt.n_pieces > 0) {
+        ev.phases.back().x_end_m = x;
+        ev.phases.back().t_end_s = t;
+      }
     }
     // Snap the pinned ends to their exact values: the residual is below tolerance.
     ev.t[0] = windows_.depart_s;

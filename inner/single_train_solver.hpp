@@ -13,7 +13,7 @@ namespace ttsep {
 class SingleTrainSolver {
  public:
   struct Options {
-    double residual_tolerance = 1e-11;  // scaled Newton residual (metres/seconds relative)
+    double residual_tolerance = 1e-12;  // scaled Newton residual (distance and time, relative)
     int max_newton_iterations = 60;
     int max_active_set_iterations = 0;  // 0: 4 n + 8
     double window_tolerance_s = 1e-7;   // a window counts as met within this

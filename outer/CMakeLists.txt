@@ -6,7 +6,6 @@ find_package(Threads REQUIRED)
 add_library(ttsep_outer
   separation_problem.cpp
   certificate.cpp
-  speed_profile.cpp
   outer_search.cpp
   nlopt_strategies.cpp
 )

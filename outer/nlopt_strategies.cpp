@@ -118,6 +118,7 @@ struct Context {
 
   std::vector<double> best_x;
   double best_energy = 0.0;
+  SeparationEvaluation best_evaluation;
   bool has_best = false;
   double worst_feasible = 0.0;  // largest feasible J seen: the base of the fallback value
   bool has_feasible = false;
@@ -152,6 +153,7 @@ struct Context {
       if (ordered && (!has_best || last.total_energy < best_energy)) {
         best_energy = last.total_energy;
         best_x = x;
+        best_evaluation = last;
         has_best = true;
       }
     } else {
@@ -312,6 +314,7 @@ LocalSearchOutput run_local_search(const LocalSearchInput& input) {
     if (c.has_best) {
       out.result.x = c.best_x;
       out.result.total_energy = c.best_energy;
+      out.result.best = c.best_evaluation;
     }
     if (!c.has_best && out.stop != LocalStop::kFailed) {
       out.stop = LocalStop::kFailed;
@@ -326,6 +329,7 @@ LocalSearchOutput run_local_search(const LocalSearchInput& input) {
     if (!c.last.feasible) return finish(LocalStop::kFailed, "none", c.last.message);
     c.best_x = {};
     c.best_energy = c.last.total_energy;
+    c.best_evaluation = c.last;
     c.has_best = true;
     return finish(LocalStop::kConverged, "none", "no free appointed times");
   }

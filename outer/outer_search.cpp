@@ -7,7 +7,7 @@
 #include <random>
 
 #include "outer/local_search.hpp"
-#include "outer/speed_profile.hpp"
+#include "inner/speed_profile.hpp"
 #include "outer/strategy_registry.hpp"
 #include "outer/thread_pool.hpp"
 
@@ -249,7 +249,7 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
     return summary;
   }
   const StartResult& best = summary.starts[static_cast<std::size_t>(summary.best_start)];
-  summary.best = problem.evaluate(best.x);
+  summary.best = best.best.feasible ? best.best : problem.evaluate(best.x);
   if (!summary.best.feasible) {  // cannot happen for a deterministic inner solver
     summary.status = SearchStatus::kFailed;
     summary.message = "the best point is not feasible on re-evaluation: " + summary.best.message;

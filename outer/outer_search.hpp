@@ -53,6 +53,9 @@ struct StartResult {
   std::string nlopt_result;    // NLopt's return code name, or "exception"
   std::string message;
   double wall_s = 0.0;
+  // The evaluation at x exactly as the search saw it (so the result and the last progress
+  // message agree to the last bit; a re-evaluation could differ in the last digits).
+  SeparationEvaluation best;
 };
 
 struct SearchSummary {

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "inner/speed_profile.hpp"
+
 namespace ttsep::outer {
 
 struct ProgressEvent {
@@ -26,11 +28,6 @@ struct ProgressEvent {
   double violation_s = 0.0;        // > 0 when infeasible
   double elapsed_s = 0.0;          // since the run started
   std::int64_t timestamp_us = 0;   // wall clock, microseconds since the Unix epoch
-};
-
-// x, v, t samples of one train's optimal run, along the track.
-struct SpeedProfile {
-  std::vector<double> x_m, v_mps, t_s;
 };
 
 struct ResultEvent {

@@ -461,11 +461,12 @@ TEST(AppProfileCsv, SamplesEachPhaseAndEndsAtThePhaseEnds) {
     ASSERT_EQ(cells.size(), 6u) << line;
     rows.push_back(cells);
   }
-  ASSERT_EQ(rows.size(), 4u * 20u);
+  // 20 samples a phase; a phase's first sample is the previous phase's last.
+  ASSERT_EQ(rows.size(), 1u + 4u * 19u);
   double last_x = -1.0, last_t = -1.0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i][0], "leader");
-    const std::size_t k = i / 20;
+    const std::size_t k = i == 0 ? 0 : (i - 1) / 19;
     EXPECT_EQ(rows[i][1], std::to_string(k));
     EXPECT_EQ(rows[i][2], to_string(s.phases[k].kind));
     const double xi = std::stod(rows[i][3]), vi = std::stod(rows[i][4]), ti = std::stod(rows[i][5]);
@@ -473,15 +474,16 @@ TEST(AppProfileCsv, SamplesEachPhaseAndEndsAtThePhaseEnds) {
     EXPECT_GE(ti, last_t - 1e-6);
     last_x = xi;
     last_t = ti;
-    if (i % 20 == 0) {
-      EXPECT_CLOSE(xi, s.phases[k].x_start_m, 1e-9, 1e-9);
-      EXPECT_CLOSE(vi, s.phases[k].v_start_mps, 1e-9, 1e-9);
-      EXPECT_CLOSE(ti, s.phases[k].t_start_s, 1e-9, 1e-9);
+    if (i == 0) {
+      EXPECT_CLOSE(xi, s.phases[0].x_start_m, 1e-9, 1e-9);
+      EXPECT_CLOSE(vi, s.phases[0].v_start_mps, 1e-9, 1e-9);
+      EXPECT_CLOSE(ti, s.phases[0].t_start_s, 1e-9, 1e-9);
     }
-    if (i % 20 == 19) {
-      EXPECT_CLOSE(xi, s.phases[k].x_end_m, 1e-9, 1e-6);
-      EXPECT_CLOSE(vi, s.phases[k].v_end_mps, 1e-9, 1e-9);
-      EXPECT_CLOSE(ti, s.phases[k].t_end_s, 1e-9, 1e-6);
+    if (i > 0 && (i - 1) % 19 == 18) {
+      // Exactly the phase's end, as printed with 12 digits.
+      EXPECT_CLOSE(xi, s.phases[k].x_end_m, 1e-11);
+      EXPECT_CLOSE(vi, s.phases[k].v_end_mps, 1e-11, 1e-12);
+      EXPECT_CLOSE(ti, s.phases[k].t_end_s, 1e-11);
     }
   }
 }
