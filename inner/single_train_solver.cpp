@@ -4,6 +4,7 @@
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <sstream>
 
 #include "inner/block_model.hpp"
@@ -437,7 +438,18 @@ class Engine {
         step *= 0.5;
       }
     }
-    if (theta_ok < 1.0) return false;
+    if (theta_ok < 1.0) {
+      // The rest of the run already crawls: it coasts to a standstill spending nothing, or
+      // holds at a speed near zero. The time still to absorb could only be spent standing,
+      // which the model has no room for.
+      const size_t last = good.shapes.size() - 1;
+      const bool idle_limit = good.shapes[last] == SecantShape::kIdle && good.z[3 * last + 1] < 1e-2;
+      const bool crawl = good.shapes[last] == SecantShape::kNone && speed(good.z[3 * last]) < 1e-2;
+      if (pos + 1 == last && (idle_limit || crawl) && pin.bound == BoundKind::kLatest) {
+        needs_stop_ = Violation{pin.signal, pin.bound, (1.0 - theta_ok) * std::abs(pin.time_s - t_nat)};
+      }
+      return false;
+    }
     st = good;
     return true;
   }
@@ -615,6 +627,7 @@ class Engine {
   }
 
   int newton_iterations_ = 0;
+  std::optional<Violation> needs_stop_;
   const SingleTrainSolver::Options& options_;
   const Train& train_;
   const Track& track_;
@@ -850,6 +863,17 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
       return s;
     }
     if (!eng.add_pin(st, add)) {
+      if (eng.needs_stop_) {
+        Strategy s = fail(SolveStatus::kNeedsStop, "");
+        s.violation = *eng.needs_stop_;
+        std::ostringstream msg;
+        msg << "signal " << s.violation.signal << ": the latest time " << fmt(add.time_s)
+            << " s is about " << fmt(s.violation.seconds)
+            << " s too early for a run that does not stop on the way (the rest of the run "
+               "would have more time than it can use)";
+        s.message = msg.str();
+        return s;
+      }
       std::vector<Pin> pins = st.pins;
       pins.push_back(add);
       std::sort(pins.begin(), pins.end(), [](const Pin& a, const Pin& b) { return a.signal < b.signal; });

@@ -190,8 +190,9 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
   for (int i = 0; i < count; ++i) {
     const Instance in = random_instance(rng, i);
     const Strategy st = SingleTrainSolver().solve(in.train, in.track, in.windows);
-    // The windows are feasible by construction, so the only acceptable failure is an
-    // iteration that gave up; it must then report no numbers.
+    // The windows are feasible by construction, so the only acceptable failures are an
+    // iteration that gave up, or windows whose optimum would stop on the way (no dwell in
+    // the model); either must report no numbers.
     ASSERT_NE(st.status, SolveStatus::kInvalidInput) << st.message;
     ASSERT_NE(st.status, SolveStatus::kInfeasible) << "instance " << i << ": " << st.message;
     if (!st.ok()) {
@@ -213,8 +214,8 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               "windows, %d unsolved\n",
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
-  // Known gap (see README): windows that would need an intermediate stop, and some
-  // follower windows close to the top speed, are not solved yet. Guard against regressions.
+  // Known gap (see README): some tight windows (near the top speed, or followers held back
+  // hard) are not solved yet. Guard against regressions.
   EXPECT_GE(solved, 220);
 }
 
@@ -382,6 +383,25 @@ TEST(SingleTrainSolver, WarmStartGivesTheColdAnswer) {
     changed_active += cold.active != first.active ? 1 : 0;
   }
   EXPECT_GT(changed_active, 0);
+}
+
+// A latest time so early that the rest of the run would have to crawl or stand: reported
+// as needs_stop with the seconds missing, and consistent with itself: a second later than
+// that it solves, a second earlier it does not.
+TEST(SingleTrainSolver, WindowThatForcesAStopIsReportedWithItsMargin) {
+  const Train tr = seed_train();
+  const SingleTrainSolver solver;
+  auto at = [&](double s3) {
+    return solver.solve(tr, kSeedTrack, TimeWindows::leader({0, 1200, 3838.466, s3, 7200}));
+  };
+  const Strategy st = at(4754.114);
+  ASSERT_EQ(st.status, SolveStatus::kNeedsStop) << st.message;
+  EXPECT_EQ(st.violation.signal, 3);
+  EXPECT_EQ(st.violation.bound, BoundKind::kLatest);
+  EXPECT_GT(st.violation.seconds, 1.0);
+  EXPECT_TRUE(st.phases.empty());
+  EXPECT_TRUE(at(4754.114 + st.violation.seconds + 1.0).ok());
+  EXPECT_EQ(at(4754.114 + st.violation.seconds - 1.0).status, SolveStatus::kNeedsStop);
 }
 
 // ---- bad input -----------------------------------------------------------------------------
