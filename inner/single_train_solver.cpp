@@ -548,7 +548,7 @@ class Engine {
     return false;
   }
 
-  bool remove_pin(State& st, size_t i) {
+  bool remove_pin(State& st, size_t i, bool allow_rebuild = true) {
     State merged = st;
     merged.pins.erase(merged.pins.begin() + i);
     // The merged block keeps the line of the longer half.
@@ -574,7 +574,7 @@ class Engine {
       st = merged;
       return true;
     }
-    return build(st, merged.pins);
+    return allow_rebuild && build(st, merged.pins);
   }
 
   // Newton, then Pontryagin checks; a block whose shape is wrong restarts from the tangent.
@@ -830,8 +830,12 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
       }
     }
     if (worst_pin >= 0) {
-      if (!eng.remove_pin(st, worst_pin))
+      // From a warm start a release that needs a rebuild means the old active set was far
+      // off: the cold path (one pin at a time from the single journey) is cheaper.
+      if (!eng.remove_pin(st, worst_pin, !warm)) {
+        if (warm) return solve(train, track, windows);
         return fail(SolveStatus::kNotConverged, "could not release a window");
+      }
       continue;
     }
     // Otherwise pin the most violated window.

@@ -8,12 +8,12 @@ packages=(
   build-essential cmake pkg-config git ca-certificates
   # libraries
   libnlopt-dev libnlopt-cxx-dev libeigen3-dev
-  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless
+  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless libjchart2d-java
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libboost-dev
   coinor-libipopt-dev
-  # plots and test helpers
-  gnuplot-nox iproute2
+  # plots, test helpers, JSON in shell scripts (scripts/bench-*.sh)
+  gnuplot-nox iproute2 jq
 )
 
 missing=()
