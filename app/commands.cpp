@@ -1,5 +1,7 @@
 #include "app/commands.hpp"
 
+#include <functional>
+
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -174,8 +176,12 @@ nlohmann::json separation_to_json(const SeparationReport& report, const std::str
 }
 
 int run_solve(const SolveArgs& args, std::ostream& out, std::ostream& err) {
+  return run_guarded([&] { return solve(args, out, err); }, err);
+}
+
+int run_guarded(const std::function<int()>& command, std::ostream& err) {
   try {
-    return solve(args, out, err);
+    return command();
   } catch (const ScenarioError& e) {
     err << "ttsep: error: " << e.what() << "\n";
     return kExitBadInput;

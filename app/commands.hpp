@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -50,6 +51,10 @@ SeparationReport check_separation(const Track& track, const Strategy& leader,
 // {"mode": mode, "checked": bool, "ok": bool or null, "violations": [{signal, leader_time,
 // follower_time, seconds}]}
 nlohmann::json separation_to_json(const SeparationReport& report, const std::string& mode);
+
+// Runs a command at the CLI boundary: bad input (ScenarioError) becomes kExitBadInput with
+// "ttsep: error: ...", anything else kExitInternal. No exception leaves it.
+int run_guarded(const std::function<int()>& command, std::ostream& err);
 
 // `ttsep solve`: returns an ExitCode. Human text or one JSON object goes to `out`; error messages
 // ("ttsep: error: ...") and the messages of unsolved trains go to `err`.

@@ -25,17 +25,6 @@ std::string fmt(const char* format, double value) {
   return buffer;
 }
 
-outer::TwoTrainLine line_of(const Scenario& sc) {
-  outer::TwoTrainLine line;
-  line.track = sc.track;
-  line.leader = sc.leader;
-  line.follower = sc.follower;
-  line.leader_journey_s = sc.leader_journey_s;
-  line.follower_depart_s = sc.follower_depart_s;
-  line.follower_journey_s = sc.follower_journey_s;
-  line.reference_times_s = sc.times;
-  return line;
-}
 
 nlohmann::json certificate_json(const outer::Certificate& c) {
   if (!c.computed) return nullptr;
@@ -204,19 +193,20 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
+outer::TwoTrainLine line_of(const Scenario& sc) {
+  outer::TwoTrainLine line;
+  line.track = sc.track;
+  line.leader = sc.leader;
+  line.follower = sc.follower;
+  line.leader_journey_s = sc.leader_journey_s;
+  line.follower_depart_s = sc.follower_depart_s;
+  line.follower_journey_s = sc.follower_journey_s;
+  line.reference_times_s = sc.times;
+  return line;
+}
+
 int run_optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
-  try {
-    return optimize(args, out, err);
-  } catch (const ScenarioError& e) {
-    err << "ttsep: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    err << "ttsep: internal error: " << e.what() << "\n";
-    return kExitInternal;
-  } catch (...) {
-    err << "ttsep: internal error: unknown exception\n";
-    return kExitInternal;
-  }
+  return run_guarded([&] { return optimize(args, out, err); }, err);
 }
 
 }  // namespace ttsep::app

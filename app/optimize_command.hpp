@@ -6,7 +6,13 @@
 #include <ostream>
 #include <string>
 
+#include "app/scenario.hpp"
+#include "outer/separation_problem.hpp"
+
 namespace ttsep::app {
+
+// The outer problem's line (track, both trains, fixed times) of a scenario.
+outer::TwoTrainLine line_of(const Scenario& sc);
 
 struct OptimizeArgs {
   std::optional<std::string> scenario_path;  // none: default_scenario()

@@ -5,10 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#ifdef TTSEP_DEBUG
-#include <cstdio>
-#endif
-
 namespace ttsep::detail {
 
 namespace {
@@ -274,19 +270,6 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
       if (lu.info() != Eigen::Success) return result;
     }
     if (!dz.allFinite()) return result;
-#ifdef TTSEP_DEBUG
-    if (getenv("TTSEP_NEWTON")) {
-      std::fprintf(stderr, "it %d norm %.3e shapes", it, norm);
-      for (auto sh : shapes) std::fprintf(stderr, " %d", int(sh));
-      std::fprintf(stderr, "\n  z:");
-      for (int i = 0; i < n; ++i) std::fprintf(stderr, " %.6g", z[i]);
-      std::fprintf(stderr, "\n  f:");
-      for (int i = 0; i < n; ++i) std::fprintf(stderr, " %.3e", f[i]);
-      std::fprintf(stderr, "\n  dz:");
-      for (int i = 0; i < n; ++i) std::fprintf(stderr, " %.3e", dz[i]);
-      std::fprintf(stderr, "\n");
-    }
-#endif
     // Backtracking on the max-norm of the scaled residual.
     double step = 1.0;
     bool accepted = false;

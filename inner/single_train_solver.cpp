@@ -10,13 +10,6 @@
 #include "inner/block_model.hpp"
 #include "inner/fastest_run.hpp"
 
-#ifdef TTSEP_DEBUG
-#include <cstdio>
-#define DBG(...) std::fprintf(stderr, __VA_ARGS__)
-#else
-#define DBG(...) (void)0
-#endif
-
 namespace ttsep {
 
 using detail::BlockModel;
@@ -88,7 +81,6 @@ class Engine {
     auto res = detail::solve_newton(model, st.z, st.shapes, options_.residual_tolerance,
                                     options_.max_newton_iterations);
     newton_iterations_ += res.iterations;
-    DBG("newton pins=%zu conv=%d it=%d res=%g\n", st.pins.size(), res.converged, res.iterations, res.residual_norm);
     return res.converged;
   }
 
@@ -426,7 +418,6 @@ class Engine {
       State trial = good;
       trial.pins[pos].time_s = t_nat + theta * (pin.time_s - t_nat);
       const bool conv = newton(trial);
-      DBG("theta %g conv %d\n", theta, conv);
       Evaluated ev_trial;
       bool ok = conv && (valid(trial) || settle(trial, ev_trial));
       if (!ok && step < 1e-2) ok = switch_shape(trial, good, {pos, pos + 1});

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/optimize_command.hpp"
 #include "app/scenario.hpp"
 #include "outer/lcm_progress_sink.hpp"
 #include "outer/outer_search.hpp"
@@ -25,17 +26,7 @@ using namespace ttsep;
 using namespace ttsep::outer;
 
 const SeparationProblem& seed_problem() {
-  static const SeparationProblem problem = [] {
-    const app::Scenario sc = app::default_scenario();
-    TwoTrainLine line;
-    line.track = sc.track;
-    line.leader = sc.leader;
-    line.follower = sc.follower;
-    line.leader_journey_s = sc.leader_journey_s;
-    line.follower_depart_s = sc.follower_depart_s;
-    line.follower_journey_s = sc.follower_journey_s;
-    return SeparationProblem(line);
-  }();
+  static const SeparationProblem problem(app::line_of(app::default_scenario()));
   return problem;
 }
 

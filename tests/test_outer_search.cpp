@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/optimize_command.hpp"
 #include "app/scenario.hpp"
 #include "expect_close.hpp"
 #include "outer/local_search.hpp"
@@ -21,18 +22,7 @@ namespace {
 using namespace ttsep;
 using namespace ttsep::outer;
 
-TwoTrainLine seed_line() {
-  const app::Scenario sc = app::default_scenario();
-  TwoTrainLine line;
-  line.track = sc.track;
-  line.leader = sc.leader;
-  line.follower = sc.follower;
-  line.leader_journey_s = sc.leader_journey_s;
-  line.follower_depart_s = sc.follower_depart_s;
-  line.follower_journey_s = sc.follower_journey_s;
-  line.reference_times_s = sc.times;
-  return line;
-}
+TwoTrainLine seed_line() { return app::line_of(app::default_scenario()); }
 
 const SeparationProblem& seed_problem() {
   static const SeparationProblem problem(seed_line());
