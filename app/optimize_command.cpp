@@ -34,6 +34,7 @@ nlohmann::json certificate_json(const outer::Certificate& c) {
           {"probes", c.probes},
           {"probes_skipped", c.probes_skipped},
           {"probe_worst_change", json_number(c.probe_worst_change)},
+          {"kinks", c.kinks},
           {"probe_ok", c.probe_ok}};
 }
 

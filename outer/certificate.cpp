@@ -26,7 +26,12 @@ std::string Certificate::short_report() const {
                 "KKT residual %.3g J/kg/s (%.3g relative); probe %s: %d probes, worst change %+.3g J/kg",
                 kkt_residual, kkt_residual_rel, probe_ok ? "passed" : "FAILED", probes,
                 probe_worst_change);
-  return line;
+  std::string out = line;
+  if (!kinks.empty()) {
+    out += "; kink (one-sided slopes bracket 0) at s_";
+    for (std::size_t k = 0; k < kinks.size(); ++k) out += (k ? ", s_" : "") + std::to_string(kinks[k]);
+  }
+  return out;
 }
 
 Certificate certify(const SeparationProblem& problem, const SeparationEvaluation& at,
@@ -54,9 +59,41 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
     }
   }
   (void)n;
-  c.kkt_residual_rel = c.kkt_residual / (scale > 0.0 ? scale : 1.0);
-
   const double tolerance = options.probe_tolerance_rel * std::max(std::abs(at.total_energy), 1.0);
+  const double rel_scale = scale > 0.0 ? scale : 1.0;
+  // J is C^1 where the inner active sets are fixed; where one changes it may have a kink.
+  // There the sensitivity is one one-sided slope: check both sides by steps before
+  // calling the point non-stationary.
+  c.kkt_residual = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (c.kkt_components[i] > options.kink_test_rel * rel_scale) {
+      // Slopes on both sides; a kink that makes the point stationary has them bracket 0
+      // with a jump that accounts for the reported slope (a smooth function's one-sided
+      // slopes differ only by curvature times the step).
+      double slope[2] = {0.0, 0.0};
+      bool seen[2] = {false, false};
+      for (int side = 0; side < 2; ++side) {
+        std::vector<double> y = x;
+        const double h = (side == 0 ? -1.0 : 1.0) * options.kink_step_s;
+        y[i] += h;
+        const SeparationEvaluation e = problem.evaluate(y);
+        if (!e.feasible) continue;  // a bound of the stop-free region: only the other side
+        slope[side] = (e.total_energy - at.total_energy) / h;
+        seen[side] = true;
+      }
+      const double eps = 2.0 * tolerance / options.kink_step_s;
+      const bool left_ok = !seen[0] || slope[0] <= eps;
+      const bool right_ok = !seen[1] || slope[1] >= -eps;
+      const bool jump = !(seen[0] && seen[1]) || slope[1] - slope[0] >= 0.5 * c.kkt_components[i];
+      if (left_ok && right_ok && jump) {
+        c.kinks.push_back(static_cast<int>(i) + 2);
+        c.kkt_components[i] = 0.0;
+      }
+    }
+    c.kkt_residual = std::max(c.kkt_residual, c.kkt_components[i]);
+  }
+  c.kkt_residual_rel = c.kkt_residual / rel_scale;
+
   c.probe_worst_change = 0.0;
   bool first = true;
   for (std::size_t i = 0; i < x.size(); ++i) {

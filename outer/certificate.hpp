@@ -13,6 +13,9 @@ struct CertificateOptions {
   double bound_tolerance_s = 1e-6;  // a free time this close to a bound counts as at the bound
   double probe_step_s = 0.5;        // +-delta on each free time
   double probe_tolerance_rel = 1e-9;  // a probe may be lower by this times |J| (round-off)
+  // A component above this (relative) is examined for a kink with one-sided steps.
+  double kink_test_rel = 1e-3;
+  double kink_step_s = 1e-3;
   std::string validate() const;
 };
 
@@ -25,6 +28,11 @@ struct Certificate {
   // kkt_residual over the scale of the sensitivities involved (max of |leader dJ/ds_j|,
   // |follower dJ/ds_j| over j, or 1 when all are 0): near 0 means the trains' prices cancel.
   double kkt_residual_rel = 0.0;
+  // Free times where J has a kink at the result (an inner active set changes there, and the
+  // multiplier of the window that becomes active does not start at zero): the one-sided
+  // slopes bracket zero, so the point is stationary although dJ/ds_j is not 0. Their
+  // components are left out of kkt_residual and listed here (index j of s_j).
+  std::vector<int> kinks;
   int probes = 0;                  // feasible probes evaluated
   int probes_skipped = 0;          // outside the bounds / ordering, or infeasible
   double probe_worst_change = 0.0;  // min over probes of J(probe) - J(result), J/kg

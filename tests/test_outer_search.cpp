@@ -315,3 +315,42 @@ TEST(OuterSearch, RandomScenariosAreCertified) {
 }
 
 }  // namespace
+
+// Twelve short sections and a tight headway: the optimum sits where the follower's window
+// at x_10 becomes active with a multiplier that jumps (J has a kink in s_11). The
+// certificate must recognise it from one-sided steps instead of reporting a large KKT
+// residual, and a finer independent probe must confirm both sides are higher.
+TEST(OuterSearch, KinkAtTheOptimumIsCertifiedByOneSidedSlopes) {
+  const app::Scenario sc = app::parse_scenario(R"toml(
+name = "short"
+[track]
+signals = [0.0, 1475.9, 3564.4, 5304.3, 7512.1, 9763.6, 10894.6, 11921.0, 14595.9, 16114.6, 17583.3, 20574.6, 22515.1]
+[leader]
+power = 0.8
+brake = 0.6
+resistance = [0.01, 0.00012, 1.6e-05]
+journey_time = 1500
+[follower]
+power = 0.8
+brake = 0.6
+resistance = [0.01, 0.00012, 1.6e-05]
+depart = 180
+journey_time = 1500
+)toml", "short-sections");
+  const SeparationProblem problem(app::line_of(sc));
+  const SearchSummary r = search(problem, "cobyla");
+  ASSERT_EQ(r.status, SearchStatus::kConverged) << r.short_report();
+  EXPECT_TRUE(r.certificate.probe_ok);
+  ASSERT_FALSE(r.certificate.kinks.empty()) << r.certificate.short_report();
+  EXPECT_LT(r.certificate.kkt_residual_rel, 1e-4) << r.certificate.short_report();
+  for (int j : r.certificate.kinks) {
+    const std::size_t i = static_cast<std::size_t>(j - 2);
+    EXPECT_GT(std::abs(r.best.gradient[i]), 1e-3);  // the reported slope is one-sided
+    for (double h : {-0.01, 0.01}) {
+      std::vector<double> y = problem.free_times(r.s);
+      y[i] += h;
+      const SeparationEvaluation e = problem.evaluate(y);
+      if (e.feasible) EXPECT_GE(e.total_energy, r.best.total_energy - 1e-9) << j << " " << h;
+    }
+  }
+}
