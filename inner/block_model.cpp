@@ -205,19 +205,17 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
   const bool dense = n <= 48;
   Eigen::MatrixXd jd;
   Eigen::SparseMatrix<double> js;
+  Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> sparse_lu;
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::VectorXd rhs(n), dz(n);
 
-  for (int it = 0; it < max_iterations; ++it) {
-    result.iterations = it;
-    result.residual_norm = norm;
-    if (norm <= tolerance) {
-      result.converged = true;
-      return result;
-    }
+  // Finite-difference Jacobian at z, factorised. Columns of blocks congruent mod 3 touch
+  // disjoint rows, so they are perturbed together.
+  std::vector<SecantShape> shapes_of_jacobian;
+  auto factorise = [&]() -> bool {
     if (dense) jd.setZero(n, n);
     triplets.clear();
-    // Columns of blocks congruent mod 3 touch disjoint rows, so they are perturbed together.
     for (int colour = 0; colour < 3; ++colour) {
       for (int k = 0; k < 3; ++k) {
         z_pert = z;
@@ -237,7 +235,7 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
           sign = -1.0;
           for (auto& [idx, h] : perturbed) z_pert[idx] = z[idx] - h;
           ok = model.residual(z_pert, shapes, f_pert);
-          if (!ok) return result;
+          if (!ok) return false;
         }
         for (auto& [idx, h] : perturbed) {
           const int b = idx / 3;
@@ -255,44 +253,70 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
         }
       }
     }
-    for (int i = 0; i < n; ++i) rhs[i] = -f[i];
+    shapes_of_jacobian = shapes;
     if (dense) {
-      Eigen::FullPivLU<Eigen::MatrixXd> lu(jd);
-      if (!lu.isInvertible()) return result;
-      dz = lu.solve(rhs);
-    } else {
-      js.resize(n, n);
-      js.setFromTriplets(triplets.begin(), triplets.end());
-      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-      lu.compute(js);
-      if (lu.info() != Eigen::Success) return result;
-      dz = lu.solve(rhs);
-      if (lu.info() != Eigen::Success) return result;
+      dense_lu.compute(jd);
+      return dense_lu.isInvertible();
     }
-    if (!dz.allFinite()) return result;
-    // Backtracking on the max-norm of the scaled residual.
-    double step = 1.0;
-    bool accepted = false;
-    for (int ls = 0; ls < 40; ++ls) {
-      z_try = z;
-      for (int i = 0; i < n; ++i) z_try[i] += step * dz[i];
-      auto shapes_try = model.update_shapes(z_try, shapes);
-      if (model.residual(z_try, shapes_try, f_try)) {
-        const double norm_try = max_abs(f_try);
-        if (norm_try < (1.0 - 1e-4 * step) * norm || norm_try <= tolerance) {
-          z = z_try;
-          shapes = shapes_try;
-          f = f_try;
-          norm = norm_try;
-          accepted = true;
-          break;
-        }
-      }
-      step *= 0.5;
-    }
-    if (!accepted) {
-      result.residual_norm = norm;
+    js.resize(n, n);
+    js.setFromTriplets(triplets.begin(), triplets.end());
+    sparse_lu.compute(js);
+    return sparse_lu.info() == Eigen::Success;
+  };
+
+  // The Jacobian is kept while its steps contract the residual fast (chord steps); a slow
+  // or failed step, or a change of block shape, refreshes it.
+  bool have_jacobian = false;
+  double last_ratio = 1.0;
+  for (int it = 0; it < max_iterations; ++it) {
+    result.iterations = it;
+    result.residual_norm = norm;
+    if (norm <= tolerance) {
+      result.converged = true;
       return result;
+    }
+    bool fresh = false;
+    if (!have_jacobian || last_ratio > 0.1 || shapes != shapes_of_jacobian) {
+      if (!factorise()) return result;
+      have_jacobian = fresh = true;
+    }
+    bool accepted = false;
+    while (!accepted) {
+      for (int i = 0; i < n; ++i) rhs[i] = -f[i];
+      if (dense) {
+        dz = dense_lu.solve(rhs);
+      } else {
+        dz = sparse_lu.solve(rhs);
+        if (sparse_lu.info() != Eigen::Success) return result;
+      }
+      if (!dz.allFinite()) return result;
+      // Backtracking on the max-norm of the scaled residual.
+      double step = 1.0;
+      for (int ls = 0; ls < 40 && !accepted; ++ls) {
+        z_try = z;
+        for (int i = 0; i < n; ++i) z_try[i] += step * dz[i];
+        auto shapes_try = model.update_shapes(z_try, shapes);
+        if (model.residual(z_try, shapes_try, f_try)) {
+          const double norm_try = max_abs(f_try);
+          if (norm_try < (1.0 - 1e-4 * step) * norm || norm_try <= tolerance) {
+            last_ratio = norm_try / norm;
+            z = z_try;
+            shapes = shapes_try;
+            f = f_try;
+            norm = norm_try;
+            accepted = true;
+          }
+        }
+        step *= 0.5;
+      }
+      if (accepted) break;
+      if (fresh) {
+        result.residual_norm = norm;
+        return result;
+      }
+      // A stale Jacobian gave no descent: refresh it and try this iteration again.
+      if (!factorise()) return result;
+      fresh = true;
     }
   }
   result.iterations = max_iterations;
