@@ -63,3 +63,13 @@ ttsep_cli_test(cli_optimize_bad_strategy_exit2 "optimize|--no-lcm|--strategy|sim
                "-DSTDERR_REGEX=strategy 'simplex' is unknown")
 ttsep_cli_test(cli_optimize_bad_scenario_exit2 "optimize|--no-lcm|${CMAKE_CURRENT_BINARY_DIR}/cli_bad_power.toml" 2
                "-DSTDERR_REGEX=leader\\.power = -3")
+
+# --- the generated Java classes decode a real run (TCP hub on the loopback) ---
+if(TTSEP_HAVE_LCM AND TTSEP_LCM_TYPES_JAR AND Java_JAVAC_EXECUTABLE AND Java_JAVA_EXECUTABLE)
+  add_test(NAME lcm_java_decodes_a_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/java_decode.sh $<TARGET_FILE:ttsep>
+                   ${TTSEP_LCM_JAR} ${TTSEP_LCM_TYPES_JAR} ${Java_JAVAC_EXECUTABLE}
+                   ${Java_JAVA_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/java
+                   ${CMAKE_CURRENT_BINARY_DIR}/java_decode)
+  set_tests_properties(lcm_java_decodes_a_run PROPERTIES TIMEOUT 120)
+endif()
