@@ -350,7 +350,9 @@ journey_time = 1500
       std::vector<double> y = problem.free_times(r.s);
       y[i] += h;
       const SeparationEvaluation e = problem.evaluate(y);
-      if (e.feasible) EXPECT_GE(e.total_energy, r.best.total_energy - 1e-9) << j << " " << h;
+      if (e.feasible) {
+        EXPECT_GE(e.total_energy, r.best.total_energy - 1e-9) << j << " " << h;
+      }
     }
   }
 }
