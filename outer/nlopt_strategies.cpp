@@ -123,6 +123,8 @@ struct Context {
   double worst_feasible = 0.0;  // largest feasible J seen: the base of the fallback value
   bool has_feasible = false;
   int evaluations = 0;
+  int max_evals = 0;       // > 0: stop NLopt once this many evaluations are done
+  bool hit_limit = false;  // force_stop came from max_evals, not from an error
   int infeasible = 0;
   std::exception_ptr error;
   SeparationProblem::WarmStarts warm;
@@ -140,6 +142,11 @@ struct Context {
     last_v = v;
     has_last = true;
     ++evaluations;
+    // Some algorithms (COBYLA, CRS2) run past their own maxeval; the limit is ours.
+    if (max_evals > 0 && evaluations >= max_evals && opt) {
+      hit_limit = true;
+      opt->force_stop();
+    }
     if (last.feasible) {
       // The next trial point is usually close: restart both inner solves from this one.
       warm.leader = last.leader.warm_start;
@@ -375,6 +382,11 @@ LocalSearchOutput run_local_search(const LocalSearchInput& input) {
     // the optimum, where the model's conservative terms stop changing.
     if (strategy.name == "mma") opt.set_param("inner_maxeval", 50);
 
+    // The start is evaluated here first: some algorithms (BOBYQA) move the initial point
+    // away from the bounds before their first evaluation, and the result must never be
+    // worse than the start.
+    c.max_evals = options.max_evals;
+    c.evaluate(v0);
     double f = 0.0;
     nlopt::result r = nlopt::FAILURE;
     std::string code;
@@ -394,6 +406,10 @@ LocalSearchOutput run_local_search(const LocalSearchInput& input) {
       code = "failure";
     }
     if (c.error) std::rethrow_exception(c.error);
+    if (r == nlopt::FORCED_STOP && c.hit_limit) {
+      r = nlopt::MAXEVAL_REACHED;
+      code = result_name(r);
+    }
     if (r == nlopt::FAILURE && c.has_best) {
       return finish(LocalStop::kConverged, code,
                     "NLopt's generic failure after progress (its line search at round-off); the "
