@@ -356,3 +356,39 @@ journey_time = 1500
     }
   }
 }
+
+// A long line (64 sections of 1.5-3 km, a freight leader and a faster follower): whatever
+// the strategy does with its first evaluations (BOBYQA moves its initial point), the
+// result is never worse than the start, and the evaluation limit holds.
+TEST(OuterSearch, NeverWorseThanTheStartOnALongLine) {
+  std::mt19937_64 rng(64);
+  std::uniform_real_distribution<double> len(1500.0, 3000.0);
+  std::string signals = "0.0";
+  double x = 0.0;
+  for (int j = 0; j < 64; ++j) signals += ", " + std::to_string(x += len(rng));
+  const app::Scenario sc = app::parse_scenario(R"(name = "line64"
+[track]
+signals = [)" + signals + R"(]
+[leader]
+power = 0.8
+brake = 0.4
+resistance = [0.01, 1.0e-4, 3.0e-5]
+journey_time = 7000.0
+[follower]
+power = 1.5
+brake = 0.5
+resistance = [0.008, 1.0e-4, 2.0e-5]
+depart = 300.0
+journey_time = 6900.0
+)", "line64");
+  const SeparationProblem problem(app::line_of(sc));
+  const SeparationEvaluation start = problem.evaluate(problem.default_start());
+  ASSERT_TRUE(problem.feasibility().ok) << problem.feasibility().message;
+  ASSERT_TRUE(start.feasible) << start.message;
+  for (const char* name : {"bobyqa", "cobyla", "sbplx"}) {
+    const SearchSummary r = search(problem, name, 20);
+    ASSERT_TRUE(r.best.feasible) << name << ": " << r.short_report();
+    EXPECT_LE(r.best.total_energy, start.total_energy) << name;
+    EXPECT_LE(r.evaluations, 20) << name;
+  }
+}
