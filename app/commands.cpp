@@ -175,6 +175,16 @@ nlohmann::json separation_to_json(const SeparationReport& report, const std::str
   return j;
 }
 
+const char* to_string(ExitCode code) {
+  switch (code) {
+    case kExitOk: return "ok";
+    case kExitNotSolved: return "not_solved";
+    case kExitBadInput: return "bad_input";
+    case kExitInternal: return "internal_error";
+  }
+  return "?";
+}
+
 int run_solve(const SolveArgs& args, std::ostream& out, std::ostream& err) {
   return run_guarded([&] { return solve(args, out, err); }, err);
 }

@@ -21,6 +21,7 @@ enum ExitCode : int {
   kExitBadInput = 2,    // bad scenario, bad --times, bad command line, unwritable output file
   kExitInternal = 3,    // an unexpected exception (a bug)
 };
+const char* to_string(ExitCode code);
 
 struct SolveArgs {
   std::optional<std::string> scenario_path;  // none: default_scenario()

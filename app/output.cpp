@@ -123,6 +123,7 @@ nlohmann::json strategy_to_json(const Strategy& s) {
                       {"lambda", json_number(b.lambda)},
                       {"mu", json_number(b.mu)},
                       {"has_hold", b.has_hold},
+                      {"shape", b.shape},
                       {"hold_speed", json_number(b.hold_speed_mps)},
                       {"hold_length", json_number(b.hold_length_m)}});
   }

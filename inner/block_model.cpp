@@ -21,6 +21,17 @@ double max_abs(const std::vector<double>& f) {
 
 }  // namespace
 
+const char* to_string(SecantShape shape) {
+  switch (shape) {
+    case SecantShape::kNone: return "tangent";
+    case SecantShape::kPeak: return "peak";
+    case SecantShape::kValley: return "valley";
+    case SecantShape::kPure: return "pure";
+    case SecantShape::kIdle: return "zero_price";
+  }
+  return "?";
+}
+
 BlockModel::BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> blocks)
     : integrals_(integrals), specs_(std::move(blocks)), v_top_(integrals.top_speed_mps()),
       scale_(integrals.train(), v_top_) {}

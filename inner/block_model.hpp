@@ -32,6 +32,7 @@ enum class SecantShape {
             // train brakes to z_w u_in, coasts to z_sigma of that, and brakes to rest. The
             // timetable gives this stretch more time than any run using traction could want.
 };
+const char* to_string(SecantShape shape);
 
 // Reference slope and intercept that scale a pure block's line unknowns to order one.
 struct LineScale {

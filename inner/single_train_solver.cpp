@@ -703,6 +703,7 @@ Strategy finish(Engine& eng, const State& st, const Track& track, const Train& t
     blk.lambda = bt.lambda;
     blk.mu = bt.mu;
     blk.has_hold = st.shapes[b] == SecantShape::kNone;
+    blk.shape = to_string(st.shapes[b]);
     blk.hold_speed_mps = st.shapes[b] == SecantShape::kPure   ? eng.tangent_point(bt.lambda)
                          : st.shapes[b] == SecantShape::kIdle ? kNaN
                                                               : eng.speed(st.z[3 * b]);

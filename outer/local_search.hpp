@@ -26,6 +26,14 @@ struct LocalSearchInput {
 
 // Status of one start, on top of the StartResult fields.
 enum class LocalStop { kConverged, kLimit, kFailed };
+inline const char* to_string(LocalStop stop) {
+  switch (stop) {
+    case LocalStop::kConverged: return "converged";
+    case LocalStop::kLimit: return "limit";
+    case LocalStop::kFailed: return "failed";
+  }
+  return "?";
+}
 
 struct LocalSearchOutput {
   StartResult result;

@@ -39,6 +39,7 @@ TEST(SingleTrainSolver, SeedExample1Leader) {
   for (int j = 0; j < 5; ++j) expect_printed(st.signal_times_s[j] / 100.0, t[j], 1e-2);
   EXPECT_CLOSE(st.energy, 4334.387, 0.0, 1e-3);
   EXPECT_EQ(st.active, (std::vector<int>{2, 3}));
+  for (const Block& b : st.blocks) EXPECT_STREQ(b.shape, "tangent");  // a hold in every block
 }
 
 TEST(SingleTrainSolver, SeedExample2Follower) {
@@ -341,6 +342,8 @@ TEST(SingleTrainSolver, HoldVanishesContinuously) {
     const Strategy st = SingleTrainSolver().solve(tr, tk, w);
     ASSERT_TRUE(st.ok()) << "T = " << t << ": " << st.message;
     ++(st.blocks[0].has_hold ? with_hold : without_hold);
+    // Too short a time for a hold: power, coast, brake (the peak shape).
+    EXPECT_STREQ(st.blocks[0].shape, st.blocks[0].has_hold ? "tangent" : "peak");
     if (k > 0) {
       // J(T) is decreasing and convex, so each secant slope lies between the reported
       // derivatives at its ends; a jump of dJ/dT where the hold vanishes would break this.
