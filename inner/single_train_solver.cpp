@@ -681,7 +681,7 @@ bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows&
   return false;
 }
 
-Strategy finish(Engine& eng, const State& st, const Track& track, const Train& train) {
+Strategy finish(Engine& eng, const State& st, const Track& track) {
   Strategy s;
   const auto ev = eng.evaluate(st);
   const int n = track.n_sections();
@@ -729,7 +729,6 @@ Strategy finish(Engine& eng, const State& st, const Track& track, const Train& t
   }
   s.d_energy_d_depart = s.blocks.front().mu;
   s.d_energy_d_arrive = -s.blocks.back().mu;
-  (void)train;
   return s;
 }
 
@@ -846,7 +845,7 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
       }
     }
     if (add.signal < 0) {
-      Strategy s = finish(eng, st, track, train);
+      Strategy s = finish(eng, st, track);
       for (const Pin& p : st.pins) {
         s.warm_start.signals.push_back(p.signal);
         s.warm_start.bounds.push_back(p.bound);
@@ -913,7 +912,7 @@ Strategy SingleTrainSolver::solve_equality(const Train& train, const Track& trac
   if (!eng.build(st, pins)) return fail(SolveStatus::kNotConverged, "equality problem did not converge");
   Engine::Evaluated ev;
   if (!eng.settle(st, ev)) return fail(SolveStatus::kNotConverged, "no valid strategy for the pins");
-  Strategy s = finish(eng, st, track, train);
+  Strategy s = finish(eng, st, track);
   s.newton_iterations = eng.newton_iterations_;
   return s;
 }

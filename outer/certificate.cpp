@@ -39,7 +39,6 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
   Certificate c;
   if (!at.feasible) return c;
   c.computed = true;
-  const int n = problem.n_sections();
   const std::vector<double> x = problem.free_times(at.s);
   const FreeBounds& b = problem.bounds();
   double scale = 0.0;
@@ -58,7 +57,6 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
       scale = std::max(scale, std::abs(at.follower.d_energy_d_earliest[j - 1]));
     }
   }
-  (void)n;
   const double tolerance = options.probe_tolerance_rel * std::max(std::abs(at.total_energy), 1.0);
   const double rel_scale = scale > 0.0 ? scale : 1.0;
   // J is C^1 where the inner active sets are fixed; where one changes it may have a kink.
