@@ -58,6 +58,10 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
     }
   }
   const double tolerance = options.probe_tolerance_rel * std::max(std::abs(at.total_energy), 1.0);
+  // Probes are small moves from `at`: its strategies are the natural warm start.
+  SeparationProblem::WarmStarts warm;
+  warm.leader = at.leader.warm_start;
+  warm.follower = at.follower.warm_start;
   const double rel_scale = scale > 0.0 ? scale : 1.0;
   // J is C^1 where the inner active sets are fixed; where one changes it may have a kink.
   // There the sensitivity is one one-sided slope: check both sides by steps before
@@ -74,7 +78,7 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
         std::vector<double> y = x;
         const double h = (side == 0 ? -1.0 : 1.0) * options.kink_step_s;
         y[i] += h;
-        const SeparationEvaluation e = problem.evaluate(y);
+        const SeparationEvaluation e = problem.evaluate(y, &warm);
         if (!e.feasible) continue;  // a bound of the stop-free region: only the other side
         slope[side] = (e.total_energy - at.total_energy) / h;
         seen[side] = true;
@@ -105,7 +109,7 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
         ++c.probes_skipped;
         continue;
       }
-      const SeparationEvaluation e = problem.evaluate(y);
+      const SeparationEvaluation e = problem.evaluate(y, &warm);
       if (!e.feasible) {
         ++c.probes_skipped;
         continue;
