@@ -98,8 +98,18 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
     t.time_s += a.time_s;
     t.energy += a.energy;
   };
-  auto add_arc = [&](PhaseKind kind, double v0, double v1) {
-    add(kind, v0, v1, kind == PhaseKind::kPower ? integrals_.power(v0, v1) : integrals_.coast(v0, v1));
+  // Exact gaps to the top speed of the speeds that are unknowns (v = v_top (1 - e^-xi)),
+  // where they matter: in the upper range v_top - v computed from v loses digits.
+  auto gap_of = [&](int idx, double v) {
+    return v > 0.75 * v_top ? v_top * std::exp(-z[idx]) : -1.0;
+  };
+  const bool w_is_speed = shape != SecantShape::kPure && shape != SecantShape::kIdle;
+  const double w_gap = w_is_speed ? gap_of(3 * b, w) : -1.0;
+  const double in_gap = b == 0 ? -1.0 : gap_of(3 * (b - 1) + 2, u_in);
+  const double out_gap = spec.final ? -1.0 : gap_of(3 * b + 2, u_out);
+  auto add_arc = [&](PhaseKind kind, double v0, double v1, double gap0 = -1.0, double gap1 = -1.0) {
+    add(kind, v0, v1,
+        kind == PhaseKind::kPower ? integrals_.power(v0, v1, gap0, gap1) : integrals_.coast(v0, v1));
   };
   // The final block coasts to where the line crosses zero, then brakes to rest.
   auto add_coast_brake = [&](double from) {
@@ -118,7 +128,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       t.lambda = tr.phi_slope(w);
       t.mu = tr.psi(w);
       t.entry = direction(u_in, w);
-      add_arc(t.entry, u_in, w);
+      add_arc(t.entry, u_in, w, in_gap, w_gap);
       t.hold_length_m = sigma * spec.length_m;
       add(PhaseKind::kHold, w, w, integrals_.hold(w, t.hold_length_m));
       if (spec.final) {
@@ -126,7 +136,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
         add_coast_brake(w);
       } else {
         t.exit = direction(w, u_out);
-        add_arc(t.exit, w, u_out);
+        add_arc(t.exit, w, u_out, w_gap, out_gap);
       }
       break;
     }
@@ -137,13 +147,13 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       t.lambda = tr.phi_slope(w) + (peak ? kappa : -kappa);
       t.mu = t.lambda * w - tr.phi(w);
       t.entry = peak ? PhaseKind::kPower : PhaseKind::kCoast;
-      add_arc(t.entry, u_in, w);
+      add_arc(t.entry, u_in, w, in_gap, w_gap);
       if (spec.final) {
         t.exit = PhaseKind::kCoast;
         add_coast_brake(w);
       } else {
         t.exit = peak ? PhaseKind::kCoast : PhaseKind::kPower;
-        add_arc(t.exit, w, u_out);
+        add_arc(t.exit, w, u_out, w_gap, out_gap);
       }
       break;
     }
@@ -155,7 +165,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
         add_coast_brake(u_in);
       } else {
         t.entry = t.exit = direction(u_in, u_out);
-        add_arc(t.entry, u_in, u_out);
+        add_arc(t.entry, u_in, u_out, in_gap, out_gap);
       }
       break;
     }

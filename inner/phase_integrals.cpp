@@ -111,10 +111,12 @@ PhaseIntegrals::PhaseIntegrals(const Train& train)
       detail::RationalIntegral::make(detail::Quadratic::make(r2, r1, r0 + Q), 1.0, 0.0);
 }
 
-ArcIntegrals PhaseIntegrals::power(double v0_mps, double v1_mps) const {
+ArcIntegrals PhaseIntegrals::power(double v0_mps, double v1_mps, double gap0_mps,
+                                   double gap1_mps) const {
   if (std::isnan(v0_mps) || std::isnan(v1_mps)) return {kNaN, kNaN, kNaN};
   const bool swap = v1_mps < v0_mps;
   const double lo = swap ? v1_mps : v0_mps, hi = swap ? v0_mps : v1_mps;
+  const double gap_hi = swap ? gap0_mps : gap1_mps;
   const double vt = v_top_;
   double x = 0.0, t = 0.0;
 
@@ -137,7 +139,8 @@ ArcIntegrals PhaseIntegrals::power(double v0_mps, double v1_mps) const {
   };
   auto closed = [&](double a, double b) {
     // int_a^b dv/(v_top - v) = ln((v_top - a)/(v_top - b)).
-    const double l = std::log1p((b - a) / ((vt - b) + v_top_lo_));
+    const double gap_b = (b == hi && gap_hi >= 0.0) ? gap_hi : vt - b;
+    const double l = std::log1p((b - a) / (gap_b + v_top_lo_));
     t += a_time_ * l;
     x += a_dist_ * l;
     detail::for_segments(a, b, g_time_series_.limit, g_series, g_closed);

@@ -23,7 +23,11 @@ class PhaseIntegrals {
   double top_speed_mps() const { return v_top_; }
 
   // Full power from v0 to v1 (< top speed): dx = v^2 dv/(P - phi), dt = v dv/(P - phi).
-  ArcIntegrals power(double v0_mps, double v1_mps) const;
+  ArcIntegrals power(double v0_mps, double v1_mps) const { return power(v0_mps, v1_mps, -1.0, -1.0); }
+  // The same with the gaps top_speed_mps() - v of the ends where the caller knows them
+  // exactly (negative: unknown). Near the top speed the distance grows like
+  // -log(v_top - v), and v_top - v computed from a rounded v loses most of its digits.
+  ArcIntegrals power(double v0_mps, double v1_mps, double gap0_mps, double gap1_mps) const;
   // Coast from v0 down to v1: dx = v dv / r(v), dt = dv / r(v).
   ArcIntegrals coast(double v0_mps, double v1_mps) const;
   // Full brake from v0 down to v1: dx = v dv/(Q + r), dt = dv/(Q + r).

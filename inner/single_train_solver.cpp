@@ -227,6 +227,24 @@ class Engine {
         }
       };
       const double full = ph.x_end_m - ph.x_start_m;
+      const double v_top = integrals_.top_speed_mps();
+      if (ph.kind == PhaseKind::kPower && dx > 0.0 && dx < full) {
+        // Near the top speed the distance is -A log(v_top - v): flat in v, so the signal is
+        // found in log(v_top - v) instead, with the gap passed on exactly.
+        auto at_gap = [&](double log_gap) {
+          const double g = std::exp(log_gap);
+          return integrals_.power(ph.v_start_mps, v_top - g, -1.0, g);
+        };
+        const double lo = std::log(std::max(v_top - ph.v_end_mps, 1e-300 * v_top));
+        const double hi = std::log(v_top - ph.v_start_mps);
+        auto f = [&](double s) { return at_gap(s).distance_m - dx; };
+        if (f(lo) >= 0.0 && f(hi) <= 0.0) {
+          const double s_star = toms748(f, lo, hi);
+          ev.v[j] = v_top - std::exp(s_star);
+          ev.t[j] = ph.t_start_s + at_gap(s_star).time_s;
+          return;
+        }
+      }
       double v;
       if (dx <= 0.0) {
         v = ph.v_start_mps;

@@ -702,3 +702,29 @@ TEST(FastestRun, InvalidTrackGivesNaN) {
 
 }  // namespace
 }  // namespace ttsep
+
+namespace {
+
+// Near the top speed P - phi(v) ~ phi'(v_top) (v_top - v), so the distance between the speeds
+// v_top - 2g and v_top - g tends to A ln 2 with A = v_top^2 / phi'(v_top), and the time to
+// v_top ln 2 / phi'(v_top): an asymptotic value independent of the closed form. With the gaps
+// passed exactly this holds down to g = 1e-10 v_top, where a v rounded to a double carries an
+// error of 1e-5 g; without them the log term would be off by that much.
+TEST(PhaseIntegrals, PowerWithExactGapsResolvesTheTopSpeed) {
+  const ttsep::Train train{3.0, 0.3, 6.75e-3, 1e-4, 5e-5};
+  const ttsep::PhaseIntegrals integrals(train);
+  const double vt = integrals.top_speed_mps();
+  const double slope = train.phi_slope(vt);
+  for (double rel : {1e-6, 1e-8, 1e-10}) {
+    const double g = rel * vt;
+    const auto near = integrals.power(10.0, vt - g, -1.0, g);
+    const auto nearer = integrals.power(10.0, vt - 2.0 * g, -1.0, 2.0 * g);
+    const double dx = near.distance_m - nearer.distance_m;
+    const double dt = near.time_s - nearer.time_s;
+    // The O(g) correction of the asymptote is below rel * 1e3 here.
+    EXPECT_CLOSE(dx, vt * vt / slope * std::log(2.0), 1e-9 + 1e3 * rel) << rel;
+    EXPECT_CLOSE(dt, vt / slope * std::log(2.0), 1e-9 + 1e3 * rel) << rel;
+  }
+}
+
+}  // namespace

@@ -217,7 +217,7 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
   // Known gap (see README): some tight windows (near the top speed, or followers held back
   // hard) are not solved yet. Guard against regressions.
-  EXPECT_GE(solved, 220);
+  EXPECT_GE(solved, 235);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
