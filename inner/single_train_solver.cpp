@@ -35,11 +35,17 @@ struct State {
   std::vector<SecantShape> shapes;
 };
 
+// A root of f in [lo, hi]; NaN (never an exception) when they do not bracket one, so that a
+// degenerate trial point fails like any other instead of escaping the solver.
 double toms748(const std::function<double(double)>& f, double lo, double hi) {
   std::uintmax_t iters = 200;
   boost::math::tools::eps_tolerance<double> tol(52);
-  auto r = boost::math::tools::toms748_solve(f, lo, hi, tol, iters);
-  return 0.5 * (r.first + r.second);
+  try {
+    auto r = boost::math::tools::toms748_solve(f, lo, hi, tol, iters);
+    return 0.5 * (r.first + r.second);
+  } catch (const std::exception&) {
+    return kNaN;
+  }
 }
 
 class Engine {
@@ -702,6 +708,12 @@ bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows&
 Strategy finish(Engine& eng, const State& st, const Track& track) {
   Strategy s;
   const auto ev = eng.evaluate(st);
+  for (size_t j = 0; j < ev.t.size(); ++j) {
+    // Every number below is printed: none may be NaN, and time must run forward.
+    if (!std::isfinite(ev.t[j]) || !std::isfinite(ev.v[j]) || (j > 0 && !(ev.t[j] > ev.t[j - 1])))
+      return fail(SolveStatus::kNotConverged, "the strategy could not be located at signal " +
+                                                  std::to_string(j));
+  }
   const int n = track.n_sections();
   s.status = SolveStatus::kOptimal;
   s.message = "optimal";
