@@ -407,6 +407,53 @@ TEST(SingleTrainSolver, WindowThatForcesAStopIsReportedWithItsMargin) {
   EXPECT_EQ(at(4754.114 + st.violation.seconds - 1.0).status, SolveStatus::kNeedsStop);
 }
 
+// Extreme but valid inputs (weak and strong trains, r2 = 0, sections from 50 m to 100 km,
+// windows anywhere between the fastest and the slowest runs, journeys from just above the
+// minimum): the solver never throws, and whatever it answers is consistent: numbers only
+// with `optimal`, all finite, times increasing, every window met.
+TEST(SingleTrainSolver, ExtremeInputsNeverThrowAndNeverLie) {
+  std::mt19937_64 rng(31337);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int optimal = 0;
+  for (int i = 0; i < 300; ++i) {
+    Train tr;
+    tr.power_w_per_kg = std::pow(10.0, -1.0 + 2.0 * u01(rng));
+    tr.brake_mps2 = std::pow(10.0, -1.5 + 1.5 * u01(rng));
+    tr.r0_mps2 = u01(rng) < 0.1 ? 0.0 : 1e-3 + 2e-2 * u01(rng);
+    tr.r1_per_s = u01(rng) < 0.3 ? 0.0 : 1e-3 * u01(rng);
+    tr.r2_per_m = u01(rng) < 0.3 ? 0.0 : 2e-4 * u01(rng);
+    if (tr.r1_per_s + tr.r2_per_m == 0.0) tr.r2_per_m = 1e-5;
+    Track tk{{0.0}};
+    const int n = 1 + static_cast<int>(u01(rng) * 12);
+    for (int j = 0; j < n; ++j) tk.signals_m.push_back(tk.signals_m.back() + std::pow(10.0, 1.7 + 3.3 * u01(rng)));
+    const FastestRun fr = fastest_run(PhaseIntegrals(tr), tk);
+    const double total = fr.journey_time_s() * (1.0 + std::pow(10.0, -4.0 + 4.0 * u01(rng)));
+    TimeWindows w = TimeWindows::unconstrained(n, 0.0, total);
+    for (int j = 1; j < n; ++j) {
+      const double fast = fr.signal_times_s[j];
+      const double slow = total - (fr.journey_time_s() - fr.signal_times_s[j]);
+      const double t = fast + u01(rng) * (slow - fast);
+      if (u01(rng) < 0.4) w.latest_s[j] = t;
+      if (u01(rng) < 0.3) w.earliest_s[j] = std::min(t, w.latest_s[j]) - 10.0 * u01(rng);
+    }
+    Strategy st;
+    ASSERT_NO_THROW(st = SingleTrainSolver().solve(tr, tk, w)) << "instance " << i;
+    if (!st.ok()) {
+      EXPECT_TRUE(st.phases.empty()) << i;
+      continue;
+    }
+    ++optimal;
+    EXPECT_TRUE(std::isfinite(st.energy) && st.energy >= 0.0) << i;
+    for (size_t j = 1; j < st.signal_times_s.size(); ++j) {
+      EXPECT_GT(st.signal_times_s[j], st.signal_times_s[j - 1]) << i;
+      EXPECT_TRUE(std::isfinite(st.signal_speeds_mps[j])) << i;
+    }
+    EXPECT_TRUE(windows_met(st, w, 1e-6)) << i;
+  }
+  std::printf("[ extreme ] %d of 300 optimal\n", optimal);
+  EXPECT_GT(optimal, 100);
+}
+
 // ---- bad input -----------------------------------------------------------------------------
 
 TEST(SingleTrainSolver, InfeasibleJourneyTimeIsReported) {
