@@ -74,8 +74,6 @@ class BlockModel {
 
   int n_blocks() const { return static_cast<int>(specs_.size()); }
   int n_unknowns() const { return 3 * n_blocks() - 1; }
-  const std::vector<BlockSpec>& specs() const { return specs_; }
-  std::vector<BlockSpec>& specs() { return specs_; }
 
   // Shapes evolve with the iterate: a tangent block whose sigma turns negative takes the
   // shape its arc directions imply; a peak or valley whose sigma turns positive is tangent
@@ -97,8 +95,6 @@ class BlockModel {
                 std::vector<double>& f) const;
 
   double alpha(PhaseKind arc, double lambda, double mu, double v) const;
-
-  const PhaseIntegrals& integrals() const { return integrals_; }
 
  private:
   const PhaseIntegrals& integrals_;
