@@ -28,6 +28,8 @@ const char* to_string(SecantShape shape) {
     case SecantShape::kValley: return "valley";
     case SecantShape::kPure: return "pure";
     case SecantShape::kIdle: return "zero_price";
+    case SecantShape::kWaitStart: return "wait_start";
+    case SecantShape::kWaitEnd: return "wait_end";
   }
   return "?";
 }
@@ -52,7 +54,9 @@ std::vector<SecantShape> BlockModel::update_shapes(std::vector<double>& z,
   for (int b = 0; b < n_blocks(); ++b) {
     const double w = this->w(z, b);
     const double sigma = z[3 * b + 1];
-    if (previous[b] == SecantShape::kPure || previous[b] == SecantShape::kIdle) continue;
+    if (previous[b] == SecantShape::kPure || previous[b] == SecantShape::kIdle ||
+        previous[b] == SecantShape::kWaitStart || previous[b] == SecantShape::kWaitEnd)
+      continue;
     if (sigma >= 0.0) {
       shapes[b] = SecantShape::kNone;
       continue;
@@ -77,8 +81,9 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
   const Train& tr = integrals_.train();
   const BlockSpec& spec = specs_[b];
   const double v_top = integrals_.top_speed_mps();
-  const double w = (shape == SecantShape::kPure || shape == SecantShape::kIdle) ? 0.5 * v_top
-                                                                                : this->w(z, b);
+  const bool w_is_speed = shape == SecantShape::kNone || shape == SecantShape::kPeak ||
+                          shape == SecantShape::kValley;
+  const double w = w_is_speed ? this->w(z, b) : 0.5 * v_top;
   const double sigma = z[3 * b + 1];
   const double u_in = this->u_in(z, b);
   const double u_out = spec.final ? 0.0 : this->u_out(z, b);
@@ -103,7 +108,6 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
   auto gap_of = [&](int idx, double v) {
     return v > 0.75 * v_top ? v_top * std::exp(-z[idx]) : -1.0;
   };
-  const bool w_is_speed = shape != SecantShape::kPure && shape != SecantShape::kIdle;
   const double w_gap = w_is_speed ? gap_of(3 * b, w) : -1.0;
   const double in_gap = b == 0 ? -1.0 : gap_of(3 * (b - 1) + 2, u_in);
   const double out_gap = spec.final ? -1.0 : gap_of(3 * b + 2, u_out);
@@ -183,6 +187,39 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       add(PhaseKind::kBrake, u_brake, 0.0, integrals_.brake(u_brake, 0.0));
       break;
     }
+    case SecantShape::kWaitStart: {
+      if (b != 0 || spec.final) {
+        t.finite = false;
+        return t;
+      }
+      t.lambda = z[3 * b] * scale_.lambda_ref;
+      t.mu = 0.0;
+      t.entry = t.exit = PhaseKind::kPower;
+      add(PhaseKind::kWait, 0.0, 0.0, ArcIntegrals{0.0, sigma * spec.time_s, 0.0});
+      add_arc(PhaseKind::kPower, 0.0, u_out, -1.0, out_gap);
+      break;
+    }
+    case SecantShape::kWaitEnd: {
+      const double a = z[3 * b];
+      if (b == 0 || !spec.final || !(a > 0.0)) {
+        t.finite = false;
+        return t;
+      }
+      t.mu = 0.0;
+      t.entry = t.exit = PhaseKind::kCoast;
+      double v1 = u_in;
+      if (a <= 1.0) {
+        t.lambda = 0.0;
+        t.entry = PhaseKind::kBrake;
+        v1 = a * u_in;
+        add(PhaseKind::kBrake, u_in, v1, integrals_.brake(u_in, v1));
+      } else {
+        t.lambda = (a - 1.0) * tr.r0_mps2;
+      }
+      add_arc(PhaseKind::kCoast, v1, 0.0);
+      add(PhaseKind::kWait, 0.0, 0.0, ArcIntegrals{0.0, sigma * spec.time_s, 0.0});
+      break;
+    }
   }
   if (!std::isfinite(t.distance_m) || !std::isfinite(t.time_s) || !std::isfinite(t.energy)) {
     t.finite = false;
@@ -244,7 +281,9 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
         for (int b = colour; b < nb; b += 3) {
           const int idx = 3 * b + k;
           if (idx >= n) continue;
-          const double scale = k == 1 ? 1e-3 : 1.0;
+          // Speeds near zero (a crawl as its hold speed vanishes) have xi ~ v / v_top: the
+          // step shrinks with them so that it stays a small fraction of the speed.
+          const double scale = k == 1 ? 1e-3 : std::clamp(1e3 * std::abs(z[idx]), 1e-12, 1.0);
           const double h = 1e-7 * std::max(std::abs(z[idx]), scale);
           z_pert[idx] += h;
           perturbed.emplace_back(idx, h);

@@ -31,6 +31,18 @@ enum class SecantShape {
   kIdle,    // final block with nothing to spend: the price of time is zero (L = 0) and the
             // train brakes to z_w u_in, coasts to z_sigma of that, and brakes to rest. The
             // timetable gives this stretch more time than any run using traction could want.
+  // Timetables that give a train more time than any run without a stop can use (a follower
+  // held back hard early on, a leader pushed ahead of time near the end). No extremal without
+  // a stop exists there; the infimum over running strategies is a wait at a terminal, which
+  // running strategies approach by crawling at a vanishing speed (the tangent family's limit
+  // as its hold speed goes to 0, hold time fixed). Only the terminals: waiting anywhere else
+  // would first cost the kinetic energy thrown away by stopping.
+  kWaitStart,  // first block (not final): waits z_sigma * time at x_0, then one power arc on
+               // the line lambda v (mu = 0: time is worth nothing here), lambda = z_w lambda_ref
+               // <= r0 so the line stays below phi.
+  kWaitEnd,    // final block (not first): mu = 0 and the train comes to rest exactly at x_n
+               // with no brake, then waits z_sigma * time. z_w <= 1: L = 0, brake to
+               // z_w u_in then coast; z_w > 1: no brake, coast on the line (z_w - 1) r0 v.
 };
 const char* to_string(SecantShape shape);
 

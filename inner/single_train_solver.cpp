@@ -97,32 +97,41 @@ class Engine {
     const double d = track_.length_m();
     const double tau = windows_.arrive_s - windows_.depart_s;
     const Train& tr = train_;
-    auto hold_of = [&](double w) {
+    const double v_top = integrals_.top_speed_mps();
+    // The searches run in xi (v = v_top (1 - e^-xi)) with the gap to the top speed passed on
+    // exactly: on a long line the tight runs power to within 1e-10 of the top speed, where
+    // a speed rounded to a double has lost the gap and with it the power arc's length.
+    auto gap = [&](double xi) { return v_top * std::exp(-xi); };
+    auto power_to = [&](double xi) { return integrals_.power(0.0, speed(xi), -1.0, gap(xi)); };
+    auto hold_of = [&](double xi) {
+      const double w = speed(xi);
       const double u = tr.psi(w) / tr.phi_slope(w);
-      return d - integrals_.power(0.0, w).distance_m - integrals_.coast(w, u).distance_m -
+      return d - power_to(xi).distance_m - integrals_.coast(w, u).distance_m -
              integrals_.brake(u, 0.0).distance_m;
     };
-    auto time_of = [&](double w) {
+    auto time_of = [&](double xi) {
+      const double w = speed(xi);
       const double u = tr.psi(w) / tr.phi_slope(w);
-      return integrals_.power(0.0, w).time_s + integrals_.coast(w, u).time_s +
-             integrals_.brake(u, 0.0).time_s + hold_of(w) / w;
+      return power_to(xi).time_s + integrals_.coast(w, u).time_s +
+             integrals_.brake(u, 0.0).time_s + hold_of(xi) / w;
     };
-    const double v_top = integrals_.top_speed_mps();
-    double w_hi = v_top * (1.0 - 1e-9);
-    double w_lo = std::min(1e-3, 1e-6 * v_top);
-    if (hold_of(w_lo) <= 0.0) return false;
-    const double w_crit = hold_of(w_hi) >= 0.0 ? w_hi : toms748(hold_of, w_lo, w_hi);
-    if (time_of(w_crit) <= tau) {
-      while (time_of(w_lo) < tau) w_lo *= 0.5;
-      const double w = toms748([&](double w_) { return time_of(w_) - tau; }, w_lo, w_crit);
-      st.z = {coord(w), std::max(0.0, hold_of(w) / d)};
+    // xi = 34 leaves the speed 15 ulps below the top speed: the block model's limit.
+    const double xi_hi = 34.0;
+    double xi_lo = coord(std::min(1e-3, 1e-6 * v_top));
+    if (hold_of(xi_lo) <= 0.0) return false;
+    const double xi_crit = hold_of(xi_hi) >= 0.0 ? xi_hi : toms748(hold_of, xi_lo, xi_hi);
+    if (time_of(xi_crit) <= tau) {
+      while (time_of(xi_lo) < tau) xi_lo *= 0.5;
+      const double xi = toms748([&](double x) { return time_of(x) - tau; }, xi_lo, xi_crit);
+      st.z = {xi, std::max(0.0, hold_of(xi) / d)};
       st.shapes = {SecantShape::kNone};
       return true;
     }
     // Power-coast-brake: for a peak speed a the coast ends where the distance is used up,
-    // and the time falls monotonically from the tangent's at w_crit to the fastest run's.
-    auto brake_start = [&](double a) {
-      const double x_power = integrals_.power(0.0, a).distance_m;
+    // and the time falls monotonically from the tangent's at xi_crit to the fastest run's.
+    auto brake_start = [&](double xi_a) {
+      const double a = speed(xi_a);
+      const double x_power = power_to(xi_a).distance_m;
       auto rest = [&](double u) {
         return x_power + integrals_.coast(a, u).distance_m + integrals_.brake(u, 0.0).distance_m - d;
       };
@@ -131,23 +140,25 @@ class Engine {
       while (rest(u_lo) < 0.0 && u_lo > 1e-300) u_lo *= 1e-3;
       return toms748(rest, u_lo, a);
     };
-    auto pcb_time = [&](double a) {
-      const double u = brake_start(a);
-      return integrals_.power(0.0, a).time_s + integrals_.coast(a, u).time_s +
-             integrals_.brake(u, 0.0).time_s;
+    auto pcb_time = [&](double xi_a) {
+      const double a = speed(xi_a);
+      const double u = brake_start(xi_a);
+      return power_to(xi_a).time_s + integrals_.coast(a, u).time_s + integrals_.brake(u, 0.0).time_s;
     };
-    const double a_max = toms748(
-        [&](double a) {
-          return integrals_.power(0.0, a).distance_m + integrals_.brake(a, 0.0).distance_m - d;
-        },
-        w_crit, w_hi);
-    if (!(pcb_time(a_max) < tau)) return false;
-    const double a = toms748([&](double a_) { return pcb_time(a_) - tau; }, w_crit, a_max);
-    const double u = brake_start(a);
+    auto power_brake = [&](double xi_a) {
+      return power_to(xi_a).distance_m + integrals_.brake(speed(xi_a), 0.0).distance_m - d;
+    };
+    // On a line too long for the peak to fall short of 15 ulps below the top speed the
+    // tightest run this family can give is the one at xi_hi.
+    const double xi_max = power_brake(xi_hi) >= 0.0 ? toms748(power_brake, xi_crit, xi_hi) : xi_hi;
+    if (!(pcb_time(xi_max) < tau)) return false;
+    const double xi_a = toms748([&](double x) { return pcb_time(x) - tau; }, xi_crit, xi_max);
+    const double a = speed(xi_a);
+    const double u = brake_start(xi_a);
     if (!(u < a)) return false;
     // Line through (a, phi(a)) crossing zero at u: lambda (a - u) = phi(a).
     const double lambda = tr.phi(a) / (a - u);
-    st.z = {coord(a), -(lambda - tr.phi_slope(a)) / tr.phi_slope(a)};
+    st.z = {xi_a, -(lambda - tr.phi_slope(a)) / tr.phi_slope(a)};
     st.shapes = {SecantShape::kPeak};
     return newton(st);
   }
@@ -197,6 +208,11 @@ class Engine {
       if (bt.n_pieces > 0) {
         ev.phases.back().x_end_m = x;
         ev.phases.back().t_end_s = t;
+        // A wait at the end stands exactly at x_n, after the motion that ends there.
+        if (ev.phases.back().kind == PhaseKind::kWait && ev.phases.size() >= 2) {
+          ev.phases.back().x_start_m = x;
+          ev.phases[ev.phases.size() - 2].x_end_m = x;
+        }
       }
     }
     // Snap the pinned ends to their exact values: the residual is below tolerance.
@@ -287,6 +303,18 @@ class Engine {
         const double g = train_.phi(v_min) - (bt.lambda * v_min - bt.mu);
         if (g < -1e-12 * std::max(1.0, train_.phi(v_min))) return b;
       }
+      // A wait lasts a non-negative time, and its block's line stays below phi (lambda <= r0:
+      // phi(v) - lambda v = v (r(v) - lambda)); past these limits the crawl of the tangent
+      // family is the optimum again. Where the two families meet the crawl's hold speed falls
+      // below what Newton resolves (1e-7 m/s and less), so a line up to 1e-9 r0 above r0 is
+      // taken as the wait's: it lies above phi only below r(v) = lambda, a few mm/s at most,
+      // and the energy is continuous across the switch (checked in the tests).
+      if (st.shapes[b] == SecantShape::kWaitStart || st.shapes[b] == SecantShape::kWaitEnd) {
+        const auto& wait = bt.pieces[bt.n_pieces - (st.shapes[b] == SecantShape::kWaitEnd ? 1 : bt.n_pieces)];
+        if (wait.integrals.time_s < -1e-9 * std::max(1.0, windows_.arrive_s - windows_.depart_s))
+          return b;
+        if (bt.lambda > train_.r0_mps2 * (1.0 + 1e-9)) return b;
+      }
       // Coasting below the line's zero would call for braking mid-journey.
       for (int p = 0; p < bt.n_pieces; ++p) {
         const auto& pc = bt.pieces[p];
@@ -338,6 +366,21 @@ class Engine {
     // cannot meet a pin: it becomes a tangent block holding (for zero length) at v_nat.
     const bool first_from_rest = b == 0 && s0 == SecantShape::kPure;
     if (first_from_rest) s0 = SecantShape::kNone;
+    // A wait stays in the half at its terminal and absorbs the change of that half's time;
+    // the other half runs on the old line.
+    const bool wait_start = st.shapes[b] == SecantShape::kWaitStart;
+    const bool wait_end = st.shapes[b] == SecantShape::kWaitEnd;
+    if (wait_start) {
+      s0 = SecantShape::kWaitStart;
+      s1 = SecantShape::kPure;
+    }
+    if (wait_end) {
+      s0 = SecantShape::kPure;
+      s1 = SecantShape::kWaitEnd;
+    }
+    const double wait_s = (wait_start || wait_end)
+                              ? bt.pieces[wait_start ? 0 : bt.n_pieces - 1].integrals.time_s
+                              : 0.0;
     if (force) {
       s0 = force0;
       s1 = force1;
@@ -345,6 +388,22 @@ class Engine {
     const auto [xi_line, sigma_line] = pure_params(bt.lambda, bt.mu);
     auto params = [&](SecantShape shape, double scale) -> std::pair<double, double> {
       if (shape == SecantShape::kIdle) return {0.8, 0.6};
+      if (shape == SecantShape::kWaitStart && wait_start) {
+        return {st.z[3 * b], std::max(0.0, wait_s + tau0_new - tau0) / tau0_new};
+      }
+      if (shape == SecantShape::kWaitEnd && wait_end) {
+        return {std::max(1.0, st.z[3 * b]), std::max(0.0, wait_s + tau1_new - tau1) / tau1_new};
+      }
+      // A new wait takes the time this half gains, on the old line (as far as it may).
+      const double r0 = train_.r0_mps2;
+      if (shape == SecantShape::kWaitStart) {
+        const double lambda_ref = detail::LineScale(train_, integrals_.top_speed_mps()).lambda_ref;
+        return {std::min(bt.lambda, r0) / lambda_ref, std::max(0.0, tau0_new - tau0) / tau0_new};
+      }
+      if (shape == SecantShape::kWaitEnd) {
+        return {r0 > 0.0 ? 1.0 + std::clamp(bt.lambda / r0, 0.0, 1.0) : 1.0,
+                std::max(0.0, tau1_new - tau1) / tau1_new};
+      }
       if (force && shape != SecantShape::kNone && shape != SecantShape::kPure) {
         return {coord(std::min(v_cap, w * scale)), -1e-3};
       }
@@ -418,14 +477,18 @@ class Engine {
     }
     // A pin can change both halves' shapes at once (a hold appearing on one side as it
     // vanishes on the other), which Newton does not find by itself: try each pair.
-    constexpr SecantShape kShapes[] = {SecantShape::kNone, SecantShape::kPure,
-                                       SecantShape::kPeak, SecantShape::kValley,
-                                       SecantShape::kIdle};
+    constexpr SecantShape kShapes[] = {SecantShape::kNone,      SecantShape::kPure,
+                                       SecantShape::kPeak,      SecantShape::kValley,
+                                       SecantShape::kIdle,      SecantShape::kWaitStart,
+                                       SecantShape::kWaitEnd};
     const bool second_final = pos == st.pins.size();
     for (SecantShape s0 : kShapes) {
-      if (s0 == SecantShape::kIdle) continue;
+      if (s0 == SecantShape::kIdle || s0 == SecantShape::kWaitEnd) continue;
+      if (s0 == SecantShape::kWaitStart && pos != 0) continue;
       for (SecantShape s1 : kShapes) {
         if (s1 == SecantShape::kIdle && !second_final) continue;
+        if (s1 == SecantShape::kWaitStart) continue;
+        if (s1 == SecantShape::kWaitEnd && !second_final) continue;
         State trial = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s, s0, s1, true);
         if (newton(trial) && valid(trial)) {
           st = trial;
@@ -469,6 +532,24 @@ class Engine {
     return true;
   }
 
+  // Unknowns that put block k of `st` (trajectory bt) into a wait shape continuously: the
+  // crawl of a tangent block at a hold speed near 0 becomes the wait, with its hold time.
+  std::pair<double, double> wait_params(const State& st, const BlockTrajectory& bt, size_t k,
+                                        SecantShape shape) const {
+    const double block_time = specs_for(st.pins)[k].time_s;
+    double hold_time = 0.0;
+    for (int p = 0; p < bt.n_pieces; ++p) {
+      if (bt.pieces[p].kind == PhaseKind::kHold || bt.pieces[p].kind == PhaseKind::kWait)
+        hold_time += bt.pieces[p].integrals.time_s;
+    }
+    const double r0 = train_.r0_mps2;
+    const double lambda = std::min(bt.lambda, r0);
+    const double lambda_ref = detail::LineScale(train_, integrals_.top_speed_mps()).lambda_ref;
+    if (shape == SecantShape::kWaitStart) return {lambda / lambda_ref, hold_time / block_time};
+    if (st.shapes[k] == SecantShape::kIdle) return {st.z[3 * k], 1e-9};
+    return {r0 > 0.0 ? 1.0 + std::max(0.0, lambda) / r0 : 1.0, hold_time / block_time};
+  }
+
   // At a point where continuation stalls one of the given blocks usually has to change
   // shape (a hold appearing or vanishing, a line falling to zero): try each change,
   // starting from `good`'s trajectory so the switch is continuous.
@@ -480,13 +561,19 @@ class Engine {
       const bool final_block = k + 1 == good.shapes.size();
       const auto& bt = ev.blocks[k];
       const double u_in = k == 0 ? 0.0 : speed(good.z[3 * (k - 1) + 2]);
-      const double w_here = good.shapes[k] == SecantShape::kPure || good.shapes[k] == SecantShape::kIdle
+      const bool speed_unknown = good.shapes[k] == SecantShape::kNone ||
+                                 good.shapes[k] == SecantShape::kPeak ||
+                                 good.shapes[k] == SecantShape::kValley;
+      const double w_here = !speed_unknown
                                 ? std::clamp(tangent_point(bt.lambda), 1e-3 * v_top, 0.999 * v_top)
                                 : speed(good.z[3 * k]);
       for (SecantShape shape : {SecantShape::kIdle, SecantShape::kNone, SecantShape::kPure,
-                                SecantShape::kPeak, SecantShape::kValley}) {
+                                SecantShape::kPeak, SecantShape::kValley, SecantShape::kWaitStart,
+                                SecantShape::kWaitEnd}) {
         if (shape == good.shapes[k]) continue;
         if (shape == SecantShape::kIdle && (!final_block || !(u_in > 0.0))) continue;
+        if (shape == SecantShape::kWaitStart && (k != 0 || final_block)) continue;
+        if (shape == SecantShape::kWaitEnd && (k == 0 || !final_block)) continue;
         State cand = trial;
         cand.z = good.z;
         cand.shapes[k] = shape;
@@ -505,6 +592,13 @@ class Engine {
             cand.z[3 * k] = coord(w_here);
             cand.z[3 * k + 1] = 0.0;
             break;
+          case SecantShape::kWaitStart:
+          case SecantShape::kWaitEnd: {
+            const auto [a, c] = wait_params(good, bt, k, shape);
+            cand.z[3 * k] = a;
+            cand.z[3 * k + 1] = c;
+            break;
+          }
           default:
             cand.z[3 * k] = coord(w_here);
             cand.z[3 * k + 1] = -1e-6;
@@ -606,8 +700,11 @@ class Engine {
       bool moved = false;
       const bool final_block = bad + 1 == static_cast<int>(st.shapes.size());
       for (SecantShape shape : {SecantShape::kNone, SecantShape::kPure, SecantShape::kPeak,
-                                SecantShape::kValley, SecantShape::kIdle}) {
+                                SecantShape::kValley, SecantShape::kIdle, SecantShape::kWaitStart,
+                                SecantShape::kWaitEnd}) {
         if (shape == SecantShape::kIdle && !final_block) continue;
+        if (shape == SecantShape::kWaitStart && (bad != 0 || final_block)) continue;
+        if (shape == SecantShape::kWaitEnd && (bad == 0 || !final_block)) continue;
         if (std::find(tried.begin(), tried.end(), std::make_pair(bad, shape)) != tried.end())
           continue;
         tried.emplace_back(bad, shape);
@@ -626,6 +723,11 @@ class Engine {
         }
         if (shape == SecantShape::kPure) {
           const auto [a, c] = pure_params(ev.blocks[bad].lambda, ev.blocks[bad].mu);
+          trial.z[3 * bad] = a;
+          trial.z[3 * bad + 1] = c;
+        }
+        if (shape == SecantShape::kWaitStart || shape == SecantShape::kWaitEnd) {
+          const auto [a, c] = wait_params(st, ev.blocks[bad], bad, shape);
           trial.z[3 * bad] = a;
           trial.z[3 * bad + 1] = c;
         }
@@ -734,9 +836,12 @@ Strategy finish(Engine& eng, const State& st, const Track& track) {
     blk.mu = bt.mu;
     blk.has_hold = st.shapes[b] == SecantShape::kNone;
     blk.shape = to_string(st.shapes[b]);
-    blk.hold_speed_mps = st.shapes[b] == SecantShape::kPure   ? eng.tangent_point(bt.lambda)
-                         : st.shapes[b] == SecantShape::kIdle ? kNaN
-                                                              : eng.speed(st.z[3 * b]);
+    const bool speed_unknown = st.shapes[b] == SecantShape::kNone ||
+                               st.shapes[b] == SecantShape::kPeak ||
+                               st.shapes[b] == SecantShape::kValley;
+    blk.hold_speed_mps = st.shapes[b] == SecantShape::kPure ? eng.tangent_point(bt.lambda)
+                         : speed_unknown                    ? eng.speed(st.z[3 * b])
+                                                            : kNaN;
     blk.hold_length_m = blk.has_hold ? std::max(0.0, bt.hold_length_m) : 0.0;
     if (blk.has_hold) {
       for (int k = blk.first_section; k <= blk.last_section; ++k) s.hold_speeds_mps[k] = blk.hold_speed_mps;

@@ -27,7 +27,8 @@ SpeedProfile sample_speed_profile(const Train& train, const Strategy& strategy,
           case PhaseKind::kPower: a = integrals.power(ph.v_start_mps, v); break;
           case PhaseKind::kCoast: a = integrals.coast(ph.v_start_mps, v); break;
           case PhaseKind::kBrake: a = integrals.brake(ph.v_start_mps, v); break;
-          case PhaseKind::kHold: break;
+          case PhaseKind::kHold:
+          case PhaseKind::kWait: break;
         }
         x = ph.x_start_m + a.distance_m;
         t = ph.t_start_s + a.time_s;

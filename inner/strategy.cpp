@@ -11,6 +11,7 @@ const char* to_string(PhaseKind kind) {
     case PhaseKind::kHold: return "hold";
     case PhaseKind::kCoast: return "coast";
     case PhaseKind::kBrake: return "brake";
+    case PhaseKind::kWait: return "wait";
   }
   return "?";
 }

@@ -8,7 +8,8 @@
 
 namespace ttsep {
 
-enum class PhaseKind { kPower, kHold, kCoast, kBrake };
+// kWait: standing still at a terminal (x_start = x_end, v = 0): see SecantShape::kWaitStart.
+enum class PhaseKind { kPower, kHold, kCoast, kBrake, kWait };
 const char* to_string(PhaseKind kind);
 
 // One control phase; speeds and times at both ends, so the whole v(x) and t(x) can be drawn

@@ -35,10 +35,21 @@ inline ForwardResult integrate_forward(const Train& train, const Track& track,
   State y{0.0, track.signals_m[0], 0.0};
   double t = depart_s;
   int next_signal = 1;
+  size_t last_moving = 0;
+  for (size_t k = 0; k < s.phases.size(); ++k) {
+    if (s.phases[k].kind != PhaseKind::kWait && s.phases[k].x_end_m > s.phases[k].x_start_m)
+      last_moving = k;
+  }
   for (size_t k = 0; k < s.phases.size(); ++k) {
     const Phase& ph = s.phases[k];
+    if (ph.kind == PhaseKind::kWait) {
+      t += ph.t_end_s - ph.t_start_s;
+      if (k > last_moving) out.stop_time_s = t;
+      continue;
+    }
     if (ph.x_end_m <= ph.x_start_m) continue;
-    const bool last = k + 1 == s.phases.size();
+    // The last motion (a brake, or a coast to rest before a wait) runs until the train stops.
+    const bool last = k == last_moving;
     const double hold_power = train.phi(ph.v_start_mps);
     auto rhs = [&](const State& st, State& d, double) {
       const double v = std::sqrt(2.0 * std::max(st[0], 0.0));
@@ -48,6 +59,7 @@ inline ForwardResult integrate_forward(const Train& train, const Track& track,
         case PhaseKind::kHold: p = hold_power; break;
         case PhaseKind::kCoast: break;
         case PhaseKind::kBrake: q = train.brake_mps2; break;
+        case PhaseKind::kWait: break;
       }
       d[0] = p - q * v - train.phi(v);
       d[1] = v;

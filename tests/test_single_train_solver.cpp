@@ -12,6 +12,7 @@
 #include "expect_close.hpp"
 #include "forward_integration.hpp"
 #include "inner/fastest_run.hpp"
+#include "inner/phase_integrals.hpp"
 
 namespace ttsep {
 namespace {
@@ -215,9 +216,10 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               "windows, %d unsolved\n",
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
-  // Known gap (see README): some tight windows (near the top speed, or followers held back
-  // hard) are not solved yet. Guard against regressions.
-  EXPECT_GE(solved, 235);
+  // Known gap (see README): some tight windows near the top speed (mostly trains with r2 = 0,
+  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 257 of
+  // 280 are solved now.
+  EXPECT_GE(solved, 255);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -388,23 +390,97 @@ TEST(SingleTrainSolver, WarmStartGivesTheColdAnswer) {
   EXPECT_GT(changed_active, 0);
 }
 
-// A latest time so early that the rest of the run would have to crawl or stand: reported
-// as needs_stop with the seconds missing, and consistent with itself: a second later than
-// that it solves, a second earlier it does not.
-TEST(SingleTrainSolver, WindowThatForcesAStopIsReportedWithItsMargin) {
+// A latest time so early that the rest of the run has more time than any run without a stop
+// can use: the optimum comes to rest at x_n early and waits there (the limit of runs that
+// crawl the last metres at a vanishing speed). Checked independently: the forward
+// integration of the controls, the same problem with the arrival moved to where the motion
+// ends (a wait is worth nothing, so the energy is the same and the run has no wait), the
+// sensitivities by finite differences, and continuity into the range where no wait is needed.
+TEST(SingleTrainSolver, LeaderPushedAheadComesToRestEarlyAndWaits) {
   const Train tr = seed_train();
   const SingleTrainSolver solver;
-  auto at = [&](double s3) {
-    return solver.solve(tr, kSeedTrack, TimeWindows::leader({0, 1200, 3838.466, s3, 7200}));
+  auto windows = [](double s3, double arrive) {
+    return TimeWindows::leader({0, 1200, 3838.466, s3, arrive});
   };
-  const Strategy st = at(4754.114);
-  ASSERT_EQ(st.status, SolveStatus::kNeedsStop) << st.message;
-  EXPECT_EQ(st.violation.signal, 3);
-  EXPECT_EQ(st.violation.bound, BoundKind::kLatest);
-  EXPECT_GT(st.violation.seconds, 1.0);
-  EXPECT_TRUE(st.phases.empty());
-  EXPECT_TRUE(at(4754.114 + st.violation.seconds + 1.0).ok());
-  EXPECT_EQ(at(4754.114 + st.violation.seconds - 1.0).status, SolveStatus::kNeedsStop);
+  const TimeWindows w = windows(4754.114, 7200);
+  const Strategy st = solver.solve(tr, kSeedTrack, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  ASSERT_EQ(std::string(st.blocks.back().shape), "wait_end");
+  ASSERT_EQ(st.phases.back().kind, PhaseKind::kWait);
+  const double wait_s = st.phases.back().t_end_s - st.phases.back().t_start_s;
+  EXPECT_GT(wait_s, 1.0);
+  EXPECT_EQ(st.phases.back().x_start_m, kSeedTrack.signals_m.back());
+  expect_forward_agrees(tr, kSeedTrack, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, kSeedTrack, w, "wait_end"}));
+  EXPECT_EQ(st.d_energy_d_arrive, 0.0);
+
+  // Arriving when the motion ends: same energy, no wait.
+  const Strategy moved = solver.solve(tr, kSeedTrack, windows(4754.114, 7200 - wait_s));
+  ASSERT_TRUE(moved.ok()) << moved.message;
+  EXPECT_NE(moved.phases.back().kind, PhaseKind::kWait);
+  EXPECT_CLOSE(moved.energy, st.energy, 1e-9);
+
+  // The wait shrinks to zero as the window loosens, with the energy continuous across.
+  double lo = 4754.114, hi = 4754.114 + 2.0 * wait_s;
+  ASSERT_NE(std::string(solver.solve(tr, kSeedTrack, windows(hi, 7200)).blocks.back().shape),
+            "wait_end");
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const Strategy m = solver.solve(tr, kSeedTrack, windows(mid, 7200));
+    ASSERT_TRUE(m.ok()) << mid << ": " << m.message;
+    (std::string(m.blocks.back().shape) == "wait_end" ? lo : hi) = mid;
+  }
+  const double e_wait = solver.solve(tr, kSeedTrack, windows(lo - 1e-3, 7200)).energy;
+  const double e_run = solver.solve(tr, kSeedTrack, windows(hi + 1e-3, 7200)).energy;
+  EXPECT_CLOSE(e_wait, e_run, 1e-6);
+}
+
+// The mirror image: a follower held back so hard at its first signal that it cannot use the
+// time by running; the optimum waits at x_0 and then powers through (the tangent family's
+// limit as its hold speed goes to zero). Checked the same ways as above. The first section
+// is short (2 km): on the seed's 20 km a crawl at a few m/s absorbs any time allowed.
+TEST(SingleTrainSolver, FollowerHeldBackWaitsAtTheStart) {
+  const Train tr = seed_train();
+  const SingleTrainSolver solver;
+  const Track track{{0.0, 2000.0, 84000.0, 132000.0, 144000.0}};
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), track);
+  const double depart = 1200.0, arrive = 8400.0;
+  // The rest of the run after x_1 gets only 30 s more than its fastest time.
+  const double rest_fastest = fr.journey_time_s() - fr.signal_times_s[1];
+  auto windows = [&](double lo1, double dep) {
+    TimeWindows w = TimeWindows::unconstrained(4, dep, arrive);
+    w.earliest_s[1] = lo1;
+    return w;
+  };
+  const double lo1 = arrive - rest_fastest - 30.0;
+  const TimeWindows w = windows(lo1, depart);
+  const Strategy st = solver.solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  ASSERT_EQ(std::string(st.blocks.front().shape), "wait_start");
+  ASSERT_EQ(st.phases.front().kind, PhaseKind::kWait);
+  const double wait_s = st.phases.front().t_end_s - st.phases.front().t_start_s;
+  EXPECT_GT(wait_s, 1.0);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "wait_start"}));
+  EXPECT_EQ(st.d_energy_d_depart, 0.0);
+
+  // Departing when the wait ends: same energy, no wait.
+  const Strategy later = solver.solve(tr, track, windows(lo1, depart + wait_s));
+  ASSERT_TRUE(later.ok()) << later.message;
+  EXPECT_NE(later.phases.front().kind, PhaseKind::kWait);
+  EXPECT_CLOSE(later.energy, st.energy, 1e-9);
+
+  // Continuity into the range where the first block crawls instead of waiting.
+  double lo = depart + fr.signal_times_s[1], hi = lo1;
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const Strategy m = solver.solve(tr, track, windows(mid, depart));
+    ASSERT_TRUE(m.ok()) << mid << ": " << m.message;
+    (std::string(m.blocks.front().shape) == "wait_start" ? hi : lo) = mid;
+  }
+  const double e_run = solver.solve(tr, track, windows(lo - 1e-3, depart)).energy;
+  const double e_wait = solver.solve(tr, track, windows(hi + 1e-3, depart)).energy;
+  EXPECT_CLOSE(e_wait, e_run, 1e-6);
 }
 
 // Extreme but valid inputs (weak and strong trains, r2 = 0, sections from 50 m to 100 km,
