@@ -599,10 +599,24 @@ class Engine {
             cand.z[3 * k + 1] = c;
             break;
           }
-          default:
+          default: {
             cand.z[3 * k] = coord(w_here);
             cand.z[3 * k + 1] = -1e-6;
+            // From one arc to two: the new arc appears at one end of the block, so the cut
+            // starts at that end's speed, on the slope of the pure line.
+            if (good.shapes[k] == SecantShape::kPure && bt.n_pieces > 0) {
+              const bool coasting = bt.entry == PhaseKind::kCoast;
+              const bool at_entry = (shape == SecantShape::kPeak) == coasting;
+              const double u_out = final_block ? 0.0 : speed(good.z[3 * k + 2]);
+              const double a = at_entry ? u_in : u_out;
+              if (a > 0.0 && a < v_top) {
+                cand.z[3 * k] = coord(a);
+                cand.z[3 * k + 1] =
+                    -std::max(1e-6, std::abs(bt.lambda / train_.phi_slope(a) - 1.0));
+              }
+            }
             break;
+          }
         }
         if (newton(cand) && valid(cand)) {
           trial = cand;
@@ -904,6 +918,20 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
 
 Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows, const WarmStart& start) const {
+  Strategy s = solve_once(train, track, windows, start);
+  // A warm start can lead Newton into the basin of a state the active-set loop cannot leave;
+  // the answer must not depend on the start, so the cold path has the last word.
+  if (!start.unknowns.empty() &&
+      (s.status == SolveStatus::kNotConverged || s.status == SolveStatus::kNeedsStop)) {
+    WarmStart cold;
+    cold.fastest_times_s = start.fastest_times_s;
+    return solve_once(train, track, windows, cold);
+  }
+  return s;
+}
+
+Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
+                                       const TimeWindows& windows, const WarmStart& start) const {
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return fail(SolveStatus::kInvalidInput, e);
   Engine eng(options_, train, track, windows);

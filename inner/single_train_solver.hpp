@@ -42,6 +42,8 @@ class SingleTrainSolver {
   const Options& options() const { return options_; }
 
  private:
+  Strategy solve_once(const Train& train, const Track& track, const TimeWindows& windows,
+                      const WarmStart& start) const;
   Options options_;
 };
 

@@ -39,7 +39,23 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
 // box (interior 5..95 %) mapped onto the ordered feasible set.
 std::vector<double> start_point(const SeparationProblem& problem, const OuterSearchOptions& o,
                                 int k) {
-  if (k == 0) return problem.default_start(o.min_gap_s);
+  if (k == 0) {
+    // The default start is clamped onto the bounds where the trains alone would conflict,
+    // and a bound is where an inner problem is degenerate (a train on its fastest run to
+    // within the margin). Where that point cannot be solved, move it towards the middle of
+    // the box (ordered, like the start, so every blend is ordered and inside the bounds).
+    std::vector<double> x = problem.default_start(o.min_gap_s);
+    if (x.empty() || problem.evaluate(x).feasible) return x;
+    const FreeBounds& b = problem.bounds();
+    for (double t : {1.0 / 256, 1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0 / 2}) {
+      std::vector<double> y = x;
+      for (std::size_t j = 0; j < y.size(); ++j) {
+        y[j] += t * (0.5 * (b.lower_s[j] + b.upper_s[j]) - y[j]);
+      }
+      if (problem.evaluate(y).feasible) return y;
+    }
+    return x;
+  }
   std::mt19937_64 rng(mix_seed(o.seed, static_cast<std::uint64_t>(k)));
   std::vector<double> u(static_cast<std::size_t>(problem.n_free()));
   for (double& ui : u) {
