@@ -144,8 +144,24 @@ void print_strategy_table(std::ostream& out, const std::string& title, const Tra
   const bool feasible = s.status == SolveStatus::kOptimal;
   if (feasible) {
     out << title << ": " << to_string(s.status)
-        << printf_string(", energy %.6f J/kg (m^2/s^2), final brake from %.4f m/s\n", s.energy,
-                         s.brake_speed_mps);
+        << printf_string(", energy %.6f J/kg (m^2/s^2), ", s.energy)
+        << (s.brake_speed_mps > 0.0 ? printf_string("final brake from %.4f m/s\n", s.brake_speed_mps)
+                                    : std::string("no final brake (coasts to rest)\n"));
+    // A terminal wait is the limit of runs crawling at a vanishing speed (README, "Waiting
+    // at a terminal"): the planner must see it, the table of signal times alone hides it.
+    for (const Phase& ph : s.phases) {
+      if (ph.kind != PhaseKind::kWait) continue;
+      const double wait_s = ph.t_end_s - ph.t_start_s;
+      if (ph.x_start_m <= track.signals_m.front()) {
+        out << printf_string("  waits %.2f s at x_0 before moving off at %.2f s (the timetable "
+                             "gives more time than running can use)\n",
+                             wait_s, ph.t_end_s);
+      } else {
+        out << printf_string("  comes to rest at x_%d at %.2f s and waits %.2f s (the timetable "
+                             "gives more time than running can use)\n",
+                             n, ph.t_start_s, wait_s);
+      }
+    }
   } else {
     out << title << ": NOT SOLVED (" << to_string(s.status) << ")";
     if (!s.message.empty()) out << ": " << s.message;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -597,6 +599,32 @@ TEST(AppRunSolve, HumanOutputOfTheDefaultHasBothTables) {
   EXPECT_NE(text.find("leader:"), std::string::npos);
   EXPECT_NE(text.find("follower:"), std::string::npos);
   EXPECT_NE(text.find("total energy"), std::string::npos);
+}
+
+// A leader pushed ahead of time at x_3 has more time for the last 12 km than running can use:
+// the table says where it comes to rest and how long it waits, and the JSON has the wait phase.
+TEST(AppRunSolve, TerminalWaitIsShownInTablesAndJson) {
+  SolveArgs args;
+  args.times = "0,1200,3838.466,4754.114,7200,8400";
+  std::ostringstream out, err;
+  ASSERT_EQ(run_solve(args, out, err), kExitOk) << err.str();
+  const std::string text = out.str();
+  const auto at = text.find("comes to rest at x_4 at ");
+  ASSERT_NE(at, std::string::npos) << text;
+  EXPECT_NE(text.find("no final brake (coasts to rest)"), std::string::npos);
+  double rest_s = 0.0, wait_s = 0.0;
+  ASSERT_EQ(std::sscanf(text.c_str() + at, "comes to rest at x_4 at %lf s and waits %lf s", &rest_s,
+                        &wait_s), 2);
+  EXPECT_NEAR(rest_s + wait_s, 7200.0, 0.011);  // both printed to 0.01 s
+  EXPECT_GT(wait_s, 1.0);
+
+  args.json = true;
+  std::ostringstream jout, jerr;
+  ASSERT_EQ(run_solve(args, jout, jerr), kExitOk) << jerr.str();
+  const auto j = nlohmann::json::parse(jout.str());
+  const auto& last = j["leader"]["phases"].back();
+  EXPECT_EQ(last["kind"], "wait");
+  EXPECT_CLOSE(last["t_end"].get<double>() - last["t_start"].get<double>(), wait_s, 0.0, 0.006);
 }
 
 TEST(AppRunSolve, WithoutTimesSolvesUnconstrainedAndChecksSeparation) {
