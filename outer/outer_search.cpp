@@ -194,15 +194,9 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
   bool has_best = false;
 
   std::vector<detail::LocalSearchOutput> outputs(static_cast<std::size_t>(options.starts));
-  auto run_start = [&](int k) {
-    detail::LocalSearchInput in;
-    in.problem = &problem;
-    in.strategy = strategy;
-    in.options = &options;
-    in.x0 = start_point(problem, options, k);
-    in.seed = mix_seed(options.seed ^ 0x5EEDull, static_cast<std::uint64_t>(k));
-    std::int64_t start_evaluations = 0;
-    in.on_evaluation = [&, k](const SeparationEvaluation& e) {
+  // Progress of start k (k == options.starts: the polish stage below), counted per start.
+  auto progress_for = [&](int k, std::int64_t& start_evaluations) {
+    return [&, k](const SeparationEvaluation& e) {
       ++start_evaluations;
       if (!sink) {
         std::lock_guard<std::mutex> lock(progress_mutex);
@@ -237,6 +231,16 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
       p.timestamp_us = now_us();
       sink->on_progress(p);
     };
+  };
+  auto run_start = [&](int k) {
+    detail::LocalSearchInput in;
+    in.problem = &problem;
+    in.strategy = strategy;
+    in.options = &options;
+    in.x0 = start_point(problem, options, k);
+    in.seed = mix_seed(options.seed ^ 0x5EEDull, static_cast<std::uint64_t>(k));
+    std::int64_t start_evaluations = 0;
+    in.on_evaluation = progress_for(k, start_evaluations);
     outputs[static_cast<std::size_t>(k)] = detail::run_local_search(in);
     outputs[static_cast<std::size_t>(k)].result.start_index = k;
   };
@@ -277,6 +281,37 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
                                   : (any_limit ? SearchStatus::kLimitReached : SearchStatus::kFailed);
   summary.message = best.message;
   summary.certificate = certify(problem, summary.best, options.certificate);
+
+  // J is only piecewise smooth: where an inner strategy changes family the multipliers jump
+  // and J has a kink (see Certificate::kinks). A gradient method that lands next to one
+  // stops without being stationary; a derivative-free polish from its point finishes the
+  // job. It runs only when the certificate fails, so a certified result is never touched.
+  const Certificate& cert = summary.certificate;
+  const bool stationary = cert.probe_ok && cert.kkt_residual_rel <= 1e-6;
+  if (strategy->uses_gradient && cert.computed && !stationary && problem.n_free() > 0) {
+    OuterSearchOptions polish_options = options;
+    polish_options.strategy = "cobyla";
+    polish_options.initial_step_rel = std::min(options.initial_step_rel, 0.01);
+    detail::LocalSearchInput in;
+    in.problem = &problem;
+    in.strategy = find_strategy("cobyla");
+    in.options = &polish_options;
+    in.x0 = problem.free_times(summary.s);
+    in.seed = mix_seed(options.seed ^ 0x9011ull, 0);
+    std::int64_t polish_evaluations = 0;
+    in.on_evaluation = progress_for(options.starts, polish_evaluations);
+    const detail::LocalSearchOutput polished = detail::run_local_search(in);
+    summary.evaluations += polished.result.evaluations;
+    if (polished.result.feasible && polished.result.total_energy < summary.best.total_energy) {
+      summary.best = polished.result.best.feasible ? polished.result.best
+                                                   : problem.evaluate(polished.result.x);
+      summary.s = summary.best.s;
+      summary.certificate = certify(problem, summary.best, options.certificate);
+      summary.message += "; polished by cobyla (" + std::to_string(polished.result.evaluations) +
+                         " evaluations): J is not smooth at the gradient method's point";
+      if (polished.stop == detail::LocalStop::kConverged) summary.status = SearchStatus::kConverged;
+    }
+  }
   publish_result();
   return summary;
 }

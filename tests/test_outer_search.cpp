@@ -11,6 +11,8 @@
 #include "app/optimize_command.hpp"
 #include "app/scenario.hpp"
 #include "expect_close.hpp"
+#include "inner/fastest_run.hpp"
+#include "inner/phase_integrals.hpp"
 #include "outer/local_search.hpp"
 #include "outer/outer_search.hpp"
 #include "outer/progress_sink.hpp"
@@ -392,3 +394,110 @@ journey_time = 6900.0
     EXPECT_LE(r.evaluations, 20) << name;
   }
 }
+
+// ---- random two-train scenarios ----------------------------------------------------------
+
+namespace {
+
+using namespace ttsep;
+using namespace ttsep::outer;
+
+// Scenarios of the kinds planners run and the seed does not cover: short sections (0.4-2 km),
+// tight timetables (0.5-5 % above the fastest runs, headway a little above the tightest
+// feasible one), mixed fleets (a freight train with r1 > 0 behind or ahead of a passenger
+// train) and longer lines (15-30 sections). The follower is the tighter train, so the
+// separation binds.
+struct RandomLine {
+  TwoTrainLine line;
+  std::string kind;
+};
+
+Train random_passenger(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Train t;
+  t.power_w_per_kg = 1.0 + 3.0 * u(rng);
+  t.brake_mps2 = 0.3 + 0.5 * u(rng);
+  t.r0_mps2 = 3e-3 + 8e-3 * u(rng);
+  t.r1_per_s = u(rng) < 0.5 ? 0.0 : 1e-5 + 2e-4 * u(rng);
+  t.r2_per_m = 1e-5 + 8e-5 * u(rng);
+  return t;
+}
+
+Train random_freight(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Train t;
+  t.power_w_per_kg = 0.4 + 0.8 * u(rng);
+  t.brake_mps2 = 0.15 + 0.2 * u(rng);
+  t.r0_mps2 = 5e-3 + 8e-3 * u(rng);
+  t.r1_per_s = 5e-5 + 3e-4 * u(rng);
+  t.r2_per_m = 2e-5 + 1e-4 * u(rng);
+  return t;
+}
+
+RandomLine random_line(std::mt19937_64& rng, int index) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  static const char* kKinds[] = {"short sections", "tight", "mixed fleet", "long line"};
+  RandomLine r;
+  const int kind = index % 4;
+  r.kind = kKinds[kind];
+  TwoTrainLine& L = r.line;
+  const int n = kind == 3 ? 15 + static_cast<int>(u(rng) * 16) : 3 + static_cast<int>(u(rng) * 10);
+  L.track.signals_m = {0.0};
+  for (int j = 0; j < n; ++j) {
+    double len = kind == 0 ? 400.0 + 1600.0 * u(rng) : 1500.0 + 1500.0 * u(rng);
+    if (kind == 1 && u(rng) < 0.3) len = 3000.0 + 20000.0 * u(rng);
+    L.track.signals_m.push_back(L.track.signals_m.back() + len);
+  }
+  L.leader = random_passenger(rng);
+  L.follower = kind == 2 ? random_freight(rng) : random_passenger(rng);
+  if (kind == 2 && u(rng) < 0.5) std::swap(L.leader, L.follower);
+  const double f1 = fastest_run(PhaseIntegrals(L.leader), L.track).journey_time_s();
+  const double f2 = fastest_run(PhaseIntegrals(L.follower), L.track).journey_time_s();
+  L.leader_journey_s = f1 * (kind == 1 ? 1.01 + 0.08 * u(rng) : 1.05 + 0.5 * u(rng));
+  L.follower_journey_s = f2 * (kind == 1 ? 1.005 + 0.05 * u(rng) : 1.02 + 0.2 * u(rng));
+  // Headway: a little above the tightest one with any feasible timetable (bisection).
+  auto feasible = [&](double h) {
+    TwoTrainLine M = L;
+    M.follower_depart_s = h;
+    return SeparationProblem(M).feasibility().ok;
+  };
+  double lo = 0.0, hi = 0.999 * L.leader_journey_s;
+  if (!feasible(hi)) return r;  // caller skips it
+  for (int k = 0; k < 40; ++k) (feasible(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+  L.follower_depart_s = hi * (1.0 + (kind == 1 ? 0.02 : 0.3) * u(rng)) + 1.0;
+  return r;
+}
+
+// slsqp (exact gradients) must converge with a certificate, and a derivative-free search
+// from the same start (cobyla) must not find anything cheaper: the optimum is checked by an
+// algorithm that never sees the sensitivities. Line 13 (tight, 12 sections) has its optimum
+// on a kink of J (the leader's first block changes from power-coast to power-hold-coast
+// there; IPOPT's transcription converges to the same energy): slsqp stops next to it and
+// only the derivative-free polish certifies it.
+TEST(RandomLines, SearchConvergesWithACertificateAndNoStrategyBeatsIt) {
+  std::mt19937_64 rng(4242);
+  int checked = 0;
+  for (int i = 0; i < 24; ++i) {
+    const RandomLine r = random_line(rng, i);
+    SCOPED_TRACE("line " + std::to_string(i) + " (" + r.kind + ", " +
+                 std::to_string(r.line.n_sections()) + " sections)");
+    const SeparationProblem p(r.line);
+    if (!p.feasibility().ok) continue;
+    OuterSearchOptions o;
+    o.strategy = "slsqp";
+    o.threads = 1;
+    const SearchSummary s = run_outer_search(p, o);
+    ASSERT_TRUE(usable(s.status)) << s.message;
+    EXPECT_TRUE(s.certificate.probe_ok) << s.short_report();
+    EXPECT_LE(s.certificate.kkt_residual_rel, 1e-6) << s.short_report();
+    o.strategy = "cobyla";
+    o.max_evals = 4000;
+    const SearchSummary c = run_outer_search(p, o);
+    ASSERT_TRUE(usable(c.status)) << c.message;
+    EXPECT_GE(c.best.total_energy, s.best.total_energy * (1.0 - 1e-8)) << c.short_report();
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
+}  // namespace
