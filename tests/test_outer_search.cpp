@@ -11,6 +11,7 @@
 #include "app/optimize_command.hpp"
 #include "app/scenario.hpp"
 #include "expect_close.hpp"
+#include "random_trains.hpp"
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
 #include "outer/local_search.hpp"
@@ -413,25 +414,11 @@ struct RandomLine {
 };
 
 Train random_passenger(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Train t;
-  t.power_w_per_kg = 1.0 + 3.0 * u(rng);
-  t.brake_mps2 = 0.3 + 0.5 * u(rng);
-  t.r0_mps2 = 3e-3 + 8e-3 * u(rng);
-  t.r1_per_s = u(rng) < 0.5 ? 0.0 : 1e-5 + 2e-4 * u(rng);
-  t.r2_per_m = 1e-5 + 8e-5 * u(rng);
-  return t;
+  return ttsep::testing::random_train(rng, {1.0, 3.0, 0.3, 0.5, 3e-3, 8e-3, 1e-5, 2e-4, 1e-5, 8e-5, 0.5, 0.0});
 }
 
 Train random_freight(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Train t;
-  t.power_w_per_kg = 0.4 + 0.8 * u(rng);
-  t.brake_mps2 = 0.15 + 0.2 * u(rng);
-  t.r0_mps2 = 5e-3 + 8e-3 * u(rng);
-  t.r1_per_s = 5e-5 + 3e-4 * u(rng);
-  t.r2_per_m = 2e-5 + 1e-4 * u(rng);
-  return t;
+  return ttsep::testing::random_train(rng, {0.4, 0.8, 0.15, 0.2, 5e-3, 8e-3, 5e-5, 3e-4, 2e-5, 1e-4});
 }
 
 RandomLine random_line(std::mt19937_64& rng, int index) {

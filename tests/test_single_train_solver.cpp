@@ -11,6 +11,7 @@
 
 #include "expect_close.hpp"
 #include "forward_integration.hpp"
+#include "random_trains.hpp"
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
 
@@ -111,14 +112,7 @@ struct Instance {
 };
 
 Train random_train(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  Train t;
-  t.power_w_per_kg = 0.5 + 3.0 * u01(rng);
-  t.brake_mps2 = 0.2 + 0.6 * u01(rng);
-  t.r0_mps2 = 2e-3 + 1e-2 * u01(rng);
-  t.r1_per_s = 1e-5 + 3e-4 * u01(rng);
-  t.r2_per_m = u01(rng) < 0.1 ? 0.0 : 1e-5 + 1e-4 * u01(rng);
-  return t;
+  return testing::random_train(rng, {0.5, 3.0, 0.2, 0.6, 2e-3, 1e-2, 1e-5, 3e-4, 1e-5, 1e-4, 0.0, 0.1});
 }
 
 // Windows built around the fastest run and the unconstrained optimum so that they are
