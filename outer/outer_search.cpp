@@ -244,6 +244,39 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
     outputs[static_cast<std::size_t>(k)] = detail::run_local_search(in);
     outputs[static_cast<std::size_t>(k)].result.start_index = k;
   };
+  // J_1 + J_2 is never below the two trains alone. Where the default start already reaches
+  // that floor the separation costs nothing and the start is the global optimum; a
+  // derivative-free search would otherwise wander the flat region until its limits.
+  if (problem.leader_alone().ok() && problem.follower_alone().ok()) {
+    const double floor = problem.leader_alone().energy + problem.follower_alone().energy;
+    const std::vector<double> x0 = start_point(problem, options, 0);
+    const SeparationEvaluation e = problem.evaluate(x0);
+    if (e.feasible && e.total_energy <= floor + 1e-12 * std::abs(floor)) {
+      std::int64_t start_evaluations = 0;
+      progress_for(0, start_evaluations)(e);
+      StartResult r;
+      r.x0 = r.x = x0;
+      r.feasible = true;
+      r.total_energy = e.total_energy;
+      r.evaluations = 1;
+      r.nlopt_result = "not run";
+      r.message = "the trains' unconstrained runs keep the separation: J = J_1 alone + J_2 alone, "
+                  "the lower bound";
+      r.best = e;
+      summary.starts.push_back(r);
+      summary.best_start = 0;
+      summary.evaluations = 1;
+      summary.best = e;
+      summary.s = e.s;
+      summary.status = SearchStatus::kConverged;
+      summary.message = r.message;
+      summary.threads_used = 1;
+      summary.certificate = certify(problem, summary.best, options.certificate);
+      publish_result();
+      return summary;
+    }
+  }
+
   summary.threads_used = parallel_for(options.starts, options.threads, run_start);
 
   // The best start by energy, ties to the lowest index: independent of the thread count.

@@ -488,3 +488,29 @@ TEST(RandomLines, SearchConvergesWithACertificateAndNoStrategyBeatsIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// With a headway so long that the trains never meet, J is at its floor (both trains alone)
+// at the default start: the search stops there after one evaluation, whatever the strategy.
+TEST(OuterSearch, SeparationThatCostsNothingStopsAtTheFloor) {
+  ttsep::outer::TwoTrainLine line = ttsep::app::line_of(ttsep::app::default_scenario());
+  line.follower_depart_s = 3600.0;
+  const ttsep::outer::SeparationProblem p(line);
+  ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
+  const double floor = p.leader_alone().energy + p.follower_alone().energy;
+  for (const char* name : {"cobyla", "sbplx", "slsqp"}) {
+    ttsep::outer::OuterSearchOptions o;
+    o.strategy = name;
+    const auto s = ttsep::outer::run_outer_search(p, o);
+    ASSERT_EQ(s.status, ttsep::outer::SearchStatus::kConverged) << name << ": " << s.message;
+    EXPECT_EQ(s.evaluations, 1) << name;
+    EXPECT_CLOSE(s.best.total_energy, floor, 1e-12) << name;
+    EXPECT_TRUE(s.certificate.probe_ok) << name;
+  }
+  // And it is the floor: the follower's times are not even constrained there.
+  const auto e = p.evaluate(p.default_start());
+  EXPECT_TRUE(e.follower.active.empty());
+}
+
+}  // namespace
