@@ -45,6 +45,7 @@ double BlockModel::alpha(PhaseKind arc, double lambda, double mu, double v) cons
     const double p = tr.power_w_per_kg;
     return v * (p - line) / (p - tr.phi(v));
   }
+  if (arc == PhaseKind::kBrake) return line / (tr.brake_mps2 + tr.resistance(v));
   return line / tr.resistance(v);
 }
 
@@ -127,6 +128,24 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
     add(PhaseKind::kBrake, u_brake, 0.0, integrals_.brake(u_brake, 0.0));
   };
 
+  // The exit arc of a block that is not final. A coast that would fall below the speed where
+  // the line crosses zero (mu / lambda) brakes from there into the end signal instead: a
+  // latest time so early that the train must brake before it.
+  auto add_exit = [&](PhaseKind kind, double from, double gap_from) {
+    t.exit = kind;
+    // (Within the tolerance of the Pontryagin check a coast may end a hair below the zero:
+    // a zero-price block after it needs the line to cross zero right at u_out.)
+    const double u_zero = t.lambda > 0.0 ? t.mu / t.lambda : -1.0;
+    const bool below = t.lambda * u_out - t.mu < -1e-9 * std::max(1.0, t.mu);
+    if (kind == PhaseKind::kCoast && below && u_zero > u_out && u_zero < from) {
+      add_arc(PhaseKind::kCoast, from, u_zero);
+      add(PhaseKind::kBrake, u_zero, u_out, integrals_.brake(u_zero, u_out));
+      t.exit = PhaseKind::kBrake;
+      return;
+    }
+    add_arc(kind, from, u_out, gap_from, out_gap);
+  };
+
   switch (shape) {
     case SecantShape::kNone: {
       t.lambda = tr.phi_slope(w);
@@ -139,8 +158,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
         t.exit = PhaseKind::kCoast;
         add_coast_brake(w);
       } else {
-        t.exit = direction(w, u_out);
-        add_arc(t.exit, w, u_out, w_gap, out_gap);
+        add_exit(direction(w, u_out), w, w_gap);
       }
       break;
     }
@@ -156,8 +174,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
         t.exit = PhaseKind::kCoast;
         add_coast_brake(w);
       } else {
-        t.exit = peak ? PhaseKind::kCoast : PhaseKind::kPower;
-        add_arc(t.exit, w, u_out, w_gap, out_gap);
+        add_exit(peak ? PhaseKind::kCoast : PhaseKind::kPower, w, w_gap);
       }
       break;
     }
@@ -168,8 +185,8 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
         t.entry = t.exit = PhaseKind::kCoast;
         add_coast_brake(u_in);
       } else {
-        t.entry = t.exit = direction(u_in, u_out);
-        add_arc(t.entry, u_in, u_out, in_gap, out_gap);
+        t.entry = direction(u_in, u_out);
+        add_exit(t.entry, u_in, in_gap);
       }
       break;
     }
@@ -201,13 +218,21 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
     }
     case SecantShape::kWaitEnd: {
       const double a = z[3 * b];
-      if (b == 0 || !spec.final || !(a > 0.0)) {
+      if (b == 0 || !spec.final || !std::isfinite(a)) {
         t.finite = false;
         return t;
       }
       t.mu = 0.0;
       t.entry = t.exit = PhaseKind::kCoast;
       double v1 = u_in;
+      if (a <= 0.0) {
+        // Even braking all the way only just stops at x_n: the line is below zero, a r0 v.
+        t.lambda = a * tr.r0_mps2;
+        t.entry = t.exit = PhaseKind::kBrake;
+        add(PhaseKind::kBrake, u_in, 0.0, integrals_.brake(u_in, 0.0));
+        add(PhaseKind::kWait, 0.0, 0.0, ArcIntegrals{0.0, sigma * spec.time_s, 0.0});
+        break;
+      }
       if (a <= 1.0) {
         t.lambda = 0.0;
         t.entry = PhaseKind::kBrake;

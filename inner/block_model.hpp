@@ -40,9 +40,10 @@ enum class SecantShape {
   kWaitStart,  // first block (not final): waits z_sigma * time at x_0, then one power arc on
                // the line lambda v (mu = 0: time is worth nothing here), lambda = z_w lambda_ref
                // <= r0 so the line stays below phi.
-  kWaitEnd,    // final block (not first): mu = 0 and the train comes to rest exactly at x_n
-               // with no brake, then waits z_sigma * time. z_w <= 1: L = 0, brake to
-               // z_w u_in then coast; z_w > 1: no brake, coast on the line (z_w - 1) r0 v.
+  kWaitEnd,    // final block (not first): mu = 0 and the train comes to rest exactly at x_n,
+               // then waits z_sigma * time. z_w > 1: no brake, coast on the line
+               // (z_w - 1) r0 v; 0 < z_w <= 1: L = 0, brake to z_w u_in then coast;
+               // z_w <= 0: L = z_w r0 v < 0, brake all the way.
 };
 const char* to_string(SecantShape shape);
 

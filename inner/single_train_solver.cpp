@@ -187,6 +187,10 @@ class Engine {
       ev.energy += bt.energy;
       for (int p = 0; p < bt.n_pieces; ++p) {
         const auto& pc = bt.pieces[p];
+        // A wait of no length (at the switch from a crawl or a coast to rest) is no phase.
+        if (pc.kind == PhaseKind::kWait &&
+            pc.integrals.time_s <= 1e-9 * std::max(1.0, windows_.arrive_s - windows_.depart_s))
+          continue;
         Phase ph;
         ph.kind = pc.kind;
         ph.x_start_m = x;

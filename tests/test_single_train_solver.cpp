@@ -211,9 +211,9 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
   // Known gap (see README): some tight windows near the top speed (mostly trains with r2 = 0,
-  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 257 of
+  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 259 of
   // 280 are solved now.
-  EXPECT_GE(solved, 255);
+  EXPECT_GE(solved, 257);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -408,25 +408,58 @@ TEST(SingleTrainSolver, LeaderPushedAheadComesToRestEarlyAndWaits) {
   EXPECT_TRUE(check_sensitivities(Instance{tr, kSeedTrack, w, "wait_end"}));
   EXPECT_EQ(st.d_energy_d_arrive, 0.0);
 
-  // Arriving when the motion ends: same energy, no wait.
+  // Arriving when the motion ends: same energy, no wait (a wait of no length is no phase).
   const Strategy moved = solver.solve(tr, kSeedTrack, windows(4754.114, 7200 - wait_s));
   ASSERT_TRUE(moved.ok()) << moved.message;
   EXPECT_NE(moved.phases.back().kind, PhaseKind::kWait);
   EXPECT_CLOSE(moved.energy, st.energy, 1e-9);
 
-  // The wait shrinks to zero as the window loosens, with the energy continuous across.
+  // As the window loosens the wait becomes a crawl (a hold at a speed rising from zero, for
+  // as long as the wait lasted): J and dJ/ds_3 are continuous across the switch. Bisection
+  // to 1e-4 s: within about a microsecond of the switch the crawl's speed is below 1e-7 m/s
+  // and the solver may report not_converged (README, known limitations).
   double lo = 4754.114, hi = 4754.114 + 2.0 * wait_s;
   ASSERT_NE(std::string(solver.solve(tr, kSeedTrack, windows(hi, 7200)).blocks.back().shape),
             "wait_end");
-  for (int it = 0; it < 40; ++it) {
+  for (int it = 0; it < 24; ++it) {
     const double mid = 0.5 * (lo + hi);
     const Strategy m = solver.solve(tr, kSeedTrack, windows(mid, 7200));
     ASSERT_TRUE(m.ok()) << mid << ": " << m.message;
     (std::string(m.blocks.back().shape) == "wait_end" ? lo : hi) = mid;
   }
-  const double e_wait = solver.solve(tr, kSeedTrack, windows(lo - 1e-3, 7200)).energy;
-  const double e_run = solver.solve(tr, kSeedTrack, windows(hi + 1e-3, 7200)).energy;
-  EXPECT_CLOSE(e_wait, e_run, 1e-6);
+  const Strategy waits = solver.solve(tr, kSeedTrack, windows(lo - 1e-3, 7200));
+  const Strategy crawls = solver.solve(tr, kSeedTrack, windows(hi + 1e-3, 7200));
+  ASSERT_TRUE(waits.ok() && crawls.ok());
+  EXPECT_EQ(std::string(crawls.blocks.back().shape), "tangent");
+  const double slope_wait = waits.d_energy_d_latest[3], slope_crawl = crawls.d_energy_d_latest[3];
+  EXPECT_CLOSE(slope_wait, slope_crawl, 1e-3);
+  // The energy difference is the slope times the step (to second order in the step).
+  EXPECT_CLOSE(crawls.energy - waits.energy, slope_wait * (hi - lo + 2e-3), 1e-3, 1e-9);
+}
+
+// A latest time 3 s above the fastest run at a signal only 1.5 km before the end: the train
+// passes it too fast to stop in 1.5 km by coasting, so it brakes into the signal (the block's
+// line crosses zero above the signal speed), brakes on to rest at x_n and waits there.
+TEST(SingleTrainSolver, LeaderPushedAheadNearTheEndBrakesIntoTheSignal) {
+  const Train tr = seed_train();
+  const Track track{{0.0, 20000.0, 84000.0, 132000.0, 133500.0}};
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), track);
+  TimeWindows w = TimeWindows::unconstrained(4, 0.0, 7200.0);
+  w.latest_s[3] = fr.signal_times_s[3] + 3.0;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  bool brakes_into_x3 = false;
+  for (const Phase& ph : st.phases) {
+    if (ph.kind == PhaseKind::kBrake && ph.x_end_m == track.signals_m[3] && ph.v_end_mps > 1.0)
+      brakes_into_x3 = true;
+  }
+  EXPECT_TRUE(brakes_into_x3);
+  EXPECT_EQ(std::string(st.blocks.back().shape), "wait_end");
+  EXPECT_CLOSE(st.signal_times_s[3], w.latest_s[3], 1e-12);
+  // Braking from the speed at x_3 stops exactly at x_4 (checked by its own closed form).
+  EXPECT_CLOSE(PhaseIntegrals(tr).brake(st.signal_speeds_mps[3], 0.0).distance_m, 1500.0, 1e-9);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "brake_into_signal"}));
 }
 
 // The mirror image: a follower held back so hard at its first signal that it cannot use the
