@@ -47,11 +47,17 @@ add_library(ttsep_app
   output.cpp
   commands.cpp
   optimize_command.cpp
+  reference_command.cpp
 )
 target_include_directories(ttsep_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ttsep_app
   PUBLIC ttsep_inner ttsep_outer nlohmann_json::nlohmann_json
   PRIVATE ${TTSEP_TOML_TARGET})
+
+if(TTSEP_HAVE_IPOPT)
+  target_link_libraries(ttsep_app PUBLIC ttsep_reference)
+  target_compile_definitions(ttsep_app PUBLIC TTSEP_HAVE_IPOPT)
+endif()
 
 add_executable(ttsep main.cpp)
 target_link_libraries(ttsep PRIVATE ttsep_app ${TTSEP_CLI11_TARGET})

@@ -9,6 +9,7 @@
 
 #include "app/commands.hpp"
 #include "app/optimize_command.hpp"
+#include "app/reference_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace ttsep::app;
@@ -50,6 +51,25 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     optimize->add_flag("--no-lcm", opt_args.no_lcm, "Do not broadcast progress over LCM");
 
+    ReferenceArgs ref_args;
+    std::string ref_scenario;
+    CLI::App* reference = app.add_subcommand(
+        "reference", "Solve the whole two-train problem by direct transcription with IPOPT "
+                     "(an independent check of optimize)");
+    reference->add_option("scenario", ref_scenario, "Scenario TOML file (omit for the embedded default)");
+    reference->add_option("--points-per-km", ref_args.points_per_km, "Mesh intervals per km")
+        ->capture_default_str();
+    reference->add_option("--hessian", ref_args.hessian, "exact or limited-memory")->capture_default_str();
+    reference->add_option("--max-iterations", ref_args.max_iterations, "IPOPT iteration limit")
+        ->capture_default_str();
+    reference->add_option("--tolerance", ref_args.tolerance, "IPOPT tol")->capture_default_str();
+    reference->add_option("--print-level", ref_args.print_level, "IPOPT print_level (0: silent)")
+        ->capture_default_str();
+    reference->add_flag("--json", ref_args.json, "Print one JSON object instead of tables");
+    std::string ref_profile_csv;
+    reference->add_option("--profile-csv", ref_profile_csv,
+                          "Write both trains' mesh nodes (x, v, t, traction, brake) to this CSV file");
+
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -69,6 +89,11 @@ int main(int argc, char** argv) {
       if (optimize->count("scenario")) opt_args.scenario_path = opt_scenario;
       if (optimize->count("--lcm-url")) opt_args.lcm_url = lcm_url;
       return run_optimize(opt_args, std::cout, std::cerr);
+    }
+    if (reference->parsed()) {
+      if (reference->count("scenario")) ref_args.scenario_path = ref_scenario;
+      if (reference->count("--profile-csv")) ref_args.profile_csv = ref_profile_csv;
+      return run_reference(ref_args, std::cout, std::cerr);
     }
     std::cerr << "ttsep: error: no command given\n";
     return kExitBadInput;

@@ -73,3 +73,23 @@ if(TTSEP_HAVE_LCM AND TTSEP_LCM_TYPES_JAR AND Java_JAVAC_EXECUTABLE AND Java_JAV
                    ${CMAKE_CURRENT_BINARY_DIR}/java_decode)
   set_tests_properties(lcm_java_decodes_a_run PROPERTIES TIMEOUT 120)
 endif()
+
+# --- reference solver (reference/, only with IPOPT): unit tests, ttsep against it, the command ---
+if(TTSEP_HAVE_IPOPT)
+  ttsep_add_test(test_reference)
+  target_link_libraries(test_reference PRIVATE ttsep_reference ttsep_outer ttsep_app)
+  target_compile_definitions(test_reference PRIVATE
+    TTSEP_REFERENCE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/reference_scenarios")
+  ttsep_cli_test(cli_reference_json "reference|--json|--points-per-km|2" 0
+                 "-DSTDOUT_REGEX=\"status\": \"optimal\"")
+  ttsep_cli_test(cli_reference_tables "reference|--points-per-km|2" 0
+                 "-DSTDOUT_REGEX=total energy +9[0-9][0-9][0-9]\\.[0-9]+ J/kg")
+  ttsep_cli_test(cli_reference_bad_points_exit2 "reference|--points-per-km|0" 2
+                 "-DSTDERR_REGEX=--points-per-km = 0: must be")
+  ttsep_cli_test(cli_reference_bad_hessian_exit2 "reference|--hessian|newton" 2
+                 "-DSTDERR_REGEX=--hessian = 'newton'")
+  ttsep_cli_test(cli_reference_bad_scenario_exit2 "reference|${CMAKE_CURRENT_BINARY_DIR}/cli_bad_power.toml" 2
+                 "-DSTDERR_REGEX=leader\\.power = -3")
+  ttsep_cli_test(cli_reference_not_solved_exit1 "reference|--points-per-km|2|--max-iterations|1" 1
+                 "-DSTDERR_REGEX=limit_reached \\(IPOPT: Maximum_Iterations_Exceeded\\)")
+endif()

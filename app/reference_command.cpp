@@ -1,0 +1,176 @@
+#include "app/reference_command.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "app/output.hpp"
+
+namespace ttsep::app {
+
+#ifdef TTSEP_HAVE_IPOPT
+
+namespace {
+
+reference::ReferenceTrain train_of(const Train& t, double depart_s, double arrive_s) {
+  reference::ReferenceTrain r;
+  r.power_w_per_kg = t.power_w_per_kg;
+  r.brake_mps2 = t.brake_mps2;
+  r.r0_mps2 = t.r0_mps2;
+  r.r1_per_s = t.r1_per_s;
+  r.r2_per_m = t.r2_per_m;
+  r.depart_s = depart_s;
+  r.arrive_s = arrive_s;
+  return r;
+}
+
+std::string fmt(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
+reference::ReferenceOptions options_of(const ReferenceArgs& args) {
+  reference::ReferenceOptions o;
+  o.points_per_km = args.points_per_km;
+  o.max_iterations = args.max_iterations;
+  o.tolerance = args.tolerance;
+  o.print_level = args.print_level;
+  if (args.hessian == "exact") {
+    o.hessian = reference::HessianMode::kExact;
+  } else if (args.hessian == "limited-memory") {
+    o.hessian = reference::HessianMode::kLimitedMemory;
+  } else {
+    throw ScenarioError("--hessian = '" + args.hessian + "': must be exact or limited-memory");
+  }
+  // Name the command-line option, not the struct field.
+  if (const std::string e = o.validate(); !e.empty()) {
+    const std::string field = e.substr(0, e.find(' '));
+    std::string flag = "--" + field;
+    for (char& c : flag) c = c == '_' ? '-' : c;
+    throw ScenarioError(flag + e.substr(field.size()));
+  }
+  return o;
+}
+
+nlohmann::json times_json(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(json_number(x));
+  return a;
+}
+
+int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
+  const Scenario sc = args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
+  const reference::ReferenceOptions options = options_of(args);
+  const reference::ReferenceProblem problem = reference_problem_of(sc);
+  const reference::ReferenceSummary r = reference::solve_reference(problem, options);
+  if (r.status == reference::ReferenceStatus::kInvalidInput) throw ScenarioError(r.message);
+
+  if (args.profile_csv) {
+    std::ofstream f(*args.profile_csv);
+    if (!f) throw ScenarioError("--profile-csv '" + *args.profile_csv + "': cannot be written");
+    f << "train,x_m,v_mps,t_s,traction_mps2,brake_mps2\n";
+    f.precision(17);
+    if (r.ok()) {
+      for (int i = 0; i < 2; ++i) {
+        const reference::ReferenceTrainResult& tr = i == 0 ? r.leader : r.follower;
+        for (std::size_t k = 0; k < tr.x_m.size(); ++k) {
+          // Controls belong to the interval after the node; the last node has none.
+          const bool has = k < tr.traction_mps2.size();
+          f << (i == 0 ? "leader" : "follower") << ',' << tr.x_m[k] << ',' << tr.v_mps[k] << ','
+            << tr.t_s[k] << ',';
+          if (has) f << tr.traction_mps2[k] << ',' << tr.brake_mps2[k];
+          else f << ',';
+          f << '\n';
+        }
+      }
+    }
+    if (!f) throw ScenarioError("--profile-csv '" + *args.profile_csv + "': write failed");
+  }
+
+  if (args.json) {
+    nlohmann::json j;
+    j["scenario"] = sc.name;
+    j["status"] = reference::to_string(r.status);
+    j["message"] = r.message;
+    j["leader_energy"] = r.ok() ? json_number(r.leader.energy) : nlohmann::json(nullptr);
+    j["follower_energy"] = r.ok() ? json_number(r.follower.energy) : nlohmann::json(nullptr);
+    j["total_energy"] = r.ok() ? json_number(r.total_energy) : nlohmann::json(nullptr);
+    j["wall_s"] = r.wall_s;
+    j["points_per_km"] = r.points_per_km;
+    j["hessian"] = reference::to_string(options.hessian);
+    j["n_intervals"] = r.n_intervals;
+    j["n_variables"] = r.n_variables;
+    j["n_constraints"] = r.n_constraints;
+    j["iterations"] = r.iterations;
+    if (r.ok()) {
+      j["clearance_times_s"] = {{"leader", times_json(r.leader.clearance_s)},
+                                {"follower", times_json(r.follower.clearance_s)}};
+      j["signal_speeds_mps"] = {{"leader", times_json(r.leader.signal_speed_mps)},
+                                {"follower", times_json(r.follower.signal_speed_mps)}};
+    } else {
+      j["clearance_times_s"] = nullptr;
+      j["signal_speeds_mps"] = nullptr;
+    }
+    out << j.dump(2) << "\n";
+  } else {
+    out << "Reference solver (IPOPT, direct transcription) on '" << sc.name << "': "
+        << r.n_intervals << " intervals per train (" << r.points_per_km << " per km), "
+        << r.n_variables << " variables, " << r.n_constraints << " constraints, hessian "
+        << reference::to_string(options.hessian) << "\n";
+    out << "status: " << reference::to_string(r.status) << " (" << r.message << "), "
+        << r.iterations << " iterations, " << fmt("%.3f", r.wall_s) << " s\n";
+    if (r.ok()) {
+      out << "\n   j     x [km]     t1(x_j) [s]     t2(x_j) [s]  v1 [m/s]  v2 [m/s]  "
+             "t2(x_{j-1}) - t1(x_j) [s]\n";
+      const int n = sc.n_sections();
+      for (int j = 0; j <= n; ++j) {
+        out << fmt("%4.0f", j) << fmt("%11.3f", sc.track.signals_m[j] / 1000.0)
+            << fmt("%16.3f", r.leader.clearance_s[j]) << fmt("%16.3f", r.follower.clearance_s[j])
+            << fmt("%10.4f", r.leader.signal_speed_mps[j])
+            << fmt("%10.4f", r.follower.signal_speed_mps[j]);
+        if (j >= 1) out << fmt("%27.3f", r.follower.clearance_s[j - 1] - r.leader.clearance_s[j]);
+        out << "\n";
+      }
+      out << "\nleader energy   " << fmt("%.6f", r.leader.energy) << " J/kg\n"
+          << "follower energy " << fmt("%.6f", r.follower.energy) << " J/kg\n"
+          << "total energy    " << fmt("%.6f", r.total_energy)
+          << " J/kg (discretised: compare meshes, README 'Reference solver')\n";
+    }
+  }
+  if (!r.ok()) {
+    err << "ttsep: reference not solved: " << reference::to_string(r.status) << " (" << r.message
+        << ")\n";
+    return kExitNotSolved;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+reference::ReferenceProblem reference_problem_of(const Scenario& sc) {
+  reference::ReferenceProblem p;
+  p.signals_m = sc.track.signals_m;
+  p.leader = train_of(sc.leader, 0.0, sc.leader_journey_s);
+  p.follower = train_of(sc.follower, sc.follower_depart_s, sc.follower_arrive_s());
+  p.separation = reference::standard_separation(sc.n_sections());
+  return p;
+}
+
+int run_reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
+  return run_guarded([&] { return reference(args, out, err); }, err);
+}
+
+#else
+
+int run_reference(const ReferenceArgs&, std::ostream&, std::ostream& err) {
+  err << "ttsep: error: ttsep was built without IPOPT (pkg-config ipopt not found): "
+         "no reference solver; install coinor-libipopt-dev and reconfigure\n";
+  return kExitBadInput;
+}
+
+#endif
+
+}  // namespace ttsep::app

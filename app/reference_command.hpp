@@ -1,0 +1,38 @@
+#pragma once
+// `ttsep reference`: the IPOPT reference solver (reference/) on a scenario: both trains' energies
+// and their clearance times t_i(x_j), as tables or one JSON object. Built without IPOPT, the
+// command only says so (exit 2).
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "app/scenario.hpp"
+#ifdef TTSEP_HAVE_IPOPT
+#include "reference/reference_problem.hpp"
+#endif
+
+namespace ttsep::app {
+
+struct ReferenceArgs {
+  std::optional<std::string> scenario_path;  // none: default_scenario()
+  double points_per_km = 10.0;
+  std::string hessian = "exact";  // or "limited-memory"
+  int max_iterations = 3000;
+  double tolerance = 1e-10;
+  int print_level = 0;  // IPOPT's own log on stdout (0: none)
+  bool json = false;
+  std::optional<std::string> profile_csv;  // write every mesh node of both trains here
+};
+
+#ifdef TTSEP_HAVE_IPOPT
+// The scenario as the reference solver's own plain problem, with the separation pairs
+// t_1(x_j) <= t_2(x_{j-1}), j = 1..n (the scenario's [times] play no part).
+reference::ReferenceProblem reference_problem_of(const Scenario& sc);
+#endif
+
+// Returns an ExitCode (commands.hpp): 0 when IPOPT solved it, 1 when it did not (the message
+// gives IPOPT's status), 2 for bad input or a build without IPOPT, 3 on a bug.
+int run_reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace ttsep::app

@@ -1,0 +1,170 @@
+#include "reference/ipopt_transcription.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <exception>
+
+namespace ttsep::reference {
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class TranscriptionNlp : public Ipopt::TNLP {
+ public:
+  explicit TranscriptionNlp(const Transcription& t) : t_(t) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = t_.n_variables();
+    m = t_.n_constraints();
+    nnz_jac_g = t_.jacobian_nonzeros();
+    nnz_h_lag = t_.hessian_nonzeros();
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    t_.bounds(x_l, x_u, g_l, g_u);
+    return true;
+  }
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    if (init_z || init_lambda) return false;  // only a primal start is provided
+    if (init_x) t_.starting_point(x);
+    return true;
+  }
+  bool eval_f(Index, const Number* x, bool, Number& obj) override {
+    obj = t_.objective(x);
+    return true;
+  }
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    t_.objective_gradient(x, grad);
+    return true;
+  }
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    t_.constraints(x, g);
+    return true;
+  }
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
+                  Number* values) override {
+    if (values == nullptr) {
+      std::copy(t_.jacobian_rows().begin(), t_.jacobian_rows().end(), rows);
+      std::copy(t_.jacobian_cols().begin(), t_.jacobian_cols().end(), cols);
+    } else {
+      t_.jacobian_values(x, values);
+    }
+    return true;
+  }
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      std::copy(t_.hessian_rows().begin(), t_.hessian_rows().end(), rows);
+      std::copy(t_.hessian_cols().begin(), t_.hessian_cols().end(), cols);
+    } else {
+      t_.hessian_values(x, obj_factor, lambda, values);
+    }
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    final_x.assign(x, x + n);
+  }
+
+  std::vector<double> final_x;
+
+ private:
+  const Transcription& t_;
+};
+
+const char* name_of(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "unknown IPOPT status";
+}
+
+ReferenceStatus status_of(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return ReferenceStatus::kOptimal;
+    case Ipopt::Solved_To_Acceptable_Level: return ReferenceStatus::kAcceptable;
+    case Ipopt::Infeasible_Problem_Detected: return ReferenceStatus::kInfeasible;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded: return ReferenceStatus::kLimitReached;
+    default: return ReferenceStatus::kFailed;
+  }
+}
+
+}  // namespace
+
+IpoptOutcome solve_with_ipopt(const Transcription& transcription, const ReferenceOptions& options) {
+  IpoptOutcome out;
+  try {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    Ipopt::SmartPtr<Ipopt::OptionsList> o = app->Options();
+    o->SetStringValue("sb", "yes");  // no banner
+    o->SetIntegerValue("print_level", options.print_level);
+    // MUMPS is the only linear solver of Debian's build (ma97 and friends end the process).
+    o->SetStringValue("linear_solver", "mumps");
+    o->SetStringValue("hessian_approximation",
+                      options.hessian == HessianMode::kExact ? "exact" : "limited-memory");
+    o->SetNumericValue("tol", options.tolerance);
+    o->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+    o->SetIntegerValue("max_iter", options.max_iterations);
+    o->SetNumericValue("max_cpu_time", options.max_wall_s);
+    o->SetStringValue("mu_strategy", "adaptive");
+    if (options.derivative_test) {
+      o->SetStringValue("derivative_test", "second-order");
+      o->SetNumericValue("derivative_test_perturbation", 1e-7);
+      o->SetNumericValue("point_perturbation_radius", 0.0);
+    }
+    // "" reads no options file, so a stray ipopt.opt in the working directory changes nothing.
+    Ipopt::ApplicationReturnStatus st = app->Initialize("");
+    if (st != Ipopt::Solve_Succeeded) {
+      out.ipopt_status = name_of(st);
+      return out;
+    }
+    Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(transcription);
+    st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+    out.ipopt_status = name_of(st);
+    out.status = status_of(st);
+    out.x = nlp->final_x;
+    if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
+    if (out.x.size() != static_cast<std::size_t>(transcription.n_variables()) &&
+        out.status == ReferenceStatus::kOptimal) {
+      out.status = ReferenceStatus::kFailed;
+      out.ipopt_status += " (no final iterate)";
+    }
+  } catch (const std::exception& e) {
+    out.status = ReferenceStatus::kFailed;
+    out.ipopt_status = std::string("exception: ") + e.what();
+  } catch (...) {
+    out.status = ReferenceStatus::kFailed;
+    out.ipopt_status = "unknown exception";
+  }
+  return out;
+}
+
+}  // namespace ttsep::reference

@@ -1,0 +1,158 @@
+#include "reference/reference_problem.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "reference/ipopt_transcription.hpp"
+#include "reference/transcription.hpp"
+
+namespace ttsep::reference {
+
+namespace {
+
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string validate_train(const ReferenceTrain& t, const std::string& name) {
+  auto bad = [&](const char* field, double v, const char* rule) {
+    return name + "." + field + " = " + num(v) + ": " + rule;
+  };
+  if (!(std::isfinite(t.power_w_per_kg) && t.power_w_per_kg > 0))
+    return bad("power", t.power_w_per_kg, "must be finite and > 0");
+  if (!(std::isfinite(t.brake_mps2) && t.brake_mps2 > 0))
+    return bad("brake", t.brake_mps2, "must be finite and > 0");
+  if (!(std::isfinite(t.r0_mps2) && t.r0_mps2 >= 0)) return bad("r0", t.r0_mps2, "must be finite and >= 0");
+  if (!(std::isfinite(t.r1_per_s) && t.r1_per_s >= 0)) return bad("r1", t.r1_per_s, "must be finite and >= 0");
+  if (!(std::isfinite(t.r2_per_m) && t.r2_per_m >= 0)) return bad("r2", t.r2_per_m, "must be finite and >= 0");
+  if (!(t.r1_per_s + t.r2_per_m > 0)) return bad("r1 + r2", t.r1_per_s + t.r2_per_m, "must be > 0");
+  if (!std::isfinite(t.depart_s)) return bad("depart_s", t.depart_s, "must be finite");
+  if (!(std::isfinite(t.arrive_s) && t.arrive_s > t.depart_s))
+    return bad("arrive_s", t.arrive_s, ("must be finite and > depart_s = " + num(t.depart_s)).c_str());
+  return "";
+}
+
+}  // namespace
+
+std::vector<SeparationPair> standard_separation(int n_sections) {
+  std::vector<SeparationPair> pairs;
+  for (int j = 1; j <= n_sections; ++j) pairs.push_back({j, j - 1});
+  return pairs;
+}
+
+std::string ReferenceProblem::validate() const {
+  if (signals_m.size() < 2)
+    return "signals_m has " + std::to_string(signals_m.size()) + " entries: need at least 2";
+  for (std::size_t j = 0; j < signals_m.size(); ++j) {
+    if (!std::isfinite(signals_m[j]))
+      return "signals_m[" + std::to_string(j) + "] = " + num(signals_m[j]) + ": must be finite";
+    if (j == 0 && signals_m[0] != 0.0) return "signals_m[0] = " + num(signals_m[0]) + ": must be 0";
+    if (j > 0 && !(signals_m[j] > signals_m[j - 1]))
+      return "signals_m[" + std::to_string(j) + "] = " + num(signals_m[j]) +
+             ": must be > signals_m[" + std::to_string(j - 1) + "] = " + num(signals_m[j - 1]);
+  }
+  if (std::string e = validate_train(leader, "leader"); !e.empty()) return e;
+  if (std::string e = validate_train(follower, "follower"); !e.empty()) return e;
+  const int n = n_sections();
+  for (std::size_t p = 0; p < separation.size(); ++p) {
+    const SeparationPair& s = separation[p];
+    if (s.leader_signal < 0 || s.leader_signal > n)
+      return "separation[" + std::to_string(p) + "].leader_signal = " + std::to_string(s.leader_signal) +
+             ": must be in 0.." + std::to_string(n);
+    if (s.follower_signal < 0 || s.follower_signal > n)
+      return "separation[" + std::to_string(p) + "].follower_signal = " +
+             std::to_string(s.follower_signal) + ": must be in 0.." + std::to_string(n);
+  }
+  return "";
+}
+
+const char* to_string(HessianMode mode) {
+  switch (mode) {
+    case HessianMode::kExact: return "exact";
+    case HessianMode::kLimitedMemory: return "limited-memory";
+  }
+  return "unknown";
+}
+
+std::string ReferenceOptions::validate() const {
+  // An upper bound keeps a typo from allocating a mesh the machine cannot hold.
+  if (!(std::isfinite(points_per_km) && points_per_km > 0 && points_per_km <= 1e4))
+    return "points_per_km = " + num(points_per_km) + ": must be finite, > 0 and <= 10000";
+  if (min_intervals_per_section < 1 || min_intervals_per_section > 100000)
+    return "min_intervals_per_section = " + std::to_string(min_intervals_per_section) +
+           ": must be in 1..100000";
+  if (!(std::isfinite(tolerance) && tolerance > 0))
+    return "tolerance = " + num(tolerance) + ": must be finite and > 0";
+  if (!(std::isfinite(constraint_tolerance) && constraint_tolerance > 0))
+    return "constraint_tolerance = " + num(constraint_tolerance) + ": must be finite and > 0";
+  if (max_iterations < 0) return "max_iterations = " + std::to_string(max_iterations) + ": must be >= 0";
+  if (!(std::isfinite(max_wall_s) && max_wall_s > 0))
+    return "max_wall_s = " + num(max_wall_s) + ": must be finite and > 0";
+  if (print_level < 0 || print_level > 12)
+    return "print_level = " + std::to_string(print_level) + ": must be in 0..12";
+  return "";
+}
+
+const char* to_string(ReferenceStatus status) {
+  switch (status) {
+    case ReferenceStatus::kOptimal: return "optimal";
+    case ReferenceStatus::kAcceptable: return "acceptable";
+    case ReferenceStatus::kInfeasible: return "infeasible";
+    case ReferenceStatus::kLimitReached: return "limit_reached";
+    case ReferenceStatus::kInvalidInput: return "invalid_input";
+    case ReferenceStatus::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+std::string ReferenceSummary::short_report() const {
+  std::ostringstream os;
+  os.precision(10);
+  os << "reference " << to_string(status) << ": ";
+  if (ok()) {
+    os << "J1 + J2 = " << leader.energy << " + " << follower.energy << " = " << total_energy
+       << " J/kg, ";
+  }
+  os << n_intervals << " intervals per train (" << points_per_km << " per km), " << n_variables
+     << " variables, " << n_constraints << " constraints, " << iterations << " iterations, "
+     << wall_s << " s";
+  if (!message.empty()) os << "; " << message;
+  return os.str();
+}
+
+ReferenceSummary solve_reference(const ReferenceProblem& problem, const ReferenceOptions& options) {
+  ReferenceSummary s;
+  s.points_per_km = options.points_per_km;
+  if (std::string e = problem.validate(); !e.empty()) {
+    s.status = ReferenceStatus::kInvalidInput;
+    s.message = e;
+    return s;
+  }
+  if (std::string e = options.validate(); !e.empty()) {
+    s.status = ReferenceStatus::kInvalidInput;
+    s.message = e;
+    return s;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const Transcription t(problem, options);
+  s.n_intervals = t.n_intervals();
+  s.n_variables = t.n_variables();
+  s.n_constraints = t.n_constraints();
+  const IpoptOutcome o = solve_with_ipopt(t, options);
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.status = o.status;
+  s.iterations = o.iterations;
+  s.message = "IPOPT: " + o.ipopt_status;
+  if (s.ok()) {
+    s.leader = t.train_result(0, o.x.data());
+    s.follower = t.train_result(1, o.x.data());
+    s.total_energy = s.leader.energy + s.follower.energy;
+  }
+  return s;
+}
+
+}  // namespace ttsep::reference

@@ -1,0 +1,354 @@
+#include "reference/transcription.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ttsep::reference {
+
+namespace {
+// The first and last stretch of the line (up to kGradedLength_m, a fixed length, so that the
+// number of graded intervals grows with K) are graded, x = L (k/M)^3 from the end: from rest under
+// full power v ~ x^(1/3), and the time of an interval from rest dx / m_k is off by a fixed fraction;
+// with the first interval O(h^3) long that is O(h^2), so the scheme stays second order. A graded
+// stretch of a fixed number of intervals would only shrink the constant of an O(h^(2/3)) error.
+// Into x_n the final brake (E linear in x, which the time rule integrates exactly) must fit into
+// the last interval, which needs short intervals on coarse meshes.
+constexpr double kGradedLength_m = 1000.0;
+}  // namespace
+
+Transcription::Transcription(const ReferenceProblem& problem, const ReferenceOptions& options)
+    : problem_(problem) {
+  build_mesh(options);
+  per_train_ = 4 * n_ + 2;
+  build_structure();
+}
+
+void Transcription::build_mesh(const ReferenceOptions& options) {
+  const std::vector<double>& s = problem_.signals_m;
+  const int n = static_cast<int>(s.size()) - 1;
+  x_.assign(1, s.front());
+  signal_node_.assign(1, 0);
+  for (int j = 1; j <= n; ++j) {
+    const double a = s[j - 1], b = s[j], len = b - a;
+    const int m = std::max(options.min_intervals_per_section,
+                           static_cast<int>(std::ceil(options.points_per_km * len / 1000.0 - 1e-9)));
+    const double h = len / m;
+    // Graded stretches at x_0 (j = 1) and x_n (j = n): a whole number of uniform intervals, at
+    // most kGradedLength_m, at most half the section when it has both.
+    const bool start = options.graded_ends && j == 1, end = options.graded_ends && j == n;
+    const int cap = (start && end) ? m / 2 : m;
+    const int g = std::min(cap, static_cast<int>(std::floor(kGradedLength_m / h + 1e-9)));
+    const int g_start = start ? std::max(g, 0) : 0, g_end = end ? std::max(g, 0) : 0;
+    // x = a + L u^3 from the start, x = b - L u^3 towards the end, u = k / M: M = 3 g makes the
+    // graded interval next to the uniform ones as long as they are.
+    for (int k = 1; k <= 3 * g_start; ++k) {
+      const double u = static_cast<double>(k) / (3 * g_start);
+      x_.push_back(a + g_start * h * u * u * u);
+    }
+    for (int k = g_start + 1; k <= m - g_end; ++k) x_.push_back(k == m ? b : a + h * k);
+    for (int k = 3 * g_end - 1; k >= 0; --k) {
+      const double u = static_cast<double>(k) / (3 * g_end);
+      x_.push_back(k == 0 ? b : b - g_end * h * u * u * u);
+    }
+    signal_node_.push_back(static_cast<int>(x_.size()) - 1);
+  }
+  n_ = static_cast<int>(x_.size()) - 1;
+  dx_.resize(n_);
+  for (int k = 0; k < n_; ++k) dx_[k] = x_[k + 1] - x_[k];
+}
+
+void Transcription::build_structure() {
+  jac_row_.clear();
+  jac_col_.clear();
+  auto add = [&](int r, int c) {
+    jac_row_.push_back(r);
+    jac_col_.push_back(c);
+  };
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k < n_; ++k) {
+      add(motion_row(i, k), v_index(i, k));
+      add(motion_row(i, k), v_index(i, k + 1));
+      add(motion_row(i, k), f_index(i, k));
+      add(motion_row(i, k), b_index(i, k));
+      add(time_row(i, k), t_index(i, k));
+      add(time_row(i, k), t_index(i, k + 1));
+      add(time_row(i, k), v_index(i, k));
+      add(time_row(i, k), v_index(i, k + 1));
+      add(power_row(i, k), f_index(i, k));
+      add(power_row(i, k), t_index(i, k));
+      add(power_row(i, k), t_index(i, k + 1));
+    }
+  }
+  for (int p = 0; p < static_cast<int>(problem_.separation.size()); ++p) {
+    add(separation_row(p), t_index(0, signal_node_[problem_.separation[p].leader_signal]));
+    add(separation_row(p), t_index(1, signal_node_[problem_.separation[p].follower_signal]));
+  }
+
+  hess_row_.clear();
+  hess_col_.clear();
+  auto addh = [&](int r, int c) {
+    hess_row_.push_back(std::max(r, c));
+    hess_col_.push_back(std::min(r, c));
+  };
+  // Only the speeds enter nonlinearly: v_k with itself and with its neighbour v_{k+1}.
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k <= n_; ++k) addh(v_index(i, k), v_index(i, k));
+    for (int k = 0; k < n_; ++k) addh(v_index(i, k + 1), v_index(i, k));
+  }
+}
+
+void Transcription::bounds(double* x_lo, double* x_hi, double* g_lo, double* g_hi) const {
+  constexpr double inf = 1e20;  // IPOPT's default nlp_upper_bound_inf
+  for (int i = 0; i < 2; ++i) {
+    const ReferenceTrain& tr = train(i);
+    for (int k = 0; k <= n_; ++k) {
+      x_lo[v_index(i, k)] = 0.0;
+      x_hi[v_index(i, k)] = (k == 0 || k == n_) ? 0.0 : inf;
+      x_lo[t_index(i, k)] = k == n_ ? tr.arrive_s : tr.depart_s;
+      x_hi[t_index(i, k)] = k == 0 ? tr.depart_s : tr.arrive_s;
+      if (k == n_) break;
+      x_lo[f_index(i, k)] = 0.0;
+      x_hi[f_index(i, k)] = inf;
+      x_lo[b_index(i, k)] = 0.0;
+      x_hi[b_index(i, k)] = tr.brake_mps2;
+    }
+    for (int k = 0; k < n_; ++k) {
+      g_lo[motion_row(i, k)] = g_hi[motion_row(i, k)] = 0.0;
+      g_lo[time_row(i, k)] = g_hi[time_row(i, k)] = 0.0;
+      g_lo[power_row(i, k)] = -inf;
+      g_hi[power_row(i, k)] = 0.0;
+    }
+  }
+  for (int p = 0; p < static_cast<int>(problem_.separation.size()); ++p) {
+    g_lo[separation_row(p)] = -inf;
+    g_hi[separation_row(p)] = 0.0;
+  }
+}
+
+namespace {
+
+// phi(v) = v r(v) = P: the top speed, by bisection (phi increases from 0).
+double top_speed(const ReferenceTrain& tr) {
+  double lo = 0.0, hi = 1.0;
+  while (hi * tr.resistance(hi) < tr.power_w_per_kg && hi < 1e6) hi *= 2.0;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (mid * tr.resistance(mid) < tr.power_w_per_kg ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
+std::vector<double> Transcription::drivable_profile(int i, const std::vector<double>& cap) const {
+  // Speeds under the caps reachable with 70 % of the power from rest and braking at 50 % of Q into
+  // x_n and into every lower cap: forward and backward passes in E = v^2 / 2.
+  constexpr double kPowerShare = 0.7, kBrakeShare = 0.5;
+  const ReferenceTrain& tr = train(i);
+  std::vector<double> v(n_ + 1);
+  v[0] = 0.0;
+  for (int k = 0; k < n_; ++k) {
+    double reach;
+    if (v[k] == 0.0) {
+      reach = std::cbrt(3.0 * kPowerShare * tr.power_w_per_kg * dx_[k]);  // v^3 = 3 P x from rest
+    } else {
+      const double accel = std::max(kPowerShare * (tr.power_w_per_kg / v[k] - tr.resistance(v[k])), 0.0);
+      reach = std::sqrt(v[k] * v[k] + 2.0 * dx_[k] * accel);
+    }
+    v[k + 1] = std::min(reach, cap[k + 1]);
+  }
+  v[n_] = 0.0;
+  for (int k = n_ - 1; k > 0; --k) {
+    const double decel = kBrakeShare * tr.brake_mps2 + tr.resistance(v[k + 1]);
+    v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2.0 * dx_[k] * decel));
+  }
+  return v;
+}
+
+void Transcription::starting_point(double* x) const {
+  const int n = problem_.n_sections();
+  std::vector<std::vector<double>> speed(2);
+  std::vector<std::vector<double>> target(2, std::vector<double>(n + 1));
+  // Each train's own run: one cruising speed under the drivable envelope, found by bisection so
+  // that the run takes its journey time (or as close to it as 97 % of the top speed gets).
+  for (int i = 0; i < 2; ++i) {
+    const ReferenceTrain& tr = train(i);
+    const double v_top = top_speed(tr), journey = tr.arrive_s - tr.depart_s;
+    double lo = 1e-3 * v_top, hi = 0.97 * v_top;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const std::vector<double> v = drivable_profile(i, std::vector<double>(n_ + 1, mid));
+      (run_time(v) > journey ? lo : hi) = mid;
+    }
+    speed[i] = drivable_profile(i, std::vector<double>(n_ + 1, hi));
+    const std::vector<double> t = node_times(speed[i]);
+    for (int j = 0; j <= n; ++j)
+      target[i][j] = tr.depart_s + journey * t[signal_node_[j]] / t[n_];
+  }
+  // Where a pair breaks t_1(x_j) <= t_2(x_{j-1}), both trains meet halfway (at the fixed
+  // departure or arrival when one side is fixed); both target sequences stay increasing.
+  bool moved = false;
+  for (const SeparationPair& p : problem_.separation) {
+    double& lead = target[0][p.leader_signal];
+    double& follow = target[1][p.follower_signal];
+    if (lead <= follow) continue;
+    const bool lead_fixed = p.leader_signal == 0 || p.leader_signal == n;
+    const bool follow_fixed = p.follower_signal == 0 || p.follower_signal == n;
+    const double meet = lead_fixed ? lead : follow_fixed ? follow : 0.5 * (lead + follow);
+    if (!lead_fixed) lead = meet;
+    if (!follow_fixed) follow = meet;
+    moved = true;
+  }
+  for (int i = 0; i < 2 && moved; ++i) {
+    // Section caps scaled until each section takes its target time (a fixed-point sweep; what it
+    // misses is spread over the section's node times below).
+    const double v_top = top_speed(train(i));
+    std::vector<double> section_cap(n, *std::max_element(speed[i].begin(), speed[i].end()));
+    for (int sweep = 0; sweep < 40; ++sweep) {
+      std::vector<double> cap(n_ + 1);
+      for (int j = 0; j < n; ++j)
+        for (int k = signal_node_[j]; k <= signal_node_[j + 1]; ++k)
+          cap[k] = k == signal_node_[j] && j > 0 ? std::min(cap[k], section_cap[j]) : section_cap[j];
+      speed[i] = drivable_profile(i, cap);
+      const std::vector<double> t = node_times(speed[i]);
+      for (int j = 0; j < n; ++j) {
+        const double want = target[i][j + 1] - target[i][j];
+        const double have = t[signal_node_[j + 1]] - t[signal_node_[j]];
+        section_cap[j] = std::clamp(section_cap[j] * have / want, 1e-3 * v_top, 0.97 * v_top);
+      }
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    const ReferenceTrain& tr = train(i);
+    const std::vector<double> t = node_times(speed[i]);
+    for (int k = 0; k <= n_; ++k) x[v_index(i, k)] = speed[i][k];
+    for (int j = 0; j < n; ++j) {
+      const int a = signal_node_[j], b = signal_node_[j + 1];
+      for (int k = a; k <= b; ++k)
+        x[t_index(i, k)] =
+            target[i][j] + (target[i][j + 1] - target[i][j]) * (t[k] - t[a]) / (t[b] - t[a]);
+    }
+    x[t_index(i, 0)] = tr.depart_s;
+    x[t_index(i, n_)] = tr.arrive_s;
+    for (int k = 0; k < n_; ++k) {
+      const double v = speed[i][k], v1 = speed[i][k + 1];
+      const double net = (v1 * v1 - v * v) / (2.0 * dx_[k]) + 0.5 * (tr.resistance(v) + tr.resistance(v1));
+      x[f_index(i, k)] = std::max(net, 0.0);
+      x[b_index(i, k)] = std::min(std::max(-net, 0.0), tr.brake_mps2);
+    }
+  }
+}
+
+std::vector<double> Transcription::node_times(const std::vector<double>& v) const {
+  std::vector<double> t(n_ + 1, 0.0);
+  for (int k = 0; k < n_; ++k) t[k + 1] = t[k] + 2.0 * dx_[k] / (v[k] + v[k + 1]);
+  return t;
+}
+
+double Transcription::run_time(const std::vector<double>& v) const { return node_times(v)[n_]; }
+
+double Transcription::objective(const double* x) const {
+  double j = 0.0;
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < n_; ++k) j += x[f_index(i, k)] * dx_[k];
+  return j;
+}
+
+void Transcription::objective_gradient(const double* x, double* grad) const {
+  (void)x;
+  std::fill(grad, grad + n_variables(), 0.0);
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < n_; ++k) grad[f_index(i, k)] = dx_[k];
+}
+
+void Transcription::constraints(const double* x, double* g) const {
+  for (int i = 0; i < 2; ++i) {
+    const ReferenceTrain& tr = train(i);
+    for (int k = 0; k < n_; ++k) {
+      const double v0 = x[v_index(i, k)], v1 = x[v_index(i, k + 1)];
+      const double f = x[f_index(i, k)], b = x[b_index(i, k)];
+      const double dt = x[t_index(i, k + 1)] - x[t_index(i, k)];
+      g[motion_row(i, k)] =
+          (v1 * v1 - v0 * v0) / (2.0 * dx_[k]) - f + b + 0.5 * (tr.resistance(v0) + tr.resistance(v1));
+      g[time_row(i, k)] = dt - 2.0 * dx_[k] / (v0 + v1);
+      g[power_row(i, k)] = f * dx_[k] / tr.power_w_per_kg - dt;
+    }
+  }
+  for (int p = 0; p < static_cast<int>(problem_.separation.size()); ++p) {
+    const SeparationPair& sp = problem_.separation[p];
+    g[separation_row(p)] = x[t_index(0, signal_node_[sp.leader_signal])] -
+                           x[t_index(1, signal_node_[sp.follower_signal])];
+  }
+}
+
+void Transcription::jacobian_values(const double* x, double* values) const {
+  double* out = values;
+  for (int i = 0; i < 2; ++i) {
+    const ReferenceTrain& tr = train(i);
+    for (int k = 0; k < n_; ++k) {
+      const double v0 = x[v_index(i, k)], v1 = x[v_index(i, k + 1)];
+      const double dx = dx_[k], sum = v0 + v1;
+      *out++ = -v0 / dx + 0.5 * (tr.r1_per_s + 2.0 * tr.r2_per_m * v0);
+      *out++ = v1 / dx + 0.5 * (tr.r1_per_s + 2.0 * tr.r2_per_m * v1);
+      *out++ = -1.0;
+      *out++ = 1.0;
+      *out++ = -1.0;
+      *out++ = 1.0;
+      *out++ = 2.0 * dx / (sum * sum);
+      *out++ = 2.0 * dx / (sum * sum);
+      *out++ = dx / tr.power_w_per_kg;
+      *out++ = 1.0;
+      *out++ = -1.0;
+    }
+  }
+  for (std::size_t p = 0; p < problem_.separation.size(); ++p) {
+    *out++ = 1.0;
+    *out++ = -1.0;
+  }
+}
+
+void Transcription::hessian_values(const double* x, double obj_factor, const double* lambda,
+                                   double* values) const {
+  (void)obj_factor;  // the objective is linear
+  double* out = values;
+  for (int i = 0; i < 2; ++i) {
+    const double r2 = train(i).r2_per_m;  // r'' / 2
+    // d^2 (-2 dx / (v_k + v_{k+1})) / dv dv = -4 dx / (v_k + v_{k+1})^3 for every pair of the two
+    std::vector<double> time_curv(n_);
+    for (int k = 0; k < n_; ++k) {
+      const double sum = x[v_index(i, k)] + x[v_index(i, k + 1)];
+      time_curv[k] = -4.0 * dx_[k] / (sum * sum * sum) * lambda[time_row(i, k)];
+    }
+    for (int k = 0; k <= n_; ++k) {
+      double vv = 0.0;
+      if (k < n_) vv += lambda[motion_row(i, k)] * (-1.0 / dx_[k] + r2) + time_curv[k];  // left end
+      if (k > 0) vv += lambda[motion_row(i, k - 1)] * (1.0 / dx_[k - 1] + r2) + time_curv[k - 1];
+      *out++ = vv;
+    }
+    for (int k = 0; k < n_; ++k) *out++ = time_curv[k];
+  }
+}
+
+ReferenceTrainResult Transcription::train_result(int i, const double* x) const {
+  ReferenceTrainResult r;
+  r.x_m = x_;
+  r.v_mps.resize(n_ + 1);
+  r.t_s.resize(n_ + 1);
+  r.traction_mps2.resize(n_);
+  r.brake_mps2.resize(n_);
+  for (int k = 0; k <= n_; ++k) {
+    r.v_mps[k] = x[v_index(i, k)];
+    r.t_s[k] = x[t_index(i, k)];
+    if (k == n_) break;
+    r.traction_mps2[k] = x[f_index(i, k)];
+    r.brake_mps2[k] = x[b_index(i, k)];
+    r.energy += r.traction_mps2[k] * dx_[k];
+  }
+  for (int node : signal_node_) {
+    r.clearance_s.push_back(r.t_s[node]);
+    r.signal_speed_mps.push_back(r.v_mps[node]);
+  }
+  return r;
+}
+
+}  // namespace ttsep::reference

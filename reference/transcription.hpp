@@ -1,0 +1,95 @@
+#pragma once
+// The nonlinear program behind the reference solver, with exact first and second derivatives,
+// free of any solver type (ipopt_transcription.cpp hands it to IPOPT; the tests check the
+// derivatives against finite differences).
+//
+// Mesh: nodes x_0 < ... < x_N shared by both trains, with every signal a node. Per train,
+// variables at node k: speed v_k >= 0 and time t_k; per interval k (x_k, x_{k+1}), dx_k:
+// traction force f_k >= 0 and brake b_k in [0, Q] (per unit mass, m/s^2). Each interval has
+//   motion   (v_{k+1}^2 - v_k^2) / (2 dx_k) - f_k + b_k          dE/dx = f - b - r, E = v^2/2, with
+//              + (r(v_k) + r(v_{k+1})) / 2 = 0                    r by the trapezoid rule (r at the
+//                                                                 mean speed would leave an odd-even
+//                                                                 mode v_k = V +- e free in a hold)
+//   time     t_{k+1} - t_k - 2 dx_k / (v_k + v_{k+1}) = 0         exact for a constant acceleration
+//   power    f_k dx_k / P - (t_{k+1} - t_k) <= 0                  work <= P time: f v <= P on average
+// v_0 = v_N = 0, t_0 = depart, t_N = arrive (fixed by bounds), and the separation rows
+// t_1(node a) - t_2(node b) <= 0 (seconds). Objective: J_1 + J_2 = sum f_k dx_k over both trains.
+// Why this form: with the time row explicit in the speeds (convex in them, and the multiplier has
+// the sign that makes its curvature help) and the power row linear, the only nonconvexity left is
+// the motion row's v^2; the bilinear forms (t_{k+1} - t_k)(v_k + v_{k+1}) = 2 dx and f m <= P gave
+// saddles that cost IPOPT large inertia corrections and hundreds of iterations. The speed is the
+// variable, not E, so no square root of a vanishing E is ever taken; v_k + v_{k+1} > 0 holds in
+// every interior-point iterate because v_1 and v_{N-1} stay strictly inside their bounds.
+
+#include <vector>
+
+#include "reference/reference_problem.hpp"
+
+namespace ttsep::reference {
+
+class Transcription {
+ public:
+  // The problem and options must be valid (validate() empty).
+  Transcription(const ReferenceProblem& problem, const ReferenceOptions& options);
+
+  int n_intervals() const { return n_; }  // N, per train
+  int n_variables() const { return 2 * per_train_; }
+  int n_constraints() const { return 6 * n_ + static_cast<int>(problem_.separation.size()); }
+  const std::vector<double>& nodes_m() const { return x_; }
+  const std::vector<int>& signal_nodes() const { return signal_node_; }
+
+  // Variable indices; train 0 is the leader, 1 the follower.
+  int v_index(int train, int k) const { return train * per_train_ + 4 * k; }
+  int t_index(int train, int k) const { return train * per_train_ + 4 * k + 1; }
+  int f_index(int train, int k) const { return train * per_train_ + 4 * k + 2; }
+  int b_index(int train, int k) const { return train * per_train_ + 4 * k + 3; }
+
+  void bounds(double* x_lo, double* x_hi, double* g_lo, double* g_hi) const;
+  // Each train at a cruising speed under what 70 % of its power and 50 % of its brake can drive,
+  // the sections re-timed where the two runs break the separation; times from the time rows
+  // (spread so that the fixed times and the separation hold), forces from the motion rows.
+  void starting_point(double* x) const;
+
+  double objective(const double* x) const;
+  void objective_gradient(const double* x, double* grad) const;
+  void constraints(const double* x, double* g) const;
+
+  int jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
+  const std::vector<int>& jacobian_rows() const { return jac_row_; }
+  const std::vector<int>& jacobian_cols() const { return jac_col_; }
+  void jacobian_values(const double* x, double* values) const;
+
+  // Lower triangle (row >= col), no duplicate positions.
+  int hessian_nonzeros() const { return static_cast<int>(hess_row_.size()); }
+  const std::vector<int>& hessian_rows() const { return hess_row_; }
+  const std::vector<int>& hessian_cols() const { return hess_col_; }
+  // Hessian of obj_factor * objective + sum lambda_i g_i.
+  void hessian_values(const double* x, double obj_factor, const double* lambda, double* values) const;
+
+  ReferenceTrainResult train_result(int train, const double* x) const;
+
+ private:
+  const ReferenceTrain& train(int i) const { return i == 0 ? problem_.leader : problem_.follower; }
+  // Constraint rows of train i, interval k.
+  int motion_row(int i, int k) const { return i * 3 * n_ + k; }
+  int time_row(int i, int k) const { return i * 3 * n_ + n_ + k; }
+  int power_row(int i, int k) const { return i * 3 * n_ + 2 * n_ + k; }
+  int separation_row(int p) const { return 6 * n_ + p; }
+
+  void build_mesh(const ReferenceOptions& options);
+  // Starting point helpers: a speed profile of train i under per-node caps, and its node times.
+  std::vector<double> drivable_profile(int i, const std::vector<double>& cap) const;
+  std::vector<double> node_times(const std::vector<double>& v) const;  // from 0
+  double run_time(const std::vector<double>& v) const;
+  void build_structure();
+
+  ReferenceProblem problem_;
+  std::vector<double> x_, dx_;     // nodes and interval lengths, m
+  std::vector<int> signal_node_;   // node of signal j
+  int n_ = 0;                      // intervals per train
+  int per_train_ = 0;              // 4 N + 2 variables per train
+  std::vector<int> jac_row_, jac_col_;
+  std::vector<int> hess_row_, hess_col_;
+};
+
+}  // namespace ttsep::reference
