@@ -16,7 +16,7 @@ using Ipopt::Number;
 
 class TranscriptionNlp : public Ipopt::TNLP {
  public:
-  explicit TranscriptionNlp(const Transcription& t) : t_(t) {}
+  TranscriptionNlp(const Transcription& t, const WarmStart* start) : t_(t), start_(start) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -31,10 +31,20 @@ class TranscriptionNlp : public Ipopt::TNLP {
     t_.bounds(x_l, x_u, g_l, g_u);
     return true;
   }
-  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    if (init_z || init_lambda) return false;  // only a primal start is provided
-    if (init_x) t_.starting_point(x);
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u,
+                          Index, bool init_lambda, Number* lambda) override {
+    if (start_ == nullptr) {
+      if (init_z || init_lambda) return false;  // a cold start has no multipliers
+      if (init_x) t_.starting_point(x);
+      return true;
+    }
+    if (init_x) std::copy(start_->x.begin(), start_->x.end(), x);
+    if (init_z) {
+      std::copy(start_->multipliers.z_lower.begin(), start_->multipliers.z_lower.end(), z_l);
+      std::copy(start_->multipliers.z_upper.begin(), start_->multipliers.z_upper.end(), z_u);
+    }
+    if (init_lambda)
+      std::copy(start_->multipliers.lambda.begin(), start_->multipliers.lambda.end(), lambda);
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& obj) override {
@@ -69,17 +79,27 @@ class TranscriptionNlp : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l,
+                         const Number* z_u, Index m, const Number*, const Number* lambda, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     final_x.assign(x, x + n);
+    final_multipliers.z_lower.assign(z_l, z_l + n);
+    final_multipliers.z_upper.assign(z_u, z_u + n);
+    final_multipliers.lambda.assign(lambda, lambda + m);
   }
 
   std::vector<double> final_x;
+  Multipliers final_multipliers;
 
  private:
   const Transcription& t_;
+  const WarmStart* start_;
 };
+
+// Warm start from a coarser mesh's solution: barrier parameter and bound pushes. Measured on the
+// seed at 40 per km (mesh-sequenced 2.5 -> 10 -> 40): mu_init 1e-4, 1e-6, 1e-8 took 109, 114, 119
+// iterations in all; the default push (1e-2) moves the point far from the solution it came from.
+constexpr double kWarmMuInit = 1e-4, kWarmBoundPush = 1e-9;
 
 const char* name_of(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -119,7 +139,8 @@ ReferenceStatus status_of(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-IpoptOutcome solve_with_ipopt(const Transcription& transcription, const ReferenceOptions& options) {
+IpoptOutcome solve_with_ipopt(const Transcription& transcription, const ReferenceOptions& options,
+                              const WarmStart* start) {
   IpoptOutcome out;
   try {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -135,6 +156,17 @@ IpoptOutcome solve_with_ipopt(const Transcription& transcription, const Referenc
     o->SetIntegerValue("max_iter", options.max_iterations);
     o->SetNumericValue("max_cpu_time", options.max_wall_s);
     o->SetStringValue("mu_strategy", "adaptive");
+    if (start != nullptr) {
+      // A start from a solved coarser mesh is close to the fine optimum: begin near the end of the
+      // central path instead of pushing the point far inside the bounds.
+      o->SetStringValue("mu_strategy", "monotone");
+      o->SetNumericValue("mu_init", kWarmMuInit);
+      if (!start->multipliers.lambda.empty()) o->SetStringValue("warm_start_init_point", "yes");
+      for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac",
+                               "warm_start_slack_bound_push", "warm_start_slack_bound_frac",
+                               "warm_start_mult_bound_push", "bound_push", "bound_frac"})
+        o->SetNumericValue(name, kWarmBoundPush);
+    }
     if (options.derivative_test) {
       o->SetStringValue("derivative_test", "second-order");
       o->SetNumericValue("derivative_test_perturbation", 1e-7);
@@ -146,11 +178,12 @@ IpoptOutcome solve_with_ipopt(const Transcription& transcription, const Referenc
       out.ipopt_status = name_of(st);
       return out;
     }
-    Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(transcription);
+    Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(transcription, start);
     st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
     out.ipopt_status = name_of(st);
     out.status = status_of(st);
     out.x = nlp->final_x;
+    out.multipliers = nlp->final_multipliers;
     if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
     if (out.x.size() != static_cast<std::size_t>(transcription.n_variables()) &&
         out.status == ReferenceStatus::kOptimal) {

@@ -13,10 +13,14 @@ struct IpoptOutcome {
   ReferenceStatus status = ReferenceStatus::kFailed;
   std::string ipopt_status;  // IPOPT's ApplicationReturnStatus, spelled as IPOPT does
   std::vector<double> x;     // the final iterate (meaningful only when status is kOptimal)
+  Multipliers multipliers;   // ... and its multipliers
   int iterations = 0;
 };
 
-// Runs IPOPT from transcription.starting_point(); options must be valid.
-IpoptOutcome solve_with_ipopt(const Transcription& transcription, const ReferenceOptions& options);
+// Runs IPOPT from `start` (a primal point and multipliers, e.g. Transcription::interpolate_from on
+// a solved coarser mesh: IPOPT's warm start with a small barrier parameter) or, when null, from
+// transcription.starting_point(); options must be valid.
+IpoptOutcome solve_with_ipopt(const Transcription& transcription, const ReferenceOptions& options,
+                              const WarmStart* start = nullptr);
 
 }  // namespace ttsep::reference

@@ -36,6 +36,39 @@ std::string validate_train(const ReferenceTrain& t, const std::string& name) {
   return "";
 }
 
+constexpr double kCoarsestPointsPerKm = 2.0;
+
+struct CoarseSolve {
+  bool ok = false;
+  WarmStart solution;
+  int iterations = 0;
+};
+
+CoarseSolve solve_sequenced(const Transcription& t, const ReferenceOptions& options) {
+  CoarseSolve out;
+  IpoptOutcome o;
+  if (options.points_per_km / 4.0 >= kCoarsestPointsPerKm) {
+    ReferenceOptions coarse_options = options;
+    coarse_options.points_per_km = options.points_per_km / 4.0;
+    const Transcription coarse(t.problem(), coarse_options);
+    const CoarseSolve c = solve_sequenced(coarse, coarse_options);
+    out.iterations += c.iterations;
+    if (c.ok) {
+      const WarmStart w = t.interpolate_from(coarse, c.solution);
+      o = solve_with_ipopt(t, options, &w);
+    }
+  }
+  if (o.status != ReferenceStatus::kOptimal) {
+    out.iterations += o.iterations;
+    o = solve_with_ipopt(t, options);
+  }
+  out.iterations += o.iterations;
+  out.ok = o.status == ReferenceStatus::kOptimal;
+  out.solution.x = std::move(o.x);
+  out.solution.multipliers = std::move(o.multipliers);
+  return out;
+}
+
 }  // namespace
 
 std::vector<SeparationPair> standard_separation(int n_sections) {
@@ -142,11 +175,31 @@ ReferenceSummary solve_reference(const ReferenceProblem& problem, const Referenc
   s.n_intervals = t.n_intervals();
   s.n_variables = t.n_variables();
   s.n_constraints = t.n_constraints();
-  const IpoptOutcome o = solve_with_ipopt(t, options);
+  IpoptOutcome o;
+  bool solved = false;
+  if (options.mesh_sequencing && options.points_per_km / 4.0 >= kCoarsestPointsPerKm) {
+    // Mesh sequencing: solve on the mesh 4x coarser (itself sequenced) and start from it.
+    ReferenceOptions coarse_options = options;
+    coarse_options.points_per_km = options.points_per_km / 4.0;
+    const Transcription coarse(problem, coarse_options);
+    const CoarseSolve c = solve_sequenced(coarse, coarse_options);
+    s.iterations += c.iterations;
+    if (c.ok) {
+      const WarmStart w = t.interpolate_from(coarse, c.solution);
+      o = solve_with_ipopt(t, options, &w);
+      solved = o.status == ReferenceStatus::kOptimal;
+      s.message = "mesh-sequenced from " + num(coarse_options.points_per_km) + " per km; ";
+    }
+  }
+  if (!solved) {
+    s.iterations += o.iterations;
+    o = solve_with_ipopt(t, options);
+    s.message = "";
+  }
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.status = o.status;
-  s.iterations = o.iterations;
-  s.message = "IPOPT: " + o.ipopt_status;
+  s.iterations += o.iterations;
+  s.message += "IPOPT: " + o.ipopt_status;
   if (s.ok()) {
     s.leader = t.train_result(0, o.x.data());
     s.follower = t.train_result(1, o.x.data());

@@ -57,6 +57,9 @@ struct ReferenceOptions {
   double tolerance = 1e-10;         // IPOPT tol (scaled NLP error)
   double constraint_tolerance = 1e-9;  // IPOPT constr_viol_tol (constraints are scaled to O(1))
   int max_iterations = 3000;
+  // Solve on the mesh 4x coarser first (recursively down to 2 per km) and start from it: the fine
+  // solve then needs a fraction of the iterations.
+  bool mesh_sequencing = true;
   double max_wall_s = 600.0;        // IPOPT max_cpu_time
   HessianMode hessian = HessianMode::kExact;
   int print_level = 0;              // IPOPT print_level (0: silent)

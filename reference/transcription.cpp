@@ -218,25 +218,77 @@ void Transcription::starting_point(double* x) const {
       }
     }
   }
+  for (int i = 0; i < 2; ++i) set_train(i, speed[i], target[i], x);
+}
+
+void Transcription::set_train(int i, const std::vector<double>& speed,
+                              const std::vector<double>& target, double* x) const {
+  const ReferenceTrain& tr = train(i);
+  const int n = problem_.n_sections();
+  const std::vector<double> t = node_times(speed);
+  for (int k = 0; k <= n_; ++k) x[v_index(i, k)] = speed[k];
+  for (int j = 0; j < n; ++j) {
+    const int a = signal_node_[j], b = signal_node_[j + 1];
+    for (int k = a; k <= b; ++k)
+      x[t_index(i, k)] = target[j] + (target[j + 1] - target[j]) * (t[k] - t[a]) / (t[b] - t[a]);
+  }
+  x[t_index(i, 0)] = tr.depart_s;
+  x[t_index(i, n_)] = tr.arrive_s;
+  for (int k = 0; k < n_; ++k) {
+    const double v = speed[k], v1 = speed[k + 1];
+    const double net = (v1 * v1 - v * v) / (2.0 * dx_[k]) + 0.5 * (tr.resistance(v) + tr.resistance(v1));
+    x[f_index(i, k)] = std::max(net, 0.0);
+    x[b_index(i, k)] = std::min(std::max(-net, 0.0), tr.brake_mps2);
+  }
+}
+
+WarmStart Transcription::interpolate_from(const Transcription& coarse, const WarmStart& sol) const {
+  WarmStart w;
+  w.x.assign(n_variables(), 0.0);
+  Multipliers& m = w.multipliers;
+  m.z_lower.assign(n_variables(), 0.0);
+  m.z_upper.assign(n_variables(), 0.0);
+  m.lambda.assign(n_constraints(), 0.0);
+  const Multipliers& mc = sol.multipliers;
+  const std::vector<double>& xcn = coarse.nodes_m();
+  const double* xc = sol.x.data();
   for (int i = 0; i < 2; ++i) {
-    const ReferenceTrain& tr = train(i);
-    const std::vector<double> t = node_times(speed[i]);
-    for (int k = 0; k <= n_; ++k) x[v_index(i, k)] = speed[i][k];
-    for (int j = 0; j < n; ++j) {
-      const int a = signal_node_[j], b = signal_node_[j + 1];
-      for (int k = a; k <= b; ++k)
-        x[t_index(i, k)] =
-            target[i][j] + (target[i][j + 1] - target[i][j]) * (t[k] - t[a]) / (t[b] - t[a]);
+    std::vector<double> speed(n_ + 1), target;
+    int c = 0;
+    for (int k = 0; k <= n_; ++k) {
+      while (c + 1 < coarse.n_intervals() && xcn[c + 1] <= x_[k]) ++c;
+      // E = v^2 / 2 linear in x: the coarse interval's motion at its constant force, so the
+      // motion rows hold with the coarse forces and a final brake stays a brake.
+      const double u = std::clamp((x_[k] - xcn[c]) / (xcn[c + 1] - xcn[c]), 0.0, 1.0);
+      const double v0 = xc[coarse.v_index(i, c)], v1 = xc[coarse.v_index(i, c + 1)];
+      speed[k] = std::sqrt((1.0 - u) * v0 * v0 + u * v1 * v1);
     }
-    x[t_index(i, 0)] = tr.depart_s;
-    x[t_index(i, n_)] = tr.arrive_s;
+    // Keep every interior speed strictly positive: the time rows divide by v_k + v_{k+1}.
+    for (int k = 1; k < n_; ++k) speed[k] = std::max(speed[k], 1e-3);
+    speed[0] = speed[n_] = 0.0;
+    for (int node : coarse.signal_nodes()) target.push_back(xc[coarse.t_index(i, node)]);
+    set_train(i, speed, target, w.x.data());
+    if (mc.lambda.empty()) continue;
+    c = 0;
     for (int k = 0; k < n_; ++k) {
-      const double v = speed[i][k], v1 = speed[i][k + 1];
-      const double net = (v1 * v1 - v * v) / (2.0 * dx_[k]) + 0.5 * (tr.resistance(v) + tr.resistance(v1));
-      x[f_index(i, k)] = std::max(net, 0.0);
-      x[b_index(i, k)] = std::min(std::max(-net, 0.0), tr.brake_mps2);
+      const double mid = 0.5 * (x_[k] + x_[k + 1]);
+      while (c + 1 < coarse.n_intervals() && xcn[c + 1] <= mid) ++c;
+      const double ratio = dx_[k] / coarse.dx_[c];
+      m.lambda[motion_row(i, k)] = ratio * mc.lambda[coarse.motion_row(i, c)];
+      m.lambda[time_row(i, k)] = mc.lambda[coarse.time_row(i, c)];
+      m.lambda[power_row(i, k)] = mc.lambda[coarse.power_row(i, c)];
+      for (int idx : {0, 1}) {
+        const int fine = idx == 0 ? f_index(i, k) : b_index(i, k);
+        const int crs = idx == 0 ? coarse.f_index(i, c) : coarse.b_index(i, c);
+        m.z_lower[fine] = ratio * mc.z_lower[crs];
+        m.z_upper[fine] = ratio * mc.z_upper[crs];
+      }
     }
   }
+  if (!mc.lambda.empty())
+    for (std::size_t p = 0; p < problem_.separation.size(); ++p)
+      m.lambda[separation_row(static_cast<int>(p))] = mc.lambda[coarse.separation_row(static_cast<int>(p))];
+  return w;
 }
 
 std::vector<double> Transcription::node_times(const std::vector<double>& v) const {

@@ -27,11 +27,22 @@
 
 namespace ttsep::reference {
 
+// Multipliers of an NLP point: bounds (z_lower, z_upper, per variable) and rows (lambda).
+struct Multipliers {
+  std::vector<double> z_lower, z_upper, lambda;
+};
+
+struct WarmStart {
+  std::vector<double> x;
+  Multipliers multipliers;
+};
+
 class Transcription {
  public:
   // The problem and options must be valid (validate() empty).
   Transcription(const ReferenceProblem& problem, const ReferenceOptions& options);
 
+  const ReferenceProblem& problem() const { return problem_; }
   int n_intervals() const { return n_; }  // N, per train
   int n_variables() const { return 2 * per_train_; }
   int n_constraints() const { return 6 * n_ + static_cast<int>(problem_.separation.size()); }
@@ -49,6 +60,12 @@ class Transcription {
   // the sections re-timed where the two runs break the separation; times from the time rows
   // (spread so that the fixed times and the separation hold), forces from the motion rows.
   void starting_point(double* x) const;
+
+  // A starting point from a solution of `coarse` (same problem, coarser mesh): v^2 interpolated
+  // linearly in x, times from the time rows spread onto the coarse clearance times,
+  // forces from the motion rows; multipliers from the coarse interval holding each fine interval,
+  // those proportional to the interval length (motion rows, force bounds) scaled by dx / dx_coarse.
+  WarmStart interpolate_from(const Transcription& coarse, const WarmStart& solution) const;
 
   double objective(const double* x) const;
   void objective_gradient(const double* x, double* grad) const;
@@ -81,6 +98,10 @@ class Transcription {
   std::vector<double> drivable_profile(int i, const std::vector<double>& cap) const;
   std::vector<double> node_times(const std::vector<double>& v) const;  // from 0
   double run_time(const std::vector<double>& v) const;
+  // Writes train i's speeds, its times spread onto the clearance times `target` (one per signal)
+  // and the forces of the motion rows into x.
+  void set_train(int i, const std::vector<double>& speed, const std::vector<double>& target,
+                 double* x) const;
   void build_structure();
 
   ReferenceProblem problem_;
