@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
     reference->add_option("--print-level", ref_args.print_level, "IPOPT print_level (0: silent)")
         ->capture_default_str();
     reference->add_flag("--json", ref_args.json, "Print one JSON object instead of tables");
+    reference->add_flag("--uniform-mesh", ref_args.uniform_mesh,
+                        "Do not grade the mesh at both ends (to show what grading buys)");
+    reference->add_flag("--no-mesh-sequencing", ref_args.no_mesh_sequencing,
+                        "Solve on the requested mesh only, from the built-in starting point");
     std::string ref_profile_csv;
     reference->add_option("--profile-csv", ref_profile_csv,
                           "Write both trains' mesh nodes (x, v, t, traction, brake) to this CSV file");

@@ -38,6 +38,8 @@ reference::ReferenceOptions options_of(const ReferenceArgs& args) {
   o.max_iterations = args.max_iterations;
   o.tolerance = args.tolerance;
   o.print_level = args.print_level;
+  o.graded_ends = !args.uniform_mesh;
+  o.mesh_sequencing = !args.no_mesh_sequencing;
   if (args.hessian == "exact") {
     o.hessian = reference::HessianMode::kExact;
   } else if (args.hessian == "limited-memory") {
@@ -101,6 +103,8 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
     j["wall_s"] = r.wall_s;
     j["points_per_km"] = r.points_per_km;
     j["hessian"] = reference::to_string(options.hessian);
+    j["graded_ends"] = options.graded_ends;
+    j["mesh_sequencing"] = options.mesh_sequencing;
     j["n_intervals"] = r.n_intervals;
     j["n_variables"] = r.n_variables;
     j["n_constraints"] = r.n_constraints;

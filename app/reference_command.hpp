@@ -21,6 +21,8 @@ struct ReferenceArgs {
   int max_iterations = 3000;
   double tolerance = 1e-10;
   int print_level = 0;  // IPOPT's own log on stdout (0: none)
+  bool uniform_mesh = false;         // no graded ends (for the convergence study)
+  bool no_mesh_sequencing = false;   // cold start on the requested mesh only
   bool json = false;
   std::optional<std::string> profile_csv;  // write every mesh node of both trains here
 };

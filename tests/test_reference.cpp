@@ -400,7 +400,7 @@ Comparison compare(const app::Scenario& sc, double k0) {
   const outer::SeparationEvaluation at_ref = problem.evaluate_full(s);
   EXPECT_TRUE(at_ref.feasible) << sc.name;
   if (at_ref.feasible) {
-    EXPECT_GE(at_ref.total_energy, c.ttsep - 1e-6 * c.ttsep) << sc.name;
+    EXPECT_GE(at_ref.total_energy, c.ttsep - 1e-9 * c.ttsep) << sc.name;  // the outer tolerance
     EXPECT_LE(at_ref.total_energy, c.reference[2] + error) << sc.name;
   }
   return c;
