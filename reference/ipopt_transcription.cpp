@@ -156,6 +156,10 @@ IpoptOutcome solve_with_ipopt(const Transcription& transcription, const Referenc
     o->SetIntegerValue("max_iter", options.max_iterations);
     o->SetNumericValue("max_cpu_time", options.max_wall_s);
     o->SetStringValue("mu_strategy", "adaptive");
+    // IPOPT relaxes every bound by 1e-8 relative and projects the result back at the end: a time
+    // window on t (~1e3 s) then moves a node time by ~1e-5 s after the solve and breaks its time
+    // rows by as much. Unrelaxed bounds keep the rows as solved.
+    o->SetNumericValue("bound_relax_factor", 0.0);
     if (start != nullptr) {
       // A start from a solved coarser mesh is close to the fine optimum: begin near the end of the
       // central path instead of pushing the point far inside the bounds.

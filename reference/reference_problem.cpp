@@ -33,6 +33,10 @@ std::string validate_train(const ReferenceTrain& t, const std::string& name) {
   if (!std::isfinite(t.depart_s)) return bad("depart_s", t.depart_s, "must be finite");
   if (!(std::isfinite(t.arrive_s) && t.arrive_s > t.depart_s))
     return bad("arrive_s", t.arrive_s, ("must be finite and > depart_s = " + num(t.depart_s)).c_str());
+  for (std::size_t j = 0; j < t.earliest_s.size() && j < t.latest_s.size(); ++j)
+    if (std::isnan(t.earliest_s[j]) || std::isnan(t.latest_s[j]) || t.earliest_s[j] > t.latest_s[j])
+      return name + ".earliest_s[" + std::to_string(j) + "] = " + num(t.earliest_s[j]) +
+             ": must be <= latest_s = " + num(t.latest_s[j]);
   return "";
 }
 
@@ -90,6 +94,12 @@ std::string ReferenceProblem::validate() const {
   }
   if (std::string e = validate_train(leader, "leader"); !e.empty()) return e;
   if (std::string e = validate_train(follower, "follower"); !e.empty()) return e;
+  for (const auto& [tr, name] : {std::pair{&leader, "leader"}, std::pair{&follower, "follower"}}) {
+    for (const auto& [w, field] : {std::pair{&tr->earliest_s, "earliest_s"}, std::pair{&tr->latest_s, "latest_s"}})
+      if (!w->empty() && w->size() != signals_m.size())
+        return std::string(name) + "." + field + " has " + std::to_string(w->size()) +
+               " entries: need 0 or " + std::to_string(signals_m.size());
+  }
   const int n = n_sections();
   for (std::size_t p = 0; p < separation.size(); ++p) {
     const SeparationPair& s = separation[p];

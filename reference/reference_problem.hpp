@@ -21,6 +21,9 @@ struct ReferenceTrain {
   double r2_per_m = 5e-5;
   double depart_s = 0.0;
   double arrive_s = 7200.0;
+  // Optional time windows at the signals (empty, or n + 1 entries; -inf / +inf for none): fix a
+  // timetable to compare one train with ttsep's inner solver at given appointed times.
+  std::vector<double> earliest_s, latest_s;
 
   double resistance(double v_mps) const { return r0_mps2 + v_mps * (r1_per_s + r2_per_m * v_mps); }
 };

@@ -112,6 +112,11 @@ void Transcription::bounds(double* x_lo, double* x_hi, double* g_lo, double* g_h
       x_lo[b_index(i, k)] = 0.0;
       x_hi[b_index(i, k)] = tr.brake_mps2;
     }
+    for (int j = 0; j <= problem_.n_sections(); ++j) {
+      const int k = t_index(i, signal_node_[j]);
+      if (!tr.earliest_s.empty()) x_lo[k] = std::max(x_lo[k], tr.earliest_s[j]);
+      if (!tr.latest_s.empty()) x_hi[k] = std::min(x_hi[k], tr.latest_s[j]);
+    }
     for (int k = 0; k < n_; ++k) {
       g_lo[motion_row(i, k)] = g_hi[motion_row(i, k)] = 0.0;
       g_lo[time_row(i, k)] = g_hi[time_row(i, k)] = 0.0;

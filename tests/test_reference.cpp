@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -35,8 +36,8 @@ ReferenceProblem seed_problem() { return app::reference_problem_of(app::default_
 ReferenceProblem small_problem() {
   ReferenceProblem p;
   p.signals_m = {0.0, 1200.0, 2000.0, 3500.0};
-  p.leader = {1.5, 0.6, 8e-3, 2e-4, 4e-5, 0.0, 260.0};
-  p.follower = {2.2, 0.4, 1.1e-2, 3e-4, 2e-5, 150.0, 450.0};
+  p.leader = {1.5, 0.6, 8e-3, 2e-4, 4e-5, 0.0, 260.0, {}, {}};
+  p.follower = {2.2, 0.4, 1.1e-2, 3e-4, 2e-5, 150.0, 450.0, {}, {}};
   p.separation = standard_separation(3);
   return p;
 }
@@ -289,6 +290,30 @@ TEST(ReferenceSolver, SolutionSatisfiesTheDiscreteModel) {
   EXPECT_GT(r.iterations, 0);
   EXPECT_GT(r.wall_s, 0.0);
   EXPECT_NE(r.short_report().find("optimal"), std::string::npos);
+}
+
+TEST(ReferenceSolver, TimeWindowsAreKept) {
+  ReferenceProblem p = small_problem();
+  ReferenceOptions o;
+  o.points_per_km = 10.0;
+  const ReferenceSummary free_run = solve_reference(p, o);
+  ASSERT_TRUE(free_run.ok()) << free_run.short_report();
+  const double inf = std::numeric_limits<double>::infinity();
+  p.leader.earliest_s.assign(4, -inf);
+  p.leader.latest_s.assign(4, inf);
+  p.leader.latest_s[2] = free_run.leader.clearance_s[2] - 2.0;
+  p.follower.earliest_s.assign(4, -inf);
+  p.follower.latest_s.assign(4, inf);
+  p.follower.earliest_s[1] = free_run.follower.clearance_s[1] + 2.0;
+  const ReferenceSummary r = solve_reference(p, o);
+  expect_satisfies_the_model(p, r);
+  EXPECT_LE(r.leader.clearance_s[2], p.leader.latest_s[2] + 1e-6);
+  EXPECT_GE(r.follower.clearance_s[1], p.follower.earliest_s[1] - 1e-6);
+  // Binding windows cost energy.
+  EXPECT_GT(r.leader.energy, free_run.leader.energy);
+  EXPECT_GT(r.follower.energy, free_run.follower.energy);
+  p.leader.latest_s.pop_back();
+  EXPECT_NE(p.validate().find("leader.latest_s has 3 entries"), std::string::npos) << p.validate();
 }
 
 TEST(ReferenceSolver, LimitedMemoryHessianReachesTheSameOptimum) {
