@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
                         "Do not grade the mesh at both ends (to show what grading buys)");
     reference->add_flag("--no-mesh-sequencing", ref_args.no_mesh_sequencing,
                         "Solve on the requested mesh only, from the built-in starting point");
+    std::string ref_times;
+    reference->add_option("--times", ref_times,
+                          "Appointed times s_0,...,s_{n+1}: solve each train at them (as solve)");
     std::string ref_profile_csv;
     reference->add_option("--profile-csv", ref_profile_csv,
                           "Write both trains' mesh nodes (x, v, t, traction, brake) to this CSV file");
@@ -97,6 +100,7 @@ int main(int argc, char** argv) {
     if (reference->parsed()) {
       if (reference->count("scenario")) ref_args.scenario_path = ref_scenario;
       if (reference->count("--profile-csv")) ref_args.profile_csv = ref_profile_csv;
+      if (reference->count("--times")) ref_args.times = ref_times;
       return run_reference(ref_args, std::cout, std::cerr);
     }
     std::cerr << "ttsep: error: no command given\n";

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -66,7 +67,13 @@ nlohmann::json times_json(const std::vector<double>& v) {
 int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
   const Scenario sc = args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
   const reference::ReferenceOptions options = options_of(args);
-  const reference::ReferenceProblem problem = reference_problem_of(sc);
+  std::optional<std::vector<double>> times;
+  if (args.times) {
+    times = parse_times_list(*args.times);
+    validate_times(sc, *times, "--times");
+  }
+  const reference::ReferenceProblem problem =
+      times ? reference_problem_of(sc, *times) : reference_problem_of(sc);
   const reference::ReferenceSummary r = reference::solve_reference(problem, options);
   if (r.status == reference::ReferenceStatus::kInvalidInput) throw ScenarioError(r.message);
 
@@ -95,6 +102,7 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
   if (args.json) {
     nlohmann::json j;
     j["scenario"] = sc.name;
+    j["times"] = times ? times_json(*times) : nlohmann::json(nullptr);
     j["status"] = reference::to_string(r.status);
     j["message"] = r.message;
     j["leader_energy"] = r.ok() ? json_number(r.leader.energy) : nlohmann::json(nullptr);
@@ -123,7 +131,8 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
     out << "Reference solver (IPOPT, direct transcription) on '" << sc.name << "': "
         << r.n_intervals << " intervals per train (" << r.points_per_km << " per km), "
         << r.n_variables << " variables, " << r.n_constraints << " constraints, hessian "
-        << reference::to_string(options.hessian) << "\n";
+        << reference::to_string(options.hessian)
+        << (times ? ", at the appointed times of --times" : "") << "\n";
     out << "status: " << reference::to_string(r.status) << " (" << r.message << "), "
         << r.iterations << " iterations, " << fmt("%.3f", r.wall_s) << " s\n";
     if (r.ok()) {
@@ -160,6 +169,19 @@ reference::ReferenceProblem reference_problem_of(const Scenario& sc) {
   p.leader = train_of(sc.leader, 0.0, sc.leader_journey_s);
   p.follower = train_of(sc.follower, sc.follower_depart_s, sc.follower_arrive_s());
   p.separation = reference::standard_separation(sc.n_sections());
+  return p;
+}
+
+reference::ReferenceProblem reference_problem_of(const Scenario& sc, const std::vector<double>& s) {
+  reference::ReferenceProblem p = reference_problem_of(sc);
+  const int n = sc.n_sections();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (reference::ReferenceTrain* t : {&p.leader, &p.follower}) {
+    t->earliest_s.assign(n + 1, -inf);
+    t->latest_s.assign(n + 1, inf);
+  }
+  for (int j = 1; j <= n - 1; ++j) p.leader.latest_s[j] = s[j];
+  for (int j = 2; j <= n; ++j) p.follower.earliest_s[j - 1] = s[j];
   return p;
 }
 

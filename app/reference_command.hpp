@@ -25,12 +25,18 @@ struct ReferenceArgs {
   bool no_mesh_sequencing = false;   // cold start on the requested mesh only
   bool json = false;
   std::optional<std::string> profile_csv;  // write every mesh node of both trains here
+  // Raw "--times s_0,...,s_{n+1}": solve each train at these appointed times (the leader's latest
+  // and the follower's earliest times, as `ttsep solve`), to compare with the inner solver.
+  std::optional<std::string> times;
 };
 
 #ifdef TTSEP_HAVE_IPOPT
 // The scenario as the reference solver's own plain problem, with the separation pairs
 // t_1(x_j) <= t_2(x_{j-1}), j = 1..n (the scenario's [times] play no part).
 reference::ReferenceProblem reference_problem_of(const Scenario& sc);
+// ... with appointed times s_0..s_{n+1} (validated): t_1(x_j) <= s_j for j = 1..n-1 and
+// t_2(x_{j-1}) >= s_j for j = 2..n as time windows.
+reference::ReferenceProblem reference_problem_of(const Scenario& sc, const std::vector<double>& s);
 #endif
 
 // Returns an ExitCode (commands.hpp): 0 when IPOPT solved it, 1 when it did not (the message

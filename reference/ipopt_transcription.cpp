@@ -156,9 +156,10 @@ IpoptOutcome solve_with_ipopt(const Transcription& transcription, const Referenc
     o->SetIntegerValue("max_iter", options.max_iterations);
     o->SetNumericValue("max_cpu_time", options.max_wall_s);
     o->SetStringValue("mu_strategy", "adaptive");
-    // IPOPT relaxes every bound by 1e-8 relative and projects the result back at the end: a time
-    // window on t (~1e3 s) then moves a node time by ~1e-5 s after the solve and breaks its time
-    // rows by as much. Unrelaxed bounds keep the rows as solved.
+    // IPOPT relaxes every bound by 1e-8 by default. Then f_k >= -1e-8 on every coasting interval,
+    // and sum f_k dx "regenerates" ~1.4e-3 J/kg per train on the seed's 144 km, enough to put the
+    // reference below ttsep on fine meshes; and the final projection onto the original bounds
+    // moves a windowed node time by ~1e-6 s, breaking its time rows. Unrelaxed bounds avoid both.
     o->SetNumericValue("bound_relax_factor", 0.0);
     if (start != nullptr) {
       // A start from a solved coarser mesh is close to the fine optimum: begin near the end of the

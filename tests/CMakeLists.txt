@@ -90,6 +90,10 @@ if(TTSEP_HAVE_IPOPT)
                  "-DSTDERR_REGEX=--hessian = 'newton'")
   ttsep_cli_test(cli_reference_bad_scenario_exit2 "reference|${CMAKE_CURRENT_BINARY_DIR}/cli_bad_power.toml" 2
                  "-DSTDERR_REGEX=leader\\.power = -3")
+  ttsep_cli_test(cli_reference_times_json "reference|--json|--points-per-km|2|--times|0,1200,3600,6000,7200,8400" 0
+                 "-DSTDOUT_REGEX=\"times\": \\[[^a-z]*3600")
+  ttsep_cli_test(cli_reference_bad_times_exit2 "reference|--times|0,1200,3600" 2
+                 "-DSTDERR_REGEX=--times has 3 entries")
   ttsep_cli_test(cli_reference_not_solved_exit1 "reference|--points-per-km|2|--max-iterations|1" 1
                  "-DSTDERR_REGEX=limit_reached \\(IPOPT: Maximum_Iterations_Exceeded\\)")
 endif()

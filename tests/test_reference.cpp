@@ -120,6 +120,23 @@ TEST(ReferenceCommand, ScenarioBecomesThePlainProblem) {
   }
 }
 
+TEST(ReferenceCommand, AppointedTimesBecomeWindows) {
+  const app::Scenario sc = app::default_scenario();
+  const std::vector<double> s = {0.0, 1200.0, 3000.0, 5400.0, 7200.0, 8400.0};
+  const ReferenceProblem p = app::reference_problem_of(sc, s);
+  EXPECT_EQ(p.validate(), "");
+  ASSERT_EQ(p.leader.latest_s.size(), 5u);
+  ASSERT_EQ(p.follower.earliest_s.size(), 5u);
+  // The leader passes x_j by s_j (j = 1..n-1), the follower x_{j-1} from s_j on (j = 2..n).
+  EXPECT_EQ(p.leader.latest_s[1], 1200.0);
+  EXPECT_EQ(p.leader.latest_s[3], 5400.0);
+  EXPECT_TRUE(std::isinf(p.leader.latest_s[4]));
+  EXPECT_EQ(p.follower.earliest_s[1], 3000.0);
+  EXPECT_EQ(p.follower.earliest_s[3], 7200.0);
+  EXPECT_TRUE(std::isinf(p.follower.earliest_s[0]));
+  EXPECT_TRUE(std::isinf(p.follower.latest_s[2]));
+}
+
 TEST(Transcription, MeshHasTheSignalsAsNodesAndGradedEnds) {
   const ReferenceProblem p = seed_problem();
   ReferenceOptions o;
