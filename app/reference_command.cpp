@@ -192,8 +192,8 @@ int run_reference(const ReferenceArgs& args, std::ostream& out, std::ostream& er
 #else
 
 int run_reference(const ReferenceArgs&, std::ostream&, std::ostream& err) {
-  err << "ttsep: error: ttsep was built without IPOPT (pkg-config ipopt not found): "
-         "no reference solver; install coinor-libipopt-dev and reconfigure\n";
+  err << "ttsep: error: ttsep was built without IPOPT (TTSEP_WITH_IPOPT=OFF, or pkg-config found "
+         "no ipopt): no reference solver; install coinor-libipopt-dev and reconfigure\n";
   return kExitBadInput;
 }
 
