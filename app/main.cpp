@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     optimize->add_option("scenario", opt_scenario, "Scenario TOML file (omit for the embedded default)");
     optimize->add_option("--strategy", opt_args.strategy,
                          "Search strategy: cobyla, sbplx, bobyqa, neldermead, praxis, direct-l, crs2, "
-                         "slsqp, mma, lbfgs")
+                         "slsqp, mma, lbfgs, coordinate (compass search without NLopt: the baseline)")
         ->capture_default_str();
     optimize->add_option("--starts", opt_args.starts, "Number of starts (multi-start)")->capture_default_str();
     optimize->add_option("--threads", opt_args.threads, "Worker threads (0: all cores)")->capture_default_str();

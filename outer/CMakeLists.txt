@@ -7,7 +7,9 @@ add_library(ttsep_outer
   separation_problem.cpp
   certificate.cpp
   outer_search.cpp
+  strategy_registry.cpp
   nlopt_strategies.cpp
+  coordinate_search.cpp
 )
 target_include_directories(ttsep_outer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ttsep_outer PUBLIC ttsep_inner Threads::Threads PRIVATE NLopt::nlopt)

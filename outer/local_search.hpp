@@ -1,6 +1,7 @@
 #pragma once
-// Internal to outer/: one local (or global) run of one strategy from one start. The only
-// implementation is the NLopt adapter, nlopt_strategies.cpp; no NLopt type appears here.
+// Internal to outer/: one local (or global) run of one strategy from one start. The engines are
+// the NLopt adapter (nlopt_strategies.cpp) and the coordinate search (coordinate_search.cpp);
+// no NLopt type appears here.
 
 #include <cstdint>
 #include <functional>
@@ -40,7 +41,11 @@ struct LocalSearchOutput {
   LocalStop stop = LocalStop::kFailed;
 };
 
+// Runs input.strategy on its engine (Engine in strategy_registry.hpp).
 LocalSearchOutput run_local_search(const LocalSearchInput& input);
+// The engines themselves.
+LocalSearchOutput run_nlopt_search(const LocalSearchInput& input);
+LocalSearchOutput run_coordinate_search(const LocalSearchInput& input);
 
 // The one-to-one map of the unit box onto the ordered feasible set (Formulation::kUnitBox),
 // its inverse and the chain rule of a gradient; exposed for tests.

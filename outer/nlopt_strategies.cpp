@@ -1,5 +1,6 @@
-// The NLopt adapter: the strategy registry's algorithms, the objective and constraint callbacks,
-// and the bookkeeping NLopt leaves to its caller (best feasible point, exceptions, stop codes).
+// The NLopt adapter: the registry's NLopt strategies (strategy_registry.cpp), the objective and
+// constraint callbacks, and the bookkeeping NLopt leaves to its caller (best feasible point,
+// exceptions, stop codes).
 //
 // NLopt facts this file relies on (2.7.1): an exception thrown inside a callback comes back as a
 // bare runtime_error, so callbacks catch everything, keep a std::exception_ptr and force_stop;
@@ -19,56 +20,7 @@
 #include "outer/local_search.hpp"
 #include "outer/strategy_registry.hpp"
 
-namespace ttsep::outer {
-
-const char* to_string(Formulation formulation) {
-  switch (formulation) {
-    case Formulation::kConstrained: return "constrained";
-    case Formulation::kUnitBox: return "unit-box";
-  }
-  return "unknown";
-}
-
-const std::vector<StrategyInfo>& strategy_registry() {
-  static const std::vector<StrategyInfo> registry = {
-      {"cobyla", "COBYLA: linear approximations, bounds + ordering + inner-feasibility constraints",
-       Formulation::kConstrained, false, false, false},
-      {"sbplx", "Subplex (Nelder-Mead on subspaces) on the unit-box transformation",
-       Formulation::kUnitBox, false, false, false},
-      {"bobyqa", "BOBYQA: quadratic models, on the unit-box transformation (needs >= 2 free times)",
-       Formulation::kUnitBox, false, false, false},
-      {"neldermead", "Nelder-Mead simplex on the unit-box transformation", Formulation::kUnitBox,
-       false, false, false},
-      {"praxis", "PRAXIS principal-axis method on the unit-box transformation",
-       Formulation::kUnitBox, false, false, true},
-      {"direct-l", "DIRECT-L (global, deterministic) on the unit-box transformation",
-       Formulation::kUnitBox, false, true, false},
-      {"crs2", "CRS2 with local mutation (global, random) on the unit-box transformation",
-       Formulation::kUnitBox, false, true, true},
-      {"slsqp", "SLSQP with the exact sensitivities, bounds + ordering constraints",
-       Formulation::kConstrained, true, false, false},
-      {"mma", "MMA with the exact sensitivities, bounds + ordering constraints",
-       Formulation::kConstrained, true, false, false},
-      {"lbfgs", "L-BFGS with the exact sensitivities, on the unit-box transformation",
-       Formulation::kUnitBox, true, false, false},
-  };
-  return registry;
-}
-
-const StrategyInfo* find_strategy(const std::string& name) {
-  for (const StrategyInfo& s : strategy_registry()) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
-
-std::string strategy_names() {
-  std::string text;
-  for (const StrategyInfo& s : strategy_registry()) text += (text.empty() ? "" : ", ") + s.name;
-  return text;
-}
-
-namespace detail {
+namespace ttsep::outer::detail {
 
 namespace {
 
@@ -294,7 +246,7 @@ std::vector<double> unit_box_gradient(const SeparationProblem& problem, const st
   return g;
 }
 
-LocalSearchOutput run_local_search(const LocalSearchInput& input) {
+LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const SeparationProblem& problem = *input.problem;
@@ -440,6 +392,4 @@ LocalSearchOutput run_local_search(const LocalSearchInput& input) {
   }
 }
 
-}  // namespace detail
-
-}  // namespace ttsep::outer
+}  // namespace ttsep::outer::detail

@@ -59,6 +59,21 @@ std::vector<double> start_point(const SeparationProblem& problem, const OuterSea
 
 }  // namespace
 
+namespace detail {
+
+LocalSearchOutput run_local_search(const LocalSearchInput& input) {
+  switch (input.strategy->engine) {
+    case Engine::kNlopt: return run_nlopt_search(input);
+    case Engine::kCoordinate: return run_coordinate_search(input);
+  }
+  LocalSearchOutput out;
+  out.result.x0 = input.x0;
+  out.result.message = "strategy '" + input.strategy->name + "' has no engine";
+  return out;
+}
+
+}  // namespace detail
+
 std::string OuterSearchOptions::validate() const {
   if (!find_strategy(strategy)) {
     return "strategy '" + strategy + "' is unknown (known: " + strategy_names() + ")";

@@ -1,6 +1,7 @@
 #pragma once
 // The outer strategies selectable by name (`--strategy NAME`), without any NLopt type: the
-// adapter (nlopt_strategies.cpp) maps each entry to an NLopt algorithm.
+// NLopt adapter (nlopt_strategies.cpp) maps its entries to NLopt algorithms; the coordinate
+// search (coordinate_search.cpp) is ttsep's own.
 
 #include <string>
 #include <vector>
@@ -19,6 +20,13 @@ enum class Formulation {
 };
 const char* to_string(Formulation formulation);
 
+// Which implementation runs a strategy.
+enum class Engine {
+  kNlopt,       // nlopt_strategies.cpp
+  kCoordinate,  // coordinate_search.cpp (no NLopt): the baseline of the benchmark
+};
+const char* to_string(Engine engine);
+
 struct StrategyInfo {
   std::string name;
   std::string description;
@@ -26,6 +34,7 @@ struct StrategyInfo {
   bool uses_gradient = false;  // uses the exact sensitivities
   bool global = false;         // a global (space-filling) method: slow, for comparison
   bool random = false;         // uses NLopt's random generator (seeded per start)
+  Engine engine = Engine::kNlopt;
 };
 
 // Every strategy, in a fixed order (the first is the default).

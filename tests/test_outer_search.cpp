@@ -166,7 +166,7 @@ TEST(OuterSearchOptions, ValidateNamesTheOption) {
 
 TEST(StrategyRegistry, HasTheRequiredStrategies) {
   for (const char* name : {"cobyla", "sbplx", "bobyqa", "neldermead", "praxis", "direct-l", "crs2",
-                           "slsqp", "mma", "lbfgs"}) {
+                           "slsqp", "mma", "lbfgs", "coordinate"}) {
     EXPECT_NE(find_strategy(name), nullptr) << name;
   }
   EXPECT_EQ(find_strategy("nope"), nullptr);
@@ -280,6 +280,68 @@ TEST(OuterSearch, MaxEvalsIsALimitWithAUsablePoint) {
   EXPECT_TRUE(r.best.feasible);
 }
 
+// The coordinate search (no NLopt, coordinate_search.cpp) reaches the seed's optimum as found
+// by the gradient method to 1e-8 relative in J (the documented tolerance of every local
+// strategy), with a passing certificate.
+TEST(CoordinateSearch, FindsTheSeedOptimum) {
+  const SearchSummary ref = search(seed_problem(), "lbfgs");
+  ASSERT_EQ(ref.status, SearchStatus::kConverged) << ref.short_report();
+  const SearchSummary r = search(seed_problem(), "coordinate");
+  ASSERT_EQ(r.status, SearchStatus::kConverged) << r.short_report();
+  EXPECT_EQ(find_strategy("coordinate")->engine, Engine::kCoordinate);
+  EXPECT_CLOSE(r.best.total_energy, ref.best.total_energy, 1e-8);
+  EXPECT_GE(r.best.total_energy, ref.best.total_energy * (1.0 - 1e-10));
+  EXPECT_TRUE(r.certificate.probe_ok) << r.short_report();
+  EXPECT_LT(r.certificate.kkt_residual_rel, 1e-4) << r.short_report();
+  ASSERT_EQ(r.s.size(), 6u);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(r.s[static_cast<std::size_t>(i) + 2], ref.s[static_cast<std::size_t>(i) + 2], 1.0);
+  EXPECT_EQ(r.starts.front().nlopt_result, "xtol_reached");
+}
+
+// From every start (the default and random ones) the result is the best point evaluated and
+// never worse than the start; every point evaluated is inside the bounds and ordered.
+TEST(CoordinateSearch, NeverWorseThanItsStartAndStaysFeasible) {
+  const SeparationProblem& p = seed_problem();
+  OuterSearchOptions o;
+  o.strategy = "coordinate";
+  o.starts = 4;
+  o.threads = 1;
+  RecordingProgressSink sink;
+  const SearchSummary r = run_outer_search(p, o, &sink);
+  ASSERT_TRUE(usable(r.status)) << r.short_report();
+  const std::vector<ProgressEvent> events = sink.progress();
+  ASSERT_EQ(static_cast<std::int64_t>(events.size()), r.evaluations);
+  for (const ProgressEvent& e : events) {
+    const std::vector<double> x = p.free_times(e.s);
+    EXPECT_LE(p.bound_violation_s(x), 0.0) << "evaluation " << e.evaluation;
+    EXPECT_LT(x[0], x[1]) << "evaluation " << e.evaluation;
+  }
+  for (const StartResult& s : r.starts) {
+    const SeparationEvaluation start = p.evaluate(s.x0);
+    ASSERT_TRUE(start.feasible) << "start " << s.start_index;
+    ASSERT_TRUE(s.feasible) << "start " << s.start_index;
+    EXPECT_LE(s.total_energy, start.total_energy) << "start " << s.start_index;
+    // The reported energy is the lowest feasible one among this start's evaluations.
+    double lowest = start.total_energy;
+    for (const ProgressEvent& e : events) {
+      if (e.start_index == s.start_index && e.feasible) lowest = std::min(lowest, e.total_energy);
+    }
+    EXPECT_EQ(s.total_energy, lowest) << "start " << s.start_index;
+  }
+}
+
+TEST(CoordinateSearch, MaxEvalsIsAHardLimit) {
+  for (int limit : {1, 2, 7, 30}) {
+    RecordingProgressSink sink;
+    const SearchSummary r = search(seed_problem(), "coordinate", limit, &sink);
+    EXPECT_EQ(r.status, SearchStatus::kLimitReached) << limit << ": " << r.short_report();
+    EXPECT_EQ(r.evaluations, limit);
+    EXPECT_EQ(static_cast<std::int64_t>(sink.progress().size()), r.evaluations);
+    EXPECT_TRUE(r.best.feasible);
+    EXPECT_EQ(r.starts.front().nlopt_result, "maxeval_reached");
+  }
+}
+
 // Random lines (fixed seed): the certificate holds and cobyla agrees with the gradient method.
 TEST(OuterSearch, RandomScenariosAreCertified) {
   std::mt19937_64 rng(7);
@@ -385,7 +447,7 @@ journey_time = 6900.0
   const SeparationEvaluation start = problem.evaluate(problem.default_start());
   ASSERT_TRUE(problem.feasibility().ok) << problem.feasibility().message;
   ASSERT_TRUE(start.feasible) << start.message;
-  for (const char* name : {"bobyqa", "cobyla", "sbplx"}) {
+  for (const char* name : {"bobyqa", "cobyla", "sbplx", "coordinate"}) {
     const SearchSummary r = search(problem, name, 20);
     ASSERT_TRUE(r.best.feasible) << name << ": " << r.short_report();
     EXPECT_LE(r.best.total_energy, start.total_energy) << name;

@@ -1,0 +1,63 @@
+#include "outer/strategy_registry.hpp"
+
+namespace ttsep::outer {
+
+const char* to_string(Formulation formulation) {
+  switch (formulation) {
+    case Formulation::kConstrained: return "constrained";
+    case Formulation::kUnitBox: return "unit-box";
+  }
+  return "unknown";
+}
+
+const char* to_string(Engine engine) {
+  switch (engine) {
+    case Engine::kNlopt: return "nlopt";
+    case Engine::kCoordinate: return "coordinate";
+  }
+  return "unknown";
+}
+
+const std::vector<StrategyInfo>& strategy_registry() {
+  static const std::vector<StrategyInfo> registry = {
+      {"cobyla", "COBYLA: linear approximations, bounds + ordering + inner-feasibility constraints",
+       Formulation::kConstrained, false, false, false},
+      {"sbplx", "Subplex (Nelder-Mead on subspaces) on the unit-box transformation",
+       Formulation::kUnitBox, false, false, false},
+      {"bobyqa", "BOBYQA: quadratic models, on the unit-box transformation (needs >= 2 free times)",
+       Formulation::kUnitBox, false, false, false},
+      {"neldermead", "Nelder-Mead simplex on the unit-box transformation", Formulation::kUnitBox,
+       false, false, false},
+      {"praxis", "PRAXIS principal-axis method on the unit-box transformation",
+       Formulation::kUnitBox, false, false, true},
+      {"direct-l", "DIRECT-L (global, deterministic) on the unit-box transformation",
+       Formulation::kUnitBox, false, true, false},
+      {"crs2", "CRS2 with local mutation (global, random) on the unit-box transformation",
+       Formulation::kUnitBox, false, true, true},
+      {"slsqp", "SLSQP with the exact sensitivities, bounds + ordering constraints",
+       Formulation::kConstrained, true, false, false},
+      {"mma", "MMA with the exact sensitivities, bounds + ordering constraints",
+       Formulation::kConstrained, true, false, false},
+      {"lbfgs", "L-BFGS with the exact sensitivities, on the unit-box transformation",
+       Formulation::kUnitBox, true, false, false},
+      {"coordinate",
+       "Coordinate (compass) search on the times with step halving, no NLopt: the baseline",
+       Formulation::kConstrained, false, false, false, Engine::kCoordinate},
+  };
+  return registry;
+}
+
+const StrategyInfo* find_strategy(const std::string& name) {
+  for (const StrategyInfo& s : strategy_registry()) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+std::string strategy_names() {
+  std::string text;
+  for (const StrategyInfo& s : strategy_registry()) text += (text.empty() ? "" : ", ") + s.name;
+  return text;
+}
+
+}  // namespace ttsep::outer
