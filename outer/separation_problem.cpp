@@ -185,6 +185,15 @@ SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>&
   const WarmStarts& w = warm ? *warm : none;
   e.leader = solver_.solve(line_.leader, line_.track, TimeWindows::leader(s_leader), w.leader);
   e.follower = solver_.solve(line_.follower, line_.track, TimeWindows::follower(s), w.follower);
+  // A warm start may change the work, never the answer: where a warm solve is not optimal,
+  // the cold solve decides (a restart from a distant point can fail where a cold solve does
+  // not, e.g. after a global method's jump).
+  if (warm && !e.leader.ok()) {
+    e.leader = solver_.solve(line_.leader, line_.track, TimeWindows::leader(s_leader));
+  }
+  if (warm && !e.follower.ok()) {
+    e.follower = solver_.solve(line_.follower, line_.track, TimeWindows::follower(s));
+  }
 
   bool measured = true;
   auto describe = [&measured](const char* name, const Strategy& st, double& violation) -> std::string {

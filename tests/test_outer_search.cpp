@@ -122,6 +122,38 @@ TEST(SeparationProblem, InfeasibleScenarioGivesAClearError) {
   EXPECT_NE(q.feasibility().message.find("x_1"), std::string::npos) << q.feasibility().message;
 }
 
+// A warm start changes the work, never the answer. On bench/scenarios/line16-tight.toml the
+// follower's solve at B restarted from A (two points DIRECT-L evaluated in turn) did not
+// converge where the cold solve is optimal; the evaluation must still be feasible and equal.
+TEST(SeparationProblem, WarmStartNeverChangesTheAnswer) {
+  const app::Scenario sc = app::parse_scenario(R"toml(name = "line16-tight"
+[track]
+signals = [0, 2371, 4607, 7489, 9467, 11572, 14534, 17243, 19757, 21433, 23097, 25282, 28041, 29990, 32143, 34190, 35729]
+[leader]
+power = 0.94
+brake = 0.52
+resistance = [0.0062, 0.000103, 1.82e-05]
+journey_time = 1789
+[follower]
+power = 1.18
+brake = 0.57
+resistance = [0.0109, 6.8e-05, 2.78e-05]
+depart = 199
+journey_time = 1707
+)toml", "line16-tight");
+  const SeparationProblem p(app::line_of(sc));
+  const std::vector<double> a = app::parse_times_list("0,199,487.77776946644542,631.54733482827305,764.26039640058639,869.33853220515834,961.43527405405507,1127.725785640733,1192.1461682068671,1267.914068365676,1334.519972294572,1396.141400900126,1463.8950009852347,1544.1123050298706,1616.7960880762982,1689.002113123066,1789,1906");
+  const std::vector<double> b = app::parse_times_list("0,199,487.77776946644542,631.54733482827305,764.26039640058639,869.33853220515834,961.43527405405507,1061.2099810060618,1158.8882658895313,1312.8823514186595,1357.0041138210636,1407.3834716633719,1469.5160363668574,1546.922822720682,1618.201346921704,1689.704742545769,1789,1906");
+  const SeparationEvaluation at_a = p.evaluate_full(a);
+  ASSERT_TRUE(at_a.feasible) << at_a.message;
+  const SeparationProblem::WarmStarts warm{at_a.leader.warm_start, at_a.follower.warm_start};
+  const SeparationEvaluation cold = p.evaluate_full(b);
+  const SeparationEvaluation hot = p.evaluate_full(b, &warm);
+  ASSERT_TRUE(cold.feasible) << cold.message;
+  ASSERT_TRUE(hot.feasible) << hot.message;
+  EXPECT_CLOSE(hot.total_energy, cold.total_energy, 1e-10);
+}
+
 TEST(UnitBoxTransformation, RoundTripAndChainRule) {
   const SeparationProblem& p = seed_problem();
   const double gap = 1e-3;
