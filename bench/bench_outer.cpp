@@ -1,0 +1,489 @@
+// The outer benchmark: every strategy of the registry x every scenario x several starts, one
+// thread per run (clean timings), through ttsep_outer directly. Writes into OUT_DIR:
+//   outer-runs.json        raw results (one record per run and start) and per-scenario bests
+//   outer-strategies.md    the tables a user reads to choose a strategy
+//   outer-trace-*.dat, outer-time.dat, outer-plots.gp   data and script for gnuplot
+// Run it through scripts/bench-outer.sh (the one command), which also times the reference
+// solver and runs gnuplot.
+//   bench_outer --out results/bench [--reference ref.json] [--starts 3] SCENARIO.toml...
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/optimize_command.hpp"
+#include "app/scenario.hpp"
+#include "outer/certificate.hpp"
+#include "outer/outer_search.hpp"
+#include "outer/progress_sink.hpp"
+#include "outer/strategy_registry.hpp"
+
+namespace {
+
+using namespace ttsep;
+using nlohmann::json;
+
+// A run reaches the optimum when J - best <= kSolvedRel |best|.
+constexpr double kSolvedRel = 1e-6;
+
+// Keeps the best energy after each evaluation of each start (for the gap-vs-evaluations plot).
+class TraceSink final : public outer::ProgressSink {
+ public:
+  void on_progress(const outer::ProgressEvent& e) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& t = traces_[e.start_index];
+    if (e.feasible && (t.empty() || e.total_energy < t.back().second)) {
+      t.emplace_back(e.start_evaluation, e.total_energy);
+    }
+  }
+  void on_result(const outer::ResultEvent&) override {}
+  // (evaluation, best energy so far) at each improvement of start k.
+  std::vector<std::pair<std::int64_t, double>> trace(int k) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = traces_.find(k);
+    return it == traces_.end() ? std::vector<std::pair<std::int64_t, double>>{} : it->second;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<int, std::vector<std::pair<std::int64_t, double>>> traces_;
+};
+
+struct Run {
+  std::string scenario, strategy;
+  int n_sections = 0, start = 0;
+  std::string status;  // converged, limit_reached, failed (per start)
+  std::string stop;    // the engine's stop code
+  std::string message;
+  bool feasible = false;
+  double energy = 0.0;
+  int evaluations = 0, infeasible_evaluations = 0;
+  double search_s = 0.0, certificate_s = 0.0;
+  outer::Certificate certificate;
+  std::vector<std::pair<std::int64_t, double>> trace;
+  double total_s() const { return search_s + certificate_s; }
+};
+
+struct Limits {
+  int max_evals = 2000;
+  double max_time_s = 10.0;
+  int starts = 3;
+};
+
+// Budget: default limits, except that the lines (>= 14 free times) get 1 s per start
+// (derivative-free methods would otherwise run for minutes on 254 free times) and the global
+// methods one start (DIRECT ignores the start, CRS2 draws its own population) of at most 1000
+// evaluations.
+Limits limits_for(const outer::StrategyInfo& s, int n_free, int starts) {
+  Limits l;
+  l.starts = s.global ? 1 : starts;
+  if (s.global) l.max_evals = 1000;
+  if (n_free >= 14) l.max_time_s = 1.0;
+  return l;
+}
+
+std::string status_of(const outer::StartResult& r) {
+  if (!r.feasible) return "failed";
+  if (r.nlopt_result == "maxeval_reached" || r.nlopt_result == "maxtime_reached") return "limit_reached";
+  return "converged";
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+std::string fmt(const char* f, double v) {
+  if (!std::isfinite(v)) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, f, v);
+  return buffer;
+}
+
+std::string ms(double s) { return fmt(s < 0.01 ? "%.2f" : (s < 1.0 ? "%.1f" : "%.0f"), 1000.0 * s); }
+
+std::string today() {
+  std::time_t t = std::time(nullptr);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%d", std::gmtime(&t));
+  return buffer;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"ttsep outer benchmark: every strategy x scenario x start", "bench_outer"};
+  std::vector<std::string> scenario_files;
+  std::string out_dir = "results/bench", reference_file;
+  int starts = 3;
+  std::vector<std::string> only;
+  std::vector<std::string> trace_scenarios = {"seed-example", "line64-tight"};
+  cli.add_option("scenarios", scenario_files, "Scenario TOML files")->required();
+  cli.add_option("--out", out_dir, "Output directory")->capture_default_str();
+  cli.add_option("--reference", reference_file,
+                 "JSON object: scenario name -> `ttsep reference --json` output (or {\"error\": ...})");
+  cli.add_option("--starts", starts, "Starts per local strategy (start 0 = the default start)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--strategies", only, "Only these strategies (default: all)");
+  cli.add_option("--trace", trace_scenarios, "Scenarios whose gap-vs-evaluations is plotted")
+      ->capture_default_str();
+  CLI11_PARSE(cli, argc, argv);
+
+  try {
+    std::optional<json> reference;
+    if (!reference_file.empty()) {
+      std::ifstream in(reference_file);
+      if (!in) throw std::runtime_error("cannot read --reference " + reference_file);
+      reference = json::parse(in);
+    }
+
+    std::vector<app::Scenario> scenarios;
+    for (const std::string& f : scenario_files) scenarios.push_back(app::load_scenario(f));
+    std::stable_sort(scenarios.begin(), scenarios.end(), [](const app::Scenario& a, const app::Scenario& b) {
+      return a.n_sections() < b.n_sections();
+    });
+    std::vector<const outer::StrategyInfo*> strategies;
+    for (const outer::StrategyInfo& s : outer::strategy_registry()) {
+      if (only.empty() || std::find(only.begin(), only.end(), s.name) != only.end()) strategies.push_back(&s);
+    }
+
+    std::vector<Run> runs;
+    std::map<std::string, double> best;          // best known energy per scenario
+    std::map<std::string, double> alone;         // J_1 + J_2 of the trains alone (lower bound)
+    std::map<std::string, int> sections;
+    for (const app::Scenario& sc : scenarios) {
+      const outer::SeparationProblem problem(app::line_of(sc));
+      sections[sc.name] = sc.n_sections();
+      alone[sc.name] = problem.leader_alone().energy + problem.follower_alone().energy;
+      for (const outer::StrategyInfo* s : strategies) {
+        const Limits l = limits_for(*s, problem.n_free(), starts);
+        outer::OuterSearchOptions o;
+        o.strategy = s->name;
+        o.starts = l.starts;
+        o.threads = 1;
+        o.max_evals = l.max_evals;
+        o.max_time_s = l.max_time_s;
+        o.run_id = "bench";
+        TraceSink sink;
+        const outer::SearchSummary summary = outer::run_outer_search(problem, o, &sink);
+        if (summary.status == outer::SearchStatus::kInvalidInput ||
+            summary.status == outer::SearchStatus::kInfeasible) {
+          std::cerr << sc.name << " / " << s->name << ": " << summary.short_report() << "\n";
+        }
+        for (const outer::StartResult& r : summary.starts) {
+          Run run;
+          run.scenario = sc.name;
+          run.strategy = s->name;
+          run.n_sections = sc.n_sections();
+          run.start = r.start_index;
+          run.status = status_of(r);
+          run.stop = r.nlopt_result;
+          run.message = r.message;
+          run.feasible = r.feasible;
+          run.energy = r.total_energy;
+          run.evaluations = r.evaluations;
+          run.infeasible_evaluations = r.infeasible_evaluations;
+          run.search_s = r.wall_s;
+          run.trace = sink.trace(r.start_index);
+          if (r.feasible) {
+            // Every start is certified (the search certifies only its best), and timed, as
+            // `ttsep optimize` would for a single start.
+            const auto t0 = std::chrono::steady_clock::now();
+            run.certificate = outer::certify(problem, r.best, o.certificate);
+            run.certificate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            auto [it, fresh] = best.emplace(sc.name, r.total_energy);
+            if (!fresh) it->second = std::min(it->second, r.total_energy);
+          }
+          std::cerr << sc.name << " / " << s->name << " / start " << r.start_index << ": " << run.status
+                    << ", J = " << fmt("%.9f", run.feasible ? run.energy : NAN) << ", " << run.evaluations
+                    << " evaluations, " << ms(run.total_s()) << " ms\n";
+          runs.push_back(std::move(run));
+        }
+        if (summary.starts.empty()) {
+          Run run;
+          run.scenario = sc.name;
+          run.strategy = s->name;
+          run.n_sections = sc.n_sections();
+          run.status = "failed";
+          run.message = summary.message;
+          runs.push_back(std::move(run));
+        }
+      }
+    }
+
+    auto gap_rel = [&](const Run& r) -> double {
+      if (!r.feasible || !best.count(r.scenario)) return NAN;
+      const double b = best.at(r.scenario);
+      return (r.energy - b) / std::abs(b);
+    };
+    auto solved = [&](const Run& r) { return r.feasible && gap_rel(r) <= kSolvedRel; };
+
+    // --- raw results ---
+    std::filesystem::create_directories(out_dir);
+    json raw;
+    raw["date"] = today();
+    raw["solved_rel_tolerance"] = kSolvedRel;
+    raw["best_known"] = best;
+    raw["alone"] = alone;
+    raw["runs"] = json::array();
+    for (const Run& r : runs) {
+      raw["runs"].push_back({{"scenario", r.scenario},
+                             {"n_sections", r.n_sections},
+                             {"strategy", r.strategy},
+                             {"start", r.start},
+                             {"status", r.status},
+                             {"stop", r.stop},
+                             {"message", r.message},
+                             {"feasible", r.feasible},
+                             {"total_energy", r.feasible ? json(r.energy) : json(nullptr)},
+                             {"gap", r.feasible ? json(r.energy - best.at(r.scenario)) : json(nullptr)},
+                             {"gap_rel", r.feasible ? json(gap_rel(r)) : json(nullptr)},
+                             {"solved", solved(r)},
+                             {"evaluations", r.evaluations},
+                             {"infeasible_evaluations", r.infeasible_evaluations},
+                             {"search_seconds", r.search_s},
+                             {"certificate_seconds", r.certificate_s},
+                             {"kkt_residual_rel", r.certificate.kkt_residual_rel},
+                             {"probe_ok", r.certificate.probe_ok},
+                             {"kinks", r.certificate.kinks.size()}});
+    }
+    if (reference) raw["reference"] = *reference;
+    std::ofstream(out_dir + "/outer-runs.json") << raw.dump(1) << "\n";
+
+    // --- plot data ---
+    std::vector<std::string> traced;
+    for (const std::string& name : trace_scenarios) {
+      if (!best.count(name)) continue;
+      traced.push_back(name);
+      std::ofstream f(out_dir + "/outer-trace-" + name + ".dat");
+      f << "# gap (J - best) / |best| against evaluations, start 0; one block per strategy;\n"
+        << "# gaps below 1e-16 are drawn at 1e-16 (log axis)\n";
+      for (const outer::StrategyInfo* s : strategies) {
+        f << "\"" << s->name << "\"\n";
+        for (const Run& r : runs) {
+          if (r.scenario != name || r.strategy != s->name || r.start != 0) continue;
+          for (const auto& [e, j] : r.trace) {
+            f << e << " " << std::max((j - best.at(name)) / std::abs(best.at(name)), 1e-16) << "\n";
+          }
+          if (!r.trace.empty()) {
+            f << r.evaluations << " "
+              << std::max((r.trace.back().second - best.at(name)) / std::abs(best.at(name)), 1e-16) << "\n";
+          }
+        }
+        f << "\n\n";
+      }
+    }
+    {
+      std::ofstream f(out_dir + "/outer-time.dat");
+      f << "# wall time of start 0 (search + certificate) [s] against sections, median over the\n"
+        << "# scenarios of that size;\n"
+        << "# one block per strategy\n";
+      for (const outer::StrategyInfo* s : strategies) {
+        f << "\"" << s->name << "\"\n";
+        std::map<int, std::vector<double>> by_n;
+        for (const Run& r : runs) {
+          if (r.strategy == s->name && r.feasible && r.start == 0) by_n[r.n_sections].push_back(r.total_s());
+        }
+        for (const auto& [n, t] : by_n) f << n << " " << median(t) << "\n";
+        f << "\n\n";
+      }
+    }
+    {
+      std::ofstream gp(out_dir + "/outer-plots.gp");
+      std::string names;
+      for (const outer::StrategyInfo* s : strategies) names += (names.empty() ? "" : " ") + s->name;
+      gp << "# Generated by bench/bench_outer.cpp; run from " << out_dir << " (scripts/bench-outer.sh does).\n"
+         << "names = \"" << names << "\"\nN = words(names)\n"
+         << "# eleven distinct colours; the gradient methods (and the baseline) dashed\n"
+         << "colors = \"#1f77b4 #ff7f0e #2ca02c #d62728 #9467bd #8c564b #e377c2 #000000 #bcbd22 #17becf #7f7f7f\"\n"
+         << "dashed(n) = (n eq 'slsqp' || n eq 'mma' || n eq 'lbfgs' || n eq 'coordinate') ? 2 : 1\n"
+         << "set key outside right\nset grid\nset logscale xy\nset format y '1e%T'\n";
+      for (const std::string& term : {std::string("pngcairo size 900,560"), std::string("svg size 900,560")}) {
+        const std::string ext = term.rfind("png", 0) == 0 ? "png" : "svg";
+        for (const std::string& name : traced) {
+          gp << "set terminal " << term << "\nset output 'outer-gap-" << name << "." << ext << "'\n"
+             << "set title 'Outer strategies on " << name << ": relative energy gap to the best known, start 0'\n"
+             << "set xlabel 'evaluations'\nset ylabel '(J - J_{best}) / J_{best}'\n"
+             << "plot for [i=1:N] 'outer-trace-" << name << ".dat' index (i-1) using 1:2 with steps lw 2 lc rgb word(colors, i) dt dashed(word(names, i)) title word(names, i)\n";
+        }
+        gp << "set terminal " << term << "\nset output 'outer-time." << ext << "'\n"
+           << "set title 'Wall time from the default start (search + certificate) against the number of sections'\n"
+           << "set xlabel 'sections'\nset ylabel 'wall time [s] (median over scenarios)'\nset format y '%g'\n"
+           << "plot for [i=1:N] 'outer-time.dat' index (i-1) using 1:2 with linespoints lw 2 lc rgb word(colors, i) dt dashed(word(names, i)) title word(names, i)\n"
+           << "set format y '1e%T'\n";
+      }
+    }
+
+    // --- the tables ---
+    std::ostringstream md;
+    md << "# Outer strategies: which one to choose\n\n"
+       << "Regenerate: `scripts/bench-outer.sh` (" << today() << ", this project's 2-core machine; "
+       << "raw results in `results/bench/outer-runs.json`, plots `outer-gap-*.png|svg`, `outer-time.png|svg`).\n\n"
+       << "Every strategy of `ttsep optimize` on every scenario of `bench/scenarios/` (generated by "
+       << "`bench/make_scenarios.cpp`), one thread per run. Local strategies run " << starts
+       << " starts (start 0 is the scenario's default start, the others random, as `--starts`); "
+       << "the global ones (direct-l, crs2) one start of at most 1000 evaluations. Limits per start: "
+       << "2000 evaluations and 10 s, but **1 s on the lines (16, 64, 256 sections)**, where the "
+       << "derivative-free methods stop at the time limit (`limit_reached`) long before they converge. "
+       << "Time = the start's search plus its certificate (as `ttsep optimize` with one start). "
+       << "*Best known* = the lowest energy of all runs on the scenario; gap = J − best; a run "
+       << "*reaches the optimum* when gap ≤ " << fmt("%.0e", kSolvedRel) << " × best.\n\n";
+
+    // Per strategy: from the default start (what `ttsep optimize` runs) and over all starts.
+    // The recommended strategy: most scenarios at the optimum from the default start, then most
+    // runs at the optimum over all starts, then the lowest median time from the default start.
+    struct Row {
+      std::string name;
+      int runs = 0, solved = 0, failed = 0, limit = 0, certified = 0, default_solved = 0;
+      double default_evals = NAN, default_time = NAN, median_time = NAN;
+    };
+    std::vector<Row> rows;
+    for (const outer::StrategyInfo* s : strategies) {
+      Row row;
+      row.name = s->name;
+      std::vector<double> evals0, times0, times;
+      for (const Run& r : runs) {
+        if (r.strategy != s->name) continue;
+        ++row.runs;
+        row.solved += solved(r);
+        row.failed += !r.feasible;
+        row.limit += r.status == "limit_reached";
+        row.certified += r.feasible && r.certificate.probe_ok;
+        times.push_back(r.total_s());
+        if (r.start == 0) {
+          row.default_solved += solved(r);
+          evals0.push_back(r.evaluations);
+          times0.push_back(r.total_s());
+        }
+      }
+      row.default_evals = median(evals0);
+      row.default_time = median(times0);
+      row.median_time = median(times);
+      rows.push_back(row);
+    }
+    std::vector<Row> ranked = rows;
+    std::stable_sort(ranked.begin(), ranked.end(), [](const Row& a, const Row& b) {
+      if (a.default_solved != b.default_solved) return a.default_solved > b.default_solved;
+      if (a.solved * b.runs != b.solved * a.runs) return a.solved * b.runs > b.solved * a.runs;
+      return a.default_time < b.default_time;
+    });
+    const std::string recommended = ranked.empty() ? "" : ranked.front().name;
+
+    md << "## Reference solver (IPOPT direct transcription) beside ttsep\n\n";
+    if (!reference) {
+      md << "reference solver not built (`ttsep reference` is not available in this build).\n\n";
+    } else {
+      md << "ttsep: `" << recommended << "` (the recommended strategy below), start 0, time = search + "
+         << "certificate. Reference: `ttsep reference SCENARIO --points-per-km K --json`; its energy is "
+         << "a discretisation (error shrinking with K), so it is compared, not counted as best known. "
+         << "ΔJ = J_ref − J_ttsep.\n\n"
+         << "| scenario | sections | ttsep J [J/kg] | ttsep time [ms] | reference status | K [points/km] | reference J [J/kg] | ΔJ / J | reference time [ms] | time ratio ref / ttsep |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|\n";
+      std::vector<double> ratios;
+      int not_higher = 0;
+      for (const app::Scenario& sc : scenarios) {
+        const Run* t = nullptr;
+        for (const Run& r : runs) {
+          if (r.scenario == sc.name && r.strategy == recommended && r.start == 0) t = &r;
+        }
+        md << "| " << sc.name << " | " << sc.n_sections() << " | "
+           << (t && t->feasible ? fmt("%.6f", t->energy) : "-") << " | " << (t ? ms(t->total_s()) : "-") << " | ";
+        const json* ref = reference->contains(sc.name) ? &(*reference)[sc.name] : nullptr;
+        if (!ref || ref->contains("error")) {
+          md << (ref ? (*ref)["error"].get<std::string>() : std::string("not run")) << " | - | - | - | - | - |\n";
+          continue;
+        }
+        const std::string status = ref->value("status", std::string("?"));
+        const double ref_j = ref->contains("total_energy") && (*ref)["total_energy"].is_number()
+                                 ? (*ref)["total_energy"].get<double>() : NAN;
+        const double ref_s = ref->contains("wall_s") && (*ref)["wall_s"].is_number() ? (*ref)["wall_s"].get<double>() : NAN;
+        const double k = ref->contains("points_per_km") && (*ref)["points_per_km"].is_number()
+                             ? (*ref)["points_per_km"].get<double>() : NAN;
+        const bool ok = status == "optimal" && t && t->feasible;
+        const double ratio = ok ? ref_s / t->total_s() : NAN;
+        if (ok) {
+          ratios.push_back(ratio);
+          not_higher += t->energy <= ref_j + kSolvedRel * std::abs(ref_j);
+        }
+        md << status << " | " << fmt("%g", k) << " | " << fmt("%.6f", ref_j) << " | "
+           << (ok ? fmt("%+.2e", (ref_j - t->energy) / t->energy) : "-") << " | " << ms(ref_s) << " | "
+           << (ok ? fmt("%.0f", ratio) : "-") << " |\n";
+      }
+      md << "\n";
+      if (!ratios.empty()) {
+        md << "**Headline: ttsep (`" << recommended << "`) is " << fmt("%.0f", median(ratios))
+           << "× faster than the reference solver (median over " << ratios.size() << " scenarios; min "
+           << fmt("%.0f", *std::min_element(ratios.begin(), ratios.end())) << "×, max "
+           << fmt("%.0f", *std::max_element(ratios.begin(), ratios.end())) << "×), at an energy no higher "
+           << "than the reference's (to " << fmt("%.0e", kSolvedRel) << " relative) on " << not_higher << " of "
+           << ratios.size() << ".**\n\n";
+      }
+    }
+
+    md << "## Summary per strategy\n\n"
+       << "*Default start*: start 0, what `ttsep optimize` runs without `--starts`, one row per scenario; "
+       << "*all starts*: also the random ones. Sorted by scenarios at the optimum from the default start, "
+       << "then the share of all runs at the optimum, then the median time from the default start.\n\n"
+       << "| strategy | default start: scenarios at optimum | default start: median evaluations | "
+       << "default start: median time [ms] | all starts: runs at optimum | all starts: median time [ms] | "
+       << "limit reached | failed | certificate probe ok |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const Row& r : ranked) {
+      md << "| " << r.name << (r.name == recommended ? " (recommended)" : "") << " | " << r.default_solved
+         << " / " << scenarios.size() << " | " << fmt("%.0f", r.default_evals) << " | " << ms(r.default_time)
+         << " | " << r.solved << " / " << r.runs << " | " << ms(r.median_time) << " | " << r.limit << " | "
+         << r.failed << " | " << r.certified << " / " << (r.runs - r.failed) << " |\n";
+    }
+    md << "\n`failed`: no feasible point (the search reports `failed`); `limit reached`: stopped by "
+       << "max_evals or the time limit with its best point (usable, maybe not optimal). Certificate: "
+       << "the probe of `outer/certificate.hpp` (no ±0.5 s step lowers J).\n\n";
+
+    md << "## Per scenario\n\n";
+    for (const app::Scenario& sc : scenarios) {
+      if (!best.count(sc.name)) {
+        md << "### " << sc.name << " (" << sc.n_sections() << " sections): no run found a feasible point\n\n";
+        continue;
+      }
+      md << "### " << sc.name << " (" << sc.n_sections() << " sections, " << std::max(0, sc.n_sections() - 2)
+         << " free times)\n\nBest known J = " << fmt("%.9f", best.at(sc.name)) << " J/kg; the trains alone: "
+         << fmt("%.9f", alone.at(sc.name)) << " J/kg.\n\n"
+         << "| strategy | start | J − best [J/kg] | gap / best | evaluations (infeasible) | time [ms] | status | KKT residual (rel.) | kinks | probe |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const Run& r : runs) {
+        if (r.scenario != sc.name) continue;
+        md << "| " << r.strategy << " | " << r.start << " | "
+           << (r.feasible ? fmt("%.3g", r.energy - best.at(sc.name)) : "-") << " | "
+           << (r.feasible ? fmt("%.2g", gap_rel(r)) : "-") << " | " << r.evaluations << " ("
+           << r.infeasible_evaluations << ") | " << ms(r.total_s())
+           << " | " << r.status << (r.status == "failed" && !r.message.empty() ? " (" + r.message + ")" : "")
+           << " | " << (r.feasible ? fmt("%.2g", r.certificate.kkt_residual_rel) : "-") << " | "
+           << r.certificate.kinks.size() << " | "
+           << (r.feasible ? (r.certificate.probe_ok ? "ok" : "FAILED") : "-") << " |\n";
+      }
+      md << "\n";
+    }
+    std::ofstream(out_dir + "/outer-strategies.md") << md.str();
+    std::cout << md.str();
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_outer: error: " << e.what() << "\n";
+    return 2;
+  }
+}
