@@ -391,11 +391,12 @@ int main(int argc, char** argv) {
       md << "reference solver not built (`ttsep reference` is not available in this build).\n\n";
     } else {
       md << "ttsep: `" << recommended << "` (the recommended strategy below), start 0, time = search + "
-         << "certificate. Reference: `ttsep reference SCENARIO --points-per-km K --json`; its energy is "
+         << "certificate (the ratio uses this total; the certificate's 2 probes per free time often "
+         << "cost more than the search). Reference: `ttsep reference SCENARIO --points-per-km K --json`; its energy is "
          << "a discretisation (error shrinking with K), so it is compared, not counted as best known. "
          << "ΔJ = J_ref − J_ttsep.\n\n"
-         << "| scenario | sections | ttsep J [J/kg] | ttsep time [ms] | reference status | K [points/km] | reference J [J/kg] | ΔJ / J | reference time [ms] | time ratio ref / ttsep |\n"
-         << "|---|---|---|---|---|---|---|---|---|---|\n";
+         << "| scenario | sections | ttsep J [J/kg] | ttsep time [ms] | of which search [ms] | reference status | K [points/km] | reference J [J/kg] | ΔJ / J | reference time [ms] | time ratio ref / ttsep |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|\n";
       std::vector<double> ratios;
       int not_higher = 0;
       for (const app::Scenario& sc : scenarios) {
@@ -404,7 +405,8 @@ int main(int argc, char** argv) {
           if (r.scenario == sc.name && r.strategy == recommended && r.start == 0) t = &r;
         }
         md << "| " << sc.name << " | " << sc.n_sections() << " | "
-           << (t && t->feasible ? fmt("%.6f", t->energy) : "-") << " | " << (t ? ms(t->total_s()) : "-") << " | ";
+           << (t && t->feasible ? fmt("%.6f", t->energy) : "-") << " | " << (t ? ms(t->total_s()) : "-") << " | "
+           << (t ? ms(t->search_s) : "-") << " | ";
         const json* ref = reference->contains(sc.name) ? &(*reference)[sc.name] : nullptr;
         if (!ref || ref->contains("error")) {
           md << (ref ? (*ref)["error"].get<std::string>() : std::string("not run")) << " | - | - | - | - | - |\n";
