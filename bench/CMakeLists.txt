@@ -1,2 +1,16 @@
 add_executable(bench_inner bench_inner.cpp)
 target_link_libraries(bench_inner PRIVATE ttsep_inner benchmark::benchmark)
+
+# The outer benchmark (scripts/bench-outer.sh) and the generator of its scenarios.
+add_executable(make_scenarios make_scenarios.cpp)
+target_link_libraries(make_scenarios PRIVATE ttsep_app)
+find_package(CLI11 CONFIG QUIET)
+find_package(nlohmann_json 3.2 REQUIRED)
+add_executable(bench_outer bench_outer.cpp)
+target_link_libraries(bench_outer PRIVATE ttsep_app ttsep_outer nlohmann_json::nlohmann_json)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(bench_outer PRIVATE CLI11::CLI11)
+else()
+  find_path(TTSEP_BENCH_CLI11_INCLUDE_DIR NAMES CLI/CLI.hpp REQUIRED)
+  target_include_directories(bench_outer PRIVATE ${TTSEP_BENCH_CLI11_INCLUDE_DIR})
+endif()

@@ -185,6 +185,7 @@ SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>&
   const WarmStarts& w = warm ? *warm : none;
   e.leader = solver_.solve(line_.leader, line_.track, TimeWindows::leader(s_leader), w.leader);
   e.follower = solver_.solve(line_.follower, line_.track, TimeWindows::follower(s), w.follower);
+  // (A warm solve that is not optimal is repeated cold inside SingleTrainSolver::solve.)
 
   bool measured = true;
   auto describe = [&measured](const char* name, const Strategy& st, double& violation) -> std::string {

@@ -125,6 +125,38 @@ TEST(SeparationProblem, InfeasibleScenarioGivesAClearError) {
   EXPECT_NE(q.feasibility().message.find("x_1"), std::string::npos) << q.feasibility().message;
 }
 
+// A warm start changes the work, never the answer. On bench/scenarios/line16-tight.toml the
+// follower's solve at B restarted from A (two points DIRECT-L evaluated in turn) did not
+// converge where the cold solve is optimal; the evaluation must still be feasible and equal.
+TEST(SeparationProblem, WarmStartNeverChangesTheAnswer) {
+  const app::Scenario sc = app::parse_scenario(R"toml(name = "line16-tight"
+[track]
+signals = [0, 2371, 4607, 7489, 9467, 11572, 14534, 17243, 19757, 21433, 23097, 25282, 28041, 29990, 32143, 34190, 35729]
+[leader]
+power = 0.94
+brake = 0.52
+resistance = [0.0062, 0.000103, 1.82e-05]
+journey_time = 1789
+[follower]
+power = 1.18
+brake = 0.57
+resistance = [0.0109, 6.8e-05, 2.78e-05]
+depart = 199
+journey_time = 1707
+)toml", "line16-tight");
+  const SeparationProblem p(app::line_of(sc));
+  const std::vector<double> a = app::parse_times_list("0,199,487.77776946644542,631.54733482827305,764.26039640058639,869.33853220515834,961.43527405405507,1127.725785640733,1192.1461682068671,1267.914068365676,1334.519972294572,1396.141400900126,1463.8950009852347,1544.1123050298706,1616.7960880762982,1689.002113123066,1789,1906");
+  const std::vector<double> b = app::parse_times_list("0,199,487.77776946644542,631.54733482827305,764.26039640058639,869.33853220515834,961.43527405405507,1061.2099810060618,1158.8882658895313,1312.8823514186595,1357.0041138210636,1407.3834716633719,1469.5160363668574,1546.922822720682,1618.201346921704,1689.704742545769,1789,1906");
+  const SeparationEvaluation at_a = p.evaluate_full(a);
+  ASSERT_TRUE(at_a.feasible) << at_a.message;
+  const SeparationProblem::WarmStarts warm{at_a.leader.warm_start, at_a.follower.warm_start};
+  const SeparationEvaluation cold = p.evaluate_full(b);
+  const SeparationEvaluation hot = p.evaluate_full(b, &warm);
+  ASSERT_TRUE(cold.feasible) << cold.message;
+  ASSERT_TRUE(hot.feasible) << hot.message;
+  EXPECT_CLOSE(hot.total_energy, cold.total_energy, 1e-10);
+}
+
 TEST(UnitBoxTransformation, RoundTripAndChainRule) {
   const SeparationProblem& p = seed_problem();
   const double gap = 1e-3;
@@ -169,7 +201,7 @@ TEST(OuterSearchOptions, ValidateNamesTheOption) {
 
 TEST(StrategyRegistry, HasTheRequiredStrategies) {
   for (const char* name : {"cobyla", "sbplx", "bobyqa", "neldermead", "praxis", "direct-l", "crs2",
-                           "slsqp", "mma", "lbfgs"}) {
+                           "slsqp", "mma", "lbfgs", "coordinate"}) {
     EXPECT_NE(find_strategy(name), nullptr) << name;
   }
   EXPECT_EQ(find_strategy("nope"), nullptr);
@@ -283,6 +315,68 @@ TEST(OuterSearch, MaxEvalsIsALimitWithAUsablePoint) {
   EXPECT_TRUE(r.best.feasible);
 }
 
+// The coordinate search (no NLopt, coordinate_search.cpp) reaches the seed's optimum as found
+// by the gradient method to 1e-8 relative in J (the documented tolerance of every local
+// strategy), with a passing certificate.
+TEST(CoordinateSearch, FindsTheSeedOptimum) {
+  const SearchSummary ref = search(seed_problem(), "lbfgs");
+  ASSERT_EQ(ref.status, SearchStatus::kConverged) << ref.short_report();
+  const SearchSummary r = search(seed_problem(), "coordinate");
+  ASSERT_EQ(r.status, SearchStatus::kConverged) << r.short_report();
+  EXPECT_EQ(find_strategy("coordinate")->engine, Engine::kCoordinate);
+  EXPECT_CLOSE(r.best.total_energy, ref.best.total_energy, 1e-8);
+  EXPECT_GE(r.best.total_energy, ref.best.total_energy * (1.0 - 1e-10));
+  EXPECT_TRUE(r.certificate.probe_ok) << r.short_report();
+  EXPECT_LT(r.certificate.kkt_residual_rel, 1e-4) << r.short_report();
+  ASSERT_EQ(r.s.size(), 6u);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(r.s[static_cast<std::size_t>(i) + 2], ref.s[static_cast<std::size_t>(i) + 2], 1.0);
+  EXPECT_EQ(r.starts.front().nlopt_result, "xtol_reached");
+}
+
+// From every start (the default and random ones) the result is the best point evaluated and
+// never worse than the start; every point evaluated is inside the bounds and ordered.
+TEST(CoordinateSearch, NeverWorseThanItsStartAndStaysFeasible) {
+  const SeparationProblem& p = seed_problem();
+  OuterSearchOptions o;
+  o.strategy = "coordinate";
+  o.starts = 4;
+  o.threads = 1;
+  RecordingProgressSink sink;
+  const SearchSummary r = run_outer_search(p, o, &sink);
+  ASSERT_TRUE(usable(r.status)) << r.short_report();
+  const std::vector<ProgressEvent> events = sink.progress();
+  ASSERT_EQ(static_cast<std::int64_t>(events.size()), r.evaluations);
+  for (const ProgressEvent& e : events) {
+    const std::vector<double> x = p.free_times(e.s);
+    EXPECT_LE(p.bound_violation_s(x), 0.0) << "evaluation " << e.evaluation;
+    EXPECT_LT(x[0], x[1]) << "evaluation " << e.evaluation;
+  }
+  for (const StartResult& s : r.starts) {
+    const SeparationEvaluation start = p.evaluate(s.x0);
+    ASSERT_TRUE(start.feasible) << "start " << s.start_index;
+    ASSERT_TRUE(s.feasible) << "start " << s.start_index;
+    EXPECT_LE(s.total_energy, start.total_energy) << "start " << s.start_index;
+    // The reported energy is the lowest feasible one among this start's evaluations.
+    double lowest = start.total_energy;
+    for (const ProgressEvent& e : events) {
+      if (e.start_index == s.start_index && e.feasible) lowest = std::min(lowest, e.total_energy);
+    }
+    EXPECT_EQ(s.total_energy, lowest) << "start " << s.start_index;
+  }
+}
+
+TEST(CoordinateSearch, MaxEvalsIsAHardLimit) {
+  for (int limit : {1, 2, 7, 30}) {
+    RecordingProgressSink sink;
+    const SearchSummary r = search(seed_problem(), "coordinate", limit, &sink);
+    EXPECT_EQ(r.status, SearchStatus::kLimitReached) << limit << ": " << r.short_report();
+    EXPECT_EQ(r.evaluations, limit);
+    EXPECT_EQ(static_cast<std::int64_t>(sink.progress().size()), r.evaluations);
+    EXPECT_TRUE(r.best.feasible);
+    EXPECT_EQ(r.starts.front().nlopt_result, "maxeval_reached");
+  }
+}
+
 // Random lines (fixed seed): the certificate holds and cobyla agrees with the gradient method.
 TEST(OuterSearch, RandomScenariosAreCertified) {
   std::mt19937_64 rng(7);
@@ -388,7 +482,7 @@ journey_time = 6900.0
   const SeparationEvaluation start = problem.evaluate(problem.default_start());
   ASSERT_TRUE(problem.feasibility().ok) << problem.feasibility().message;
   ASSERT_TRUE(start.feasible) << start.message;
-  for (const char* name : {"bobyqa", "cobyla", "sbplx"}) {
+  for (const char* name : {"bobyqa", "cobyla", "sbplx", "coordinate"}) {
     const SearchSummary r = search(problem, name, 20);
     ASSERT_TRUE(r.best.feasible) << name << ": " << r.short_report();
     EXPECT_LE(r.best.total_energy, start.total_energy) << name;

@@ -440,7 +440,7 @@ Comparison compare(const app::Scenario& sc, double k0) {
   const int n = sc.n_sections();
   for (int j = 2; j <= n - 1; ++j) s[j] = c.leader_times[j];
   const outer::SeparationEvaluation at_ref = problem.evaluate_full(s);
-  EXPECT_TRUE(at_ref.feasible) << sc.name;
+  EXPECT_TRUE(at_ref.feasible) << sc.name << ": " << at_ref.message;
   if (at_ref.feasible) {
     EXPECT_GE(at_ref.total_energy, c.ttsep - 1e-9 * c.ttsep) << sc.name;  // the outer tolerance
     EXPECT_LE(at_ref.total_energy, c.reference[2] + error) << sc.name;
