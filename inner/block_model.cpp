@@ -34,8 +34,10 @@ const char* to_string(SecantShape shape) {
   return "?";
 }
 
-BlockModel::BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> blocks)
-    : integrals_(integrals), specs_(std::move(blocks)), v_top_(integrals.top_speed_mps()),
+BlockModel::BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> blocks,
+                       bool brake_exits)
+    : integrals_(integrals), specs_(std::move(blocks)), brake_exits_(brake_exits),
+      v_top_(integrals.top_speed_mps()),
       scale_(integrals.train(), v_top_) {}
 
 double BlockModel::alpha(PhaseKind arc, double lambda, double mu, double v) const {
@@ -137,7 +139,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
     // a zero-price block after it needs the line to cross zero right at u_out.)
     const double u_zero = t.lambda > 0.0 ? t.mu / t.lambda : -1.0;
     const bool below = t.lambda * u_out - t.mu < -1e-9 * std::max(1.0, t.mu);
-    if (kind == PhaseKind::kCoast && below && u_zero > u_out && u_zero < from) {
+    if (brake_exits_ && kind == PhaseKind::kCoast && below && u_zero > u_out && u_zero < from) {
       add_arc(PhaseKind::kCoast, from, u_zero);
       add(PhaseKind::kBrake, u_zero, u_out, integrals_.brake(u_zero, u_out));
       t.exit = PhaseKind::kBrake;

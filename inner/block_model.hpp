@@ -83,7 +83,10 @@ struct BlockTrajectory {
 
 class BlockModel {
  public:
-  BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> blocks);
+  // brake_exits: a coast that would fall below its line's zero brakes into the end signal
+  // instead (see trajectory()); off, such a state is left to the Pontryagin check.
+  BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> blocks,
+             bool brake_exits = false);
 
   int n_blocks() const { return static_cast<int>(specs_.size()); }
   int n_unknowns() const { return 3 * n_blocks() - 1; }
@@ -112,6 +115,7 @@ class BlockModel {
  private:
   const PhaseIntegrals& integrals_;
   std::vector<BlockSpec> specs_;
+  bool brake_exits_;
   double v_top_;
   LineScale scale_;
 };

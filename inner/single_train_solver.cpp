@@ -51,8 +51,9 @@ double toms748(const std::function<double(double)>& f, double lo, double hi) {
 class Engine {
  public:
   Engine(const SingleTrainSolver::Options& options, const Train& train, const Track& track,
-         const TimeWindows& windows)
-      : options_(options), train_(train), track_(track), windows_(windows), integrals_(train) {}
+         const TimeWindows& windows, bool brake_exits = false)
+      : options_(options), train_(train), track_(track), windows_(windows), integrals_(train),
+        brake_exits_(brake_exits) {}
 
   const PhaseIntegrals& integrals() const { return integrals_; }
   double speed(double xi) const { return detail::speed_of(xi, integrals_.top_speed_mps()); }
@@ -83,7 +84,7 @@ class Engine {
     for (const auto& s : specs) {
       if (!(s.time_s > 0.0)) return false;
     }
-    BlockModel model(integrals_, std::move(specs));
+    BlockModel model(integrals_, std::move(specs), brake_exits_);
     auto res = detail::solve_newton(model, st.z, st.shapes, options_.residual_tolerance,
                                     options_.max_newton_iterations);
     newton_iterations_ += res.iterations;
@@ -175,7 +176,7 @@ class Engine {
   // when only the blocks are needed.
   Evaluated evaluate(const State& st, bool locate_signals = true) const {
     auto specs = specs_for(st.pins);
-    BlockModel model(integrals_, specs);
+    BlockModel model(integrals_, specs, brake_exits_);
     Evaluated ev;
     const int n = track_.n_sections();
     ev.t.assign(n + 1, kNaN);
@@ -354,7 +355,7 @@ class Engine {
     const double v_cap = 0.999 * integrals_.top_speed_mps();
     // Which part of the old block the signal falls in decides the halves' shapes: the half
     // that holds only one arc of it is a pure arc on the old line.
-    const BlockTrajectory bt = BlockModel(integrals_, specs_for(st.pins)).trajectory(
+    const BlockTrajectory bt = BlockModel(integrals_, specs_for(st.pins), brake_exits_).trajectory(
         static_cast<int>(b), st.z, st.shapes[b]);
     const int k_start = b == 0 ? 0 : st.pins[b - 1].signal;
     const double offset = track_.signals_m[pin.signal] - track_.signals_m[k_start];
@@ -635,7 +636,7 @@ class Engine {
     auto specs = specs_for(st.pins);
     for (size_t b : blocks) {
       if (b >= specs.size() || st.shapes[b] != SecantShape::kNone) continue;
-      BlockModel model(integrals_, specs);
+      BlockModel model(integrals_, specs, brake_exits_);
       std::vector<double> z = st.z;
       z[3 * b + 1] = 0.0;
       const auto bt = model.trajectory(static_cast<int>(b), z, SecantShape::kNone);
@@ -644,7 +645,7 @@ class Engine {
       st.z[3 * b + 1] = h / specs[b].length_m;
       if (h < 0.0) st.z[3 * b + 1] = 0.0;
     }
-    st.shapes = BlockModel(integrals_, specs).update_shapes(st.z, st.shapes);
+    st.shapes = BlockModel(integrals_, specs, brake_exits_).update_shapes(st.z, st.shapes);
   }
 
   // Rebuilds a state with the given pins from the single journey, one pin at a time.
@@ -768,6 +769,7 @@ class Engine {
   const Track& track_;
   const TimeWindows& windows_;
   PhaseIntegrals integrals_;
+  bool brake_exits_;
 };
 
 Strategy fail(SolveStatus status, std::string message) {
@@ -922,23 +924,30 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
 
 Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows, const WarmStart& start) const {
-  Strategy s = solve_once(train, track, windows, start);
+  auto unsolved = [](const Strategy& x) {
+    return x.status == SolveStatus::kNotConverged || x.status == SolveStatus::kNeedsStop;
+  };
+  Strategy s = solve_once(train, track, windows, start, start.brake_exits);
+  WarmStart cold;
+  cold.fastest_times_s = start.fastest_times_s;
   // A warm start can lead Newton into the basin of a state the active-set loop cannot leave;
   // the answer must not depend on the start, so the cold path has the last word.
-  if (!start.unknowns.empty() &&
-      (s.status == SolveStatus::kNotConverged || s.status == SolveStatus::kNeedsStop)) {
-    WarmStart cold;
-    cold.fastest_times_s = start.fastest_times_s;
-    return solve_once(train, track, windows, cold);
+  if (!start.unknowns.empty() && unsolved(s)) s = solve_once(train, track, windows, cold, false);
+  // A latest time so early that the train must brake into its signal needs blocks that may
+  // end in a brake. They are a second pass: the first one's path is the one tested most.
+  if (unsolved(s)) {
+    Strategy b = solve_once(train, track, windows, cold, true);
+    if (b.ok()) return b;
   }
   return s;
 }
 
 Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
-                                       const TimeWindows& windows, const WarmStart& start) const {
+                                       const TimeWindows& windows, const WarmStart& start,
+                                       bool brake_exits) const {
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return fail(SolveStatus::kInvalidInput, e);
-  Engine eng(options_, train, track, windows);
+  Engine eng(options_, train, track, windows, brake_exits);
   Strategy out;
   // The fastest run depends on the train and track only: a warm start carries it.
   const int n = track.n_sections();
@@ -991,7 +1000,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
       // From a warm start a release that needs a rebuild means the old active set was far
       // off: the cold path (one pin at a time from the single journey) is cheaper.
       if (!eng.remove_pin(st, worst_pin, !warm)) {
-        if (warm) return solve(train, track, windows);
+        if (warm) return solve_once(train, track, windows, WarmStart{}, brake_exits);
         return fail(SolveStatus::kNotConverged, "could not release a window");
       }
       continue;
@@ -1019,6 +1028,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
       }
       s.warm_start.unknowns = st.z;
       s.warm_start.fastest_times_s = fr.signal_times_s;
+      s.warm_start.brake_exits = brake_exits;
       for (SecantShape sh : st.shapes) s.warm_start.shapes.push_back(static_cast<int>(sh));
       s.active_set_iterations = iter + 1;
       s.newton_iterations = eng.newton_iterations_;

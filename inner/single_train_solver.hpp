@@ -43,7 +43,7 @@ class SingleTrainSolver {
 
  private:
   Strategy solve_once(const Train& train, const Track& track, const TimeWindows& windows,
-                      const WarmStart& start) const;
+                      const WarmStart& start, bool brake_exits) const;
   Options options_;
 };
 

@@ -59,6 +59,7 @@ struct WarmStart {
   std::vector<double> unknowns;
   std::vector<int> shapes;
   std::vector<double> fastest_times_s;  // the train's fastest run at each signal
+  bool brake_exits = false;             // solved with blocks that may brake into a signal
   bool empty() const { return unknowns.empty(); }
 };
 
