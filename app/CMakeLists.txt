@@ -47,11 +47,22 @@ add_library(ttsep_app
   output.cpp
   commands.cpp
   optimize_command.cpp
+  campaign_spec.cpp
+  campaign_runner.cpp
+  campaign_output.cpp
+  plots.cpp
+  campaign_command.cpp
 )
 target_include_directories(ttsep_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ttsep_app
   PUBLIC ttsep_inner ttsep_outer nlohmann_json::nlohmann_json
   PRIVATE ${TTSEP_TOML_TARGET})
+
+# Campaign status over LCM: the adapter is the only app file that includes LCM.
+if(TTSEP_HAVE_LCM)
+  target_sources(ttsep_app PRIVATE campaign_lcm_observer.cpp)
+  target_link_libraries(ttsep_app PRIVATE ttsep_lcmtypes)
+endif()
 
 add_executable(ttsep main.cpp)
 target_link_libraries(ttsep PRIVATE ttsep_app ${TTSEP_CLI11_TARGET})

@@ -6,7 +6,9 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
+#include "app/campaign_command.hpp"
 #include "app/commands.hpp"
 #include "app/optimize_command.hpp"
 
@@ -50,6 +52,25 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     optimize->add_flag("--no-lcm", opt_args.no_lcm, "Do not broadcast progress over LCM");
 
+    CampaignArgs camp_args;
+    std::string camp_out, camp_shard, camp_lcm_url;
+    CLI::App* campaign = app.add_subcommand(
+        "campaign", "Run a campaign: the jobs of a spec (scenarios x sweeps x strategies x starts)");
+    campaign->add_option("spec", camp_args.spec_path, "Campaign spec TOML file")->required();
+    campaign->add_option("--threads", camp_args.threads, "Worker threads (0: all cores)")->capture_default_str();
+    campaign->add_option("--out", camp_out, "Output folder (default: results/<spec name>)");
+    campaign->add_option("--shard", camp_shard, "Run only the I-th of N slices (1-based I/N)");
+    campaign->add_flag("--resume", camp_args.resume, "Keep the finished jobs in the output folder, run the rest");
+    campaign->add_option("--lcm-url", camp_lcm_url, "LCM URL for campaign status (default: LCM's default)");
+    campaign->add_flag("--no-lcm", camp_args.no_lcm, "Do not broadcast campaign status over LCM");
+
+    std::string merge_out;
+    std::vector<std::string> merge_dirs;
+    CLI::App* merge = app.add_subcommand(
+        "merge", "Join the output folders of a campaign's shards into OUT (as one machine would write it)");
+    merge->add_option("out", merge_out, "Output folder")->required();
+    merge->add_option("dirs", merge_dirs, "Shard output folders")->required();
+
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -70,6 +91,13 @@ int main(int argc, char** argv) {
       if (optimize->count("--lcm-url")) opt_args.lcm_url = lcm_url;
       return run_optimize(opt_args, std::cout, std::cerr);
     }
+    if (campaign->parsed()) {
+      if (campaign->count("--out")) camp_args.out_dir = camp_out;
+      if (campaign->count("--shard")) camp_args.shard = camp_shard;
+      if (campaign->count("--lcm-url")) camp_args.lcm_url = camp_lcm_url;
+      return run_campaign_command(camp_args, std::cout, std::cerr);
+    }
+    if (merge->parsed()) return run_merge_command(merge_out, merge_dirs, std::cout, std::cerr);
     std::cerr << "ttsep: error: no command given\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -33,9 +33,11 @@ set(TTSEP_HAVE_LCM ON CACHE INTERNAL "LCM found")
 
 set(TTSEP_LCM_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/ttsep_progress_t.lcm
-  ${CMAKE_CURRENT_SOURCE_DIR}/ttsep_result_t.lcm)
+  ${CMAKE_CURRENT_SOURCE_DIR}/ttsep_result_t.lcm
+  ${CMAKE_CURRENT_SOURCE_DIR}/ttsep_campaign_t.lcm)
 set(TTSEP_LCM_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpp)
-set(TTSEP_LCM_HEADERS ${TTSEP_LCM_CPP_DIR}/ttsep/progress_t.hpp ${TTSEP_LCM_CPP_DIR}/ttsep/result_t.hpp)
+set(TTSEP_LCM_HEADERS ${TTSEP_LCM_CPP_DIR}/ttsep/progress_t.hpp ${TTSEP_LCM_CPP_DIR}/ttsep/result_t.hpp
+    ${TTSEP_LCM_CPP_DIR}/ttsep/campaign_t.hpp)
 
 add_custom_command(
   OUTPUT ${TTSEP_LCM_HEADERS}
@@ -64,6 +66,7 @@ if(Java_FOUND AND TTSEP_LCM_JAR)
     COMMAND ${TTSEP_LCM_GEN} --java --jpath ${TTSEP_LCM_JAVA_DIR}/src ${TTSEP_LCM_FILES}
     COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -cp ${TTSEP_LCM_JAR} -d ${TTSEP_LCM_JAVA_DIR}/classes
             ${TTSEP_LCM_JAVA_DIR}/src/ttsep/progress_t.java ${TTSEP_LCM_JAVA_DIR}/src/ttsep/result_t.java
+            ${TTSEP_LCM_JAVA_DIR}/src/ttsep/campaign_t.java
     COMMAND ${Java_JAR_EXECUTABLE} cf ${TTSEP_LCM_TYPES_JAR} -C ${TTSEP_LCM_JAVA_DIR}/classes .
     DEPENDS ${TTSEP_LCM_FILES}
     COMMENT "lcm-gen --java + javac + jar: ttsep_lcmtypes.jar"

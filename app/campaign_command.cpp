@@ -1,0 +1,60 @@
+#include "app/campaign_command.hpp"
+
+#include <unistd.h>
+
+#include <memory>
+
+#include "app/campaign_output.hpp"
+#include "app/campaign_runner.hpp"
+#include "app/campaign_spec.hpp"
+#include "app/commands.hpp"
+#ifdef TTSEP_HAVE_LCM
+#include "app/campaign_lcm_observer.hpp"
+#endif
+
+namespace ttsep::app {
+
+int run_campaign_command(const CampaignArgs& args, std::ostream& out, std::ostream& err) {
+  return run_guarded(
+      [&] {
+        const CampaignSpec spec = load_campaign_spec(args.spec_path);
+        CampaignRunOptions options;
+        options.out_dir = args.out_dir.value_or("results/" + spec.name);
+        options.threads = args.threads;
+        if (args.shard) options.shard = parse_shard(*args.shard);
+        options.resume = args.resume;
+        if (std::string e = options.validate(); !e.empty()) throw CampaignSpecError(e);
+
+        CampaignObservers observers;
+        TerminalCampaignProgress terminal(out, args.tty.value_or(::isatty(STDOUT_FILENO) == 1));
+        observers.add(&terminal);
+#ifdef TTSEP_HAVE_LCM
+        std::unique_ptr<LcmCampaignObserver> lcm;
+        if (!args.no_lcm) {
+          lcm = std::make_unique<LcmCampaignObserver>(
+              args.lcm_url.value_or(""),
+              std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count), &err);
+          observers.add(lcm.get());
+        }
+#else
+        if (!args.no_lcm) err << "ttsep: not broadcasting campaign status: built without LCM\n";
+#endif
+        const CampaignRunSummary s = run_campaign(spec, options, &observers, err);
+        out << s.short_report() << "\nresults in " << options.out_dir << "\n";
+        return s.status == CampaignRunStatus::kAllOk ? kExitOk : kExitNotSolved;
+      },
+      err);
+}
+
+int run_merge_command(const std::string& out_dir, const std::vector<std::string>& dirs, std::ostream& out,
+                      std::ostream& err) {
+  return run_guarded(
+      [&] {
+        merge_campaigns(out_dir, dirs, err);
+        out << "merged " << dirs.size() << " folders into " << out_dir << "\n";
+        return kExitOk;
+      },
+      err);
+}
+
+}  // namespace ttsep::app

@@ -1,0 +1,95 @@
+#pragma once
+// What a campaign writes: one record per finished job (DIR/jobs/<id>.json, written atomically:
+// temp file, fsync, rename), the manifest (DIR/campaign.json: the spec's hash and job list),
+// and, from those alone, runs.csv, summary.json, profiles/<id>.csv and the plots. Because the
+// final outputs are a function of the manifest and the records, a resumed or merged campaign
+// gives the same files as an uninterrupted one (except the wall-time column of runs.csv and
+// the wall_seconds of the records, which measure this machine).
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <map>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/campaign_spec.hpp"
+#include "inner/speed_profile.hpp"
+
+namespace ttsep::app {
+
+// The outcome of one job.
+struct JobRecord {
+  std::string id;
+  int index = 0;
+  std::string status;   // to_string(SearchStatus), or "bad_input" (bad swept scenario), "error"
+  std::string message;
+  bool ok = false;      // a usable optimum: energies, s and profiles are meaningful
+  double total_energy = 0.0, leader_energy = 0.0, follower_energy = 0.0;  // J/kg, if ok
+  bool has_unconstrained = false;
+  double unconstrained_energy = 0.0;  // each train alone (lower bound), J/kg
+  std::int64_t evaluations = 0;
+  double wall_s = 0.0;  // varies between runs (machine, load)
+  bool certificate_computed = false;
+  double kkt_residual_rel = 0.0;
+  bool probe_ok = false;
+  std::vector<double> s;                       // s_0..s_{n+1}, if ok
+  std::vector<double> signals_m;               // x_0..x_n
+  std::vector<double> leader_times_s, follower_times_s;  // at x_0..x_n, if ok
+  SpeedProfile leader_profile, follower_profile;         // if ok
+  // Best-so-far total energy after each improving evaluation (evaluation number, J/kg).
+  std::vector<std::pair<std::int64_t, double>> convergence;
+};
+
+nlohmann::json record_to_json(const JobRecord& record);
+// Throws std::runtime_error on a malformed record.
+JobRecord record_from_json(const nlohmann::json& j);
+
+// DIR/campaign.json: enough to write every output without the spec file.
+struct CampaignManifest {
+  std::string name;
+  std::string spec_hash;
+  ShardSpec shard;
+  std::vector<std::string> sweep_names;
+  std::vector<CampaignJob> jobs;  // all jobs of the spec (not just this shard's); no scenario text
+  std::vector<std::string> strategies;
+};
+CampaignManifest manifest_of(const CampaignSpec& spec, ShardSpec shard);
+nlohmann::json manifest_to_json(const CampaignManifest& manifest);
+CampaignManifest manifest_from_json(const nlohmann::json& j);
+
+// An output file or folder that cannot be written (exit code 2, like an unwritable --profile-csv).
+class CampaignOutputError : public ScenarioError {
+ public:
+  using ScenarioError::ScenarioError;
+};
+
+// Writes `text` to `path` atomically: a temp file in the same folder, fsync, rename.
+// Throws CampaignOutputError naming the path when the file cannot be written.
+void write_file_atomically(const std::string& path, const std::string& text);
+std::string read_text_file(const std::string& path);
+
+// The record file of a job inside DIR.
+std::string record_path(const std::string& dir, const std::string& id);
+// Every readable record in DIR/jobs whose id is in the manifest; stray temp files are removed,
+// unreadable records reported to `warn` and ignored (the job runs again).
+std::map<std::string, JobRecord> load_records(const std::string& dir, const CampaignManifest& manifest,
+                                              std::ostream& warn);
+
+// runs.csv text: a header, then one row per record, sorted by job index.
+std::string runs_csv(const CampaignManifest& manifest, const std::map<std::string, JobRecord>& records);
+
+// Writes runs.csv, summary.json, profiles/*.csv and the plots (plots.hpp) into DIR, from the
+// manifest and the records of the jobs that belong to the manifest's shard.
+// Plot problems (no gnuplot) go to `warn`; the data and scripts are written regardless.
+void write_campaign_outputs(const std::string& dir, const CampaignManifest& manifest,
+                            const std::map<std::string, JobRecord>& records, std::ostream& warn);
+
+// `ttsep merge OUT DIR...`: checks that every DIR holds the same campaign (spec hash) and that
+// together they have every job exactly once, then writes OUT as a single-machine run would.
+// Throws CampaignSpecError (exit 2) naming the folder and job on any mismatch.
+void merge_campaigns(const std::string& out_dir, const std::vector<std::string>& dirs, std::ostream& warn);
+
+}  // namespace ttsep::app
