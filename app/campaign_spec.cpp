@@ -26,6 +26,7 @@ namespace {
 }
 
 std::string describe(const toml::node& node) {
+  if (const auto* s = node.as_string()) return "\"" + s->get() + "\"";
   std::ostringstream os;
   node.visit([&os](const auto& n) { os << n; });
   std::string text = os.str();

@@ -73,3 +73,17 @@ if(TTSEP_HAVE_LCM AND TTSEP_LCM_TYPES_JAR AND Java_JAVAC_EXECUTABLE AND Java_JAV
                    ${CMAKE_CURRENT_BINARY_DIR}/java_decode)
   set_tests_properties(lcm_java_decodes_a_run PROPERTIES TIMEOUT 120)
 endif()
+
+# --- campaigns (app/campaign_*): unit tests, and the real binary killed mid-way and resumed ---
+ttsep_add_test(test_campaign)
+target_link_libraries(test_campaign PRIVATE ttsep_app)
+add_test(NAME cli_campaign_kill_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill_resume.sh $<TARGET_FILE:ttsep>
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_kill_resume)
+set_tests_properties(cli_campaign_kill_resume PROPERTIES TIMEOUT 180)
+ttsep_cli_test(cli_campaign_missing_spec_exit2 "campaign|/nonexistent.toml|--no-lcm" 2
+               "-DSTDERR_REGEX=ttsep: error: /nonexistent\\.toml: cannot read")
+ttsep_cli_test(cli_campaign_bad_shard_exit2 "campaign|${CMAKE_CURRENT_SOURCE_DIR}/campaign_small.toml|--no-lcm|--shard|4/3" 2
+               "-DSTDERR_REGEX=--shard = '4/3': I must be in 1\\.\\.N")
+ttsep_cli_test(cli_merge_missing_exit2 "merge|${CMAKE_CURRENT_BINARY_DIR}/merge_out|/nonexistent_dir" 2
+               "-DSTDERR_REGEX=merge: /nonexistent_dir/campaign\\.json")
