@@ -297,7 +297,8 @@ std::string runs_csv(const CampaignManifest& m, const std::map<std::string, JobR
 }
 
 void write_campaign_outputs(const std::string& dir, const CampaignManifest& m,
-                            const std::map<std::string, JobRecord>& records, std::ostream& warn) {
+                            const std::map<std::string, JobRecord>& records, std::ostream& warn,
+                            int threads) {
   const std::vector<const JobRecord*> mine = shard_records(m, records);
   std::map<std::string, const CampaignJob*> job_of;
   for (const CampaignJob& job : m.jobs) job_of[job.id] = &job;
@@ -360,6 +361,16 @@ void write_campaign_outputs(const std::string& dir, const CampaignManifest& m,
       failures.push_back({{"id", r->id}, {"status", r->status}, {"message", r->message}});
     }
   }
+  // A strategy is best at a point when it is within 1e-9 relative of the point's lowest energy
+  // (the inner solver's accuracy): the last digits do not pick a winner.
+  for (const JobRecord* r : mine) {
+    const CampaignJob& job = *job_of.at(r->id);
+    const JobRecord* b = points.at(job.point_key).best;
+    if (r->ok && b && r->total_energy <= b->total_energy + 1e-9 * std::abs(b->total_energy)) {
+      json& st = strategies[job.strategy];
+      st["best_at_points"] = st["best_at_points"].get<int>() + 1;
+    }
+  }
   json point_list = json::array();
   for (const std::string& key : point_order) {
     const Point& p = points.at(key);
@@ -368,7 +379,6 @@ void write_campaign_outputs(const std::string& dir, const CampaignManifest& m,
     json e = {{"scenario", p.first->scenario_name}, {"starts", p.first->starts}, {"parameters", params}};
     if (p.best) {
       const std::string& s = job_of.at(p.best->id)->strategy;
-      strategies[s]["best_at_points"] = strategies[s]["best_at_points"].get<int>() + 1;
       e["best_job"] = p.best->id;
       e["best_strategy"] = s;
       e["total_energy"] = p.best->total_energy;
@@ -479,7 +489,7 @@ void write_campaign_outputs(const std::string& dir, const CampaignManifest& m,
     run.follower = p.best->follower_profile;
     plots.runs.push_back(std::move(run));
   }
-  const PlotSummary ps = write_plots((fs::path(dir) / "plots").string(), plots);
+  const PlotSummary ps = write_plots((fs::path(dir) / "plots").string(), plots, threads);
   if (!ps.gnuplot_ran) warn << "ttsep: warning: plots not drawn: " << ps.message << "\n";
 }
 

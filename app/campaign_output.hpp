@@ -84,8 +84,10 @@ std::string runs_csv(const CampaignManifest& manifest, const std::map<std::strin
 // Writes runs.csv, summary.json, profiles/*.csv and the plots (plots.hpp) into DIR, from the
 // manifest and the records of the jobs that belong to the manifest's shard.
 // Plot problems (no gnuplot) go to `warn`; the data and scripts are written regardless.
+// `threads`: gnuplot processes (0: all cores).
 void write_campaign_outputs(const std::string& dir, const CampaignManifest& manifest,
-                            const std::map<std::string, JobRecord>& records, std::ostream& warn);
+                            const std::map<std::string, JobRecord>& records, std::ostream& warn,
+                            int threads = 0);
 
 // `ttsep merge OUT DIR...`: checks that every DIR holds the same campaign (spec hash) and that
 // together they have every job exactly once, then writes OUT as a single-machine run would.

@@ -153,7 +153,8 @@ void TerminalCampaignProgress::on_job(const JobRecord& r, const CampaignStatus& 
     out_ << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
          << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << s.done << "/" << s.total
          << " failed " << s.failed << "  elapsed " << duration_text(s.elapsed_s) << "  ETA "
-         << duration_text(s.eta_s) << "  best " << fmt("%.3f", s.best_total_energy) << "   " << std::flush;
+         << duration_text(s.eta_s) << "  best " << (s.has_best ? fmt("%.3f", s.best_total_energy) : "-")
+         << "   " << std::flush;
   } else {
     out_ << "[" << s.done << "/" << s.total << "] " << r.id << " " << r.status;
     if (r.ok) out_ << fmt(" J=%.6f", r.total_energy);
@@ -189,6 +190,7 @@ std::string CampaignRunSummary::short_report() const {
   return std::string("campaign ") + to_string(status) + ": " + std::to_string(jobs) + " jobs, " +
          std::to_string(ran) + " run, " + std::to_string(resumed) + " resumed, " + std::to_string(failed) +
          " failed, " + std::to_string(threads_used) + " threads, " + fmt("%.3f s", wall_s) +
+         fmt(" (jobs %.3f s", jobs_wall_s) + fmt(", outputs %.3f s)", outputs_wall_s) +
          (message.empty() ? "" : " (" + message + ")");
 }
 
@@ -271,10 +273,11 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const CampaignRunOptio
     std::string id = r.id;
     records.emplace(std::move(id), std::move(r));
   });
-  status.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t_jobs = std::chrono::steady_clock::now();
   status.eta_s = 0.0;
 
-  write_campaign_outputs(options.out_dir, manifest, records, warn);
+  write_campaign_outputs(options.out_dir, manifest, records, warn, options.threads);
+  status.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (observer) observer->on_end(status);
 
   CampaignRunSummary summary;
@@ -285,7 +288,10 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const CampaignRunOptio
   summary.threads_used = threads;
   summary.status = status.failed == 0 ? CampaignRunStatus::kAllOk : CampaignRunStatus::kSomeFailed;
   if (status.failed > 0) summary.message = std::to_string(status.failed) + " jobs failed (see runs.csv)";
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t_end = std::chrono::steady_clock::now();
+  summary.wall_s = std::chrono::duration<double>(t_end - t0).count();
+  summary.jobs_wall_s = std::chrono::duration<double>(t_jobs - t0).count();
+  summary.outputs_wall_s = std::chrono::duration<double>(t_end - t_jobs).count();
   return summary;
 }
 

@@ -87,6 +87,8 @@ struct CampaignRunSummary {
   int jobs = 0, ran = 0, resumed = 0, failed = 0;
   int threads_used = 0;
   double wall_s = 0.0;
+  double jobs_wall_s = 0.0;     // the pool running the jobs
+  double outputs_wall_s = 0.0;  // runs.csv, summary.json, profiles, plots
   std::string short_report() const;
 };
 

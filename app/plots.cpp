@@ -6,9 +6,12 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <iterator>
 #include <stdexcept>
+#include <thread>
 
 #include "app/scenario.hpp"
+#include "outer/thread_pool.hpp"
 
 namespace ttsep::app {
 
@@ -47,19 +50,25 @@ std::string safe_file(const std::string& text) {
 const char* kLeaderColour = "#1f5fa8";
 const char* kFollowerColour = "#d9641e";
 
-// Emits `body` once per terminal (PNG and SVG) with its output file.
-void both_terminals(std::ostringstream& gp, const std::string& stem, const std::string& body,
+// Emits `body` once per terminal (PNG and SVG) with its output file, as one self-contained
+// block of the script (blocks are drawn in parallel).
+void both_terminals(std::vector<std::string>& blocks, const std::string& stem, const std::string& body,
                     int width = 1000, int height = 620) {
+  std::ostringstream gp;
   gp << "set terminal pngcairo size " << width << "," << height << " noenhanced font \"sans,10\"\n"
      << "set output " << quoted(stem + ".png") << "\n"
      << body << "unset output\n"
      << "set terminal svg size " << width << "," << height << " noenhanced font \"sans,10\" background \"white\"\n"
      << "set output " << quoted(stem + ".svg") << "\n"
      << body << "unset output\n\n";
+  blocks.push_back(gp.str());
 }
 
 std::string signal_lines(const std::vector<double>& signals_m, bool vertical) {
   std::ostringstream b;
+  if (!signals_m.empty()) {
+    b << "set xrange [" << num(signals_m.front() / 1000.0) << ":" << num(signals_m.back() / 1000.0) << "]\n";
+  }
   for (double x : signals_m) {
     const std::string km = num(x / 1000.0);
     if (vertical) {
@@ -126,10 +135,9 @@ std::string time_distance_body(const PlotRun& run, const std::string& data) {
 
 }  // namespace
 
-PlotSummary write_plots(const std::string& dir, const PlotSet& plots) {
+PlotSummary write_plots(const std::string& dir, const PlotSet& plots, int threads) {
   fs::create_directories(dir);
-  std::ostringstream gp;
-  gp << "# Campaign '" << plots.campaign_name << "': run `gnuplot plots.gp` in this folder.\n\n";
+  std::vector<std::string> gp;
 
   if (!plots.x_label.empty() && !plots.energy.empty()) {
     std::ostringstream d;
@@ -145,13 +153,19 @@ PlotSummary write_plots(const std::string& dir, const PlotSet& plots) {
     write_text(fs::path(dir) / "energy.dat", d.str());
     std::ostringstream b;
     b << "reset\nset title " << quoted("Energy J1 + J2 against " + plots.x_label + ": " + plots.campaign_name) << "\n"
-      << "set xlabel " << quoted(plots.x_label) << "\nset ylabel \"J1 + J2 [J/kg]\"\nset grid\nset key outside right\n"
+      << "set xlabel " << quoted(plots.x_label) << "\nset ylabel \"J1 + J2 [J/kg]\"\nset grid\nset key top right\n"
       << "plot ";
     for (std::size_t k = 0; k < plots.energy.size(); ++k) {
       b << (k ? ", " : "") << "\"energy.dat\" index " << k << " using 1:2 with linespoints pointtype " << (k % 7 + 1)
         << " linecolor " << (k + 1) << " title " << quoted(plots.energy[k].title);
     }
-    b << ", \"energy.dat\" index 0 using 1:3 with lines dashtype 2 linewidth 2 linecolor rgb \"black\" "
+    // The trains alone do not depend on the strategy: drawn once, from the longest series.
+    std::size_t longest = 0;
+    for (std::size_t k = 1; k < plots.energy.size(); ++k) {
+      if (plots.energy[k].x.size() > plots.energy[longest].x.size()) longest = k;
+    }
+    b << ", \"energy.dat\" index " << longest
+      << " using 1:3 with lines dashtype 2 linewidth 2 linecolor rgb \"black\" "
          "title \"both trains alone (no separation)\"\n";
     both_terminals(gp, "energy", b.str());
   }
@@ -171,7 +185,7 @@ PlotSummary write_plots(const std::string& dir, const PlotSet& plots) {
     std::ostringstream b;
     b << "reset\nset title " << quoted("Convergence: best J1 + J2 so far minus the best final J at the same point: " +
                                        plots.campaign_name)
-      << "\nset xlabel \"evaluations\"\nset ylabel \"excess energy [J/kg]\"\nset logscale y\nset grid\nset key top right\n"
+      << "\nset xlabel \"evaluations\"\nset ylabel \"excess energy [J/kg]\"\nset logscale y\nset format y \"%.0e\"\nset grid\nset key top right\n"
       << "plot ";
     int k = 0;
     for (const auto& [strategy, data] : per_strategy) {
@@ -192,7 +206,9 @@ PlotSummary write_plots(const std::string& dir, const PlotSet& plots) {
     both_terminals(gp, stem + "-speed", speed_body(run, data));
     both_terminals(gp, stem + "-time-distance", time_distance_body(run, data), 1000, 800);
   }
-  write_text(fs::path(dir) / "plots.gp", gp.str());
+  std::string script = "# Campaign '" + plots.campaign_name + "': run `gnuplot plots.gp` in this folder.\n\n";
+  for (const std::string& block : gp) script += block;
+  write_text(fs::path(dir) / "plots.gp", script);
 
   PlotSummary summary;
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
@@ -200,13 +216,36 @@ PlotSummary write_plots(const std::string& dir, const PlotSet& plots) {
                       "/plots.gp are written; install gnuplot and run `gnuplot plots.gp` there";
     return summary;
   }
-  const std::string cmd = "cd '" + dir + "' && gnuplot plots.gp > gnuplot.log 2>&1";
   if (dir.find('\'') != std::string::npos) {
     summary.message = "the output folder's name contains a quote; run `gnuplot plots.gp` in " + dir;
     return summary;
   }
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
+  // plots.gp is what a user reruns; to draw, its blocks are split over a few gnuplot processes.
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int chunks = std::max(1, std::min(threads, static_cast<int>(gp.size())));
+  std::vector<int> rc(static_cast<std::size_t>(chunks), 0);
+  outer::parallel_for(chunks, chunks, [&](int k) {
+    std::string part;
+    for (std::size_t i = static_cast<std::size_t>(k); i < gp.size(); i += static_cast<std::size_t>(chunks)) part += gp[i];
+    const std::string name = ".plots-" + std::to_string(k);
+    write_text(fs::path(dir) / (name + ".gp"), part);
+    const std::string cmd = "cd '" + dir + "' && gnuplot " + name + ".gp > " + name + ".log 2>&1";
+    rc[static_cast<std::size_t>(k)] = std::system(cmd.c_str());
+  });
+  bool failed = false;
+  std::string log_text;
+  for (int k = 0; k < chunks; ++k) {
+    const fs::path base = fs::path(dir) / (".plots-" + std::to_string(k));
+    if (rc[static_cast<std::size_t>(k)] != 0) {
+      failed = true;
+      std::ifstream in(base.string() + ".log");
+      log_text += std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    fs::remove(base.string() + ".gp");
+    fs::remove(base.string() + ".log");
+  }
+  if (failed) {
+    write_text(fs::path(dir) / "gnuplot.log", log_text);
     summary.message = "gnuplot failed (see " + dir + "/gnuplot.log)";
     return summary;
   }

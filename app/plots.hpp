@@ -46,8 +46,9 @@ struct PlotSummary {
   std::string message;  // why not, or gnuplot's complaint
 };
 
-// Writes DIR/*.dat, DIR/plots.gp and runs `gnuplot plots.gp` in DIR. Throws std::runtime_error
-// when DIR cannot be written; a missing or failing gnuplot is reported in the summary.
-PlotSummary write_plots(const std::string& dir, const PlotSet& plots);
+// Writes DIR/*.dat and DIR/plots.gp and draws them with up to `threads` gnuplot processes
+// (0: all cores; the script's blocks are split between them). Throws std::runtime_error when DIR
+// cannot be written; a missing or failing gnuplot is reported in the summary.
+PlotSummary write_plots(const std::string& dir, const PlotSet& plots, int threads = 0);
 
 }  // namespace ttsep::app

@@ -77,6 +77,9 @@ endif()
 # --- campaigns (app/campaign_*): unit tests, and the real binary killed mid-way and resumed ---
 ttsep_add_test(test_campaign)
 target_link_libraries(test_campaign PRIVATE ttsep_app)
+if(TTSEP_HAVE_LCM)
+  target_link_libraries(test_campaign PRIVATE ttsep_lcmtypes)
+endif()
 add_test(NAME cli_campaign_kill_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill_resume.sh $<TARGET_FILE:ttsep>
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign_kill_resume)

@@ -24,6 +24,12 @@
 #include "expect_close.hpp"
 #include "inner/single_train_solver.hpp"
 #include "outer/separation_problem.hpp"
+#ifdef TTSEP_HAVE_LCM
+#include <lcm/lcm-cpp.hpp>
+
+#include "app/campaign_lcm_observer.hpp"
+#include "ttsep/campaign_t.hpp"
+#endif
 
 namespace ttsep::app {
 namespace {
@@ -328,6 +334,54 @@ TEST(CampaignOutput, MergedShardsEqualOneMachine) {
     }
   }
 }
+
+#ifdef TTSEP_HAVE_LCM
+TEST(CampaignLcm, StatusAfterEveryJobDecodesFromAFileLog) {
+  const CampaignSpec spec = spec_of(kSweep);
+  const fs::path d = fresh_dir("lcm");
+  const std::string log_path = (d / "status.lcmlog").string();
+  {
+    LcmCampaignObserver lcm_observer("file://" + log_path + "?mode=w", "1/1", nullptr);
+    ASSERT_TRUE(lcm_observer.good());
+    CampaignRunOptions o;
+    o.out_dir = (d / "out").string();
+    o.threads = 2;
+    std::ostringstream warn;
+    run_campaign(spec, o, &lcm_observer, warn);
+    EXPECT_EQ(lcm_observer.published(), static_cast<long long>(spec.jobs.size()) + 2);
+  }
+  std::vector<ttsep::campaign_t> msgs;
+  lcm::LogFile log(log_path, "r");
+  ASSERT_TRUE(log.good());
+  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) {
+    ASSERT_EQ(e->channel, "TTSEP_CAMPAIGN");
+    ttsep::campaign_t m;
+    ASSERT_EQ(m.decode(e->data, 0, e->datalen), e->datalen);
+    msgs.push_back(m);
+  }
+  ASSERT_EQ(msgs.size(), spec.jobs.size() + 2);
+  EXPECT_EQ(msgs.front().last_status, "begin");
+  EXPECT_EQ(msgs.back().last_status, "end");
+  for (std::size_t i = 0; i < msgs.size(); ++i) {
+    EXPECT_EQ(msgs[i].jobs_total, static_cast<int>(spec.jobs.size()));
+    EXPECT_EQ(msgs[i].jobs_done, static_cast<int>(std::min(i, spec.jobs.size())));
+    EXPECT_EQ(msgs[i].campaign, "t");
+  }
+  // The last best is the lowest energy among the records.
+  std::ostringstream warn;
+  double best = 1e300;
+  std::string best_id;
+  for (const auto& [id, r] : load_records((d / "out").string(), manifest_of(spec, {}), warn)) {
+    if (r.ok && r.total_energy < best) {
+      best = r.total_energy;
+      best_id = id;
+    }
+  }
+  EXPECT_TRUE(msgs.back().has_best);
+  EXPECT_EQ(msgs.back().best_total_energy, best);
+  EXPECT_EQ(msgs.back().best_job, best_id);
+}
+#endif
 
 }  // namespace
 }  // namespace ttsep::app

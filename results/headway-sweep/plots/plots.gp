@@ -1,0 +1,1252 @@
+# Campaign 'headway-sweep': run `gnuplot plots.gp` in this folder.
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "energy.png"
+reset
+set title "Energy J1 + J2 against follower.depart: headway-sweep"
+set xlabel "follower.depart"
+set ylabel "J1 + J2 [J/kg]"
+set grid
+set key top right
+plot "energy.dat" index 0 using 1:2 with linespoints pointtype 1 linecolor 1 title "cobyla", "energy.dat" index 1 using 1:2 with linespoints pointtype 2 linecolor 2 title "bobyqa", "energy.dat" index 2 using 1:2 with linespoints pointtype 3 linecolor 3 title "slsqp", "energy.dat" index 0 using 1:3 with lines dashtype 2 linewidth 2 linecolor rgb "black" title "both trains alone (no separation)"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "energy.svg"
+reset
+set title "Energy J1 + J2 against follower.depart: headway-sweep"
+set xlabel "follower.depart"
+set ylabel "J1 + J2 [J/kg]"
+set grid
+set key top right
+plot "energy.dat" index 0 using 1:2 with linespoints pointtype 1 linecolor 1 title "cobyla", "energy.dat" index 1 using 1:2 with linespoints pointtype 2 linecolor 2 title "bobyqa", "energy.dat" index 2 using 1:2 with linespoints pointtype 3 linecolor 3 title "slsqp", "energy.dat" index 0 using 1:3 with lines dashtype 2 linewidth 2 linecolor rgb "black" title "both trains alone (no separation)"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "convergence.png"
+reset
+set title "Convergence: best J1 + J2 so far minus the best final J at the same point: headway-sweep"
+set xlabel "evaluations"
+set ylabel "excess energy [J/kg]"
+set logscale y
+set format y "%.0e"
+set grid
+set key top right
+plot "convergence-bobyqa.dat" using 1:2 with steps linewidth 1 linecolor 1 title "bobyqa", "convergence-cobyla.dat" using 1:2 with steps linewidth 1 linecolor 2 title "cobyla", "convergence-slsqp.dat" using 1:2 with steps linewidth 1 linecolor 3 title "slsqp"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "convergence.svg"
+reset
+set title "Convergence: best J1 + J2 so far minus the best final J at the same point: headway-sweep"
+set xlabel "evaluations"
+set ylabel "excess energy [J/kg]"
+set logscale y
+set format y "%.0e"
+set grid
+set key top right
+plot "convergence-bobyqa.dat" using 1:2 with steps linewidth 1 linecolor 1 title "bobyqa", "convergence-cobyla.dat" using 1:2 with steps linewidth 1 linecolor 2 title "cobyla", "convergence-slsqp.dat" using 1:2 with steps linewidth 1 linecolor 3 title "slsqp"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-47b9469241333403-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 648, cobyla, J1 + J2 = 10718.537 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-47b9469241333403-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-47b9469241333403-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-47b9469241333403-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 648, cobyla, J1 + J2 = 10718.537 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-47b9469241333403-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-47b9469241333403-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-47b9469241333403-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 648, cobyla, J1 + J2 = 10718.537 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,10.8 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,10.8 to 84,49.40104087988899 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,49.40104087988899 to 132,92.76649130534496 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,92.76649130534496 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,10.8 to 20,49.40104087988899 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,49.40104087988899 to 84,92.76649130534496 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,92.76649130534496 to 132,121.77462278252993 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,121.77462278252993 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-47b9469241333403-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-47b9469241333403-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-47b9469241333403-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 648, cobyla, J1 + J2 = 10718.537 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,10.8 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,10.8 to 84,49.40104087988899 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,49.40104087988899 to 132,92.76649130534496 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,92.76649130534496 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,10.8 to 20,49.40104087988899 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,49.40104087988899 to 84,92.76649130534496 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,92.76649130534496 to 132,121.77462278252993 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,121.77462278252993 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-47b9469241333403-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-47b9469241333403-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-d1eefd1df714c4f1-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-d1eefd1df714c4f1-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-d1eefd1df714c4f1-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,11.666666666666666 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,11.666666666666666 to 84,50.47281828035545 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.47281828035545 to 132,93.70462064198624 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,93.70462064198624 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,11.666666666666666 to 20,50.47281828035545 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.47281828035545 to 84,93.70462064198624 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,93.70462064198624 to 132,122.65627022678964 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,122.65627022678964 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-d1eefd1df714c4f1-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,11.666666666666666 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,11.666666666666666 to 84,50.47281828035545 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.47281828035545 to 132,93.70462064198624 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,93.70462064198624 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,11.666666666666666 to 20,50.47281828035545 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.47281828035545 to 84,93.70462064198624 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,93.70462064198624 to 132,122.65627022678964 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,122.65627022678964 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-bobyqa-e11a95b7772876a3-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 800, bobyqa, J1 + J2 = 10268.077 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-bobyqa-e11a95b7772876a3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-e11a95b7772876a3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-bobyqa-e11a95b7772876a3-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 800, bobyqa, J1 + J2 = 10268.077 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-bobyqa-e11a95b7772876a3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-e11a95b7772876a3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-bobyqa-e11a95b7772876a3-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 800, bobyqa, J1 + J2 = 10268.077 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,12.912432414430766 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.912432414430766 to 84,51.862705774766255 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,51.862705774766255 to 132,95.19215128094973 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,95.19215128094973 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,13.333333333333334 to 20,51.862705774766255 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,51.862705774766255 to 84,95.19215128094973 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,95.19215128094973 to 132,124.28521665243728 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,124.28521665243728 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-e11a95b7772876a3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-e11a95b7772876a3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-bobyqa-e11a95b7772876a3-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 800, bobyqa, J1 + J2 = 10268.077 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,12.912432414430766 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.912432414430766 to 84,51.862705774766255 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,51.862705774766255 to 132,95.19215128094973 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,95.19215128094973 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,13.333333333333334 to 20,51.862705774766255 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,51.862705774766255 to 84,95.19215128094973 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,95.19215128094973 to 132,124.28521665243728 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,124.28521665243728 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-e11a95b7772876a3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-e11a95b7772876a3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-bobyqa-0a5e6327afc6be2d-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 900, bobyqa, J1 + J2 = 10070.939 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-bobyqa-0a5e6327afc6be2d-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 900, bobyqa, J1 + J2 = 10070.939 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-bobyqa-0a5e6327afc6be2d-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, bobyqa, J1 + J2 = 10070.939 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.048063437724702 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.048063437724702 to 84,52.508187121505806 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,52.508187121505806 to 132,96.32653473294884 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,96.32653473294884 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,15 to 20,52.508187121505806 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,52.508187121505806 to 84,96.32653473294884 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,96.32653473294884 to 132,125.83982783349572 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,125.83982783349572 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-bobyqa-0a5e6327afc6be2d-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, bobyqa, J1 + J2 = 10070.939 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.048063437724702 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.048063437724702 to 84,52.508187121505806 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,52.508187121505806 to 132,96.32653473294884 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,96.32653473294884 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,15 to 20,52.508187121505806 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,52.508187121505806 to 84,96.32653473294884 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,96.32653473294884 to 132,125.83982783349572 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,125.83982783349572 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-bobyqa-7db8ec336155e83b-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 1000, bobyqa, J1 + J2 = 9883.04 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-bobyqa-7db8ec336155e83b-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 1000, bobyqa, J1 + J2 = 9883.04 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-bobyqa-7db8ec336155e83b-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1000, bobyqa, J1 + J2 = 9883.04 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.183858028422843 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.183858028422843 to 84,53.15010338018674 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,53.15010338018674 to 132,97.44395845772287 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,97.44395845772287 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,16.666666666666668 to 20,53.15010338018674 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,53.15010338018674 to 84,97.44395845772287 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,97.44395845772287 to 132,127.39068318081175 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,127.39068318081175 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-bobyqa-7db8ec336155e83b-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1000, bobyqa, J1 + J2 = 9883.04 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.183858028422843 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.183858028422843 to 84,53.15010338018674 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,53.15010338018674 to 132,97.44395845772287 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,97.44395845772287 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,16.666666666666668 to 20,53.15010338018674 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,53.15010338018674 to 84,97.44395845772287 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,97.44395845772287 to 132,127.39068318081175 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,127.39068318081175 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-fcd65f0ff0f87143-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 1200, cobyla, J1 + J2 = 9534.493 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-fcd65f0ff0f87143-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 1200, cobyla, J1 + J2 = 9534.493 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-fcd65f0ff0f87143-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1200, cobyla, J1 + J2 = 9534.493 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.453970446448464 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.453970446448464 to 84,54.41537503137862 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,54.41537503137862 to 132,99.60836405970396 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.60836405970396 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,54.41537503137862 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,54.41537503137862 to 84,99.60836405970396 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.60836405970396 to 132,130.47695412379113 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,130.47695412379113 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-fcd65f0ff0f87143-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1200, cobyla, J1 + J2 = 9534.493 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.453970446448464 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.453970446448464 to 84,54.41537503137862 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,54.41537503137862 to 132,99.60836405970396 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.60836405970396 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,54.41537503137862 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,54.41537503137862 to 84,99.60836405970396 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.60836405970396 to 132,130.47695412379113 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,130.47695412379113 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-4747109c1739ded3-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 1500, cobyla, J1 + J2 = 9079.911 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-4747109c1739ded3-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 1500, cobyla, J1 + J2 = 9079.911 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-4747109c1739ded3-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1500, cobyla, J1 + J2 = 9079.911 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.846117218637742 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.846117218637742 to 84,56.22813882669854 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.22813882669854 to 132,102.57899142883002 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,102.57899142883002 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,25 to 20,56.22813882669854 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.22813882669854 to 84,102.57899142883002 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,102.57899142883002 to 132,135.046366871414 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,135.046366871414 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-4747109c1739ded3-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1500, cobyla, J1 + J2 = 9079.911 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.846117218637742 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.846117218637742 to 84,56.22813882669854 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.22813882669854 to 132,102.57899142883002 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,102.57899142883002 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,25 to 20,56.22813882669854 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.22813882669854 to 84,102.57899142883002 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,102.57899142883002 to 132,135.046366871414 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,135.046366871414 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-9698de80b840216b-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 1800, cobyla, J1 + J2 = 8710.952 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-9698de80b840216b-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 1800, cobyla, J1 + J2 = 8710.952 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-9698de80b840216b-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1800, cobyla, J1 + J2 = 8710.952 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.209532359399523 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.209532359399523 to 84,57.88474088334215 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,57.88474088334215 to 132,105.03599766271249 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.03599766271249 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,30 to 20,57.88474088334215 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,57.88474088334215 to 84,105.03599766271249 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.03599766271249 to 132,139.50445635806935 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,139.50445635806935 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-9698de80b840216b-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1800, cobyla, J1 + J2 = 8710.952 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.209532359399523 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.209532359399523 to 84,57.88474088334215 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,57.88474088334215 to 132,105.03599766271249 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.03599766271249 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,30 to 20,57.88474088334215 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,57.88474088334215 to 84,105.03599766271249 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.03599766271249 to 132,139.50445635806935 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,139.50445635806935 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-6fa68e8a1c61783b-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 2100, cobyla, J1 + J2 = 8428.118 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-6fa68e8a1c61783b-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 2100, cobyla, J1 + J2 = 8428.118 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-6fa68e8a1c61783b-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2100, cobyla, J1 + J2 = 8428.118 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.608461460056711 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.608461460056711 to 84,59.664832405142306 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.664832405142306 to 132,106.14703732841465 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.14703732841465 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,35 to 20,59.664832405142306 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.664832405142306 to 84,107.90374214891969 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,107.90374214891969 to 132,144.04856614055254 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,144.04856614055254 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-6fa68e8a1c61783b-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2100, cobyla, J1 + J2 = 8428.118 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.608461460056711 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.608461460056711 to 84,59.664832405142306 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.664832405142306 to 132,106.14703732841465 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.14703732841465 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,35 to 20,59.664832405142306 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.664832405142306 to 84,107.90374214891969 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,107.90374214891969 to 132,144.04856614055254 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,144.04856614055254 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-f3b4391255c509e3-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 2400, cobyla, J1 + J2 = 8208.198 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-f3b4391255c509e3-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 2400, cobyla, J1 + J2 = 8208.198 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-f3b4391255c509e3-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2400, cobyla, J1 + J2 = 8208.198 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.105964389161292 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.105964389161292 to 84,61.8565284592181 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.8565284592181 to 132,106.64356669410138 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64356669410138 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,40 to 20,61.8565284592181 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.8565284592181 to 84,111.52222957338216 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,111.52222957338216 to 132,148.75249645930933 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.75249645930933 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-f3b4391255c509e3-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2400, cobyla, J1 + J2 = 8208.198 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.105964389161292 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.105964389161292 to 84,61.8565284592181 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.8565284592181 to 132,106.64356669410138 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64356669410138 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,40 to 20,61.8565284592181 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.8565284592181 to 84,111.52222957338216 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,111.52222957338216 to 132,148.75249645930933 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.75249645930933 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-36be4f1407b0f137-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 2700, cobyla, J1 + J2 = 8053.763 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-36be4f1407b0f137-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 2700, cobyla, J1 + J2 = 8053.763 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-36be4f1407b0f137-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2700, cobyla, J1 + J2 = 8053.763 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.699664309999399 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.699664309999399 to 84,64.45721513155144 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,64.45721513155144 to 132,107.22208980409295 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.22208980409295 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,45 to 20,64.45721513155144 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,64.45721513155144 to 84,115.3425054972167 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,115.3425054972167 to 132,153.499279705607 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,153.499279705607 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-36be4f1407b0f137-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2700, cobyla, J1 + J2 = 8053.763 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.699664309999399 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.699664309999399 to 84,64.45721513155144 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,64.45721513155144 to 132,107.22208980409295 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.22208980409295 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,45 to 20,64.45721513155144 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,64.45721513155144 to 84,115.3425054972167 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,115.3425054972167 to 132,153.499279705607 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,153.499279705607 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-6982969e749d830f-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 3000, cobyla, J1 + J2 = 7973.49 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-6982969e749d830f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-6982969e749d830f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-6982969e749d830f-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 3000, cobyla, J1 + J2 = 7973.49 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-6982969e749d830f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-6982969e749d830f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-6982969e749d830f-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3000, cobyla, J1 + J2 = 7973.49 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,16.39594008585233 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.39594008585233 to 84,67.49975818784236 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,67.49975818784236 to 132,107.88689957983867 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.88689957983867 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,50 to 20,67.49975818784236 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,67.49975818784236 to 84,119.38196508230718 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,119.38196508230718 to 132,158.29287140045594 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,158.29287140045594 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-6982969e749d830f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6982969e749d830f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-6982969e749d830f-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3000, cobyla, J1 + J2 = 7973.49 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,16.39594008585233 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.39594008585233 to 84,67.49975818784236 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,67.49975818784236 to 132,107.88689957983867 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.88689957983867 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,50 to 20,67.49975818784236 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,67.49975818784236 to 84,119.38196508230718 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,119.38196508230718 to 132,158.29287140045594 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,158.29287140045594 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-6982969e749d830f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6982969e749d830f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-e1ae1e52d504be93-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 3137, cobyla, J1 + J2 = 7964.361 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-e1ae1e52d504be93-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-e1ae1e52d504be93-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-e1ae1e52d504be93-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 3137, cobyla, J1 + J2 = 7964.361 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-e1ae1e52d504be93-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-e1ae1e52d504be93-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-e1ae1e52d504be93-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3137, cobyla, J1 + J2 = 7964.361 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,16.741398653917646 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.741398653917646 to 84,69.01093633077248 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,69.01093633077248 to 132,108.21308958841361 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,108.21308958841361 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,52.28333333333333 to 20,69.02473198723958 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,69.02473198723958 to 84,121.2942696640559 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,121.2942696640559 to 132,160.49642292166814 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,160.49642292166814 to 144,172.28333333333333 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-e1ae1e52d504be93-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-e1ae1e52d504be93-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-e1ae1e52d504be93-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3137, cobyla, J1 + J2 = 7964.361 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,16.741398653917646 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.741398653917646 to 84,69.01093633077248 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,69.01093633077248 to 132,108.21308958841361 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,108.21308958841361 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,52.28333333333333 to 20,69.02473198723958 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,69.02473198723958 to 84,121.2942696640559 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,121.2942696640559 to 132,160.49642292166814 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,160.49642292166814 to 144,172.28333333333333 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-e1ae1e52d504be93-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-e1ae1e52d504be93-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "seed-example-cobyla-c6a6ebed1a2c14a3-speed.png"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 3300, cobyla, J1 + J2 = 7964.361 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-c6a6ebed1a2c14a3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-c6a6ebed1a2c14a3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-c6a6ebed1a2c14a3-speed.svg"
+reset
+set title "Speed profiles v(x): seed-example, follower.depart = 3300, cobyla, J1 + J2 = 7964.361 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "seed-example-cobyla-c6a6ebed1a2c14a3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-c6a6ebed1a2c14a3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "seed-example-cobyla-c6a6ebed1a2c14a3-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3300, cobyla, J1 + J2 = 7964.361 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,16.741398653911155 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.741398653911155 to 84,69.01093633074407 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,69.01093633074407 to 132,108.21308958836876 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,108.21308958836876 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,55 to 20,71.7413986539108 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,71.7413986539108 to 84,124.01093633074251 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,124.01093633074251 to 132,163.21308958836627 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,163.21308958836627 to 144,175 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-c6a6ebed1a2c14a3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-c6a6ebed1a2c14a3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "seed-example-cobyla-c6a6ebed1a2c14a3-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3300, cobyla, J1 + J2 = 7964.361 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,16.741398653911155 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.741398653911155 to 84,69.01093633074407 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,69.01093633074407 to 132,108.21308958836876 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,108.21308958836876 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,55 to 20,71.7413986539108 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,71.7413986539108 to 84,124.01093633074251 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,124.01093633074251 to 132,163.21308958836627 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,163.21308958836627 to 144,175 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-c6a6ebed1a2c14a3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-c6a6ebed1a2c14a3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+

@@ -1,0 +1,822 @@
+# Campaign 'mixed-fleet': run `gnuplot plots.gp` in this folder.
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "energy.png"
+reset
+set title "Energy J1 + J2 against follower.journey_time: mixed-fleet"
+set xlabel "follower.journey_time"
+set ylabel "J1 + J2 [J/kg]"
+set grid
+set key top right
+plot "energy.dat" index 0 using 1:2 with linespoints pointtype 1 linecolor 1 title "bobyqa", "energy.dat" index 1 using 1:2 with linespoints pointtype 2 linecolor 2 title "cobyla", "energy.dat" index 2 using 1:2 with linespoints pointtype 3 linecolor 3 title "slsqp", "energy.dat" index 0 using 1:3 with lines dashtype 2 linewidth 2 linecolor rgb "black" title "both trains alone (no separation)"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "energy.svg"
+reset
+set title "Energy J1 + J2 against follower.journey_time: mixed-fleet"
+set xlabel "follower.journey_time"
+set ylabel "J1 + J2 [J/kg]"
+set grid
+set key top right
+plot "energy.dat" index 0 using 1:2 with linespoints pointtype 1 linecolor 1 title "bobyqa", "energy.dat" index 1 using 1:2 with linespoints pointtype 2 linecolor 2 title "cobyla", "energy.dat" index 2 using 1:2 with linespoints pointtype 3 linecolor 3 title "slsqp", "energy.dat" index 0 using 1:3 with lines dashtype 2 linewidth 2 linecolor rgb "black" title "both trains alone (no separation)"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "convergence.png"
+reset
+set title "Convergence: best J1 + J2 so far minus the best final J at the same point: mixed-fleet"
+set xlabel "evaluations"
+set ylabel "excess energy [J/kg]"
+set logscale y
+set format y "%.0e"
+set grid
+set key top right
+plot "convergence-bobyqa.dat" using 1:2 with steps linewidth 1 linecolor 1 title "bobyqa", "convergence-cobyla.dat" using 1:2 with steps linewidth 1 linecolor 2 title "cobyla", "convergence-slsqp.dat" using 1:2 with steps linewidth 1 linecolor 3 title "slsqp"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "convergence.svg"
+reset
+set title "Convergence: best J1 + J2 so far minus the best final J at the same point: mixed-fleet"
+set xlabel "evaluations"
+set ylabel "excess energy [J/kg]"
+set logscale y
+set format y "%.0e"
+set grid
+set key top right
+plot "convergence-bobyqa.dat" using 1:2 with steps linewidth 1 linecolor 1 title "bobyqa", "convergence-cobyla.dat" using 1:2 with steps linewidth 1 linecolor 2 title "cobyla", "convergence-slsqp.dat" using 1:2 with steps linewidth 1 linecolor 3 title "slsqp"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-7a8934498630a09f-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 7600, bobyqa, J1 + J2 = 11017.849 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-7a8934498630a09f-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 7600, bobyqa, J1 + J2 = 11017.849 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-7a8934498630a09f-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 7600, bobyqa, J1 + J2 = 11017.849 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,12.62283176083517 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.62283176083517 to 84,50.57289019062378 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.57289019062378 to 132,99.65039513576991 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.65039513576991 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,50.57289019062378 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.57289019062378 to 84,99.65039513576991 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.65039513576991 to 132,136.03458647975654 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,136.03458647975654 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-7a8934498630a09f-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 7600, bobyqa, J1 + J2 = 11017.849 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,12.62283176083517 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.62283176083517 to 84,50.57289019062378 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.57289019062378 to 132,99.65039513576991 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.65039513576991 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,50.57289019062378 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.57289019062378 to 84,99.65039513576991 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.65039513576991 to 132,136.03458647975654 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,136.03458647975654 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-9528a73d4975365b-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8000, bobyqa, J1 + J2 = 10292.283 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-9528a73d4975365b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-9528a73d4975365b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-9528a73d4975365b-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8000, bobyqa, J1 + J2 = 10292.283 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-9528a73d4975365b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-9528a73d4975365b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-9528a73d4975365b-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8000, bobyqa, J1 + J2 = 10292.283 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.568425070779794 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.568425070779794 to 84,55.01310743775377 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,55.01310743775377 to 132,105.05760315484228 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.05760315484228 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,55.01310743775377 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,55.01310743775377 to 84,105.05760315484228 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.05760315484228 to 132,142.1355926797839 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,142.1355926797839 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-9528a73d4975365b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-9528a73d4975365b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-9528a73d4975365b-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8000, bobyqa, J1 + J2 = 10292.283 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.568425070779794 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.568425070779794 to 84,55.01310743775377 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,55.01310743775377 to 132,105.05760315484228 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.05760315484228 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,55.01310743775377 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,55.01310743775377 to 84,105.05760315484228 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.05760315484228 to 132,142.1355926797839 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,142.1355926797839 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-9528a73d4975365b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-9528a73d4975365b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-0e0f1a2492aac473-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, bobyqa, J1 + J2 = 9751.01 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-0e0f1a2492aac473-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-0e0f1a2492aac473-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-0e0f1a2492aac473-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, bobyqa, J1 + J2 = 9751.01 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-0e0f1a2492aac473-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-0e0f1a2492aac473-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-0e0f1a2492aac473-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, bobyqa, J1 + J2 = 9751.01 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.943573830883812 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.943573830883812 to 84,56.7053403365826 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.7053403365826 to 132,105.46054808800652 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.46054808800652 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,56.7053403365826 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.7053403365826 to 84,109.22600674203437 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,109.22600674203437 to 132,148.3034361085335 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.3034361085335 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-0e0f1a2492aac473-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-0e0f1a2492aac473-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-0e0f1a2492aac473-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, bobyqa, J1 + J2 = 9751.01 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,13.943573830883812 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.943573830883812 to 84,56.7053403365826 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.7053403365826 to 132,105.46054808800652 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.46054808800652 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,56.7053403365826 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.7053403365826 to 84,109.22600674203437 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,109.22600674203437 to 132,148.3034361085335 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.3034361085335 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-0e0f1a2492aac473-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-0e0f1a2492aac473-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-cobyla-330ca00a7b5170db-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8800, cobyla, J1 + J2 = 9286.258 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-cobyla-330ca00a7b5170db-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-330ca00a7b5170db-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-cobyla-330ca00a7b5170db-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8800, cobyla, J1 + J2 = 9286.258 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-cobyla-330ca00a7b5170db-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-330ca00a7b5170db-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-cobyla-330ca00a7b5170db-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8800, cobyla, J1 + J2 = 9286.258 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.284445421688007 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.284445421688007 to 84,58.227912187574745 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,58.227912187574745 to 132,105.81625272286591 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.81625272286591 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,58.227912187574745 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,58.227912187574745 to 84,113.35454614467926 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,113.35454614467926 to 132,154.46026196354737 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,154.46026196354737 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-330ca00a7b5170db-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-330ca00a7b5170db-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-cobyla-330ca00a7b5170db-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8800, cobyla, J1 + J2 = 9286.258 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.284445421688007 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.284445421688007 to 84,58.227912187574745 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,58.227912187574745 to 132,105.81625272286591 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.81625272286591 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,58.227912187574745 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,58.227912187574745 to 84,113.35454614467926 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,113.35454614467926 to 132,154.46026196354737 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,154.46026196354737 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-330ca00a7b5170db-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-330ca00a7b5170db-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-cobyla-7361bcb46846425f-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-cobyla-7361bcb46846425f-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-cobyla-7361bcb46846425f-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.592215638923385 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.592215638923385 to 84,59.59299071658146 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.59299071658146 to 132,106.13060380707816 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.13060380707816 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,59.59299071658146 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.59299071658146 to 84,117.4215482327881 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,117.4215482327881 to 132,160.6020735467408 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,160.6020735467408 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-cobyla-7361bcb46846425f-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.592215638923385 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.592215638923385 to 84,59.59299071658146 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.59299071658146 to 132,106.13060380707816 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.13060380707816 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,59.59299071658146 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.59299071658146 to 84,117.4215482327881 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,117.4215482327881 to 132,160.6020735467408 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,160.6020735467408 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-1dfd5f04bcb56787-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-1dfd5f04bcb56787-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-1dfd5f04bcb56787-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.867072680701911 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.867072680701911 to 84,60.80597390877319 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,60.80597390877319 to 132,106.4066893703768 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.4066893703768 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,60.80597390877319 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,60.80597390877319 to 84,121.4220880387055 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,121.4220880387055 to 132,166.72816409552505 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,166.72816409552505 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-1dfd5f04bcb56787-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,14.867072680701911 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.867072680701911 to 84,60.80597390877319 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,60.80597390877319 to 132,106.4066893703768 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.4066893703768 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,60.80597390877319 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,60.80597390877319 to 84,121.4220880387055 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,121.4220880387055 to 132,166.72816409552505 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,166.72816409552505 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-87b9c0e6352d2e31-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10000, bobyqa, J1 + J2 = 8236.249 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-87b9c0e6352d2e31-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10000, bobyqa, J1 + J2 = 8236.249 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-bobyqa-87b9c0e6352d2e31-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10000, bobyqa, J1 + J2 = 8236.249 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.110061162365648 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.110061162365648 to 84,61.874519071554374 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.874519071554374 to 132,106.64760615862302 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64760615862302 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,61.874519071554374 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.874519071554374 to 84,125.3567003810138 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,125.3567003810138 to 132,172.83890730906612 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,172.83890730906612 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-bobyqa-87b9c0e6352d2e31-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10000, bobyqa, J1 + J2 = 8236.249 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.110061162365648 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.110061162365648 to 84,61.874519071554374 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.874519071554374 to 132,106.64760615862302 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64760615862302 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,61.874519071554374 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.874519071554374 to 84,125.3567003810138 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,125.3567003810138 to 132,172.83890730906612 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,172.83890730906612 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-cobyla-8bfb397f642883f9-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-cobyla-8bfb397f642883f9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-8bfb397f642883f9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-cobyla-8bfb397f642883f9-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-cobyla-8bfb397f642883f9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-8bfb397f642883f9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-cobyla-8bfb397f642883f9-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.323063783186713 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.323063783186713 to 84,62.80890026506218 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,62.80890026506218 to 132,106.85665648557236 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.85665648557236 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,62.80890026506218 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,62.80890026506218 to 84,129.2287832253095 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,129.2287832253095 to 132,178.9352500319487 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,178.9352500319487 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-8bfb397f642883f9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-8bfb397f642883f9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-cobyla-8bfb397f642883f9-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.323063783186713 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.323063783186713 to 84,62.80890026506218 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,62.80890026506218 to 132,106.85665648557236 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.85665648557236 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,62.80890026506218 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,62.80890026506218 to 84,129.2287832253095 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,129.2287832253095 to 132,178.9352500319487 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,178.9352500319487 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-8bfb397f642883f9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-8bfb397f642883f9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,620 noenhanced font "sans,10"
+set output "passenger-freight-cobyla-809fe66223294b59-speed.png"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
+set output "passenger-freight-cobyla-809fe66223294b59-speed.svg"
+reset
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
+set xlabel "distance [km]"
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "passenger-freight-cobyla-809fe66223294b59-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.508598639767818 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.508598639767818 to 84,63.621434419306226 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,63.621434419306226 to 132,107.03730614035301 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.03730614035301 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,63.621434419306226 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,63.621434419306226 to 84,133.04344833414922 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,133.04344833414922 to 132,185.01848411313367 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,185.01848411313367 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "passenger-freight-cobyla-809fe66223294b59-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:144]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 20,15.508598639767818 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.508598639767818 to 84,63.621434419306226 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,63.621434419306226 to 132,107.03730614035301 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.03730614035301 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,63.621434419306226 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,63.621434419306226 to 84,133.04344833414922 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,133.04344833414922 to 132,185.01848411313367 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,185.01848411313367 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+

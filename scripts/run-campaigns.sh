@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Regenerates the committed campaign results: results/headway-sweep/ and results/mixed-fleet/
+# from campaigns/*.toml (all cores, no LCM broadcasting).
+#   usage: scripts/run-campaigns.sh [path/to/ttsep]
+set -uo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ttsep="${1:-$root/build/app/ttsep}"
+status=0
+for name in headway-sweep mixed-fleet; do
+  # Exit code 1 only says that some jobs failed: they are rows of runs.csv with their message.
+  "$ttsep" campaign "$root/campaigns/$name.toml" --no-lcm --out "$root/results/$name"
+  rc=$?
+  [ "$rc" -le 1 ] || status=$rc
+done
+exit $status
