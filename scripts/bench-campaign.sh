@@ -50,6 +50,9 @@ read -r sum_s min_ms med_ms max_ms <<< "$job_s"
   done
   echo
   echo "Speed-up 2 vs 1 thread: $(python3 -c "print(f'{${secs[1]} / ${secs[2]}:.2f}')")x for the whole command, $(python3 -c "print(f'{${jobsecs[1]} / ${jobsecs[2]}:.2f}')")x for the job phase (target >= 1.8x)."
+  echo "Cores ttsep got on average (CPU user+sys / command wall): $(python3 -c "print(f'{${cpu[1]} / ${secs[1]}:.2f}')") with 1 thread, $(python3 -c "print(f'{${cpu[2]} / ${secs[2]}:.2f}')") with 2;"
+  echo "equal CPU totals mean the threads add no work (no contention); a speed-up below 1.8x with"
+  echo "fewer than ~1.9 cores obtained is the machine's load, not the campaign runner."
   echo "Load average before: $load_before; when done (other work on the machine): $(cut -d' ' -f1-3 /proc/loadavg)."
   echo "runs.csv of both runs (wall_s masked): $same."
   echo "Job wall times with 1 thread: sum $sum_s s, min $min_ms ms, median $med_ms ms, max $max_ms ms."

@@ -90,3 +90,6 @@ ttsep_cli_test(cli_campaign_bad_shard_exit2 "campaign|${CMAKE_CURRENT_SOURCE_DIR
                "-DSTDERR_REGEX=--shard = '4/3': I must be in 1\\.\\.N")
 ttsep_cli_test(cli_merge_missing_exit2 "merge|${CMAKE_CURRENT_BINARY_DIR}/merge_out|/nonexistent_dir" 2
                "-DSTDERR_REGEX=merge: /nonexistent_dir/campaign\\.json")
+ttsep_cli_test(cli_campaign_bad_jobs_exit1
+               "campaign|${CMAKE_CURRENT_SOURCE_DIR}/campaign_bad.toml|--no-lcm|--out|${CMAKE_CURRENT_BINARY_DIR}/campaign_bad" 1
+               "-DSTDOUT_REGEX=campaign some_failed: 4 jobs, 4 run, 0 resumed, 3 failed")

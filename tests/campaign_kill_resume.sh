@@ -28,7 +28,8 @@ total=$(($(wc -l < "$work/full/runs.csv") - 1))
 "$ttsep" campaign "$spec" --no-lcm --threads 2 --out "$work/killed" > "$work/killed.log" 2>&1 &
 pid=$!
 for _ in $(seq 600); do
-  n=$(find "$work/killed/jobs" -name '*.json' 2>/dev/null | wc -l)
+  n=0
+  [ -d "$work/killed/jobs" ] && n=$(find "$work/killed/jobs" -name '*.json' | wc -l)
   [ "$n" -ge 4 ] && break
   sleep 0.02
 done

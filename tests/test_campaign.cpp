@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -20,6 +21,7 @@
 #include "app/campaign_runner.hpp"
 #include "app/campaign_spec.hpp"
 #include "app/optimize_command.hpp"
+#include "app/plots.hpp"
 #include "app/scenario.hpp"
 #include "expect_close.hpp"
 #include "inner/single_train_solver.hpp"
@@ -221,6 +223,12 @@ TEST(CampaignRunner, SameResultsForOneAndTwoThreadsAndChecksTheNumbers) {
   EXPECT_EQ(read(d1 / "summary.json"), read(d2 / "summary.json"));
   EXPECT_EQ(read(d1 / "campaign.json"), read(d2 / "campaign.json"));
   EXPECT_EQ(read(d1 / "plots" / "energy.dat"), read(d2 / "plots" / "energy.dat"));
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    for (const char* f : {"energy.png", "energy.svg", "convergence.png", "convergence.svg"}) {
+      EXPECT_GT(fs::file_size(d1 / "plots" / f), 1000u) << f;
+    }
+    EXPECT_FALSE(fs::exists(d1 / "plots" / ".plots-0.gp"));
+  }
 
   std::ostringstream warn;
   const auto records = load_records(d1.string(), manifest_of(spec, {}), warn);
@@ -333,6 +341,26 @@ TEST(CampaignOutput, MergedShardsEqualOneMachine) {
       EXPECT_EQ(read(single / "profiles" / (job.id + ".csv")), read(merged / "profiles" / (job.id + ".csv")));
     }
   }
+}
+
+TEST(Plots, WithoutGnuplotTheDataAndScriptAreStillWritten) {
+  const fs::path d = fresh_dir("nognuplot");
+  PlotSet set;
+  set.campaign_name = "x";
+  set.x_label = "follower.depart";
+  set.energy.push_back({"slsqp", {1200, 1500}, {9534.5, 9079.9}, {7964.4, 7964.4}});
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  ::setenv("PATH", "/nonexistent", 1);
+  const PlotSummary s = write_plots(d.string(), set);
+  ::setenv("PATH", saved.c_str(), 1);
+  EXPECT_FALSE(s.gnuplot_ran);
+  EXPECT_NE(s.message.find("gnuplot not found"), std::string::npos) << s.message;
+  EXPECT_EQ(read(d / "energy.dat"),
+            "# follower.depart total_energy_J_per_kg unconstrained_J_per_kg; one block per series\n# slsqp\n"
+            "1200 9534.5 7964.4\n1500 9079.9 7964.4\n\n\n");
+  EXPECT_NE(read(d / "plots.gp").find("set output \"energy.png\""), std::string::npos);
+  EXPECT_NE(read(d / "plots.gp").find("set output \"energy.svg\""), std::string::npos);
 }
 
 #ifdef TTSEP_HAVE_LCM
