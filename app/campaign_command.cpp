@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <filesystem>
 #include <memory>
+#include <system_error>
 
 #include "app/campaign_output.hpp"
 #include "app/campaign_runner.hpp"
@@ -14,6 +16,20 @@
 
 namespace ttsep::app {
 
+namespace {
+
+// An output folder that cannot be created is bad input (exit 2), named with the option.
+void require_folder(const std::string& dir, const std::string& option) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw CampaignOutputError(option + " = '" + dir + "': cannot create the folder" +
+                              (ec ? ": " + ec.message() : std::string(": not a folder")));
+  }
+}
+
+}  // namespace
+
 int run_campaign_command(const CampaignArgs& args, std::ostream& out, std::ostream& err) {
   return run_guarded(
       [&] {
@@ -24,6 +40,7 @@ int run_campaign_command(const CampaignArgs& args, std::ostream& out, std::ostre
         if (args.shard) options.shard = parse_shard(*args.shard);
         options.resume = args.resume;
         if (std::string e = options.validate(); !e.empty()) throw CampaignSpecError(e);
+        require_folder(options.out_dir, "--out");
 
         CampaignObservers observers;
         TerminalCampaignProgress terminal(out, args.tty.value_or(::isatty(STDOUT_FILENO) == 1));
@@ -50,6 +67,7 @@ int run_merge_command(const std::string& out_dir, const std::vector<std::string>
                       std::ostream& err) {
   return run_guarded(
       [&] {
+        require_folder(out_dir, "merge OUT");
         merge_campaigns(out_dir, dirs, err);
         out << "merged " << dirs.size() << " folders into " << out_dir << "\n";
         return kExitOk;

@@ -93,3 +93,5 @@ ttsep_cli_test(cli_merge_missing_exit2 "merge|${CMAKE_CURRENT_BINARY_DIR}/merge_
 ttsep_cli_test(cli_campaign_bad_jobs_exit1
                "campaign|${CMAKE_CURRENT_SOURCE_DIR}/campaign_bad.toml|--no-lcm|--out|${CMAKE_CURRENT_BINARY_DIR}/campaign_bad" 1
                "-DSTDOUT_REGEX=campaign some_failed: 4 jobs, 4 run, 0 resumed, 3 failed")
+ttsep_cli_test(cli_campaign_bad_out_exit2 "campaign|${CMAKE_CURRENT_SOURCE_DIR}/campaign_bad.toml|--no-lcm|--out|/proc/ttsep_cannot_write" 2
+               "-DSTDERR_REGEX=--out = '/proc/ttsep_cannot_write': cannot create the folder")
