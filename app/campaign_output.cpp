@@ -82,7 +82,6 @@ json record_to_json(const JobRecord& r) {
   json conv = json::array();
   for (const auto& [e, best] : r.convergence) conv.push_back({e, best});
   return {{"id", r.id},
-          {"index", r.index},
           {"status", r.status},
           {"message", r.message},
           {"ok", r.ok},
@@ -109,7 +108,6 @@ JobRecord record_from_json(const json& j) {
   try {
     JobRecord r;
     r.id = j.at("id").get<std::string>();
-    r.index = j.at("index").get<int>();
     r.status = j.at("status").get<std::string>();
     r.message = j.at("message").get<std::string>();
     r.ok = j.at("ok").get<bool>();
@@ -261,10 +259,11 @@ std::map<std::string, JobRecord> load_records(const std::string& dir, const Camp
     try {
       JobRecord r = record_from_json(json::parse(read_text_file(file.string())));
       const auto it = index_of.find(r.id);
-      if (it == index_of.end() || it->second != r.index || file.stem().string() != r.id) {
+      if (it == index_of.end() || file.stem().string() != r.id) {
         warn << "ttsep: warning: " << file.string() << " is not a job of this campaign; ignored\n";
         continue;
       }
+      r.index = it->second;  // a record holds no index: the same job may sit elsewhere in another spec
       records.emplace(r.id, std::move(r));
     } catch (const std::exception& e) {
       warn << "ttsep: warning: " << file.string() << ": " << e.what() << "; the job runs again\n";

@@ -23,7 +23,7 @@ namespace ttsep::app {
 // The outcome of one job.
 struct JobRecord {
   std::string id;
-  int index = 0;
+  int index = 0;        // in this campaign's job list (not stored: records are content-only)
   std::string status;   // to_string(SearchStatus), or "bad_input" (bad swept scenario), "error"
   std::string message;
   bool ok = false;      // a usable optimum: energies, s and profiles are meaningful

@@ -210,12 +210,17 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const CampaignRunOptio
     } catch (const std::exception& e) {
       throw CampaignSpecError("--resume: " + manifest_path + ": " + e.what());
     }
-    if (old.spec_hash != manifest.spec_hash) {
-      throw CampaignSpecError("--resume: " + options.out_dir + " holds campaign '" + old.name + "' (spec hash " +
-                              old.spec_hash + "), not this spec (" + manifest.spec_hash +
-                              "); use another --out or run without --resume");
+    if (old.name != manifest.name) {
+      throw CampaignSpecError("--resume: " + options.out_dir + " holds campaign '" + old.name +
+                              "', not '" + manifest.name + "'; use another --out or run without --resume");
     }
+    // Job ids are content-derived, so the records of a reordered or extended spec stay valid:
+    // the jobs still in the spec are kept, the others are left out of the outputs.
     records = load_records(options.out_dir, manifest, warn);
+    if (old.spec_hash != manifest.spec_hash) {
+      warn << "ttsep: note: the spec changed since " << manifest_path << " was written; reusing the "
+           << records.size() << " finished jobs it still contains\n";
+    }
   } else {
     // A fresh run replaces an earlier one in the same folder.
     fs::remove_all(dir / "jobs");

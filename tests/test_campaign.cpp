@@ -311,7 +311,27 @@ TEST(CampaignRunner, ResumeRunsOnlyWhatIsMissing) {
   EXPECT_EQ(read(full / "summary.json"), read(part / "summary.json"));
   EXPECT_FALSE(fs::exists(part / "jobs" / ("." + spec.jobs[1].id + ".json.tmp")));
   // --resume into the folder of another campaign is refused.
-  EXPECT_THROW(run(spec_of("strategies = [\"sbplx\"]\n"), part, 1, {}, true), CampaignSpecError);
+  EXPECT_THROW(run(spec_of("name = \"other\"\nstrategies = [\"sbplx\"]\n"), part, 1, {}, true), CampaignSpecError);
+}
+
+TEST(CampaignRunner, ResumeOfAReorderedAndExtendedSpecRunsOnlyTheNewJobs) {
+  const CampaignSpec first = spec_of(kSweep);
+  const CampaignSpec extended = spec_of(R"(name = "t"
+strategies = ["cobyla", "slsqp"]
+[limits]
+max_evals = 300
+[sweep.follower]
+depart = [2100, 1800, 1500, 1200]
+)");
+  const fs::path dir = fresh_dir("extend"), fresh = fresh_dir("extend_fresh");
+  run(first, dir, 2);
+  const CampaignRunSummary s = run(extended, dir, 2, {}, true);
+  EXPECT_EQ(s.resumed, static_cast<int>(first.jobs.size()));
+  EXPECT_EQ(s.ran, 2);
+  run(extended, fresh, 2);
+  EXPECT_EQ(masked_runs(dir), masked_runs(fresh));
+  EXPECT_EQ(read(dir / "summary.json"), read(fresh / "summary.json"));
+  EXPECT_EQ(read(dir / "campaign.json"), read(fresh / "campaign.json"));
 }
 
 TEST(CampaignOutput, MergedShardsEqualOneMachine) {
