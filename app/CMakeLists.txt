@@ -48,6 +48,11 @@ add_library(ttsep_app
   commands.cpp
   optimize_command.cpp
   reference_command.cpp
+  campaign_spec.cpp
+  campaign_runner.cpp
+  campaign_output.cpp
+  plots.cpp
+  campaign_command.cpp
 )
 target_include_directories(ttsep_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ttsep_app
@@ -57,6 +62,11 @@ target_link_libraries(ttsep_app
 if(TTSEP_HAVE_IPOPT)
   target_link_libraries(ttsep_app PUBLIC ttsep_reference)
   target_compile_definitions(ttsep_app PUBLIC TTSEP_HAVE_IPOPT)
+endif()
+# Campaign status over LCM: the adapter is the only app file that includes LCM.
+if(TTSEP_HAVE_LCM)
+  target_sources(ttsep_app PRIVATE campaign_lcm_observer.cpp)
+  target_link_libraries(ttsep_app PRIVATE ttsep_lcmtypes)
 endif()
 
 add_executable(ttsep main.cpp)

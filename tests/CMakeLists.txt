@@ -97,3 +97,24 @@ if(TTSEP_HAVE_IPOPT)
   ttsep_cli_test(cli_reference_not_solved_exit1 "reference|--points-per-km|2|--max-iterations|1" 1
                  "-DSTDERR_REGEX=limit_reached \\(IPOPT: Maximum_Iterations_Exceeded\\)")
 endif()
+# --- campaigns (app/campaign_*): unit tests, and the real binary killed mid-way and resumed ---
+ttsep_add_test(test_campaign)
+target_link_libraries(test_campaign PRIVATE ttsep_app)
+if(TTSEP_HAVE_LCM)
+  target_link_libraries(test_campaign PRIVATE ttsep_lcmtypes)
+endif()
+add_test(NAME cli_campaign_kill_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill_resume.sh $<TARGET_FILE:ttsep>
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_kill_resume)
+set_tests_properties(cli_campaign_kill_resume PROPERTIES TIMEOUT 180)
+ttsep_cli_test(cli_campaign_missing_spec_exit2 "campaign|/nonexistent.toml|--no-lcm" 2
+               "-DSTDERR_REGEX=ttsep: error: /nonexistent\\.toml: cannot read")
+ttsep_cli_test(cli_campaign_bad_shard_exit2 "campaign|${CMAKE_CURRENT_SOURCE_DIR}/campaign_small.toml|--no-lcm|--shard|4/3" 2
+               "-DSTDERR_REGEX=--shard = '4/3': I must be in 1\\.\\.N")
+ttsep_cli_test(cli_merge_missing_exit2 "merge|${CMAKE_CURRENT_BINARY_DIR}/merge_out|/nonexistent_dir" 2
+               "-DSTDERR_REGEX=merge: /nonexistent_dir/campaign\\.json")
+ttsep_cli_test(cli_campaign_bad_jobs_exit1
+               "campaign|${CMAKE_CURRENT_SOURCE_DIR}/campaign_bad.toml|--no-lcm|--out|${CMAKE_CURRENT_BINARY_DIR}/campaign_bad" 1
+               "-DSTDOUT_REGEX=campaign some_failed: 4 jobs, 4 run, 0 resumed, 3 failed")
+ttsep_cli_test(cli_campaign_bad_out_exit2 "campaign|${CMAKE_CURRENT_SOURCE_DIR}/campaign_bad.toml|--no-lcm|--out|/proc/ttsep_cannot_write" 2
+               "-DSTDERR_REGEX=--out = '/proc/ttsep_cannot_write': cannot create the folder")
