@@ -80,6 +80,9 @@ class Engine {
   }
 
   bool newton(State& st) {
+    // A work budget: solved instances use at most ~60 Newton iterations per section, and a
+    // failing one must not cost a search seconds (a failure is reported as not converged).
+    if (newton_iterations_ > 400 * (track_.n_sections() + 4)) return false;
     auto specs = specs_for(st.pins);
     for (const auto& s : specs) {
       if (!(s.time_s > 0.0)) return false;
@@ -935,7 +938,9 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
   if (!start.unknowns.empty() && unsolved(s)) s = solve_once(train, track, windows, cold, false);
   // A latest time so early that the train must brake into its signal needs blocks that may
   // end in a brake. They are a second pass: the first one's path is the one tested most.
-  if (unsolved(s)) {
+  bool any_latest = false;
+  for (int j = 1; j < track.n_sections(); ++j) any_latest = any_latest || windows.has_latest(j);
+  if (unsolved(s) && any_latest) {
     Strategy b = solve_once(train, track, windows, cold, true);
     if (b.ok()) return b;
   }

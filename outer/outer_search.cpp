@@ -45,8 +45,17 @@ std::vector<double> start_point(const SeparationProblem& problem, const OuterSea
     // within the margin). Where that point cannot be solved, move it towards the middle of
     // the box (ordered, like the start, so every blend is ordered and inside the bounds).
     std::vector<double> x = problem.default_start(o.min_gap_s);
-    if (x.empty() || problem.evaluate(x).feasible) return x;
+    if (x.empty()) return x;
+    // Keep off the bounds by up to 1 s (1 % of a narrow box) before evaluating at all: there
+    // a train runs its fastest to within the margin, which the inner solver may not resolve,
+    // and a failing inner solve is the most expensive evaluation there is.
     const FreeBounds& b = problem.bounds();
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double g = std::min(1.0, 0.01 * (b.upper_s[j] - b.lower_s[j]));
+      x[j] = std::clamp(x[j], b.lower_s[j] + g, b.upper_s[j] - g);
+      if (j > 0) x[j] = std::min(std::max(x[j], x[j - 1] + o.min_gap_s), b.upper_s[j]);
+    }
+    if (problem.evaluate(x).feasible) return x;
     for (double t : {1.0 / 256, 1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0 / 2}) {
       std::vector<double> y = x;
       for (std::size_t j = 0; j < y.size(); ++j) {
@@ -334,15 +343,20 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
   // and J has a kink (see Certificate::kinks). A gradient method that lands next to one
   // stops without being stationary; a derivative-free polish from its point finishes the
   // job. It runs only when the certificate fails, so a certified result is never touched.
-  const Certificate& cert = summary.certificate;
-  const bool stationary = cert.probe_ok && cert.kkt_residual_rel <= 1e-6;
-  if (strategy->uses_gradient && cert.computed && !stationary && problem.n_free() > 0) {
+  // cobyla first; a compass search (which walks along a kink by its coordinate steps) if
+  // cobyla's linear models across the kink stop it short as well.
+  auto certified = [&]() {
+    const Certificate& cert = summary.certificate;
+    return !cert.computed || (cert.probe_ok && cert.kkt_residual_rel <= 1e-6);
+  };
+  for (const char* polisher : {"cobyla", "coordinate"}) {
+    if (!strategy->uses_gradient || certified() || problem.n_free() == 0) break;
     OuterSearchOptions polish_options = options;
-    polish_options.strategy = "cobyla";
+    polish_options.strategy = polisher;
     polish_options.initial_step_rel = std::min(options.initial_step_rel, 0.01);
     detail::LocalSearchInput in;
     in.problem = &problem;
-    in.strategy = find_strategy("cobyla");
+    in.strategy = find_strategy(polisher);
     in.options = &polish_options;
     in.x0 = problem.free_times(summary.s);
     in.seed = mix_seed(options.seed ^ 0x9011ull, 0);
@@ -355,7 +369,8 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
                                                    : problem.evaluate(polished.result.x);
       summary.s = summary.best.s;
       summary.certificate = certify(problem, summary.best, options.certificate);
-      summary.message += "; polished by cobyla (" + std::to_string(polished.result.evaluations) +
+      summary.message += std::string("; polished by ") + polisher + " (" +
+                         std::to_string(polished.result.evaluations) +
                          " evaluations): J is not smooth at the gradient method's point";
       if (polished.stop == detail::LocalStop::kConverged) summary.status = SearchStatus::kConverged;
     }
