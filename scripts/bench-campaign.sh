@@ -20,13 +20,19 @@ for r in rows: r[w] = "-"; print(",".join(r))' "$1"; }
 
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 declare -A secs cpu jobsecs outsecs
-for t in 1 2; do
-  /usr/bin/time -f "%e %U %S" -o "$work/t$t.time" "$ttsep" campaign "$spec" --no-lcm --threads "$t" --out "$work/t$t" > "$work/t$t.log"
-  read -r e u s < "$work/t$t.time"
-  secs[$t]=$e
-  cpu[$t]=$(python3 -c "print(f'{$u + $s:.2f}')")
-  jobsecs[$t]=$(sed -n 's/.*(jobs \([0-9.]*\) s, outputs \([0-9.]*\) s).*/\1/p' "$work/t$t.log")
-  outsecs[$t]=$(sed -n 's/.*(jobs \([0-9.]*\) s, outputs \([0-9.]*\) s).*/\2/p' "$work/t$t.log")
+# Alternating 1, 2, 1, 2 threads; each keeps its faster run (the first run also warms the
+# file cache, the binary and gnuplot, which would otherwise count against 1 thread).
+for rep in 1 2; do
+  for t in 1 2; do
+    /usr/bin/time -f "%e %U %S" -o "$work/t$t.time" "$ttsep" campaign "$spec" --no-lcm --threads "$t" --out "$work/t$t" > "$work/t$t.log"
+    read -r e u s < "$work/t$t.time"
+    if [ -z "${secs[$t]:-}" ] || python3 -c "import sys; sys.exit(0 if $e < ${secs[$t]} else 1)"; then
+      secs[$t]=$e
+      cpu[$t]=$(python3 -c "print(f'{$u + $s:.2f}')")
+      jobsecs[$t]=$(sed -n 's/.*(jobs \([0-9.]*\) s, outputs \([0-9.]*\) s).*/\1/p' "$work/t$t.log")
+      outsecs[$t]=$(sed -n 's/.*(jobs \([0-9.]*\) s, outputs \([0-9.]*\) s).*/\2/p' "$work/t$t.log")
+    fi
+  done
 done
 jobs=$(($(wc -l < "$work/t1/runs.csv") - 1))
 same=$(cmp -s <(mask "$work/t1/runs.csv") <(mask "$work/t2/runs.csv") && echo "identical" || echo "DIFFERENT")
@@ -39,8 +45,8 @@ read -r sum_s min_ms med_ms max_ms <<< "$job_s"
 {
   echo "# Campaign throughput"
   echo
-  echo "Regenerate: \`scripts/bench-campaign.sh\` (\`bench/campaigns/throughput.toml\`: $jobs jobs, 4 starts each,"
-  echo "\`ttsep campaign --threads 1\` then \`--threads 2\`, wall time of the whole command including the"
+  echo "Regenerate: \`scripts/bench-campaign.sh\` (\`bench/campaigns/throughput.toml\`: $jobs jobs, 16 starts each,"
+  echo "\`ttsep campaign --threads 1\` and \`--threads 2\`, alternating, twice each, the faster run of each; wall time of the whole command including the"
   echo "outputs and plots; $(date -u +%Y-%m-%d), $(nproc)-core machine shared with other work)."
   echo
   echo "| threads | command wall [s] | jobs/s (command) | job phase [s] | jobs/s (job phase) | outputs + plots [s] | CPU user+sys [s] |"

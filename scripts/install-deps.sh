@@ -12,8 +12,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libboost-dev
   coinor-libipopt-dev
-  # plots, test helpers, JSON in shell scripts (scripts/bench-*.sh)
-  gnuplot-nox iproute2 jq
+  # plots, test helpers, JSON and CSV in the bench scripts (scripts/bench-*.sh)
+  gnuplot-nox iproute2 jq python3
 )
 
 missing=()
