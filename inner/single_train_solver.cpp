@@ -82,7 +82,7 @@ class Engine {
   bool newton(State& st) {
     // A work budget: solved instances use at most ~60 Newton iterations per section, and a
     // failing one must not cost a search seconds (a failure is reported as not converged).
-    if (newton_iterations_ > 400 * (track_.n_sections() + 4)) return false;
+    if (newton_iterations_ > budget_per_section_ * (track_.n_sections() + 4)) return false;
     auto specs = specs_for(st.pins);
     for (const auto& s : specs) {
       if (!(s.time_s > 0.0)) return false;
@@ -773,6 +773,9 @@ class Engine {
   const TimeWindows& windows_;
   PhaseIntegrals integrals_;
   bool brake_exits_;
+  // Newton iterations allowed per section (plus four). A warm start that needs more than a
+  // typical cold solve (~50) has gone astray: the cold path is cheaper then.
+  int budget_per_section_ = 400;
 };
 
 Strategy fail(SolveStatus status, std::string message) {
@@ -953,6 +956,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return fail(SolveStatus::kInvalidInput, e);
   Engine eng(options_, train, track, windows, brake_exits);
+  if (!start.unknowns.empty()) eng.budget_per_section_ = 10;
   Strategy out;
   // The fastest run depends on the train and track only: a warm start carries it.
   const int n = track.n_sections();
