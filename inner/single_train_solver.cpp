@@ -82,7 +82,7 @@ class Engine {
   bool newton(State& st) {
     // A work budget: solved instances use at most ~60 Newton iterations per section, and a
     // failing one must not cost a search seconds (a failure is reported as not converged).
-    if (newton_iterations_ > budget_per_section_ * (track_.n_sections() + 4)) return false;
+    if (newton_iterations_ > budget_per_section_ * (track_.n_sections() + 40)) return false;
     auto specs = specs_for(st.pins);
     for (const auto& s : specs) {
       if (!(s.time_s > 0.0)) return false;

@@ -462,6 +462,22 @@ TEST(SingleTrainSolver, LeaderPushedAheadNearTheEndBrakesIntoTheSignal) {
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "brake_into_signal"}));
 }
 
+// A follower on three short sections whose active set is reached only by a long
+// continuation (3767 Newton iterations): the work budget must not cut it short. Found by an
+// outer search on a random short-section line, where the budget made every evaluation fail.
+TEST(SingleTrainSolver, LongContinuationOnAShortLineIsNotCutShort) {
+  const Train tr{1.5871022632778893, 0.66966078121500749, 0.0057167925307346707,
+                 0.00017464145593329352, 5.2183345624107491e-05};
+  const Track track{{0.0, 1127.5615940061477, 2644.3271432041497, 3460.6718429116786}};
+  TimeWindows w = TimeWindows::unconstrained(3, 105.1887086207087, 352.29572913047548);
+  w.earliest_s[1] = 213.48631728650903;
+  w.earliest_s[2] = 296.23819975087741;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  expect_forward_agrees(tr, track, w, st);
+}
+
 // The mirror image: a follower held back so hard at its first signal that it cannot use the
 // time by running; the optimum waits at x_0 and then powers through (the tangent family's
 // limit as its hold speed goes to zero). Checked the same ways as above. The first section
