@@ -35,6 +35,7 @@ nlohmann::json certificate_json(const outer::Certificate& c) {
           {"probes_skipped", c.probes_skipped},
           {"probe_worst_change", json_number(c.probe_worst_change)},
           {"kinks", c.kinks},
+          {"at_floor", c.at_floor},
           {"probe_ok", c.probe_ok}};
 }
 

@@ -27,6 +27,13 @@ std::string Certificate::short_report() const {
                 kkt_residual, kkt_residual_rel, probe_ok ? "passed" : "FAILED", probes,
                 probe_worst_change);
   std::string out = line;
+  if (at_floor) {
+    std::snprintf(line, sizeof line,
+                  "KKT residual %.3g J/kg/s (%.3g relative); at the floor (both trains alone): "
+                  "a global optimum, not probed",
+                  kkt_residual, kkt_residual_rel);
+    out = line;
+  }
   if (!kinks.empty()) {
     out += "; kink (one-sided slopes bracket 0) at s_";
     for (std::size_t k = 0; k < kinks.size(); ++k) out += (k ? ", s_" : "") + std::to_string(kinks[k]);
@@ -97,6 +104,15 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
   c.kkt_residual_rel = c.kkt_residual / rel_scale;
 
   c.probe_worst_change = 0.0;
+  // No timetable is cheaper than both trains alone: at that floor the point is a global
+  // optimum and probing it proves nothing more.
+  const Strategy& l = problem.leader_alone();
+  const Strategy& f = problem.follower_alone();
+  if (l.ok() && f.ok() && at.total_energy <= l.energy + f.energy + tolerance) {
+    c.at_floor = true;
+    c.probe_ok = true;
+    return c;
+  }
   bool first = true;
   for (std::size_t i = 0; i < x.size(); ++i) {
     for (double sign : {-1.0, 1.0}) {

@@ -37,6 +37,8 @@ struct Certificate {
   int probes_skipped = 0;          // outside the bounds / ordering, or infeasible
   double probe_worst_change = 0.0;  // min over probes of J(probe) - J(result), J/kg
   bool probe_ok = false;           // no probe lower than the tolerance allows
+  // J equals both trains alone (to the probe tolerance): a global optimum, not probed.
+  bool at_floor = false;
   std::string short_report() const;
 };
 

@@ -601,10 +601,15 @@ TEST(OuterSearch, SeparationThatCostsNothingStopsAtTheFloor) {
     EXPECT_EQ(s.evaluations, 1) << name;
     EXPECT_CLOSE(s.best.total_energy, floor, 1e-12) << name;
     EXPECT_TRUE(s.certificate.probe_ok) << name;
+    EXPECT_TRUE(s.certificate.at_floor) << name;
   }
   // And it is the floor: the follower's times are not even constrained there.
   const auto e = p.evaluate(p.default_start());
   EXPECT_TRUE(e.follower.active.empty());
+  // Where the separation binds, the certificate probes as before.
+  const auto seed = ttsep::outer::run_outer_search(seed_problem(), {});
+  EXPECT_FALSE(seed.certificate.at_floor);
+  EXPECT_GT(seed.certificate.probes, 0);
 }
 
 }  // namespace
