@@ -284,6 +284,7 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
       r.total_energy = e.total_energy;
       r.evaluations = 1;
       r.nlopt_result = "not run";
+      r.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
       r.message = "the trains' unconstrained runs keep the separation: J = J_1 alone + J_2 alone, "
                   "the lower bound";
       r.best = e;
