@@ -36,9 +36,10 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
 }
 
 // Start k: k = 0 is the scenario's default start; k >= 1 a point drawn uniformly in the unit
-// box (interior 5..95 %) mapped onto the ordered feasible set.
+// box (interior 5..95 %) mapped onto the ordered feasible set. For k = 0, `evaluated` (if
+// given) receives the evaluation at the returned point when placing it made one.
 std::vector<double> start_point(const SeparationProblem& problem, const OuterSearchOptions& o,
-                                int k) {
+                                int k, SeparationEvaluation* evaluated = nullptr) {
   if (k == 0) {
     // The default start is clamped onto the bounds where the trains alone would conflict,
     // and a bound is where an inner problem is degenerate (a train on its fastest run to
@@ -55,13 +56,18 @@ std::vector<double> start_point(const SeparationProblem& problem, const OuterSea
       x[j] = std::clamp(x[j], b.lower_s[j] + g, b.upper_s[j] - g);
       if (j > 0) x[j] = std::min(std::max(x[j], x[j - 1] + o.min_gap_s), b.upper_s[j]);
     }
-    if (problem.evaluate(x).feasible) return x;
+    auto keep = [&](SeparationEvaluation e) {
+      const bool ok = e.feasible;
+      if (ok && evaluated) *evaluated = std::move(e);
+      return ok;
+    };
+    if (keep(problem.evaluate(x))) return x;
     for (double t : {1.0 / 256, 1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0 / 2}) {
       std::vector<double> y = x;
       for (std::size_t j = 0; j < y.size(); ++j) {
         y[j] += t * (0.5 * (b.lower_s[j] + b.upper_s[j]) - y[j]);
       }
-      if (problem.evaluate(y).feasible) return y;
+      if (keep(problem.evaluate(y))) return y;
     }
     return x;
   }
@@ -256,12 +262,16 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
       sink->on_progress(p);
     };
   };
+  // Start 0 is needed by the floor check below and by its search: placed once (placing it
+  // may take evaluations of its own).
+  SeparationEvaluation start0_evaluation;
+  const std::vector<double> start0 = start_point(problem, options, 0, &start0_evaluation);
   auto run_start = [&](int k) {
     detail::LocalSearchInput in;
     in.problem = &problem;
     in.strategy = strategy;
     in.options = &options;
-    in.x0 = start_point(problem, options, k);
+    in.x0 = k == 0 ? start0 : start_point(problem, options, k);
     in.seed = mix_seed(options.seed ^ 0x5EEDull, static_cast<std::uint64_t>(k));
     std::int64_t start_evaluations = 0;
     in.on_evaluation = progress_for(k, start_evaluations);
@@ -273,8 +283,9 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
   // derivative-free search would otherwise wander the flat region until its limits.
   if (problem.leader_alone().ok() && problem.follower_alone().ok()) {
     const double floor = problem.leader_alone().energy + problem.follower_alone().energy;
-    const std::vector<double> x0 = start_point(problem, options, 0);
-    const SeparationEvaluation e = problem.evaluate(x0);
+    const std::vector<double>& x0 = start0;
+    const SeparationEvaluation e =
+        start0_evaluation.feasible ? start0_evaluation : problem.evaluate(x0);
     if (e.feasible && e.total_energy <= floor + 1e-12 * std::abs(floor)) {
       std::int64_t start_evaluations = 0;
       progress_for(0, start_evaluations)(e);
