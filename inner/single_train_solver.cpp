@@ -941,9 +941,10 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
   if (!start.unknowns.empty() && unsolved(s)) s = solve_once(train, track, windows, cold, false);
   // A latest time so early that the train must brake into its signal needs blocks that may
   // end in a brake. They are a second pass: the first one's path is the one tested most.
+  if (!unsolved(s)) return s;
   bool any_latest = false;
   for (int j = 1; j < track.n_sections(); ++j) any_latest = any_latest || windows.has_latest(j);
-  if (unsolved(s) && any_latest) {
+  if (any_latest) {
     Strategy b = solve_once(train, track, windows, cold, true);
     if (b.ok()) return b;
   }
@@ -1007,9 +1008,10 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
     }
     if (worst_pin >= 0) {
       // From a warm start a release that needs a rebuild means the old active set was far
-      // off: the cold path (one pin at a time from the single journey) is cheaper.
+      // off: the cold path (one pin at a time from the single journey) is cheaper, and
+      // solve() takes it when this one does not converge.
       if (!eng.remove_pin(st, worst_pin, !warm)) {
-        if (warm) return solve_once(train, track, windows, WarmStart{}, brake_exits);
+        if (warm) return fail(SolveStatus::kNotConverged, "warm start too far off");
         return fail(SolveStatus::kNotConverged, "could not release a window");
       }
       continue;
