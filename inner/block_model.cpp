@@ -254,24 +254,31 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
   return t;
 }
 
+double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
+                                  const std::vector<double>& z) const {
+  const double u = u_out(z, b);
+  const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u);
+  const double a_plus = alpha(next.entry, next.lambda, next.mu, u);
+  return (a_minus - a_plus) / u;
+}
+
 bool BlockModel::residual(const std::vector<double>& z, const std::vector<SecantShape>& shapes,
-                          std::vector<double>& f) const {
+                          std::vector<double>& f,
+                          std::vector<BlockTrajectory>* trajectories) const {
   const int nb = n_blocks();
   f.assign(n_unknowns(), 0.0);
+  if (trajectories) trajectories->resize(nb);
   BlockTrajectory next = trajectory(0, z, shapes[0]);
   for (int b = 0; b < nb; ++b) {
     const BlockTrajectory cur = next;
     if (!cur.finite) return false;
-    const BlockSpec& spec = specs_[b];
-    f[3 * b] = (cur.distance_m - spec.length_m) / spec.length_m;
-    f[3 * b + 1] = (cur.time_s - spec.time_s) / spec.time_s;
-    if (!spec.final) {
+    if (trajectories) (*trajectories)[b] = cur;
+    f[3 * b] = distance_row(b, cur);
+    f[3 * b + 1] = time_row(b, cur);
+    if (!specs_[b].final) {
       next = trajectory(b + 1, z, shapes[b + 1]);
       if (!next.finite) return false;
-      const double u = u_out(z, b);
-      const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u);
-      const double a_plus = alpha(next.entry, next.lambda, next.mu, u);
-      f[3 * b + 2] = (a_minus - a_plus) / u;
+      f[3 * b + 2] = continuity_row(b, cur, next, z);
     }
   }
   return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });
@@ -282,9 +289,11 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
   NewtonResult result;
   const int n = model.n_unknowns();
   const int nb = model.n_blocks();
-  std::vector<double> f, f_pert, z_pert, z_try, f_try;
+  std::vector<double> f, z_pert, z_try, f_try;
   shapes = model.update_shapes(z, shapes);
-  if (!model.residual(z, shapes, f)) return result;
+  // Every block's trajectory at z, kept with f for the Jacobian's unperturbed rows.
+  std::vector<BlockTrajectory> base, base_try;
+  if (!model.residual(z, shapes, f, &base)) return result;
   double norm = max_abs(f);
 
   const bool dense = n <= 48;
@@ -295,48 +304,61 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::VectorXd rhs(n), dz(n);
 
-  // Finite-difference Jacobian at z, factorised. Columns of blocks congruent mod 3 touch
-  // disjoint rows, so they are perturbed together.
+  // Finite-difference Jacobian at z, factorised. Block b's unknowns w_b and sigma_b enter
+  // only its own trajectory, u_b also the next one's; only those are recomputed, and only
+  // the rows they enter (so a column costs one or two trajectories, whatever the length).
   std::vector<SecantShape> shapes_of_jacobian;
+  BlockTrajectory pert[2];
   auto factorise = [&]() -> bool {
     if (dense) jd.setZero(n, n);
     triplets.clear();
-    for (int colour = 0; colour < 3; ++colour) {
-      for (int k = 0; k < 3; ++k) {
-        z_pert = z;
-        std::vector<std::pair<int, double>> perturbed;
-        for (int b = colour; b < nb; b += 3) {
-          const int idx = 3 * b + k;
-          if (idx >= n) continue;
-          // Speeds near zero (a crawl as its hold speed vanishes) have xi ~ v / v_top: the
-          // step shrinks with them so that it stays a small fraction of the speed.
-          const double scale = k == 1 ? 1e-3 : std::clamp(1e3 * std::abs(z[idx]), 1e-12, 1.0);
-          const double h = 1e-7 * std::max(std::abs(z[idx]), scale);
-          z_pert[idx] += h;
-          perturbed.emplace_back(idx, h);
+    z_pert = z;
+    for (int idx = 0; idx < n; ++idx) {
+      const int b = idx / 3, k = idx % 3;
+      const int b_hi = k == 2 ? b + 1 : b;
+      // Speeds near zero (a crawl as its hold speed vanishes) have xi ~ v / v_top: the
+      // step shrinks with them so that it stays a small fraction of the speed.
+      const double scale = k == 1 ? 1e-3 : std::clamp(1e3 * std::abs(z[idx]), 1e-12, 1.0);
+      const double h = 1e-7 * std::max(std::abs(z[idx]), scale);
+      auto traj = [&](int c) -> const BlockTrajectory& {
+        return c >= b && c <= b_hi ? pert[c - b] : base[c];
+      };
+      int rows[7], n_rows = 0;
+      double values[7];
+      double step = 0.0;
+      for (double sign : {1.0, -1.0}) {
+        step = sign * h;
+        z_pert[idx] = z[idx] + step;
+        bool ok = true;
+        for (int c = b; c <= b_hi && ok; ++c) {
+          pert[c - b] = model.trajectory(c, z_pert, shapes[c]);
+          ok = pert[c - b].finite;
         }
-        if (perturbed.empty()) continue;
-        bool ok = model.residual(z_pert, shapes, f_pert);
-        double sign = 1.0;
-        if (!ok) {
-          sign = -1.0;
-          for (auto& [idx, h] : perturbed) z_pert[idx] = z[idx] - h;
-          ok = model.residual(z_pert, shapes, f_pert);
-          if (!ok) return false;
+        n_rows = 0;
+        for (int c = b; c <= b_hi && ok; ++c) {
+          rows[n_rows] = 3 * c;
+          values[n_rows++] = model.distance_row(c, traj(c));
+          rows[n_rows] = 3 * c + 1;
+          values[n_rows++] = model.time_row(c, traj(c));
         }
-        for (auto& [idx, h] : perturbed) {
-          const int b = idx / 3;
-          const int row_lo = std::max(0, 3 * (b - 1));
-          const int row_hi = std::min(n, 3 * (b + 2));
-          for (int r = row_lo; r < row_hi; ++r) {
-            const double d = (f_pert[r] - f[r]) / (sign * h);
-            if (d == 0.0) continue;
-            if (dense) {
-              jd(r, idx) = d;
-            } else {
-              triplets.emplace_back(r, idx, d);
-            }
-          }
+        for (int c = std::max(0, b - 1); c <= b_hi && ok; ++c) {
+          if (c + 1 >= nb) continue;
+          rows[n_rows] = 3 * c + 2;
+          values[n_rows++] = model.continuity_row(c, traj(c), traj(c + 1), z_pert);
+        }
+        for (int r = 0; r < n_rows && ok; ++r) ok = std::isfinite(values[r]);
+        if (ok) break;
+        n_rows = -1;
+      }
+      z_pert[idx] = z[idx];
+      if (n_rows < 0) return false;
+      for (int r = 0; r < n_rows; ++r) {
+        const double d = (values[r] - f[rows[r]]) / step;
+        if (d == 0.0) continue;
+        if (dense) {
+          jd(rows[r], idx) = d;
+        } else {
+          triplets.emplace_back(rows[r], idx, d);
         }
       }
     }
@@ -383,13 +405,14 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
         z_try = z;
         for (int i = 0; i < n; ++i) z_try[i] += step * dz[i];
         auto shapes_try = model.update_shapes(z_try, shapes);
-        if (model.residual(z_try, shapes_try, f_try)) {
+        if (model.residual(z_try, shapes_try, f_try, &base_try)) {
           const double norm_try = max_abs(f_try);
           if (norm_try < (1.0 - 1e-4 * step) * norm || norm_try <= tolerance) {
             last_ratio = norm_try / norm;
             z = z_try;
             shapes = shapes_try;
-            f = f_try;
+            f.swap(f_try);
+            base.swap(base_try);
             norm = norm_try;
             accepted = true;
           }

@@ -106,9 +106,23 @@ class BlockModel {
   }
   double u_out(const std::vector<double>& z, int b) const { return speed_of(z[3 * b + 2], v_top_); }
 
-  // Scaled residuals; false when some trajectory is not finite.
+  // Scaled residuals; false when some trajectory is not finite. `trajectories`, when given,
+  // receives every block's trajectory at z.
   bool residual(const std::vector<double>& z, const std::vector<SecantShape>& shapes,
-                std::vector<double>& f) const;
+                std::vector<double>& f,
+                std::vector<BlockTrajectory>* trajectories = nullptr) const;
+
+  // The residual rows one block enters, from its trajectory: its distance and time, and the
+  // costate continuity at its end signal (with the next block's trajectory). A perturbed
+  // unknown touches at most two trajectories, so the Jacobian needs only those rows.
+  double distance_row(int b, const BlockTrajectory& t) const {
+    return (t.distance_m - specs_[b].length_m) / specs_[b].length_m;
+  }
+  double time_row(int b, const BlockTrajectory& t) const {
+    return (t.time_s - specs_[b].time_s) / specs_[b].time_s;
+  }
+  double continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
+                        const std::vector<double>& z) const;
 
   double alpha(PhaseKind arc, double lambda, double mu, double v) const;
 

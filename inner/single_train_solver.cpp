@@ -833,9 +833,10 @@ bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows&
   return false;
 }
 
-Strategy finish(Engine& eng, const State& st, const Track& track) {
+// ev: the evaluation of st (with the signals located) that the last check was made on.
+Strategy finish(const Engine& eng, const State& st, const Engine::Evaluated& ev,
+                const Track& track) {
   Strategy s;
-  const auto ev = eng.evaluate(st);
   for (size_t j = 0; j < ev.t.size(); ++j) {
     // Every number below is printed: none may be NaN, and time must run forward.
     if (!std::isfinite(ev.t[j]) || !std::isfinite(ev.v[j]) || (j > 0 && !(ev.t[j] > ev.t[j - 1])))
@@ -896,18 +897,23 @@ Strategy finish(Engine& eng, const State& st, const Track& track) {
 }  // namespace
 
 std::string SingleTrainSolver::Options::validate() const {
-  std::ostringstream o;
+  // Checked on every solve: the stream is built only for a message.
+  auto message = [](const char* name, auto value, const char* rule) {
+    std::ostringstream o;
+    o << name << " = " << value << ": " << rule;
+    return o.str();
+  };
   if (!(residual_tolerance > 0.0 && residual_tolerance < 1e-3))
-    o << "residual_tolerance = " << residual_tolerance << ": must be in (0, 1e-3)";
-  else if (max_newton_iterations < 1)
-    o << "max_newton_iterations = " << max_newton_iterations << ": must be >= 1";
-  else if (max_active_set_iterations < 0)
-    o << "max_active_set_iterations = " << max_active_set_iterations << ": must be >= 0";
-  else if (!(window_tolerance_s >= 0.0))
-    o << "window_tolerance_s = " << window_tolerance_s << ": must be >= 0";
-  else if (!(multiplier_tolerance >= 0.0))
-    o << "multiplier_tolerance = " << multiplier_tolerance << ": must be >= 0";
-  return o.str();
+    return message("residual_tolerance", residual_tolerance, "must be in (0, 1e-3)");
+  if (max_newton_iterations < 1)
+    return message("max_newton_iterations", max_newton_iterations, "must be >= 1");
+  if (max_active_set_iterations < 0)
+    return message("max_active_set_iterations", max_active_set_iterations, "must be >= 0");
+  if (!(window_tolerance_s >= 0.0))
+    return message("window_tolerance_s", window_tolerance_s, "must be >= 0");
+  if (!(multiplier_tolerance >= 0.0))
+    return message("multiplier_tolerance", multiplier_tolerance, "must be >= 0");
+  return {};
 }
 
 namespace {
@@ -1032,7 +1038,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
       }
     }
     if (add.signal < 0) {
-      Strategy s = finish(eng, st, track);
+      Strategy s = finish(eng, st, ev, track);
       for (const Pin& p : st.pins) {
         s.warm_start.signals.push_back(p.signal);
         s.warm_start.bounds.push_back(p.bound);
@@ -1100,7 +1106,7 @@ Strategy SingleTrainSolver::solve_equality(const Train& train, const Track& trac
   if (!eng.build(st, pins)) return fail(SolveStatus::kNotConverged, "equality problem did not converge");
   Engine::Evaluated ev;
   if (!eng.settle(st, ev)) return fail(SolveStatus::kNotConverged, "no valid strategy for the pins");
-  Strategy s = finish(eng, st, track);
+  Strategy s = finish(eng, st, ev, track);
   s.newton_iterations = eng.newton_iterations_;
   return s;
 }

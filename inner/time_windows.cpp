@@ -80,15 +80,16 @@ std::string TimeWindows::validate(int n_sections, const std::string& prefix) con
            ".depart_s = " + format(depart_s);
   }
   // Entries 0 and n are ignored (the ends are fixed times).
+  // The names are built only for a message: this runs on every solve of an outer search.
   for (int j = 1; j < n_sections; ++j) {
-    const std::string lo = prefix + ".earliest_s[" + std::to_string(j) + "]";
-    const std::string hi = prefix + ".latest_s[" + std::to_string(j) + "]";
+    auto lo = [&] { return prefix + ".earliest_s[" + std::to_string(j) + "]"; };
+    auto hi = [&] { return prefix + ".latest_s[" + std::to_string(j) + "]"; };
     const double e = earliest_s[j], l = latest_s[j];
-    if (std::isnan(e)) return lo + " = nan: must be a time or -inf (none)";
-    if (std::isnan(l)) return hi + " = nan: must be a time or +inf (none)";
-    if (e == kNone) return lo + " = inf: must be a time or -inf (none)";
-    if (l == -kNone) return hi + " = -inf: must be a time or +inf (none)";
-    if (e > l) return lo + " = " + format(e) + " is greater than " + hi + " = " + format(l);
+    if (std::isnan(e)) return lo() + " = nan: must be a time or -inf (none)";
+    if (std::isnan(l)) return hi() + " = nan: must be a time or +inf (none)";
+    if (e == kNone) return lo() + " = inf: must be a time or -inf (none)";
+    if (l == -kNone) return hi() + " = -inf: must be a time or +inf (none)";
+    if (e > l) return lo() + " = " + format(e) + " is greater than " + hi() + " = " + format(l);
   }
   return {};
 }
