@@ -93,8 +93,10 @@ void BM_SingleTrainSections(benchmark::State& state) {
   state.counters["ok"] = st.ok() ? 1.0 : 0.0;
   state.SetComplexityN(state.range(0));
 }
-// The same lines re-solved after every window moved by up to 1 % of its slack over the
-// fastest run, from the previous strategy: the cost an outer search pays per evaluation.
+// The same lines re-solved after every window moved by up to 0.01 % of its slack over the
+// fastest run, from the previous strategy: the cost an outer search pays per evaluation
+// near its end, where the active set no longer changes. (Larger moves change the active
+// set, and each window that enters or leaves costs about one cold pin.)
 void BM_SingleTrainSectionsWarm(benchmark::State& state) {
   const Line l = make_line(static_cast<int>(state.range(0)));
   const SingleTrainSolver solver;
@@ -103,7 +105,7 @@ void BM_SingleTrainSectionsWarm(benchmark::State& state) {
   for (auto _ : state) {
     TimeWindows w = l.windows;
     for (size_t j = 1; j + 1 < w.latest_s.size(); ++j)
-      w.latest_s[j] += 0.01 * (w.latest_s[j] - l.fastest_s[j]) * std::sin(0.37 * static_cast<double>(j + k));
+      w.latest_s[j] += 1e-4 * (w.latest_s[j] - l.fastest_s[j]) * std::sin(0.37 * static_cast<double>(j + k));
     ++k;
     st = solver.solve(l.train, l.track, w, st.warm_start);
     benchmark::DoNotOptimize(st.energy);
@@ -112,9 +114,9 @@ void BM_SingleTrainSectionsWarm(benchmark::State& state) {
   state.counters["ok"] = st.ok() ? 1.0 : 0.0;
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_SingleTrainSectionsWarm)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond)->Complexity();
+BENCHMARK(BM_SingleTrainSectionsWarm)->Arg(4)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->Complexity();
 
-BENCHMARK(BM_SingleTrainSections)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond)->Complexity();
+BENCHMARK(BM_SingleTrainSections)->Arg(4)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->Complexity();
 
 }  // namespace
 

@@ -300,7 +300,11 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
   Eigen::MatrixXd jd;
   Eigen::SparseMatrix<double> js;
   Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> sparse_lu;
+  // The Jacobian is banded (a block's rows reach one unknown back and five ahead): in the
+  // natural order LU with partial pivoting fills only the band, so no reordering is needed,
+  // and the pattern, fixed for a given chain of blocks, is analysed once.
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> sparse_lu;
+  bool pattern_analysed = false;
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::VectorXd rhs(n), dz(n);
 
@@ -354,11 +358,10 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
       if (n_rows < 0) return false;
       for (int r = 0; r < n_rows; ++r) {
         const double d = (values[r] - f[rows[r]]) / step;
-        if (d == 0.0) continue;
         if (dense) {
           jd(rows[r], idx) = d;
         } else {
-          triplets.emplace_back(rows[r], idx, d);
+          triplets.emplace_back(rows[r], idx, d);  // zeros too: the pattern stays fixed
         }
       }
     }
@@ -369,7 +372,11 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
     }
     js.resize(n, n);
     js.setFromTriplets(triplets.begin(), triplets.end());
-    sparse_lu.compute(js);
+    if (!pattern_analysed) {
+      sparse_lu.analyzePattern(js);
+      pattern_analysed = true;
+    }
+    sparse_lu.factorize(js);
     return sparse_lu.info() == Eigen::Success;
   };
 
