@@ -540,6 +540,22 @@ class Engine {
     return true;
   }
 
+  // Pins in different blocks split from the evaluated trajectory `ev` of st and solved in
+  // one Newton solve, as add_pin's first guess does for one. Splitting from the last block
+  // back leaves each split's block as ev has it. On failure st is unchanged.
+  bool add_pins_at_once(State& st, const Evaluated& ev, std::vector<Pin> pins) {
+    std::sort(pins.begin(), pins.end(), [](const Pin& a, const Pin& b) { return a.signal > b.signal; });
+    State g = st;
+    for (const Pin& p : pins) {
+      size_t pos = 0;
+      while (pos < g.pins.size() && g.pins[pos].signal < p.signal) ++pos;
+      g = split_guess(g, pos, p, ev.t[p.signal], ev.v[p.signal], p.time_s);
+    }
+    if (!newton(g) || !valid(g)) return false;
+    st = g;
+    return true;
+  }
+
   // Unknowns that put block k of `st` (trajectory bt) into a wait shape continuously: the
   // crawl of a tangent block at a hold speed near 0 becomes the wait, with its hold time.
   std::pair<double, double> wait_params(const State& st, const BlockTrajectory& bt, size_t k,
@@ -1022,21 +1038,39 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
       }
       continue;
     }
-    // Otherwise pin the most violated window.
+    // Otherwise pin the most violated window. The most violated one of every block is a
+    // candidate too: on a long line pinning them together in one Newton solve keeps the
+    // work linear in the line's length instead of one full solve per window.
     Pin add{-1, BoundKind::kLatest, 0.0};
     double worst = options_.window_tolerance_s;
+    std::vector<Pin> per_block(st.pins.size() + 1, Pin{-1, BoundKind::kLatest, 0.0});
+    std::vector<double> block_worst(st.pins.size() + 1, options_.window_tolerance_s);
+    size_t block = 0;
     for (int j = 1; j < n; ++j) {
-      if (std::any_of(st.pins.begin(), st.pins.end(), [j](const Pin& p) { return p.signal == j; }))
+      if (block < st.pins.size() && st.pins[block].signal == j) {
+        ++block;
         continue;
-      if (windows.has_latest(j) && ev.t[j] - windows.latest_s[j] > worst) {
-        worst = ev.t[j] - windows.latest_s[j];
-        add = Pin{j, BoundKind::kLatest, windows.latest_s[j]};
       }
-      if (windows.has_earliest(j) && windows.earliest_s[j] - ev.t[j] > worst) {
-        worst = windows.earliest_s[j] - ev.t[j];
-        add = Pin{j, BoundKind::kEarliest, windows.earliest_s[j]};
-      }
+      auto consider = [&](BoundKind bound, double violation, double time_s) {
+        if (violation > block_worst[block]) {
+          block_worst[block] = violation;
+          per_block[block] = Pin{j, bound, time_s};
+        }
+        if (violation > worst) {
+          worst = violation;
+          add = Pin{j, bound, time_s};
+        }
+      };
+      if (windows.has_latest(j))
+        consider(BoundKind::kLatest, ev.t[j] - windows.latest_s[j], windows.latest_s[j]);
+      if (windows.has_earliest(j))
+        consider(BoundKind::kEarliest, windows.earliest_s[j] - ev.t[j], windows.earliest_s[j]);
     }
+    std::vector<Pin> batch;
+    for (const Pin& p : per_block) {
+      if (p.signal >= 0) batch.push_back(p);
+    }
+    if (batch.size() >= 2 && eng.add_pins_at_once(st, ev, batch)) continue;
     if (add.signal < 0) {
       Strategy s = finish(eng, st, ev, track);
       for (const Pin& p : st.pins) {
