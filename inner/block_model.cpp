@@ -193,8 +193,24 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       break;
     }
     case SecantShape::kIdle: {
+      if (!spec.final) {
+        // Inside a zero-price tail: brake to z_w u_in, then coast into the end signal. Of
+        // the runs without traction that take this block's time, braking first leaves the
+        // most speed for the pins after it. sigma is unused (see residual()).
+        const double v1 = z[3 * b] * u_in;
+        if (b == 0 || !(v1 > 0.0) || v1 >= v_top) {
+          t.finite = false;
+          return t;
+        }
+        t.lambda = t.mu = 0.0;
+        t.entry = PhaseKind::kBrake;
+        t.exit = PhaseKind::kCoast;
+        add(PhaseKind::kBrake, u_in, v1, integrals_.brake(u_in, v1));
+        add_arc(PhaseKind::kCoast, v1, u_out);
+        break;
+      }
       const double v1 = z[3 * b] * u_in, u_brake = z[3 * b + 1] * v1;
-      if (!spec.final || !(v1 > 0.0) || !(u_brake > 0.0) || v1 >= v_top) {
+      if (!(v1 > 0.0) || !(u_brake > 0.0) || v1 >= v_top) {
         t.finite = false;
         return t;
       }
@@ -255,7 +271,12 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
 }
 
 double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
-                                  const std::vector<double>& z) const {
+                                  const std::vector<double>& z, SecantShape shape,
+                                  SecantShape next_shape) const {
+  // Between two zero-price blocks the costate is zero on both sides and continuity says
+  // nothing: the row fixes the unused sigma instead (the speed there follows from the
+  // block's distance and time).
+  if (shape == SecantShape::kIdle && next_shape == SecantShape::kIdle) return z[3 * b + 1] - 1.0;
   const double u = u_out(z, b);
   const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u);
   const double a_plus = alpha(next.entry, next.lambda, next.mu, u);
@@ -278,7 +299,10 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
     if (!specs_[b].final) {
       next = trajectory(b + 1, z, shapes[b + 1]);
       if (!next.finite) return false;
-      f[3 * b + 2] = continuity_row(b, cur, next, z);
+      f[3 * b + 2] = continuity_row(b, cur, next, z, shapes[b], shapes[b + 1]);
+      // A zero-price block is only part of a tail of them (a priced block after it would
+      // need an earliest time's rise of the price, which the tail's shape cannot meet).
+      if (shapes[b] == SecantShape::kIdle && shapes[b + 1] != SecantShape::kIdle) return false;
     }
   }
   return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });
@@ -348,7 +372,8 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
         for (int c = std::max(0, b - 1); c <= b_hi && ok; ++c) {
           if (c + 1 >= nb) continue;
           rows[n_rows] = 3 * c + 2;
-          values[n_rows++] = model.continuity_row(c, traj(c), traj(c + 1), z_pert);
+          values[n_rows++] =
+              model.continuity_row(c, traj(c), traj(c + 1), z_pert, shapes[c], shapes[c + 1]);
         }
         for (int r = 0; r < n_rows && ok; ++r) ok = std::isfinite(values[r]);
         if (ok) break;

@@ -31,6 +31,10 @@ enum class SecantShape {
   kIdle,    // final block with nothing to spend: the price of time is zero (L = 0) and the
             // train brakes to z_w u_in, coasts to z_sigma of that, and brakes to rest. The
             // timetable gives this stretch more time than any run using traction could want.
+            // Latest times inside such a stretch split it into a tail of zero-price blocks;
+            // the ones before the final block brake to z_w u_in and coast into their end
+            // signal (any run without traction is optimal there; this one keeps the most
+            // speed for the next pin).
   // Timetables that give a train more time than any run without a stop can use (a follower
   // held back hard early on, a leader pushed ahead of time near the end). No extremal without
   // a stop exists there; the infimum over running strategies is a wait at a terminal, which
@@ -122,7 +126,8 @@ class BlockModel {
     return (t.time_s - specs_[b].time_s) / specs_[b].time_s;
   }
   double continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
-                        const std::vector<double>& z) const;
+                        const std::vector<double>& z, SecantShape shape,
+                        SecantShape next_shape) const;
 
   double alpha(PhaseKind arc, double lambda, double mu, double v) const;
 

@@ -366,7 +366,9 @@ class Engine {
     const double hold_end =
         entry_end + (st.shapes[b] == SecantShape::kNone ? bt.pieces[1].integrals.distance_m : 0.0);
     SecantShape s0 = st.shapes[b], s1 = st.shapes[b];
-    if (st.shapes[b] != SecantShape::kPure) {
+    // A zero-price block splits into two (the tail grows by one).
+    const bool idle = st.shapes[b] == SecantShape::kIdle;
+    if (st.shapes[b] != SecantShape::kPure && !idle) {
       if (offset < entry_end) s0 = SecantShape::kPure;
       if (offset > hold_end) s1 = SecantShape::kPure;
     }
@@ -394,7 +396,13 @@ class Engine {
       s1 = force1;
     }
     const auto [xi_line, sigma_line] = pure_params(bt.lambda, bt.mu);
-    auto params = [&](SecantShape shape, double scale) -> std::pair<double, double> {
+    auto params = [&](SecantShape shape, double scale, bool first_half) -> std::pair<double, double> {
+      if (shape == SecantShape::kIdle && idle) {
+        // The old block braked to z_w u_in, coasted to u_b and braked to rest: the first
+        // half keeps the first brake and coasts to v_nat, the second starts coasting.
+        if (first_half) return {st.z[3 * b], 1.0};
+        return {1.0 - 1e-9, std::min(1.0 - 1e-9, bt.brake_speed_mps / std::max(v_nat, 1e-300))};
+      }
       if (shape == SecantShape::kIdle) return {0.8, 0.6};
       if (shape == SecantShape::kWaitStart && wait_start) {
         return {st.z[3 * b], std::max(0.0, wait_s + tau0_new - tau0) / tau0_new};
@@ -421,7 +429,7 @@ class Engine {
       }
       return {coord(std::min(v_cap, w * scale)), sigma};
     };
-    auto [xi0, sg0] = params(s0, tau0 / tau0_new);
+    auto [xi0, sg0] = params(s0, tau0 / tau0_new, true);
     if (first_from_rest && s0 == SecantShape::kNone) {
       // The hold appears inside the power arc at the speed whose tangent crosses the old
       // line at v_nat (costate continuity there), however small the time it must absorb.
@@ -434,7 +442,7 @@ class Engine {
       xi0 = coord(v0);
       sg0 = 0.0;
     }
-    const auto [xi1, sg1] = params(s1, tau1 / tau1_new);
+    const auto [xi1, sg1] = params(s1, tau1 / tau1_new, false);
     double u = v_nat;
     const double w0 = speed(xi0), w1 = speed(xi1);
     if (s0 == SecantShape::kNone && s1 == SecantShape::kNone && std::abs(v_nat - w) <= 1e-9 * w &&
@@ -490,11 +498,14 @@ class Engine {
                                        SecantShape::kIdle,      SecantShape::kWaitStart,
                                        SecantShape::kWaitEnd};
     const bool second_final = pos == st.pins.size();
+    // Zero-price blocks only form a tail.
+    const bool tail_follows = second_final || st.shapes[pos + 1] == SecantShape::kIdle;
     for (SecantShape s0 : kShapes) {
-      if (s0 == SecantShape::kIdle || s0 == SecantShape::kWaitEnd) continue;
+      if (s0 == SecantShape::kWaitEnd) continue;
       if (s0 == SecantShape::kWaitStart && pos != 0) continue;
       for (SecantShape s1 : kShapes) {
-        if (s1 == SecantShape::kIdle && !second_final) continue;
+        if (s0 == SecantShape::kIdle && s1 != SecantShape::kIdle) continue;
+        if (s1 == SecantShape::kIdle && !tail_follows) continue;
         if (s1 == SecantShape::kWaitStart) continue;
         if (s1 == SecantShape::kWaitEnd && !second_final) continue;
         State trial = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s, s0, s1, true);
@@ -595,7 +606,9 @@ class Engine {
                                 SecantShape::kPeak, SecantShape::kValley, SecantShape::kWaitStart,
                                 SecantShape::kWaitEnd}) {
         if (shape == good.shapes[k]) continue;
-        if (shape == SecantShape::kIdle && (!final_block || !(u_in > 0.0))) continue;
+        if (shape == SecantShape::kIdle &&
+            (!(u_in > 0.0) || (!final_block && good.shapes[k + 1] != SecantShape::kIdle)))
+          continue;
         if (shape == SecantShape::kWaitStart && (k != 0 || final_block)) continue;
         if (shape == SecantShape::kWaitEnd && (k == 0 || !final_block)) continue;
         State cand = trial;
@@ -740,7 +753,9 @@ class Engine {
       for (SecantShape shape : {SecantShape::kNone, SecantShape::kPure, SecantShape::kPeak,
                                 SecantShape::kValley, SecantShape::kIdle, SecantShape::kWaitStart,
                                 SecantShape::kWaitEnd}) {
-        if (shape == SecantShape::kIdle && !final_block) continue;
+        if (shape == SecantShape::kIdle &&
+            (bad == 0 || (!final_block && st.shapes[bad + 1] != SecantShape::kIdle)))
+          continue;
         if (shape == SecantShape::kWaitStart && (bad != 0 || final_block)) continue;
         if (shape == SecantShape::kWaitEnd && (bad == 0 || !final_block)) continue;
         if (std::find(tried.begin(), tried.end(), std::make_pair(bad, shape)) != tried.end())

@@ -211,9 +211,9 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
   // Known gap (see README): some tight windows near the top speed (mostly trains with r2 = 0,
-  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 259 of
+  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 271 of
   // 280 are solved now.
-  EXPECT_GE(solved, 257);
+  EXPECT_GE(solved, 271);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -460,6 +460,46 @@ TEST(SingleTrainSolver, LeaderPushedAheadNearTheEndBrakesIntoTheSignal) {
   EXPECT_CLOSE(PhaseIntegrals(tr).brake(st.signal_speeds_mps[3], 0.0).distance_m, 1500.0, 1e-9);
   expect_forward_agrees(tr, track, w, st);
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "brake_into_signal"}));
+}
+
+// A leader that must hurry to x_2 and then has far more time than it can use: from x_2 on
+// the price of time is zero and any run without traction is optimal, but a latest time at
+// x_3 must still be met. The tail splits into zero-price blocks (brake, coast into x_3;
+// brake, coast, brake to rest) whose windows cost nothing. Checked independently: the same
+// energy without the window at x_3 (whose optimum then passes x_3 too late), zero
+// sensitivity to it, forward integration, and finite differences. It was the 4-section
+// line of the inner benchmark, which no shape could solve before.
+TEST(SingleTrainSolver, LatestTimesInsideAZeroPriceTailCostNothing) {
+  const Train tr{3.0, 0.3, 6.75e-3, 1e-4, 5e-5};
+  const Track track{{0.0, 2678.3224348933095, 4859.0670516728842, 7250.4429961796704,
+                     8843.9077958292237}};
+  TimeWindows w = TimeWindows::unconstrained(4, 0.0, 514.89145359923077);
+  w.latest_s[1] = 146.30909562830354;
+  w.latest_s[2] = 240.73283695050222;
+  w.latest_s[3] = 371.39114096163775;
+  const SingleTrainSolver solver;
+  const Strategy st = solver.solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  ASSERT_EQ(st.blocks.size(), 3u);
+  EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price");
+  EXPECT_EQ(std::string(st.blocks[2].shape), "zero_price");
+  EXPECT_CLOSE(st.signal_times_s[2], w.latest_s[2], 1e-12);
+  EXPECT_CLOSE(st.signal_times_s[3], w.latest_s[3], 1e-12);
+  EXPECT_EQ(st.d_energy_d_latest[3], 0.0);
+  EXPECT_LT(st.d_energy_d_latest[2], 0.0);
+  for (const Phase& ph : st.phases) {
+    if (ph.x_start_m >= track.signals_m[2]) {
+      EXPECT_NE(ph.kind, PhaseKind::kPower);
+    }
+  }
+  TimeWindows without = w;
+  without.latest_s[3] = TimeWindows::kNone;
+  const Strategy free_tail = solver.solve(tr, track, without);
+  ASSERT_TRUE(free_tail.ok()) << free_tail.message;
+  EXPECT_GT(free_tail.signal_times_s[3], w.latest_s[3] + 1.0);
+  EXPECT_CLOSE(st.energy, free_tail.energy, 1e-12);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_tail"}));
 }
 
 // A follower on three short sections whose active set is reached only by a long
