@@ -276,7 +276,9 @@ double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const Block
   // Between two zero-price blocks the costate is zero on both sides and continuity says
   // nothing: the row fixes the unused sigma instead (the speed there follows from the
   // block's distance and time).
-  if (shape == SecantShape::kIdle && next_shape == SecantShape::kIdle) return z[3 * b + 1] - 1.0;
+  if (shape == SecantShape::kIdle &&
+      (next_shape == SecantShape::kIdle || next_shape == SecantShape::kWaitEnd))
+    return z[3 * b + 1] - 1.0;
   const double u = u_out(z, b);
   const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u);
   const double a_plus = alpha(next.entry, next.lambda, next.mu, u);
@@ -301,8 +303,11 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
       if (!next.finite) return false;
       f[3 * b + 2] = continuity_row(b, cur, next, z, shapes[b], shapes[b + 1]);
       // A zero-price block is only part of a tail of them (a priced block after it would
-      // need an earliest time's rise of the price, which the tail's shape cannot meet).
-      if (shapes[b] == SecantShape::kIdle && shapes[b + 1] != SecantShape::kIdle) return false;
+      // need an earliest time's rise of the price, which the tail's shape cannot meet). The
+      // tail may end in a wait at x_n on the zero line (z_w <= 1: brake, coast to rest).
+      if (shapes[b] == SecantShape::kIdle && shapes[b + 1] != SecantShape::kIdle &&
+          !(shapes[b + 1] == SecantShape::kWaitEnd && z[3 * (b + 1)] <= 1.0))
+        return false;
     }
   }
   return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });

@@ -35,6 +35,11 @@ struct State {
   std::vector<SecantShape> shapes;
 };
 
+// Shapes a zero-price block may be followed by: the tail goes on, or ends in a wait at x_n.
+bool zero_price_tail(SecantShape next) {
+  return next == SecantShape::kIdle || next == SecantShape::kWaitEnd;
+}
+
 // A root of f in [lo, hi]; NaN (never an exception) when they do not bracket one, so that a
 // degenerate trial point fails like any other instead of escaping the solver.
 double toms748(const std::function<double(double)>& f, double lo, double hi) {
@@ -499,12 +504,12 @@ class Engine {
                                        SecantShape::kWaitEnd};
     const bool second_final = pos == st.pins.size();
     // Zero-price blocks only form a tail.
-    const bool tail_follows = second_final || st.shapes[pos + 1] == SecantShape::kIdle;
+    const bool tail_follows = second_final || zero_price_tail(st.shapes[pos + 1]);
     for (SecantShape s0 : kShapes) {
       if (s0 == SecantShape::kWaitEnd) continue;
       if (s0 == SecantShape::kWaitStart && pos != 0) continue;
       for (SecantShape s1 : kShapes) {
-        if (s0 == SecantShape::kIdle && s1 != SecantShape::kIdle) continue;
+        if (s0 == SecantShape::kIdle && !zero_price_tail(s1)) continue;
         if (s1 == SecantShape::kIdle && !tail_follows) continue;
         if (s1 == SecantShape::kWaitStart) continue;
         if (s1 == SecantShape::kWaitEnd && !second_final) continue;
@@ -607,7 +612,7 @@ class Engine {
                                 SecantShape::kWaitEnd}) {
         if (shape == good.shapes[k]) continue;
         if (shape == SecantShape::kIdle &&
-            (!(u_in > 0.0) || (!final_block && good.shapes[k + 1] != SecantShape::kIdle)))
+            (!(u_in > 0.0) || (!final_block && !zero_price_tail(good.shapes[k + 1]))))
           continue;
         if (shape == SecantShape::kWaitStart && (k != 0 || final_block)) continue;
         if (shape == SecantShape::kWaitEnd && (k == 0 || !final_block)) continue;
@@ -754,7 +759,7 @@ class Engine {
                                 SecantShape::kValley, SecantShape::kIdle, SecantShape::kWaitStart,
                                 SecantShape::kWaitEnd}) {
         if (shape == SecantShape::kIdle &&
-            (bad == 0 || (!final_block && st.shapes[bad + 1] != SecantShape::kIdle)))
+            (bad == 0 || (!final_block && !zero_price_tail(st.shapes[bad + 1]))))
           continue;
         if (shape == SecantShape::kWaitStart && (bad != 0 || final_block)) continue;
         if (shape == SecantShape::kWaitEnd && (bad == 0 || !final_block)) continue;

@@ -502,6 +502,34 @@ TEST(SingleTrainSolver, LatestTimesInsideAZeroPriceTailCostNothing) {
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_tail"}));
 }
 
+// The same with the tail ending in a wait: pushed ahead at x_3 and x_4, 2 km before the end
+// of a journey with 3500 s more than the fastest, the leader comes to rest at x_5 early.
+TEST(SingleTrainSolver, ZeroPriceTailCanEndInAWait) {
+  const Train tr = seed_train();
+  const Track track{{0.0, 20000.0, 84000.0, 132000.0, 133000.0, 134000.0}};
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), track);
+  TimeWindows w = TimeWindows::unconstrained(5, 0.0, 7200.0);
+  w.latest_s[3] = fr.signal_times_s[3] + 30.0;
+  w.latest_s[4] = fr.signal_times_s[4] + 50.0;
+  const SingleTrainSolver solver;
+  const Strategy st = solver.solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  ASSERT_EQ(st.blocks.size(), 3u);
+  EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price");
+  EXPECT_EQ(std::string(st.blocks[2].shape), "wait_end");
+  EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
+  EXPECT_CLOSE(st.signal_times_s[4], w.latest_s[4], 1e-12);
+  EXPECT_EQ(st.d_energy_d_latest[4], 0.0);
+  TimeWindows without = w;
+  without.latest_s[4] = TimeWindows::kNone;
+  const Strategy free_tail = solver.solve(tr, track, without);
+  ASSERT_TRUE(free_tail.ok()) << free_tail.message;
+  EXPECT_GT(free_tail.signal_times_s[4], w.latest_s[4] + 1.0);
+  EXPECT_CLOSE(st.energy, free_tail.energy, 1e-12);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_tail_wait"}));
+}
+
 // A follower on three short sections whose active set is reached only by a long
 // continuation (3767 Newton iterations): the work budget must not cut it short. Found by an
 // outer search on a random short-section line, where the budget made every evaluation fail.
