@@ -462,6 +462,23 @@ TEST(SingleTrainSolver, LeaderPushedAheadNearTheEndBrakesIntoTheSignal) {
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "brake_into_signal"}));
 }
 
+// A latest time j inside a zero-price tail is met exactly and costs nothing: zero
+// sensitivity, and the same energy as without it, whose optimum passes x_j too late. Then
+// forward integration and finite differences, as for every strategy.
+void expect_free_window(const Train& tr, const Track& track, const TimeWindows& w,
+                        const Strategy& st, int j) {
+  EXPECT_CLOSE(st.signal_times_s[j], w.latest_s[j], 1e-12);
+  EXPECT_EQ(st.d_energy_d_latest[j], 0.0);
+  TimeWindows without = w;
+  without.latest_s[j] = TimeWindows::kNone;
+  const Strategy free_tail = SingleTrainSolver().solve(tr, track, without);
+  ASSERT_TRUE(free_tail.ok()) << free_tail.message;
+  EXPECT_GT(free_tail.signal_times_s[j], w.latest_s[j] + 1.0);
+  EXPECT_CLOSE(st.energy, free_tail.energy, 1e-12);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_tail"}));
+}
+
 // A leader that must hurry to x_2 and then has far more time than it can use: from x_2 on
 // the price of time is zero and any run without traction is optimal, but a latest time at
 // x_3 must still be met. The tail splits into zero-price blocks (brake, coast into x_3;
@@ -477,29 +494,19 @@ TEST(SingleTrainSolver, LatestTimesInsideAZeroPriceTailCostNothing) {
   w.latest_s[1] = 146.30909562830354;
   w.latest_s[2] = 240.73283695050222;
   w.latest_s[3] = 371.39114096163775;
-  const SingleTrainSolver solver;
-  const Strategy st = solver.solve(tr, track, w);
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
   ASSERT_TRUE(st.ok()) << st.message;
   ASSERT_EQ(st.blocks.size(), 3u);
   EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price");
   EXPECT_EQ(std::string(st.blocks[2].shape), "zero_price");
   EXPECT_CLOSE(st.signal_times_s[2], w.latest_s[2], 1e-12);
-  EXPECT_CLOSE(st.signal_times_s[3], w.latest_s[3], 1e-12);
-  EXPECT_EQ(st.d_energy_d_latest[3], 0.0);
   EXPECT_LT(st.d_energy_d_latest[2], 0.0);
   for (const Phase& ph : st.phases) {
     if (ph.x_start_m >= track.signals_m[2]) {
       EXPECT_NE(ph.kind, PhaseKind::kPower);
     }
   }
-  TimeWindows without = w;
-  without.latest_s[3] = TimeWindows::kNone;
-  const Strategy free_tail = solver.solve(tr, track, without);
-  ASSERT_TRUE(free_tail.ok()) << free_tail.message;
-  EXPECT_GT(free_tail.signal_times_s[3], w.latest_s[3] + 1.0);
-  EXPECT_CLOSE(st.energy, free_tail.energy, 1e-12);
-  expect_forward_agrees(tr, track, w, st);
-  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_tail"}));
+  expect_free_window(tr, track, w, st, 3);
 }
 
 // The same with the tail ending in a wait: pushed ahead at x_3 and x_4, 2 km before the end
@@ -511,23 +518,13 @@ TEST(SingleTrainSolver, ZeroPriceTailCanEndInAWait) {
   TimeWindows w = TimeWindows::unconstrained(5, 0.0, 7200.0);
   w.latest_s[3] = fr.signal_times_s[3] + 30.0;
   w.latest_s[4] = fr.signal_times_s[4] + 50.0;
-  const SingleTrainSolver solver;
-  const Strategy st = solver.solve(tr, track, w);
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
   ASSERT_TRUE(st.ok()) << st.message;
   ASSERT_EQ(st.blocks.size(), 3u);
   EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price");
   EXPECT_EQ(std::string(st.blocks[2].shape), "wait_end");
   EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
-  EXPECT_CLOSE(st.signal_times_s[4], w.latest_s[4], 1e-12);
-  EXPECT_EQ(st.d_energy_d_latest[4], 0.0);
-  TimeWindows without = w;
-  without.latest_s[4] = TimeWindows::kNone;
-  const Strategy free_tail = solver.solve(tr, track, without);
-  ASSERT_TRUE(free_tail.ok()) << free_tail.message;
-  EXPECT_GT(free_tail.signal_times_s[4], w.latest_s[4] + 1.0);
-  EXPECT_CLOSE(st.energy, free_tail.energy, 1e-12);
-  expect_forward_agrees(tr, track, w, st);
-  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_tail_wait"}));
+  expect_free_window(tr, track, w, st, 4);
 }
 
 // A follower on three short sections whose active set is reached only by a long
