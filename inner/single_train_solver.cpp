@@ -84,7 +84,7 @@ class Engine {
     return specs;
   }
 
-  bool newton(State& st) {
+  bool newton(State& st, int max_iterations = 0) {
     // A work budget: solved instances use at most ~60 Newton iterations per section, and a
     // failing one must not cost a search seconds (a failure is reported as not converged).
     if (newton_iterations_ > budget_per_section_ * (track_.n_sections() + 40)) return false;
@@ -93,8 +93,10 @@ class Engine {
       if (!(s.time_s > 0.0)) return false;
     }
     BlockModel model(integrals_, std::move(specs), brake_exits_);
-    auto res = detail::solve_newton(model, st.z, st.shapes, options_.residual_tolerance,
-                                    options_.max_newton_iterations);
+    auto res = detail::solve_newton(
+        model, st.z, st.shapes, options_.residual_tolerance,
+        max_iterations > 0 ? std::min(max_iterations, options_.max_newton_iterations)
+                           : options_.max_newton_iterations);
     newton_iterations_ += res.iterations;
     return res.converged;
   }
@@ -496,6 +498,36 @@ class Engine {
       st = direct;
       return true;
     }
+    // Continuation in the pinned time, each step from the last converged one (the split at
+    // the natural time is exact). It usually finds the way through shape changes itself;
+    // the pairs of shapes below are the fallback, as they cost a Newton solve each.
+    State good = split_guess(st, pos, pin, t_nat, v_nat, t_nat);
+    double theta_ok = 0.0;
+    if (newton(good) && valid(good)) {
+      double step = 0.5;
+      for (int attempt = 0; attempt < 200 && theta_ok < 1.0 && step > 1e-7; ++attempt) {
+        const double theta = std::min(1.0, theta_ok + step);
+        State trial = good;
+        trial.pins[pos].time_s = t_nat + theta * (pin.time_s - t_nat);
+        const bool conv = newton(trial);
+        Evaluated ev_trial;
+        bool ok = conv && (valid(trial) || settle(trial, ev_trial));
+        if (!ok && step < 1e-2) ok = switch_shape(trial, good, {pos, pos + 1});
+        if (ok) {
+          good = trial;
+          theta_ok = theta;
+          step *= 2.0;
+        } else {
+          step *= 0.5;
+        }
+      }
+      if (theta_ok == 1.0) {
+        st = good;
+        return true;
+      }
+    } else {
+      good.shapes.clear();
+    }
     // A pin can change both halves' shapes at once (a hold appearing on one side as it
     // vanishes on the other), which Newton does not find by itself: try each pair.
     constexpr SecantShape kShapes[] = {SecantShape::kNone,      SecantShape::kPure,
@@ -514,33 +546,13 @@ class Engine {
         if (s1 == SecantShape::kWaitStart) continue;
         if (s1 == SecantShape::kWaitEnd && !second_final) continue;
         State trial = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s, s0, s1, true);
-        if (newton(trial) && valid(trial)) {
+        if (newton(trial, 20) && valid(trial)) {
           st = trial;
           return true;
         }
       }
     }
-    // Continuation in the pinned time, each step from the last converged one.
-    State good = split_guess(st, pos, pin, t_nat, v_nat, t_nat);
-    if (!newton(good) || !valid(good)) return false;
-    double theta_ok = 0.0, step = 0.5;
-    for (int attempt = 0; attempt < 200 && theta_ok < 1.0 && step > 1e-7; ++attempt) {
-      const double theta = std::min(1.0, theta_ok + step);
-      State trial = good;
-      trial.pins[pos].time_s = t_nat + theta * (pin.time_s - t_nat);
-      const bool conv = newton(trial);
-      Evaluated ev_trial;
-      bool ok = conv && (valid(trial) || settle(trial, ev_trial));
-      if (!ok && step < 1e-2) ok = switch_shape(trial, good, {pos, pos + 1});
-      if (ok) {
-        good = trial;
-        theta_ok = theta;
-        step *= 2.0;
-      } else {
-        step *= 0.5;
-      }
-    }
-    if (theta_ok < 1.0) {
+    if (!good.shapes.empty()) {
       // The rest of the run already crawls: it coasts to a standstill spending nothing, or
       // holds at a speed near zero. The time still to absorb could only be spent standing,
       // which the model has no room for.
@@ -550,10 +562,8 @@ class Engine {
       if (pos + 1 == last && (idle_limit || crawl) && pin.bound == BoundKind::kLatest) {
         needs_stop_ = Violation{pin.signal, pin.bound, (1.0 - theta_ok) * std::abs(pin.time_s - t_nat)};
       }
-      return false;
     }
-    st = good;
-    return true;
+    return false;
   }
 
   // Pins in different blocks split from the evaluated trajectory `ev` of st and solved in
@@ -567,7 +577,9 @@ class Engine {
       while (pos < g.pins.size() && g.pins[pos].signal < p.signal) ++pos;
       g = split_guess(g, pos, p, ev.t[p.signal], ev.v[p.signal], p.time_s);
     }
-    if (!newton(g) || !valid(g)) return false;
+    // A batch that converges does so in about ten iterations (each split is exact at its
+    // natural time); one that does not is cut short, the single add is the fallback.
+    if (!newton(g, 20) || !valid(g)) return false;
     st = g;
     return true;
   }
@@ -1034,6 +1046,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
   if (!warm && !eng.solve_single(st))
     return fail(SolveStatus::kNotConverged, "single journey did not converge");
   Engine::Evaluated ev;
+  bool batching = true;
   for (int iter = 0; iter < max_iter; ++iter) {
     if (!eng.settle(st, ev))
       return fail(SolveStatus::kNotConverged, "no valid strategy for the active set");
@@ -1090,7 +1103,12 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
     for (const Pin& p : per_block) {
       if (p.signal >= 0) batch.push_back(p);
     }
-    if (batch.size() >= 2 && eng.add_pins_at_once(st, ev, batch)) continue;
+    // After a failed batch the windows go in one at a time: the failing one would stay in
+    // every later batch.
+    if (batching && batch.size() >= 2) {
+      if (eng.add_pins_at_once(st, ev, batch)) continue;
+      batching = false;
+    }
     if (add.signal < 0) {
       Strategy s = finish(eng, st, ev, track);
       for (const Pin& p : st.pins) {

@@ -22,5 +22,29 @@ mkdir -p "$dir"
   cold=$(jq '[.benchmarks[] | select(.aggregate_name == "median" and .run_name == "BM_SeedTwoTrainEvaluation")][0].cpu_time' "$dir/inner.json")
   warm=$(jq '[.benchmarks[] | select(.aggregate_name == "median" and .run_name == "BM_SeedTwoTrainEvaluationWarm")][0].cpu_time' "$dir/inner.json")
   echo "Seed J1+J2, cold / warm: $(jq -n "$cold / $warm * 10 | round / 10")x (target for one evaluation: 20 us)."
+  echo
+  echo "Growth with the number of sections (same run; target linear: a 4x longer line should"
+  echo "cost about 4x, i.e. the same time per section and per active window):"
+  echo
+  python3 - "$dir/inner.json" <<'PY'
+import json, sys
+rows = {}
+for b in json.load(open(sys.argv[1]))["benchmarks"]:
+    if b.get("aggregate_name") != "median" or "/" not in b["run_name"]:
+        continue
+    name, n = b["run_name"].split("/")
+    scale = {"ms": 1000.0, "ns": 0.001}.get(b["time_unit"], 1.0)
+    rows.setdefault(name, []).append((int(n), b["cpu_time"] * scale, b.get("active", 0), b.get("ok", 1)))
+print("| benchmark | sections | CPU time [us] | active | us per section | us per active window | x previous |")
+print("|---|---|---|---|---|---|---|")
+for name, rs in rows.items():
+    prev = None
+    for n, t, a, ok in sorted(rs):
+        ratio = f"{t / prev:.1f}x" if prev else ""
+        per_active = f"{t / a:.1f}" if a else ""
+        flag = "" if ok else " (not solved)"
+        print(f"| {name} | {n}{flag} | {t:.1f} | {a:g} | {t / n:.1f} | {per_active} | {ratio} |")
+        prev = t
+PY
 } > "$dir/inner.md"
 cat "$dir/inner.md"
