@@ -40,12 +40,14 @@ BlockModel::BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> b
       v_top_(integrals.top_speed_mps()),
       scale_(integrals.train(), v_top_) {}
 
-double BlockModel::alpha(PhaseKind arc, double lambda, double mu, double v) const {
+double BlockModel::alpha(PhaseKind arc, double lambda, double mu, double v,
+                         double gap_mps) const {
   const Train& tr = integrals_.train();
   const double line = lambda * v - mu;
   if (arc == PhaseKind::kPower) {
     const double p = tr.power_w_per_kg;
-    return v * (p - line) / (p - tr.phi(v));
+    const double margin = gap_mps >= 0.0 ? integrals_.power_margin(v, gap_mps) : p - tr.phi(v);
+    return v * (p - line) / margin;
   }
   if (arc == PhaseKind::kBrake) return line / (tr.brake_mps2 + tr.resistance(v));
   return line / tr.resistance(v);
@@ -269,8 +271,13 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
       next = trajectory(b + 1, z, shapes[b + 1]);
       if (!next.finite) return false;
       const double u = u_out(z, b);
-      const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u);
-      const double a_plus = alpha(next.entry, next.lambda, next.mu, u);
+      // Near the top speed P - phi(u) must come from the exact gap (as in trajectory()): from
+      // the rounded u it loses digits as the gap shrinks (most of them at 1e-8 v_top), and a
+      // power arc's costate ~ 1 / (P - phi) with it, so the continuity residual stalled
+      // above the tolerance.
+      const double gap = u > 0.75 * v_top_ ? v_top_ * std::exp(-z[3 * b + 2]) : -1.0;
+      const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u, gap);
+      const double a_plus = alpha(next.entry, next.lambda, next.mu, u, gap);
       f[3 * b + 2] = (a_minus - a_plus) / u;
     }
   }

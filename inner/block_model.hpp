@@ -110,7 +110,8 @@ class BlockModel {
   bool residual(const std::vector<double>& z, const std::vector<SecantShape>& shapes,
                 std::vector<double>& f) const;
 
-  double alpha(PhaseKind arc, double lambda, double mu, double v) const;
+  // gap_mps: the exact top speed - v where known (negative: unknown).
+  double alpha(PhaseKind arc, double lambda, double mu, double v, double gap_mps = -1.0) const;
 
  private:
   const PhaseIntegrals& integrals_;

@@ -34,6 +34,11 @@ class PhaseIntegrals {
   ArcIntegrals brake(double v0_mps, double v1_mps) const;
   // Hold at v for a distance.
   ArcIntegrals hold(double v_mps, double distance_m) const;
+  // P - phi(v) from the exact gap top_speed_mps() - v: computed from v it is all rounding
+  // error within ~1e-8 of the top speed, where the costate of a power arc is ~1/(P - phi).
+  double power_margin(double v_mps, double gap_mps) const {
+    return (gap_mps + v_top_lo_) * ((c2_ * v_mps + c1_) * v_mps + c0_);
+  }
 
  private:
   Train train_;

@@ -8,6 +8,7 @@
 #include <array>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
+#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <functional>
@@ -333,6 +334,25 @@ TEST(PhaseIntegrals, FactorisationOfPowerMargin) {
       const double v = f * vt;
       EXPECT_CLOSE((vt - v) * (c2 * v * v + c1 * v + c0), train.power_w_per_kg - train.phi(v),
                    1e-14);
+    }
+  }
+}
+
+// Within a hair of the top speed P - phi(v) computed from a rounded v is all rounding error;
+// from the exact gap it keeps full relative accuracy. Reference: P - phi(v_top - gap) in
+// 113-bit arithmetic (v_top - gap is exact there), with the double v_top the gap refers to.
+TEST(PhaseIntegrals, PowerMarginFromTheExactGap) {
+  using Quad = boost::multiprecision::cpp_bin_float_quad;
+  for (const auto& [name, train] : trains()) {
+    SCOPED_TRACE(name);
+    const PhaseIntegrals integrals(train);
+    const double vt = integrals.top_speed_mps();
+    for (double rel : {0.3, 1e-3, 1e-8, 1e-12}) {
+      const double gap = rel * vt;
+      const Quad v = Quad(vt) - Quad(gap);
+      const Quad phi = v * (Quad(train.r0_mps2) + v * (Quad(train.r1_per_s) + v * Quad(train.r2_per_m)));
+      const double reference = static_cast<double>(Quad(train.power_w_per_kg) - phi);
+      EXPECT_CLOSE(integrals.power_margin(vt - gap, gap), reference, 1e-12) << rel;
     }
   }
 }

@@ -211,9 +211,9 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
   // Known gap (see README): some tight windows near the top speed (mostly trains with r2 = 0,
-  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 259 of
+  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 260 of
   // 280 are solved now.
-  EXPECT_GE(solved, 257);
+  EXPECT_GE(solved, 260);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -460,6 +460,35 @@ TEST(SingleTrainSolver, LeaderPushedAheadNearTheEndBrakesIntoTheSignal) {
   EXPECT_CLOSE(PhaseIntegrals(tr).brake(st.signal_speeds_mps[3], 0.0).distance_m, 1500.0, 1e-9);
   expect_forward_agrees(tr, track, w, st);
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "brake_into_signal"}));
+}
+
+// A follower held back until late on a long line powers through its last earliest time
+// (x_24) at 2e-7 below its top speed (relative), where a power arc's costate ~ 1 / (P - phi(u))
+// must come from the exact gap to the top speed: from the rounded u it carries an error of
+// ~1e-9 and the continuity residual stalled above the tolerance. Random instance 52 of the
+// test above, with its inactive windows removed.
+TEST(SingleTrainSolver, EarliestTimePassedAtTopSpeedIsResolved) {
+  const Train tr{1.2895787612660825, 0.6842828312761372, 0.0086575387936397089,
+                 0.00024791933392209541, 0.00010288122274119094};
+  const Track track{{0, 1598.3200777281147, 3022.5352734435801, 40096.366261237716,
+                     47996.667748823522, 87343.757926912949, 97538.753962500254,
+                     120655.30449144906, 151938.49496386232, 159310.78969935392,
+                     174695.98345011772, 186687.11303045871, 211999.41943099126,
+                     236600.85849672384, 243242.66814790209, 274887.14434314246,
+                     310842.0030721933, 330799.22979443695, 332380.56387023482,
+                     340263.62421794416, 345213.71943832841, 347226.97581102507,
+                     387103.27034781373, 425281.67100535886, 440358.44607804064,
+                     447670.95367462654}};
+  TimeWindows w = TimeWindows::unconstrained(25, 62.374221980573871, 22240.400870146779);
+  w.earliest_s[6] = 5613.9674781604235;
+  w.earliest_s[22] = 19361.658376199986;
+  w.earliest_s[24] = 21864.004871480731;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_EQ(st.active, (std::vector<int>{6, 22, 24}));
+  EXPECT_GT(st.signal_speeds_mps[24], tr.top_speed_mps() * (1.0 - 1e-6));
+  expect_forward_agrees(tr, track, w, st);
 }
 
 // A follower on three short sections whose active set is reached only by a long
