@@ -196,7 +196,20 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
     }
     case SecantShape::kIdle: {
       const double v1 = z[3 * b] * u_in, u_brake = z[3 * b + 1] * v1;
-      if (!spec.final || !(v1 > 0.0) || !(u_brake > 0.0) || v1 >= v_top) {
+      if (!spec.final) {
+        // Between two pins of a zero-price stretch: brake to v1, coast to the end signal.
+        if (b == 0 || !(v1 > 0.0) || v1 >= v_top) {
+          t.finite = false;
+          return t;
+        }
+        t.lambda = t.mu = 0.0;
+        t.entry = PhaseKind::kBrake;
+        t.exit = PhaseKind::kCoast;
+        add(PhaseKind::kBrake, u_in, v1, integrals_.brake(u_in, v1));
+        add_arc(PhaseKind::kCoast, v1, u_out);
+        break;
+      }
+      if (!(v1 > 0.0) || !(u_brake > 0.0) || v1 >= v_top) {
         t.finite = false;
         return t;
       }
@@ -279,6 +292,12 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
       const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u, gap);
       const double a_plus = alpha(next.entry, next.lambda, next.mu, u, gap);
       f[3 * b + 2] = (a_minus - a_plus) / u;
+      if (shapes[b] == SecantShape::kIdle) {
+        // Both lines are zero (a zero-price block is followed only by another): the costate
+        // is continuous whatever u, and the block's unused sigma takes the equation.
+        if (shapes[b + 1] != SecantShape::kIdle) return false;
+        f[3 * b + 2] = z[3 * b + 1] - 1.0;
+      }
     }
   }
   return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });

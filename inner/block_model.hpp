@@ -31,6 +31,9 @@ enum class SecantShape {
   kIdle,    // final block with nothing to spend: the price of time is zero (L = 0) and the
             // train brakes to z_w u_in, coasts to z_sigma of that, and brakes to rest. The
             // timetable gives this stretch more time than any run using traction could want.
+            // Any run without traction is then optimal there; a latest time inside it is met
+            // by splitting it into zero-price blocks (multiplier 0), each but the last braking
+            // to z_w u_in and coasting to its end signal (z_sigma unused, held at 1).
   // Timetables that give a train more time than any run without a stop can use (a follower
   // held back hard early on, a leader pushed ahead of time near the end). No extremal without
   // a stop exists there; the infimum over running strategies is a wait at a terminal, which

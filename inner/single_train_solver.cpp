@@ -389,6 +389,10 @@ class Engine {
     const double wait_s = (wait_start || wait_end)
                               ? bt.pieces[wait_start ? 0 : bt.n_pieces - 1].integrals.time_s
                               : 0.0;
+    // A zero-price final block splits into two: the train is anywhere on its run without
+    // traction, and the halves keep its speeds (their unknowns are set below).
+    const bool idle = st.shapes[b] == SecantShape::kIdle;
+    if (idle) s0 = s1 = SecantShape::kIdle;
     if (force) {
       s0 = force0;
       s1 = force1;
@@ -434,7 +438,22 @@ class Engine {
       xi0 = coord(v0);
       sg0 = 0.0;
     }
-    const auto [xi1, sg1] = params(s1, tau1 / tau1_new);
+    auto [xi1, sg1] = params(s1, tau1 / tau1_new);
+    if (idle && s0 == SecantShape::kIdle && s1 == SecantShape::kIdle && bt.n_pieces == 3) {
+      // Pieces brake u_in -> v1, coast v1 -> u_b, brake u_b -> 0; the first half ends where
+      // the signal falls, the second starts from there.
+      const double u_in = bt.pieces[0].v0_mps, v1 = bt.pieces[0].v1_mps, u_b = bt.pieces[1].v1_mps;
+      if (offset <= entry_end) {
+        xi0 = v_nat / u_in;
+        xi1 = v1 / v_nat;
+        sg1 = u_b / v1;
+      } else {
+        xi0 = v1 / u_in;
+        xi1 = 1.0;
+        sg1 = std::min(1.0, u_b / v_nat);
+      }
+      sg0 = 1.0;
+    }
     double u = v_nat;
     const double w0 = speed(xi0), w1 = speed(xi1);
     if (s0 == SecantShape::kNone && s1 == SecantShape::kNone && std::abs(v_nat - w) <= 1e-9 * w &&

@@ -211,9 +211,9 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
   // Known gap (see README): some tight windows near the top speed (mostly trains with r2 = 0,
-  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 260 of
+  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 272 of
   // 280 are solved now.
-  EXPECT_GE(solved, 260);
+  EXPECT_GE(solved, 272);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -489,6 +489,38 @@ TEST(SingleTrainSolver, EarliestTimePassedAtTopSpeedIsResolved) {
   EXPECT_EQ(st.active, (std::vector<int>{6, 22, 24}));
   EXPECT_GT(st.signal_speeds_mps[24], tr.top_speed_mps() * (1.0 - 1e-6));
   expect_forward_agrees(tr, track, w, st);
+}
+
+// A leader pushed ahead at x_10 (3.8 s above its fastest run) and x_11 near the end: past
+// x_10 the price of time is zero (any run without traction is optimal) but the zero-price
+// run drawn first passes x_11 1.8 s late. The window is met at no cost by splitting that
+// block into two zero-price blocks (multiplier 0); the energy is that of the run without
+// the window at x_11. Before, the split had no shape for a zero-price block that is not
+// final, and the solver gave up. Random instance 132 of the test above.
+TEST(SingleTrainSolver, LatestTimeInsideAZeroPriceRunIsMetAtNoCost) {
+  const Train tr{3.276774569058599, 0.21517352533425416, 0.0069588925533085747,
+                 3.3066849577419413e-05, 3.5127055350348434e-05};
+  const Track track{{0, 3182.18308431373, 5165.1959794990689, 7457.3549759114494,
+                     9011.851080180706, 10828.853295669562, 12773.380206636131,
+                     13642.700453463318, 17416.851028066965, 19291.481253121758,
+                     21841.210690191187, 23833.355767512792, 26370.440136947895}};
+  TimeWindows w = TimeWindows::unconstrained(12, 65.036584175890695, 931.81540257407448);
+  w.latest_s[9] = 650.8066915300202;
+  w.latest_s[10] = 713.95838322779059;
+  w.latest_s[11] = 776.9883196985254;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_EQ(std::string(st.blocks.back().shape), "zero_price");
+  EXPECT_EQ(st.d_energy_d_latest[11], 0.0);
+  TimeWindows without = w;
+  without.latest_s[11] = TimeWindows::kNone;
+  const Strategy free = SingleTrainSolver().solve(tr, track, without);
+  ASSERT_TRUE(free.ok()) << free.message;
+  EXPECT_GT(free.signal_times_s[11], w.latest_s[11] + 1.0);  // the window does bind
+  EXPECT_CLOSE(st.energy, free.energy, 1e-12);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_split"}));
 }
 
 // A follower on three short sections whose active set is reached only by a long
