@@ -41,12 +41,13 @@ BlockModel::BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> b
       scale_(integrals.train(), v_top_) {}
 
 double BlockModel::alpha(PhaseKind arc, double lambda, double mu, double v,
-                         double gap_mps) const {
+                         double log_gap) const {
   const Train& tr = integrals_.train();
   const double line = lambda * v - mu;
   if (arc == PhaseKind::kPower) {
     const double p = tr.power_w_per_kg;
-    const double margin = gap_mps >= 0.0 ? integrals_.power_margin(v, gap_mps) : p - tr.phi(v);
+    const double margin =
+        std::isfinite(log_gap) ? integrals_.power_margin_log_gap(v, log_gap) : p - tr.phi(v);
     return v * (p - line) / margin;
   }
   if (arc == PhaseKind::kBrake) return line / (tr.brake_mps2 + tr.resistance(v));
@@ -96,8 +97,11 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
   BlockTrajectory t;
   t.shape = shape;
   auto in_range = [&](double v) { return std::isfinite(v) && v > 0.0 && v < v_top; };
-  if (!in_range(w) || !std::isfinite(sigma) || (b > 0 && !in_range(u_in)) ||
-      (!spec.final && !in_range(u_out))) {
+  // A speed that is an unknown is in (0, v_top) when its xi is positive, even where it rounds
+  // to v_top (xi > 37): its arcs use the exact log of its gap, ln v_top - xi.
+  auto xi_in_range = [&](int idx) { return std::isfinite(z[idx]) && z[idx] > 0.0; };
+  if (!(w_is_speed ? xi_in_range(3 * b) : in_range(w)) || !std::isfinite(sigma) ||
+      (b > 0 && !xi_in_range(3 * (b - 1) + 2)) || (!spec.final && !xi_in_range(3 * b + 2))) {
     t.finite = false;
     return t;
   }
@@ -108,17 +112,22 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
     t.time_s += a.time_s;
     t.energy += a.energy;
   };
-  // Exact gaps to the top speed of the speeds that are unknowns (v = v_top (1 - e^-xi)),
-  // where they matter: in the upper range v_top - v computed from v loses digits.
-  auto gap_of = [&](int idx, double v) {
-    return v > 0.75 * v_top ? v_top * std::exp(-z[idx]) : -1.0;
-  };
-  const double w_gap = w_is_speed ? gap_of(3 * b, w) : -1.0;
-  const double in_gap = b == 0 ? -1.0 : gap_of(3 * (b - 1) + 2, u_in);
-  const double out_gap = spec.final ? -1.0 : gap_of(3 * b + 2, u_out);
-  auto add_arc = [&](PhaseKind kind, double v0, double v1, double gap0 = -1.0, double gap1 = -1.0) {
-    add(kind, v0, v1,
-        kind == PhaseKind::kPower ? integrals_.power(v0, v1, gap0, gap1) : integrals_.coast(v0, v1));
+  // Exact gaps to the top speed of the speeds that are unknowns (the true gap is
+  // v_top e^-xi), as logarithms, where they matter: in the upper range v_top - v computed
+  // from v loses digits, and a long tight block powers to within e^-100 of the top speed.
+  auto gap_of = [&](int idx, double v) { return log_gap_of(z[idx], v); };
+  const double w_gap = w_is_speed ? gap_of(3 * b, w) : kUnknownGap;
+  const double in_gap = b == 0 ? kUnknownGap : gap_of(3 * (b - 1) + 2, u_in);
+  const double out_gap = spec.final ? kUnknownGap : gap_of(3 * b + 2, u_out);
+  auto add_arc = [&](PhaseKind kind, double v0, double v1, double gap0 = kUnknownGap,
+                     double gap1 = kUnknownGap) {
+    if (kind != PhaseKind::kPower) {
+      add(kind, v0, v1, integrals_.coast(v0, v1));
+      return;
+    }
+    add(kind, v0, v1, integrals_.power_log_gap(v0, v1, gap0, gap1));
+    t.pieces[t.n_pieces - 1].log_gap0 = gap0;
+    t.pieces[t.n_pieces - 1].log_gap1 = gap1;
   };
   // The final block coasts to where the line crosses zero, then brakes to rest.
   auto add_coast_brake = [&](double from) {
@@ -230,7 +239,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       t.mu = 0.0;
       t.entry = t.exit = PhaseKind::kPower;
       add(PhaseKind::kWait, 0.0, 0.0, ArcIntegrals{0.0, sigma * spec.time_s, 0.0});
-      add_arc(PhaseKind::kPower, 0.0, u_out, -1.0, out_gap);
+      add_arc(PhaseKind::kPower, 0.0, u_out, kUnknownGap, out_gap);
       break;
     }
     case SecantShape::kWaitEnd: {
@@ -288,7 +297,7 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
       // the rounded u it loses digits as the gap shrinks (most of them at 1e-8 v_top), and a
       // power arc's costate ~ 1 / (P - phi) with it, so the continuity residual stalled
       // above the tolerance.
-      const double gap = u > 0.75 * v_top_ ? v_top_ * std::exp(-z[3 * b + 2]) : -1.0;
+      const double gap = log_gap_of(z[3 * b + 2], u);
       const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u, gap);
       const double a_plus = alpha(next.entry, next.lambda, next.mu, u, gap);
       f[3 * b + 2] = (a_minus - a_plus) / u;

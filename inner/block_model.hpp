@@ -9,6 +9,7 @@
 // block's distance, its time, and the continuity of the speed costate at its end signal.
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "inner/phase_integrals.hpp"
@@ -20,6 +21,7 @@ namespace ttsep::detail {
 // grows like -log(v_top - v), so in xi it is nearly linear and no iterate can pass v_top.
 inline double speed_of(double xi, double v_top) { return -v_top * std::expm1(-xi); }
 inline double coord_of(double v, double v_top) { return -std::log1p(-v / v_top); }
+constexpr double kUnknownGap = std::numeric_limits<double>::quiet_NaN();
 
 // How a block with sigma < 0 (no hold) is shaped; chosen when it leaves the tangent family.
 enum class SecantShape {
@@ -69,6 +71,7 @@ struct Piece {
   PhaseKind kind;
   double v0_mps, v1_mps;  // start and end speed (equal for a hold)
   ArcIntegrals integrals;
+  double log_gap0 = kUnknownGap, log_gap1 = kUnknownGap;  // of a power arc's ends, where known
 };
 
 struct BlockTrajectory {
@@ -113,8 +116,14 @@ class BlockModel {
   bool residual(const std::vector<double>& z, const std::vector<SecantShape>& shapes,
                 std::vector<double>& f) const;
 
-  // gap_mps: the exact top speed - v where known (negative: unknown).
-  double alpha(PhaseKind arc, double lambda, double mu, double v, double gap_mps = -1.0) const;
+  // log_gap: ln(exact top speed - v) where known (NaN: unknown).
+  double alpha(PhaseKind arc, double lambda, double mu, double v,
+               double log_gap = kUnknownGap) const;
+  // ln of the true gap to the top speed of the speed v with coordinate xi, where it matters.
+  static double log_gap_of(const PhaseIntegrals& integrals, double xi, double v) {
+    return v > 0.75 * integrals.top_speed_mps() ? integrals.log_top_speed() - xi : kUnknownGap;
+  }
+  double log_gap_of(double xi, double v) const { return log_gap_of(integrals_, xi, v); }
 
  private:
   const PhaseIntegrals& integrals_;

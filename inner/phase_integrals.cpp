@@ -113,10 +113,22 @@ PhaseIntegrals::PhaseIntegrals(const Train& train)
 
 ArcIntegrals PhaseIntegrals::power(double v0_mps, double v1_mps, double gap0_mps,
                                    double gap1_mps) const {
+  return power_impl(v0_mps, v1_mps, gap0_mps, gap1_mps, kNaN, kNaN);
+}
+
+ArcIntegrals PhaseIntegrals::power_log_gap(double v0_mps, double v1_mps, double log_gap0,
+                                           double log_gap1) const {
+  return power_impl(v0_mps, v1_mps, -1.0, -1.0, log_gap0, log_gap1);
+}
+
+ArcIntegrals PhaseIntegrals::power_impl(double v0_mps, double v1_mps, double gap0_mps,
+                                        double gap1_mps, double log_gap0,
+                                        double log_gap1) const {
   if (std::isnan(v0_mps) || std::isnan(v1_mps)) return {kNaN, kNaN, kNaN};
   const bool swap = v1_mps < v0_mps;
   const double lo = swap ? v1_mps : v0_mps, hi = swap ? v0_mps : v1_mps;
   const double gap_hi = swap ? gap0_mps : gap1_mps;
+  const double log_gap_lo = swap ? log_gap1 : log_gap0, log_gap_hi = swap ? log_gap0 : log_gap1;
   const double vt = v_top_;
   double x = 0.0, t = 0.0;
 
@@ -140,7 +152,14 @@ ArcIntegrals PhaseIntegrals::power(double v0_mps, double v1_mps, double gap0_mps
   auto closed = [&](double a, double b) {
     // int_a^b dv/(v_top - v) = ln((v_top - a)/(v_top - b)).
     const double gap_b = (b == hi && gap_hi >= 0.0) ? gap_hi : vt - b;
-    const double l = std::log1p((b - a) / (gap_b + v_top_lo_));
+    double l = std::log1p((b - a) / (gap_b + v_top_lo_));
+    if (b == hi && std::isfinite(log_gap_hi)) {
+      // From the true gaps' logarithms: exact however close b is to the top speed.
+      const double log_gap_a = (a == lo && std::isfinite(log_gap_lo))
+                                   ? log_gap_lo
+                                   : std::log((vt - a) + v_top_lo_);
+      l = log_gap_a - log_gap_hi;
+    }
     t += a_time_ * l;
     x += a_dist_ * l;
     detail::for_segments(a, b, g_time_series_.limit, g_series, g_closed);

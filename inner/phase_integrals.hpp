@@ -4,6 +4,8 @@
 // the integrals are signed (swapping the speeds negates them), which keeps the Newton
 // residuals smooth while a trial point is not yet valid.
 
+#include <cmath>
+
 #include "inner/rational_integrals.hpp"
 #include "inner/train.hpp"
 
@@ -28,19 +30,31 @@ class PhaseIntegrals {
   // exactly (negative: unknown). Near the top speed the distance grows like
   // -log(v_top - v), and v_top - v computed from a rounded v loses most of its digits.
   ArcIntegrals power(double v0_mps, double v1_mps, double gap0_mps, double gap1_mps) const;
+  // The same with the ends given by the logarithms of their true gaps ln(v_top - v) (NaN:
+  // unknown), where v_top is the exact top speed. A power arc from rest reaches within
+  // e^-(x / A) of the top speed in a distance x (A = v_top^2 / phi'(v_top), a few km): on a
+  // long tight line that is far below what a gap held as a double resolves.
+  ArcIntegrals power_log_gap(double v0_mps, double v1_mps, double log_gap0, double log_gap1) const;
+  // ln of the exact top speed (the double top_speed_mps() plus its rounding error).
+  double log_top_speed() const { return std::log(v_top_) + v_top_lo_ / v_top_; }
+  // The exact top speed is top_speed_mps() + this (its rounding error, ~1e-16 of it).
+  double top_speed_low_mps() const { return v_top_lo_; }
   // Coast from v0 down to v1: dx = v dv / r(v), dt = dv / r(v).
   ArcIntegrals coast(double v0_mps, double v1_mps) const;
   // Full brake from v0 down to v1: dx = v dv/(Q + r), dt = dv/(Q + r).
   ArcIntegrals brake(double v0_mps, double v1_mps) const;
   // Hold at v for a distance.
   ArcIntegrals hold(double v_mps, double distance_m) const;
-  // P - phi(v) from the exact gap top_speed_mps() - v: computed from v it is all rounding
-  // error within ~1e-8 of the top speed, where the costate of a power arc is ~1/(P - phi).
-  double power_margin(double v_mps, double gap_mps) const {
-    return (gap_mps + v_top_lo_) * ((c2_ * v_mps + c1_) * v_mps + c0_);
+  // P - phi(v) from ln of the true gap (see power_log_gap): computed from v it is all
+  // rounding error within ~1e-8 of the top speed, where a power arc's costate ~ 1/(P - phi).
+  double power_margin_log_gap(double v_mps, double log_gap) const {
+    return std::exp(log_gap) * ((c2_ * v_mps + c1_) * v_mps + c0_);
   }
 
  private:
+  ArcIntegrals power_impl(double v0_mps, double v1_mps, double gap0_mps, double gap1_mps,
+                          double log_gap0, double log_gap1) const;
+
   Train train_;
   double v_top_;
   // P - phi(v) = (v_top - v) (c2 v^2 + c1 v + c0), c_i > 0 on v >= 0.

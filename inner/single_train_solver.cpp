@@ -103,10 +103,15 @@ class Engine {
     const Train& tr = train_;
     const double v_top = integrals_.top_speed_mps();
     // The searches run in xi (v = v_top (1 - e^-xi)) with the gap to the top speed passed on
-    // exactly: on a long line the tight runs power to within 1e-10 of the top speed, where
-    // a speed rounded to a double has lost the gap and with it the power arc's length.
-    auto gap = [&](double xi) { return v_top * std::exp(-xi); };
-    auto power_to = [&](double xi) { return integrals_.power(0.0, speed(xi), -1.0, gap(xi)); };
+    // exactly, as the block model does: on a long line the tight runs power to within 1e-10
+    // of the top speed, where a speed rounded to a double has lost the gap and with it the
+    // power arc's length.
+    auto power_to = [&](double xi) {
+      const double v = speed(xi), log_gap = detail::BlockModel::log_gap_of(integrals_, xi, v);
+      return std::isfinite(log_gap)
+                 ? integrals_.power_log_gap(0.0, v, detail::kUnknownGap, log_gap)
+                 : integrals_.power(0.0, v, -1.0, v_top * std::exp(-xi));
+    };
     auto hold_of = [&](double xi) {
       const double w = speed(xi);
       const double u = tr.psi(w) / tr.phi_slope(w);
@@ -172,6 +177,9 @@ class Engine {
     std::vector<BlockTrajectory> blocks;
     std::vector<double> t, v;  // at each signal
     std::vector<Phase> phases;
+    // ln of the true gaps to the top speed at each phase's ends where known (power arcs
+    // of speeds that are unknowns): locate() needs them within e^-37 of the top speed.
+    std::vector<std::pair<double, double>> log_gaps;
     double energy = 0.0;
   };
 
@@ -207,6 +215,7 @@ class Engine {
         ph.t_end_s = t;
         ph.energy = pc.integrals.energy;
         ev.phases.push_back(ph);
+        ev.log_gaps.emplace_back(pc.log_gap0, pc.log_gap1);
       }
       // Each block ends exactly at its signal and pinned time: Newton leaves a residual
       // below its tolerance there, which must not show as 143999.99999997 m in the output.
@@ -240,7 +249,8 @@ class Engine {
   // Time and speed where the trajectory passes signal j.
   void locate(Evaluated& ev, int j) const {
     const double xj = track_.signals_m[j];
-    for (const auto& ph : ev.phases) {
+    for (size_t k = 0; k < ev.phases.size(); ++k) {
+      const auto& ph = ev.phases[k];
       if (ph.x_end_m - ph.x_start_m <= 0.0) continue;
       if (xj < ph.x_start_m || xj > ph.x_end_m) continue;
       const double dx = xj - ph.x_start_m;
@@ -258,6 +268,23 @@ class Engine {
       };
       const double full = ph.x_end_m - ph.x_start_m;
       const double v_top = integrals_.top_speed_mps();
+      const auto [lg0, lg1] = ev.log_gaps[k];
+      if (ph.kind == PhaseKind::kPower && dx > 0.0 && dx < full && std::isfinite(lg1)) {
+        // The arc's end is known by the log of its gap: search in that, as the block did.
+        const double lg_start =
+            std::isfinite(lg0) ? lg0
+                               : std::log((v_top - ph.v_start_mps) + integrals_.top_speed_low_mps());
+        auto at = [&](double lg) {
+          return integrals_.power_log_gap(ph.v_start_mps, v_top - std::exp(lg), lg0, lg);
+        };
+        auto f = [&](double lg) { return at(lg).distance_m - dx; };
+        if (f(lg1) >= 0.0 && f(lg_start) <= 0.0) {
+          const double s_star = toms748(f, lg1, lg_start);
+          ev.v[j] = v_top - std::exp(s_star);
+          ev.t[j] = ph.t_start_s + at(s_star).time_s;
+          return;
+        }
+      }
       if (ph.kind == PhaseKind::kPower && dx > 0.0 && dx < full) {
         // Near the top speed the distance is -A log(v_top - v): flat in v, so the signal is
         // found in log(v_top - v) instead, with the gap passed on exactly.

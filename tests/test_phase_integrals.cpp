@@ -352,7 +352,40 @@ TEST(PhaseIntegrals, PowerMarginFromTheExactGap) {
       const Quad v = Quad(vt) - Quad(gap);
       const Quad phi = v * (Quad(train.r0_mps2) + v * (Quad(train.r1_per_s) + v * Quad(train.r2_per_m)));
       const double reference = static_cast<double>(Quad(train.power_w_per_kg) - phi);
-      EXPECT_CLOSE(integrals.power_margin(vt - gap, gap), reference, 1e-12) << rel;
+      const double log_gap = std::log(gap + integrals.top_speed_low_mps());
+      EXPECT_CLOSE(integrals.power_margin_log_gap(vt - gap, log_gap), reference, 1e-12) << rel;
+    }
+  }
+}
+
+// Ends given by the logs of their true gaps: where a double gap still resolves the end, the
+// same integrals as with that gap; beyond, the asymptote of the test below holds exactly:
+// distance A ln 2 and time (A / v_top) ln 2 between the true gaps e^-s and e^-(s + ln 2).
+TEST(PhaseIntegrals, PowerWithLogGapsReachesBeyondADouble) {
+  for (const auto& [name, train] : trains()) {
+    SCOPED_TRACE(name);
+    const PhaseIntegrals integrals(train);
+    const double vt = integrals.top_speed_mps(), lo = integrals.top_speed_low_mps();
+    const double v0 = 0.3 * vt;
+    for (double rel : {0.5, 1e-3, 1e-8}) {
+      const double g = rel * vt;
+      const auto by_gap = integrals.power(v0, vt - g, -1.0, g);
+      const auto by_log = integrals.power_log_gap(v0, vt - g, kNaN, std::log(g + lo));
+      EXPECT_CLOSE(by_log.distance_m, by_gap.distance_m, 1e-13) << rel;
+      EXPECT_CLOSE(by_log.time_s, by_gap.time_s, 1e-13) << rel;
+      // Both ends known by their logs.
+      const auto both = integrals.power_log_gap(0.8 * vt, vt - g, std::log(0.2 * vt + lo),
+                                                std::log(g + lo));
+      EXPECT_CLOSE(both.distance_m, integrals.power(0.8 * vt, vt - g, -1.0, g).distance_m, 1e-12)
+          << rel;
+    }
+    const double slope = train.phi_slope(vt);
+    for (double s : {40.0, 100.0, 300.0}) {
+      const double log_top = integrals.log_top_speed();
+      const auto near = integrals.power_log_gap(v0, vt, kNaN, log_top - s);
+      const auto nearer = integrals.power_log_gap(v0, vt, kNaN, log_top - s - std::log(2.0));
+      EXPECT_CLOSE(nearer.distance_m - near.distance_m, vt * vt / slope * std::log(2.0), 1e-9) << s;
+      EXPECT_CLOSE(nearer.time_s - near.time_s, vt / slope * std::log(2.0), 1e-9) << s;
     }
   }
 }

@@ -210,10 +210,10 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               "windows, %d unsolved\n",
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
-  // Known gap (see README): some tight windows near the top speed (mostly trains with r2 = 0,
-  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 272 of
-  // 280 are solved now.
-  EXPECT_GE(solved, 272);
+  // Known gap (see README): a few windows that call for braking into a signal before a stop
+  // at x_n, or a long run near the top speed after many earliest times, are not solved yet.
+  // Guard against regressions: 277 of 280 are solved now.
+  EXPECT_GE(solved, 277);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -521,6 +521,30 @@ TEST(SingleTrainSolver, LatestTimeInsideAZeroPriceRunIsMetAtNoCost) {
   EXPECT_CLOSE(st.energy, free.energy, 1e-12);
   expect_forward_agrees(tr, track, w, st);
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_split"}));
+}
+
+// A follower held back at x_1 until 2050 s after its fastest time must then run nearly its
+// fastest over 170 km: its power arc ends within e^-54 (5e-24) of its top speed, a gap
+// resolved only by its logarithm ln v_top - xi (a double speed resolves 1e-16, xi = 37).
+// With gaps held as doubles the power arc's length saturated near xi = 36, the tangent
+// family's time tended to a limit above the pinned one, and the solver gave up. Random
+// instance 211 of the test above, inactive windows removed.
+TEST(SingleTrainSolver, LongRunWithinAHairOfTopSpeedAfterAnEarliestTime) {
+  const Train tr{0.88538846978810404, 0.33936126807608086, 0.0078001480633960616,
+                 0.00014656234483212684, 9.1379311305568055e-05};
+  const Track track{{0, 28619.221709386551, 52104.065517246214, 83633.440141505824,
+                     113325.6629233188, 133224.96341158537, 161879.15994247075,
+                     185439.32004763788, 198339.5785224172}};
+  TimeWindows w = TimeWindows::unconstrained(8, 65.770254661234418, 12477.95972530421);
+  w.earliest_s[1] = 3698.8043593987627;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_EQ(st.active, std::vector<int>{1});
+  EXPECT_EQ(std::string(st.blocks.back().shape), "peak");
+  EXPECT_EQ(st.signal_speeds_mps[7], tr.top_speed_mps());  // to the last bit
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "top_speed_run"}));
 }
 
 // A follower on three short sections whose active set is reached only by a long
