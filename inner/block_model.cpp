@@ -167,6 +167,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       add_arc(t.entry, u_in, w, in_gap, w_gap);
       t.hold_length_m = sigma * spec.length_m;
       add(PhaseKind::kHold, w, w, integrals_.hold(w, t.hold_length_m));
+      t.pieces[t.n_pieces - 1].log_gap0 = t.pieces[t.n_pieces - 1].log_gap1 = w_gap;
       if (spec.final) {
         t.exit = PhaseKind::kCoast;
         add_coast_brake(w);
@@ -300,7 +301,18 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
       const double gap = log_gap_of(z[3 * b + 2], u);
       const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u, gap);
       const double a_plus = alpha(next.entry, next.lambda, next.mu, u, gap);
-      f[3 * b + 2] = (a_minus - a_plus) / u;
+      // A power arc's costate u (P - L) / (P - phi(u)) carries the rounding error of its line
+      // L (eps P) amplified by P / (P - phi), up to 1e16 u at the top speed: where that
+      // factor exceeds 500 the residual is measured against it, which still asks the lines
+      // to agree to 2e-15 P (a tolerance of 1e-12 stays ~20 times above eps P's rounding).
+      double scale = u;
+      if (cur.exit == PhaseKind::kPower || next.entry == PhaseKind::kPower) {
+        const Train& tr = integrals_.train();
+        const double margin = std::isfinite(gap) ? integrals_.power_margin_log_gap(u, gap)
+                                                 : tr.power_w_per_kg - tr.phi(u);
+        if (margin > 0.0) scale = u * std::max(1.0, 2e-3 * tr.power_w_per_kg / margin);
+      }
+      f[3 * b + 2] = (a_minus - a_plus) / scale;
       if (shapes[b] == SecantShape::kIdle) {
         // Both lines are zero (a zero-price block is followed only by another): the costate
         // is continuous whatever u, and the block's unused sigma takes the equation.

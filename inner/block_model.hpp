@@ -71,7 +71,8 @@ struct Piece {
   PhaseKind kind;
   double v0_mps, v1_mps;  // start and end speed (equal for a hold)
   ArcIntegrals integrals;
-  double log_gap0 = kUnknownGap, log_gap1 = kUnknownGap;  // of a power arc's ends, where known
+  // ln of the true gaps to the top speed at the ends of a power arc or hold, where known
+  double log_gap0 = kUnknownGap, log_gap1 = kUnknownGap;
 };
 
 struct BlockTrajectory {

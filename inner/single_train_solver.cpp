@@ -176,6 +176,7 @@ class Engine {
   struct Evaluated {
     std::vector<BlockTrajectory> blocks;
     std::vector<double> t, v;  // at each signal
+    std::vector<double> log_gap;  // ln of the true gap to the top speed at each, where known
     std::vector<Phase> phases;
     // ln of the true gaps to the top speed at each phase's ends where known (power arcs
     // of speeds that are unknowns): locate() needs them within e^-37 of the top speed.
@@ -191,6 +192,7 @@ class Engine {
     Evaluated ev;
     const int n = track_.n_sections();
     ev.t.assign(n + 1, kNaN);
+    ev.log_gap.assign(n + 1, detail::kUnknownGap);
     ev.v.assign(n + 1, kNaN);
     double x = track_.signals_m[0], t = windows_.depart_s;
     for (int b = 0; b < model.n_blocks(); ++b) {
@@ -257,6 +259,7 @@ class Engine {
       if (ph.kind == PhaseKind::kHold) {
         ev.v[j] = ph.v_start_mps;
         ev.t[j] = ph.t_start_s + dx / ph.v_start_mps;
+        ev.log_gap[j] = ev.log_gaps[k].first;
         return;
       }
       auto arc = [&](double v) {
@@ -282,6 +285,7 @@ class Engine {
           const double s_star = toms748(f, lg1, lg_start);
           ev.v[j] = v_top - std::exp(s_star);
           ev.t[j] = ph.t_start_s + at(s_star).time_s;
+          ev.log_gap[j] = s_star;
           return;
         }
       }
@@ -372,7 +376,9 @@ class Engine {
   // The state with `pin` inserted, its time moved to `target_s`: the split block's two
   // halves start from its line with their speeds scaled by how much their time changes,
   // which puts the guess on the side of the hold-through kink that the pin calls for.
+  // xi_nat: the coordinate of v_nat where known beyond what v_nat resolves (NaN otherwise).
   State split_guess(const State& st, size_t pos, const Pin& pin, double t_nat, double v_nat,
+                    double xi_nat,
                     double target_s, SecantShape force0 = SecantShape::kNone,
                     SecantShape force1 = SecantShape::kNone, bool force = false) const {
     const size_t b = pos;
@@ -489,7 +495,7 @@ class Engine {
     }
     State g = st;
     g.pins.insert(g.pins.begin() + pos, Pin{pin.signal, pin.bound, target_s});
-    std::vector<double> head = {xi0, sg0, coord(u)};
+    std::vector<double> head = {xi0, sg0, u == v_nat && std::isfinite(xi_nat) ? xi_nat : coord(u)};
     g.z.insert(g.z.begin() + 3 * b, head.begin(), head.end());
     g.z[3 * (b + 1)] = xi1;
     g.z[3 * (b + 1) + 1] = sg1;
@@ -524,7 +530,9 @@ class Engine {
     const double v_nat = ev.v[pin.signal];
     size_t pos = 0;
     while (pos < st.pins.size() && st.pins[pos].signal < pin.signal) ++pos;
-    State direct = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s);
+    // Within e^-37 of the top speed v_nat has lost its gap; the arc it lies on has not.
+    const double xi_nat = integrals_.log_top_speed() - ev.log_gap[pin.signal];
+    State direct = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s);
     if (newton(direct) && valid(direct)) {
       st = direct;
       return true;
@@ -543,7 +551,7 @@ class Engine {
         if (s1 == SecantShape::kIdle && !second_final) continue;
         if (s1 == SecantShape::kWaitStart) continue;
         if (s1 == SecantShape::kWaitEnd && !second_final) continue;
-        State trial = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s, s0, s1, true);
+        State trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s, s0, s1, true);
         if (newton(trial) && valid(trial)) {
           st = trial;
           return true;
@@ -551,7 +559,7 @@ class Engine {
       }
     }
     // Continuation in the pinned time, each step from the last converged one.
-    State good = split_guess(st, pos, pin, t_nat, v_nat, t_nat);
+    State good = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t_nat);
     if (!newton(good) || !valid(good)) return false;
     double theta_ok = 0.0, step = 0.5;
     for (int attempt = 0; attempt < 200 && theta_ok < 1.0 && step > 1e-7; ++attempt) {

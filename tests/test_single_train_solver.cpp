@@ -210,10 +210,10 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               "windows, %d unsolved\n",
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
-  // Known gap (see README): a few windows that call for braking into a signal before a stop
-  // at x_n, or a long run near the top speed after many earliest times, are not solved yet.
-  // Guard against regressions: 277 of 280 are solved now.
-  EXPECT_GE(solved, 277);
+  // Known gap (see README): windows that call for braking into a signal before a stop at
+  // x_n are not solved yet.
+  // Guard against regressions: 278 of 280 are solved now.
+  EXPECT_GE(solved, 278);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -545,6 +545,36 @@ TEST(SingleTrainSolver, LongRunWithinAHairOfTopSpeedAfterAnEarliestTime) {
   EXPECT_EQ(st.signal_speeds_mps[7], tr.top_speed_mps());  // to the last bit
   expect_forward_agrees(tr, track, w, st);
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "top_speed_run"}));
+}
+
+// The same kind of follower on a 694 km line, with a second earliest time at x_11 that the
+// train passes powering within e^-35 of its top speed. Splitting the power arc there left a
+// costate u (P - L) / (P - phi(u)) ~ 1e16 u on both sides: its rounding (eps P / (P - phi))
+// was 1e12 times the tolerance of the continuity residual until that residual was measured
+// against it. Random instance 64 of the test above, inactive windows removed.
+TEST(SingleTrainSolver, EarliestTimeOnAPowerArcAtTopSpeed) {
+  const Train tr{0.50229481957932176, 0.44005698934310722, 0.010082374405508077,
+                 0.00026893590930280247, 3.2152692078543427e-05};
+  const Track track{{0, 31341.109828725675, 44935.370395434045, 51291.30065767029,
+                     87980.405749459955, 118106.46652383124, 151135.30205719837,
+                     165797.39218531788, 183249.45875634582, 197687.61517917374,
+                     226466.71405094344, 245373.38796496205, 256014.4915145094,
+                     261680.5086936912, 300929.06764853495, 331366.25759397587,
+                     368790.5274830648, 393551.70262477273, 432862.22029773,
+                     449020.04723457189, 470248.38428771036, 492174.33049362944,
+                     494258.92893431819, 501928.93338180881, 537661.57806280721,
+                     570073.23377952771, 578727.72457986348, 607797.63716364792,
+                     641590.44696081057, 671434.6081580359, 693970.19709252927}};
+  TimeWindows w = TimeWindows::unconstrained(30, 33.816576196855038, 37809.268226845554);
+  w.earliest_s[1] = 2610.5618471182365;
+  w.earliest_s[11] = 13999.077099744578;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_EQ(st.active, (std::vector<int>{1, 11}));
+  EXPECT_EQ(std::string(st.blocks[1].shape), "pure");  // one power arc from x_1 to x_11
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "top_speed_pin"}));
 }
 
 // A follower on three short sections whose active set is reached only by a long
