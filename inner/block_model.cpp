@@ -314,9 +314,10 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
       }
       f[3 * b + 2] = (a_minus - a_plus) / scale;
       if (shapes[b] == SecantShape::kIdle) {
-        // Both lines are zero (a zero-price block is followed only by another): the costate
-        // is continuous whatever u, and the block's unused sigma takes the equation.
-        if (shapes[b + 1] != SecantShape::kIdle) return false;
+        // Both lines are zero (a zero-price block is followed only by another, or by a wait
+        // at x_n on the zero line): the costate is continuous whatever u, and the block's
+        // unused sigma takes the equation.
+        if (next.lambda != 0.0 || next.mu != 0.0) return false;
         f[3 * b + 2] = z[3 * b + 1] - 1.0;
       }
     }

@@ -35,7 +35,8 @@ enum class SecantShape {
             // timetable gives this stretch more time than any run using traction could want.
             // Any run without traction is then optimal there; a latest time inside it is met
             // by splitting it into zero-price blocks (multiplier 0), each but the last braking
-            // to z_w u_in and coasting to its end signal (z_sigma unused, held at 1).
+            // to z_w u_in and coasting to its end signal (z_sigma unused, held at 1); the last
+            // may also be a wait at x_n on the zero line (0 < z_w <= 1).
   // Timetables that give a train more time than any run without a stop can use (a follower
   // held back hard early on, a leader pushed ahead of time near the end). No extremal without
   // a stop exists there; the infimum over running strategies is a wait at a terminal, which

@@ -424,8 +424,12 @@ class Engine {
                               : 0.0;
     // A zero-price final block splits into two: the train is anywhere on its run without
     // traction, and the halves keep its speeds (their unknowns are set below).
-    const bool idle = st.shapes[b] == SecantShape::kIdle;
-    if (idle) s0 = s1 = SecantShape::kIdle;
+    // So does a wait at x_n on the zero line (a zero price too): the first half is the run
+    // without traction, the second keeps the wait.
+    const bool zero_wait = wait_end && bt.lambda == 0.0 && bt.mu == 0.0;
+    const bool idle = st.shapes[b] == SecantShape::kIdle || zero_wait;
+    if (idle) s0 = SecantShape::kIdle;
+    if (idle && !zero_wait) s1 = SecantShape::kIdle;
     if (force) {
       s0 = force0;
       s1 = force1;
@@ -446,8 +450,11 @@ class Engine {
         return {std::min(bt.lambda, r0) / lambda_ref, std::max(0.0, tau0_new - tau0) / tau0_new};
       }
       if (shape == SecantShape::kWaitEnd) {
-        return {r0 > 0.0 ? 1.0 + std::clamp(bt.lambda / r0, 0.0, 1.0) : 1.0,
-                std::max(0.0, tau1_new - tau1) / tau1_new};
+        // After a zero-price block the wait stays on the zero line (brake, coast to rest).
+        const double a = s0 == SecantShape::kIdle ? 1.0 - 1e-3
+                         : r0 > 0.0                 ? 1.0 + std::clamp(bt.lambda / r0, 0.0, 1.0)
+                                                    : 1.0;
+        return {a, std::max(0.0, tau1_new - tau1) / tau1_new};
       }
       if (force && shape != SecantShape::kNone && shape != SecantShape::kPure) {
         return {coord(std::min(v_cap, w * scale)), -1e-3};
@@ -472,20 +479,19 @@ class Engine {
       sg0 = 0.0;
     }
     auto [xi1, sg1] = params(s1, tau1 / tau1_new);
-    if (idle && s0 == SecantShape::kIdle && s1 == SecantShape::kIdle && bt.n_pieces == 3) {
-      // Pieces brake u_in -> v1, coast v1 -> u_b, brake u_b -> 0; the first half ends where
-      // the signal falls, the second starts from there.
+    if (idle && s0 == SecantShape::kIdle && bt.n_pieces == 3) {
+      // Pieces brake u_in -> v1, coast v1 -> u_b (0 for the wait), then brake to rest or
+      // wait; the first half ends where the signal falls, the second starts from there.
       const double u_in = bt.pieces[0].v0_mps, v1 = bt.pieces[0].v1_mps, u_b = bt.pieces[1].v1_mps;
-      if (offset <= entry_end) {
-        xi0 = v_nat / u_in;
-        xi1 = v1 / v_nat;
-        sg1 = u_b / v1;
-      } else {
-        xi0 = v1 / u_in;
-        xi1 = 1.0;
-        sg1 = std::min(1.0, u_b / v_nat);
-      }
+      const bool in_brake = offset <= entry_end;
+      xi0 = (in_brake ? v_nat : v1) / u_in;
       sg0 = 1.0;
+      if (s1 == SecantShape::kIdle) {
+        xi1 = in_brake ? v1 / v_nat : 1.0;
+        sg1 = in_brake ? u_b / v1 : std::min(1.0, u_b / v_nat);
+      } else if (s1 == SecantShape::kWaitEnd) {
+        xi1 = in_brake ? v1 / v_nat : 1.0;  // on the zero line: brake to v1, coast to rest
+      }
     }
     double u = v_nat;
     const double w0 = speed(xi0), w1 = speed(xi1);
@@ -545,9 +551,13 @@ class Engine {
                                        SecantShape::kWaitEnd};
     const bool second_final = pos == st.pins.size();
     for (SecantShape s0 : kShapes) {
-      if (s0 == SecantShape::kIdle || s0 == SecantShape::kWaitEnd) continue;
+      if (s0 == SecantShape::kWaitEnd) continue;
+      if (s0 == SecantShape::kIdle && (pos == 0 || !second_final)) continue;
       if (s0 == SecantShape::kWaitStart && pos != 0) continue;
       for (SecantShape s1 : kShapes) {
+        // A zero-price block is followed only by one on the zero line.
+        if (s0 == SecantShape::kIdle && s1 != SecantShape::kIdle && s1 != SecantShape::kWaitEnd)
+          continue;
         if (s1 == SecantShape::kIdle && !second_final) continue;
         if (s1 == SecantShape::kWaitStart) continue;
         if (s1 == SecantShape::kWaitEnd && !second_final) continue;

@@ -523,6 +523,40 @@ TEST(SingleTrainSolver, LatestTimeInsideAZeroPriceRunIsMetAtNoCost) {
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_split"}));
 }
 
+// The same with a wait at x_n: past x_19 the leader has more time than a run without a stop
+// can use, so it comes to rest at x_n and waits, on the zero line; the wait drawn first
+// passes x_20 too late. Splitting it into a zero-price block and the wait meets x_20 at no
+// cost. Random instance 66 of seed 1 of the test above, inactive windows removed.
+TEST(SingleTrainSolver, LatestTimeBeforeAWaitAtTheEndIsMetAtNoCost) {
+  const Train tr{1.1363536531110932, 0.7532008552831686, 0.0074280692080536566,
+                 8.4988417882864752e-05, 8.2822763297076221e-05};
+  const Track track{{0, 1462.3963284370898, 3460.0089842942029, 6092.2646959147432,
+                     7313.7353383574555, 10934.648122321349, 11811.326660375329,
+                     14539.609487986465, 17340.24347647269, 18628.621181584353,
+                     21450.394965298812, 24930.116288458747, 27907.827958819838,
+                     31262.685489085456, 34067.885235079222, 35092.957975456884,
+                     38000.249423475194, 41117.586395791637, 44689.034149349085,
+                     46960.129494776469, 50083.620662837217, 52816.297048056753}};
+  TimeWindows w = TimeWindows::unconstrained(21, 55.139364490040222, 3719.9347775406159);
+  w.latest_s[19] = 2307.3989092828433;
+  w.latest_s[20] = 2579.5322237335049;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  ASSERT_EQ(st.blocks.size(), 3u);
+  EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price");
+  EXPECT_EQ(std::string(st.blocks[2].shape), "wait_end");
+  EXPECT_EQ(st.d_energy_d_latest[20], 0.0);
+  TimeWindows without = w;
+  without.latest_s[20] = TimeWindows::kNone;
+  const Strategy free = SingleTrainSolver().solve(tr, track, without);
+  ASSERT_TRUE(free.ok()) << free.message;
+  EXPECT_GT(free.signal_times_s[20], w.latest_s[20] + 1.0);  // the window does bind
+  EXPECT_CLOSE(st.energy, free.energy, 1e-12);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_wait"}));
+}
+
 // A follower held back at x_1 until 2050 s after its fastest time must then run nearly its
 // fastest over 170 km: its power arc ends within e^-54 (5e-24) of its top speed, a gap
 // resolved only by its logarithm ln v_top - xi (a double speed resolves 1e-16, xi = 37).
