@@ -40,12 +40,15 @@ BlockModel::BlockModel(const PhaseIntegrals& integrals, std::vector<BlockSpec> b
       v_top_(integrals.top_speed_mps()),
       scale_(integrals.train(), v_top_) {}
 
-double BlockModel::alpha(PhaseKind arc, double lambda, double mu, double v) const {
+double BlockModel::alpha(PhaseKind arc, double lambda, double mu, double v,
+                         double log_gap) const {
   const Train& tr = integrals_.train();
   const double line = lambda * v - mu;
   if (arc == PhaseKind::kPower) {
     const double p = tr.power_w_per_kg;
-    return v * (p - line) / (p - tr.phi(v));
+    const double margin =
+        std::isfinite(log_gap) ? integrals_.power_margin_log_gap(v, log_gap) : p - tr.phi(v);
+    return v * (p - line) / margin;
   }
   if (arc == PhaseKind::kBrake) return line / (tr.brake_mps2 + tr.resistance(v));
   return line / tr.resistance(v);
@@ -94,8 +97,11 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
   BlockTrajectory t;
   t.shape = shape;
   auto in_range = [&](double v) { return std::isfinite(v) && v > 0.0 && v < v_top; };
-  if (!in_range(w) || !std::isfinite(sigma) || (b > 0 && !in_range(u_in)) ||
-      (!spec.final && !in_range(u_out))) {
+  // A speed that is an unknown is in (0, v_top) when its xi is positive, even where it rounds
+  // to v_top (xi > 37): its arcs use the exact log of its gap, ln v_top - xi.
+  auto xi_in_range = [&](int idx) { return std::isfinite(z[idx]) && z[idx] > 0.0; };
+  if (!(w_is_speed ? xi_in_range(3 * b) : in_range(w)) || !std::isfinite(sigma) ||
+      (b > 0 && !xi_in_range(3 * (b - 1) + 2)) || (!spec.final && !xi_in_range(3 * b + 2))) {
     t.finite = false;
     return t;
   }
@@ -106,17 +112,22 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
     t.time_s += a.time_s;
     t.energy += a.energy;
   };
-  // Exact gaps to the top speed of the speeds that are unknowns (v = v_top (1 - e^-xi)),
-  // where they matter: in the upper range v_top - v computed from v loses digits.
-  auto gap_of = [&](int idx, double v) {
-    return v > 0.75 * v_top ? v_top * std::exp(-z[idx]) : -1.0;
-  };
-  const double w_gap = w_is_speed ? gap_of(3 * b, w) : -1.0;
-  const double in_gap = b == 0 ? -1.0 : gap_of(3 * (b - 1) + 2, u_in);
-  const double out_gap = spec.final ? -1.0 : gap_of(3 * b + 2, u_out);
-  auto add_arc = [&](PhaseKind kind, double v0, double v1, double gap0 = -1.0, double gap1 = -1.0) {
-    add(kind, v0, v1,
-        kind == PhaseKind::kPower ? integrals_.power(v0, v1, gap0, gap1) : integrals_.coast(v0, v1));
+  // Exact gaps to the top speed of the speeds that are unknowns (the true gap is
+  // v_top e^-xi), as logarithms, where they matter: in the upper range v_top - v computed
+  // from v loses digits, and a long tight block powers to within e^-100 of the top speed.
+  auto gap_of = [&](int idx, double v) { return log_gap_of(z[idx], v); };
+  const double w_gap = w_is_speed ? gap_of(3 * b, w) : kUnknownGap;
+  const double in_gap = b == 0 ? kUnknownGap : gap_of(3 * (b - 1) + 2, u_in);
+  const double out_gap = spec.final ? kUnknownGap : gap_of(3 * b + 2, u_out);
+  auto add_arc = [&](PhaseKind kind, double v0, double v1, double gap0 = kUnknownGap,
+                     double gap1 = kUnknownGap) {
+    if (kind != PhaseKind::kPower) {
+      add(kind, v0, v1, integrals_.coast(v0, v1));
+      return;
+    }
+    add(kind, v0, v1, integrals_.power_log_gap(v0, v1, gap0, gap1));
+    t.pieces[t.n_pieces - 1].log_gap0 = gap0;
+    t.pieces[t.n_pieces - 1].log_gap1 = gap1;
   };
   // The final block coasts to where the line crosses zero, then brakes to rest.
   auto add_coast_brake = [&](double from) {
@@ -156,6 +167,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       add_arc(t.entry, u_in, w, in_gap, w_gap);
       t.hold_length_m = sigma * spec.length_m;
       add(PhaseKind::kHold, w, w, integrals_.hold(w, t.hold_length_m));
+      t.pieces[t.n_pieces - 1].log_gap0 = t.pieces[t.n_pieces - 1].log_gap1 = w_gap;
       if (spec.final) {
         t.exit = PhaseKind::kCoast;
         add_coast_brake(w);
@@ -231,7 +243,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       t.mu = 0.0;
       t.entry = t.exit = PhaseKind::kPower;
       add(PhaseKind::kWait, 0.0, 0.0, ArcIntegrals{0.0, sigma * spec.time_s, 0.0});
-      add_arc(PhaseKind::kPower, 0.0, u_out, -1.0, out_gap);
+      add_arc(PhaseKind::kPower, 0.0, u_out, kUnknownGap, out_gap);
       break;
     }
     case SecantShape::kWaitEnd: {
@@ -271,18 +283,31 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
 }
 
 double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
-                                  const std::vector<double>& z, SecantShape shape,
-                                  SecantShape next_shape) const {
-  // Between two zero-price blocks the costate is zero on both sides and continuity says
-  // nothing: the row fixes the unused sigma instead (the speed there follows from the
-  // block's distance and time).
-  if (shape == SecantShape::kIdle &&
-      (next_shape == SecantShape::kIdle || next_shape == SecantShape::kWaitEnd))
-    return z[3 * b + 1] - 1.0;
+                                  const std::vector<double>& z, SecantShape shape) const {
+  // After a zero-price block the line is zero on both sides (residual() rejects anything
+  // else) and continuity holds whatever the speed: the row fixes the unused sigma instead
+  // (the speed there follows from the block's distance and time).
+  if (shape == SecantShape::kIdle) return z[3 * b + 1] - 1.0;
   const double u = u_out(z, b);
-  const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u);
-  const double a_plus = alpha(next.entry, next.lambda, next.mu, u);
-  return (a_minus - a_plus) / u;
+  // Near the top speed P - phi(u) must come from the exact gap (as in trajectory()): from
+  // the rounded u it loses digits as the gap shrinks (most of them at 1e-8 v_top), and a
+  // power arc's costate ~ 1 / (P - phi) with it, so the continuity residual stalled
+  // above the tolerance.
+  const double gap = log_gap_of(z[3 * b + 2], u);
+  const double a_minus = alpha(cur.exit, cur.lambda, cur.mu, u, gap);
+  const double a_plus = alpha(next.entry, next.lambda, next.mu, u, gap);
+  // A power arc's costate u (P - L) / (P - phi(u)) carries the rounding error of its line
+  // L (eps P) amplified by P / (P - phi), up to 1e16 u at the top speed: where that
+  // factor exceeds 500 the residual is measured against it, which still asks the lines
+  // to agree to 2e-15 P (a tolerance of 1e-12 stays ~20 times above eps P's rounding).
+  double scale = u;
+  if (cur.exit == PhaseKind::kPower || next.entry == PhaseKind::kPower) {
+    const Train& tr = integrals_.train();
+    const double margin = std::isfinite(gap) ? integrals_.power_margin_log_gap(u, gap)
+                                             : tr.power_w_per_kg - tr.phi(u);
+    if (margin > 0.0) scale = u * std::max(1.0, 2e-3 * tr.power_w_per_kg / margin);
+  }
+  return (a_minus - a_plus) / scale;
 }
 
 bool BlockModel::residual(const std::vector<double>& z, const std::vector<SecantShape>& shapes,
@@ -301,13 +326,11 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
     if (!specs_[b].final) {
       next = trajectory(b + 1, z, shapes[b + 1]);
       if (!next.finite) return false;
-      f[3 * b + 2] = continuity_row(b, cur, next, z, shapes[b], shapes[b + 1]);
-      // A zero-price block is only part of a tail of them (a priced block after it would
-      // need an earliest time's rise of the price, which the tail's shape cannot meet). The
-      // tail may end in a wait at x_n on the zero line (z_w <= 1: brake, coast to rest).
-      if (shapes[b] == SecantShape::kIdle && shapes[b + 1] != SecantShape::kIdle &&
-          !(shapes[b + 1] == SecantShape::kWaitEnd && z[3 * (b + 1)] <= 1.0))
-        return false;
+      f[3 * b + 2] = continuity_row(b, cur, next, z, shapes[b]);
+      // A zero-price block is only followed by another, or by a wait at x_n on the zero line
+      // (a priced block after it would need an earliest time's rise of the price, which the
+      // tail's shape cannot meet); continuity_row() relies on that.
+      if (shapes[b] == SecantShape::kIdle && (next.lambda != 0.0 || next.mu != 0.0)) return false;
     }
   }
   return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });
@@ -378,7 +401,7 @@ NewtonResult solve_newton(const BlockModel& model, std::vector<double>& z,
           if (c + 1 >= nb) continue;
           rows[n_rows] = 3 * c + 2;
           values[n_rows++] =
-              model.continuity_row(c, traj(c), traj(c + 1), z_pert, shapes[c], shapes[c + 1]);
+              model.continuity_row(c, traj(c), traj(c + 1), z_pert, shapes[c]);
         }
         for (int r = 0; r < n_rows && ok; ++r) ok = std::isfinite(values[r]);
         if (ok) break;

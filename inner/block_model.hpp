@@ -9,6 +9,7 @@
 // block's distance, its time, and the continuity of the speed costate at its end signal.
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "inner/phase_integrals.hpp"
@@ -20,6 +21,7 @@ namespace ttsep::detail {
 // grows like -log(v_top - v), so in xi it is nearly linear and no iterate can pass v_top.
 inline double speed_of(double xi, double v_top) { return -v_top * std::expm1(-xi); }
 inline double coord_of(double v, double v_top) { return -std::log1p(-v / v_top); }
+constexpr double kUnknownGap = std::numeric_limits<double>::quiet_NaN();
 
 // How a block with sigma < 0 (no hold) is shaped; chosen when it leaves the tangent family.
 enum class SecantShape {
@@ -31,10 +33,10 @@ enum class SecantShape {
   kIdle,    // final block with nothing to spend: the price of time is zero (L = 0) and the
             // train brakes to z_w u_in, coasts to z_sigma of that, and brakes to rest. The
             // timetable gives this stretch more time than any run using traction could want.
-            // Latest times inside such a stretch split it into a tail of zero-price blocks;
-            // the ones before the final block brake to z_w u_in and coast into their end
-            // signal (any run without traction is optimal there; this one keeps the most
-            // speed for the next pin).
+            // Any run without traction is then optimal there; a latest time inside it is met
+            // by splitting it into zero-price blocks (multiplier 0), each but the last braking
+            // to z_w u_in and coasting to its end signal (z_sigma unused, held at 1); the last
+            // may also be a wait at x_n on the zero line (0 < z_w <= 1).
   // Timetables that give a train more time than any run without a stop can use (a follower
   // held back hard early on, a leader pushed ahead of time near the end). No extremal without
   // a stop exists there; the infimum over running strategies is a wait at a terminal, which
@@ -70,6 +72,8 @@ struct Piece {
   PhaseKind kind;
   double v0_mps, v1_mps;  // start and end speed (equal for a hold)
   ArcIntegrals integrals;
+  // ln of the true gaps to the top speed at the ends of a power arc or hold, where known
+  double log_gap0 = kUnknownGap, log_gap1 = kUnknownGap;
 };
 
 struct BlockTrajectory {
@@ -126,10 +130,16 @@ class BlockModel {
     return (t.time_s - specs_[b].time_s) / specs_[b].time_s;
   }
   double continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
-                        const std::vector<double>& z, SecantShape shape,
-                        SecantShape next_shape) const;
+                        const std::vector<double>& z, SecantShape shape) const;
 
-  double alpha(PhaseKind arc, double lambda, double mu, double v) const;
+  // log_gap: ln(exact top speed - v) where known (NaN: unknown).
+  double alpha(PhaseKind arc, double lambda, double mu, double v,
+               double log_gap = kUnknownGap) const;
+  // ln of the true gap to the top speed of the speed v with coordinate xi, where it matters.
+  static double log_gap_of(const PhaseIntegrals& integrals, double xi, double v) {
+    return v > 0.75 * integrals.top_speed_mps() ? integrals.log_top_speed() - xi : kUnknownGap;
+  }
+  double log_gap_of(double xi, double v) const { return log_gap_of(integrals_, xi, v); }
 
  private:
   const PhaseIntegrals& integrals_;

@@ -110,10 +110,15 @@ class Engine {
     const Train& tr = train_;
     const double v_top = integrals_.top_speed_mps();
     // The searches run in xi (v = v_top (1 - e^-xi)) with the gap to the top speed passed on
-    // exactly: on a long line the tight runs power to within 1e-10 of the top speed, where
-    // a speed rounded to a double has lost the gap and with it the power arc's length.
-    auto gap = [&](double xi) { return v_top * std::exp(-xi); };
-    auto power_to = [&](double xi) { return integrals_.power(0.0, speed(xi), -1.0, gap(xi)); };
+    // exactly, as the block model does: on a long line the tight runs power to within 1e-10
+    // of the top speed, where a speed rounded to a double has lost the gap and with it the
+    // power arc's length.
+    auto power_to = [&](double xi) {
+      const double v = speed(xi), log_gap = detail::BlockModel::log_gap_of(integrals_, xi, v);
+      return std::isfinite(log_gap)
+                 ? integrals_.power_log_gap(0.0, v, detail::kUnknownGap, log_gap)
+                 : integrals_.power(0.0, v, -1.0, v_top * std::exp(-xi));
+    };
     auto hold_of = [&](double xi) {
       const double w = speed(xi);
       const double u = tr.psi(w) / tr.phi_slope(w);
@@ -178,7 +183,11 @@ class Engine {
   struct Evaluated {
     std::vector<BlockTrajectory> blocks;
     std::vector<double> t, v;  // at each signal
+    std::vector<double> log_gap;  // ln of the true gap to the top speed at each, where known
     std::vector<Phase> phases;
+    // ln of the true gaps to the top speed at each phase's ends where known (power arcs
+    // of speeds that are unknowns): locate() needs them within e^-37 of the top speed.
+    std::vector<std::pair<double, double>> log_gaps;
     double energy = 0.0;
   };
 
@@ -190,6 +199,7 @@ class Engine {
     Evaluated ev;
     const int n = track_.n_sections();
     ev.t.assign(n + 1, kNaN);
+    ev.log_gap.assign(n + 1, detail::kUnknownGap);
     ev.v.assign(n + 1, kNaN);
     double x = track_.signals_m[0], t = windows_.depart_s;
     for (int b = 0; b < model.n_blocks(); ++b) {
@@ -214,6 +224,7 @@ class Engine {
         ph.t_end_s = t;
         ph.energy = pc.integrals.energy;
         ev.phases.push_back(ph);
+        ev.log_gaps.emplace_back(pc.log_gap0, pc.log_gap1);
       }
       // Each block ends exactly at its signal and pinned time: Newton leaves a residual
       // below its tolerance there, which must not show as 143999.99999997 m in the output.
@@ -247,13 +258,15 @@ class Engine {
   // Time and speed where the trajectory passes signal j.
   void locate(Evaluated& ev, int j) const {
     const double xj = track_.signals_m[j];
-    for (const auto& ph : ev.phases) {
+    for (size_t k = 0; k < ev.phases.size(); ++k) {
+      const auto& ph = ev.phases[k];
       if (ph.x_end_m - ph.x_start_m <= 0.0) continue;
       if (xj < ph.x_start_m || xj > ph.x_end_m) continue;
       const double dx = xj - ph.x_start_m;
       if (ph.kind == PhaseKind::kHold) {
         ev.v[j] = ph.v_start_mps;
         ev.t[j] = ph.t_start_s + dx / ph.v_start_mps;
+        ev.log_gap[j] = ev.log_gaps[k].first;
         return;
       }
       auto arc = [&](double v) {
@@ -265,6 +278,24 @@ class Engine {
       };
       const double full = ph.x_end_m - ph.x_start_m;
       const double v_top = integrals_.top_speed_mps();
+      const auto [lg0, lg1] = ev.log_gaps[k];
+      if (ph.kind == PhaseKind::kPower && dx > 0.0 && dx < full && std::isfinite(lg1)) {
+        // The arc's end is known by the log of its gap: search in that, as the block did.
+        const double lg_start =
+            std::isfinite(lg0) ? lg0
+                               : std::log((v_top - ph.v_start_mps) + integrals_.top_speed_low_mps());
+        auto at = [&](double lg) {
+          return integrals_.power_log_gap(ph.v_start_mps, v_top - std::exp(lg), lg0, lg);
+        };
+        auto f = [&](double lg) { return at(lg).distance_m - dx; };
+        if (f(lg1) >= 0.0 && f(lg_start) <= 0.0) {
+          const double s_star = toms748(f, lg1, lg_start);
+          ev.v[j] = v_top - std::exp(s_star);
+          ev.t[j] = ph.t_start_s + at(s_star).time_s;
+          ev.log_gap[j] = s_star;
+          return;
+        }
+      }
       if (ph.kind == PhaseKind::kPower && dx > 0.0 && dx < full) {
         // Near the top speed the distance is -A log(v_top - v): flat in v, so the signal is
         // found in log(v_top - v) instead, with the gap passed on exactly.
@@ -352,7 +383,9 @@ class Engine {
   // The state with `pin` inserted, its time moved to `target_s`: the split block's two
   // halves start from its line with their speeds scaled by how much their time changes,
   // which puts the guess on the side of the hold-through kink that the pin calls for.
+  // xi_nat: the coordinate of v_nat where known beyond what v_nat resolves (NaN otherwise).
   State split_guess(const State& st, size_t pos, const Pin& pin, double t_nat, double v_nat,
+                    double xi_nat,
                     double target_s, SecantShape force0 = SecantShape::kNone,
                     SecantShape force1 = SecantShape::kNone, bool force = false) const {
     const size_t b = pos;
@@ -373,9 +406,7 @@ class Engine {
     const double hold_end =
         entry_end + (st.shapes[b] == SecantShape::kNone ? bt.pieces[1].integrals.distance_m : 0.0);
     SecantShape s0 = st.shapes[b], s1 = st.shapes[b];
-    // A zero-price block splits into two (the tail grows by one).
-    const bool idle = st.shapes[b] == SecantShape::kIdle;
-    if (st.shapes[b] != SecantShape::kPure && !idle) {
+    if (st.shapes[b] != SecantShape::kPure) {
       if (offset < entry_end) s0 = SecantShape::kPure;
       if (offset > hold_end) s1 = SecantShape::kPure;
     }
@@ -398,18 +429,20 @@ class Engine {
     const double wait_s = (wait_start || wait_end)
                               ? bt.pieces[wait_start ? 0 : bt.n_pieces - 1].integrals.time_s
                               : 0.0;
+    // A zero-price final block splits into two: the train is anywhere on its run without
+    // traction, and the halves keep its speeds (their unknowns are set below).
+    // So does a wait at x_n on the zero line (a zero price too): the first half is the run
+    // without traction, the second keeps the wait.
+    const bool zero_wait = wait_end && bt.lambda == 0.0 && bt.mu == 0.0;
+    const bool idle = st.shapes[b] == SecantShape::kIdle || zero_wait;
+    if (idle) s0 = SecantShape::kIdle;
+    if (idle && !zero_wait) s1 = SecantShape::kIdle;
     if (force) {
       s0 = force0;
       s1 = force1;
     }
     const auto [xi_line, sigma_line] = pure_params(bt.lambda, bt.mu);
-    auto params = [&](SecantShape shape, double scale, bool first_half) -> std::pair<double, double> {
-      if (shape == SecantShape::kIdle && idle) {
-        // The old block braked to z_w u_in, coasted to u_b and braked to rest: the first
-        // half keeps the first brake and coasts to v_nat, the second starts coasting.
-        if (first_half) return {st.z[3 * b], 1.0};
-        return {1.0 - 1e-9, std::min(1.0 - 1e-9, bt.brake_speed_mps / std::max(v_nat, 1e-300))};
-      }
+    auto params = [&](SecantShape shape, double scale) -> std::pair<double, double> {
       if (shape == SecantShape::kIdle) return {0.8, 0.6};
       if (shape == SecantShape::kWaitStart && wait_start) {
         return {st.z[3 * b], std::max(0.0, wait_s + tau0_new - tau0) / tau0_new};
@@ -424,8 +457,11 @@ class Engine {
         return {std::min(bt.lambda, r0) / lambda_ref, std::max(0.0, tau0_new - tau0) / tau0_new};
       }
       if (shape == SecantShape::kWaitEnd) {
-        return {r0 > 0.0 ? 1.0 + std::clamp(bt.lambda / r0, 0.0, 1.0) : 1.0,
-                std::max(0.0, tau1_new - tau1) / tau1_new};
+        // After a zero-price block the wait stays on the zero line (brake, coast to rest).
+        const double a = s0 == SecantShape::kIdle ? 1.0 - 1e-3
+                         : r0 > 0.0                 ? 1.0 + std::clamp(bt.lambda / r0, 0.0, 1.0)
+                                                    : 1.0;
+        return {a, std::max(0.0, tau1_new - tau1) / tau1_new};
       }
       if (force && shape != SecantShape::kNone && shape != SecantShape::kPure) {
         return {coord(std::min(v_cap, w * scale)), -1e-3};
@@ -436,7 +472,7 @@ class Engine {
       }
       return {coord(std::min(v_cap, w * scale)), sigma};
     };
-    auto [xi0, sg0] = params(s0, tau0 / tau0_new, true);
+    auto [xi0, sg0] = params(s0, tau0 / tau0_new);
     if (first_from_rest && s0 == SecantShape::kNone) {
       // The hold appears inside the power arc at the speed whose tangent crosses the old
       // line at v_nat (costate continuity there), however small the time it must absorb.
@@ -449,7 +485,21 @@ class Engine {
       xi0 = coord(v0);
       sg0 = 0.0;
     }
-    const auto [xi1, sg1] = params(s1, tau1 / tau1_new, false);
+    auto [xi1, sg1] = params(s1, tau1 / tau1_new);
+    if (idle && s0 == SecantShape::kIdle && bt.n_pieces == 3) {
+      // Pieces brake u_in -> v1, coast v1 -> u_b (0 for the wait), then brake to rest or
+      // wait; the first half ends where the signal falls, the second starts from there.
+      const double u_in = bt.pieces[0].v0_mps, v1 = bt.pieces[0].v1_mps, u_b = bt.pieces[1].v1_mps;
+      const bool in_brake = offset <= entry_end;
+      xi0 = (in_brake ? v_nat : v1) / u_in;
+      sg0 = 1.0;
+      if (s1 == SecantShape::kIdle) {
+        xi1 = in_brake ? v1 / v_nat : 1.0;
+        sg1 = in_brake ? u_b / v1 : std::min(1.0, u_b / v_nat);
+      } else if (s1 == SecantShape::kWaitEnd) {
+        xi1 = in_brake ? v1 / v_nat : 1.0;  // on the zero line: brake to v1, coast to rest
+      }
+    }
     double u = v_nat;
     const double w0 = speed(xi0), w1 = speed(xi1);
     if (s0 == SecantShape::kNone && s1 == SecantShape::kNone && std::abs(v_nat - w) <= 1e-9 * w &&
@@ -458,7 +508,7 @@ class Engine {
     }
     State g = st;
     g.pins.insert(g.pins.begin() + pos, Pin{pin.signal, pin.bound, target_s});
-    std::vector<double> head = {xi0, sg0, coord(u)};
+    std::vector<double> head = {xi0, sg0, u == v_nat && std::isfinite(xi_nat) ? xi_nat : coord(u)};
     g.z.insert(g.z.begin() + 3 * b, head.begin(), head.end());
     g.z[3 * (b + 1)] = xi1;
     g.z[3 * (b + 1) + 1] = sg1;
@@ -493,7 +543,9 @@ class Engine {
     const double v_nat = ev.v[pin.signal];
     size_t pos = 0;
     while (pos < st.pins.size() && st.pins[pos].signal < pin.signal) ++pos;
-    State direct = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s);
+    // Within e^-37 of the top speed v_nat has lost its gap; the arc it lies on has not.
+    const double xi_nat = integrals_.log_top_speed() - ev.log_gap[pin.signal];
+    State direct = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s);
     if (newton(direct) && valid(direct)) {
       st = direct;
       return true;
@@ -501,7 +553,7 @@ class Engine {
     // Continuation in the pinned time, each step from the last converged one (the split at
     // the natural time is exact). It usually finds the way through shape changes itself;
     // the pairs of shapes below are the fallback, as they cost a Newton solve each.
-    State good = split_guess(st, pos, pin, t_nat, v_nat, t_nat);
+    State good = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t_nat);
     double theta_ok = 0.0;
     if (newton(good) && valid(good)) {
       double step = 0.5;
@@ -539,14 +591,15 @@ class Engine {
     const bool tail_follows = second_final || zero_price_tail(st.shapes[pos + 1]);
     for (SecantShape s0 : kShapes) {
       if (s0 == SecantShape::kWaitEnd) continue;
+      if (s0 == SecantShape::kIdle && pos == 0) continue;
       if (s0 == SecantShape::kWaitStart && pos != 0) continue;
       for (SecantShape s1 : kShapes) {
         if (s0 == SecantShape::kIdle && !zero_price_tail(s1)) continue;
         if (s1 == SecantShape::kIdle && !tail_follows) continue;
         if (s1 == SecantShape::kWaitStart) continue;
         if (s1 == SecantShape::kWaitEnd && !second_final) continue;
-        State trial = split_guess(st, pos, pin, t_nat, v_nat, pin.time_s, s0, s1, true);
-        if (newton(trial, 20) && valid(trial)) {
+        State trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s, s0, s1, true);
+        if (newton(trial) && valid(trial)) {
           st = trial;
           return true;
         }
@@ -575,7 +628,8 @@ class Engine {
     for (const Pin& p : pins) {
       size_t pos = 0;
       while (pos < g.pins.size() && g.pins[pos].signal < p.signal) ++pos;
-      g = split_guess(g, pos, p, ev.t[p.signal], ev.v[p.signal], p.time_s);
+      const double xi_nat = integrals_.log_top_speed() - ev.log_gap[p.signal];
+      g = split_guess(g, pos, p, ev.t[p.signal], ev.v[p.signal], xi_nat, p.time_s);
     }
     // A batch that converges does so in about ten iterations (each split is exact at its
     // natural time); one that does not is cut short, the single add is the fallback.

@@ -210,10 +210,10 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               "windows, %d unsolved\n",
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
-  // Known gap (see README): some tight windows near the top speed (mostly trains with r2 = 0,
-  // whose top speed is 100-250 m/s) are not solved yet. Guard against regressions: 271 of
-  // 280 are solved now.
-  EXPECT_GE(solved, 271);
+  // Known gap (see README): windows that call for braking into a signal before a stop at
+  // x_n are not solved yet.
+  // Guard against regressions: 278 of 280 are solved now.
+  EXPECT_GE(solved, 278);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -525,6 +525,155 @@ TEST(SingleTrainSolver, ZeroPriceTailCanEndInAWait) {
   EXPECT_EQ(std::string(st.blocks[2].shape), "wait_end");
   EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
   expect_free_window(tr, track, w, st, 4);
+}
+
+// A follower held back until late on a long line powers through its last earliest time
+// (x_24) at 2e-7 below its top speed (relative), where a power arc's costate ~ 1 / (P - phi(u))
+// must come from the exact gap to the top speed: from the rounded u it carries an error of
+// ~1e-9 and the continuity residual stalled above the tolerance. Random instance 52 of the
+// test above, with its inactive windows removed.
+TEST(SingleTrainSolver, EarliestTimePassedAtTopSpeedIsResolved) {
+  const Train tr{1.2895787612660825, 0.6842828312761372, 0.0086575387936397089,
+                 0.00024791933392209541, 0.00010288122274119094};
+  const Track track{{0, 1598.3200777281147, 3022.5352734435801, 40096.366261237716,
+                     47996.667748823522, 87343.757926912949, 97538.753962500254,
+                     120655.30449144906, 151938.49496386232, 159310.78969935392,
+                     174695.98345011772, 186687.11303045871, 211999.41943099126,
+                     236600.85849672384, 243242.66814790209, 274887.14434314246,
+                     310842.0030721933, 330799.22979443695, 332380.56387023482,
+                     340263.62421794416, 345213.71943832841, 347226.97581102507,
+                     387103.27034781373, 425281.67100535886, 440358.44607804064,
+                     447670.95367462654}};
+  TimeWindows w = TimeWindows::unconstrained(25, 62.374221980573871, 22240.400870146779);
+  w.earliest_s[6] = 5613.9674781604235;
+  w.earliest_s[22] = 19361.658376199986;
+  w.earliest_s[24] = 21864.004871480731;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_EQ(st.active, (std::vector<int>{6, 22, 24}));
+  EXPECT_GT(st.signal_speeds_mps[24], tr.top_speed_mps() * (1.0 - 1e-6));
+  expect_forward_agrees(tr, track, w, st);
+}
+
+// A leader pushed ahead at x_10 (3.8 s above its fastest run) and x_11 near the end: past
+// x_10 the price of time is zero (any run without traction is optimal) but the zero-price
+// run drawn first passes x_11 1.8 s late. The window is met at no cost by splitting that
+// block into two zero-price blocks (multiplier 0); the energy is that of the run without
+// the window at x_11. Before, the split had no shape for a zero-price block that is not
+// final, and the solver gave up. Random instance 132 of the test above.
+TEST(SingleTrainSolver, LatestTimeInsideAZeroPriceRunIsMetAtNoCost) {
+  const Train tr{3.276774569058599, 0.21517352533425416, 0.0069588925533085747,
+                 3.3066849577419413e-05, 3.5127055350348434e-05};
+  const Track track{{0, 3182.18308431373, 5165.1959794990689, 7457.3549759114494,
+                     9011.851080180706, 10828.853295669562, 12773.380206636131,
+                     13642.700453463318, 17416.851028066965, 19291.481253121758,
+                     21841.210690191187, 23833.355767512792, 26370.440136947895}};
+  TimeWindows w = TimeWindows::unconstrained(12, 65.036584175890695, 931.81540257407448);
+  w.latest_s[9] = 650.8066915300202;
+  w.latest_s[10] = 713.95838322779059;
+  w.latest_s[11] = 776.9883196985254;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_EQ(std::string(st.blocks.back().shape), "zero_price");
+  EXPECT_EQ(st.d_energy_d_latest[11], 0.0);
+  TimeWindows without = w;
+  without.latest_s[11] = TimeWindows::kNone;
+  const Strategy free = SingleTrainSolver().solve(tr, track, without);
+  ASSERT_TRUE(free.ok()) << free.message;
+  EXPECT_GT(free.signal_times_s[11], w.latest_s[11] + 1.0);  // the window does bind
+  EXPECT_CLOSE(st.energy, free.energy, 1e-12);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_split"}));
+}
+
+// The same with a wait at x_n: past x_19 the leader has more time than a run without a stop
+// can use, so it comes to rest at x_n and waits, on the zero line; the wait drawn first
+// passes x_20 too late. Splitting it into a zero-price block and the wait meets x_20 at no
+// cost. Random instance 66 of seed 1 of the test above, inactive windows removed.
+TEST(SingleTrainSolver, LatestTimeBeforeAWaitAtTheEndIsMetAtNoCost) {
+  const Train tr{1.1363536531110932, 0.7532008552831686, 0.0074280692080536566,
+                 8.4988417882864752e-05, 8.2822763297076221e-05};
+  const Track track{{0, 1462.3963284370898, 3460.0089842942029, 6092.2646959147432,
+                     7313.7353383574555, 10934.648122321349, 11811.326660375329,
+                     14539.609487986465, 17340.24347647269, 18628.621181584353,
+                     21450.394965298812, 24930.116288458747, 27907.827958819838,
+                     31262.685489085456, 34067.885235079222, 35092.957975456884,
+                     38000.249423475194, 41117.586395791637, 44689.034149349085,
+                     46960.129494776469, 50083.620662837217, 52816.297048056753}};
+  TimeWindows w = TimeWindows::unconstrained(21, 55.139364490040222, 3719.9347775406159);
+  w.latest_s[19] = 2307.3989092828433;
+  w.latest_s[20] = 2579.5322237335049;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  ASSERT_EQ(st.blocks.size(), 3u);
+  EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price");
+  EXPECT_EQ(std::string(st.blocks[2].shape), "wait_end");
+  EXPECT_EQ(st.d_energy_d_latest[20], 0.0);
+  TimeWindows without = w;
+  without.latest_s[20] = TimeWindows::kNone;
+  const Strategy free = SingleTrainSolver().solve(tr, track, without);
+  ASSERT_TRUE(free.ok()) << free.message;
+  EXPECT_GT(free.signal_times_s[20], w.latest_s[20] + 1.0);  // the window does bind
+  EXPECT_CLOSE(st.energy, free.energy, 1e-12);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_wait"}));
+}
+
+// A follower held back at x_1 until 2050 s after its fastest time must then run nearly its
+// fastest over 170 km: its power arc ends within e^-54 (5e-24) of its top speed, a gap
+// resolved only by its logarithm ln v_top - xi (a double speed resolves 1e-16, xi = 37).
+// With gaps held as doubles the power arc's length saturated near xi = 36, the tangent
+// family's time tended to a limit above the pinned one, and the solver gave up. Random
+// instance 211 of the test above, inactive windows removed.
+TEST(SingleTrainSolver, LongRunWithinAHairOfTopSpeedAfterAnEarliestTime) {
+  const Train tr{0.88538846978810404, 0.33936126807608086, 0.0078001480633960616,
+                 0.00014656234483212684, 9.1379311305568055e-05};
+  const Track track{{0, 28619.221709386551, 52104.065517246214, 83633.440141505824,
+                     113325.6629233188, 133224.96341158537, 161879.15994247075,
+                     185439.32004763788, 198339.5785224172}};
+  TimeWindows w = TimeWindows::unconstrained(8, 65.770254661234418, 12477.95972530421);
+  w.earliest_s[1] = 3698.8043593987627;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_EQ(st.active, std::vector<int>{1});
+  EXPECT_EQ(std::string(st.blocks.back().shape), "peak");
+  EXPECT_EQ(st.signal_speeds_mps[7], tr.top_speed_mps());  // to the last bit
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "top_speed_run"}));
+}
+
+// The same kind of follower on a 694 km line, with a second earliest time at x_11 that the
+// train passes powering within e^-35 of its top speed. Splitting the power arc there left a
+// costate u (P - L) / (P - phi(u)) ~ 1e16 u on both sides: its rounding (eps P / (P - phi))
+// was 1e12 times the tolerance of the continuity residual until that residual was measured
+// against it. Random instance 64 of the test above, inactive windows removed.
+TEST(SingleTrainSolver, EarliestTimeOnAPowerArcAtTopSpeed) {
+  const Train tr{0.50229481957932176, 0.44005698934310722, 0.010082374405508077,
+                 0.00026893590930280247, 3.2152692078543427e-05};
+  const Track track{{0, 31341.109828725675, 44935.370395434045, 51291.30065767029,
+                     87980.405749459955, 118106.46652383124, 151135.30205719837,
+                     165797.39218531788, 183249.45875634582, 197687.61517917374,
+                     226466.71405094344, 245373.38796496205, 256014.4915145094,
+                     261680.5086936912, 300929.06764853495, 331366.25759397587,
+                     368790.5274830648, 393551.70262477273, 432862.22029773,
+                     449020.04723457189, 470248.38428771036, 492174.33049362944,
+                     494258.92893431819, 501928.93338180881, 537661.57806280721,
+                     570073.23377952771, 578727.72457986348, 607797.63716364792,
+                     641590.44696081057, 671434.6081580359, 693970.19709252927}};
+  TimeWindows w = TimeWindows::unconstrained(30, 33.816576196855038, 37809.268226845554);
+  w.earliest_s[1] = 2610.5618471182365;
+  w.earliest_s[11] = 13999.077099744578;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_EQ(st.active, (std::vector<int>{1, 11}));
+  EXPECT_EQ(std::string(st.blocks[1].shape), "pure");  // one power arc from x_1 to x_11
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "top_speed_pin"}));
 }
 
 // A follower on three short sections whose active set is reached only by a long
