@@ -551,13 +551,16 @@ class Engine {
       return true;
     }
     // Continuation in the pinned time, each step from the last converged one (the split at
-    // the natural time is exact). It usually finds the way through shape changes itself;
-    // the pairs of shapes below are the fallback, as they cost a Newton solve each.
+    // the natural time is exact). Where a pin changes both halves' shapes at once a pair of
+    // shapes tried directly (below) is often far cheaper, and elsewhere the continuation
+    // is: it gets a short budget first, the pairs come next, then it resumes.
     State good = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t_nat);
-    double theta_ok = 0.0;
-    if (newton(good) && valid(good)) {
-      double step = 0.5;
-      for (int attempt = 0; attempt < 200 && theta_ok < 1.0 && step > 1e-7; ++attempt) {
+    double theta_ok = 0.0, step = 0.5;
+    int attempt = 0;
+    auto continuation = [&](int budget) {
+      const int stop_at = newton_iterations_ + budget;
+      for (; attempt < 200 && theta_ok < 1.0 && step > 1e-7 && newton_iterations_ < stop_at;
+           ++attempt) {
         const double theta = std::min(1.0, theta_ok + step);
         State trial = good;
         trial.pins[pos].time_s = t_nat + theta * (pin.time_s - t_nat);
@@ -573,12 +576,13 @@ class Engine {
           step *= 0.5;
         }
       }
-      if (theta_ok == 1.0) {
-        st = good;
-        return true;
-      }
-    } else {
-      good.shapes.clear();
+      return theta_ok == 1.0;
+    };
+    const bool from_natural = newton(good) && valid(good);
+    if (!from_natural) good.shapes.clear();
+    if (from_natural && continuation(60)) {
+      st = good;
+      return true;
     }
     // A pin can change both halves' shapes at once (a hold appearing on one side as it
     // vanishes on the other), which Newton does not find by itself: try each pair.
@@ -604,6 +608,10 @@ class Engine {
           return true;
         }
       }
+    }
+    if (from_natural && continuation(std::numeric_limits<int>::max() / 2)) {
+      st = good;
+      return true;
     }
     if (!good.shapes.empty()) {
       // The rest of the run already crawls: it coasts to a standstill spending nothing, or
