@@ -580,10 +580,12 @@ class Engine {
     };
     const bool from_natural = newton(good) && valid(good);
     if (!from_natural) good.shapes.clear();
-    if (from_natural && continuation(60)) {
+    if (from_natural && continuation(quick_adds_ ? 20 : 60)) {
       st = good;
       return true;
     }
+    // From a warm start the cold path (solve()) is usually cheaper than the long fallbacks.
+    if (quick_adds_) return false;
     // A pin can change both halves' shapes at once (a hold appearing on one side as it
     // vanishes on the other), which Newton does not find by itself: try each pair.
     constexpr SecantShape kShapes[] = {SecantShape::kNone,      SecantShape::kPure,
@@ -876,6 +878,9 @@ class Engine {
   }
 
   int newton_iterations_ = 0;
+  // Set for a warm start: a pin that neither the direct split nor a short continuation
+  // imposes sends the solve to the cold path instead of the long fallbacks.
+  bool quick_adds_ = false;
   std::optional<Violation> needs_stop_;
   const SingleTrainSolver::Options& options_;
   const Train& train_;
@@ -1073,7 +1078,10 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return fail(SolveStatus::kInvalidInput, e);
   Engine eng(options_, train, track, windows, brake_exits);
-  if (!start.unknowns.empty()) eng.budget_per_section_ = 10;
+  if (!start.unknowns.empty()) {
+    eng.budget_per_section_ = 10;
+    eng.quick_adds_ = true;
+  }
   Strategy out;
   // The fastest run depends on the train and track only: a warm start carries it.
   const int n = track.n_sections();
@@ -1105,6 +1113,11 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
       warm = eng.newton(st);
     }
   }
+  // A warm start whose Newton solve fails is far off: solve() takes the cold path, with its
+  // full budget and its own passes (this engine has the warm budget and the warm start's
+  // brake exits, and would spend both on a cold solve it is not set up for).
+  if (!start.unknowns.empty() && !warm)
+    return fail(SolveStatus::kNotConverged, "warm start too far off");
   if (!warm && !eng.solve_single(st))
     return fail(SolveStatus::kNotConverged, "single journey did not converge");
   Engine::Evaluated ev;
@@ -1197,6 +1210,8 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
         s.message = msg.str();
         return s;
       }
+      // As for a release: from a warm start a rebuild is the cold path's job (solve()).
+      if (warm) return fail(SolveStatus::kNotConverged, "warm start too far off");
       std::vector<Pin> pins = st.pins;
       pins.push_back(add);
       std::sort(pins.begin(), pins.end(), [](const Pin& a, const Pin& b) { return a.signal < b.signal; });
