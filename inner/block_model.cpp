@@ -28,6 +28,7 @@ const char* to_string(SecantShape shape) {
     case SecantShape::kValley: return "valley";
     case SecantShape::kPure: return "pure";
     case SecantShape::kIdle: return "zero_price";
+    case SecantShape::kIdleLate: return "zero_price_late";
     case SecantShape::kWaitStart: return "wait_start";
     case SecantShape::kWaitEnd: return "wait_end";
   }
@@ -60,7 +61,7 @@ std::vector<SecantShape> BlockModel::update_shapes(std::vector<double>& z,
   for (int b = 0; b < n_blocks(); ++b) {
     const double w = this->w(z, b);
     const double sigma = z[3 * b + 1];
-    if (previous[b] == SecantShape::kPure || previous[b] == SecantShape::kIdle ||
+    if (previous[b] == SecantShape::kPure || zero_price(previous[b]) ||
         previous[b] == SecantShape::kWaitStart || previous[b] == SecantShape::kWaitEnd)
       continue;
     if (sigma >= 0.0) {
@@ -234,6 +235,19 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       add(PhaseKind::kBrake, u_brake, 0.0, integrals_.brake(u_brake, 0.0));
       break;
     }
+    case SecantShape::kIdleLate: {
+      const double v1 = z[3 * b] * u_in;
+      if (b == 0 || spec.final || !(v1 > 0.0) || v1 >= v_top) {
+        t.finite = false;
+        return t;
+      }
+      t.lambda = t.mu = 0.0;
+      t.entry = PhaseKind::kCoast;
+      t.exit = PhaseKind::kBrake;
+      add_arc(PhaseKind::kCoast, u_in, v1);
+      add(PhaseKind::kBrake, v1, u_out, integrals_.brake(v1, u_out));
+      break;
+    }
     case SecantShape::kWaitStart: {
       if (b != 0 || spec.final) {
         t.finite = false;
@@ -287,7 +301,7 @@ double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const Block
   // After a zero-price block the line is zero on both sides (residual() rejects anything
   // else) and continuity holds whatever the speed: the row fixes the unused sigma instead
   // (the speed there follows from the block's distance and time).
-  if (shape == SecantShape::kIdle) return z[3 * b + 1] - 1.0;
+  if (zero_price(shape)) return z[3 * b + 1] - 1.0;
   const double u = u_out(z, b);
   // Near the top speed P - phi(u) must come from the exact gap (as in trajectory()): from
   // the rounded u it loses digits as the gap shrinks (most of them at 1e-8 v_top), and a
@@ -330,7 +344,7 @@ bool BlockModel::residual(const std::vector<double>& z, const std::vector<Secant
       // A zero-price block is only followed by another, or by a wait at x_n on the zero line
       // (a priced block after it would need an earliest time's rise of the price, which the
       // tail's shape cannot meet); continuity_row() relies on that.
-      if (shapes[b] == SecantShape::kIdle && (next.lambda != 0.0 || next.mu != 0.0)) return false;
+      if (zero_price(shapes[b]) && (next.lambda != 0.0 || next.mu != 0.0)) return false;
     }
   }
   return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });

@@ -50,8 +50,16 @@ enum class SecantShape {
                // then waits z_sigma * time. z_w > 1: no brake, coast on the line
                // (z_w - 1) r0 v; 0 < z_w <= 1: L = 0, brake to z_w u_in then coast;
                // z_w <= 0: L = z_w r0 v < 0, brake all the way.
+  kIdleLate,   // a zero-price block of a tail, not final, that coasts to z_w u_in and then
+               // brakes into its end signal: of the runs without traction taking its time
+               // the one that arrives slowest (the next blocks may need a low speed, to stop
+               // in time at x_n). z_sigma unused, as for kIdle.
 };
 const char* to_string(SecantShape shape);
+// Zero-price blocks (L = 0): kIdle, and kIdleLate inside a tail.
+inline bool zero_price(SecantShape s) {
+  return s == SecantShape::kIdle || s == SecantShape::kIdleLate;
+}
 
 // Reference slope and intercept that scale a pure block's line unknowns to order one.
 struct LineScale {

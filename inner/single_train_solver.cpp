@@ -37,7 +37,7 @@ struct State {
 
 // Shapes a zero-price block may be followed by: the tail goes on, or ends in a wait at x_n.
 bool zero_price_tail(SecantShape next) {
-  return next == SecantShape::kIdle || next == SecantShape::kWaitEnd;
+  return detail::zero_price(next) || next == SecantShape::kWaitEnd;
 }
 
 // A root of f in [lo, hi]; NaN (never an exception) when they do not bracket one, so that a
@@ -444,6 +444,7 @@ class Engine {
     const auto [xi_line, sigma_line] = pure_params(bt.lambda, bt.mu);
     auto params = [&](SecantShape shape, double scale) -> std::pair<double, double> {
       if (shape == SecantShape::kIdle) return {0.8, 0.6};
+      if (shape == SecantShape::kIdleLate) return {0.9, 1.0};
       if (shape == SecantShape::kWaitStart && wait_start) {
         return {st.z[3 * b], std::max(0.0, wait_s + tau0_new - tau0) / tau0_new};
       }
@@ -591,17 +592,18 @@ class Engine {
     constexpr SecantShape kShapes[] = {SecantShape::kNone,      SecantShape::kPure,
                                        SecantShape::kPeak,      SecantShape::kValley,
                                        SecantShape::kIdle,      SecantShape::kWaitStart,
-                                       SecantShape::kWaitEnd};
+                                       SecantShape::kWaitEnd,   SecantShape::kIdleLate};
     const bool second_final = pos == st.pins.size();
     // Zero-price blocks only form a tail.
     const bool tail_follows = second_final || zero_price_tail(st.shapes[pos + 1]);
     for (SecantShape s0 : kShapes) {
       if (s0 == SecantShape::kWaitEnd) continue;
-      if (s0 == SecantShape::kIdle && pos == 0) continue;
+      if (detail::zero_price(s0) && pos == 0) continue;
       if (s0 == SecantShape::kWaitStart && pos != 0) continue;
       for (SecantShape s1 : kShapes) {
-        if (s0 == SecantShape::kIdle && !zero_price_tail(s1)) continue;
+        if (detail::zero_price(s0) && !zero_price_tail(s1)) continue;
         if (s1 == SecantShape::kIdle && !tail_follows) continue;
+        if (s1 == SecantShape::kIdleLate && (second_final || !tail_follows)) continue;
         if (s1 == SecantShape::kWaitStart) continue;
         if (s1 == SecantShape::kWaitEnd && !second_final) continue;
         State trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s, s0, s1, true);
@@ -685,10 +687,13 @@ class Engine {
                                 : speed(good.z[3 * k]);
       for (SecantShape shape : {SecantShape::kIdle, SecantShape::kNone, SecantShape::kPure,
                                 SecantShape::kPeak, SecantShape::kValley, SecantShape::kWaitStart,
-                                SecantShape::kWaitEnd}) {
+                                SecantShape::kWaitEnd, SecantShape::kIdleLate}) {
         if (shape == good.shapes[k]) continue;
         if (shape == SecantShape::kIdle &&
             (!(u_in > 0.0) || (!final_block && !zero_price_tail(good.shapes[k + 1]))))
+          continue;
+        if (shape == SecantShape::kIdleLate &&
+            (!(u_in > 0.0) || final_block || !zero_price_tail(good.shapes[k + 1])))
           continue;
         if (shape == SecantShape::kWaitStart && (k != 0 || final_block)) continue;
         if (shape == SecantShape::kWaitEnd && (k == 0 || !final_block)) continue;
@@ -699,6 +704,11 @@ class Engine {
           case SecantShape::kIdle:
             cand.z[3 * k] = 1.0 - 1e-9;
             cand.z[3 * k + 1] = std::min(1.0, bt.brake_speed_mps / u_in);
+            break;
+          case SecantShape::kIdleLate:
+            // Both zero-price variants are a pure coast at z_w = 1: the switch is there.
+            cand.z[3 * k] = 1.0 - 1e-9;
+            cand.z[3 * k + 1] = 1.0;
             break;
           case SecantShape::kPure: {
             const auto [a, c] = pure_params(bt.lambda, bt.mu);
@@ -833,9 +843,12 @@ class Engine {
       const bool final_block = bad + 1 == static_cast<int>(st.shapes.size());
       for (SecantShape shape : {SecantShape::kNone, SecantShape::kPure, SecantShape::kPeak,
                                 SecantShape::kValley, SecantShape::kIdle, SecantShape::kWaitStart,
-                                SecantShape::kWaitEnd}) {
+                                SecantShape::kWaitEnd, SecantShape::kIdleLate}) {
         if (shape == SecantShape::kIdle &&
             (bad == 0 || (!final_block && !zero_price_tail(st.shapes[bad + 1]))))
+          continue;
+        if (shape == SecantShape::kIdleLate &&
+            (bad == 0 || final_block || !zero_price_tail(st.shapes[bad + 1])))
           continue;
         if (shape == SecantShape::kWaitStart && (bad != 0 || final_block)) continue;
         if (shape == SecantShape::kWaitEnd && (bad == 0 || !final_block)) continue;
@@ -854,6 +867,10 @@ class Engine {
         if (shape == SecantShape::kIdle) {
           trial.z[3 * bad] = 0.8;
           trial.z[3 * bad + 1] = 0.6;
+        }
+        if (shape == SecantShape::kIdleLate) {
+          trial.z[3 * bad] = 0.9;
+          trial.z[3 * bad + 1] = 1.0;
         }
         if (shape == SecantShape::kPure) {
           const auto [a, c] = pure_params(ev.blocks[bad].lambda, ev.blocks[bad].mu);

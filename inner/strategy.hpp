@@ -46,7 +46,8 @@ struct Block {
   double lambda = 0.0;    // costate line L(v) = lambda v - mu
   double mu = 0.0;        // price of time: dJ/d(time allowed) = -mu
   bool has_hold = false;  // tangent line with a hold phase
-  const char* shape = "tangent";  // tangent, peak, valley, pure or zero_price
+  const char* shape = "tangent";  // tangent, peak, valley, pure, zero_price, zero_price_late,
+                                  // wait_start or wait_end
   double hold_speed_mps = 0.0;  // tangent point (the hold speed when has_hold)
   double hold_length_m = 0.0;
 };

@@ -527,6 +527,32 @@ TEST(SingleTrainSolver, ZeroPriceTailCanEndInAWait) {
   expect_free_window(tr, track, w, st, 4);
 }
 
+// A zero-price tail whose last stretch must end slowly: pushed ahead at x_8 and at x_14,
+// 2.6 km before the end, the leader (r2 = 0) must pass x_14 no later than its latest time
+// and still stop at x_15. Braking first in the tail's first block would arrive at x_14 too
+// fast to stop; the block coasts first and brakes into x_14 (the slowest arrival for its
+// time). Random instance 27 of seed 1 of the test above, inactive windows removed; before,
+// neither it nor any of its 28 variants with a window moved by 1 ms or 0.1 s solved.
+TEST(SingleTrainSolver, ZeroPriceTailBlockCanBrakeLate) {
+  const Train tr{2.9817484692449354, 0.25672835330366994, 0.0025117402981883231,
+                 2.0545963488294028e-05, 0.0};
+  const Track track{{0, 1490.3071771262421, 3064.9053247634233, 5184.1031213581136,
+                     7427.7955487248091, 11234.40988420945, 12321.572193835966,
+                     13361.353808874397, 16965.949784465174, 18928.561578389876,
+                     22839.119308043781, 25460.606691790719, 26277.671399556457,
+                     27167.2956677361, 30631.338068922076, 33243.624497278113}};
+  TimeWindows w = TimeWindows::unconstrained(15, 76.677879740146409, 1438.7362327522646);
+  w.latest_s[8] = 571.21569018374998;
+  w.latest_s[14] = 926.19070474386376;
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  ASSERT_EQ(st.blocks.size(), 3u);
+  EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price_late");
+  EXPECT_CLOSE(st.signal_times_s[8], w.latest_s[8], 1e-12);
+  EXPECT_LT(st.d_energy_d_latest[8], 0.0);
+  expect_free_window(tr, track, w, st, 14);
+}
+
 // A follower held back until late on a long line powers through its last earliest time
 // (x_24) at 2e-7 below its top speed (relative), where a power arc's costate ~ 1 / (P - phi(u))
 // must come from the exact gap to the top speed: from the rounded u it carries an error of
