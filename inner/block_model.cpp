@@ -29,6 +29,7 @@ const char* to_string(SecantShape shape) {
     case SecantShape::kPure: return "pure";
     case SecantShape::kIdle: return "zero_price";
     case SecantShape::kIdleLate: return "zero_price_late";
+    case SecantShape::kWaitEndLate: return "wait_end_late";
     case SecantShape::kWaitStart: return "wait_start";
     case SecantShape::kWaitEnd: return "wait_end";
   }
@@ -62,6 +63,7 @@ std::vector<SecantShape> BlockModel::update_shapes(std::vector<double>& z,
     const double w = this->w(z, b);
     const double sigma = z[3 * b + 1];
     if (previous[b] == SecantShape::kPure || zero_price(previous[b]) ||
+        previous[b] == SecantShape::kWaitEndLate ||
         previous[b] == SecantShape::kWaitStart || previous[b] == SecantShape::kWaitEnd)
       continue;
     if (sigma >= 0.0) {
@@ -246,6 +248,21 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       t.exit = PhaseKind::kBrake;
       add_arc(PhaseKind::kCoast, u_in, v1);
       add(PhaseKind::kBrake, v1, u_out, integrals_.brake(v1, u_out));
+      break;
+    }
+    case SecantShape::kWaitEndLate: {
+      const double u_b = z[3 * b] * u_in;
+      if (b == 0 || !spec.final || !(u_b > 0.0) || !(u_b <= u_in)) {
+        t.finite = false;
+        return t;
+      }
+      t.lambda = t.mu = 0.0;
+      t.entry = PhaseKind::kCoast;
+      t.exit = PhaseKind::kBrake;
+      t.brake_speed_mps = u_b;
+      add_arc(PhaseKind::kCoast, u_in, u_b);
+      add(PhaseKind::kBrake, u_b, 0.0, integrals_.brake(u_b, 0.0));
+      add(PhaseKind::kWait, 0.0, 0.0, ArcIntegrals{0.0, sigma * spec.time_s, 0.0});
       break;
     }
     case SecantShape::kWaitStart: {

@@ -54,6 +54,9 @@ enum class SecantShape {
                // brakes into its end signal: of the runs without traction taking its time
                // the one that arrives slowest (the next blocks may need a low speed, to stop
                // in time at x_n). z_sigma unused, as for kIdle.
+  kWaitEndLate,  // final zero-price block (not first) that coasts to z_w u_in, brakes to rest
+                 // exactly at x_n and waits z_sigma * time: of the runs without traction the
+                 // one that passes every signal of the block earliest (kIdle brakes first).
 };
 const char* to_string(SecantShape shape);
 // Zero-price blocks (L = 0): kIdle, and kIdleLate inside a tail.

@@ -37,7 +37,8 @@ struct State {
 
 // Shapes a zero-price block may be followed by: the tail goes on, or ends in a wait at x_n.
 bool zero_price_tail(SecantShape next) {
-  return detail::zero_price(next) || next == SecantShape::kWaitEnd;
+  return detail::zero_price(next) || next == SecantShape::kWaitEnd ||
+         next == SecantShape::kWaitEndLate;
 }
 
 // A root of f in [lo, hi]; NaN (never an exception) when they do not bracket one, so that a
@@ -355,8 +356,10 @@ class Engine {
       // below what Newton resolves (1e-7 m/s and less), so a line up to 1e-9 r0 above r0 is
       // taken as the wait's: it lies above phi only below r(v) = lambda, a few mm/s at most,
       // and the energy is continuous across the switch (checked in the tests).
-      if (st.shapes[b] == SecantShape::kWaitStart || st.shapes[b] == SecantShape::kWaitEnd) {
-        const auto& wait = bt.pieces[bt.n_pieces - (st.shapes[b] == SecantShape::kWaitEnd ? 1 : bt.n_pieces)];
+      const bool wait_at_end =
+          st.shapes[b] == SecantShape::kWaitEnd || st.shapes[b] == SecantShape::kWaitEndLate;
+      if (st.shapes[b] == SecantShape::kWaitStart || wait_at_end) {
+        const auto& wait = bt.pieces[bt.n_pieces - (wait_at_end ? 1 : bt.n_pieces)];
         if (wait.integrals.time_s < -1e-9 * std::max(1.0, windows_.arrive_s - windows_.depart_s))
           return b;
         if (bt.lambda > train_.r0_mps2 * (1.0 + 1e-9)) return b;
@@ -437,6 +440,13 @@ class Engine {
     const bool idle = st.shapes[b] == SecantShape::kIdle || zero_wait;
     if (idle) s0 = SecantShape::kIdle;
     if (idle && !zero_wait) s1 = SecantShape::kIdle;
+    // The earliest-passing wait at x_n splits into a coast into the signal and the same run
+    // after it.
+    const bool late_wait = st.shapes[b] == SecantShape::kWaitEndLate;
+    if (late_wait) {
+      s0 = SecantShape::kIdleLate;
+      s1 = SecantShape::kWaitEndLate;
+    }
     if (force) {
       s0 = force0;
       s1 = force1;
@@ -444,7 +454,14 @@ class Engine {
     const auto [xi_line, sigma_line] = pure_params(bt.lambda, bt.mu);
     auto params = [&](SecantShape shape, double scale) -> std::pair<double, double> {
       if (shape == SecantShape::kIdle) return {0.8, 0.6};
-      if (shape == SecantShape::kIdleLate) return {0.9, 1.0};
+      if (shape == SecantShape::kIdleLate) return {late_wait ? 1.0 - 1e-9 : 0.9, 1.0};
+      if (shape == SecantShape::kWaitEndLate) {
+        // Same brake speed (relative to the new entry speed v_nat), the wait as before.
+        const double wait = late_wait ? bt.pieces[bt.n_pieces - 1].integrals.time_s : 0.0;
+        const double u_b = late_wait ? bt.brake_speed_mps : 0.5 * v_nat;
+        return {std::min(1.0, u_b / std::max(v_nat, 1e-300)),
+                std::max(0.0, wait + tau1_new - tau1) / tau1_new};
+      }
       if (shape == SecantShape::kWaitStart && wait_start) {
         return {st.z[3 * b], std::max(0.0, wait_s + tau0_new - tau0) / tau0_new};
       }
@@ -629,6 +646,31 @@ class Engine {
       }
     }
     return false;
+  }
+
+  // The final zero-price block of st as the run that passes its signals earliest (coast,
+  // brake to rest at x_n, wait); false, st unchanged, when that run cannot take its time.
+  bool wait_late_at_end(State& st) {
+    State trial = st;
+    const size_t k = trial.shapes.size() - 1;
+    trial.shapes[k] = SecantShape::kWaitEndLate;
+    // Coast to where a full brake stops at x_n: a 1-D root in the brake speed.
+    auto specs = specs_for(st.pins);
+    const double u_in = k == 0 ? 0.0 : speed(st.z[3 * (k - 1) + 2]);
+    auto rest = [&](double u_b) {
+      return integrals_.coast(u_in, u_b).distance_m + integrals_.brake(u_b, 0.0).distance_m -
+             specs[k].length_m;
+    };
+    // Coasting further (a lower brake speed) covers more distance.
+    if (!(u_in > 0.0) || !(rest(1e-9 * u_in) > 0.0) || !(rest(u_in) < 0.0)) return false;
+    const double u_b = toms748(rest, 1e-9 * u_in, u_in);
+    const double motion_s = integrals_.coast(u_in, u_b).time_s + integrals_.brake(u_b, 0.0).time_s;
+    if (!(motion_s < specs[k].time_s)) return false;
+    trial.z[3 * k] = u_b / u_in;
+    trial.z[3 * k + 1] = (specs[k].time_s - motion_s) / specs[k].time_s;
+    if (!newton(trial) || !valid(trial)) return false;
+    st = trial;
+    return true;
   }
 
   // Pins in different blocks split from the evaluated trajectory `ev` of st and solved in
@@ -1139,6 +1181,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
     return fail(SolveStatus::kNotConverged, "single journey did not converge");
   Engine::Evaluated ev;
   bool batching = true;
+  bool late_final_left = true;
   for (int iter = 0; iter < max_iter; ++iter) {
     if (!eng.settle(st, ev))
       return fail(SolveStatus::kNotConverged, "no valid strategy for the active set");
@@ -1190,6 +1233,14 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
         consider(BoundKind::kLatest, ev.t[j] - windows.latest_s[j], windows.latest_s[j]);
       if (windows.has_earliest(j))
         consider(BoundKind::kEarliest, windows.earliest_s[j] - ev.t[j], windows.earliest_s[j]);
+    }
+    // A zero-price final block may pass its signals late only because of the run drawn
+    // (it brakes first): the run that passes them earliest coasts, brakes to rest at x_n
+    // and waits, at the same (zero) cost. Tried once, before pinning its windows.
+    if (late_final_left && per_block.back().signal >= 0 &&
+        per_block.back().bound == BoundKind::kLatest && st.shapes.back() == SecantShape::kIdle) {
+      late_final_left = false;
+      if (eng.wait_late_at_end(st)) continue;
     }
     std::vector<Pin> batch;
     for (const Pin& p : per_block) {

@@ -210,10 +210,10 @@ TEST(SingleTrainSolver, RandomInstancesAgreeWithForwardIntegration) {
               "windows, %d unsolved\n",
               solved, count, blocks, no_hold, active, unsolved);
   EXPECT_GT(no_hold, 10) << "the sample must exercise blocks without a hold phase";
-  // Known gap (see README): windows that call for braking into a signal before a stop at
-  // x_n are not solved yet.
-  // Guard against regressions: 278 of 280 are solved now.
-  EXPECT_GE(solved, 278);
+  // Known gap (see README): a leader whose run brakes into a signal and then stops at x_n
+  // with a further pin before it is not solved yet.
+  // Guard against regressions: 279 of 280 are solved now.
+  EXPECT_GE(solved, 279);
 }
 
 // ---- optimality by enumeration -----------------------------------------------------------
@@ -553,6 +553,49 @@ TEST(SingleTrainSolver, ZeroPriceTailBlockCanBrakeLate) {
   expect_free_window(tr, track, w, st, 14);
 }
 
+// A leader pushed ahead at x_19 and at x_28, 0.8 km before the end: past x_19 the price of
+// time is zero, and the run drawn first for that stretch (brake, coast, brake) passes x_28
+// 90 s late. Pinning x_28 then needs a stop the tail cannot make; the run that passes every
+// signal earliest (coast, brake to rest at x_n, wait there) meets x_28 with time to spare
+// at the same cost. The IPOPT reference (`ttsep reference`, K = 20/km) agrees on x_19 alone
+// being active, at 2234.734 J/kg against the exact 2234.712. Random instance 69 of the test
+// above, its windows other than x_19 and x_28 removed; all 60 variants of the full instance
+// with a window moved by 1 ms or 0.1 s solve too.
+TEST(SingleTrainSolver, ZeroPriceFinalBlockCanPassItsSignalsEarly) {
+  const Train tr{3.3623188697886643, 0.26011769048921651, 0.0049060743146706106,
+                 0.00023453980718329573, 0.0};
+  const Track track{{0, 1889.2397194559069, 4303.3377879600494, 6302.1993403190318,
+                     8321.6600970936379, 10099.396503594449, 13494.260843218872,
+                     14753.553404823371, 16783.750331918854, 20115.6891809636,
+                     23409.221570097536, 25453.053018420524, 27888.903620757264,
+                     29624.881299682787, 31085.989028585871, 32785.366066010334,
+                     34785.092290141358, 37673.510285076649, 38802.483148047409,
+                     39981.324795830536, 42569.09172172477, 45172.118168902183,
+                     46199.55333539447, 49886.47342649629, 52593.968844258372,
+                     56486.011302506093, 58494.457553192631, 59380.931725023154,
+                     60374.959276673064, 61187.921281694071}};
+  TimeWindows w = TimeWindows::unconstrained(29, 61.58523944186225, 1671.795752690193);
+  w.latest_s[19] = 939.21910631285368;
+  w.latest_s[28] = 1502.6933662140123;
+  const SingleTrainSolver solver;
+  const Strategy st = solver.solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_TRUE(windows_met(st, w, 1e-6));
+  EXPECT_CLOSE(st.signal_times_s[19], w.latest_s[19], 1e-12);
+  EXPECT_LT(st.signal_times_s[28], w.latest_s[28] - 10.0);
+  EXPECT_EQ(std::string(st.blocks.back().shape), "wait_end_late");
+  EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
+  EXPECT_EQ(st.d_energy_d_latest[28], 0.0);
+  TimeWindows without = w;
+  without.latest_s[28] = TimeWindows::kNone;
+  const Strategy free_tail = solver.solve(tr, track, without);
+  ASSERT_TRUE(free_tail.ok()) << free_tail.message;
+  EXPECT_GT(free_tail.signal_times_s[28], w.latest_s[28] + 1.0);
+  EXPECT_CLOSE(st.energy, free_tail.energy, 1e-12);
+  expect_forward_agrees(tr, track, w, st);
+  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "early_zero_price"}));
+}
+
 // A follower held back until late on a long line powers through its last earliest time
 // (x_24) at 2e-7 below its top speed (relative), where a power arc's costate ~ 1 / (P - phi(u))
 // must come from the exact gap to the top speed: from the rounded u it carries an error of
@@ -584,10 +627,11 @@ TEST(SingleTrainSolver, EarliestTimePassedAtTopSpeedIsResolved) {
 
 // A leader pushed ahead at x_10 (3.8 s above its fastest run) and x_11 near the end: past
 // x_10 the price of time is zero (any run without traction is optimal) but the zero-price
-// run drawn first passes x_11 1.8 s late. The window is met at no cost by splitting that
-// block into two zero-price blocks (multiplier 0); the energy is that of the run without
-// the window at x_11. Before, the split had no shape for a zero-price block that is not
-// final, and the solver gave up. Random instance 132 of the test above.
+// run drawn first passes x_11 1.8 s late. The window is met at no cost, by splitting that
+// block into two zero-price blocks (multiplier 0) or by the run that passes x_11 earliest;
+// the energy is that of the run without the window at x_11. Before, the split had no shape
+// for a zero-price block that is not final, and the solver gave up. Random instance 132 of
+// the test above.
 TEST(SingleTrainSolver, LatestTimeInsideAZeroPriceRunIsMetAtNoCost) {
   const Train tr{3.276774569058599, 0.21517352533425416, 0.0069588925533085747,
                  3.3066849577419413e-05, 3.5127055350348434e-05};
@@ -602,7 +646,14 @@ TEST(SingleTrainSolver, LatestTimeInsideAZeroPriceRunIsMetAtNoCost) {
   const Strategy st = SingleTrainSolver().solve(tr, track, w);
   ASSERT_TRUE(st.ok()) << st.message;
   EXPECT_TRUE(windows_met(st, w, 1e-6));
-  EXPECT_EQ(std::string(st.blocks.back().shape), "zero_price");
+  // Any run without traction is optimal past x_10; the one returned may split the block
+  // at x_11 or pass x_11 early (coast, brake to rest, wait at x_n): zero price either way.
+  EXPECT_EQ(st.blocks.back().mu, 0.0);
+  for (const Phase& ph : st.phases) {
+    if (ph.x_start_m >= track.signals_m[10]) {
+      EXPECT_NE(ph.kind, PhaseKind::kPower);
+    }
+  }
   EXPECT_EQ(st.d_energy_d_latest[11], 0.0);
   TimeWindows without = w;
   without.latest_s[11] = TimeWindows::kNone;
