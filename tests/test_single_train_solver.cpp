@@ -462,12 +462,16 @@ TEST(SingleTrainSolver, LeaderPushedAheadNearTheEndBrakesIntoTheSignal) {
   EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "brake_into_signal"}));
 }
 
-// A latest time j inside a zero-price tail is met exactly and costs nothing: zero
-// sensitivity, and the same energy as without it, whose optimum passes x_j too late. Then
-// forward integration and finite differences, as for every strategy.
+// A latest time j inside a zero-price tail is met (exactly, when pinned) and costs nothing:
+// zero sensitivity, and the same energy as without it, whose optimum passes x_j too late.
+// Then forward integration and finite differences, as for every strategy.
 void expect_free_window(const Train& tr, const Track& track, const TimeWindows& w,
-                        const Strategy& st, int j) {
-  EXPECT_CLOSE(st.signal_times_s[j], w.latest_s[j], 1e-12);
+                        const Strategy& st, int j, bool pinned = true) {
+  if (pinned) {
+    EXPECT_CLOSE(st.signal_times_s[j], w.latest_s[j], 1e-12);
+  } else {
+    EXPECT_TRUE(windows_met(st, w, 1e-6));
+  }
   EXPECT_EQ(st.d_energy_d_latest[j], 0.0);
   TimeWindows without = w;
   without.latest_s[j] = TimeWindows::kNone;
@@ -585,15 +589,7 @@ TEST(SingleTrainSolver, ZeroPriceFinalBlockCanPassItsSignalsEarly) {
   EXPECT_LT(st.signal_times_s[28], w.latest_s[28] - 10.0);
   EXPECT_EQ(std::string(st.blocks.back().shape), "wait_end_late");
   EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
-  EXPECT_EQ(st.d_energy_d_latest[28], 0.0);
-  TimeWindows without = w;
-  without.latest_s[28] = TimeWindows::kNone;
-  const Strategy free_tail = solver.solve(tr, track, without);
-  ASSERT_TRUE(free_tail.ok()) << free_tail.message;
-  EXPECT_GT(free_tail.signal_times_s[28], w.latest_s[28] + 1.0);
-  EXPECT_CLOSE(st.energy, free_tail.energy, 1e-12);
-  expect_forward_agrees(tr, track, w, st);
-  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "early_zero_price"}));
+  expect_free_window(tr, track, w, st, 28, /*pinned=*/false);
 }
 
 // A follower held back until late on a long line powers through its last earliest time
@@ -654,15 +650,7 @@ TEST(SingleTrainSolver, LatestTimeInsideAZeroPriceRunIsMetAtNoCost) {
       EXPECT_NE(ph.kind, PhaseKind::kPower);
     }
   }
-  EXPECT_EQ(st.d_energy_d_latest[11], 0.0);
-  TimeWindows without = w;
-  without.latest_s[11] = TimeWindows::kNone;
-  const Strategy free = SingleTrainSolver().solve(tr, track, without);
-  ASSERT_TRUE(free.ok()) << free.message;
-  EXPECT_GT(free.signal_times_s[11], w.latest_s[11] + 1.0);  // the window does bind
-  EXPECT_CLOSE(st.energy, free.energy, 1e-12);
-  expect_forward_agrees(tr, track, w, st);
-  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_split"}));
+  expect_free_window(tr, track, w, st, 11, /*pinned=*/false);
 }
 
 // The same with a wait at x_n: past x_19 the leader has more time than a run without a stop
@@ -688,15 +676,7 @@ TEST(SingleTrainSolver, LatestTimeBeforeAWaitAtTheEndIsMetAtNoCost) {
   ASSERT_EQ(st.blocks.size(), 3u);
   EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price");
   EXPECT_EQ(std::string(st.blocks[2].shape), "wait_end");
-  EXPECT_EQ(st.d_energy_d_latest[20], 0.0);
-  TimeWindows without = w;
-  without.latest_s[20] = TimeWindows::kNone;
-  const Strategy free = SingleTrainSolver().solve(tr, track, without);
-  ASSERT_TRUE(free.ok()) << free.message;
-  EXPECT_GT(free.signal_times_s[20], w.latest_s[20] + 1.0);  // the window does bind
-  EXPECT_CLOSE(st.energy, free.energy, 1e-12);
-  expect_forward_agrees(tr, track, w, st);
-  EXPECT_TRUE(check_sensitivities(Instance{tr, track, w, "zero_price_wait"}));
+  expect_free_window(tr, track, w, st, 20);
 }
 
 // A follower held back at x_1 until 2050 s after its fastest time must then run nearly its
