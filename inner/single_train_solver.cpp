@@ -4,7 +4,6 @@
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <functional>
-#include <optional>
 #include <sstream>
 
 #include "inner/block_model.hpp"
@@ -634,17 +633,6 @@ class Engine {
       st = good;
       return true;
     }
-    if (!good.shapes.empty()) {
-      // The rest of the run already crawls: it coasts to a standstill spending nothing, or
-      // holds at a speed near zero. The time still to absorb could only be spent standing,
-      // which the model has no room for.
-      const size_t last = good.shapes.size() - 1;
-      const bool idle_limit = good.shapes[last] == SecantShape::kIdle && good.z[3 * last + 1] < 1e-2;
-      const bool crawl = good.shapes[last] == SecantShape::kNone && speed(good.z[3 * last]) < 1e-2;
-      if (pos + 1 == last && (idle_limit || crawl) && pin.bound == BoundKind::kLatest) {
-        needs_stop_ = Violation{pin.signal, pin.bound, (1.0 - theta_ok) * std::abs(pin.time_s - t_nat)};
-      }
-    }
     return false;
   }
 
@@ -940,7 +928,6 @@ class Engine {
   // Set for a warm start: a pin that neither the direct split nor a short continuation
   // imposes sends the solve to the cold path instead of the long fallbacks.
   bool quick_adds_ = false;
-  std::optional<Violation> needs_stop_;
   const SingleTrainSolver::Options& options_;
   const Train& train_;
   const Track& track_;
@@ -1111,7 +1098,7 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
 Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows, const WarmStart& start) const {
   auto unsolved = [](const Strategy& x) {
-    return x.status == SolveStatus::kNotConverged || x.status == SolveStatus::kNeedsStop;
+    return x.status == SolveStatus::kNotConverged;
   };
   Strategy s = solve_once(train, track, windows, start, start.brake_exits);
   WarmStart cold;
@@ -1267,17 +1254,6 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
       return s;
     }
     if (!eng.add_pin(st, add)) {
-      if (eng.needs_stop_) {
-        Strategy s = fail(SolveStatus::kNeedsStop, "");
-        s.violation = *eng.needs_stop_;
-        std::ostringstream msg;
-        msg << "signal " << s.violation.signal << ": the latest time " << fmt(add.time_s)
-            << " s is about " << fmt(s.violation.seconds)
-            << " s too early for a run that does not stop on the way (the rest of the run "
-               "would have more time than it can use)";
-        s.message = msg.str();
-        return s;
-      }
       // As for a release: from a warm start a rebuild is the cold path's job (solve()).
       if (warm) return fail(SolveStatus::kNotConverged, "warm start too far off");
       std::vector<Pin> pins = st.pins;

@@ -22,7 +22,6 @@ const char* to_string(SolveStatus status) {
     case SolveStatus::kInfeasible: return "infeasible";
     case SolveStatus::kInvalidInput: return "invalid_input";
     case SolveStatus::kNotConverged: return "not_converged";
-    case SolveStatus::kNeedsStop: return "needs_stop";
   }
   return "?";
 }

@@ -27,8 +27,6 @@ enum class SolveStatus {
   kInfeasible,      // no run meets the windows; see violation
   kInvalidInput,    // bad train, track or windows; see message
   kNotConverged,    // the Newton/active-set iteration failed; no energy is reported
-  kNeedsStop,       // a latest time leaves the rest of the run more time than it can use
-                    // without stopping mid-line (the model has no dwell); see violation
 };
 const char* to_string(SolveStatus status);
 

@@ -189,7 +189,7 @@ SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>&
 
   bool measured = true;
   auto describe = [&measured](const char* name, const Strategy& st, double& violation) -> std::string {
-    if (st.status == SolveStatus::kInfeasible || st.status == SolveStatus::kNeedsStop) {
+    if (st.status == SolveStatus::kInfeasible) {
       const double v = std::isfinite(st.violation.seconds) && st.violation.seconds > 0.0
                            ? st.violation.seconds
                            : 1.0;
