@@ -90,9 +90,8 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
   const Train& tr = integrals_.train();
   const BlockSpec& spec = specs_[b];
   const double v_top = integrals_.top_speed_mps();
-  const bool w_is_speed = shape == SecantShape::kNone || shape == SecantShape::kPeak ||
-                          shape == SecantShape::kValley;
-  const double w = w_is_speed ? this->w(z, b) : 0.5 * v_top;
+  const bool w_speed = w_is_speed(shape);
+  const double w = w_speed ? this->w(z, b) : 0.5 * v_top;
   const double sigma = z[3 * b + 1];
   const double u_in = this->u_in(z, b);
   const double u_out = spec.final ? 0.0 : this->u_out(z, b);
@@ -103,7 +102,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
   // A speed that is an unknown is in (0, v_top) when its xi is positive, even where it rounds
   // to v_top (xi > 37): its arcs use the exact log of its gap, ln v_top - xi.
   auto xi_in_range = [&](int idx) { return std::isfinite(z[idx]) && z[idx] > 0.0; };
-  if (!(w_is_speed ? xi_in_range(3 * b) : in_range(w)) || !std::isfinite(sigma) ||
+  if (!(w_speed ? xi_in_range(3 * b) : in_range(w)) || !std::isfinite(sigma) ||
       (b > 0 && !xi_in_range(3 * (b - 1) + 2)) || (!spec.final && !xi_in_range(3 * b + 2))) {
     t.finite = false;
     return t;
@@ -119,7 +118,7 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
   // v_top e^-xi), as logarithms, where they matter: in the upper range v_top - v computed
   // from v loses digits, and a long tight block powers to within e^-100 of the top speed.
   auto gap_of = [&](int idx, double v) { return log_gap_of(z[idx], v); };
-  const double w_gap = w_is_speed ? gap_of(3 * b, w) : kUnknownGap;
+  const double w_gap = w_speed ? gap_of(3 * b, w) : kUnknownGap;
   const double in_gap = b == 0 ? kUnknownGap : gap_of(3 * (b - 1) + 2, u_in);
   const double out_gap = spec.final ? kUnknownGap : gap_of(3 * b + 2, u_out);
   auto add_arc = [&](PhaseKind kind, double v0, double v1, double gap0 = kUnknownGap,
@@ -207,22 +206,34 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       }
       break;
     }
-    case SecantShape::kIdle: {
+    case SecantShape::kIdle:
+    case SecantShape::kIdleLate: {
       if (!spec.final) {
-        // Inside a zero-price tail: brake to z_w u_in, then coast into the end signal. Of
-        // the runs without traction that take this block's time, braking first leaves the
-        // most speed for the pins after it. sigma is unused (see residual()).
+        // Inside a zero-price tail, with sigma unused (see residual()): kIdle brakes to
+        // z_w u_in and coasts into the end signal (of the runs without traction that take
+        // the block's time, the one leaving the most speed for the pins after it);
+        // kIdleLate coasts to z_w u_in and brakes into it (the one arriving slowest).
         const double v1 = z[3 * b] * u_in;
         if (b == 0 || !(v1 > 0.0) || v1 >= v_top) {
           t.finite = false;
           return t;
         }
+        const bool brake_first = shape == SecantShape::kIdle;
         t.lambda = t.mu = 0.0;
-        t.entry = PhaseKind::kBrake;
-        t.exit = PhaseKind::kCoast;
-        add(PhaseKind::kBrake, u_in, v1, integrals_.brake(u_in, v1));
-        add_arc(PhaseKind::kCoast, v1, u_out);
+        t.entry = brake_first ? PhaseKind::kBrake : PhaseKind::kCoast;
+        t.exit = brake_first ? PhaseKind::kCoast : PhaseKind::kBrake;
+        if (brake_first) {
+          add(PhaseKind::kBrake, u_in, v1, integrals_.brake(u_in, v1));
+          add_arc(PhaseKind::kCoast, v1, u_out);
+        } else {
+          add_arc(PhaseKind::kCoast, u_in, v1);
+          add(PhaseKind::kBrake, v1, u_out, integrals_.brake(v1, u_out));
+        }
         break;
+      }
+      if (shape == SecantShape::kIdleLate) {  // never final
+        t.finite = false;
+        return t;
       }
       const double v1 = z[3 * b] * u_in, u_brake = z[3 * b + 1] * v1;
       if (!(v1 > 0.0) || !(u_brake > 0.0) || v1 >= v_top) {
@@ -235,19 +246,6 @@ BlockTrajectory BlockModel::trajectory(int b, const std::vector<double>& z,
       add(PhaseKind::kBrake, u_in, v1, integrals_.brake(u_in, v1));
       add_arc(PhaseKind::kCoast, v1, u_brake);
       add(PhaseKind::kBrake, u_brake, 0.0, integrals_.brake(u_brake, 0.0));
-      break;
-    }
-    case SecantShape::kIdleLate: {
-      const double v1 = z[3 * b] * u_in;
-      if (b == 0 || spec.final || !(v1 > 0.0) || v1 >= v_top) {
-        t.finite = false;
-        return t;
-      }
-      t.lambda = t.mu = 0.0;
-      t.entry = PhaseKind::kCoast;
-      t.exit = PhaseKind::kBrake;
-      add_arc(PhaseKind::kCoast, u_in, v1);
-      add(PhaseKind::kBrake, v1, u_out, integrals_.brake(v1, u_out));
       break;
     }
     case SecantShape::kWaitEndLate: {

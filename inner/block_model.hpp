@@ -63,6 +63,11 @@ const char* to_string(SecantShape shape);
 inline bool zero_price(SecantShape s) {
   return s == SecantShape::kIdle || s == SecantShape::kIdleLate;
 }
+// Shapes whose unknown z_w is a speed (the hold or switch speed, as xi); the others carry a
+// line or ratios of speeds there.
+inline bool w_is_speed(SecantShape s) {
+  return s == SecantShape::kNone || s == SecantShape::kPeak || s == SecantShape::kValley;
+}
 
 // Reference slope and intercept that scale a pure block's line unknowns to order one.
 struct LineScale {

@@ -40,6 +40,21 @@ bool zero_price_tail(SecantShape next) {
          next == SecantShape::kWaitEndLate;
 }
 
+// Whether block k of n may take `shape` when the block after it has shape `next` (ignored
+// for the final block): the waits stand at their terminal, zero-price blocks only in a
+// tail (kIdleLate never last), and the first block starts from rest under traction.
+bool shape_fits(SecantShape shape, size_t k, size_t n, SecantShape next) {
+  const bool final_block = k + 1 == n;
+  switch (shape) {
+    case SecantShape::kWaitStart: return k == 0 && !final_block;
+    case SecantShape::kWaitEnd:
+    case SecantShape::kWaitEndLate: return k > 0 && final_block;
+    case SecantShape::kIdle: return k > 0 && (final_block || zero_price_tail(next));
+    case SecantShape::kIdleLate: return k > 0 && !final_block && zero_price_tail(next);
+    default: return true;
+  }
+}
+
 // A root of f in [lo, hi]; NaN (never an exception) when they do not bracket one, so that a
 // degenerate trial point fails like any other instead of escaping the solver.
 double toms748(const std::function<double(double)>& f, double lo, double hi) {
@@ -609,19 +624,13 @@ class Engine {
                                        SecantShape::kPeak,      SecantShape::kValley,
                                        SecantShape::kIdle,      SecantShape::kWaitStart,
                                        SecantShape::kWaitEnd,   SecantShape::kIdleLate};
-    const bool second_final = pos == st.pins.size();
-    // Zero-price blocks only form a tail.
-    const bool tail_follows = second_final || zero_price_tail(st.shapes[pos + 1]);
+    // After the split: block pos, then pos + 1, then the old block pos + 1 (if any).
+    const size_t n_after = st.shapes.size() + 1;
+    const SecantShape after = pos + 1 < st.shapes.size() ? st.shapes[pos + 1] : SecantShape::kNone;
     for (SecantShape s0 : kShapes) {
-      if (s0 == SecantShape::kWaitEnd) continue;
-      if (detail::zero_price(s0) && pos == 0) continue;
-      if (s0 == SecantShape::kWaitStart && pos != 0) continue;
       for (SecantShape s1 : kShapes) {
-        if (detail::zero_price(s0) && !zero_price_tail(s1)) continue;
-        if (s1 == SecantShape::kIdle && !tail_follows) continue;
-        if (s1 == SecantShape::kIdleLate && (second_final || !tail_follows)) continue;
-        if (s1 == SecantShape::kWaitStart) continue;
-        if (s1 == SecantShape::kWaitEnd && !second_final) continue;
+        if (!shape_fits(s0, pos, n_after, s1) || !shape_fits(s1, pos + 1, n_after, after))
+          continue;
         State trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s, s0, s1, true);
         if (newton(trial) && valid(trial)) {
           st = trial;
@@ -709,24 +718,15 @@ class Engine {
       const bool final_block = k + 1 == good.shapes.size();
       const auto& bt = ev.blocks[k];
       const double u_in = k == 0 ? 0.0 : speed(good.z[3 * (k - 1) + 2]);
-      const bool speed_unknown = good.shapes[k] == SecantShape::kNone ||
-                                 good.shapes[k] == SecantShape::kPeak ||
-                                 good.shapes[k] == SecantShape::kValley;
-      const double w_here = !speed_unknown
+      const double w_here = !detail::w_is_speed(good.shapes[k])
                                 ? std::clamp(tangent_point(bt.lambda), 1e-3 * v_top, 0.999 * v_top)
                                 : speed(good.z[3 * k]);
       for (SecantShape shape : {SecantShape::kIdle, SecantShape::kNone, SecantShape::kPure,
                                 SecantShape::kPeak, SecantShape::kValley, SecantShape::kWaitStart,
                                 SecantShape::kWaitEnd, SecantShape::kIdleLate}) {
         if (shape == good.shapes[k]) continue;
-        if (shape == SecantShape::kIdle &&
-            (!(u_in > 0.0) || (!final_block && !zero_price_tail(good.shapes[k + 1]))))
-          continue;
-        if (shape == SecantShape::kIdleLate &&
-            (!(u_in > 0.0) || final_block || !zero_price_tail(good.shapes[k + 1])))
-          continue;
-        if (shape == SecantShape::kWaitStart && (k != 0 || final_block)) continue;
-        if (shape == SecantShape::kWaitEnd && (k == 0 || !final_block)) continue;
+        const SecantShape next = final_block ? SecantShape::kNone : good.shapes[k + 1];
+        if (!shape_fits(shape, k, good.shapes.size(), next)) continue;
         State cand = trial;
         cand.z = good.z;
         cand.shapes[k] = shape;
@@ -874,14 +874,8 @@ class Engine {
       for (SecantShape shape : {SecantShape::kNone, SecantShape::kPure, SecantShape::kPeak,
                                 SecantShape::kValley, SecantShape::kIdle, SecantShape::kWaitStart,
                                 SecantShape::kWaitEnd, SecantShape::kIdleLate}) {
-        if (shape == SecantShape::kIdle &&
-            (bad == 0 || (!final_block && !zero_price_tail(st.shapes[bad + 1]))))
-          continue;
-        if (shape == SecantShape::kIdleLate &&
-            (bad == 0 || final_block || !zero_price_tail(st.shapes[bad + 1])))
-          continue;
-        if (shape == SecantShape::kWaitStart && (bad != 0 || final_block)) continue;
-        if (shape == SecantShape::kWaitEnd && (bad == 0 || !final_block)) continue;
+        const SecantShape next = final_block ? SecantShape::kNone : st.shapes[bad + 1];
+        if (!shape_fits(shape, bad, st.shapes.size(), next)) continue;
         if (std::find(tried.begin(), tried.end(), std::make_pair(bad, shape)) != tried.end())
           continue;
         tried.emplace_back(bad, shape);
@@ -1024,11 +1018,8 @@ Strategy finish(const Engine& eng, const State& st, const Engine::Evaluated& ev,
     blk.mu = bt.mu;
     blk.has_hold = st.shapes[b] == SecantShape::kNone;
     blk.shape = to_string(st.shapes[b]);
-    const bool speed_unknown = st.shapes[b] == SecantShape::kNone ||
-                               st.shapes[b] == SecantShape::kPeak ||
-                               st.shapes[b] == SecantShape::kValley;
-    blk.hold_speed_mps = st.shapes[b] == SecantShape::kPure ? eng.tangent_point(bt.lambda)
-                         : speed_unknown                    ? eng.speed(st.z[3 * b])
+    blk.hold_speed_mps = st.shapes[b] == SecantShape::kPure  ? eng.tangent_point(bt.lambda)
+                         : detail::w_is_speed(st.shapes[b]) ? eng.speed(st.z[3 * b])
                                                             : kNaN;
     blk.hold_length_m = blk.has_hold ? std::max(0.0, bt.hold_length_m) : 0.0;
     if (blk.has_hold) {
@@ -1097,9 +1088,7 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
 
 Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows, const WarmStart& start) const {
-  auto unsolved = [](const Strategy& x) {
-    return x.status == SolveStatus::kNotConverged;
-  };
+  auto unsolved = [](const Strategy& x) { return x.status == SolveStatus::kNotConverged; };
   Strategy s = solve_once(train, track, windows, start, start.brake_exits);
   WarmStart cold;
   cold.fastest_times_s = start.fastest_times_s;
@@ -1196,8 +1185,6 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
     // Otherwise pin the most violated window. The most violated one of every block is a
     // candidate too: on a long line pinning them together in one Newton solve keeps the
     // work linear in the line's length instead of one full solve per window.
-    Pin add{-1, BoundKind::kLatest, 0.0};
-    double worst = options_.window_tolerance_s;
     std::vector<Pin> per_block(st.pins.size() + 1, Pin{-1, BoundKind::kLatest, 0.0});
     std::vector<double> block_worst(st.pins.size() + 1, options_.window_tolerance_s);
     size_t block = 0;
@@ -1211,16 +1198,16 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
           block_worst[block] = violation;
           per_block[block] = Pin{j, bound, time_s};
         }
-        if (violation > worst) {
-          worst = violation;
-          add = Pin{j, bound, time_s};
-        }
       };
       if (windows.has_latest(j))
         consider(BoundKind::kLatest, ev.t[j] - windows.latest_s[j], windows.latest_s[j]);
       if (windows.has_earliest(j))
         consider(BoundKind::kEarliest, windows.earliest_s[j] - ev.t[j], windows.earliest_s[j]);
     }
+    // The most violated window of all (the first on a tie, as the loop meets them).
+    const size_t worst_block =
+        std::max_element(block_worst.begin(), block_worst.end()) - block_worst.begin();
+    const Pin add = per_block[worst_block];
     // A zero-price final block may pass its signals late only because of the run drawn
     // (it brakes first): the run that passes them earliest coasts, brakes to rest at x_n
     // and waits, at the same (zero) cost. Tried once, before pinning its windows.

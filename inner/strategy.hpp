@@ -45,7 +45,7 @@ struct Block {
   double mu = 0.0;        // price of time: dJ/d(time allowed) = -mu
   bool has_hold = false;  // tangent line with a hold phase
   const char* shape = "tangent";  // tangent, peak, valley, pure, zero_price, zero_price_late,
-                                  // wait_start or wait_end
+                                  // wait_start, wait_end or wait_end_late
   double hold_speed_mps = 0.0;  // tangent point (the hold speed when has_hold)
   double hold_length_m = 0.0;
 };
