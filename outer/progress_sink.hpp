@@ -20,9 +20,15 @@ struct ProgressEvent {
   int start_index = 0;
   std::int64_t evaluation = 0;        // 1-based, counted over the whole run (all starts)
   std::int64_t start_evaluation = 0;  // 1-based, within this start
-  std::vector<double> s;              // s_0 .. s_{n+1}
+  std::string scenario;               // the scenario's name
+  std::vector<double> s;              // s_0 .. s_{n+1} (two trains: the one pair's times)
+  // k trains (fleet): names in running order, and pair p's (trains p, p+1) appointed times
+  // s^p_0 .. s^p_{n+1}. For two trains pair_s = {s}.
+  std::vector<std::string> train_names;
+  std::vector<std::vector<double>> pair_s;
   bool feasible = false;
   double leader_energy = 0.0, follower_energy = 0.0, total_energy = 0.0;  // 0 unless feasible
+  std::vector<double> train_energy;   // J_i per train, J/kg (empty unless feasible)
   double best_total_energy = 0.0;  // best feasible over the run so far (0 while there is none)
   bool has_best = false;
   bool new_best = false;           // this evaluation improved best_total_energy
@@ -36,9 +42,13 @@ struct ResultEvent {
   std::string strategy;
   std::string status;   // to_string(SearchStatus)
   std::string message;
+  std::string scenario;
   std::vector<double> s;
+  std::vector<std::string> train_names;          // as in ProgressEvent
+  std::vector<std::vector<double>> pair_s;
   bool feasible = false;
   double leader_energy = 0.0, follower_energy = 0.0, total_energy = 0.0;
+  std::vector<double> train_energy;              // J/kg per train
   std::int64_t evaluations = 0;
   double wall_s = 0.0;
   double kkt_residual = 0.0;      // J/kg per s
@@ -46,6 +56,7 @@ struct ResultEvent {
   bool probe_ok = false;
   double probe_worst_change = 0.0;  // min over probes of J(probe) - J(result), J/kg
   SpeedProfile leader_profile, follower_profile;
+  std::vector<SpeedProfile> train_profiles;      // per train, running order
   std::int64_t timestamp_us = 0;
 };
 
