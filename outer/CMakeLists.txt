@@ -4,6 +4,7 @@ find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(ttsep_outer
+  timetable.cpp
   separation_problem.cpp
   certificate.cpp
   outer_search.cpp

@@ -47,20 +47,26 @@ KktResidual kkt_residual(const SeparationProblem& problem, const SeparationEvalu
   if (!at.feasible) return k;
   const std::vector<double> x = problem.free_times(at.s);
   const FreeBounds& b = problem.bounds();
+  const std::vector<char> all(x.size(), 1);
   double scale = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const int j = static_cast<int>(i) + 2;
     const double g = at.gradient[i];
+    double lower = b.lower_s[i], upper = b.upper_s[i];
+    if (problem.coupled()) {  // a fleet's free time is also bounded by its neighbours' coupling
+      const FreeRange c = problem.coupling_range(static_cast<int>(i), x, all);
+      lower = std::max(lower, c.lower_s);
+      upper = std::min(upper, c.upper_s);
+    }
     double r = std::abs(g);
-    if (x[i] <= b.lower_s[i] + options.bound_tolerance_s) r = std::max(0.0, -g);
-    if (x[i] >= b.upper_s[i] - options.bound_tolerance_s) r = std::max(0.0, g);
+    if (x[i] <= lower + options.bound_tolerance_s) r = std::max(0.0, -g);
+    if (x[i] >= upper - options.bound_tolerance_s) r = std::max(0.0, g);
     k.components.push_back(r);
     k.residual = std::max(k.residual, r);
-    if (static_cast<std::size_t>(j) < at.leader.d_energy_d_latest.size()) {
-      scale = std::max(scale, std::abs(at.leader.d_energy_d_latest[j]));
-    }
-    if (static_cast<std::size_t>(j - 1) < at.follower.d_energy_d_earliest.size()) {
-      scale = std::max(scale, std::abs(at.follower.d_energy_d_earliest[j - 1]));
+    // The trains' prices at this free time (for two trains: the leader's latest at x_j and
+    // the follower's earliest at x_{j-1}).
+    for (const WindowEntry& w : problem.timetable().entries(static_cast<int>(i))) {
+      if (static_cast<std::size_t>(w.train) >= at.trains.size()) continue;
+      scale = std::max(scale, std::abs(Timetable::sensitivity(at.trains[static_cast<std::size_t>(w.train)], w)));
     }
   }
   k.scale = scale > 0.0 ? scale : 1.0;
@@ -78,10 +84,8 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
   c.kkt_components = k.components;
   const double rel_scale = k.scale;
   const double tolerance = options.probe_tolerance_rel * std::max(std::abs(at.total_energy), 1.0);
-  // Probes are small moves from `at`: its strategies are the natural warm start.
-  SeparationProblem::WarmStarts warm;
-  warm.leader = at.leader.warm_start;
-  warm.follower = at.follower.warm_start;
+  // Probes are small moves from `at`: its strategies are the natural warm start, and a move
+  // of one free time re-solves only the two trains it touches (evaluate_near).
   // J is C^1 where the inner active sets are fixed; where one changes it may have a kink.
   // There the sensitivity is one one-sided slope: check both sides by steps before
   // calling the point non-stationary.
@@ -97,7 +101,7 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
         std::vector<double> y = x;
         const double h = (side == 0 ? -1.0 : 1.0) * options.kink_step_s;
         y[i] += h;
-        const SeparationEvaluation e = problem.evaluate(y, &warm);
+        const SeparationEvaluation e = problem.evaluate_near(y, at);
         ++c.evaluations;
         if (!e.feasible) continue;  // a bound of the stop-free region: only the other side
         slope[side] = (e.total_energy - at.total_energy) / h;
@@ -119,39 +123,65 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
   c.probe_worst_change = 0.0;
   // No timetable is cheaper than both trains alone: at that floor the point is a global
   // optimum and probing it proves nothing more.
-  const Strategy& l = problem.leader_alone();
-  const Strategy& f = problem.follower_alone();
-  if (l.ok() && f.ok() && at.total_energy <= l.energy + f.energy + tolerance) {
+  if (problem.alone_ok() && at.total_energy <= problem.alone_energy() + tolerance) {
     c.at_floor = true;
     c.probe_ok = true;
     return c;
   }
-  bool first = true;
+  // The probes are independent: evaluated in parallel, then taken in order (the result does
+  // not depend on the threads).
+  struct Probe {
+    std::size_t i = 0;
+    bool inside = false;
+    bool feasible = false;
+    double change = 0.0;
+  };
+  std::vector<Probe> probes;
+  std::vector<char> all(x.size(), 1);
   for (std::size_t i = 0; i < x.size(); ++i) {
     for (double sign : {-1.0, 1.0}) {
       std::vector<double> y = x;
       y[i] += sign * options.probe_step_s;
-      bool inside = y[i] >= b.lower_s[i] && y[i] <= b.upper_s[i];
-      if (i > 0) inside = inside && y[i] > y[i - 1];
-      if (i + 1 < y.size()) inside = inside && y[i] < y[i + 1];
-      if (!inside) {
-        ++c.probes_skipped;
-        continue;
+      Probe pr;
+      pr.i = i;
+      pr.inside = y[i] >= b.lower_s[i] && y[i] <= b.upper_s[i];
+      if (i > 0 && problem.ordered_after_previous(static_cast<int>(i))) pr.inside = pr.inside && y[i] > y[i - 1];
+      if (i + 1 < y.size() && problem.ordered_after_previous(static_cast<int>(i) + 1)) {
+        pr.inside = pr.inside && y[i] < y[i + 1];
       }
-      const SeparationEvaluation e = problem.evaluate(y, &warm);
-      ++c.evaluations;
-      if (!e.feasible) {
-        ++c.probes_skipped;
-        continue;
+      if (pr.inside && problem.coupled()) {
+        const FreeRange r = problem.coupling_range(static_cast<int>(i), y, all);
+        pr.inside = y[i] >= r.lower_s && y[i] <= r.upper_s;
       }
-      ++c.probes;
-      const double change = e.total_energy - at.total_energy;
-      if (first || change < c.probe_worst_change) c.probe_worst_change = change;
-      first = false;
-      if (change < -tolerance &&
-          (c.probe_lower.empty() || c.probe_lower.back() != static_cast<int>(i) + 2)) {
-        c.probe_lower.push_back(static_cast<int>(i) + 2);
-      }
+      probes.push_back(pr);
+    }
+  }
+  problem.run_parallel(static_cast<int>(probes.size()), [&](int q) {
+    Probe& pr = probes[static_cast<std::size_t>(q)];
+    if (!pr.inside) return;
+    std::vector<double> y = x;
+    y[pr.i] += (q % 2 == 0 ? -1.0 : 1.0) * options.probe_step_s;
+    const SeparationEvaluation e = problem.evaluate_near(y, at);
+    pr.feasible = e.feasible;
+    if (e.feasible) pr.change = e.total_energy - at.total_energy;
+  });
+  bool first = true;
+  for (const Probe& pr : probes) {
+    if (!pr.inside) {
+      ++c.probes_skipped;
+      continue;
+    }
+    ++c.evaluations;
+    if (!pr.feasible) {
+      ++c.probes_skipped;
+      continue;
+    }
+    ++c.probes;
+    if (first || pr.change < c.probe_worst_change) c.probe_worst_change = pr.change;
+    first = false;
+    if (pr.change < -tolerance &&
+        (c.probe_lower.empty() || c.probe_lower.back() != static_cast<int>(pr.i) + 2)) {
+      c.probe_lower.push_back(static_cast<int>(pr.i) + 2);
     }
   }
   c.probe_ok = c.probe_worst_change >= -tolerance;

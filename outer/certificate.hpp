@@ -31,9 +31,10 @@ struct Certificate {
   // Free times where J has a kink at the result (an inner active set changes there, and the
   // multiplier of the window that becomes active does not start at zero): the one-sided
   // slopes bracket zero, so the point is stationary although dJ/ds_j is not 0. Their
-  // components are left out of kkt_residual and listed here (index j of s_j).
+  // components are left out of kkt_residual and listed here (free time index + 2: for two
+  // trains the j of s_j).
   std::vector<int> kinks;
-  // Free times (index j of s_j) whose probe lowered J by more than the tolerance.
+  // Free times (index + 2, as kinks) whose probe lowered J by more than the tolerance.
   std::vector<int> probe_lower;
   int probes = 0;                  // feasible probes evaluated
   int probes_skipped = 0;          // outside the bounds / ordering, or infeasible

@@ -36,11 +36,11 @@ LocalSearchOutput run_coordinate_search(const LocalSearchInput& input) {
   SeparationEvaluation best;
   bool has_best = false;
   int evaluations = 0, infeasible = 0;
-  SeparationProblem::WarmStarts warm;
 
   auto evaluate = [&](const std::vector<double>& y) {
-    // Trials surround the current point: restart both inner solves from it.
-    SeparationEvaluation e = problem.evaluate(y, has_best ? &warm : nullptr);
+    // Trials surround the current point and move one free time: re-solve only the two trains
+    // it touches, restarting from the current point's strategies.
+    SeparationEvaluation e = has_best ? problem.evaluate_near(y, best) : problem.evaluate(y);
     ++evaluations;
     if (!e.feasible) ++infeasible;
     if (input.on_evaluation) input.on_evaluation(e);
@@ -49,8 +49,6 @@ LocalSearchOutput run_coordinate_search(const LocalSearchInput& input) {
   auto accept = [&](const std::vector<double>& y, SeparationEvaluation e) {
     x = y;
     best = std::move(e);
-    warm.leader = best.leader.warm_start;
-    warm.follower = best.follower.warm_start;
     has_best = true;
   };
   auto finish = [&](LocalStop stop, const char* code, std::string message) {
@@ -81,7 +79,8 @@ LocalSearchOutput run_coordinate_search(const LocalSearchInput& input) {
 
   std::vector<double> width(m);
   for (std::size_t j = 0; j < m; ++j) width[j] = bounds.upper_s[j] - bounds.lower_s[j];
-  std::vector<int> direction(m, +1);  // the side that last succeeded is tried first
+  std::vector<int> direction(m, +1);
+  const std::vector<char> all(m, 1);  // the side that last succeeded is tried first
   double h = options.initial_step_rel;
 
   // True when the step of s_j is below the tolerance (or below what x_j can resolve).
@@ -98,8 +97,15 @@ LocalSearchOutput run_coordinate_search(const LocalSearchInput& input) {
       if (resolved(j)) continue;
       active = true;
       double lo = bounds.lower_s[j], hi = bounds.upper_s[j];
-      if (j > 0) lo = std::max(lo, x[j - 1] + options.min_gap_s);
-      if (j + 1 < m) hi = std::min(hi, x[j + 1] - options.min_gap_s);
+      if (problem.ordered_after_previous(static_cast<int>(j))) lo = std::max(lo, x[j - 1] + options.min_gap_s);
+      if (j + 1 < m && problem.ordered_after_previous(static_cast<int>(j) + 1)) {
+        hi = std::min(hi, x[j + 1] - options.min_gap_s);
+      }
+      if (problem.coupled()) {  // a fleet: what the other pairs' times leave s_j
+        const FreeRange c = problem.coupling_range(static_cast<int>(j), x, all);
+        lo = std::max(lo, c.lower_s);
+        hi = std::min(hi, c.upper_s);
+      }
       for (const int d : {direction[j], -direction[j]}) {
         std::vector<double> y = x;
         y[j] = x[j] + d * h * width[j];

@@ -70,6 +70,7 @@ const char* result_name(nlopt::result r) {
 // The free times one NLopt run moves, x[index[k]], the others held at base. With every index
 // it is the whole problem (bounds from FreeBounds, ordering between all neighbours).
 struct Subspace {
+  const SeparationProblem* problem = nullptr;  // a fleet's coupling between pairs
   std::vector<double> base;   // all free times; entries outside index stay fixed
   std::vector<int> index;     // increasing
   std::vector<double> lo, hi; // bounds of each moved time: its box, and fixed neighbours +- gap
@@ -80,15 +81,26 @@ Subspace make_subspace(const SeparationProblem& problem, std::vector<double> bas
                        std::vector<int> index, double gap) {
   const FreeBounds& b = problem.bounds();
   Subspace sp;
+  sp.problem = &problem;
   const std::size_t m = b.lower_s.size(), k_n = index.size();
+  std::vector<char> fixed(m, 1);
+  for (int i : index) fixed[static_cast<std::size_t>(i)] = 0;
   for (std::size_t k = 0; k < k_n; ++k) {
     const int i = index[k];
     double lo = b.lower_s[i], hi = b.upper_s[i];
-    const bool chained = k > 0 && index[k - 1] == i - 1;
-    const bool next_moves = k + 1 < k_n && index[k + 1] == i + 1;
+    // Ordered neighbours are the previous and next time of the same pair.
+    const bool after = problem.ordered_after_previous(i);
+    const bool before = static_cast<std::size_t>(i) + 1 < m && problem.ordered_after_previous(i + 1);
+    const bool chained = after && k > 0 && index[k - 1] == i - 1;
+    const bool next_moves = before && k + 1 < k_n && index[k + 1] == i + 1;
     // A fixed neighbour is a bound; never one that excludes the base point itself.
-    if (i > 0 && !chained) lo = std::max(lo, std::min(base[i - 1] + gap, base[i]));
-    if (static_cast<std::size_t>(i) + 1 < m && !next_moves) hi = std::min(hi, std::max(base[i + 1] - gap, base[i]));
+    if (after && !chained) lo = std::max(lo, std::min(base[i - 1] + gap, base[i]));
+    if (before && !next_moves) hi = std::min(hi, std::max(base[i + 1] - gap, base[i]));
+    if (problem.coupled()) {  // so are the fixed times of the adjacent pairs
+      const FreeRange r = problem.coupling_range(i, base, fixed);
+      lo = std::max(lo, std::min(r.lower_s, base[i]));
+      hi = std::min(hi, std::max(r.upper_s, base[i]));
+    }
     sp.lo.push_back(lo);
     sp.hi.push_back(hi);
     sp.chained.push_back(chained ? 1 : 0);
@@ -104,26 +116,68 @@ Subspace whole_problem(const SeparationProblem& problem, double gap) {
   return make_subspace(problem, std::vector<double>(all.size(), 0.0), all, gap);
 }
 
-// The unit box u in [0, 1]^K onto the ordered moved times: s = a + u (hi - a), a = max(lo,
-// previous moved time + gap) where the previous one is chained.
-std::vector<double> subspace_unit_to_times(const Subspace& sp, const std::vector<double>& u, double gap) {
+// The unit box u in [0, 1]^K onto the ordered moved times: s = a + u (b - a), a = max(lo,
+// previous moved time + gap) where the previous one is chained, b = hi; for a fleet a and b
+// are narrowed further by the coupling with the moved times before (FreeRange: exact, so every
+// u maps to a feasible point).
+struct UnitStep {
+  double a = 0.0, b = 0.0;
+  int a_from = -1, b_from = -1;  // the moved time a (b) follows, if any
+};
+
+std::vector<double> subspace_unit_to_times(const Subspace& sp, const std::vector<double>& u, double gap,
+                                           std::vector<UnitStep>* steps = nullptr) {
   std::vector<double> x = sp.base;
+  const bool coupled = sp.problem && sp.problem->coupled();
+  std::vector<char> assigned(coupled ? x.size() : 0, 0);
+  if (steps) steps->assign(sp.index.size(), UnitStep{});
   for (std::size_t k = 0; k < sp.index.size(); ++k) {
-    double a = sp.lo[k];
-    if (sp.chained[k]) a = std::max(a, x[sp.index[k - 1]] + gap);
-    a = std::min(a, sp.hi[k]);
-    x[sp.index[k]] = a + std::clamp(u[k], 0.0, 1.0) * (sp.hi[k] - a);
+    double a = sp.lo[k], b = sp.hi[k];
+    int a_from = -1, b_from = -1;
+    if (sp.chained[k]) {
+      const double prev = x[sp.index[k - 1]] + gap;
+      if (prev > a) {
+        a = prev;
+        a_from = sp.index[k - 1];
+      }
+    }
+    if (coupled) {
+      const FreeRange r = sp.problem->coupling_range(sp.index[k], x, assigned);
+      if (r.lower_s > a) {
+        a = r.lower_s;
+        a_from = r.lower_from;
+      }
+      if (r.upper_s < b) {
+        b = r.upper_s;
+        b_from = r.upper_from;
+      }
+      assigned[static_cast<std::size_t>(sp.index[k])] = 1;
+    }
+    if (!(a < b)) {  // pinned at b
+      a = b;
+      a_from = b_from;
+    }
+    x[sp.index[k]] = a + std::clamp(u[k], 0.0, 1.0) * (b - a);
+    if (steps) (*steps)[k] = {a, b, a_from, b_from};
   }
   return x;
 }
 
 std::vector<double> subspace_times_to_unit(const Subspace& sp, const std::vector<double>& x, double gap) {
   std::vector<double> u(sp.index.size());
+  const bool coupled = sp.problem && sp.problem->coupled();
+  std::vector<char> assigned(coupled ? x.size() : 0, 0);
   for (std::size_t k = 0; k < sp.index.size(); ++k) {
-    double a = sp.lo[k];
+    double a = sp.lo[k], b = sp.hi[k];
     if (sp.chained[k]) a = std::max(a, x[sp.index[k - 1]] + gap);
-    a = std::min(a, sp.hi[k]);
-    const double width = sp.hi[k] - a;
+    if (coupled) {
+      const FreeRange r = sp.problem->coupling_range(sp.index[k], x, assigned);
+      a = std::max(a, r.lower_s);
+      b = std::min(b, r.upper_s);
+      assigned[static_cast<std::size_t>(sp.index[k])] = 1;
+    }
+    a = std::min(a, b);
+    const double width = b - a;
     u[k] = width > 0.0 ? std::clamp((x[sp.index[k]] - a) / width, 0.0, 1.0) : 0.5;
   }
   return u;
@@ -131,27 +185,19 @@ std::vector<double> subspace_times_to_unit(const Subspace& sp, const std::vector
 
 std::vector<double> subspace_unit_gradient(const Subspace& sp, const std::vector<double>& u,
                                            const std::vector<double>& grad_x, double gap) {
-  // s_k = (1 - u_k) a_k + u_k hi_k with a_k = s_{k-1} + gap where that exceeds lo_k:
-  // ds_k/du_k = hi_k - a_k, ds_k/ds_{k-1} = (1 - u_k) [a_k follows s_{k-1}].
+  // s_k = (1 - u_k) a_k + u_k b_k: ds_k/du_k = b_k - a_k, ds_k/d(what a_k follows) = 1 - u_k,
+  // ds_k/d(what b_k follows) = u_k; accumulated backwards through the map's order.
   const std::size_t n = u.size();
-  const std::vector<double> x = subspace_unit_to_times(sp, u, gap);
-  std::vector<double> a(n), follows(n, 0.0);
-  for (std::size_t k = 0; k < n; ++k) {
-    a[k] = sp.lo[k];
-    if (sp.chained[k]) {
-      const double prev = x[sp.index[k - 1]] + gap;
-      if (prev > a[k] && prev < sp.hi[k]) {
-        a[k] = prev;
-        follows[k] = 1.0 - std::clamp(u[k], 0.0, 1.0);
-      }
-    }
-    a[k] = std::min(a[k], sp.hi[k]);
-  }
+  std::vector<UnitStep> steps;
+  subspace_unit_to_times(sp, u, gap, &steps);
+  std::vector<double> w = grad_x;  // dJ/ds_i including everything downstream
   std::vector<double> g(n);
-  double w = 0.0;  // dJ/ds_k including everything downstream
   for (std::size_t k = n; k-- > 0;) {
-    w = grad_x[sp.index[k]] + (k + 1 < n ? follows[k + 1] * w : 0.0);
-    g[k] = (sp.hi[k] - a[k]) * w;
+    const double wk = w[static_cast<std::size_t>(sp.index[k])];
+    const double uk = std::clamp(u[k], 0.0, 1.0);
+    g[k] = (steps[k].b - steps[k].a) * wk;
+    if (steps[k].a_from >= 0) w[static_cast<std::size_t>(steps[k].a_from)] += (1.0 - uk) * wk;
+    if (steps[k].b_from >= 0) w[static_cast<std::size_t>(steps[k].b_from)] += uk * wk;
   }
   return g;
 }
@@ -187,6 +233,13 @@ struct Context {
   bool has_warm = false;
   const Subspace* sub = nullptr;   // what the current NLopt run moves
   std::vector<int> ordered_pairs;  // k with chained[k]: v[k-1] + gap <= v[k] is a constraint
+  // Fleets: couplings between moved times, v[later] - v[earlier] >= gap (positions in v); the
+  // consecutive ones only (span <= 1): the others the inner-feasibility constraint covers.
+  struct MovedCoupling {
+    unsigned earlier = 0, later = 0;
+    double gap_s = 0.0;
+  };
+  std::vector<MovedCoupling> couplings;
   bool in_optimize = false;        // opt->force_stop only while NLopt runs
 
   // The guide (guided strategies only; see the file comment).
@@ -281,15 +334,16 @@ struct Context {
       if (in_optimize && opt) opt->force_stop();  // outside a run, opt may be a past round's
     }
     if (last.feasible) {
-      // The next trial point is usually close: restart both inner solves from this one.
-      warm.leader = last.leader.warm_start;
-      warm.follower = last.follower.warm_start;
+      // The next trial point is usually close: restart every inner solve from this one.
+      warm = SeparationProblem::WarmStarts::of(last);
       has_warm = true;
       worst_feasible = has_feasible ? std::max(worst_feasible, last.total_energy) : last.total_energy;
       has_feasible = true;
       // The reported point must be inside the bounds and strictly ordered.
       bool ordered = problem->bound_violation_s(x) <= 0.0;
-      for (std::size_t i = 0; i + 1 < x.size(); ++i) ordered = ordered && x[i] < x[i + 1];
+      for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+        ordered = ordered && (!problem->ordered_after_previous(static_cast<int>(i) + 1) || x[i] < x[i + 1]);
+      }
       if (ordered && (!has_best || last.total_energy < best_energy)) {
         best_energy = last.total_energy;
         best_x = x;
@@ -360,6 +414,21 @@ void ordering_constraints(unsigned m, double* result, unsigned n, const double* 
     if (grad) {
       grad[i * n + k - 1] = 1.0;
       grad[i * n + k] = -1.0;
+    }
+  }
+}
+
+// A fleet's coupling: v_earlier - v_later + gap <= 0 (vector constraint, exact gradient).
+void coupling_constraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                          void* data) {
+  auto* c = static_cast<Context*>(data);
+  if (grad) std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
+  for (unsigned i = 0; i < m; ++i) {
+    const Context::MovedCoupling& mc = c->couplings[i];
+    result[i] = x[mc.earlier] - x[mc.later] + mc.gap_s;
+    if (grad) {
+      grad[i * n + mc.earlier] = 1.0;
+      grad[i * n + mc.later] = -1.0;
     }
   }
 }
@@ -472,8 +541,8 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
     c.max_evals = options.max_evals;
     std::vector<double> x = input.x0;
     if (c.subset) {
-      // The free times J depends on at the start: a sensitivity, or an active window (the
-      // leader's at x_j, the follower's at x_{j-1}).
+      // The free times J depends on at the start: a sensitivity, or an active window of
+      // either train it enters (two trains: the leader's at x_j, the follower's at x_{j-1}).
       const Subspace fixed = make_subspace(problem, x, {}, options.min_gap_s);
       c.sub = &fixed;
       c.guided = false;  // this evaluation only chooses the subset
@@ -482,10 +551,13 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
       c.has_last = false;
       auto has = [](const std::vector<int>& v, int j) { return std::find(v.begin(), v.end(), j) != v.end(); };
       for (unsigned i = 0; i < m; ++i) {
-        const int j = static_cast<int>(i) + 2;
-        if (!e.feasible || e.gradient[i] != 0.0 || has(e.leader.active, j) || has(e.follower.active, j - 1)) {
-          c.moved[i] = 1;
+        bool active = false;
+        for (const WindowEntry& w : problem.timetable().entries(static_cast<int>(i))) {
+          if (static_cast<std::size_t>(w.train) < e.trains.size()) {
+            active = active || has(e.trains[static_cast<std::size_t>(w.train)].active, w.signal);
+          }
         }
+        if (!e.feasible || e.gradient[i] != 0.0 || active) c.moved[i] = 1;
       }
       // A subset pays where few times matter (a start near the optimum, most windows
       // inactive). Where many do (a start far off), the restarts and the fixed neighbours,
@@ -525,6 +597,17 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
       for (std::size_t k = 1; k < index.size(); ++k) {
         if (sp.chained[k]) c.ordered_pairs.push_back(static_cast<int>(k));
       }
+      c.couplings.clear();
+      if (problem.coupled()) {
+        std::vector<int> position(m, -1);
+        for (std::size_t k = 0; k < index.size(); ++k) position[static_cast<std::size_t>(index[k])] = static_cast<int>(k);
+        for (const Coupling& cp : problem.couplings()) {
+          const int a = position[static_cast<std::size_t>(cp.earlier)], b = position[static_cast<std::size_t>(cp.later)];
+          if (cp.span <= 1 && a >= 0 && b >= 0) {
+            c.couplings.push_back({static_cast<unsigned>(a), static_cast<unsigned>(b), cp.gap_s});
+          }
+        }
+      }
       const unsigned n = static_cast<unsigned>(index.size());
       nlopt::opt opt(algorithm_of(strategy.name), n);
       c.opt = &opt;
@@ -548,6 +631,10 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
         if (!c.ordered_pairs.empty()) {
           opt.add_inequality_mconstraint(ordering_constraints, &c,
                                          std::vector<double>(c.ordered_pairs.size(), 1e-9));
+        }
+        if (!c.couplings.empty()) {
+          opt.add_inequality_mconstraint(coupling_constraints, &c,
+                                         std::vector<double>(c.couplings.size(), 1e-9));
         }
         if (!strategy.uses_gradient) {
           opt.add_inequality_constraint(inner_feasibility_constraint, &c, 0.0);

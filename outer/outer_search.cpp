@@ -51,10 +51,18 @@ std::vector<double> start_point(const SeparationProblem& problem, const OuterSea
     // a train runs its fastest to within the margin, which the inner solver may not resolve,
     // and a failing inner solve is the most expensive evaluation there is.
     const FreeBounds& b = problem.bounds();
+    std::vector<char> assigned(x.size(), 0);
     for (std::size_t j = 0; j < x.size(); ++j) {
-      const double g = std::min(1.0, 0.01 * (b.upper_s[j] - b.lower_s[j]));
-      x[j] = std::clamp(x[j], b.lower_s[j] + g, b.upper_s[j] - g);
-      if (j > 0) x[j] = std::min(std::max(x[j], x[j - 1] + o.min_gap_s), b.upper_s[j]);
+      double lo = b.lower_s[j], hi = b.upper_s[j];
+      if (problem.coupled()) {  // a fleet: the coupling with the pairs assigned so far
+        const FreeRange c = problem.coupling_range(static_cast<int>(j), x, assigned);
+        lo = std::max(lo, c.lower_s);
+        hi = std::min(hi, c.upper_s);
+      }
+      const double g = std::min(1.0, 0.01 * (hi - lo));
+      x[j] = std::clamp(x[j], lo + g, hi - g);
+      if (problem.ordered_after_previous(static_cast<int>(j))) x[j] = std::min(std::max(x[j], x[j - 1] + o.min_gap_s), hi);
+      assigned[j] = 1;
     }
     auto keep = [&](SeparationEvaluation e) {
       const bool ok = e.feasible;
@@ -62,10 +70,15 @@ std::vector<double> start_point(const SeparationProblem& problem, const OuterSea
       return ok;
     };
     if (keep(problem.evaluate(x))) return x;
+    // Two trains: the middle of each box; a fleet: a middle point of the coupled set (its
+    // boxes' middles need not be feasible together).
+    std::vector<double> mid(x.size());
+    for (std::size_t j = 0; j < mid.size(); ++j) mid[j] = 0.5 * (b.lower_s[j] + b.upper_s[j]);
+    if (problem.coupled()) mid = problem.middle(o.min_gap_s);
     for (double t : {1.0 / 256, 1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0 / 2}) {
       std::vector<double> y = x;
       for (std::size_t j = 0; j < y.size(); ++j) {
-        y[j] += t * (0.5 * (b.lower_s[j] + b.upper_s[j]) - y[j]);
+        y[j] += t * (mid[j] - y[j]);
       }
       if (keep(problem.evaluate(y))) return y;
     }
@@ -179,6 +192,9 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
                        ? options.strategy + "-" + std::to_string(now_us())
                        : options.run_id;
 
+  std::vector<std::string> train_names;
+  for (const FleetTrain& t : problem.fleet().trains) train_names.push_back(t.name);
+
   auto publish_result = [&]() {
     summary.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
     if (!sink) return;
@@ -187,12 +203,16 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
     r.strategy = summary.strategy;
     r.status = to_string(summary.status);
     r.message = summary.message;
+    r.scenario = options.scenario;
     r.s = summary.s;
+    r.train_names = train_names;
+    r.pair_s = problem.timetable().split_pairs(summary.s);
     r.feasible = usable(summary.status) && summary.best.feasible;
     if (r.feasible) {
       r.leader_energy = summary.best.leader_energy;
       r.follower_energy = summary.best.follower_energy;
       r.total_energy = summary.best.total_energy;
+      r.train_energy = summary.best.train_energy;
     }
     r.evaluations = summary.evaluations;
     r.wall_s = summary.wall_s;
@@ -200,8 +220,14 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
     r.kkt_residual_rel = summary.certificate.kkt_residual_rel;
     r.probe_ok = summary.certificate.probe_ok;
     r.probe_worst_change = summary.certificate.probe_worst_change;
-    r.leader_profile = sample_speed_profile(problem.line().leader, summary.best.leader);
-    r.follower_profile = sample_speed_profile(problem.line().follower, summary.best.follower);
+    for (std::size_t i = 0; i < summary.best.trains.size(); ++i) {
+      r.train_profiles.push_back(
+          sample_speed_profile(problem.fleet().trains[i].train, summary.best.trains[i]));
+    }
+    if (problem.n_trains() == 2 && r.train_profiles.size() == 2) {
+      r.leader_profile = r.train_profiles[0];
+      r.follower_profile = r.train_profiles[1];
+    }
     r.timestamp_us = now_us();
     sink->on_result(r);
   };
@@ -252,12 +278,16 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
       p.strategy = options.strategy;
       p.start_index = k;
       p.start_evaluation = start_evaluations;
+      p.scenario = options.scenario;
       p.s = e.s;
+      p.train_names = train_names;
+      p.pair_s = problem.timetable().split_pairs(e.s);
       p.feasible = e.feasible;
       if (e.feasible) {
         p.leader_energy = e.leader_energy;
         p.follower_energy = e.follower_energy;
         p.total_energy = e.total_energy;
+        p.train_energy = e.train_energy;
       }
       p.violation_s = e.violation_s;
       p.elapsed_s = std::chrono::duration<double>(clock::now() - t0).count();
@@ -285,8 +315,8 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
   // J_1 + J_2 is never below the two trains alone. Where the default start already reaches
   // that floor the separation costs nothing and the start is the global optimum; a
   // derivative-free search would otherwise wander the flat region until its limits.
-  if (problem.leader_alone().ok() && problem.follower_alone().ok()) {
-    const double floor = problem.leader_alone().energy + problem.follower_alone().energy;
+  if (problem.alone_ok()) {
+    const double floor = problem.alone_energy();
     const std::vector<double>& x0 = start0;
     const SeparationEvaluation e =
         start0_evaluation.feasible ? start0_evaluation : problem.evaluate(x0);

@@ -1,5 +1,5 @@
 #pragma once
-// The outer search: minimise J_1 + J_2 over the free appointed times with a strategy from the
+// The outer search: minimise J_1 + J_2 (a fleet: the sum of all J_i) over the free appointed times with a strategy from the
 // registry, from one or several starts run on a small std::thread pool, and certify the result.
 
 #include <cstdint>
@@ -33,6 +33,7 @@ struct OuterSearchOptions {
   // depends on another. false: all of them. Random starts always search all of them.
   bool active_subset = true;
   std::string run_id;             // names the run in progress messages; empty: generated
+  std::string scenario;           // the scenario's name, for progress and result messages
   CertificateOptions certificate;
   SingleTrainSolver::Options inner;
   // Empty when valid, otherwise a message naming the option and value.
@@ -76,7 +77,9 @@ struct SearchSummary {
   std::string message;
   std::string strategy;
   std::string run_id;
-  std::vector<double> s;  // s_0 .. s_{n+1} at the best feasible point (empty when not usable)
+  // s_0 .. s_{n+1} at the best feasible point (a fleet: every pair's, concatenated; empty when
+  // not usable)
+  std::vector<double> s;
   SeparationEvaluation best;  // the evaluation at s (trains' strategies, energies, gradient)
   Certificate certificate;
   std::vector<StartResult> starts;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <utility>
 
 #include "inner/phase_integrals.hpp"
+#include "outer/thread_pool.hpp"
 
 namespace ttsep::outer {
 
@@ -17,119 +19,340 @@ std::string seconds_text(double value) {
   return buffer;
 }
 
-// Strategy vectors may be short when the inner solver rejected the input.
-double at(const std::vector<double>& v, int i) {
-  return i >= 0 && static_cast<std::size_t>(i) < v.size() ? v[static_cast<std::size_t>(i)] : 0.0;
+bool same_windows(const TimeWindows& a, const TimeWindows& b) {
+  return a.depart_s == b.depart_s && a.arrive_s == b.arrive_s && a.earliest_s == b.earliest_s &&
+         a.latest_s == b.latest_s;
 }
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
+FleetLine TwoTrainLine::fleet() const {
+  FleetLine f;
+  f.track = track;
+  f.trains = {FleetTrain{"leader", leader, 0.0, leader_journey_s},
+              FleetTrain{"follower", follower, follower_depart_s, follower_journey_s}};
+  if (reference_times_s) f.reference_pair_times_s = std::vector<std::vector<double>>{*reference_times_s};
+  return f;
+}
+
+SeparationProblem::WarmStarts SeparationProblem::WarmStarts::of(const SeparationEvaluation& e) {
+  WarmStarts w;
+  for (const Strategy& s : e.trains) w.trains.push_back(s.warm_start);
+  return w;
+}
+
 SeparationProblem::SeparationProblem(TwoTrainLine line, SingleTrainSolver::Options inner_options,
-                                     double bound_margin_s)
-    : line_(std::move(line)), solver_(inner_options), bound_margin_s_(bound_margin_s) {
+                                     double bound_margin_s, int threads)
+    : SeparationProblem(line.fleet(), inner_options, bound_margin_s, threads) {}
+
+SeparationProblem::SeparationProblem(FleetLine fleet, SingleTrainSolver::Options inner_options,
+                                     double bound_margin_s, int threads)
+    : fleet_(std::move(fleet)),
+      solver_(inner_options),
+      bound_margin_s_(bound_margin_s),
+      pool_(std::make_shared<ThreadPool>(threads)) {
+  if (fleet_.n_trains() >= 2) {
+    line_.track = fleet_.track;
+    line_.leader = fleet_.trains[0].train;
+    line_.follower = fleet_.trains[1].train;
+    line_.leader_journey_s = fleet_.trains[0].journey_s;
+    line_.follower_depart_s = fleet_.trains[1].depart_s;
+    line_.follower_journey_s = fleet_.trains[1].journey_s;
+    if (fleet_.reference_pair_times_s && !fleet_.reference_pair_times_s->empty()) {
+      line_.reference_times_s = fleet_.reference_pair_times_s->front();
+    }
+  }
+  build();
+}
+
+SeparationProblem::~SeparationProblem() = default;
+
+std::string SeparationProblem::train_label(int i) const {
+  const std::string& name = fleet_.trains[static_cast<std::size_t>(i)].name;
+  if (n_trains() == 2 && (name == "leader" || name == "follower")) return "the " + name;
+  return "train '" + name + "'";
+}
+
+void SeparationProblem::build() {
+  const int k = n_trains();
   const int n = n_sections();
+  fastest_.assign(static_cast<std::size_t>(std::max(k, 1)), FastestRun{});
+  alone_.assign(static_cast<std::size_t>(std::max(k, 1)), Strategy{});
   auto fail = [this](std::string message) {
     feasibility_.ok = false;
     if (feasibility_.message.empty()) feasibility_.message = std::move(message);
   };
-  if (std::string e = line_.track.validate(); !e.empty()) {
+  if (k < 2) {
+    fail("a fleet needs at least 2 trains, it has " + std::to_string(k));
+    return;
+  }
+  std::vector<double> depart, arrive;
+  for (const FleetTrain& t : fleet_.trains) {
+    depart.push_back(t.depart_s);
+    arrive.push_back(t.arrive_s());
+  }
+  timetable_ = Timetable(n, depart, arrive);
+  if (std::string e = fleet_.track.validate(); !e.empty()) {
     fail(e);
     return;
   }
   if (n < 2) {
-    fail("the two-train problem needs at least 2 sections, the track has " + std::to_string(n));
+    fail(std::string(k == 2 ? "the two-train problem" : "a fleet") + " needs at least 2 sections, the track has " +
+         std::to_string(n));
     return;
   }
-  if (std::string e = line_.leader.validate("leader"); !e.empty()) {
-    fail(e);
-    return;
-  }
-  if (std::string e = line_.follower.validate("follower"); !e.empty()) {
-    fail(e);
-    return;
+  for (const FleetTrain& t : fleet_.trains) {
+    if (std::string e = t.train.validate(t.name); !e.empty()) {
+      fail(e);
+      return;
+    }
   }
   if (!(bound_margin_s_ >= 0.0) || !std::isfinite(bound_margin_s_)) {
     fail("bound_margin_s = " + seconds_text(bound_margin_s_) + ": must be finite and >= 0");
     return;
   }
+  for (int i = 0; i < k; ++i) {
+    fastest_[static_cast<std::size_t>(i)] =
+        fastest_run(PhaseIntegrals(fleet_.trains[static_cast<std::size_t>(i)].train), fleet_.track);
+  }
+  check_pairs();
+  if (feasibility_.ok && coupled()) build_coupling();
 
-  leader_fastest_ = fastest_run(PhaseIntegrals(line_.leader), line_.track);
-  follower_fastest_ = fastest_run(PhaseIntegrals(line_.follower), line_.track);
-  const std::vector<double>& tau1 = leader_fastest_.signal_times_s;
-  const std::vector<double>& tau2 = follower_fastest_.signal_times_s;
+  pool_->run(k, [&](int i) {
+    const FleetTrain& t = fleet_.trains[static_cast<std::size_t>(i)];
+    alone_[static_cast<std::size_t>(i)] =
+        solver_.solve(t.train, fleet_.track, TimeWindows::unconstrained(n, t.depart_s, t.arrive_s()));
+  });
+}
 
-  const double s1 = line_.follower_depart_s;
-  const double sn = line_.leader_journey_s;
-  const double s_end = line_.follower_arrive_s();
-  const double t2 = line_.follower_journey_s;
+// Each pair alone (docs/theory.md §4.3): the fixed times and the box of every free time.
+void SeparationProblem::check_pairs() {
+  const int n = n_sections();
+  const bool two = n_trains() == 2;
+  auto fail = [this](std::string message) {
+    feasibility_.ok = false;
+    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
+  };
+  bounds_.lower_s.assign(static_cast<std::size_t>(n_free()), 0.0);
+  bounds_.upper_s.assign(static_cast<std::size_t>(n_free()), 0.0);
+  for (int p = 0; p < timetable_.n_pairs(); ++p) {
+    const FleetTrain& a = fleet_.trains[static_cast<std::size_t>(p)];
+    const FleetTrain& b = fleet_.trains[static_cast<std::size_t>(p) + 1];
+    const std::vector<double>& tau1 = fastest(p).signal_times_s;
+    const std::vector<double>& tau2 = fastest(p + 1).signal_times_s;
+    const double s0 = a.depart_s;
+    const double s1 = b.depart_s;
+    const double sn = a.arrive_s();
+    const double s_end = b.arrive_s();
+    const double t2 = b.journey_s;
+    // "s_j" of this pair in messages: plain for two trains.
+    const std::string of_pair = two ? "" : " of pair '" + a.name + "'/'" + b.name + "'";
+    auto s_name = [&](int j) { return "s_" + std::to_string(j) + of_pair; };
 
-  // Fixed times first: the leader at x_1 (by s_1) and x_n (at s_n); the follower's journey
-  // time and its pass of x_{n-1} (no earlier than s_n).
-  if (tau1[n] > sn) {
-    fail("leader: journey_time " + seconds_text(sn) + " s is shorter than its fastest run " +
-         seconds_text(tau1[n]) + " s (by " + seconds_text(tau1[n] - sn) + " s)");
-  }
-  if (tau1[1] > s1) {
-    fail("leader: cannot pass x_1 by s_1 = " + seconds_text(s1) + " s (fastest " +
-         seconds_text(tau1[1]) + " s, missed by " + seconds_text(tau1[1] - s1) + " s)");
-  }
-  if (tau2[n] > t2) {
-    fail("follower: journey_time " + seconds_text(t2) + " s is shorter than its fastest run " +
-         seconds_text(tau2[n]) + " s (by " + seconds_text(tau2[n] - t2) + " s)");
-  }
-  const double latest_n1 = s_end - tau2[n] + tau2[n - 1];
-  if (sn > latest_n1) {
-    fail("follower: must pass x_" + std::to_string(n - 1) + " no earlier than s_" +
-         std::to_string(n) + " = " + seconds_text(sn) + " s but can pass it at latest at " +
-         seconds_text(latest_n1) + " s (short by " + seconds_text(sn - latest_n1) + " s)");
-  }
-  if (!(s1 < sn)) {
-    fail("follower depart s_1 = " + seconds_text(s1) + " s is not before the leader's arrival s_n = " +
-         seconds_text(sn) + " s");
-  }
+    // Fixed times first: the leading train at x_1 (by s_1) and x_n (at s_n); the following
+    // train's journey time and its pass of x_{n-1} (no earlier than s_n).
+    if (p == 0 && tau1[n] > a.journey_s) {
+      fail(a.name + ": journey_time " + seconds_text(a.journey_s) + " s is shorter than its fastest run " +
+           seconds_text(tau1[n]) + " s (by " + seconds_text(tau1[n] - a.journey_s) + " s)");
+    }
+    if (s0 + tau1[1] > s1) {
+      fail(a.name + ": cannot pass x_1 by " + s_name(1) + " = " + seconds_text(s1) + " s (fastest " +
+           seconds_text(s0 + tau1[1]) + " s, missed by " + seconds_text(s0 + tau1[1] - s1) + " s)");
+    }
+    if (tau2[n] > t2) {
+      fail(b.name + ": journey_time " + seconds_text(t2) + " s is shorter than its fastest run " +
+           seconds_text(tau2[n]) + " s (by " + seconds_text(tau2[n] - t2) + " s)");
+    }
+    const double latest_n1 = s_end - tau2[n] + tau2[n - 1];
+    if (sn > latest_n1) {
+      fail(b.name + ": must pass x_" + std::to_string(n - 1) + " no earlier than " + s_name(n) + " = " +
+           seconds_text(sn) + " s but can pass it at latest at " + seconds_text(latest_n1) +
+           " s (short by " + seconds_text(sn - latest_n1) + " s)");
+    }
+    if (!(s1 < sn)) {
+      fail(b.name + " depart s_1 = " + seconds_text(s1) + " s is not before " + train_label(p) +
+           "'s arrival s_n = " + seconds_text(sn) + " s");
+    }
 
-  bounds_.lower_s.resize(static_cast<std::size_t>(n_free()));
-  bounds_.upper_s.resize(static_cast<std::size_t>(n_free()));
-  for (int j = 2; j <= n - 1; ++j) {
-    const double lo = std::max(tau1[j], s1) + bound_margin_s_;
-    const double hi = std::min(s_end - tau2[n] + tau2[j - 1], sn) - bound_margin_s_;
-    bounds_.lower_s[j - 2] = lo;
-    bounds_.upper_s[j - 2] = hi;
-    if (!(lo <= hi)) {
-      fail("s_" + std::to_string(j) + " has no feasible value: the leader passes x_" +
-           std::to_string(j) + " at the earliest at " + seconds_text(lo) +
-           " s but the follower must pass x_" + std::to_string(j - 1) + " by " + seconds_text(hi) +
-           " s (infeasible by " + seconds_text(lo - hi) + " s)");
+    for (int j = 2; j <= n - 1; ++j) {
+      const std::size_t i = static_cast<std::size_t>(timetable_.free_index(p, j));
+      // The leading train's fastest run counts from its departure (0 for the first train).
+      const double lo = std::max(s0 + tau1[j], s1) + bound_margin_s_;
+      const double hi = std::min(s_end - tau2[n] + tau2[j - 1], sn) - bound_margin_s_;
+      bounds_.lower_s[i] = lo;
+      bounds_.upper_s[i] = hi;
+      if (!(lo <= hi)) {
+        fail(s_name(j) + " has no feasible value: " + train_label(p) + " passes x_" + std::to_string(j) +
+             " at the earliest at " + seconds_text(lo) + " s but " + train_label(p + 1) + " must pass x_" +
+             std::to_string(j - 1) + " by " + seconds_text(hi) + " s (infeasible by " +
+             seconds_text(lo - hi) + " s)");
+      }
+    }
+  }
+}
+
+// A middle train i has earliest times e_j = s^{i-1}_{j+1} and latest times l_j = s^i_j at the
+// same signals; it can meet them iff e_{j'} + tau_i(x_j) - tau_i(x_{j'}) <= l_j for every
+// j' <= j (docs/fleet.md §3). These difference constraints couple adjacent pairs; their
+// shortest-path closure gives every free time's exact range and the coupling_range of any
+// partial assignment.
+void SeparationProblem::build_coupling() {
+  const int n = n_sections();
+  const int m = n_free();
+  const double mu = bound_margin_s_;
+  auto fail = [this](std::string message) {
+    feasibility_.ok = false;
+    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
+  };
+  std::vector<double>& lower = bounds_.lower_s;
+  std::vector<double>& upper = bounds_.upper_s;
+  // First the diagnosis that names the train: each middle train against its pairs' boxes.
+  for (int i = 1; i + 1 < n_trains(); ++i) {
+    const std::vector<double>& tau = fastest(i).signal_times_s;
+    const FleetTrain& t = fleet_.trains[static_cast<std::size_t>(i)];
+    auto earliest = [&](int j) {  // the lowest e_j the boxes allow
+      if (j + 1 >= n) return fleet_.trains[static_cast<std::size_t>(i) - 1].arrive_s();
+      return lower[static_cast<std::size_t>(timetable_.free_index(i - 1, j + 1))];
+    };
+    auto latest = [&](int j) {  // the highest l_j the boxes allow
+      if (j <= 1) return fleet_.trains[static_cast<std::size_t>(i) + 1].depart_s;
+      return upper[static_cast<std::size_t>(timetable_.free_index(i, j))];
+    };
+    double e_run = t.depart_s;  // the earliest train i can pass x_{j} given earliest times
+    for (int j = 1; j <= n - 1; ++j) {
+      e_run = std::max(e_run + tau[j] - tau[j - 1], earliest(j) + mu);
+      if (e_run > latest(j) - mu) {
+        fail(train_label(i) + " (between '" + fleet_.trains[static_cast<std::size_t>(i) - 1].name + "' and '" +
+             fleet_.trains[static_cast<std::size_t>(i) + 1].name + "') cannot pass x_" + std::to_string(j) +
+             " in its window: after its earliest times it passes x_" + std::to_string(j) +
+             " at the earliest at " + seconds_text(e_run) + " s, but must have passed it by " +
+             seconds_text(latest(j) - mu) + " s (missed by " + seconds_text(e_run - latest(j) + mu) + " s)");
+        return;
+      }
     }
   }
 
-  leader_alone_ = solver_.solve(line_.leader, line_.track, TimeWindows::unconstrained(n, 0.0, sn));
-  follower_alone_ =
-      solver_.solve(line_.follower, line_.track, TimeWindows::unconstrained(n, s1, s_end));
+  for (int i = 1; i + 1 < n_trains(); ++i) {
+    const std::vector<double>& tau = fastest(i).signal_times_s;
+    for (int j = 1; j <= n - 1; ++j) {
+      for (int jp = 1; jp <= j; ++jp) {
+        // s^i_j - s^{i-1}_{jp+1} >= tau_i(x_j) - tau_i(x_jp) + mu
+        const double gap = tau[j] - tau[jp] + mu;
+        const bool later_free = j >= 2;
+        const bool earlier_free = jp + 1 <= n - 1;
+        if (later_free && earlier_free) {
+          coupling_.push_back({timetable_.free_index(i - 1, jp + 1), timetable_.free_index(i, j), gap, j - jp});
+        } else if (later_free) {  // e = arrival of train i - 1
+          const std::size_t v = static_cast<std::size_t>(timetable_.free_index(i, j));
+          lower[v] = std::max(lower[v], fleet_.trains[static_cast<std::size_t>(i) - 1].arrive_s() + gap);
+        } else if (earlier_free) {  // l = departure of train i + 1
+          const std::size_t v = static_cast<std::size_t>(timetable_.free_index(i - 1, jp + 1));
+          upper[v] = std::min(upper[v], fleet_.trains[static_cast<std::size_t>(i) + 1].depart_s - gap);
+        } else if (fleet_.trains[static_cast<std::size_t>(i) - 1].arrive_s() + gap >
+                   fleet_.trains[static_cast<std::size_t>(i) + 1].depart_s) {
+          fail(train_label(i) + " cannot pass x_1 after '" + fleet_.trains[static_cast<std::size_t>(i) - 1].name +
+               "' has arrived and before '" + fleet_.trains[static_cast<std::size_t>(i) + 1].name +
+               "' departs (missed by " +
+               seconds_text(fleet_.trains[static_cast<std::size_t>(i) - 1].arrive_s() + gap -
+                            fleet_.trains[static_cast<std::size_t>(i) + 1].depart_s) +
+               " s)");
+          return;
+        }
+      }
+    }
+  }
+  if (m == 0) return;
+
+  // Floyd-Warshall on nodes 0..m-1 (free times) and m (time zero).
+  const std::size_t N = static_cast<std::size_t>(m) + 1;
+  std::vector<double>& d = closure_;
+  d.assign(N * N, kInf);
+  auto edge = [&](std::size_t a, std::size_t b, double w) { d[a * N + b] = std::min(d[a * N + b], w); };
+  const std::size_t z = static_cast<std::size_t>(m);
+  for (std::size_t v = 0; v < N; ++v) d[v * N + v] = 0.0;
+  for (std::size_t v = 0; v < z; ++v) {
+    edge(z, v, upper[v]);
+    edge(v, z, -lower[v]);
+    if (timetable_.ordered_after_previous(static_cast<int>(v))) edge(v, v - 1, 0.0);
+  }
+  for (const Coupling& c : coupling_) {
+    edge(static_cast<std::size_t>(c.later), static_cast<std::size_t>(c.earlier), -c.gap_s);
+  }
+  for (std::size_t via = 0; via < N; ++via) {
+    const double* row_via = d.data() + via * N;
+    for (std::size_t a = 0; a < N; ++a) {
+      const double to_via = d[a * N + via];
+      if (to_via == kInf) continue;
+      double* row_a = d.data() + a * N;
+      for (std::size_t b = 0; b < N; ++b) row_a[b] = std::min(row_a[b], to_via + row_via[b]);
+    }
+  }
+  for (std::size_t v = 0; v < z; ++v) {
+    const double lo = -d[v * N + z], hi = d[z * N + v];
+    if (d[v * N + v] < 0.0 || !(lo <= hi)) {
+      const int iv = static_cast<int>(v);
+      const int p = timetable_.pair_of(iv);
+      fail("the coupled timetable has no feasible s_" + std::to_string(timetable_.signal_of(iv)) + " of pair '" +
+           fleet_.trains[static_cast<std::size_t>(p)].name + "'/'" + fleet_.trains[static_cast<std::size_t>(p) + 1].name +
+           "': the trains behind and ahead need it at least " + seconds_text(lo) + " s and at most " +
+           seconds_text(hi) + " s (infeasible by " + seconds_text(lo - hi) + " s)");
+      return;
+    }
+    lower[v] = lo;
+    upper[v] = hi;
+  }
 }
 
-std::vector<double> SeparationProblem::full_times(const std::vector<double>& x) const {
-  const int n = n_sections();
-  std::vector<double> s(static_cast<std::size_t>(n) + 2, 0.0);
-  s[0] = 0.0;
-  s[1] = line_.follower_depart_s;
-  for (int j = 2; j <= n - 1; ++j) s[j] = at(x, j - 2);
-  s[n] = line_.leader_journey_s;
-  s[n + 1] = line_.follower_arrive_s();
-  return s;
+void SeparationProblem::run_parallel(int count, const std::function<void(int)>& task) const {
+  pool_->run(count, task);
 }
 
-std::vector<double> SeparationProblem::free_times(const std::vector<double>& s) const {
-  std::vector<double> x;
-  for (int j = 2; j <= n_sections() - 1; ++j) x.push_back(at(s, j));
-  return x;
+bool SeparationProblem::alone_ok() const {
+  return std::all_of(alone_.begin(), alone_.end(), [](const Strategy& s) { return s.ok(); });
+}
+
+double SeparationProblem::alone_energy() const {
+  double sum = 0.0;
+  for (const Strategy& s : alone_) sum += s.energy;
+  return sum;
+}
+
+FreeRange SeparationProblem::coupling_range(int i, const std::vector<double>& x,
+                                            const std::vector<char>& assigned) const {
+  FreeRange r;
+  if (!coupled() || closure_.empty()) return r;
+  const std::size_t N = static_cast<std::size_t>(n_free()) + 1;
+  const std::size_t v = static_cast<std::size_t>(i);
+  for (std::size_t a = 0; a + 1 < N; ++a) {
+    if (a == v || a >= assigned.size() || !assigned[a]) continue;
+    const double lo = x[a] - closure_[v * N + a];
+    const double hi = x[a] + closure_[a * N + v];
+    if (lo > r.lower_s) {
+      r.lower_s = lo;
+      r.lower_from = static_cast<int>(a);
+    }
+    if (hi < r.upper_s) {
+      r.upper_s = hi;
+      r.upper_from = static_cast<int>(a);
+    }
+  }
+  return r;
 }
 
 double SeparationProblem::bound_violation_s(const std::vector<double>& x) const {
   double worst = 0.0;
   for (std::size_t i = 0; i < x.size() && i < bounds_.lower_s.size(); ++i) {
     worst = std::max({worst, bounds_.lower_s[i] - x[i], x[i] - bounds_.upper_s[i]});
-    if (i + 1 < x.size()) worst = std::max(worst, x[i] - x[i + 1]);
+    if (i + 1 < x.size() && ordered_after_previous(static_cast<int>(i) + 1)) {
+      worst = std::max(worst, x[i] - x[i + 1]);
+    }
+  }
+  if (x.size() == static_cast<std::size_t>(n_free())) {
+    for (const Coupling& c : coupling_) {
+      worst = std::max(worst, c.gap_s - (x[static_cast<std::size_t>(c.later)] - x[static_cast<std::size_t>(c.earlier)]));
+    }
   }
   return worst;
 }
@@ -137,15 +360,40 @@ double SeparationProblem::bound_violation_s(const std::vector<double>& x) const 
 std::vector<double> SeparationProblem::default_start(double min_gap_s) const {
   const int m = n_free();
   std::vector<double> x(static_cast<std::size_t>(m));
-  const bool have_run = leader_alone_.ok() &&
-                        leader_alone_.signal_times_s.size() == static_cast<std::size_t>(n_sections()) + 1;
+  std::vector<char> assigned(static_cast<std::size_t>(m), 0);
   for (int i = 0; i < m; ++i) {
-    const double lo = bounds_.lower_s[i], hi = bounds_.upper_s[i];
-    const double guess = have_run ? leader_alone_.signal_times_s[i + 2] : 0.5 * (lo + hi);
+    const Strategy& run = alone(timetable_.pair_of(i));
+    const bool have_run = run.ok() && run.signal_times_s.size() == static_cast<std::size_t>(n_sections()) + 1;
+    double lo = bounds_.lower_s[i], hi = bounds_.upper_s[i];
+    if (coupled()) {
+      const FreeRange c = coupling_range(i, x, assigned);
+      lo = std::max(lo, c.lower_s);
+      hi = std::min(hi, c.upper_s);
+    }
+    const double guess = have_run ? run.signal_times_s[timetable_.signal_of(i)] : 0.5 * (lo + hi);
     const double gap = std::min(min_gap_s, 0.25 * (hi - lo));
     double v = std::clamp(guess, lo + gap, hi - gap);
-    if (i > 0) v = std::max(v, x[i - 1] + gap);  // increasing; stays below hi (hi increases)
+    if (ordered_after_previous(i)) v = std::max(v, x[i - 1] + gap);  // increasing; stays below hi (hi increases)
     x[i] = std::min(v, hi);
+    assigned[static_cast<std::size_t>(i)] = 1;
+  }
+  return x;
+}
+
+std::vector<double> SeparationProblem::middle(double min_gap_s) const {
+  const int m = n_free();
+  std::vector<double> x(static_cast<std::size_t>(m));
+  std::vector<char> assigned(static_cast<std::size_t>(m), 0);
+  for (int i = 0; i < m; ++i) {
+    double lo = bounds_.lower_s[i], hi = bounds_.upper_s[i];
+    if (coupled()) {
+      const FreeRange c = coupling_range(i, x, assigned);
+      lo = std::max(lo, c.lower_s);
+      hi = std::min(hi, c.upper_s);
+      if (ordered_after_previous(i)) lo = std::min(std::max(lo, x[i - 1] + min_gap_s), hi);
+    }
+    x[i] = 0.5 * (lo + hi);
+    assigned[static_cast<std::size_t>(i)] = 1;
   }
   return x;
 }
@@ -159,15 +407,16 @@ SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>&
                                                      const WarmStarts* warm) const {
   SeparationEvaluation e;
   e.s = s;
-  const int n = n_sections();
+  const int k = n_trains();
+  const std::size_t expected = static_cast<std::size_t>(timetable_.n_pairs() * timetable_.times_per_pair());
   if (!feasibility_.ok) {
     e.violation_s = 1.0;
     e.message = feasibility_.message;
     return e;
   }
-  if (s.size() != static_cast<std::size_t>(n) + 2) {
+  if (s.size() != expected) {
     e.violation_s = 1.0;
-    e.message = "s has " + std::to_string(s.size()) + " entries, expected " + std::to_string(n + 2);
+    e.message = "s has " + std::to_string(s.size()) + " entries, expected " + std::to_string(expected);
     return e;
   }
   for (double v : s) {
@@ -177,38 +426,81 @@ SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>&
       return e;
     }
   }
-  const std::vector<double> x = free_times(s);
+  const double box = bound_violation_s(free_times(s));
+  e.trains.resize(static_cast<std::size_t>(k));
+  const WarmStart none;
+  pool_->run(k, [&](int i) {
+    const WarmStart* w = &none;
+    if (warm && static_cast<std::size_t>(i) < warm->trains.size()) w = &warm->trains[static_cast<std::size_t>(i)];
+    const FleetTrain& t = fleet_.trains[static_cast<std::size_t>(i)];
+    e.trains[static_cast<std::size_t>(i)] = solver_.solve(t.train, fleet_.track, timetable_.windows(i, s), *w);
+    // (A warm solve that is not optimal is repeated cold inside SingleTrainSolver::solve.)
+  });
+  return assemble(std::move(e), box);
+}
+
+SeparationEvaluation SeparationProblem::evaluate_near(const std::vector<double>& x,
+                                                     const SeparationEvaluation& base, bool warm) const {
+  const int k = n_trains();
+  if (!feasibility_.ok || base.trains.size() != static_cast<std::size_t>(k) || base.s.size() != full_times(x).size()) {
+    return evaluate(x);
+  }
+  for (double v : x) {
+    if (!std::isfinite(v)) return evaluate(x);
+  }
+  SeparationEvaluation e;
+  e.s = full_times(x);
   const double box = bound_violation_s(x);
+  e.trains.resize(static_cast<std::size_t>(k));
+  std::vector<int> solve;
+  std::vector<TimeWindows> windows(static_cast<std::size_t>(k));
+  for (int i = 0; i < k; ++i) {
+    windows[static_cast<std::size_t>(i)] = timetable_.windows(i, e.s);
+    if (same_windows(windows[static_cast<std::size_t>(i)], timetable_.windows(i, base.s))) {
+      e.trains[static_cast<std::size_t>(i)] = base.trains[static_cast<std::size_t>(i)];
+    } else {
+      solve.push_back(i);
+    }
+  }
+  const WarmStart none;
+  pool_->run(static_cast<int>(solve.size()), [&](int q) {
+    const std::size_t i = static_cast<std::size_t>(solve[static_cast<std::size_t>(q)]);
+    const FleetTrain& t = fleet_.trains[i];
+    e.trains[i] = solver_.solve(t.train, fleet_.track, windows[i], warm ? base.trains[i].warm_start : none);
+  });
+  return assemble(std::move(e), box);
+}
 
-  const std::vector<double> s_leader(s.begin(), s.end() - 1);  // s_0 .. s_n
-  const WarmStarts none;
-  const WarmStarts& w = warm ? *warm : none;
-  e.leader = solver_.solve(line_.leader, line_.track, TimeWindows::leader(s_leader), w.leader);
-  e.follower = solver_.solve(line_.follower, line_.track, TimeWindows::follower(s), w.follower);
-  // (A warm solve that is not optimal is repeated cold inside SingleTrainSolver::solve.)
-
+SeparationEvaluation SeparationProblem::assemble(SeparationEvaluation e, double box) const {
+  const int k = n_trains();
   bool measured = true;
-  auto describe = [&measured](const char* name, const Strategy& st, double& violation) -> std::string {
+  auto describe = [&measured](const std::string& name, const Strategy& st, double& violation) -> std::string {
     if (st.status == SolveStatus::kInfeasible) {
       const double v = std::isfinite(st.violation.seconds) && st.violation.seconds > 0.0
                            ? st.violation.seconds
                            : 1.0;
       violation = std::max(violation, v);
-      return std::string(name) + " infeasible at x_" + std::to_string(st.violation.signal) + " (" +
+      return name + " infeasible at x_" + std::to_string(st.violation.signal) + " (" +
              to_string(st.violation.bound) + " time missed by " + seconds_text(v) + " s)";
     }
     violation = std::max(violation, 1.0);
     measured = false;
-    return std::string(name) + " " + to_string(st.status) +
-           (st.message.empty() ? std::string() : ": " + st.message);
+    return name + " " + to_string(st.status) + (st.message.empty() ? std::string() : ": " + st.message);
   };
+  if (k == 2) {
+    e.leader = e.trains[0];
+    e.follower = e.trains[1];
+  }
 
-  if (!e.leader.ok() || !e.follower.ok()) {
+  bool all_ok = true;
+  for (const Strategy& st : e.trains) all_ok = all_ok && st.ok();
+  if (!all_ok) {
     double violation = std::max(box, 0.0);
     std::string message;
-    if (!e.leader.ok()) message = describe("leader", e.leader, violation);
-    if (!e.follower.ok()) {
-      message += (message.empty() ? "" : "; ") + describe("follower", e.follower, violation);
+    for (int i = 0; i < k; ++i) {
+      const Strategy& st = e.trains[static_cast<std::size_t>(i)];
+      if (st.ok()) continue;
+      message += (message.empty() ? "" : "; ") + describe(fleet_.trains[static_cast<std::size_t>(i)].name, st, violation);
     }
     e.violation_s = violation > 0.0 ? violation : 1.0;
     e.violation_measured = measured || box > 0.0;
@@ -218,14 +510,19 @@ SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>&
 
   e.feasible = true;
   e.violation_s = 0.0;
-  e.leader_energy = e.leader.energy;
-  e.follower_energy = e.follower.energy;
-  e.total_energy = e.leader_energy + e.follower_energy;
-  e.gradient.resize(x.size());
-  for (int j = 2; j <= n - 1; ++j) {
-    // The leader's window at x_j is t <= s_j; the follower's window at x_{j-1} is t >= s_j.
-    e.gradient[j - 2] = at(e.leader.d_energy_d_latest, j) + at(e.follower.d_energy_d_earliest, j - 1);
+  e.total_energy = 0.0;
+  std::vector<const Strategy*> trains;
+  for (const Strategy& st : e.trains) {
+    e.train_energy.push_back(st.energy);
+    e.total_energy += st.energy;
+    trains.push_back(&st);
   }
+  if (k == 2) {
+    e.leader_energy = e.train_energy[0];
+    e.follower_energy = e.train_energy[1];
+    e.total_energy = e.leader_energy + e.follower_energy;
+  }
+  e.gradient = timetable_.gradient(trains);
   if (!std::isfinite(e.total_energy)) {
     e.feasible = false;
     e.violation_s = 1.0;
