@@ -93,6 +93,14 @@ json record_to_json(const JobRecord& r) {
   for (const auto& [e, best] : r.convergence) conv.push_back({e, best});
   json params = json::object();
   for (const JobParameter& p : r.parameters) params[p.name] = p.value;
+  // Every train (a fleet's too): name, energy, times at the signals, sampled profile.
+  json trains = json::array();
+  for (std::size_t i = 0; i < r.train_names.size(); ++i) {
+    trains.push_back({{"name", r.train_names[i]},
+                      {"energy", number_or_null(i < r.train_energy.size(), i < r.train_energy.size() ? r.train_energy[i] : 0.0)},
+                      {"times", i < r.train_times_s.size() ? json(r.train_times_s[i]) : json::array()},
+                      {"profile", i < r.train_profiles.size() ? profile_to_json(r.train_profiles[i]) : json(nullptr)}});
+  }
   return {{"id", r.id},
           {"scenario", r.scenario},
           {"strategy", r.strategy},
@@ -119,6 +127,7 @@ json record_to_json(const JobRecord& r) {
           {"follower_times", r.follower_times_s},
           {"leader_profile", profile_to_json(r.leader_profile)},
           {"follower_profile", profile_to_json(r.follower_profile)},
+          {"trains", trains},
           {"convergence", conv}};
 }
 
@@ -161,6 +170,14 @@ JobRecord record_from_json(const json& j) {
     r.follower_times_s = j.at("follower_times").get<std::vector<double>>();
     r.leader_profile = profile_from_json(j.at("leader_profile"));
     r.follower_profile = profile_from_json(j.at("follower_profile"));
+    if (const auto t = j.find("trains"); t != j.end()) {  // records from before fleets have none
+      for (const json& e : *t) {
+        r.train_names.push_back(e.at("name").get<std::string>());
+        r.train_energy.push_back(number_from(e, "energy"));
+        r.train_times_s.push_back(e.at("times").get<std::vector<double>>());
+        r.train_profiles.push_back(e.at("profile").is_null() ? SpeedProfile{} : profile_from_json(e.at("profile")));
+      }
+    }
     for (const json& e : j.at("convergence")) r.convergence.emplace_back(e.at(0).get<std::int64_t>(), e.at(1).get<double>());
     return r;
   } catch (const json::exception& e) {

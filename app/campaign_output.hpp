@@ -46,7 +46,12 @@ struct JobRecord {
   std::vector<double> s;                       // s_0..s_{n+1}, if ok
   std::vector<double> signals_m;               // x_0..x_n
   std::vector<double> leader_times_s, follower_times_s;  // at x_0..x_n, if ok
-  SpeedProfile leader_profile, follower_profile;         // if ok
+  SpeedProfile leader_profile, follower_profile;         // if ok (two trains)
+  // Every train (a fleet; two trains too), running order, if ok.
+  std::vector<std::string> train_names;
+  std::vector<double> train_energy;
+  std::vector<std::vector<double>> train_times_s;
+  std::vector<SpeedProfile> train_profiles;
   // Best-so-far total energy after each improving evaluation (evaluation number, J/kg).
   std::vector<std::pair<std::int64_t, double>> convergence;
 };

@@ -100,10 +100,11 @@ JobRecord run_job(const CampaignJob& job, const CampaignLimits& limits) {
       r.message = e;
       return finish();
     }
-    const outer::SeparationProblem problem(line_of(sc), options.inner, options.bound_margin_s);
-    if (problem.leader_alone().ok() && problem.follower_alone().ok()) {
+    options.scenario = sc.name;
+    const outer::SeparationProblem problem(fleet_of(sc), options.inner, options.bound_margin_s);
+    if (problem.alone_ok()) {
       r.has_unconstrained = true;
-      r.unconstrained_energy = problem.leader_alone().energy + problem.follower_alone().energy;
+      r.unconstrained_energy = problem.alone_energy();
     }
     ConvergenceSink sink;
     const outer::SearchSummary s = outer::run_outer_search(problem, options, &sink);
@@ -117,10 +118,18 @@ JobRecord run_job(const CampaignJob& job, const CampaignLimits& limits) {
       r.leader_energy = s.best.leader_energy;
       r.follower_energy = s.best.follower_energy;
       r.s = s.s;
-      r.leader_times_s = s.best.leader.signal_times_s;
-      r.follower_times_s = s.best.follower.signal_times_s;
-      r.leader_profile = sample_speed_profile(sc.leader, s.best.leader);
-      r.follower_profile = sample_speed_profile(sc.follower, s.best.follower);
+      for (std::size_t i = 0; i < s.best.trains.size(); ++i) {
+        r.train_names.push_back(sc.trains[i].name);
+        r.train_energy.push_back(s.best.trains[i].energy);
+        r.train_times_s.push_back(s.best.trains[i].signal_times_s);
+        r.train_profiles.push_back(sample_speed_profile(sc.trains[i].train, s.best.trains[i]));
+      }
+      if (r.train_profiles.size() == 2) {
+        r.leader_times_s = r.train_times_s[0];
+        r.follower_times_s = r.train_times_s[1];
+        r.leader_profile = r.train_profiles[0];
+        r.follower_profile = r.train_profiles[1];
+      }
       r.certificate_computed = s.certificate.computed;
       r.kkt_residual_rel = s.certificate.kkt_residual_rel;
       r.probe_ok = s.certificate.probe_ok;

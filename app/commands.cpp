@@ -12,6 +12,7 @@
 #include "app/scenario.hpp"
 #include "inner/single_train_solver.hpp"
 #include "inner/time_windows.hpp"
+#include "outer/timetable.hpp"
 
 namespace ttsep::app {
 
@@ -38,8 +39,92 @@ void report_unsolved(std::ostream& err, const char* name, const Strategy& s) {
   err << "\n";
 }
 
+// A fleet (not two trains from 0): each train with its windows from [times] pairs (or alone).
+int solve_fleet(const Scenario& sc, const SolveArgs& args, std::ostream& out, std::ostream& err) {
+  if (args.times) throw ScenarioError("--times is the two-train form; give a fleet's times as [times] pairs in the scenario");
+  if (args.profile_csv) throw ScenarioError("--profile-csv is for two trains; use `ttsep optimize --plots` for a fleet");
+  const int n = sc.n_sections(), k = sc.n_trains();
+  std::vector<double> depart, arrive;
+  for (const ScenarioTrain& t : sc.trains) {
+    depart.push_back(t.depart_s);
+    arrive.push_back(t.arrive_s());
+  }
+  const outer::Timetable tt(n, depart, arrive);
+  const std::vector<double> all = sc.pair_times ? tt.join_pairs(*sc.pair_times) : std::vector<double>{};
+  const SingleTrainSolver solver;
+  std::vector<TimeWindows> windows;
+  std::vector<Strategy> strategies;
+  bool all_ok = true;
+  double total = 0.0;
+  for (int i = 0; i < k; ++i) {
+    const ScenarioTrain& t = sc.trains[static_cast<std::size_t>(i)];
+    windows.push_back(sc.pair_times ? tt.windows(i, all) : TimeWindows::unconstrained(n, t.depart_s, t.arrive_s()));
+    strategies.push_back(solver.solve(t.train, sc.track, windows.back()));
+    report_unsolved(err, t.name.c_str(), strategies.back());
+    all_ok = all_ok && strategies.back().ok();
+    total += strategies.back().energy;
+  }
+  std::vector<SeparationReport> separation;
+  for (int p = 0; p + 1 < k; ++p) {
+    separation.push_back(check_separation(sc.track, strategies[static_cast<std::size_t>(p)],
+                                          strategies[static_cast<std::size_t>(p) + 1]));
+  }
+  const std::string mode = sc.pair_times ? "timetable" : "unconstrained";
+  if (args.json) {
+    nlohmann::json j;
+    j["scenario"] = sc.name;
+    j["times"] = sc.pair_times ? nlohmann::json(*sc.pair_times) : nlohmann::json(nullptr);
+    nlohmann::json trains = nlohmann::json::array();
+    for (int i = 0; i < k; ++i) {
+      trains.push_back({{"name", sc.trains[static_cast<std::size_t>(i)].name},
+                        {"strategy", strategy_to_json(strategies[static_cast<std::size_t>(i)])}});
+    }
+    j["trains"] = trains;
+    nlohmann::json pairs = nlohmann::json::array();
+    for (int p = 0; p + 1 < k; ++p) {
+      pairs.push_back({{"leading", sc.trains[static_cast<std::size_t>(p)].name},
+                       {"following", sc.trains[static_cast<std::size_t>(p) + 1].name},
+                       {"separation", separation_to_json(separation[static_cast<std::size_t>(p)], mode)}});
+    }
+    j["pairs"] = pairs;
+    j["total_energy"] = all_ok ? json_number(total) : nlohmann::json(nullptr);
+    out << j.dump(2) << "\n";
+  } else {
+    out << "ttsep solve: scenario '" << sc.name << "', a fleet of " << k << " trains\n";
+    out << "track: " << n << " sections, signals at " << list_text(sc.track.signals_m, 1e-3) << " km\n";
+    for (const ScenarioTrain& t : sc.trains) {
+      out << t.name << ": " << train_text(t.train) << "; departs " << format_number(t.depart_s) << " s, journey "
+          << format_number(t.journey_s) << " s\n";
+    }
+    out << (sc.pair_times ? "appointed times: [times] pairs\n" : "appointed times: none; each train is solved alone (unconstrained)\n")
+        << "\n";
+    for (int i = 0; i < k; ++i) {
+      print_strategy_table(out, sc.trains[static_cast<std::size_t>(i)].name, sc.track, windows[static_cast<std::size_t>(i)],
+                           strategies[static_cast<std::size_t>(i)]);
+      out << "\n";
+    }
+    for (int p = 0; p + 1 < k; ++p) {
+      const SeparationReport& rep = separation[static_cast<std::size_t>(p)];
+      out << "separation '" << sc.trains[static_cast<std::size_t>(p)].name << "' / '"
+          << sc.trains[static_cast<std::size_t>(p) + 1].name << "' (" << mode << " runs): "
+          << (!rep.checked ? "not checked (a train is not solved)" : rep.ok ? "kept at every signal"
+                                                                            : "VIOLATED at " + std::to_string(rep.violations.size()) + " signal(s)")
+          << "\n";
+    }
+    if (all_ok) {
+      char line[120];
+      std::snprintf(line, sizeof line, "total energy: %.6f J/kg (m^2/s^2)\n", total);
+      out << line;
+    } else {
+      out << "total energy: n/a (a train is not solved)\n";
+    }
+  }
+  return all_ok ? kExitOk : kExitNotSolved;
+}
+
 int solve(const SolveArgs& args, std::ostream& out, std::ostream& err) {
   const Scenario sc = args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
+  if (!sc.two_train()) return solve_fleet(sc, args, out, err);
 
   std::optional<std::vector<double>> times = sc.times;
   std::string times_source = "scenario [times]";

@@ -57,6 +57,89 @@ void print_starts(std::ostream& out, const outer::SearchSummary& r) {
   }
 }
 
+// Per train: name, departure, journey, energy and (a fleet) strategy; two trains keep theirs
+// under "leader" and "follower" only (the JSON of long lines stays one copy of each).
+nlohmann::json trains_json(const outer::SeparationProblem& problem, const outer::SearchSummary& r, bool ok) {
+  nlohmann::json trains = nlohmann::json::array();
+  for (int i = 0; i < problem.n_trains(); ++i) {
+    const outer::FleetTrain& t = problem.fleet().trains[static_cast<std::size_t>(i)];
+    const bool have = ok && static_cast<std::size_t>(i) < r.best.trains.size();
+    nlohmann::json j = {{"name", t.name},
+                        {"depart", json_number(t.depart_s)},
+                        {"journey_time", json_number(t.journey_s)},
+                        {"energy", have ? json_number(r.best.trains[static_cast<std::size_t>(i)].energy) : nlohmann::json(nullptr)},
+                        {"alone_energy", problem.alone(i).ok() ? json_number(problem.alone(i).energy) : nlohmann::json(nullptr)}};
+    if (problem.n_trains() != 2) {
+      j["strategy"] = have ? strategy_to_json(r.best.trains[static_cast<std::size_t>(i)]) : nlohmann::json(nullptr);
+    }
+    trains.push_back(std::move(j));
+  }
+  return trains;
+}
+
+// Per pair: its two trains, appointed times s_0..s_{n+1} and dJ/ds_j of each free time j.
+nlohmann::json pairs_json(const outer::SeparationProblem& problem, const outer::SearchSummary& r, bool ok) {
+  nlohmann::json pairs = nlohmann::json::array();
+  const outer::Timetable& tt = problem.timetable();
+  const std::vector<std::vector<double>> s = tt.split_pairs(r.s);
+  for (int p = 0; p < tt.n_pairs(); ++p) {
+    nlohmann::json gradient = nlohmann::json::array();
+    nlohmann::json free = nlohmann::json::array();
+    if (ok) {
+      for (int j = 2; j <= tt.n_sections() - 1; ++j) {
+        const std::size_t i = static_cast<std::size_t>(tt.free_index(p, j));
+        gradient.push_back(json_number(r.best.gradient[i]));
+        free.push_back(j);
+      }
+    }
+    pairs.push_back({{"leading", problem.fleet().trains[static_cast<std::size_t>(p)].name},
+                     {"following", problem.fleet().trains[static_cast<std::size_t>(p) + 1].name},
+                     {"s", ok ? nlohmann::json(s[static_cast<std::size_t>(p)]) : nlohmann::json(nullptr)},
+                     {"free_signals", ok ? free : nlohmann::json(nullptr)},
+                     {"gradient", ok ? gradient : nlohmann::json(nullptr)}});
+  }
+  return pairs;
+}
+
+// A fleet's appointed times per pair and a strategy table per train.
+void print_fleet(std::ostream& out, const outer::SeparationProblem& problem, const outer::SearchSummary& r) {
+  const outer::Timetable& tt = problem.timetable();
+  const int n = tt.n_sections();
+  const std::vector<std::vector<double>> s = tt.split_pairs(r.s);
+  const auto& trains = problem.fleet().trains;
+  out << "\noptimal appointed times per pair (s_0, s_1, s_n, s_{n+1} fixed by the scenario):\n";
+  for (int p = 0; p < tt.n_pairs(); ++p) {
+    const std::string& a = trains[static_cast<std::size_t>(p)].name;
+    const std::string& b = trains[static_cast<std::size_t>(p) + 1].name;
+    out << "pair " << p << ": '" << a << "' ahead of '" << b << "'\n";
+    for (int j = 0; j <= n + 1; ++j) {
+      std::string role = j == 0 ? a + " departs" : j == 1 ? b + " departs (fixed)"
+                       : j == n ? a + " arrives (fixed)" : j == n + 1 ? b + " arrives (fixed)"
+                                : a + " passes x_" + std::to_string(j) + " by / " + b + " passes x_" +
+                                      std::to_string(j - 1) + " from";
+      std::string grad;
+      if (j >= 2 && j <= n - 1) {
+        grad = fmt("   dJ/ds = %+.3g", r.best.gradient[static_cast<std::size_t>(tt.free_index(p, j))]);
+      }
+      char head[64];
+      std::snprintf(head, sizeof head, "  s_%-2d = %12.4f s  ", j, s[static_cast<std::size_t>(p)][static_cast<std::size_t>(j)]);
+      out << head << role << grad << "\n";
+    }
+  }
+  out << "\n";
+  for (int i = 0; i < problem.n_trains(); ++i) {
+    print_strategy_table(out, trains[static_cast<std::size_t>(i)].name, problem.fleet().track, tt.windows(i, r.s),
+                         r.best.trains[static_cast<std::size_t>(i)]);
+    out << "\n";
+  }
+  out << fmt("total energy: %.9f J/kg (", r.best.total_energy);
+  for (int i = 0; i < problem.n_trains(); ++i) {
+    out << (i ? ", " : "") << trains[static_cast<std::size_t>(i)].name
+        << fmt(" %.6f", r.best.trains[static_cast<std::size_t>(i)].energy);
+  }
+  out << ")\n";
+}
+
 int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
   const Scenario sc = args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
 
@@ -79,10 +162,12 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
     throw ScenarioError("--lcm-every = " + std::to_string(args.lcm_every) + ": must be >= 0");
   }
 
-  const outer::SeparationProblem problem(line_of(sc), options.inner, options.bound_margin_s);
+  options.scenario = sc.name;
+  const outer::SeparationProblem problem(fleet_of(sc), options.inner, options.bound_margin_s);
+  const bool two = sc.n_trains() == 2;
   // Comparisons: the scenario's timetable and each train alone (the lower bound of J).
-  const bool alone_ok = problem.leader_alone().ok() && problem.follower_alone().ok();
-  const double alone = alone_ok ? problem.leader_alone().energy + problem.follower_alone().energy : 0.0;
+  const bool alone_ok = problem.alone_ok();
+  const double alone = alone_ok ? problem.alone_energy() : 0.0;
 
   outer::TerminalProgressOptions to;
   to.after_s = args.progress_after_s;
@@ -122,7 +207,7 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
   const bool ok = outer::usable(r.status);
 
   std::optional<outer::SeparationEvaluation> reference;
-  if (sc.times) reference = problem.evaluate_full(*sc.times);
+  if (sc.pair_times) reference = problem.evaluate_full(problem.timetable().join_pairs(*sc.pair_times));
 
   double publish_s = 0.0;
   long long published = 0;
@@ -145,10 +230,13 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
     j["status"] = outer::to_string(r.status);
     j["message"] = r.message;
     j["run_id"] = r.run_id;
-    j["s"] = ok ? nlohmann::json(r.s) : nlohmann::json(nullptr);
+    // Two trains: s, leader, follower as always; every run: trains and pairs.
+    j["s"] = ok && two ? nlohmann::json(r.s) : nlohmann::json(nullptr);
     j["total_energy"] = ok ? json_number(r.best.total_energy) : nlohmann::json(nullptr);
-    j["leader"] = ok ? strategy_to_json(r.best.leader) : nlohmann::json(nullptr);
-    j["follower"] = ok ? strategy_to_json(r.best.follower) : nlohmann::json(nullptr);
+    j["leader"] = ok && two ? strategy_to_json(r.best.leader) : nlohmann::json(nullptr);
+    j["follower"] = ok && two ? strategy_to_json(r.best.follower) : nlohmann::json(nullptr);
+    j["trains"] = trains_json(problem, r, ok);
+    j["pairs"] = pairs_json(problem, r, ok);
     j["evaluations"] = r.evaluations;
     j["wall_seconds"] = json_number(r.wall_s);
     j["kkt_residual"] = ok && r.certificate.computed ? json_number(r.certificate.kkt_residual)
@@ -157,7 +245,7 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
     j["gradient"] = ok ? nlohmann::json(r.best.gradient) : nlohmann::json(nullptr);
     j["unconstrained_energy"] = alone_ok ? json_number(alone) : nlohmann::json(nullptr);
     if (reference) {
-      j["reference"] = {{"times", *sc.times},
+      j["reference"] = {{"times", two ? nlohmann::json(*sc.times) : nlohmann::json(*sc.pair_times)},
                         {"feasible", reference->feasible},
                         {"total_energy", reference->feasible ? json_number(reference->total_energy)
                                                              : nlohmann::json(nullptr)}};
@@ -193,27 +281,30 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
   if (!ok) return kExitNotSolved;
   if (r.starts.size() > 1) print_starts(out, r);
 
-  out << "\noptimal appointed times (s_0, s_1, s_n, s_{n+1} fixed by the scenario):\n";
-  const int n = sc.n_sections();
-  for (int j = 0; j <= n + 1; ++j) {
-    std::string role = j == 0 ? "leader departs" : j == 1 ? "follower departs (fixed)"
-                     : j == n ? "leader arrives (fixed)" : j == n + 1 ? "follower arrives (fixed)"
-                              : "leader passes x_" + std::to_string(j) + " by / follower passes x_" +
-                                    std::to_string(j - 1) + " from";
-    std::string grad;
-    if (j >= 2 && j <= n - 1) grad = fmt("   dJ/ds = %+.3g", r.best.gradient[static_cast<std::size_t>(j - 2)]);
-    char head[64];
-    std::snprintf(head, sizeof head, "  s_%-2d = %12.4f s  ", j, r.s[static_cast<std::size_t>(j)]);
-    out << head << role << grad << "\n";
+  if (two) {
+    out << "\noptimal appointed times (s_0, s_1, s_n, s_{n+1} fixed by the scenario):\n";
+    const int n = sc.n_sections();
+    for (int j = 0; j <= n + 1; ++j) {
+      std::string role = j == 0 ? "leader departs" : j == 1 ? "follower departs (fixed)"
+                       : j == n ? "leader arrives (fixed)" : j == n + 1 ? "follower arrives (fixed)"
+                                : "leader passes x_" + std::to_string(j) + " by / follower passes x_" +
+                                      std::to_string(j - 1) + " from";
+      std::string grad;
+      if (j >= 2 && j <= n - 1) grad = fmt("   dJ/ds = %+.3g", r.best.gradient[static_cast<std::size_t>(j - 2)]);
+      char head[64];
+      std::snprintf(head, sizeof head, "  s_%-2d = %12.4f s  ", j, r.s[static_cast<std::size_t>(j)]);
+      out << head << role << grad << "\n";
+    }
+    out << "\n";
+    print_strategy_table(out, "leader", sc.track, problem.timetable().windows(0, r.s), r.best.leader);
+    out << "\n";
+    print_strategy_table(out, "follower", sc.track, problem.timetable().windows(1, r.s), r.best.follower);
+    out << "\n";
+    out << fmt("total energy: %.9f J/kg", r.best.total_energy)
+        << fmt(" (leader %.6f", r.best.leader_energy) << fmt(", follower %.6f)\n", r.best.follower_energy);
+  } else {
+    print_fleet(out, problem, r);
   }
-  out << "\n";
-  print_strategy_table(out, "leader", sc.track, TimeWindows::leader(std::vector<double>(r.s.begin(), r.s.end() - 1)),
-                       r.best.leader);
-  out << "\n";
-  print_strategy_table(out, "follower", sc.track, TimeWindows::follower(r.s), r.best.follower);
-  out << "\n";
-  out << fmt("total energy: %.9f J/kg", r.best.total_energy)
-      << fmt(" (leader %.6f", r.best.leader_energy) << fmt(", follower %.6f)\n", r.best.follower_energy);
   if (reference) {
     if (reference->feasible) {
       const double saved = reference->total_energy - r.best.total_energy;
@@ -250,6 +341,14 @@ outer::TwoTrainLine line_of(const Scenario& sc) {
   line.follower_journey_s = sc.follower_journey_s;
   line.reference_times_s = sc.times;
   return line;
+}
+
+outer::FleetLine fleet_of(const Scenario& sc) {
+  outer::FleetLine fleet;
+  fleet.track = sc.track;
+  for (const ScenarioTrain& t : sc.trains) fleet.trains.push_back({t.name, t.train, t.depart_s, t.journey_s});
+  fleet.reference_pair_times_s = sc.pair_times;
+  return fleet;
 }
 
 int run_optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {

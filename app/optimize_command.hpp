@@ -13,6 +13,8 @@ namespace ttsep::app {
 
 // The outer problem's line (track, both trains, fixed times) of a scenario.
 outer::TwoTrainLine line_of(const Scenario& sc);
+// Every scenario as a fleet (two trains: named "leader" and "follower", docs/fleet.md).
+outer::FleetLine fleet_of(const Scenario& sc);
 
 struct OptimizeArgs {
   std::optional<std::string> scenario_path;  // none: default_scenario()

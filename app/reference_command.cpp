@@ -66,6 +66,10 @@ nlohmann::json times_json(const std::vector<double>& v) {
 
 int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
   const Scenario sc = args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
+  if (!sc.two_train()) {
+    throw ScenarioError("scenario '" + sc.name + "': ttsep reference transcribes two trains with the first departing at 0; this scenario has " +
+                        std::to_string(sc.n_trains()) + " trains");
+  }
   const reference::ReferenceOptions options = options_of(args);
   std::optional<std::vector<double>> times;
   if (args.times) {

@@ -248,6 +248,60 @@ Train read_train(const Reader& r, const toml::table& t, const std::string& prefi
 // Appointed times must match the journey times to 1e-9 s.
 bool same_time(double a, double b) { return std::abs(a - b) <= 1e-9; }
 
+// [[train]]: the fleet in running order (docs/fleet.md). Names address trains in messages and
+// campaign sweeps (train.<name>.power), so they are unique and made of [A-Za-z0-9_-].
+void read_fleet(const Reader& r, const toml::table& root, Scenario& sc) {
+  const toml::node& node = *root.get("train");
+  const toml::array* a = node.as_array();
+  if (!a || !a->is_array_of_tables()) {
+    r.fail("train = " + Reader::describe(node) + ": expected an array of tables ([[train]] ...)");
+  }
+  if (a->size() < 2) {
+    r.fail("[[train]] has " + std::to_string(a->size()) + " entr" + (a->size() == 1 ? "y" : "ies") +
+           ", a fleet needs at least 2 trains");
+  }
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::table& t = *(*a)[i].as_table();
+    const std::string prefix = "train[" + std::to_string(i) + "]";
+    r.check_keys(t, prefix, {"name", "power", "brake", "resistance", "depart", "journey_time"});
+    ScenarioTrain st;
+    st.name = "train" + std::to_string(i + 1);
+    if (const toml::node* name = r.optional(t, "name")) st.name = r.string(*name, prefix + ".name");
+    if (st.name.empty() || st.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-") !=
+                               std::string::npos) {
+      r.fail(prefix + ".name = \"" + st.name + "\": must be non-empty letters, digits, '_' or '-'");
+    }
+    for (const ScenarioTrain& other : sc.trains) {
+      if (other.name == st.name) r.fail(prefix + ".name = \"" + st.name + "\": the name is used by an earlier train");
+    }
+    st.train = read_train(r, t, prefix);
+    if (const toml::node* d = r.optional(t, "depart")) {
+      st.depart_s = r.number(*d, prefix + ".depart");
+    } else if (i > 0) {
+      r.fail("missing required key '" + prefix + ".depart' (only the first train departs at 0 by default)");
+    }
+    require_non_negative(r, prefix + ".depart", st.depart_s);
+    require_in(r, prefix + ".depart", st.depart_s, kTimeRange);
+    if (i > 0 && !(st.depart_s > sc.trains.back().depart_s)) {
+      r.fail(prefix + ".depart = " + format_number(st.depart_s) + ": must be after train[" + std::to_string(i - 1) +
+             "].depart = " + format_number(sc.trains.back().depart_s) + " (running order)");
+    }
+    st.journey_s = r.number(t, prefix, "journey_time");
+    require_positive(r, prefix + ".journey_time", st.journey_s);
+    require_in(r, prefix + ".journey_time", st.journey_s, kTimeRange);
+    require_journey_margin(r, prefix + ".journey_time", st.journey_s, st.train, sc.track);
+    sc.trains.push_back(std::move(st));
+  }
+  sc.fleet_syntax = true;
+  if (sc.n_trains() == 2) {
+    sc.leader = sc.trains[0].train;
+    sc.follower = sc.trains[1].train;
+    sc.leader_journey_s = sc.trains[0].journey_s;
+    sc.follower_depart_s = sc.trains[1].depart_s;
+    sc.follower_journey_s = sc.trains[1].journey_s;
+  }
+}
+
 }  // namespace
 
 std::string format_number(double value) {
@@ -266,7 +320,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
   const Reader r(source);
   const toml::table root = parse_toml_document(toml_text, source);
 
-  r.check_keys(root, "", {"name", "track", "leader", "follower", "times"});
+  r.check_keys(root, "", {"name", "track", "leader", "follower", "train", "times"});
 
   Scenario sc;
   if (const toml::node* name = r.optional(root, "name")) {
@@ -314,38 +368,78 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
     }
   }
 
-  // [leader]
-  const toml::table& leader = r.table(root, "", "leader");
-  r.check_keys(leader, "leader", {"power", "brake", "resistance", "journey_time"});
-  sc.leader = read_train(r, leader, "leader");
-  sc.leader_journey_s = r.number(leader, "leader", "journey_time");
-  require_positive(r, "leader.journey_time", sc.leader_journey_s);
-  require_in(r, "leader.journey_time", sc.leader_journey_s, kTimeRange);
-  require_journey_margin(r, "leader.journey_time", sc.leader_journey_s, sc.leader, sc.track);
+  if (root.get("train")) {
+    if (root.get("leader") || root.get("follower")) {
+      r.fail("[[train]] and [leader]/[follower] both given: use one (the fleet, or its two-train shorthand)");
+    }
+    read_fleet(r, root, sc);
+  } else {
+    // [leader]
+    const toml::table& leader = r.table(root, "", "leader");
+    r.check_keys(leader, "leader", {"power", "brake", "resistance", "journey_time"});
+    sc.leader = read_train(r, leader, "leader");
+    sc.leader_journey_s = r.number(leader, "leader", "journey_time");
+    require_positive(r, "leader.journey_time", sc.leader_journey_s);
+    require_in(r, "leader.journey_time", sc.leader_journey_s, kTimeRange);
+    require_journey_margin(r, "leader.journey_time", sc.leader_journey_s, sc.leader, sc.track);
 
-  // [follower]
-  const toml::table& follower = r.table(root, "", "follower");
-  r.check_keys(follower, "follower", {"power", "brake", "resistance", "depart", "journey_time"});
-  sc.follower = read_train(r, follower, "follower");
-  sc.follower_depart_s = r.number(follower, "follower", "depart");
-  require_non_negative(r, "follower.depart", sc.follower_depart_s);
-  require_in(r, "follower.depart", sc.follower_depart_s, kTimeRange);
-  sc.follower_journey_s = r.number(follower, "follower", "journey_time");
-  require_positive(r, "follower.journey_time", sc.follower_journey_s);
-  require_in(r, "follower.journey_time", sc.follower_journey_s, kTimeRange);
-  require_journey_margin(r, "follower.journey_time", sc.follower_journey_s, sc.follower, sc.track);
+    // [follower]
+    const toml::table& follower = r.table(root, "", "follower");
+    r.check_keys(follower, "follower", {"power", "brake", "resistance", "depart", "journey_time"});
+    sc.follower = read_train(r, follower, "follower");
+    sc.follower_depart_s = r.number(follower, "follower", "depart");
+    require_non_negative(r, "follower.depart", sc.follower_depart_s);
+    require_in(r, "follower.depart", sc.follower_depart_s, kTimeRange);
+    sc.follower_journey_s = r.number(follower, "follower", "journey_time");
+    require_positive(r, "follower.journey_time", sc.follower_journey_s);
+    require_in(r, "follower.journey_time", sc.follower_journey_s, kTimeRange);
+    require_journey_margin(r, "follower.journey_time", sc.follower_journey_s, sc.follower, sc.track);
+    sc.trains = {ScenarioTrain{"leader", sc.leader, 0.0, sc.leader_journey_s},
+                 ScenarioTrain{"follower", sc.follower, sc.follower_depart_s, sc.follower_journey_s}};
+  }
 
-  // [times] (optional)
+  // [times] (optional): s for two trains, pairs for a fleet (either for a fleet of two).
   if (root.get("times")) {
     const toml::table& times = r.table(root, "", "times");
-    r.check_keys(times, "times", {"s"});
-    std::vector<double> s = r.numbers(times, "times", "s");
-    try {
-      validate_times(sc, s, "times.s");
-    } catch (const ScenarioError& e) {
-      r.fail(e.what());
+    r.check_keys(times, "times", {"s", "pairs"});
+    if (times.get("s") && times.get("pairs")) r.fail("times.s and times.pairs both given: use one");
+    std::vector<std::vector<double>> pairs;
+    if (times.get("s") || (!times.get("pairs") && sc.n_trains() == 2)) {
+      if (sc.n_trains() != 2) {
+        r.fail("times.s is the two-train form; this fleet has " + std::to_string(sc.n_trains()) +
+               " trains: give times.pairs = [[...], ...] (one array per consecutive pair)");
+      }
+      pairs.push_back(r.numbers(times, "times", "s"));
+    } else {
+      const toml::node& node = r.required(times, "times", "pairs");
+      const toml::array* a = node.as_array();
+      if (!a) r.fail("times.pairs = " + Reader::describe(node) + ": expected an array of arrays of numbers");
+      if (a->size() != static_cast<std::size_t>(sc.n_trains() - 1)) {
+        r.fail("times.pairs has " + std::to_string(a->size()) + " entries, expected " +
+               std::to_string(sc.n_trains() - 1) + " (one per consecutive pair of the " +
+               std::to_string(sc.n_trains()) + " trains)");
+      }
+      for (std::size_t p = 0; p < a->size(); ++p) {
+        const std::string field = "times.pairs[" + std::to_string(p) + "]";
+        const toml::array* row = (*a)[p].as_array();
+        if (!row) r.fail(field + " = " + Reader::describe((*a)[p]) + ": expected an array of numbers");
+        std::vector<double> v;
+        for (std::size_t i = 0; i < row->size(); ++i) {
+          v.push_back(r.number((*row)[i], field + "[" + std::to_string(i) + "]"));
+        }
+        pairs.push_back(std::move(v));
+      }
     }
-    sc.times = std::move(s);
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const std::string field = times.get("s") ? std::string("times.s") : "times.pairs[" + std::to_string(p) + "]";
+      try {
+        validate_pair_times(sc, static_cast<int>(p), pairs[p], field);
+      } catch (const ScenarioError& e) {
+        r.fail(e.what());
+      }
+    }
+    if (sc.n_trains() == 2) sc.times = pairs.front();
+    sc.pair_times = std::move(pairs);
   }
   return sc;
 }
@@ -393,6 +487,49 @@ void validate_times(const Scenario& sc, const std::vector<double>& s, const std:
     throw ScenarioError(value(un + 1) + ": must equal follower.depart + follower.journey_time = " +
                         format_number(sc.follower_arrive_s()) +
                         " (s_{n+1} is the follower's arrival)");
+  }
+}
+
+void validate_pair_times(const Scenario& sc, int pair, const std::vector<double>& s,
+                         const std::string& field) {
+  const int n = sc.n_sections();
+  const std::size_t expected = static_cast<std::size_t>(n) + 2;
+  auto at = [&](std::size_t i) { return field + "[" + std::to_string(i) + "]"; };
+  auto value = [&](std::size_t i) { return at(i) + " = " + format_number(s[i]); };
+  if (sc.two_train() && !sc.fleet_syntax) {
+    validate_times(sc, s, field);
+    return;
+  }
+  const ScenarioTrain& a = sc.trains[static_cast<std::size_t>(pair)];
+  const ScenarioTrain& b = sc.trains[static_cast<std::size_t>(pair) + 1];
+  const std::string ta = "train[" + std::to_string(pair) + "]", tb = "train[" + std::to_string(pair + 1) + "]";
+  if (s.size() != expected) {
+    throw ScenarioError(field + " has " + std::to_string(s.size()) + " entries, expected " +
+                        std::to_string(expected) + " (s_0..s_{n+1} of trains '" + a.name + "' and '" +
+                        b.name + "')");
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!std::isfinite(s[i])) throw ScenarioError(value(i) + ": must be finite");
+  }
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    if (!(s[i] > s[i - 1])) {
+      throw ScenarioError(value(i) + ": must be > " + at(i - 1) + " = " + format_number(s[i - 1]) +
+                          " (strictly increasing)");
+    }
+  }
+  const auto un = static_cast<std::size_t>(n);
+  const struct {
+    std::size_t i;
+    double want;
+    std::string what;
+  } fixed[] = {{0, a.depart_s, ta + ".depart"},
+               {1, b.depart_s, tb + ".depart"},
+               {un, a.arrive_s(), ta + ".depart + " + ta + ".journey_time"},
+               {un + 1, b.arrive_s(), tb + ".depart + " + tb + ".journey_time"}};
+  for (const auto& f : fixed) {
+    if (!same_time(s[f.i], f.want)) {
+      throw ScenarioError(value(f.i) + ": must equal " + f.what + " = " + format_number(f.want));
+    }
   }
 }
 

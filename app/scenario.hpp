@@ -1,6 +1,7 @@
 #pragma once
-// A two-train scenario: the track, both trains, their journey times and (optionally) the
-// appointed times s_0..s_{n+1} of docs/theory.md §4.1. Read from TOML; see README.md for the
+// A scenario: the track, two trains ([leader]/[follower]) or a fleet ([[train]], docs/fleet.md),
+// their journey times and (optionally) the appointed times s_0..s_{n+1} of docs/theory.md §4.1
+// (a fleet: of every pair). Read from TOML; see README.md for the
 // format. Every error is a ScenarioError whose message names the source, the field and the value.
 
 #include <optional>
@@ -20,9 +21,25 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One train of a fleet ([[train]], or the [leader]/[follower] shorthand named so).
+struct ScenarioTrain {
+  std::string name;
+  Train train;
+  double depart_s = 0.0;
+  double journey_s = 0.0;
+  double arrive_s() const { return depart_s + journey_s; }
+};
+
 struct Scenario {
   std::string name;
   Track track;
+  // Every train in running order (always filled; [leader]/[follower] gives two).
+  std::vector<ScenarioTrain> trains;
+  bool fleet_syntax = false;  // written as [[train]]
+  // A fleet's appointed times ([times] pairs): pair p's s^p_0 .. s^p_{n+1} (docs/fleet.md §1).
+  // For two trains pair_times = {times}.
+  std::optional<std::vector<std::vector<double>>> pair_times;
+  // Two trains (the first departing at 0): the same as trains[0], trains[1] and pair 0.
   Train leader, follower;
   double leader_journey_s = 0.0;    // T_1: the leader departs at t = 0 and arrives at s_n = T_1
   double follower_depart_s = 0.0;   // s_1
@@ -30,6 +47,9 @@ struct Scenario {
   std::optional<std::vector<double>> times;  // s_0 .. s_{n+1} (size n+2)
 
   int n_sections() const { return track.n_sections(); }
+  int n_trains() const { return static_cast<int>(trains.size()); }
+  // The two-train fields above describe the scenario (two trains, the first departing at 0).
+  bool two_train() const { return n_trains() == 2 && trains[0].depart_s == 0.0; }
   double follower_arrive_s() const { return follower_depart_s + follower_journey_s; }
 };
 
@@ -47,6 +67,11 @@ Scenario load_scenario(const std::string& path);
 // (to 1e-9 s). `field` names s in messages ("times.s" or "--times").
 void validate_times(const Scenario& scenario, const std::vector<double>& s,
                     const std::string& field = "times.s");
+
+// The same for a fleet's pair p (s^p_0 = depart of train p, s^p_1 = depart of train p + 1, s^p_n
+// and s^p_{n+1} their arrivals). `field` names the pair's array ("times.pairs[1]").
+void validate_pair_times(const Scenario& scenario, int pair, const std::vector<double>& s,
+                         const std::string& field);
 
 // Parses "a,b,c" (the --times option) into numbers; throws ScenarioError naming the bad item.
 std::vector<double> parse_times_list(const std::string& text);

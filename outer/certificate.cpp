@@ -58,8 +58,10 @@ KktResidual kkt_residual(const SeparationProblem& problem, const SeparationEvalu
       upper = std::min(upper, c.upper_s);
     }
     double r = std::abs(g);
-    if (x[i] <= lower + options.bound_tolerance_s) r = std::max(0.0, -g);
-    if (x[i] >= upper - options.bound_tolerance_s) r = std::max(0.0, g);
+    const bool at_lower = x[i] <= lower + options.bound_tolerance_s;
+    const bool at_upper = x[i] >= upper - options.bound_tolerance_s;
+    if (at_lower) r = std::max(0.0, -g);
+    if (at_upper) r = at_lower ? 0.0 : std::max(0.0, g);  // pinned from both sides: no move alone
     k.components.push_back(r);
     k.residual = std::max(k.residual, r);
     // The trains' prices at this free time (for two trains: the leader's latest at x_j and
@@ -70,7 +72,48 @@ KktResidual kkt_residual(const SeparationProblem& problem, const SeparationEvalu
     }
   }
   k.scale = scale > 0.0 ? scale : 1.0;
+  // A fleet: free times tied by an active coupling move together along it, so the group's
+  // summed slope must vanish too (each member's one-sided check above is its multiplier's
+  // sign), or have the right sign where a member's exact range stops the group on one side.
+  for (const std::vector<int>& group : coupled_groups(problem, x, options.bound_tolerance_s)) {
+    double sum = 0.0;
+    bool up = true, down = true;
+    for (int i : group) {
+      const std::size_t u = static_cast<std::size_t>(i);
+      sum += at.gradient[u];
+      up = up && x[u] < b.upper_s[u] - options.bound_tolerance_s;
+      down = down && x[u] > b.lower_s[u] + options.bound_tolerance_s;
+    }
+    const double r_group = up && down ? std::abs(sum) : up ? std::max(0.0, -sum) : down ? std::max(0.0, sum) : 0.0;
+    for (int i : group) {
+      double& r = k.components[static_cast<std::size_t>(i)];
+      r = std::max(r, r_group);
+      k.residual = std::max(k.residual, r);
+    }
+  }
   return k;
+}
+
+std::vector<std::vector<int>> coupled_groups(const SeparationProblem& problem, const std::vector<double>& x,
+                                             double tolerance_s) {
+  std::vector<std::vector<int>> groups;
+  if (!problem.coupled() || x.size() != static_cast<std::size_t>(problem.n_free())) return groups;
+  std::vector<int> parent(x.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    return i;
+  };
+  for (const Coupling& c : problem.couplings()) {
+    const double slack = x[static_cast<std::size_t>(c.later)] - x[static_cast<std::size_t>(c.earlier)] - c.gap_s;
+    if (slack <= tolerance_s) parent[static_cast<std::size_t>(find(c.later))] = find(c.earlier);
+  }
+  std::vector<std::vector<int>> by_root(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) by_root[static_cast<std::size_t>(find(static_cast<int>(i)))].push_back(static_cast<int>(i));
+  for (std::vector<int>& g : by_root) {
+    if (g.size() > 1) groups.push_back(std::move(g));
+  }
+  return groups;
 }
 
 Certificate certify(const SeparationProblem& problem, const SeparationEvaluation& at,
@@ -156,11 +199,32 @@ Certificate certify(const SeparationProblem& problem, const SeparationEvaluation
       probes.push_back(pr);
     }
   }
+  // A fleet: each group tied by active couplings is probed as a whole too (its members moved
+  // together), the direction along the constraints that single-time probes cannot take.
+  const std::vector<std::vector<int>> groups = coupled_groups(problem, x, options.bound_tolerance_s);
+  const std::size_t singles = probes.size();
+  auto probe_point = [&](std::size_t q) {
+    std::vector<double> y = x;
+    const double step = (q % 2 == 0 ? -1.0 : 1.0) * options.probe_step_s;
+    if (q < singles) {
+      y[probes[q].i] += step;
+    } else {
+      for (int i : groups[(q - singles) / 2]) y[static_cast<std::size_t>(i)] += step;
+    }
+    return y;
+  };
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (int side = 0; side < 2; ++side) {
+      Probe pr;
+      pr.i = static_cast<std::size_t>(groups[g].front());
+      probes.push_back(pr);
+      probes.back().inside = problem.bound_violation_s(probe_point(probes.size() - 1)) <= 0.0;
+    }
+  }
   problem.run_parallel(static_cast<int>(probes.size()), [&](int q) {
     Probe& pr = probes[static_cast<std::size_t>(q)];
     if (!pr.inside) return;
-    std::vector<double> y = x;
-    y[pr.i] += (q % 2 == 0 ? -1.0 : 1.0) * options.probe_step_s;
+    const std::vector<double> y = probe_point(static_cast<std::size_t>(q));
     const SeparationEvaluation e = problem.evaluate_near(y, at);
     pr.feasible = e.feasible;
     if (e.feasible) pr.change = e.total_energy - at.total_energy;

@@ -53,6 +53,11 @@ struct KktResidual {
   double residual = 0.0;           // max of the components
   double scale = 1.0;              // the trains' prices (Certificate::kkt_residual_rel's divisor)
 };
+// A fleet's free times tied together by couplings active at x (slack <= tolerance_s), as
+// groups of two or more (none for two trains).
+std::vector<std::vector<int>> coupled_groups(const SeparationProblem& problem, const std::vector<double>& x,
+                                             double tolerance_s);
+
 // `at` must be feasible (otherwise: no components).
 KktResidual kkt_residual(const SeparationProblem& problem, const SeparationEvaluation& at,
                          const CertificateOptions& options = {});

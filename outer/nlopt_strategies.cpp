@@ -478,7 +478,10 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
 
   Context c;
   c.problem = &problem;
-  c.formulation = strategy.formulation;
+  // A fleet's derivative-free constrained strategies (cobyla) search on the unit box: the
+  // exact map onto the coupled set keeps every trial feasible, where linear models of the
+  // many nearly active couplings stall them in a corner (docs/fleet.md §3).
+  c.formulation = problem.coupled() && !strategy.uses_gradient ? Formulation::kUnitBox : strategy.formulation;
   c.min_gap_s = options.min_gap_s;
   c.callback = &input.on_evaluation;
   c.guided = strategy.guided && (options.certified_stop_kkt_rel > 0.0 || options.active_subset);
@@ -612,7 +615,7 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
       nlopt::opt opt(algorithm_of(strategy.name), n);
       c.opt = &opt;
       std::vector<double> v0(n), step(n);
-      if (strategy.formulation == Formulation::kUnitBox) {
+      if (c.formulation == Formulation::kUnitBox) {
         opt.set_lower_bounds(std::vector<double>(n, 0.0));
         opt.set_upper_bounds(std::vector<double>(n, 1.0));
         v0 = subspace_times_to_unit(sp, x, options.min_gap_s);
@@ -627,7 +630,7 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
         }
       }
       opt.set_min_objective(objective, &c);
-      if (strategy.formulation == Formulation::kConstrained) {
+      if (c.formulation == Formulation::kConstrained) {
         if (!c.ordered_pairs.empty()) {
           opt.add_inequality_mconstraint(ordering_constraints, &c,
                                          std::vector<double>(c.ordered_pairs.size(), 1e-9));

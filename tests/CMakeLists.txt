@@ -67,6 +67,9 @@ ttsep_cli_test(cli_default_json "solve|--json" "0|1" "-DSTDOUT_REGEX=\"total_ene
 ttsep_add_test(test_outer_search LABELS threaded)
 target_link_libraries(test_outer_search PRIVATE ttsep_outer ttsep_app)
 target_compile_definitions(test_outer_search PRIVATE TTSEP_BENCH_SCENARIOS="${PROJECT_SOURCE_DIR}/bench/scenarios")
+ttsep_add_test(test_fleet LABELS threaded)
+target_link_libraries(test_fleet PRIVATE ttsep_outer ttsep_app)
+
 if(TTSEP_HAVE_LCM)
   ttsep_add_test(test_outer_lcm)
   target_link_libraries(test_outer_lcm PRIVATE ttsep_outer ttsep_app ttsep_lcmtypes)
