@@ -381,8 +381,13 @@ void write_campaign_outputs(const std::string& dir, const CampaignManifest& m,
     if (!r->ok) continue;
     std::ostringstream csv;
     csv << "train,x_m,v_mps,t_s\n";
-    for (const auto& [name, p] : {std::pair<const char*, const SpeedProfile*>{"leader", &r->leader_profile},
-                                  {"follower", &r->follower_profile}}) {
+    // Every train by name (two trains from [leader]/[follower]: "leader", "follower").
+    std::vector<std::pair<std::string, const SpeedProfile*>> trains;
+    for (std::size_t i = 0; i < r->train_names.size() && i < r->train_profiles.size(); ++i) {
+      trains.emplace_back(r->train_names[i], &r->train_profiles[i]);
+    }
+    if (trains.empty()) trains = {{"leader", &r->leader_profile}, {"follower", &r->follower_profile}};
+    for (const auto& [name, p] : trains) {
       for (std::size_t i = 0; i < p->x_m.size(); ++i) {
         csv << name << "," << format_number(p->x_m[i]) << "," << format_number(p->v_mps[i]) << ","
             << format_number(p->t_s[i]) << "\n";
@@ -583,12 +588,18 @@ void write_campaign_outputs(const std::string& dir, const CampaignManifest& m,
     run.total_energy = p.best->total_energy;
     run.links = {{"record", "../jobs/" + p.best->id + ".json"}, {"profile CSV", "../profiles/" + p.best->id + ".csv"}};
     run.title = job.scenario_name + (job.parameters.empty() ? "" : ", " + param_text(job)) + ", " + job.strategy +
-                ", J1 + J2 = " + format_number(std::round(p.best->total_energy * 1000.0) / 1000.0) + " J/kg";
+                (p.best->train_names.size() > 2 ? ", J = " : ", J1 + J2 = ") + format_number(std::round(p.best->total_energy * 1000.0) / 1000.0) + " J/kg";
     run.signals_m = p.best->signals_m;
     run.leader_times_s = p.best->leader_times_s;
     run.follower_times_s = p.best->follower_times_s;
     run.leader = p.best->leader_profile;
     run.follower = p.best->follower_profile;
+    if (p.best->train_names.size() != 2) {  // a fleet: every train (two trains keep the fields above)
+      for (std::size_t i = 0; i < p.best->train_names.size(); ++i) {
+        run.trains.push_back({p.best->train_names[i], i < p.best->train_times_s.size() ? p.best->train_times_s[i] : std::vector<double>{},
+                              i < p.best->train_profiles.size() ? p.best->train_profiles[i] : SpeedProfile{}});
+      }
+    }
     plots.runs.push_back(std::move(run));
   }
   PlotSummary ps;

@@ -92,11 +92,48 @@ std::vector<double> sweep_values(const std::string& source, const toml::node& no
 
 // Sets a sweep parameter in a scenario table; returns an error text when the table has no
 // place for it (the job then fails with that message).
+// A fleet's train by name, else by position (0-based, as train[i] in scenario messages).
+toml::table* fleet_train(toml::table& scenario, const std::string& id) {
+  toml::array* trains = scenario["train"].as_array();
+  if (!trains) return nullptr;
+  for (toml::node& n : *trains) {
+    toml::table* t = n.as_table();
+    if (t && t->contains("name") && (*t)["name"].value<std::string>() == id) return t;
+  }
+  if (!id.empty() && id.find_first_not_of("0123456789") == std::string::npos && id.size() < 6) {
+    const std::size_t i = std::stoul(id);
+    if (i < trains->size()) return (*trains)[i].as_table();
+  }
+  return nullptr;
+}
+
 std::string apply_parameter(toml::table& scenario, const std::string& name, double value) {
-  const auto dot = name.find('.');
-  const std::string train = name.substr(0, dot), key = name.substr(dot + 1);
-  toml::table* t = scenario[train].as_table();
-  if (!t) return "scenario has no [" + train + "] table for " + name;
+  if (name == "fleet.headway") {  // train i departs i * headway after the first
+    toml::array* trains = scenario["train"].as_array();
+    if (!trains) return "scenario has no [[train]] fleet for " + name;
+    const toml::table* head = trains->empty() ? nullptr : (*trains)[0].as_table();
+    const double first = head ? (*head)["depart"].value<double>().value_or(0.0) : 0.0;
+    for (std::size_t i = 1; i < trains->size(); ++i) {
+      if (toml::table* t = (*trains)[i].as_table()) t->insert_or_assign("depart", first + static_cast<double>(i) * value);
+    }
+    return {};
+  }
+  std::string train, key;
+  toml::table* t = nullptr;
+  if (name.rfind("train.", 0) == 0) {  // train.<name or position>.<key>
+    const auto last = name.rfind('.');
+    train = name.substr(0, last);
+    key = name.substr(last + 1);
+    const std::string id = name.substr(6, last - 6);
+    t = fleet_train(scenario, id);
+    if (!t) return "scenario has no train named or numbered '" + id + "' in its [[train]] fleet for " + name;
+  } else {
+    const auto dot = name.find('.');
+    train = name.substr(0, dot);
+    key = name.substr(dot + 1);
+    t = scenario[train].as_table();
+    if (!t) return "scenario has no [" + train + "] table for " + name;
+  }
   if (key == "r0" || key == "r1" || key == "r2") {
     toml::array* res = (*t)["resistance"].as_array();
     if (!res || res->size() != 3) return train + ".resistance is not a list of 3 numbers (needed for " + name + ")";
@@ -165,6 +202,11 @@ BaseScenario base_scenario(toml::table table, const std::string& label, const st
 
 }  // namespace
 
+const std::vector<std::string>& fleet_train_keys() {
+  static const std::vector<std::string> keys{"depart", "journey_time", "power", "brake", "r0", "r1", "r2"};
+  return keys;
+}
+
 const std::vector<std::string>& sweepable_parameters() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v{"follower.depart"};
@@ -180,8 +222,17 @@ const std::vector<std::string>& sweepable_parameters() {
 
 std::string sweep_unit(const std::string& name) {
   const auto& known = sweepable_parameters();
-  if (std::find(known.begin(), known.end(), name) == known.end()) return "";
-  const std::string key = name.substr(name.find('.') + 1);
+  std::string key;
+  if (name == "fleet.headway") {
+    key = "depart";
+  } else if (name.rfind("train.", 0) == 0 && name.rfind('.') > 6) {  // train.<id>.<key>
+    key = name.substr(name.rfind('.') + 1);
+    const auto& fk = fleet_train_keys();
+    if (std::find(fk.begin(), fk.end(), key) == fk.end()) return "";
+  } else {
+    if (std::find(known.begin(), known.end(), name) == known.end()) return "";
+    key = name.substr(name.find('.') + 1);
+  }
   // The scenario file's units (README, "Units"): resistance r0 + r1 v + r2 v² per unit mass.
   if (key == "depart" || key == "journey_time") return "s";
   if (key == "power") return "W/kg";
@@ -414,9 +465,10 @@ CampaignSpec parse_campaign_spec(std::string_view toml_text, const std::string& 
   if (const toml::node* n = root.get("sweep")) {
     const auto* t = n->as_table();
     if (!t) fail(source, "sweep = " + describe(*n) + ": expected a table ([sweep.follower] ...)");
-    check_keys(source, *t, "sweep.", {"leader", "follower"});
+    check_keys(source, *t, "sweep.", {"leader", "follower", "train", "fleet"});
     for (const auto& [train_key, train_node] : *t) {
       const std::string train(train_key.str());
+      if (train == "train" || train == "fleet") continue;  // below
       const auto* tt = train_node.as_table();
       if (!tt) fail(source, "sweep." + train + " = " + describe(train_node) + ": expected a table");
       std::vector<std::string> allowed;
@@ -430,6 +482,28 @@ CampaignSpec parse_campaign_spec(std::string_view toml_text, const std::string& 
       const toml::node* v = (*t)[p.substr(0, dot)][p.substr(dot + 1)].node();
       if (!v) continue;
       spec.sweeps.push_back({p, sweep_values(source, *v, "sweep." + p)});
+    }
+    // A fleet: [sweep.train.<name or position>] and [sweep.fleet] headway, after the above in
+    // the order of their keys.
+    if (const toml::node* fn = t->get("train")) {
+      const auto* ft = fn->as_table();
+      if (!ft) fail(source, "sweep.train = " + describe(*fn) + ": expected a table ([sweep.train.<name>] ...)");
+      for (const auto& [id_key, id_node] : *ft) {
+        const std::string id(id_key.str());
+        const auto* it = id_node.as_table();
+        const std::string field = "sweep.train." + id;
+        if (!it) fail(source, field + " = " + describe(id_node) + ": expected a table");
+        check_keys(source, *it, field + ".", fleet_train_keys());
+        for (const std::string& k : fleet_train_keys()) {
+          if (const toml::node* v = it->get(k)) spec.sweeps.push_back({"train." + id + "." + k, sweep_values(source, *v, field + "." + k)});
+        }
+      }
+    }
+    if (const toml::node* fn = t->get("fleet")) {
+      const auto* ft = fn->as_table();
+      if (!ft) fail(source, "sweep.fleet = " + describe(*fn) + ": expected a table");
+      check_keys(source, *ft, "sweep.fleet.", {"headway"});
+      if (const toml::node* v = ft->get("headway")) spec.sweeps.push_back({"fleet.headway", sweep_values(source, *v, "sweep.fleet.headway")});
     }
   }
 

@@ -33,6 +33,9 @@ struct SweepAxis {
 // The names a sweep may use: {leader,follower}.{power,brake,r0,r1,r2,journey_time} and
 // follower.depart.
 const std::vector<std::string>& sweepable_parameters();
+// A fleet's per-train sweep keys: train.<name or 0-based position>.<key> for these keys, and
+// fleet.headway (train i departs i * headway after the first).
+const std::vector<std::string>& fleet_train_keys();
 // The unit of a sweepable parameter ("s", "W/kg", "m/s²", "1/s", "1/m"); empty for other names.
 std::string sweep_unit(const std::string& name);
 // "name [unit]" for axis labels and table headers (the bare name when the unit is unknown).

@@ -83,10 +83,24 @@ std::string signal_lines(const std::vector<double>& signals_m, bool vertical) {
   return b.str();
 }
 
+// The trains of a run with their colours: a fleet's from the series palette, two trains the
+// leader's and the follower's.
+struct DrawnTrain {
+  std::string name;
+  const std::vector<double>* times_s;
+  const SpeedProfile* profile;
+  const char* colour;
+};
+
+std::vector<DrawnTrain> drawn_trains(const PlotRun& run);
+
 std::string profile_data(const PlotRun& run) {
   std::ostringstream d;
-  d << "# x_km v_kmh t_min; block 0 leader, block 1 follower\n";
-  for (const SpeedProfile* p : {&run.leader, &run.follower}) {
+  d << "# x_km v_kmh t_min; one block per train in running order";
+  for (const DrawnTrain& t : drawn_trains(run)) d << ", " << t.name;
+  d << "\n";
+  for (const DrawnTrain& t : drawn_trains(run)) {
+    const SpeedProfile* p = t.profile;
     for (std::size_t i = 0; i < p->x_m.size(); ++i) {
       d << num(p->x_m[i] / 1000.0) << " " << num(p->v_mps[i] * 3.6) << " " << num(p->t_s[i] / 60.0) << "\n";
     }
@@ -100,10 +114,13 @@ std::string speed_body(const PlotRun& run, const std::string& data) {
   b << "reset\nset title " << quoted("Speed profiles v(x): " + run.title) << "\n"
     << "set xlabel \"distance [km]\"\nset ylabel \"speed [km/h]\"\nset grid\nset key top right\n"
     << "set yrange [0:*]\n"
-    << signal_lines(run.signals_m, true)
-    << "plot " << quoted(data) << " index 0 using 1:2 with lines linewidth 2 linecolor rgb \"" << kLeaderColour
-    << "\" title \"leader\", " << quoted(data) << " index 1 using 1:2 with lines linewidth 2 linecolor rgb \""
-    << kFollowerColour << "\" title \"follower\"\n";
+    << signal_lines(run.signals_m, true) << "plot ";
+  const std::vector<DrawnTrain> trains = drawn_trains(run);
+  for (std::size_t i = 0; i < trains.size(); ++i) {
+    b << (i ? ", " : "") << quoted(data) << " index " << i << " using 1:2 with lines linewidth 2 linecolor rgb \""
+      << trains[i].colour << "\" title " << quoted(trains[i].name);
+  }
+  b << "\n";
   return b.str();
 }
 
@@ -125,15 +142,18 @@ std::string time_distance_body(const PlotRun& run, const std::string& data) {
         << "\" behind\n";
     }
   };
-  boxes(run.leader_times_s, kLeaderColour);
-  boxes(run.follower_times_s, kFollowerColour);
-  b << "plot " << quoted(data) << " index 0 using 1:3 with lines linewidth 2 linecolor rgb \"" << kLeaderColour
-    << "\" title \"leader t(x)\", " << quoted(data) << " index 1 using 1:3 with lines linewidth 2 linecolor rgb \""
-    << kFollowerColour << "\" title \"follower t(x)\", "
-    << "NaN with boxes fillstyle transparent solid 0.25 linecolor rgb \"" << kLeaderColour
-    << "\" title \"section occupied by the leader\", "
-    << "NaN with boxes fillstyle transparent solid 0.25 linecolor rgb \"" << kFollowerColour
-    << "\" title \"section occupied by the follower\"\n";
+  const std::vector<DrawnTrain> trains = drawn_trains(run);
+  for (const DrawnTrain& t : trains) boxes(*t.times_s, t.colour);
+  b << "plot ";
+  for (std::size_t i = 0; i < trains.size(); ++i) {
+    b << (i ? ", " : "") << quoted(data) << " index " << i << " using 1:3 with lines linewidth 2 linecolor rgb \""
+      << trains[i].colour << "\" title " << quoted(trains[i].name + " t(x)");
+  }
+  for (const DrawnTrain& t : trains) {
+    b << ", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb \"" << t.colour << "\" title "
+      << quoted("section occupied by the " + t.name);
+  }
+  b << "\n";
   return b.str();
 }
 
@@ -143,6 +163,19 @@ std::string time_distance_body(const PlotRun& run, const std::string& data) {
 const char* const kSeriesColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                       "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
 const int kSeriesPoints[] = {6, 4, 8, 2, 12, 10, 1, 14, 3};
+
+std::vector<DrawnTrain> drawn_trains(const PlotRun& run) {
+  if (run.trains.empty()) {
+    return {{"leader", &run.leader_times_s, &run.leader, kLeaderColour},
+            {"follower", &run.follower_times_s, &run.follower, kFollowerColour}};
+  }
+  std::vector<DrawnTrain> v;
+  for (std::size_t i = 0; i < run.trains.size(); ++i) {
+    v.push_back({"train " + run.trains[i].name, &run.trains[i].times_s, &run.trains[i].profile,
+                 kSeriesColours[i % std::size(kSeriesColours)]});
+  }
+  return v;
+}
 
 std::string series_style(std::size_t k) {
   std::ostringstream st;

@@ -24,6 +24,13 @@ struct PlotRun {
   std::vector<double> signals_m;                         // x_0..x_n
   std::vector<double> leader_times_s, follower_times_s;  // at x_0..x_n
   SpeedProfile leader, follower;
+  // A fleet: every train in running order (when empty, the two trains above).
+  struct Train {
+    std::string name;
+    std::vector<double> times_s;  // at x_0..x_n
+    SpeedProfile profile;
+  };
+  std::vector<Train> trains;
 };
 
 // A curve of the energy against the swept parameter: one strategy (and start count).

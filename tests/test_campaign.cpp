@@ -211,6 +211,70 @@ depart = [1500, 1200, 900]
   EXPECT_EQ(a.spec_hash, spec_of("strategies = [\"cobyla\", \"slsqp\"]\n[sweep.follower]\ndepart = [900, 1200]\n").spec_hash);
 }
 
+TEST(CampaignSpec, FleetSweepsAddressTrainsByNameOrPosition) {
+  const fs::path dir = fresh_dir("fleet");
+  std::ofstream(dir / "fleet.toml") << R"(name = "fleet"
+[track]
+signals = [0, 2500, 5200, 7400, 10100]
+[[train]]
+name = "A"
+power = 1.0
+brake = 0.5
+resistance = [0.006, 1e-4, 2e-5]
+journey_time = 700
+[[train]]
+name = "B"
+power = 1.2
+brake = 0.55
+resistance = [0.011, 7e-5, 2.8e-5]
+depart = 215
+journey_time = 700
+[[train]]
+name = "C"
+power = 0.9
+brake = 0.5
+resistance = [0.007, 1e-4, 2e-5]
+depart = 430
+journey_time = 700
+)";
+  const auto spec = [&](const std::string& text) {
+    return parse_campaign_spec("scenarios = [\"fleet.toml\"]\n" + text, "spec.toml", dir.string());
+  };
+  const CampaignSpec s = spec("[sweep.train.B]\npower = [1.3, 1.4]\n[sweep.train.2]\nr1 = [2e-4]\n[sweep.fleet]\nheadway = [250]\n");
+  ASSERT_EQ(s.jobs.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_TRUE(s.jobs[i].error.empty()) << s.jobs[i].error;
+    const Scenario sc = parse_scenario(s.jobs[i].scenario_toml, "job");
+    ASSERT_EQ(sc.n_trains(), 3);
+    EXPECT_EQ(sc.trains[1].train.power_w_per_kg, i == 0 ? 1.3 : 1.4);
+    EXPECT_EQ(sc.trains[2].train.r1_per_s, 2e-4);  // position 2: C
+    EXPECT_EQ(sc.trains[0].train.r1_per_s, 1e-4);
+    EXPECT_EQ(sc.trains[1].depart_s, 250.0);      // headway: i * 250 after A
+    EXPECT_EQ(sc.trains[2].depart_s, 500.0);
+  }
+  ASSERT_EQ(s.jobs[0].parameters.size(), 3u);  // [sweep.train] in the order of its keys, then [sweep.fleet]
+  EXPECT_EQ(s.jobs[0].parameters[0].name, "train.2.r1");
+  EXPECT_EQ(s.jobs[0].parameters[1].name, "train.B.power");
+  EXPECT_EQ(s.jobs[0].parameters[2].name, "fleet.headway");
+  EXPECT_EQ(sweep_unit("train.B.power"), "W/kg");
+  EXPECT_EQ(sweep_unit("fleet.headway"), "s");
+  EXPECT_EQ(sweep_unit("train.B.colour"), "");
+  // A train the scenario does not have: the job fails, naming it.
+  const CampaignSpec missing = spec("[sweep.train.Z]\npower = [1.3]\n");
+  ASSERT_EQ(missing.jobs.size(), 1u);
+  EXPECT_NE(missing.jobs[0].error.find("no train named or numbered 'Z'"), std::string::npos) << missing.jobs[0].error;
+  const auto error_of = [&](const std::string& text) {
+    try {
+      spec(text);
+    } catch (const CampaignSpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(error_of("[sweep.train.B]\npowr = [1]\n").find("unknown key 'sweep.train.B.powr'"), std::string::npos);
+  EXPECT_NE(error_of("[sweep.fleet]\ngap = [1]\n").find("unknown key 'sweep.fleet.gap'"), std::string::npos);
+}
+
 TEST(CampaignSpec, ScenarioNamesAreUniqueAndCountInTheId) {
   const fs::path dir = fresh_dir("names");
   const std::string seed(default_scenario_toml());
