@@ -693,6 +693,76 @@ TEST(AppRunOptimize, MultiStartHumanOutputNamesTheWinningStart) {
   EXPECT_EQ(text.find("<- best"), text.rfind("<- best")) << text;  // one winner
 }
 
+// ttsep optimize on a fleet of three seed trains: the JSON per train and per pair against the
+// problem evaluated independently at the reported times, and the human tables per pair.
+TEST(AppRunOptimize, FleetOutputPerTrainAndPair) {
+  std::string toml = "name = \"fleet3\"\n[track]\nsignals = [0.0, 20000.0, 84000.0, 132000.0, 144000.0]\n";
+  const char* names[] = {"A", "B", "C"};
+  for (int i = 0; i < 3; ++i) {
+    toml += std::string("[[train]]\nname = \"") + names[i] +
+            "\"\npower = 3.0\nbrake = 0.3\nresistance = [6.75e-3, 0.0, 5e-5]\njourney_time = 7200.0\n";
+    if (i > 0) toml += "depart = " + std::to_string(1200 * i) + "\n";
+  }
+  const std::string path = temp_path("fleet3.toml");
+  write_file(path, toml);
+  OptimizeArgs args;
+  args.scenario_path = path;
+  args.no_lcm = true;
+  args.quiet = true;
+  args.json = true;
+  std::ostringstream jout, jerr;
+  ASSERT_EQ(run_optimize(args, jout, jerr), kExitOk) << jerr.str();
+  const nlohmann::json j = nlohmann::json::parse(jout.str());
+  EXPECT_TRUE(j["s"].is_null());  // the two-train key: a fleet has pairs
+  ASSERT_EQ(j["trains"].size(), 3u);
+  ASSERT_EQ(j["pairs"].size(), 2u);
+  EXPECT_EQ(j["pairs"][1]["leading"], "B");
+  EXPECT_EQ(j["pairs"][1]["following"], "C");
+  // Re-evaluate the reported times: energies per train and dJ/ds per free time agree.
+  const outer::SeparationProblem problem(fleet_of(parse_scenario(toml, "fleet3")));
+  std::vector<std::vector<double>> pairs;
+  for (const nlohmann::json& p : j["pairs"]) pairs.push_back(p["s"].get<std::vector<double>>());
+  const outer::SeparationEvaluation e = problem.evaluate_full(problem.timetable().join_pairs(pairs));
+  ASSERT_TRUE(e.feasible) << e.message;
+  EXPECT_CLOSE(j["total_energy"].get<double>(), e.total_energy, 1e-12);
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(j["trains"][i]["name"], names[i]);
+    EXPECT_CLOSE(j["trains"][i]["energy"].get<double>(), e.trains[static_cast<std::size_t>(i)].energy, 1e-12);
+    EXPECT_CLOSE(j["trains"][i]["strategy"]["energy"].get<double>(), e.trains[static_cast<std::size_t>(i)].energy, 1e-12);
+    sum += j["trains"][i]["energy"].get<double>();
+  }
+  EXPECT_CLOSE(sum, j["total_energy"].get<double>(), 1e-12);
+  for (int p = 0; p < 2; ++p) {
+    ASSERT_EQ(j["pairs"][p]["gradient"].size(), 2u);
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(j["pairs"][p]["free_signals"][k].get<int>(), k + 2);
+      EXPECT_CLOSE(j["pairs"][p]["gradient"][k].get<double>(),
+                   e.gradient[static_cast<std::size_t>(problem.timetable().free_index(p, k + 2))], 1e-9, 1e-9);
+    }
+  }
+  args.json = false;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_optimize(args, out, err), kExitOk) << err.str();
+  const std::string text = out.str();
+  EXPECT_NE(text.find("pair 1: 'B' ahead of 'C'"), std::string::npos) << text;
+  EXPECT_NE(text.find("B passes x_2 by / C passes x_1 from"), std::string::npos) << text;
+  char total[96];
+  std::snprintf(total, sizeof total, "total energy: %.9f J/kg (A %.6f, B %.6f, C %.6f)", j["total_energy"].get<double>(),
+                e.trains[0].energy, e.trains[1].energy, e.trains[2].energy);
+  EXPECT_NE(text.find(total), std::string::npos) << total << "\n" << text;
+  // ttsep solve on the fleet: each train alone (no [times]), per train in the JSON.
+  SolveArgs sargs;
+  sargs.scenario_path = path;
+  sargs.json = true;
+  std::ostringstream sout, serr;
+  ASSERT_EQ(run_solve(sargs, sout, serr), kExitOk) << serr.str();
+  const nlohmann::json sj = nlohmann::json::parse(sout.str());
+  ASSERT_EQ(sj["trains"].size(), 3u);
+  EXPECT_CLOSE(sj["total_energy"].get<double>(), problem.alone_energy(), 1e-12);
+  std::filesystem::remove(path);
+}
+
 TEST(AppRunOptimize, ProgressGoesToStderrUnlessQuiet) {
   OptimizeArgs args;
   args.no_lcm = true;
