@@ -86,10 +86,12 @@ ENVIRONMENT = {"LCM_DEFAULT_URL": "memq://"}
 #   my-line.toml, line.toml: the README's scenario example; line.toml without its `name` line,
 #   so that it is named after its file and is not a second "seed-example" beside "default".
 #   spec.toml: the README's campaign spec example.
+#   fleet.toml: the README's fleet scenario example ([[train]]).
 FIXTURES = {
     "my-line.toml": ("scenario", None),
     "line.toml": ("scenario", r'^name = .*\n'),
     "spec.toml": ("campaign", None),
+    "fleet.toml": ("fleet", None),
 }
 
 # Checks after a block, by the program of a command: what it must have produced.
@@ -208,9 +210,16 @@ def campaign_example(blocks):
     raise SystemExit("README.md: no campaign spec example (a ```toml block without [track])")
 
 
+def fleet_example(blocks):
+    for _, lang, text in blocks:
+        if lang == "toml" and "train" in tomllib.loads(text):
+            return text
+    raise SystemExit("README.md: no fleet scenario example (a ```toml block with [[train]])")
+
+
 def write_fixtures(folder, blocks):
     texts = {}
-    for kind, example in (("scenario", scenario_example), ("campaign", campaign_example)):
+    for kind, example in (("scenario", scenario_example), ("campaign", campaign_example), ("fleet", fleet_example)):
         try:
             texts[kind] = example(blocks)
         except SystemExit:

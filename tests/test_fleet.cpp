@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <sstream>
 #include <string>
@@ -379,6 +380,21 @@ TEST(FleetProblem, ImpossibleMiddleTrainIsNamed) {
   EXPECT_NE(m.find("missed by"), std::string::npos) << m;
   const SearchSummary r = run_outer_search(p, OuterSearchOptions{});
   EXPECT_EQ(r.status, SearchStatus::kInfeasible);
+}
+
+TEST(FleetProblem, MiddleTrainWindowReportGivesItsSeconds) {
+  // The README's example: C departs at 2300 s, before B can have left section 1 (B may enter it
+  // only after A has passed x_2: A's fastest run there, plus the 1 ms margins).
+  const SeparationProblem p(fleet_of(
+      fleet_toml(kSeedSignals, {seed_train("A", -1.0), seed_train("B", 1200.0), seed_train("C", 2300.0)})));
+  ASSERT_FALSE(p.feasibility().ok);
+  const double earliest = p.fastest(0).signal_times_s[2] + 2e-3;
+  char want[300];
+  std::snprintf(want, sizeof want,
+                "train 'B' (between 'A' and 'C') cannot pass x_1 in its window: after its earliest times it "
+                "passes x_1 at the earliest at %.6g s, but must have passed it by %.6g s (missed by %.6g s)",
+                earliest, 2300.0 - 1e-3, earliest - 2300.0 + 1e-3);
+  EXPECT_EQ(p.feasibility().message, want);
 }
 
 TEST(FleetProblem, CouplingInfeasibilityNamesTrainSignalAndSeconds) {
