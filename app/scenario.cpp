@@ -12,6 +12,7 @@
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
 #include "inner/single_train_solver.hpp"
+#include "outer/timetable.hpp"
 
 namespace ttsep::app {
 
@@ -568,10 +569,16 @@ std::vector<double> parse_times_list(const std::string& text) {
   return out;
 }
 
+// The two trains' windows come from the timetable seam (outer/timetable.hpp), as in a search.
+namespace {
+outer::Timetable two_train_timetable(const Scenario& sc) {
+  return outer::Timetable(sc.n_sections(), {0.0, sc.follower_depart_s}, {sc.leader_journey_s, sc.follower_arrive_s()});
+}
+}  // namespace
+
 TimeWindows leader_windows(const Scenario& sc, const std::optional<std::vector<double>>& times) {
   if (!times) return TimeWindows::unconstrained(sc.n_sections(), 0.0, sc.leader_journey_s);
-  const auto n = static_cast<std::size_t>(sc.n_sections());
-  return TimeWindows::leader(std::vector<double>(times->begin(), times->begin() + n + 1));
+  return two_train_timetable(sc).windows(0, *times);
 }
 
 TimeWindows follower_windows(const Scenario& sc, const std::optional<std::vector<double>>& times) {
@@ -579,7 +586,7 @@ TimeWindows follower_windows(const Scenario& sc, const std::optional<std::vector
     return TimeWindows::unconstrained(sc.n_sections(), sc.follower_depart_s,
                                       sc.follower_arrive_s());
   }
-  return TimeWindows::follower(*times);
+  return two_train_timetable(sc).windows(1, *times);
 }
 
 }  // namespace ttsep::app

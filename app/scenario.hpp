@@ -76,8 +76,9 @@ void validate_pair_times(const Scenario& scenario, int pair, const std::vector<d
 // Parses "a,b,c" (the --times option) into numbers; throws ScenarioError naming the bad item.
 std::vector<double> parse_times_list(const std::string& text);
 
-// The trains' time windows. With appointed times: TimeWindows::leader(s_0..s_n) and
-// TimeWindows::follower(s_0..s_{n+1}). Without (times == nullopt): each train alone,
+// The trains' time windows. With appointed times: the two-train timetable's (outer/timetable.hpp;
+// the leader's latest times s_j, the follower's earliest s_{j+1}). Without (times == nullopt):
+// each train alone,
 // TimeWindows::unconstrained(n, 0, T_1) and (n, s_1, s_1 + T_2).
 TimeWindows leader_windows(const Scenario& scenario, const std::optional<std::vector<double>>& times);
 TimeWindows follower_windows(const Scenario& scenario,
