@@ -15,8 +15,10 @@ namespace ttsep::app {
 
 namespace {
 
-reference::ReferenceTrain train_of(const Train& t, double depart_s, double arrive_s) {
+reference::ReferenceTrain train_of(const Train& t, double depart_s, double arrive_s,
+                                   std::string name) {
   reference::ReferenceTrain r;
+  r.name = std::move(name);
   r.power_w_per_kg = t.power_w_per_kg;
   r.brake_mps2 = t.brake_mps2;
   r.r0_mps2 = t.r0_mps2;
@@ -83,12 +85,12 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
     f << "train,x_m,v_mps,t_s,traction_mps2,brake_mps2\n";
     f.precision(17);
     if (r.ok()) {
-      for (int i = 0; i < 2; ++i) {
-        const reference::ReferenceTrainResult& tr = i == 0 ? r.leader : r.follower;
+      for (int i = 0; i < problem.n_trains(); ++i) {
+        const reference::ReferenceTrainResult& tr = r.trains[static_cast<std::size_t>(i)];
         for (std::size_t k = 0; k < tr.x_m.size(); ++k) {
           // Controls belong to the interval after the node; the last node has none.
           const bool has = k < tr.traction_mps2.size();
-          f << (i == 0 ? "leader" : "follower") << ',' << tr.x_m[k] << ',' << tr.v_mps[k] << ','
+          f << problem.train_name(i) << ',' << tr.x_m[k] << ',' << tr.v_mps[k] << ','
             << tr.t_s[k] << ',';
           if (has) f << tr.traction_mps2[k] << ',' << tr.brake_mps2[k];
           else f << ',';
@@ -105,8 +107,8 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
     j["times"] = times ? times_json(*times) : nlohmann::json(nullptr);
     j["status"] = reference::to_string(r.status);
     j["message"] = r.message;
-    j["leader_energy"] = r.ok() ? json_number(r.leader.energy) : nlohmann::json(nullptr);
-    j["follower_energy"] = r.ok() ? json_number(r.follower.energy) : nlohmann::json(nullptr);
+    j["leader_energy"] = r.ok() ? json_number(r.trains[0].energy) : nlohmann::json(nullptr);
+    j["follower_energy"] = r.ok() ? json_number(r.trains[1].energy) : nlohmann::json(nullptr);
     j["total_energy"] = r.ok() ? json_number(r.total_energy) : nlohmann::json(nullptr);
     j["wall_s"] = r.wall_s;
     j["points_per_km"] = r.points_per_km;
@@ -118,10 +120,10 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
     j["n_constraints"] = r.n_constraints;
     j["iterations"] = r.iterations;
     if (r.ok()) {
-      j["clearance_times_s"] = {{"leader", times_json(r.leader.clearance_s)},
-                                {"follower", times_json(r.follower.clearance_s)}};
-      j["signal_speeds_mps"] = {{"leader", times_json(r.leader.signal_speed_mps)},
-                                {"follower", times_json(r.follower.signal_speed_mps)}};
+      j["clearance_times_s"] = {{"leader", times_json(r.trains[0].clearance_s)},
+                                {"follower", times_json(r.trains[1].clearance_s)}};
+      j["signal_speeds_mps"] = {{"leader", times_json(r.trains[0].signal_speed_mps)},
+                                {"follower", times_json(r.trains[1].signal_speed_mps)}};
     } else {
       j["clearance_times_s"] = nullptr;
       j["signal_speeds_mps"] = nullptr;
@@ -139,16 +141,16 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
       out << "\n   j     x [km]     t1(x_j) [s]     t2(x_j) [s]  v1 [m/s]  v2 [m/s]  "
              "t2(x_{j-1}) - t1(x_j) [s]\n";
       const int n = sc.n_sections();
+      const reference::ReferenceTrainResult &lead = r.trains[0], &follow = r.trains[1];
       for (int j = 0; j <= n; ++j) {
         out << fmt("%4.0f", j) << fmt("%11.3f", sc.track.signals_m[j] / 1000.0)
-            << fmt("%16.3f", r.leader.clearance_s[j]) << fmt("%16.3f", r.follower.clearance_s[j])
-            << fmt("%10.4f", r.leader.signal_speed_mps[j])
-            << fmt("%10.4f", r.follower.signal_speed_mps[j]);
-        if (j >= 1) out << fmt("%27.3f", r.follower.clearance_s[j - 1] - r.leader.clearance_s[j]);
+            << fmt("%16.3f", lead.clearance_s[j]) << fmt("%16.3f", follow.clearance_s[j])
+            << fmt("%10.4f", lead.signal_speed_mps[j]) << fmt("%10.4f", follow.signal_speed_mps[j]);
+        if (j >= 1) out << fmt("%27.3f", follow.clearance_s[j - 1] - lead.clearance_s[j]);
         out << "\n";
       }
-      out << "\nleader energy   " << fmt("%.6f", r.leader.energy) << " J/kg\n"
-          << "follower energy " << fmt("%.6f", r.follower.energy) << " J/kg\n"
+      out << "\nleader energy   " << fmt("%.6f", lead.energy) << " J/kg\n"
+          << "follower energy " << fmt("%.6f", follow.energy) << " J/kg\n"
           << "total energy    " << fmt("%.6f", r.total_energy)
           << " J/kg (discretised: compare meshes, README 'Reference solver')\n";
     }
@@ -166,8 +168,8 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
 reference::ReferenceProblem reference_problem_of(const Scenario& sc) {
   reference::ReferenceProblem p;
   p.signals_m = sc.track.signals_m;
-  p.leader = train_of(sc.leader, 0.0, sc.leader_journey_s);
-  p.follower = train_of(sc.follower, sc.follower_depart_s, sc.follower_arrive_s());
+  p.trains = {train_of(sc.leader, 0.0, sc.leader_journey_s, "leader"),
+              train_of(sc.follower, sc.follower_depart_s, sc.follower_arrive_s(), "follower")};
   p.separation = reference::standard_separation(sc.n_sections());
   return p;
 }
@@ -176,12 +178,12 @@ reference::ReferenceProblem reference_problem_of(const Scenario& sc, const std::
   reference::ReferenceProblem p = reference_problem_of(sc);
   const int n = sc.n_sections();
   const double inf = std::numeric_limits<double>::infinity();
-  for (reference::ReferenceTrain* t : {&p.leader, &p.follower}) {
-    t->earliest_s.assign(n + 1, -inf);
-    t->latest_s.assign(n + 1, inf);
+  for (reference::ReferenceTrain& t : p.trains) {
+    t.earliest_s.assign(n + 1, -inf);
+    t.latest_s.assign(n + 1, inf);
   }
-  for (int j = 1; j <= n - 1; ++j) p.leader.latest_s[j] = s[j];
-  for (int j = 2; j <= n; ++j) p.follower.earliest_s[j - 1] = s[j];
+  for (int j = 1; j <= n - 1; ++j) p.trains[0].latest_s[j] = s[j];
+  for (int j = 2; j <= n; ++j) p.trains[1].earliest_s[j - 1] = s[j];
   return p;
 }
 

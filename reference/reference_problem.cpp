@@ -81,6 +81,11 @@ std::vector<SeparationPair> standard_separation(int n_sections) {
   return pairs;
 }
 
+std::string ReferenceProblem::train_name(int i) const {
+  const std::string& n = trains[static_cast<std::size_t>(i)].name;
+  return n.empty() ? "trains[" + std::to_string(i) + "]" : n;
+}
+
 std::string ReferenceProblem::validate() const {
   if (signals_m.size() < 2)
     return "signals_m has " + std::to_string(signals_m.size()) + " entries: need at least 2";
@@ -92,13 +97,15 @@ std::string ReferenceProblem::validate() const {
       return "signals_m[" + std::to_string(j) + "] = " + num(signals_m[j]) +
              ": must be > signals_m[" + std::to_string(j - 1) + "] = " + num(signals_m[j - 1]);
   }
-  if (std::string e = validate_train(leader, "leader"); !e.empty()) return e;
-  if (std::string e = validate_train(follower, "follower"); !e.empty()) return e;
-  for (const auto& [tr, name] : {std::pair{&leader, "leader"}, std::pair{&follower, "follower"}}) {
-    for (const auto& [w, field] : {std::pair{&tr->earliest_s, "earliest_s"}, std::pair{&tr->latest_s, "latest_s"}})
+  if (trains.empty()) return "trains is empty: need at least 1 train";
+  for (int i = 0; i < n_trains(); ++i) {
+    const ReferenceTrain& tr = trains[static_cast<std::size_t>(i)];
+    const std::string name = train_name(i);
+    if (std::string e = validate_train(tr, name); !e.empty()) return e;
+    for (const auto& [w, field] : {std::pair{&tr.earliest_s, "earliest_s"}, std::pair{&tr.latest_s, "latest_s"}})
       if (!w->empty() && w->size() != signals_m.size())
-        return std::string(name) + "." + field + " has " + std::to_string(w->size()) +
-               " entries: need 0 or " + std::to_string(signals_m.size());
+        return name + "." + field + " has " + std::to_string(w->size()) + " entries: need 0 or " +
+               std::to_string(signals_m.size());
   }
   const int n = n_sections();
   for (std::size_t p = 0; p < separation.size(); ++p) {
@@ -157,8 +164,9 @@ std::string ReferenceSummary::short_report() const {
   os.precision(10);
   os << "reference " << to_string(status) << ": ";
   if (ok()) {
-    os << "J1 + J2 = " << leader.energy << " + " << follower.energy << " = " << total_energy
-       << " J/kg, ";
+    for (std::size_t i = 0; i < trains.size(); ++i) os << (i ? " + J" : "J") << i + 1;
+    for (std::size_t i = 0; i < trains.size(); ++i) os << (i ? " + " : " = ") << trains[i].energy;
+    os << " = " << total_energy << " J/kg, ";
   }
   os << n_intervals << " intervals per train (" << points_per_km << " per km), " << n_variables
      << " variables, " << n_constraints << " constraints, " << iterations << " iterations, "
@@ -211,9 +219,10 @@ ReferenceSummary solve_reference(const ReferenceProblem& problem, const Referenc
   s.iterations += o.iterations;
   s.message += "IPOPT: " + o.ipopt_status;
   if (s.ok()) {
-    s.leader = t.train_result(0, o.x.data());
-    s.follower = t.train_result(1, o.x.data());
-    s.total_energy = s.leader.energy + s.follower.energy;
+    for (int i = 0; i < problem.n_trains(); ++i) {
+      s.trains.push_back(t.train_result(i, o.x.data()));
+      s.total_energy += s.trains.back().energy;
+    }
   }
   return s;
 }

@@ -1,12 +1,15 @@
 #pragma once
-// The reference solver's problem: the whole two-train problem as one nonlinear program (direct
-// transcription in distance, solved by IPOPT), independent of inner/ and outer/. Its input is its
-// own plain struct, so nothing of ttsep's exact solver can leak into the answer it checks.
+// The reference solver's problem: the whole k-train problem (k trains in running order on
+// one line) as one nonlinear program (direct transcription in distance, solved by IPOPT),
+// independent of inner/ and outer/. Its input is its own plain struct, so nothing of ttsep's
+// exact solver can leak into the answer it checks. The two-train problem is the case k = 2.
 //
 // Continuous model (docs/theory.md §1), per unit mass: dE/dx = f - q - r(v) with E = v^2/2,
 // traction force f >= 0 with f v <= P, brake 0 <= q <= Q, dt/dx = 1/v, energy J = int f dx.
-// Train i departs x_0 at rest at depart_s and arrives at x_n at rest at arrive_s exactly; the
-// separation t_1(x_a) <= t_2(x_b) holds for every pair (a, b) (normally b = a - 1, a = 1..n).
+// Train i departs x_0 at rest at depart_s and arrives at x_n at rest at arrive_s exactly; for
+// every consecutive pair of trains (i, i + 1) the separation t_i(x_a) <= t_{i+1}(x_b) holds for
+// every signal pair (a, b) (normally b = a - 1, a = 1..n). There are no appointed times: the
+// program chooses every train's clearance times itself.
 
 #include <string>
 #include <vector>
@@ -24,11 +27,12 @@ struct ReferenceTrain {
   // Optional time windows at the signals (empty, or n + 1 entries; -inf / +inf for none): fix a
   // timetable to compare one train with ttsep's inner solver at given appointed times.
   std::vector<double> earliest_s, latest_s;
+  std::string name;  // in messages; empty: "trains[i]"
 
   double resistance(double v_mps) const { return r0_mps2 + v_mps * (r1_per_s + r2_per_m * v_mps); }
 };
 
-// t_leader(x_leader_signal) <= t_follower(x_follower_signal).
+// Within a consecutive pair of trains (i, i + 1): t_i(x_leader_signal) <= t_{i+1}(x_follower_signal).
 struct SeparationPair {
   int leader_signal = 0;
   int follower_signal = 0;
@@ -39,10 +43,13 @@ std::vector<SeparationPair> standard_separation(int n_sections);
 
 struct ReferenceProblem {
   std::vector<double> signals_m;  // x_0 = 0 < x_1 < ... < x_n
-  ReferenceTrain leader, follower;
-  std::vector<SeparationPair> separation;
+  std::vector<ReferenceTrain> trains;      // k >= 1, in running order (none overtakes another)
+  std::vector<SeparationPair> separation;  // for every consecutive pair of trains
 
   int n_sections() const { return static_cast<int>(signals_m.size()) - 1; }
+  int n_trains() const { return static_cast<int>(trains.size()); }
+  // trains[i].name, or "trains[i]" when it has none.
+  std::string train_name(int i) const;
   // Empty when valid, otherwise a message naming the field and the value.
   std::string validate() const;
 };
@@ -93,8 +100,8 @@ struct ReferenceTrainResult {
 struct ReferenceSummary {
   ReferenceStatus status = ReferenceStatus::kFailed;
   std::string message;
-  ReferenceTrainResult leader, follower;
-  double total_energy = 0.0;  // J/kg
+  std::vector<ReferenceTrainResult> trains;  // running order; empty unless ok()
+  double total_energy = 0.0;  // J/kg: sum over the trains
   int iterations = 0;
   double wall_s = 0.0;        // IPOPT solve, mesh and starting point included
   int n_variables = 0;

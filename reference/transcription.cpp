@@ -17,7 +17,7 @@ constexpr double kGradedLength_m = 1000.0;
 }  // namespace
 
 Transcription::Transcription(const ReferenceProblem& problem, const ReferenceOptions& options)
-    : problem_(problem) {
+    : problem_(problem), k_(problem.n_trains()) {
   build_mesh(options);
   per_train_ = 4 * n_ + 2;
   build_structure();
@@ -64,7 +64,7 @@ void Transcription::build_structure() {
     jac_row_.push_back(r);
     jac_col_.push_back(c);
   };
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < k_; ++i) {
     for (int k = 0; k < n_; ++k) {
       add(motion_row(i, k), v_index(i, k));
       add(motion_row(i, k), v_index(i, k + 1));
@@ -79,9 +79,11 @@ void Transcription::build_structure() {
       add(power_row(i, k), t_index(i, k + 1));
     }
   }
-  for (int p = 0; p < static_cast<int>(problem_.separation.size()); ++p) {
-    add(separation_row(p), t_index(0, signal_node_[problem_.separation[p].leader_signal]));
-    add(separation_row(p), t_index(1, signal_node_[problem_.separation[p].follower_signal]));
+  for (int i = 0; i + 1 < k_; ++i) {
+    for (int p = 0; p < n_separation(); ++p) {
+      add(separation_row(i, p), t_index(i, signal_node_[problem_.separation[p].leader_signal]));
+      add(separation_row(i, p), t_index(i + 1, signal_node_[problem_.separation[p].follower_signal]));
+    }
   }
 
   hess_row_.clear();
@@ -91,7 +93,7 @@ void Transcription::build_structure() {
     hess_col_.push_back(std::min(r, c));
   };
   // Only the speeds enter nonlinearly: v_k with itself and with its neighbour v_{k+1}.
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < k_; ++i) {
     for (int k = 0; k <= n_; ++k) addh(v_index(i, k), v_index(i, k));
     for (int k = 0; k < n_; ++k) addh(v_index(i, k + 1), v_index(i, k));
   }
@@ -99,7 +101,7 @@ void Transcription::build_structure() {
 
 void Transcription::bounds(double* x_lo, double* x_hi, double* g_lo, double* g_hi) const {
   constexpr double inf = 1e20;  // IPOPT's default nlp_upper_bound_inf
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < k_; ++i) {
     const ReferenceTrain& tr = train(i);
     for (int k = 0; k <= n_; ++k) {
       x_lo[v_index(i, k)] = 0.0;
@@ -124,9 +126,11 @@ void Transcription::bounds(double* x_lo, double* x_hi, double* g_lo, double* g_h
       g_hi[power_row(i, k)] = 0.0;
     }
   }
-  for (int p = 0; p < static_cast<int>(problem_.separation.size()); ++p) {
-    g_lo[separation_row(p)] = -inf;
-    g_hi[separation_row(p)] = 0.0;
+  for (int i = 0; i + 1 < k_; ++i) {
+    for (int p = 0; p < n_separation(); ++p) {
+      g_lo[separation_row(i, p)] = -inf;
+      g_hi[separation_row(i, p)] = 0.0;
+    }
   }
 }
 
@@ -172,11 +176,11 @@ std::vector<double> Transcription::drivable_profile(int i, const std::vector<dou
 
 void Transcription::starting_point(double* x) const {
   const int n = problem_.n_sections();
-  std::vector<std::vector<double>> speed(2);
-  std::vector<std::vector<double>> target(2, std::vector<double>(n + 1));
+  std::vector<std::vector<double>> speed(k_);
+  std::vector<std::vector<double>> target(k_, std::vector<double>(n + 1));
   // Each train's own run: one cruising speed under the drivable envelope, found by bisection so
   // that the run takes its journey time (or as close to it as 97 % of the top speed gets).
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < k_; ++i) {
     const ReferenceTrain& tr = train(i);
     const double v_top = top_speed(tr), journey = tr.arrive_s - tr.depart_s;
     double lo = 1e-3 * v_top, hi = 0.97 * v_top;
@@ -190,21 +194,31 @@ void Transcription::starting_point(double* x) const {
     for (int j = 0; j <= n; ++j)
       target[i][j] = tr.depart_s + journey * t[signal_node_[j]] / t[n_];
   }
-  // Where a pair breaks t_1(x_j) <= t_2(x_{j-1}), both trains meet halfway (at the fixed
-  // departure or arrival when one side is fixed); both target sequences stay increasing.
+  // Where a pair breaks t_i(x_j) <= t_{i+1}(x_{j-1}), both trains meet halfway (at the fixed
+  // departure or arrival when one side is fixed); within one pair both target sequences stay
+  // increasing. A middle train is moved by the pairs on both sides, so the pairs are swept until
+  // none moves (one sweep settles two trains; a few more settle a fleet, and what is left of a
+  // timetable too tight for this is IPOPT's to repair).
   bool moved = false;
-  for (const SeparationPair& p : problem_.separation) {
-    double& lead = target[0][p.leader_signal];
-    double& follow = target[1][p.follower_signal];
-    if (lead <= follow) continue;
-    const bool lead_fixed = p.leader_signal == 0 || p.leader_signal == n;
-    const bool follow_fixed = p.follower_signal == 0 || p.follower_signal == n;
-    const double meet = lead_fixed ? lead : follow_fixed ? follow : 0.5 * (lead + follow);
-    if (!lead_fixed) lead = meet;
-    if (!follow_fixed) follow = meet;
-    moved = true;
+  for (int sweep = 0; sweep < 4 * k_; ++sweep) {
+    bool moved_now = false;
+    for (int i = 0; i + 1 < k_; ++i) {
+      for (const SeparationPair& p : problem_.separation) {
+        double& lead = target[i][p.leader_signal];
+        double& follow = target[i + 1][p.follower_signal];
+        if (lead <= follow) continue;
+        const bool lead_fixed = p.leader_signal == 0 || p.leader_signal == n;
+        const bool follow_fixed = p.follower_signal == 0 || p.follower_signal == n;
+        const double meet = lead_fixed ? lead : follow_fixed ? follow : 0.5 * (lead + follow);
+        if (!lead_fixed) lead = meet;
+        if (!follow_fixed) follow = meet;
+        moved_now = true;
+      }
+    }
+    moved = moved || moved_now;
+    if (!moved_now) break;
   }
-  for (int i = 0; i < 2 && moved; ++i) {
+  for (int i = 0; i < k_ && moved; ++i) {
     // Section caps scaled until each section takes its target time (a fixed-point sweep; what it
     // misses is spread over the section's node times below).
     const double v_top = top_speed(train(i));
@@ -223,7 +237,7 @@ void Transcription::starting_point(double* x) const {
       }
     }
   }
-  for (int i = 0; i < 2; ++i) set_train(i, speed[i], target[i], x);
+  for (int i = 0; i < k_; ++i) set_train(i, speed[i], target[i], x);
 }
 
 void Transcription::set_train(int i, const std::vector<double>& speed,
@@ -257,7 +271,7 @@ WarmStart Transcription::interpolate_from(const Transcription& coarse, const War
   const Multipliers& mc = sol.multipliers;
   const std::vector<double>& xcn = coarse.nodes_m();
   const double* xc = sol.x.data();
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < k_; ++i) {
     std::vector<double> speed(n_ + 1), target;
     int c = 0;
     for (int k = 0; k <= n_; ++k) {
@@ -291,8 +305,9 @@ WarmStart Transcription::interpolate_from(const Transcription& coarse, const War
     }
   }
   if (!mc.lambda.empty())
-    for (std::size_t p = 0; p < problem_.separation.size(); ++p)
-      m.lambda[separation_row(static_cast<int>(p))] = mc.lambda[coarse.separation_row(static_cast<int>(p))];
+    for (int i = 0; i + 1 < k_; ++i)
+      for (int p = 0; p < n_separation(); ++p)
+        m.lambda[separation_row(i, p)] = mc.lambda[coarse.separation_row(i, p)];
   return w;
 }
 
@@ -306,7 +321,7 @@ double Transcription::run_time(const std::vector<double>& v) const { return node
 
 double Transcription::objective(const double* x) const {
   double j = 0.0;
-  for (int i = 0; i < 2; ++i)
+  for (int i = 0; i < k_; ++i)
     for (int k = 0; k < n_; ++k) j += x[f_index(i, k)] * dx_[k];
   return j;
 }
@@ -314,12 +329,12 @@ double Transcription::objective(const double* x) const {
 void Transcription::objective_gradient(const double* x, double* grad) const {
   (void)x;
   std::fill(grad, grad + n_variables(), 0.0);
-  for (int i = 0; i < 2; ++i)
+  for (int i = 0; i < k_; ++i)
     for (int k = 0; k < n_; ++k) grad[f_index(i, k)] = dx_[k];
 }
 
 void Transcription::constraints(const double* x, double* g) const {
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < k_; ++i) {
     const ReferenceTrain& tr = train(i);
     for (int k = 0; k < n_; ++k) {
       const double v0 = x[v_index(i, k)], v1 = x[v_index(i, k + 1)];
@@ -331,16 +346,18 @@ void Transcription::constraints(const double* x, double* g) const {
       g[power_row(i, k)] = f * dx_[k] / tr.power_w_per_kg - dt;
     }
   }
-  for (int p = 0; p < static_cast<int>(problem_.separation.size()); ++p) {
-    const SeparationPair& sp = problem_.separation[p];
-    g[separation_row(p)] = x[t_index(0, signal_node_[sp.leader_signal])] -
-                           x[t_index(1, signal_node_[sp.follower_signal])];
+  for (int i = 0; i + 1 < k_; ++i) {
+    for (int p = 0; p < n_separation(); ++p) {
+      const SeparationPair& sp = problem_.separation[p];
+      g[separation_row(i, p)] = x[t_index(i, signal_node_[sp.leader_signal])] -
+                                x[t_index(i + 1, signal_node_[sp.follower_signal])];
+    }
   }
 }
 
 void Transcription::jacobian_values(const double* x, double* values) const {
   double* out = values;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < k_; ++i) {
     const ReferenceTrain& tr = train(i);
     for (int k = 0; k < n_; ++k) {
       const double v0 = x[v_index(i, k)], v1 = x[v_index(i, k + 1)];
@@ -358,7 +375,7 @@ void Transcription::jacobian_values(const double* x, double* values) const {
       *out++ = -1.0;
     }
   }
-  for (std::size_t p = 0; p < problem_.separation.size(); ++p) {
+  for (int p = 0; p < (k_ - 1) * n_separation(); ++p) {
     *out++ = 1.0;
     *out++ = -1.0;
   }
@@ -368,7 +385,7 @@ void Transcription::hessian_values(const double* x, double obj_factor, const dou
                                    double* values) const {
   (void)obj_factor;  // the objective is linear
   double* out = values;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < k_; ++i) {
     const double r2 = train(i).r2_per_m;  // r'' / 2
     // d^2 (-2 dx / (v_k + v_{k+1})) / dv dv = -4 dx / (v_k + v_{k+1})^3 for every pair of the two
     std::vector<double> time_curv(n_);

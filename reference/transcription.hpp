@@ -3,7 +3,7 @@
 // free of any solver type (ipopt_transcription.cpp hands it to IPOPT; the tests check the
 // derivatives against finite differences).
 //
-// Mesh: nodes x_0 < ... < x_N shared by both trains, with every signal a node. Per train,
+// Mesh: nodes x_0 < ... < x_N shared by all k trains, with every signal a node. Per train,
 // variables at node k: speed v_k >= 0 and time t_k; per interval k (x_k, x_{k+1}), dx_k:
 // traction force f_k >= 0 and brake b_k in [0, Q] (per unit mass, m/s^2). Each interval has
 //   motion   (v_{k+1}^2 - v_k^2) / (2 dx_k) - f_k + b_k          dE/dx = f - b - r, E = v^2/2, with
@@ -12,8 +12,10 @@
 //                                                                 mode v_k = V +- e free in a hold)
 //   time     t_{k+1} - t_k - 2 dx_k / (v_k + v_{k+1}) = 0         exact for a constant acceleration
 //   power    f_k dx_k / P - (t_{k+1} - t_k) <= 0                  work <= P time: f v <= P on average
-// v_0 = v_N = 0, t_0 = depart, t_N = arrive (fixed by bounds), and the separation rows
-// t_1(node a) - t_2(node b) <= 0 (seconds). Objective: J_1 + J_2 = sum f_k dx_k over both trains.
+// v_0 = v_N = 0, t_0 = depart, t_N = arrive (fixed by bounds), and for every consecutive pair of
+// trains (i, i + 1) the separation rows t_i(node a) - t_{i+1}(node b) <= 0 (seconds). Objective:
+// sum_i J_i = sum f_k dx_k over all trains. Variables and rows are laid out train by train
+// (then the separation rows pair by pair), so for k = 2 the program is the two-train one.
 // Why this form: with the time row explicit in the speeds (convex in them, and the multiplier has
 // the sign that makes its curvature help) and the power row linear, the only nonconvexity left is
 // the motion row's v^2; the bilinear forms (t_{k+1} - t_k)(v_k + v_{k+1}) = 2 dx and f m <= P gave
@@ -44,12 +46,13 @@ class Transcription {
 
   const ReferenceProblem& problem() const { return problem_; }
   int n_intervals() const { return n_; }  // N, per train
-  int n_variables() const { return 2 * per_train_; }
-  int n_constraints() const { return 6 * n_ + static_cast<int>(problem_.separation.size()); }
+  int n_trains() const { return k_; }
+  int n_variables() const { return k_ * per_train_; }
+  int n_constraints() const { return 3 * k_ * n_ + (k_ - 1) * n_separation(); }
   const std::vector<double>& nodes_m() const { return x_; }
   const std::vector<int>& signal_nodes() const { return signal_node_; }
 
-  // Variable indices; train 0 is the leader, 1 the follower.
+  // Variable indices of train i (running order, 0 first).
   int v_index(int train, int k) const { return train * per_train_ + 4 * k; }
   int t_index(int train, int k) const { return train * per_train_ + 4 * k + 1; }
   int f_index(int train, int k) const { return train * per_train_ + 4 * k + 2; }
@@ -57,7 +60,7 @@ class Transcription {
 
   void bounds(double* x_lo, double* x_hi, double* g_lo, double* g_hi) const;
   // Each train at a cruising speed under what 70 % of its power and 50 % of its brake can drive,
-  // the sections re-timed where the two runs break the separation; times from the time rows
+  // the sections re-timed where consecutive runs break the separation; times from the time rows
   // (spread so that the fixed times and the separation hold), forces from the motion rows.
   void starting_point(double* x) const;
 
@@ -86,12 +89,14 @@ class Transcription {
   ReferenceTrainResult train_result(int train, const double* x) const;
 
  private:
-  const ReferenceTrain& train(int i) const { return i == 0 ? problem_.leader : problem_.follower; }
+  const ReferenceTrain& train(int i) const { return problem_.trains[static_cast<std::size_t>(i)]; }
+  int n_separation() const { return static_cast<int>(problem_.separation.size()); }
   // Constraint rows of train i, interval k.
   int motion_row(int i, int k) const { return i * 3 * n_ + k; }
   int time_row(int i, int k) const { return i * 3 * n_ + n_ + k; }
   int power_row(int i, int k) const { return i * 3 * n_ + 2 * n_ + k; }
-  int separation_row(int p) const { return 6 * n_ + p; }
+  // Separation row of signal pair p between trains i and i + 1.
+  int separation_row(int i, int p) const { return 3 * k_ * n_ + i * n_separation() + p; }
 
   void build_mesh(const ReferenceOptions& options);
   // Starting point helpers: a speed profile of train i under per-node caps, and its node times.
@@ -108,6 +113,7 @@ class Transcription {
   std::vector<double> x_, dx_;     // nodes and interval lengths, m
   std::vector<int> signal_node_;   // node of signal j
   int n_ = 0;                      // intervals per train
+  int k_ = 0;                      // trains
   int per_train_ = 0;              // 4 N + 2 variables per train
   std::vector<int> jac_row_, jac_col_;
   std::vector<int> hess_row_, hess_col_;

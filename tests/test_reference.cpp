@@ -9,8 +9,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
 #include <random>
 #include <string>
 #include <utility>
@@ -20,6 +23,7 @@
 #include "app/reference_command.hpp"
 #include "app/scenario.hpp"
 #include "expect_close.hpp"
+#include "inner/single_train_solver.hpp"
 #include "outer/outer_search.hpp"
 #include "outer/separation_problem.hpp"
 #include "reference/reference_problem.hpp"
@@ -36,8 +40,8 @@ ReferenceProblem seed_problem() { return app::reference_problem_of(app::default_
 ReferenceProblem small_problem() {
   ReferenceProblem p;
   p.signals_m = {0.0, 1200.0, 2000.0, 3500.0};
-  p.leader = {1.5, 0.6, 8e-3, 2e-4, 4e-5, 0.0, 260.0, {}, {}};
-  p.follower = {2.2, 0.4, 1.1e-2, 3e-4, 2e-5, 150.0, 450.0, {}, {}};
+  p.trains = {{1.5, 0.6, 8e-3, 2e-4, 4e-5, 0.0, 260.0, {}, {}, "leader"},
+              {2.2, 0.4, 1.1e-2, 3e-4, 2e-5, 150.0, 450.0, {}, {}, "follower"}};
   p.separation = standard_separation(3);
   return p;
 }
@@ -67,14 +71,14 @@ TEST(ReferenceProblem, ValidateNamesTheField) {
   p.signals_m[2] = p.signals_m[1];
   EXPECT_NE(p.validate().find("signals_m[2] = 20000"), std::string::npos) << p.validate();
   p = seed_problem();
-  p.leader.power_w_per_kg = -3.0;
+  p.trains[0].power_w_per_kg = -3.0;
   EXPECT_NE(p.validate().find("leader.power = -3"), std::string::npos) << p.validate();
   p = seed_problem();
-  p.follower.r1_per_s = 0.0;
-  p.follower.r2_per_m = 0.0;
+  p.trains[1].r1_per_s = 0.0;
+  p.trains[1].r2_per_m = 0.0;
   EXPECT_NE(p.validate().find("follower.r1 + r2 = 0"), std::string::npos) << p.validate();
   p = seed_problem();
-  p.follower.arrive_s = p.follower.depart_s;
+  p.trains[1].arrive_s = p.trains[1].depart_s;
   EXPECT_NE(p.validate().find("follower.arrive_s = 1200"), std::string::npos) << p.validate();
   p = seed_problem();
   p.separation[1].leader_signal = 9;
@@ -83,7 +87,7 @@ TEST(ReferenceProblem, ValidateNamesTheField) {
 
 TEST(ReferenceSolver, InvalidInputIsReportedNotSolved) {
   ReferenceProblem p = seed_problem();
-  p.leader.brake_mps2 = 0.0;
+  p.trains[0].brake_mps2 = 0.0;
   const ReferenceSummary r = solve_reference(p, ReferenceOptions{});
   EXPECT_EQ(r.status, ReferenceStatus::kInvalidInput);
   EXPECT_FALSE(r.ok());
@@ -108,11 +112,11 @@ TEST(ReferenceCommand, ScenarioBecomesThePlainProblem) {
   const app::Scenario sc = app::default_scenario();
   const ReferenceProblem p = app::reference_problem_of(sc);
   EXPECT_EQ(p.signals_m, sc.track.signals_m);
-  EXPECT_EQ(p.leader.depart_s, 0.0);
-  EXPECT_EQ(p.leader.arrive_s, sc.leader_journey_s);
-  EXPECT_EQ(p.follower.depart_s, sc.follower_depart_s);
-  EXPECT_EQ(p.follower.arrive_s, sc.follower_arrive_s());
-  EXPECT_EQ(p.follower.r2_per_m, sc.follower.r2_per_m);
+  EXPECT_EQ(p.trains[0].depart_s, 0.0);
+  EXPECT_EQ(p.trains[0].arrive_s, sc.leader_journey_s);
+  EXPECT_EQ(p.trains[1].depart_s, sc.follower_depart_s);
+  EXPECT_EQ(p.trains[1].arrive_s, sc.follower_arrive_s());
+  EXPECT_EQ(p.trains[1].r2_per_m, sc.follower.r2_per_m);
   ASSERT_EQ(p.separation.size(), 4u);
   for (int j = 1; j <= 4; ++j) {
     EXPECT_EQ(p.separation[j - 1].leader_signal, j);
@@ -125,16 +129,16 @@ TEST(ReferenceCommand, AppointedTimesBecomeWindows) {
   const std::vector<double> s = {0.0, 1200.0, 3000.0, 5400.0, 7200.0, 8400.0};
   const ReferenceProblem p = app::reference_problem_of(sc, s);
   EXPECT_EQ(p.validate(), "");
-  ASSERT_EQ(p.leader.latest_s.size(), 5u);
-  ASSERT_EQ(p.follower.earliest_s.size(), 5u);
+  ASSERT_EQ(p.trains[0].latest_s.size(), 5u);
+  ASSERT_EQ(p.trains[1].earliest_s.size(), 5u);
   // The leader passes x_j by s_j (j = 1..n-1), the follower x_{j-1} from s_j on (j = 2..n).
-  EXPECT_EQ(p.leader.latest_s[1], 1200.0);
-  EXPECT_EQ(p.leader.latest_s[3], 5400.0);
-  EXPECT_TRUE(std::isinf(p.leader.latest_s[4]));
-  EXPECT_EQ(p.follower.earliest_s[1], 3000.0);
-  EXPECT_EQ(p.follower.earliest_s[3], 7200.0);
-  EXPECT_TRUE(std::isinf(p.follower.earliest_s[0]));
-  EXPECT_TRUE(std::isinf(p.follower.latest_s[2]));
+  EXPECT_EQ(p.trains[0].latest_s[1], 1200.0);
+  EXPECT_EQ(p.trains[0].latest_s[3], 5400.0);
+  EXPECT_TRUE(std::isinf(p.trains[0].latest_s[4]));
+  EXPECT_EQ(p.trains[1].earliest_s[1], 3000.0);
+  EXPECT_EQ(p.trains[1].earliest_s[3], 7200.0);
+  EXPECT_TRUE(std::isinf(p.trains[1].earliest_s[0]));
+  EXPECT_TRUE(std::isinf(p.trains[1].latest_s[2]));
 }
 
 TEST(Transcription, MeshHasTheSignalsAsNodesAndGradedEnds) {
@@ -170,8 +174,8 @@ TEST(Transcription, StartingPointKeepsTheFixedTimesAndTheSeparation) {
     std::vector<double> x(t.n_variables()), g(t.n_constraints());
     t.starting_point(x.data());
     t.constraints(x.data(), g.data());
-    EXPECT_EQ(x[t.t_index(0, 0)], p.leader.depart_s);
-    EXPECT_EQ(x[t.t_index(1, t.n_intervals())], p.follower.arrive_s);
+    EXPECT_EQ(x[t.t_index(0, 0)], p.trains[0].depart_s);
+    EXPECT_EQ(x[t.t_index(1, t.n_intervals())], p.trains[1].arrive_s);
     for (std::size_t s = 0; s < p.separation.size(); ++s) EXPECT_LE(g[6 * t.n_intervals() + s], 1e-9);
     for (int i = 0; i < 2; ++i)
       for (int k = 1; k < t.n_intervals(); ++k) ASSERT_GT(x[t.v_index(i, k)], 0.0);
@@ -255,10 +259,11 @@ TEST(Transcription, DerivativesMatchCentralDifferences) {
 // the reported nodes and controls only.
 void expect_satisfies_the_model(const ReferenceProblem& p, const ReferenceSummary& r) {
   ASSERT_TRUE(r.ok()) << r.short_report();
+  ASSERT_EQ(r.trains.size(), p.trains.size());
   double total = 0.0;
-  for (int i = 0; i < 2; ++i) {
-    const ReferenceTrainResult& tr = i == 0 ? r.leader : r.follower;
-    const ReferenceTrain& train = i == 0 ? p.leader : p.follower;
+  for (int i = 0; i < p.n_trains(); ++i) {
+    const ReferenceTrainResult& tr = r.trains[i];
+    const ReferenceTrain& train = p.trains[i];
     const std::size_t nodes = tr.x_m.size();
     ASSERT_EQ(tr.v_mps.size(), nodes);
     ASSERT_EQ(tr.traction_mps2.size(), nodes - 1);
@@ -292,8 +297,12 @@ void expect_satisfies_the_model(const ReferenceProblem& p, const ReferenceSummar
     }
   }
   EXPECT_CLOSE(r.total_energy, total, 1e-12);
-  for (const SeparationPair& s : p.separation)
-    EXPECT_LE(r.leader.clearance_s[s.leader_signal], r.follower.clearance_s[s.follower_signal] + 1e-6);
+  for (int i = 0; i + 1 < p.n_trains(); ++i)
+    for (const SeparationPair& s : p.separation)
+      EXPECT_LE(r.trains[i].clearance_s[s.leader_signal],
+                r.trains[i + 1].clearance_s[s.follower_signal] + 1e-6)
+          << "trains " << i << " and " << i + 1 << ", signals " << s.leader_signal << " and "
+          << s.follower_signal;
 }
 
 TEST(ReferenceSolver, SolutionSatisfiesTheDiscreteModel) {
@@ -316,20 +325,20 @@ TEST(ReferenceSolver, TimeWindowsAreKept) {
   const ReferenceSummary free_run = solve_reference(p, o);
   ASSERT_TRUE(free_run.ok()) << free_run.short_report();
   const double inf = std::numeric_limits<double>::infinity();
-  p.leader.earliest_s.assign(4, -inf);
-  p.leader.latest_s.assign(4, inf);
-  p.leader.latest_s[2] = free_run.leader.clearance_s[2] - 2.0;
-  p.follower.earliest_s.assign(4, -inf);
-  p.follower.latest_s.assign(4, inf);
-  p.follower.earliest_s[1] = free_run.follower.clearance_s[1] + 2.0;
+  p.trains[0].earliest_s.assign(4, -inf);
+  p.trains[0].latest_s.assign(4, inf);
+  p.trains[0].latest_s[2] = free_run.trains[0].clearance_s[2] - 2.0;
+  p.trains[1].earliest_s.assign(4, -inf);
+  p.trains[1].latest_s.assign(4, inf);
+  p.trains[1].earliest_s[1] = free_run.trains[1].clearance_s[1] + 2.0;
   const ReferenceSummary r = solve_reference(p, o);
   expect_satisfies_the_model(p, r);
-  EXPECT_LE(r.leader.clearance_s[2], p.leader.latest_s[2] + 1e-6);
-  EXPECT_GE(r.follower.clearance_s[1], p.follower.earliest_s[1] - 1e-6);
+  EXPECT_LE(r.trains[0].clearance_s[2], p.trains[0].latest_s[2] + 1e-6);
+  EXPECT_GE(r.trains[1].clearance_s[1], p.trains[1].earliest_s[1] - 1e-6);
   // Binding windows cost energy.
-  EXPECT_GT(r.leader.energy, free_run.leader.energy);
-  EXPECT_GT(r.follower.energy, free_run.follower.energy);
-  p.leader.latest_s.pop_back();
+  EXPECT_GT(r.trains[0].energy, free_run.trains[0].energy);
+  EXPECT_GT(r.trains[1].energy, free_run.trains[1].energy);
+  p.trains[0].latest_s.pop_back();
   EXPECT_NE(p.validate().find("leader.latest_s has 3 entries"), std::string::npos) << p.validate();
 }
 
@@ -353,13 +362,13 @@ TEST(ReferenceSolver, IterationLimitIsNotASolution) {
   const ReferenceSummary r = solve_reference(small_problem(), o);
   EXPECT_EQ(r.status, ReferenceStatus::kLimitReached);
   EXPECT_FALSE(r.ok());
-  EXPECT_TRUE(r.leader.clearance_s.empty());
+  EXPECT_TRUE(r.trains.empty());
   EXPECT_NE(r.message.find("Maximum_Iterations_Exceeded"), std::string::npos) << r.message;
 }
 
 TEST(ReferenceSolver, InfeasibleTimetableIsReportedAsSuch) {
   ReferenceProblem p = small_problem();
-  p.leader.arrive_s = 60.0;  // 3.5 km in a minute at 1.5 W/kg
+  p.trains[0].arrive_s = 60.0;  // 3.5 km in a minute at 1.5 W/kg
   ReferenceOptions o;
   o.points_per_km = 5.0;
   const ReferenceSummary r = solve_reference(p, o);
@@ -415,7 +424,7 @@ Comparison compare(const app::Scenario& sc, double k0) {
     EXPECT_TRUE(r.ok()) << sc.name << " K=" << k << ": " << r.short_report();
     if (k == 4 * k0) {
       expect_satisfies_the_model(p, r);
-      c.leader_times = r.leader.clearance_s;
+      c.leader_times = r.trains[0].clearance_s;
     }
     c.reference.push_back(r.total_energy);
   }
@@ -470,5 +479,262 @@ INSTANTIATE_TEST_SUITE_P(Generated, ReferenceVsTtsepRandom,
                            std::replace(s.begin(), s.end(), '-', '_');
                            return s;
                          });
+
+// ---- k trains ---------------------------------------------------------------------------------
+
+// k = 2 is the two-train program: the same variables and rows in the same order, so IPOPT takes
+// the same steps. The recorded runs are the two-train transcription's own answers, from before it
+// became the k-train one (tests/reference_scenarios/two-train-f0a4681.json says how).
+TEST(ReferenceFleet, TwoTrainsGiveTheTwoTrainTranscriptionsAnswers) {
+  std::ifstream f(std::string(TTSEP_REFERENCE_SCENARIOS) + "/two-train-f0a4681.json");
+  ASSERT_TRUE(f.good());
+  const nlohmann::json recorded = nlohmann::json::parse(f);
+  ASSERT_EQ(recorded["runs"].size(), 7u);
+  for (const nlohmann::json& run : recorded["runs"]) {
+    const std::string name = run["scenario_file"];
+    const app::Scenario sc = name == "seed" ? app::default_scenario()
+                                            : app::load_scenario(std::string(TTSEP_REFERENCE_SCENARIOS) +
+                                                                 "/" + name + ".toml");
+    ReferenceOptions o;
+    o.points_per_km = run["points_per_km"];
+    const ReferenceSummary r = solve_reference(app::reference_problem_of(sc), o);
+    ASSERT_TRUE(r.ok()) << name << ": " << r.short_report();
+    EXPECT_CLOSE(r.trains[0].energy, run["leader_energy"].get<double>(), 1e-12) << name;
+    EXPECT_CLOSE(r.trains[1].energy, run["follower_energy"].get<double>(), 1e-12) << name;
+    EXPECT_CLOSE(r.total_energy, run["total_energy"].get<double>(), 1e-12) << name;
+    EXPECT_EQ(r.iterations, run["iterations"].get<int>()) << name;
+    for (int i = 0; i < 2; ++i) {
+      const std::vector<double> want = run["clearance_times_s"][i == 0 ? "leader" : "follower"];
+      ASSERT_EQ(r.trains[i].clearance_s.size(), want.size()) << name;
+      for (std::size_t j = 0; j < want.size(); ++j)
+        EXPECT_CLOSE(r.trains[i].clearance_s[j], want[j], 1e-12, 1e-9) << name << " train " << i << " x_" << j;
+    }
+  }
+}
+
+ReferenceTrain fleet_train(double power, double brake, double r0, double r1, double r2,
+                           double depart_s, double journey_s, std::string name) {
+  return {power, brake, r0, r1, r2, depart_s, depart_s + journey_s, {}, {}, std::move(name)};
+}
+
+// A 10 km line of six sections (signals every 1.2 to 2.2 km).
+ReferenceProblem fleet_problem(std::vector<ReferenceTrain> trains) {
+  ReferenceProblem p;
+  p.signals_m = {0.0, 1500.0, 3200.0, 4400.0, 6600.0, 8300.0, 10000.0};
+  p.trains = std::move(trains);
+  p.separation = standard_separation(p.n_sections());
+  return p;
+}
+
+// Three equal trains every 150 s, the later ones with less time: they catch up and the
+// separation binds.
+ReferenceProblem homogeneous_three() {
+  std::vector<ReferenceTrain> t;
+  for (int i = 0; i < 3; ++i)
+    t.push_back(fleet_train(1.5, 0.6, 8e-3, 2e-4, 4e-5, 150.0 * i, 640.0 - 40.0 * i,
+                            std::to_string(i + 1) + "-equal"));
+  return fleet_problem(t);
+}
+
+ReferenceProblem homogeneous_four() {
+  std::vector<ReferenceTrain> t;
+  for (int i = 0; i < 4; ++i)
+    t.push_back(fleet_train(1.5, 0.6, 8e-3, 2e-4, 4e-5, 150.0 * i, 640.0 - 30.0 * i,
+                            std::to_string(i + 1) + "-equal"));
+  return fleet_problem(t);
+}
+
+// Different power, brake and resistance: a slow heavy train first, a fast light one behind it.
+ReferenceProblem mixed_three() {
+  return fleet_problem({fleet_train(1.0, 0.4, 1.0e-2, 1e-4, 5e-5, 0.0, 700.0, "freight"),
+                        fleet_train(2.2, 0.7, 7e-3, 3e-4, 3e-5, 170.0, 650.0, "express"),
+                        fleet_train(1.6, 0.5, 9e-3, 2e-4, 4e-5, 320.0, 640.0, "local")});
+}
+
+ReferenceProblem mixed_four() {
+  return fleet_problem({fleet_train(1.6, 0.5, 9e-3, 2e-4, 4e-5, 0.0, 620.0, "local"),
+                        fleet_train(1.0, 0.4, 1.0e-2, 1e-4, 5e-5, 150.0, 690.0, "freight"),
+                        fleet_train(2.2, 0.7, 7e-3, 3e-4, 3e-5, 320.0, 650.0, "express"),
+                        fleet_train(1.6, 0.5, 9e-3, 2e-4, 4e-5, 470.0, 620.0, "local-2")});
+}
+
+TEST(ReferenceFleet, ValidateNamesTheTrain) {
+  ReferenceProblem p = mixed_three();
+  EXPECT_EQ(p.validate(), "");
+  p.trains[2].power_w_per_kg = 0.0;
+  EXPECT_NE(p.validate().find("local.power = 0"), std::string::npos) << p.validate();
+  p = mixed_three();
+  p.trains[1].name.clear();
+  p.trains[1].arrive_s = 100.0;
+  EXPECT_NE(p.validate().find("trains[1].arrive_s = 100"), std::string::npos) << p.validate();
+  p.trains.clear();
+  EXPECT_NE(p.validate().find("trains is empty"), std::string::npos) << p.validate();
+}
+
+TEST(ReferenceFleet, LayoutHasEveryConsecutivePairsSeparationRows) {
+  const ReferenceProblem p = mixed_four();
+  ReferenceOptions o;
+  o.points_per_km = 3.0;
+  const Transcription t(p, o);
+  EXPECT_EQ(t.n_trains(), 4);
+  EXPECT_EQ(t.n_variables(), 4 * (4 * t.n_intervals() + 2));
+  EXPECT_EQ(t.n_constraints(), 3 * 4 * t.n_intervals() + 3 * 6);
+  // Row 3 k N + 6 i + (j - 1) is t_i(x_j) - t_{i+1}(x_{j-1}): +1 at the one time, -1 at the other.
+  std::map<int, std::vector<std::pair<int, int>>> rows;
+  for (int e = 0; e < t.jacobian_nonzeros(); ++e)
+    rows[t.jacobian_rows()[e]].push_back({t.jacobian_cols()[e], e});
+  std::vector<double> x(t.n_variables(), 1.0), jac(t.jacobian_nonzeros());
+  t.starting_point(x.data());
+  t.jacobian_values(x.data(), jac.data());
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 1; j <= 6; ++j) {
+      const auto& entries = rows[3 * 4 * t.n_intervals() + 6 * i + j - 1];
+      ASSERT_EQ(entries.size(), 2u);
+      EXPECT_EQ(entries[0].first, t.t_index(i, t.signal_nodes()[j]));
+      EXPECT_EQ(jac[entries[0].second], 1.0);
+      EXPECT_EQ(entries[1].first, t.t_index(i + 1, t.signal_nodes()[j - 1]));
+      EXPECT_EQ(jac[entries[1].second], -1.0);
+    }
+  }
+}
+
+// The separation rows with their derivatives against central differences (three trains; the
+// per-train rows are the two-train ones, checked by DerivativesMatchCentralDifferences).
+TEST(ReferenceFleet, ConstraintsMatchTheirJacobianOnThreeTrains) {
+  ReferenceOptions o;
+  o.points_per_km = 2.0;
+  const Transcription t(mixed_three(), o);
+  const int n = t.n_variables(), m = t.n_constraints();
+  std::vector<double> x(n);
+  t.starting_point(x.data());
+  std::vector<double> jac(t.jacobian_nonzeros());
+  t.jacobian_values(x.data(), jac.data());
+  std::vector<std::vector<double>> dense(m, std::vector<double>(n, 0.0));
+  for (int e = 0; e < t.jacobian_nonzeros(); ++e) dense[t.jacobian_rows()[e]][t.jacobian_cols()[e]] += jac[e];
+  for (int c = 0; c < n; ++c) {
+    const double step = 1e-6 * std::max(1.0, std::abs(x[c]));
+    std::vector<double> xp = x, xm = x, gp(m), gm(m);
+    xp[c] += step;
+    xm[c] -= step;
+    t.constraints(xp.data(), gp.data());
+    t.constraints(xm.data(), gm.data());
+    for (int r = 0; r < m; ++r)
+      ASSERT_TRUE(::ttsep::testing::close((gp[r] - gm[r]) / (2 * step), dense[r][c], 1e-6, 1e-7))
+          << "d g[" << r << "] / d x[" << c << "]";
+  }
+}
+
+// A third train far behind the others never meets them: the fleet's optimum is the two-train
+// optimum plus that train's own, at the same mesh.
+TEST(ReferenceFleet, ATrainThatMeetsNoOneAddsItsOwnOptimum) {
+  ReferenceProblem two = small_problem();
+  ReferenceProblem three = two;
+  ReferenceTrain late = two.trains[1];
+  late.name = "late";
+  late.depart_s = 5000.0;
+  late.arrive_s = 5300.0;
+  three.trains.push_back(late);
+  ReferenceProblem alone = two;
+  alone.trains = {late};
+  ReferenceOptions o;
+  o.points_per_km = 10.0;
+  const ReferenceSummary r2 = solve_reference(two, o), r3 = solve_reference(three, o),
+                         r1 = solve_reference(alone, o);
+  expect_satisfies_the_model(three, r3);
+  ASSERT_TRUE(r2.ok() && r1.ok()) << r2.short_report() << "\n" << r1.short_report();
+  EXPECT_CLOSE(r3.total_energy, r2.total_energy + r1.total_energy, 1e-8);
+  EXPECT_CLOSE(r3.trains[2].energy, r1.total_energy, 1e-8);
+  EXPECT_EQ(r3.n_constraints, 9 * r3.n_intervals + 2 * 3);
+  EXPECT_NE(r3.short_report().find("J1 + J2 + J3 = "), std::string::npos) << r3.short_report();
+}
+
+// The fleet's separation binds: the fleet costs more than its trains alone.
+double alone_energy(const ReferenceProblem& p, const ReferenceOptions& o) {
+  double total = 0.0;
+  for (const ReferenceTrain& tr : p.trains) {
+    ReferenceProblem one = p;
+    one.trains = {tr};
+    const ReferenceSummary r = solve_reference(one, o);
+    EXPECT_TRUE(r.ok()) << tr.name << ": " << r.short_report();
+    total += r.total_energy;
+  }
+  return total;
+}
+
+// ttsep's exact inner solver at the reference's timetable: every pair's appointed times taken
+// from the reference (s_j = t_i(x_j)), each train solved with its windows from the pairs on
+// both sides. That timetable is one ttsep's fleet search can choose, so ttsep's fleet optimum is
+// at most this energy.
+double inner_energy_at(const ReferenceProblem& p, const ReferenceSummary& r) {
+  const int n = p.n_sections(), k = p.n_trains();
+  Track track;
+  track.signals_m = p.signals_m;
+  double total = 0.0;
+  for (int i = 0; i < k; ++i) {
+    const ReferenceTrain& rt = p.trains[i];
+    Train train;
+    train.power_w_per_kg = rt.power_w_per_kg;
+    train.brake_mps2 = rt.brake_mps2;
+    train.r0_mps2 = rt.r0_mps2;
+    train.r1_per_s = rt.r1_per_s;
+    train.r2_per_m = rt.r2_per_m;
+    TimeWindows w = TimeWindows::unconstrained(n, rt.depart_s, rt.arrive_s);
+    // Pair (i, i+1): train i passes x_j by s_j, j = 1..n-1, with s_1 = the next train's departure.
+    if (i + 1 < k)
+      for (int j = 1; j <= n - 1; ++j)
+        w.latest_s[j] = j == 1 ? p.trains[i + 1].depart_s : r.trains[i].clearance_s[j];
+    // Pair (i-1, i): train i passes x_{j-1} from s_j on, j = 2..n, with s_n = the arrival ahead.
+    if (i > 0)
+      for (int j = 2; j <= n; ++j)
+        w.earliest_s[j - 1] = j == n ? p.trains[i - 1].arrive_s : r.trains[i - 1].clearance_s[j];
+    const Strategy st = SingleTrainSolver().solve(train, track, w);
+    EXPECT_TRUE(st.ok()) << rt.name << ": " << st.short_report();
+    total += st.energy;
+  }
+  return total;
+}
+
+struct FleetCase {
+  const char* name;
+  ReferenceProblem (*problem)();
+};
+
+class ReferenceFleetMesh : public ::testing::TestWithParam<FleetCase> {};
+
+TEST_P(ReferenceFleetMesh, ConvergesKeepsTheSeparationAndBoundsTtsep) {
+  const ReferenceProblem p = GetParam().problem();
+  ASSERT_EQ(p.validate(), "");
+  std::vector<double> energy;
+  ReferenceSummary finest;
+  for (double k : {10.0, 20.0, 40.0}) {
+    ReferenceOptions o;
+    o.points_per_km = k;
+    finest = solve_reference(p, o);
+    ASSERT_TRUE(finest.ok()) << "K=" << k << ": " << finest.short_report();
+    energy.push_back(finest.total_energy);
+  }
+  expect_satisfies_the_model(p, finest);
+  // Second order in h would shrink the difference 4-fold per halving; the switch points'
+  // positions inside their intervals make that vary, so at least 2-fold is asked.
+  const double d1 = std::abs(energy[1] - energy[0]), d2 = std::abs(energy[2] - energy[1]);
+  EXPECT_LT(d2, d1 / 2.0) << energy[0] << " " << energy[1] << " " << energy[2];
+  // The error of the finest mesh, estimated as in compare(): d2 (3 times Richardson's estimate).
+  ReferenceOptions o;
+  o.points_per_km = 40.0;
+  const double alone = alone_energy(p, o);
+  const double inner = inner_energy_at(p, finest);
+  std::cout << GetParam().name << ": J_ref = " << energy[0] << ", " << energy[1] << ", "
+            << energy[2] << " at 10, 20, 40 per km; trains alone " << alone
+            << "; ttsep's inner solver at the reference's times " << inner << "\n";
+  EXPECT_GT(finest.total_energy, alone + 10.0 * d2) << "the separation does not bind";
+  EXPECT_LE(std::abs(inner - finest.total_energy), d2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fleets, ReferenceFleetMesh,
+                         ::testing::Values(FleetCase{"homogeneous_three", homogeneous_three},
+                                           FleetCase{"homogeneous_four", homogeneous_four},
+                                           FleetCase{"mixed_three", mixed_three},
+                                           FleetCase{"mixed_four", mixed_four}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
