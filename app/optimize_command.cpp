@@ -102,6 +102,7 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
     outer::LcmProgressOptions lo;
     lo.url = args.lcm_url.value_or("");
     lo.every_n = args.lcm_every;
+    lo.scenario = sc.name;
     // LCM's default URL failing is the machine's business (a warning); a URL the user gave
     // that cannot be opened is a bad option.
     auto s = std::make_unique<outer::LcmProgressSink>(lo, args.lcm_url ? nullptr : &err);

@@ -31,13 +31,19 @@ if(NOT TTSEP_LCM_GEN OR NOT TTSEP_LCM_TARGET)
 endif()
 set(TTSEP_HAVE_LCM ON CACHE INTERNAL "LCM found")
 
-set(TTSEP_LCM_FILES
-  ${CMAKE_CURRENT_SOURCE_DIR}/ttsep_progress_t.lcm
-  ${CMAKE_CURRENT_SOURCE_DIR}/ttsep_result_t.lcm
-  ${CMAKE_CURRENT_SOURCE_DIR}/ttsep_campaign_t.lcm)
+# progress_t and result_t are version 1 (two trains): no longer published, kept so that older
+# logs still decode; ttsep publishes progress_v2_t and result_v2_t (k trains).
+set(TTSEP_LCM_TYPES progress_t result_t progress_v2_t result_v2_t train_result_t campaign_t)
+set(TTSEP_LCM_FILES "")
+set(TTSEP_LCM_HEADERS "")
+set(TTSEP_LCM_JAVA_SOURCES "")
 set(TTSEP_LCM_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpp)
-set(TTSEP_LCM_HEADERS ${TTSEP_LCM_CPP_DIR}/ttsep/progress_t.hpp ${TTSEP_LCM_CPP_DIR}/ttsep/result_t.hpp
-    ${TTSEP_LCM_CPP_DIR}/ttsep/campaign_t.hpp)
+set(TTSEP_LCM_JAVA_DIR ${CMAKE_CURRENT_BINARY_DIR}/java)
+foreach(type IN LISTS TTSEP_LCM_TYPES)
+  list(APPEND TTSEP_LCM_FILES ${CMAKE_CURRENT_SOURCE_DIR}/ttsep_${type}.lcm)
+  list(APPEND TTSEP_LCM_HEADERS ${TTSEP_LCM_CPP_DIR}/ttsep/${type}.hpp)
+  list(APPEND TTSEP_LCM_JAVA_SOURCES ${TTSEP_LCM_JAVA_DIR}/src/ttsep/${type}.java)
+endforeach()
 
 add_custom_command(
   OUTPUT ${TTSEP_LCM_HEADERS}
@@ -57,7 +63,6 @@ target_link_libraries(ttsep_lcmtypes INTERFACE ${TTSEP_LCM_TARGET})
 find_package(Java COMPONENTS Runtime Development QUIET)
 find_file(TTSEP_LCM_JAR lcm.jar PATHS /usr/share/java /usr/local/share/java NO_DEFAULT_PATH)
 if(Java_FOUND AND TTSEP_LCM_JAR)
-  set(TTSEP_LCM_JAVA_DIR ${CMAKE_CURRENT_BINARY_DIR}/java)
   set(TTSEP_LCM_TYPES_JAR ${CMAKE_CURRENT_BINARY_DIR}/ttsep_lcmtypes.jar)
   add_custom_command(
     OUTPUT ${TTSEP_LCM_TYPES_JAR}
@@ -65,8 +70,7 @@ if(Java_FOUND AND TTSEP_LCM_JAR)
     COMMAND ${CMAKE_COMMAND} -E make_directory ${TTSEP_LCM_JAVA_DIR}/src ${TTSEP_LCM_JAVA_DIR}/classes
     COMMAND ${TTSEP_LCM_GEN} --java --jpath ${TTSEP_LCM_JAVA_DIR}/src ${TTSEP_LCM_FILES}
     COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -cp ${TTSEP_LCM_JAR} -d ${TTSEP_LCM_JAVA_DIR}/classes
-            ${TTSEP_LCM_JAVA_DIR}/src/ttsep/progress_t.java ${TTSEP_LCM_JAVA_DIR}/src/ttsep/result_t.java
-            ${TTSEP_LCM_JAVA_DIR}/src/ttsep/campaign_t.java
+            ${TTSEP_LCM_JAVA_SOURCES}
     COMMAND ${Java_JAR_EXECUTABLE} cf ${TTSEP_LCM_TYPES_JAR} -C ${TTSEP_LCM_JAVA_DIR}/classes .
     DEPENDS ${TTSEP_LCM_FILES}
     COMMENT "lcm-gen --java + javac + jar: ttsep_lcmtypes.jar"

@@ -1,8 +1,12 @@
 #pragma once
-// A ProgressSink that publishes over LCM: ttsep.progress_t on the progress channel (rate-limited:
-// at most rate_hz messages a second, plus every new best; or every N-th evaluation), and
-// ttsep.result_t on the result channel. If LCM cannot be opened it says so once (to the
-// `warn` stream given) and drops everything: the optimisation runs on regardless.
+// A ProgressSink that publishes over LCM: ttsep.progress_v2_t on the progress channel
+// (rate-limited: at most rate_hz messages a second, plus every new best and the first evaluation
+// of every run; or every N-th evaluation), and ttsep.result_v2_t on the result channel; k trains,
+// per-train arrays. Events that carry only the two-train fields (no train_names, pair_s,
+// train_energy, train_profiles) are published as the fleet of two they are. Energies of an
+// infeasible evaluation are published as NaN, never as 0. If LCM cannot be opened it says so once
+// (to the `warn` stream given) and drops everything: the optimisation runs on regardless.
+// The version-1 types (progress_t, result_t) are no longer published (README, "Progress over LCM").
 //
 // No LCM type appears in this header.
 
@@ -23,6 +27,7 @@ struct LcmProgressOptions {
   double rate_hz = 20.0;  // steady progress rate when every_n == 0
   int every_n = 0;        // > 0: publish every N-th evaluation instead (1: all)
   bool publish_new_best = true;
+  std::string scenario;   // the scenario's name, for events that do not carry one
   std::string validate() const;
 };
 

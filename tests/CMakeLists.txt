@@ -112,6 +112,16 @@ if(TTSEP_HAVE_LCM AND TTSEP_LCM_TYPES_JAR AND Java_JAVAC_EXECUTABLE AND Java_JAV
                    ${Java_JAVA_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/java
                    ${CMAKE_CURRENT_BINARY_DIR}/java_decode)
   set_tests_properties(lcm_java_decodes_a_run PROPERTIES TIMEOUT 120)
+  # lcm-spy's own viewer, off-screen: NaN energies (infeasible evaluations) are no points.
+  find_file(TTSEP_JCHART2D_JAR jchart2d.jar PATHS /usr/share/java NO_DEFAULT_PATH)
+  if(TTSEP_JCHART2D_JAR)
+    set(spy_cp "${TTSEP_LCM_JAR}:${TTSEP_LCM_TYPES_JAR}:${TTSEP_JCHART2D_JAR}")
+    add_test(NAME lcm_spy_plots_no_point_for_nan
+             COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$2\" -nowarn -cp \"$4\" -d \"$1\" \"$5\" && \"$3\" -Djava.awt.headless=true -cp \"$4:$1\" lcm.spy.SpyPlotsNoNaN"
+                     bash ${CMAKE_CURRENT_BINARY_DIR}/spy_nan ${Java_JAVAC_EXECUTABLE} ${Java_JAVA_EXECUTABLE}
+                     ${spy_cp} ${CMAKE_CURRENT_SOURCE_DIR}/java/SpyPlotsNoNaN.java)
+    set_tests_properties(lcm_spy_plots_no_point_for_nan PROPERTIES TIMEOUT 60)
+  endif()
 endif()
 
 # --- reference solver (reference/, only with IPOPT): unit tests, ttsep against it, the command ---

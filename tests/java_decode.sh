@@ -49,6 +49,13 @@ fail=0
 [ "$progress" = "$evaluations" ] || { echo "progress messages $progress != evaluations $evaluations"; fail=1; }
 [ "$evaluations" = "$json_evals" ] || { echo "result evaluations $evaluations != JSON $json_evals"; fail=1; }
 [ "$status" = "converged" ] || { echo "status $status"; fail=1; }
+# Version 2: the scenario's name, the seed as a fleet of two with one pair of n + 2 = 6 times,
+# exactly one message marked as the run's first, and the per-train energies adding up (NaN
+# when infeasible).
+for expect in scenario=seed-example trains=2 pairs=1 n_s=6 run_starts=1 run_id_ok=true \
+              energies_ok=true result_trains_ok=true; do
+  [ "$(field "${expect%%=*}")" = "${expect#*=}" ] || { echo "expected $expect"; fail=1; }
+done
 # The last progress's best and the result are the same double; the JSON prints it too.
 jq -n --argjson a "$last_best" --argjson b "$result_total" --argjson c "$json_total" \
   'if ($a == $b) and (($b - $c) | fabs) <= 1e-9 * ($c | fabs) then empty else error("energies differ: \($a) \($b) \($c)") end' \
