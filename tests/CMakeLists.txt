@@ -112,6 +112,14 @@ if(TTSEP_HAVE_LCM AND TTSEP_LCM_TYPES_JAR AND Java_JAVAC_EXECUTABLE AND Java_JAV
                    ${Java_JAVA_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/java
                    ${CMAKE_CURRENT_BINARY_DIR}/java_decode)
   set_tests_properties(lcm_java_decodes_a_run PROPERTIES TIMEOUT 120)
+  # The spy launcher: the types it decodes, and --log's bad input (the window itself needs a display).
+  set(spy ${PROJECT_BINARY_DIR}/lcmtypes/lcm-spy)
+  add_test(NAME lcm_spy_lists_the_v2_types COMMAND sh -c "test \"$($0 --list-types | tr '\\n' ' ')\" = 'ttsep.campaign_t ttsep.progress_t ttsep.progress_v2_t ttsep.result_t ttsep.result_v2_t ttsep.train_result_t '" ${spy})
+  set(exit2 "out=$(\"$0\" --log \"$1\" $2 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q \"$3\"")
+  add_test(NAME lcm_spy_log_missing_exit2 COMMAND sh -c "${exit2}" ${spy} /nonexistent/run.lcmlog 1
+           "no such log file")
+  add_test(NAME lcm_spy_log_bad_speed_exit2 COMMAND sh -c "${exit2}" ${spy}
+           ${CMAKE_CURRENT_SOURCE_DIR}/java/DecodeRun.java 0 "SPEED = '0': must be a number > 0")
   # lcm-spy's own viewer, off-screen: NaN energies (infeasible evaluations) are no points.
   find_file(TTSEP_JCHART2D_JAR jchart2d.jar PATHS /usr/share/java NO_DEFAULT_PATH)
   if(TTSEP_JCHART2D_JAR)
