@@ -14,3 +14,9 @@ else()
   find_path(TTSEP_BENCH_CLI11_INCLUDE_DIR NAMES CLI/CLI.hpp REQUIRED)
   target_include_directories(bench_outer PRIVATE ${TTSEP_BENCH_CLI11_INCLUDE_DIR})
 endif()
+
+# The reference solver on fleets made from a two-train scenario (bench/reference_fleet.cpp).
+if(TARGET ttsep_reference)
+  add_executable(reference_fleet reference_fleet.cpp)
+  target_link_libraries(reference_fleet PRIVATE ttsep_app ttsep_reference nlohmann_json::nlohmann_json)
+endif()
