@@ -1,10 +1,12 @@
 // Times the reference solver (reference/) on a fleet made from a two-train scenario: k trains
-// alternating the scenario's leader and follower (running order leader, follower, leader, ...),
-// train i departing i * (the follower's departure) with its type's journey time less i %, so
-// that every train is a little quicker than the one ahead and every pair's separation binds
-// (reported: the separation rows with less than 1 ms of slack). For the fleet benchmark's "time
-// against the reference" until `ttsep reference` reads fleet scenarios. Prints one JSON object:
-//   build/bench/reference_fleet SCENARIO.toml K [POINTS_PER_KM]      (default mesh: 10 per km)
+// alternating the scenario's leader and follower (running order leader, follower, leader, ...).
+// Train i has its type's journey time less i %, and departs i * d + that 1 % of every train
+// ahead of it (d: the scenario's follower departure), so that the arrivals keep the scenario's
+// headway (its tight last sections stay feasible) while every train catches up with the one
+// ahead on the way (reported: the separation rows with less than 1 ms of slack). For the fleet
+// benchmark's "time against the reference" until `ttsep reference` reads fleet scenarios.
+// Prints one JSON object:
+//   build/bench/reference_fleet SCENARIO.toml TRAINS [POINTS_PER_KM]      (default mesh: 10 per km)
 
 #include <cstdio>
 #include <cstdlib>
@@ -19,7 +21,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 3 || argc > 4) {
-    std::cerr << "usage: reference_fleet SCENARIO.toml K [POINTS_PER_KM]\n";
+    std::cerr << "usage: reference_fleet SCENARIO.toml TRAINS [POINTS_PER_KM]\n";
     return 2;
   }
   using namespace ttsep;
@@ -27,17 +29,19 @@ int main(int argc, char** argv) {
     const app::Scenario sc = app::load_scenario(argv[1]);
     const int k = std::atoi(argv[2]);
     if (k < 1 || k > 64) {
-      std::cerr << "reference_fleet: K = '" << argv[2] << "': must be in 1..64\n";
+      std::cerr << "reference_fleet: TRAINS = '" << argv[2] << "': must be in 1..64\n";
       return 2;
     }
     const reference::ReferenceProblem two = app::reference_problem_of(sc);
     reference::ReferenceProblem fleet = two;
     fleet.trains.clear();
+    double shift_s = 0.0;  // the time taken off the trains ahead
     for (int i = 0; i < k; ++i) {
       reference::ReferenceTrain t = two.trains[static_cast<std::size_t>(i % 2)];
-      const double journey_s = (t.arrive_s - t.depart_s) * (1.0 - 0.01 * i);
-      t.depart_s = i * sc.follower_depart_s;
-      t.arrive_s = t.depart_s + journey_s;
+      const double type_journey_s = t.arrive_s - t.depart_s;
+      t.depart_s = i * sc.follower_depart_s + shift_s;
+      t.arrive_s = i * sc.follower_depart_s + type_journey_s;
+      shift_s += 0.01 * type_journey_s;
       t.name = (i % 2 == 0 ? "leader-type-" : "follower-type-") + std::to_string(i + 1);
       fleet.trains.push_back(t);
     }

@@ -183,10 +183,10 @@ TEST(Transcription, StartingPointKeepsTheFixedTimesAndTheSeparation) {
 }
 
 // Central differences of the constraints give the Jacobian, of lambda' J the Hessian.
-TEST(Transcription, DerivativesMatchCentralDifferences) {
+void expect_derivatives_match(const ReferenceProblem& p) {
   ReferenceOptions o;
   o.points_per_km = 3.0;
-  const Transcription t(small_problem(), o);
+  const Transcription t(p, o);
   const int n = t.n_variables(), m = t.n_constraints();
   std::vector<double> x(n);
   t.starting_point(x.data());
@@ -254,6 +254,8 @@ TEST(Transcription, DerivativesMatchCentralDifferences) {
   EXPECT_GT(checked_j, 0);
   EXPECT_GT(checked_h, 0);
 }
+
+TEST(Transcription, DerivativesMatchCentralDifferences) { expect_derivatives_match(small_problem()); }
 
 // Whatever IPOPT says, the returned run must satisfy the discrete model: recomputed here from
 // the reported nodes and controls only.
@@ -526,23 +528,17 @@ ReferenceProblem fleet_problem(std::vector<ReferenceTrain> trains) {
   return p;
 }
 
-// Three equal trains every 150 s, the later ones with less time: they catch up and the
-// separation binds.
-ReferenceProblem homogeneous_three() {
+// k equal trains every 150 s, each with `less_s` less time than the one ahead: they catch up
+// and the separation binds.
+ReferenceProblem homogeneous(int k, double less_s) {
   std::vector<ReferenceTrain> t;
-  for (int i = 0; i < 3; ++i)
-    t.push_back(fleet_train(1.5, 0.6, 8e-3, 2e-4, 4e-5, 150.0 * i, 640.0 - 40.0 * i,
+  for (int i = 0; i < k; ++i)
+    t.push_back(fleet_train(1.5, 0.6, 8e-3, 2e-4, 4e-5, 150.0 * i, 640.0 - less_s * i,
                             std::to_string(i + 1) + "-equal"));
   return fleet_problem(t);
 }
-
-ReferenceProblem homogeneous_four() {
-  std::vector<ReferenceTrain> t;
-  for (int i = 0; i < 4; ++i)
-    t.push_back(fleet_train(1.5, 0.6, 8e-3, 2e-4, 4e-5, 150.0 * i, 640.0 - 30.0 * i,
-                            std::to_string(i + 1) + "-equal"));
-  return fleet_problem(t);
-}
+ReferenceProblem homogeneous_three() { return homogeneous(3, 40.0); }
+ReferenceProblem homogeneous_four() { return homogeneous(4, 30.0); }
 
 // Different power, brake and resistance: a slow heavy train first, a fast light one behind it.
 ReferenceProblem mixed_three() {
@@ -598,30 +594,9 @@ TEST(ReferenceFleet, LayoutHasEveryConsecutivePairsSeparationRows) {
   }
 }
 
-// The separation rows with their derivatives against central differences (three trains; the
-// per-train rows are the two-train ones, checked by DerivativesMatchCentralDifferences).
-TEST(ReferenceFleet, ConstraintsMatchTheirJacobianOnThreeTrains) {
-  ReferenceOptions o;
-  o.points_per_km = 2.0;
-  const Transcription t(mixed_three(), o);
-  const int n = t.n_variables(), m = t.n_constraints();
-  std::vector<double> x(n);
-  t.starting_point(x.data());
-  std::vector<double> jac(t.jacobian_nonzeros());
-  t.jacobian_values(x.data(), jac.data());
-  std::vector<std::vector<double>> dense(m, std::vector<double>(n, 0.0));
-  for (int e = 0; e < t.jacobian_nonzeros(); ++e) dense[t.jacobian_rows()[e]][t.jacobian_cols()[e]] += jac[e];
-  for (int c = 0; c < n; ++c) {
-    const double step = 1e-6 * std::max(1.0, std::abs(x[c]));
-    std::vector<double> xp = x, xm = x, gp(m), gm(m);
-    xp[c] += step;
-    xm[c] -= step;
-    t.constraints(xp.data(), gp.data());
-    t.constraints(xm.data(), gm.data());
-    for (int r = 0; r < m; ++r)
-      ASSERT_TRUE(::ttsep::testing::close((gp[r] - gm[r]) / (2 * step), dense[r][c], 1e-6, 1e-7))
-          << "d g[" << r << "] / d x[" << c << "]";
-  }
+// Every consecutive pair's separation rows and the third train's rows, as for two trains.
+TEST(ReferenceFleet, DerivativesMatchCentralDifferencesOnThreeTrains) {
+  expect_derivatives_match(mixed_three());
 }
 
 // A third train far behind the others never meets them: the fleet's optimum is the two-train
