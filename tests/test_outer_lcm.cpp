@@ -15,6 +15,7 @@
 
 #include "app/optimize_command.hpp"
 #include "app/scenario.hpp"
+#include "outer/fleet.hpp"
 #include "outer/lcm_progress_sink.hpp"
 #include "outer/outer_search.hpp"
 #include "outer/separation_problem.hpp"
@@ -382,6 +383,64 @@ TEST(OuterLcm, ResultWithoutASolutionDecodes) {
   for (const ttsep::train_result_t& t : m.trains) {
     EXPECT_TRUE(std::isnan(t.energy));
     EXPECT_EQ(t.n_points, 0);
+  }
+}
+
+// A real fleet run (three trains through the fleet search): every pair's times, every train's
+// energy and profile arrive, and they add up.
+TEST(OuterLcm, AFleetRunDecodes) {
+  FleetLine f;
+  f.track.signals_m = {0.0, 1500.0, 3200.0, 4400.0, 6600.0, 8300.0, 10000.0};
+  Train t;
+  t.power_w_per_kg = 1.5;
+  t.brake_mps2 = 0.6;
+  t.r0_mps2 = 8e-3;
+  t.r1_per_s = 2e-4;
+  t.r2_per_m = 4e-5;
+  for (int i = 0; i < 3; ++i) f.trains.push_back({"t" + std::to_string(i + 1), t, 150.0 * i, 640.0 - 40.0 * i});
+  const SeparationProblem problem(f);
+  const std::string path = temp_log("fleet_run");
+  SearchSummary r;
+  {
+    LcmProgressOptions o;
+    o.url = "file://" + path + "?mode=w";
+    o.every_n = 1;
+    LcmProgressSink sink(o);
+    ASSERT_TRUE(sink.good());
+    OuterSearchOptions so;
+    so.strategy = "slsqp";
+    so.scenario = "three-equal";
+    r = run_outer_search(problem, so, &sink);
+  }
+  ASSERT_TRUE(usable(r.status)) << r.short_report();
+  const Decoded d = read_log(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(d.undecodable, 0);
+  ASSERT_EQ(static_cast<std::int64_t>(d.progress.size()), r.evaluations);
+  for (const ttsep::progress_v2_t& m : d.progress) {
+    EXPECT_EQ(m.scenario, "three-equal");
+    ASSERT_EQ(m.n_trains, 3);
+    EXPECT_EQ(m.train_names, (std::vector<std::string>{"t1", "t2", "t3"}));
+    ASSERT_EQ(m.n_pairs, 2);
+    ASSERT_EQ(m.n_s, 8);
+    EXPECT_EQ(m.s[1][1], 150.0 + 150.0);  // pair (t2, t3): s_1 is t3's departure
+    EXPECT_EQ(m.s[0][6], 640.0);          // pair (t1, t2): s_n is t1's arrival
+    if (m.feasible) {
+      EXPECT_DOUBLE_EQ(m.total_energy, m.train_energy[0] + m.train_energy[1] + m.train_energy[2]);
+    } else {
+      EXPECT_TRUE(std::isnan(m.total_energy));
+      EXPECT_TRUE(std::isnan(m.train_energy[2]));
+    }
+  }
+  ASSERT_EQ(d.results.size(), 1u);
+  const ttsep::result_v2_t& res = d.results[0];
+  EXPECT_EQ(res.total_energy, r.best.total_energy);
+  ASSERT_EQ(res.trains.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(res.trains[i].energy, r.best.train_energy[i]);
+    EXPECT_GT(res.trains[i].n_points, 10);
+    EXPECT_DOUBLE_EQ(res.trains[i].x_m.back(), 10000.0);
+    EXPECT_DOUBLE_EQ(res.trains[i].t_s.back(), f.trains[i].arrive_s());
   }
 }
 
