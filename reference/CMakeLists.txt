@@ -1,5 +1,6 @@
-# The reference solver: the whole two-train problem as one NLP, solved by IPOPT. Independent of
-# inner/ and outer/ by design (it checks them). Only added when IPOPT is found (top level).
+# The reference solver: the whole k-train problem (two trains: k = 2) as one NLP, solved by
+# IPOPT. Independent of inner/ and outer/ by design (it checks them). Only added when IPOPT is
+# found (top level).
 add_library(ttsep_reference
   reference_problem.cpp
   transcription.cpp
