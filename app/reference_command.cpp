@@ -1,8 +1,10 @@
 #include "app/reference_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -66,15 +68,106 @@ nlohmann::json times_json(const std::vector<double>& v) {
   return a;
 }
 
+// The smallest separation margin t_{i+1}(x_{j-1}) - t_i(x_j) of pair i over j = 1..n, and its j.
+std::pair<double, int> smallest_margin(const reference::ReferenceSummary& r, int i) {
+  const std::vector<double>& lead = r.trains[static_cast<std::size_t>(i)].clearance_s;
+  const std::vector<double>& follow = r.trains[static_cast<std::size_t>(i) + 1].clearance_s;
+  std::pair<double, int> best{std::numeric_limits<double>::infinity(), 0};
+  for (std::size_t j = 1; j < lead.size(); ++j)
+    best = std::min(best, {follow[j - 1] - lead[j], static_cast<int>(j)});
+  return best;
+}
+
+// Per train: name, departure, journey time, energy, t_i(x_j) and v_i(x_j) (null unless solved).
+nlohmann::json trains_json(const Scenario& sc, const reference::ReferenceSummary& r) {
+  nlohmann::json trains = nlohmann::json::array();
+  for (std::size_t i = 0; i < sc.trains.size(); ++i) {
+    const ScenarioTrain& t = sc.trains[i];
+    const nlohmann::json none(nullptr);
+    const bool have = r.ok();
+    trains.push_back({{"name", t.name},
+                      {"depart", json_number(t.depart_s)},
+                      {"journey_time", json_number(t.journey_s)},
+                      {"energy", have ? json_number(r.trains[i].energy) : none},
+                      {"clearance_times_s", have ? times_json(r.trains[i].clearance_s) : none},
+                      {"signal_speeds_mps",
+                       have ? times_json(r.trains[i].signal_speed_mps) : none}});
+  }
+  return trains;
+}
+
+// Per consecutive pair: its trains and the separation margins t_{i+1}(x_{j-1}) - t_i(x_j),
+// j = 1..n, with the smallest (0 where the separation binds).
+nlohmann::json pairs_json(const Scenario& sc, const reference::ReferenceSummary& r) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (int i = 0; i + 1 < sc.n_trains(); ++i) {
+    nlohmann::json p = {{"leading", sc.trains[static_cast<std::size_t>(i)].name},
+                        {"following", sc.trains[static_cast<std::size_t>(i) + 1].name}};
+    if (r.ok()) {
+      const std::vector<double>& lead = r.trains[static_cast<std::size_t>(i)].clearance_s;
+      const std::vector<double>& follow = r.trains[static_cast<std::size_t>(i) + 1].clearance_s;
+      std::vector<double> margins;
+      for (std::size_t j = 1; j < lead.size(); ++j) margins.push_back(follow[j - 1] - lead[j]);
+      const auto [margin, at] = smallest_margin(r, i);
+      p["margins_s"] = times_json(margins);
+      p["smallest_margin_s"] = json_number(margin);
+      p["smallest_margin_signal"] = at;
+    } else {
+      p["margins_s"] = p["smallest_margin_s"] = p["smallest_margin_signal"] = nullptr;
+    }
+    pairs.push_back(std::move(p));
+  }
+  return pairs;
+}
+
+// A fleet's tables: every train's clearance times, each pair's smallest margin, the energies.
+void print_fleet(const Scenario& sc, const reference::ReferenceSummary& r, std::ostream& out) {
+  std::size_t width = 12;
+  for (const ScenarioTrain& t : sc.trains) width = std::max(width, t.name.size() + 2);
+  auto column = [&](const std::string& text) {
+    return std::string(width > text.size() ? width - text.size() : 1, ' ') + text;
+  };
+  out << "\nclearance times t_i(x_j) [s]:\n   j     x [km]";
+  for (const ScenarioTrain& t : sc.trains) out << column(t.name);
+  out << "\n";
+  for (int j = 0; j <= sc.n_sections(); ++j) {
+    out << fmt("%4.0f", j)
+        << fmt("%11.3f", sc.track.signals_m[static_cast<std::size_t>(j)] / 1000.0);
+    for (const reference::ReferenceTrainResult& t : r.trains)
+      out << column(fmt("%.3f", t.clearance_s[static_cast<std::size_t>(j)]));
+    out << "\n";
+  }
+  out << "\nseparation t_{i+1}(x_{j-1}) - t_i(x_j), the smallest per pair:\n";
+  for (int i = 0; i + 1 < sc.n_trains(); ++i) {
+    const auto [margin, at] = smallest_margin(r, i);
+    out << "  " << sc.trains[static_cast<std::size_t>(i)].name << " -> "
+        << sc.trains[static_cast<std::size_t>(i) + 1].name << ": " << fmt("%.3f", margin)
+        << " s at x_" << at << "\n";
+  }
+  auto row = [&](const std::string& name, double energy) {
+    out << "  " << name << std::string(width - std::min(width, name.size()), ' ')
+        << fmt("%14.6f", energy);
+  };
+  out << "\nenergy [J/kg]:\n";
+  for (std::size_t i = 0; i < r.trains.size(); ++i) {
+    row(sc.trains[i].name, r.trains[i].energy);
+    out << "\n";
+  }
+  row("total", r.total_energy);
+  out << " (discretised: compare meshes, README 'Reference solver')\n";
+}
+
 int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
   const Scenario sc = args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
-  if (!sc.two_train()) {
-    throw ScenarioError("scenario '" + sc.name + "': ttsep reference transcribes two trains with the first departing at 0; this scenario has " +
-                        std::to_string(sc.n_trains()) + " trains");
-  }
   const reference::ReferenceOptions options = options_of(args);
   std::optional<std::vector<double>> times;
   if (args.times) {
+    if (!sc.two_train()) {
+      throw ScenarioError("--times: the appointed times s_0,...,s_{n+1} of a two-train "
+                          "scenario; '" + sc.name + "' is a fleet of " +
+                          std::to_string(sc.n_trains()) +
+                          " trains (the reference solves a fleet without appointed times)");
+    }
     times = parse_times_list(*args.times);
     validate_times(sc, *times, "--times");
   }
@@ -111,8 +204,11 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
     j["times"] = times ? times_json(*times) : nlohmann::json(nullptr);
     j["status"] = reference::to_string(r.status);
     j["message"] = r.message;
-    j["leader_energy"] = r.ok() ? json_number(r.trains[0].energy) : nlohmann::json(nullptr);
-    j["follower_energy"] = r.ok() ? json_number(r.trains[1].energy) : nlohmann::json(nullptr);
+    const bool two = problem.n_trains() == 2;
+    if (two) {
+      j["leader_energy"] = r.ok() ? json_number(r.trains[0].energy) : nlohmann::json(nullptr);
+      j["follower_energy"] = r.ok() ? json_number(r.trains[1].energy) : nlohmann::json(nullptr);
+    }
     j["total_energy"] = r.ok() ? json_number(r.total_energy) : nlohmann::json(nullptr);
     j["wall_s"] = r.wall_s;
     j["points_per_km"] = r.points_per_km;
@@ -123,25 +219,30 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
     j["n_variables"] = r.n_variables;
     j["n_constraints"] = r.n_constraints;
     j["iterations"] = r.iterations;
-    if (r.ok()) {
+    if (two && r.ok()) {
       j["clearance_times_s"] = {{"leader", times_json(r.trains[0].clearance_s)},
                                 {"follower", times_json(r.trains[1].clearance_s)}};
       j["signal_speeds_mps"] = {{"leader", times_json(r.trains[0].signal_speed_mps)},
                                 {"follower", times_json(r.trains[1].signal_speed_mps)}};
-    } else {
+    } else if (two) {
       j["clearance_times_s"] = nullptr;
       j["signal_speeds_mps"] = nullptr;
     }
+    j["trains"] = trains_json(sc, r);
+    j["pairs"] = pairs_json(sc, r);
     out << j.dump(2) << "\n";
   } else {
     out << "Reference solver (IPOPT, direct transcription) on '" << sc.name << "': "
-        << r.n_intervals << " intervals per train (" << r.points_per_km << " per km), "
+        << (sc.two_train() ? "" : std::to_string(sc.n_trains()) + " trains, ") << r.n_intervals
+        << " intervals per train (" << r.points_per_km << " per km), "
         << r.n_variables << " variables, " << r.n_constraints << " constraints, hessian "
         << reference::to_string(options.hessian)
         << (times ? ", at the appointed times of --times" : "") << "\n";
     out << "status: " << reference::to_string(r.status) << " (" << r.message << "), "
         << r.iterations << " iterations, " << fmt("%.3f", r.wall_s) << " s\n";
-    if (r.ok()) {
+    if (r.ok() && !sc.two_train()) {
+      print_fleet(sc, r, out);
+    } else if (r.ok()) {
       out << "\n   j     x [km]     t1(x_j) [s]     t2(x_j) [s]  v1 [m/s]  v2 [m/s]  "
              "t2(x_{j-1}) - t1(x_j) [s]\n";
       const int n = sc.n_sections();
@@ -172,8 +273,8 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
 reference::ReferenceProblem reference_problem_of(const Scenario& sc) {
   reference::ReferenceProblem p;
   p.signals_m = sc.track.signals_m;
-  p.trains = {train_of(sc.leader, 0.0, sc.leader_journey_s, "leader"),
-              train_of(sc.follower, sc.follower_depart_s, sc.follower_arrive_s(), "follower")};
+  for (const ScenarioTrain& t : sc.trains)
+    p.trains.push_back(train_of(t.train, t.depart_s, t.arrive_s(), t.name));
   p.separation = reference::standard_separation(sc.n_sections());
   return p;
 }

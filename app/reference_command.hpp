@@ -1,7 +1,7 @@
 #pragma once
-// `ttsep reference`: the IPOPT reference solver (reference/) on a scenario: both trains' energies
-// and their clearance times t_i(x_j), as tables or one JSON object. Built without IPOPT, the
-// command only says so (exit 2).
+// `ttsep reference`: the IPOPT reference solver (reference/) on a scenario of k trains: every
+// train's energy and clearance times t_i(x_j), as tables or one JSON object. Built without IPOPT,
+// the command only says so (exit 2).
 
 #include <optional>
 #include <ostream>
@@ -24,18 +24,19 @@ struct ReferenceArgs {
   bool uniform_mesh = false;         // no graded ends (for the convergence study)
   bool no_mesh_sequencing = false;   // cold start on the requested mesh only
   bool json = false;
-  std::optional<std::string> profile_csv;  // write every mesh node of both trains here
+  std::optional<std::string> profile_csv;  // write every mesh node of every train here
   // Raw "--times s_0,...,s_{n+1}": solve each train at these appointed times (the leader's latest
   // and the follower's earliest times, as `ttsep solve`), to compare with the inner solver.
   std::optional<std::string> times;
 };
 
 #ifdef TTSEP_HAVE_IPOPT
-// The scenario as the reference solver's own plain problem, with the separation pairs
-// t_1(x_j) <= t_2(x_{j-1}), j = 1..n (the scenario's [times] play no part).
+// The scenario as the reference solver's own plain problem: every train in running order (two:
+// "leader" and "follower"), with the separation t_i(x_j) <= t_{i+1}(x_{j-1}), j = 1..n, for every
+// consecutive pair (the scenario's [times] play no part).
 reference::ReferenceProblem reference_problem_of(const Scenario& sc);
-// ... with appointed times s_0..s_{n+1} (validated): t_1(x_j) <= s_j for j = 1..n-1 and
-// t_2(x_{j-1}) >= s_j for j = 2..n as time windows.
+// ... of a two-train scenario (sc.two_train()), with appointed times s_0..s_{n+1} (validated):
+// t_1(x_j) <= s_j for j = 1..n-1 and t_2(x_{j-1}) >= s_j for j = 2..n as time windows.
 reference::ReferenceProblem reference_problem_of(const Scenario& sc, const std::vector<double>& s);
 #endif
 

@@ -115,6 +115,13 @@ if(TTSEP_HAVE_LCM AND TTSEP_LCM_TYPES_JAR AND Java_JAVAC_EXECUTABLE AND Java_JAV
                    ${Java_JAVA_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/java
                    ${CMAKE_CURRENT_BINARY_DIR}/java_decode)
   set_tests_properties(lcm_java_decodes_a_run PROPERTIES TIMEOUT 120)
+  add_test(NAME lcm_java_decodes_a_fleet_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/java_decode.sh $<TARGET_FILE:ttsep>
+                   ${TTSEP_LCM_JAR} ${TTSEP_LCM_TYPES_JAR} ${Java_JAVAC_EXECUTABLE}
+                   ${Java_JAVA_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/java
+                   ${CMAKE_CURRENT_BINARY_DIR}/java_decode_fleet
+                   ${CMAKE_CURRENT_SOURCE_DIR}/reference_scenarios/fleet-3-mixed.toml fleet-3-mixed 3 2 8)
+  set_tests_properties(lcm_java_decodes_a_fleet_run PROPERTIES TIMEOUT 120)
   # The spy launcher: the types it decodes, and --log's bad input (the window itself needs a display).
   set(spy ${PROJECT_BINARY_DIR}/lcmtypes/lcm-spy)
   add_test(NAME lcm_spy_lists_the_v2_types COMMAND sh -c "test \"$($0 --list-types | tr '\\n' ' ')\" = 'ttsep.campaign_t ttsep.progress_t ttsep.progress_v2_t ttsep.result_t ttsep.result_v2_t ttsep.train_result_t '" ${spy})
@@ -155,6 +162,11 @@ if(TTSEP_HAVE_IPOPT)
                  "-DSTDOUT_REGEX=\"times\": \\[[^a-z]*3600")
   ttsep_cli_test(cli_reference_bad_times_exit2 "reference|--times|0,1200,3600" 2
                  "-DSTDERR_REGEX=--times has 3 entries")
+  set(fleet3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_scenarios/fleet-3-mixed.toml)
+  ttsep_cli_test(cli_reference_fleet_tables "reference|${fleet3}|--points-per-km|4" 0
+                 "-DSTDOUT_REGEX=3 trains, .*freight -> express: [0-9.]+ s at x_[0-9].*  total +9[0-9][0-9]\\.[0-9]+ \\(discretised")
+  ttsep_cli_test(cli_reference_fleet_times_exit2 "reference|${fleet3}|--times|0,1,2,3,4,5,6,7" 2
+                 "-DSTDERR_REGEX=--times: the appointed times .* is a fleet of 3 trains")
   ttsep_cli_test(cli_reference_not_solved_exit1 "reference|--points-per-km|2|--max-iterations|1" 1
                  "-DSTDERR_REGEX=limit_reached \\(IPOPT: Maximum_Iterations_Exceeded\\)")
 endif()

@@ -2,8 +2,10 @@
 # Decodes a real `ttsep optimize` run with the generated Java classes, over LCM's TCP hub on
 # the loopback (never multicast): the hub is LCM's own lcm.lcm.TCPService.
 #   usage: java_decode.sh TTSEP LCM_JAR TYPES_JAR JAVAC JAVA SRC_DIR WORK_DIR
+#                         [SCENARIO NAME TRAINS PAIRS N_S]   (default: the seed, a fleet of two)
 set -euo pipefail
 ttsep=$1 lcm_jar=$2 types_jar=$3 javac=$4 java=$5 src=$6 work=$7
+scenario=${8:-} name=${9:-seed-example} trains=${10:-2} pairs=${11:-1} n_s=${12:-6}
 rm -rf "$work" && mkdir -p "$work"
 "$javac" -nowarn -cp "$lcm_jar:$types_jar" -d "$work" "$src/DecodeRun.java"
 
@@ -33,7 +35,7 @@ sub=$!
 for _ in $(seq 100); do grep -q ready "$work/decoded.txt" 2>/dev/null && break; sleep 0.1; done
 sleep 0.5  # the subscription reaches the hub
 
-"$ttsep" optimize --lcm-url "$url" --lcm-every 1 --json > "$work/run.json"
+"$ttsep" optimize ${scenario:+"$scenario"} --lcm-url "$url" --lcm-every 1 --json > "$work/run.json"
 wait "$sub" || { echo "decoder failed:"; cat "$work/decode.err"; exit 1; }
 sub=""
 line=$(grep '^progress=' "$work/decoded.txt")
@@ -49,11 +51,11 @@ fail=0
 [ "$progress" = "$evaluations" ] || { echo "progress messages $progress != evaluations $evaluations"; fail=1; }
 [ "$evaluations" = "$json_evals" ] || { echo "result evaluations $evaluations != JSON $json_evals"; fail=1; }
 [ "$status" = "converged" ] || { echo "status $status"; fail=1; }
-# Version 2: the scenario's name, the seed as a fleet of two with one pair of n + 2 = 6 times,
-# exactly one message marked as the run's first, and the per-train energies adding up (NaN
-# when infeasible).
-for expect in scenario=seed-example trains=2 pairs=1 n_s=6 run_starts=1 run_id_ok=true \
-              energies_ok=true result_trains_ok=true; do
+# Version 2: the scenario's name, its trains and pairs (the seed: a fleet of two, one pair of
+# n + 2 = 6 times), exactly one message marked as the run's first, and the per-train energies
+# adding up (NaN when infeasible).
+for expect in "scenario=$name" "trains=$trains" "pairs=$pairs" "n_s=$n_s" run_starts=1 \
+              run_id_ok=true energies_ok=true result_trains_ok=true; do
   [ "$(field "${expect%%=*}")" = "${expect#*=}" ] || { echo "expected $expect"; fail=1; }
 done
 # The last progress's best and the result are the same double; the JSON prints it too.

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -744,5 +746,99 @@ INSTANTIATE_TEST_SUITE_P(Fleets, ReferenceFleetMesh,
                                            FleetCase{"mixed_three", mixed_three},
                                            FleetCase{"mixed_four", mixed_four}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// ---- `ttsep reference` on a fleet scenario ([[train]]) ------------------------------------------
+
+std::string fleet_scenario_path() { return std::string(TTSEP_REFERENCE_SCENARIOS) + "/fleet-3-mixed.toml"; }
+
+TEST(ReferenceCommand, FleetScenarioBecomesTheKTrainProblem) {
+  const ReferenceProblem p = app::reference_problem_of(app::load_scenario(fleet_scenario_path()));
+  const ReferenceProblem want = mixed_three();  // the same fleet, written out above
+  EXPECT_EQ(p.signals_m, want.signals_m);
+  ASSERT_EQ(p.n_trains(), 3);
+  for (int i = 0; i < 3; ++i) {
+    const ReferenceTrain &a = p.trains[i], &b = want.trains[i];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.power_w_per_kg, b.power_w_per_kg);
+    EXPECT_EQ(a.brake_mps2, b.brake_mps2);
+    EXPECT_EQ(a.r0_mps2, b.r0_mps2);
+    EXPECT_EQ(a.r1_per_s, b.r1_per_s);
+    EXPECT_EQ(a.r2_per_m, b.r2_per_m);
+    EXPECT_EQ(a.depart_s, b.depart_s);
+    EXPECT_EQ(a.arrive_s, b.arrive_s);
+  }
+  ASSERT_EQ(p.separation.size(), 6u);
+  EXPECT_EQ(p.separation[5].leader_signal, 6);
+  EXPECT_EQ(p.separation[5].follower_signal, 5);
+}
+
+// The command's JSON and tables against the library's own solve of the same fleet.
+TEST(ReferenceCommand, FleetOutputIsTheLibrarysSolve) {
+  ReferenceOptions o;
+  o.points_per_km = 4.0;
+  const ReferenceSummary lib = solve_reference(mixed_three(), o);
+  ASSERT_TRUE(lib.ok()) << lib.short_report();
+  app::ReferenceArgs args;
+  args.scenario_path = fleet_scenario_path();
+  args.points_per_km = 4.0;
+  args.json = true;
+  std::ostringstream out, err;
+  ASSERT_EQ(app::run_reference(args, out, err), 0) << err.str();
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  EXPECT_EQ(j["scenario"], "fleet-3-mixed");
+  EXPECT_EQ(j["total_energy"].get<double>(), lib.total_energy);
+  EXPECT_FALSE(j.contains("leader_energy"));  // the two-train keys are for two trains
+  EXPECT_FALSE(j.contains("clearance_times_s"));
+  ASSERT_EQ(j["trains"].size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    const nlohmann::json& t = j["trains"][i];
+    EXPECT_EQ(t["name"], mixed_three().trains[i].name);
+    EXPECT_EQ(t["energy"].get<double>(), lib.trains[i].energy);
+    EXPECT_EQ(t["clearance_times_s"].get<std::vector<double>>(), lib.trains[i].clearance_s);
+  }
+  ASSERT_EQ(j["pairs"].size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    const nlohmann::json& pr = j["pairs"][i];
+    EXPECT_EQ(pr["leading"], mixed_three().trains[i].name);
+    EXPECT_EQ(pr["following"], mixed_three().trains[i + 1].name);
+    const std::vector<double> margins = pr["margins_s"];
+    ASSERT_EQ(margins.size(), 6u);
+    double smallest = std::numeric_limits<double>::infinity();
+    for (int jj = 1; jj <= 6; ++jj) {
+      const double m = lib.trains[i + 1].clearance_s[jj - 1] - lib.trains[i].clearance_s[jj];
+      EXPECT_EQ(margins[jj - 1], m);
+      smallest = std::min(smallest, m);
+    }
+    EXPECT_EQ(pr["smallest_margin_s"].get<double>(), smallest);
+    EXPECT_GT(smallest, -1e-6);  // the separation holds
+  }
+  args.json = false;
+  std::ostringstream tables;
+  ASSERT_EQ(app::run_reference(args, tables, err), 0) << err.str();
+  const std::string text = tables.str();
+  char total[64];
+  std::snprintf(total, sizeof total, "%.6f (discretised", lib.total_energy);
+  EXPECT_NE(text.find(total), std::string::npos) << text;
+  std::snprintf(total, sizeof total, "%.6f\n", lib.trains[1].energy);
+  EXPECT_NE(text.find(total), std::string::npos) << text;
+  EXPECT_NE(text.find("on 'fleet-3-mixed': 3 trains, "), std::string::npos) << text;
+  EXPECT_NE(text.find("express -> local: "), std::string::npos) << text;
+}
+
+// The seed through the fleet path of the scenario: the two-train JSON keys and the new arrays
+// agree.
+TEST(ReferenceCommand, TwoTrainJsonKeepsItsKeysAndGainsTrains) {
+  app::ReferenceArgs args;
+  args.points_per_km = 2.0;
+  args.json = true;
+  std::ostringstream out, err;
+  ASSERT_EQ(app::run_reference(args, out, err), 0) << err.str();
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  EXPECT_EQ(j["trains"][0]["name"], "leader");
+  EXPECT_EQ(j["trains"][0]["energy"], j["leader_energy"]);
+  EXPECT_EQ(j["trains"][1]["energy"], j["follower_energy"]);
+  EXPECT_EQ(j["trains"][1]["clearance_times_s"], j["clearance_times_s"]["follower"]);
+  EXPECT_EQ(j["pairs"].size(), 1u);
+}
 
 }  // namespace
