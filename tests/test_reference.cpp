@@ -759,13 +759,11 @@ TEST(ReferenceCommand, FleetScenarioBecomesTheKTrainProblem) {
   for (int i = 0; i < 3; ++i) {
     const ReferenceTrain &a = p.trains[i], &b = want.trains[i];
     EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.power_w_per_kg, b.power_w_per_kg);
-    EXPECT_EQ(a.brake_mps2, b.brake_mps2);
-    EXPECT_EQ(a.r0_mps2, b.r0_mps2);
-    EXPECT_EQ(a.r1_per_s, b.r1_per_s);
-    EXPECT_EQ(a.r2_per_m, b.r2_per_m);
-    EXPECT_EQ(a.depart_s, b.depart_s);
-    EXPECT_EQ(a.arrive_s, b.arrive_s);
+    for (double ReferenceTrain::*field :
+         {&ReferenceTrain::power_w_per_kg, &ReferenceTrain::brake_mps2, &ReferenceTrain::r0_mps2,
+          &ReferenceTrain::r1_per_s, &ReferenceTrain::r2_per_m, &ReferenceTrain::depart_s,
+          &ReferenceTrain::arrive_s})
+      EXPECT_EQ(a.*field, b.*field) << a.name;
   }
   ASSERT_EQ(p.separation.size(), 6u);
   EXPECT_EQ(p.separation[5].leader_signal, 6);
