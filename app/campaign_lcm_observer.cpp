@@ -3,6 +3,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
+#include <limits>
 #include <mutex>
 #include <ostream>
 
@@ -29,12 +30,14 @@ struct LcmCampaignObserver::Impl {
     m.jobs_done = s.done;
     m.jobs_failed = s.failed;
     m.has_best = s.has_best;
-    m.best_total_energy = s.best_total_energy;
+    // NaN, not 0, while there is no best (and for an unknown ETA): lcm-spy plots no point for
+    // NaN, whereas a 0 would drag every chart's scale down to zero.
+    m.best_total_energy = s.has_best ? s.best_total_energy : std::numeric_limits<double>::quiet_NaN();
     m.best_job = s.best_job;
     m.last_job = last_job;
     m.last_status = last_status;
     m.elapsed_s = s.elapsed_s;
-    m.eta_s = s.eta_s;
+    m.eta_s = s.eta_s >= 0.0 ? s.eta_s : std::numeric_limits<double>::quiet_NaN();
     m.phase = to_string(s.phase);
     if (lcm->publish(channel, &m) == 0) ++published;
   }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -908,9 +909,12 @@ TEST(CampaignLcm, StatusAfterEveryJobDecodesFromAFileLog) {
   for (std::size_t i = 0; i <= jobs; ++i) EXPECT_EQ(msgs[i].phase, "jobs") << i;
   EXPECT_EQ(msgs[jobs + 1].phase, "outputs");
   EXPECT_EQ(msgs[jobs + 1].last_status, "outputs");
-  EXPECT_LT(msgs[jobs + 1].eta_s, 0.0);
+  EXPECT_TRUE(std::isnan(msgs[jobs + 1].eta_s));
   EXPECT_EQ(msgs[jobs + 2].phase, "plots");
-  EXPECT_LT(msgs[jobs + 2].eta_s, 0.0);
+  EXPECT_TRUE(std::isnan(msgs[jobs + 2].eta_s));
+  // No plottable best before the first finished job (lcm-spy draws no point for NaN).
+  EXPECT_FALSE(msgs.front().has_best);
+  EXPECT_TRUE(std::isnan(msgs.front().best_total_energy));
   EXPECT_EQ(msgs.back().phase, "done");
   EXPECT_EQ(msgs.back().eta_s, 0.0);
   for (std::size_t i = 0; i < msgs.size(); ++i) {
