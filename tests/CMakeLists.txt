@@ -115,6 +115,31 @@ if(TTSEP_HAVE_LCM AND TTSEP_LCM_TYPES_JAR AND Java_JAVAC_EXECUTABLE AND Java_JAV
                    ${Java_JAVA_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/java
                    ${CMAKE_CURRENT_BINARY_DIR}/java_decode)
   set_tests_properties(lcm_java_decodes_a_run PROPERTIES TIMEOUT 120)
+  add_test(NAME lcm_java_decodes_a_fleet_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/java_decode.sh $<TARGET_FILE:ttsep>
+                   ${TTSEP_LCM_JAR} ${TTSEP_LCM_TYPES_JAR} ${Java_JAVAC_EXECUTABLE}
+                   ${Java_JAVA_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/java
+                   ${CMAKE_CURRENT_BINARY_DIR}/java_decode_fleet
+                   ${CMAKE_CURRENT_SOURCE_DIR}/reference_scenarios/fleet-3-mixed.toml fleet-3-mixed 3 2 8)
+  set_tests_properties(lcm_java_decodes_a_fleet_run PROPERTIES TIMEOUT 120)
+  # The spy launcher: the types it decodes, and --log's bad input (the window itself needs a display).
+  set(spy ${PROJECT_BINARY_DIR}/lcmtypes/lcm-spy)
+  add_test(NAME lcm_spy_lists_the_v2_types COMMAND sh -c "test \"$($0 --list-types | tr '\\n' ' ')\" = 'ttsep.campaign_t ttsep.progress_t ttsep.progress_v2_t ttsep.result_t ttsep.result_v2_t ttsep.train_result_t '" ${spy})
+  set(exit2 "out=$(\"$0\" --log \"$1\" $2 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q \"$3\"")
+  add_test(NAME lcm_spy_log_missing_exit2 COMMAND sh -c "${exit2}" ${spy} /nonexistent/run.lcmlog 1
+           "no such log file")
+  add_test(NAME lcm_spy_log_bad_speed_exit2 COMMAND sh -c "${exit2}" ${spy}
+           ${CMAKE_CURRENT_SOURCE_DIR}/java/DecodeRun.java 0 "SPEED = '0': must be a number > 0")
+  # lcm-spy's own viewer, off-screen: NaN energies (infeasible evaluations) are no points.
+  find_file(TTSEP_JCHART2D_JAR jchart2d.jar PATHS /usr/share/java NO_DEFAULT_PATH)
+  if(TTSEP_JCHART2D_JAR)
+    set(spy_cp "${TTSEP_LCM_JAR}:${TTSEP_LCM_TYPES_JAR}:${TTSEP_JCHART2D_JAR}")
+    add_test(NAME lcm_spy_plots_no_point_for_nan
+             COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$2\" -nowarn -cp \"$4\" -d \"$1\" \"$5\" && \"$3\" -Djava.awt.headless=true -cp \"$4:$1\" lcm.spy.SpyPlotsNoNaN"
+                     bash ${CMAKE_CURRENT_BINARY_DIR}/spy_nan ${Java_JAVAC_EXECUTABLE} ${Java_JAVA_EXECUTABLE}
+                     ${spy_cp} ${CMAKE_CURRENT_SOURCE_DIR}/java/SpyPlotsNoNaN.java)
+    set_tests_properties(lcm_spy_plots_no_point_for_nan PROPERTIES TIMEOUT 60)
+  endif()
 endif()
 
 # --- reference solver (reference/, only with IPOPT): unit tests, ttsep against it, the command ---
@@ -137,6 +162,11 @@ if(TTSEP_HAVE_IPOPT)
                  "-DSTDOUT_REGEX=\"times\": \\[[^a-z]*3600")
   ttsep_cli_test(cli_reference_bad_times_exit2 "reference|--times|0,1200,3600" 2
                  "-DSTDERR_REGEX=--times has 3 entries")
+  set(fleet3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_scenarios/fleet-3-mixed.toml)
+  ttsep_cli_test(cli_reference_fleet_tables "reference|${fleet3}|--points-per-km|4" 0
+                 "-DSTDOUT_REGEX=3 trains, .*freight -> express: [0-9.]+ s at x_[0-9].*  total +9[0-9][0-9]\\.[0-9]+ \\(discretised")
+  ttsep_cli_test(cli_reference_fleet_times_exit2 "reference|${fleet3}|--times|0,1,2,3,4,5,6,7" 2
+                 "-DSTDERR_REGEX=--times: the appointed times .* is a fleet of 3 trains")
   ttsep_cli_test(cli_reference_not_solved_exit1 "reference|--points-per-km|2|--max-iterations|1" 1
                  "-DSTDERR_REGEX=limit_reached \\(IPOPT: Maximum_Iterations_Exceeded\\)")
 endif()
