@@ -4,7 +4,14 @@ add_library(ttsep_inner
   time_windows.cpp
   phase_integrals.cpp
   strategy.cpp
+  block_trajectory.cpp
+  block_shapes.cpp
   block_model.cpp
+  newton.cpp
+  pinned_chain.cpp
+  single_journey.cpp
+  pin_operations.cpp
+  active_set.cpp
   single_train_solver.cpp
   fastest_run.cpp
   speed_profile.cpp

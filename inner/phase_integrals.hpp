@@ -17,6 +17,14 @@ struct ArcIntegrals {
   double energy = 0.0;  // J/kg
 };
 
+// The integrands of a phase at one speed: d(distance)/dv [s] and d(time)/dv [s^2/m]. They are
+// the derivatives of the closed forms by the speed at the arc's upper end (and minus those by
+// its lower end), exact where the closed forms are.
+struct ArcRates {
+  double distance_s = 0.0;
+  double time_s2_per_m = 0.0;
+};
+
 class PhaseIntegrals {
  public:
   explicit PhaseIntegrals(const Train& train);
@@ -43,6 +51,21 @@ class PhaseIntegrals {
   ArcIntegrals coast(double v0_mps, double v1_mps) const;
   // Full brake from v0 down to v1: dx = v dv/(Q + r), dt = dv/(Q + r).
   ArcIntegrals brake(double v0_mps, double v1_mps) const;
+  // Integrands at v: power v^2 / (P - phi), v / (P - phi) (with ln of v's true gap to the top
+  // speed, NaN: unknown, as for power_log_gap); coast v / r, 1 / r; brake v / (Q + r), 1 / (Q + r).
+  ArcRates power_rates(double v_mps, double log_gap) const {
+    const double margin = std::isfinite(log_gap) ? power_margin_log_gap(v_mps, log_gap)
+                                                 : train_.power_w_per_kg - train_.phi(v_mps);
+    return {v_mps * v_mps / margin, v_mps / margin};
+  }
+  ArcRates coast_rates(double v_mps) const {
+    const double r = train_.resistance(v_mps);
+    return {v_mps / r, 1.0 / r};
+  }
+  ArcRates brake_rates(double v_mps) const {
+    const double r = train_.brake_mps2 + train_.resistance(v_mps);
+    return {v_mps / r, 1.0 / r};
+  }
   // Hold at v for a distance.
   ArcIntegrals hold(double v_mps, double distance_m) const;
   // P - phi(v) from ln of the true gap (see power_log_gap): computed from v it is all

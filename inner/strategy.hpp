@@ -8,7 +8,7 @@
 
 namespace ttsep {
 
-// kWait: standing still at a terminal (x_start = x_end, v = 0): see SecantShape::kWaitStart.
+// kWait: standing still at a terminal (x_start = x_end, v = 0): see BlockShape::kWaitStart.
 enum class PhaseKind { kPower, kHold, kCoast, kBrake, kWait };
 const char* to_string(PhaseKind kind);
 
@@ -50,16 +50,26 @@ struct Block {
   double hold_length_m = 0.0;
 };
 
+namespace detail {
+enum class BlockShape : int;  // inner/block_shapes.hpp
+struct WarmStartAccess;       // inner/active_set.hpp
+}  // namespace detail
+
 // What the solver needs to restart from a strategy when the windows move a little (as in
-// an outer search): its active set and its Newton unknowns. Opaque to callers.
-struct WarmStart {
-  std::vector<int> signals;
-  std::vector<BoundKind> bounds;
-  std::vector<double> unknowns;
-  std::vector<int> shapes;
-  std::vector<double> fastest_times_s;  // the train's fastest run at each signal
-  bool brake_exits = false;             // solved with blocks that may brake into a signal
-  bool empty() const { return unknowns.empty(); }
+// an outer search): its active set, its block shapes and Newton unknowns, and the train's
+// fastest run. Opaque: only the solver reads or writes it.
+class WarmStart {
+ public:
+  bool empty() const { return unknowns_.empty(); }
+
+ private:
+  friend struct detail::WarmStartAccess;
+  std::vector<int> signals_;
+  std::vector<BoundKind> bounds_;
+  std::vector<double> unknowns_;
+  std::vector<detail::BlockShape> shapes_;
+  std::vector<double> fastest_times_s_;  // the train's fastest run at each signal
+  bool brake_exits_ = false;             // solved with blocks that may brake into a signal
 };
 
 struct Strategy {

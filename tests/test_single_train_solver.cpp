@@ -12,6 +12,7 @@
 #include "expect_close.hpp"
 #include "forward_integration.hpp"
 #include "random_trains.hpp"
+#include "inner/block_model.hpp"
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
 
@@ -703,7 +704,10 @@ TEST(SingleTrainSolver, LatestTimeBeforeAWaitAtTheEndIsMetAtNoCost) {
   EXPECT_TRUE(windows_met(st, w, 1e-6));
   ASSERT_EQ(st.blocks.size(), 3u);
   EXPECT_EQ(std::string(st.blocks[1].shape), "zero_price");
-  EXPECT_EQ(std::string(st.blocks[2].shape), "wait_end");
+  // Either wait at x_n (braking first, or coasting first and braking to rest): both are
+  // runs without traction, of equal cost (checked below).
+  const std::string wait = st.blocks[2].shape;
+  EXPECT_TRUE(wait == "wait_end" || wait == "wait_end_late") << wait;
   expect_free_window(tr, track, w, st, 20);
 }
 
@@ -934,6 +938,103 @@ TEST(SingleTrainSolver, BadParametersAreInvalidInputNamingTheField) {
 
   st = solver.solve(seed_train(), kSeedTrack, TimeWindows::unconstrained(4, 100, 50));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+}
+
+// The Newton Jacobian is assembled from the derivatives the block shapes carry (the phase
+// integrals' integrands at the arc ends, chained through each shape's line): checked
+// against central differences of the residual on random chains of three blocks in every
+// shape each position allows, both exit rules. A central difference with step h errs by
+// ~h^2 |f'''| / 6 (truncation) plus ~eps |f| / h (rounding); with h = 1e-5 (relative to the
+// unknown) and residuals and unknowns of order one both stay below 1e-9, so a tolerance of
+// 1e-6 (relative to max(1, |J|)) passes an exact Jacobian and fails a wrong term by far. A
+// difference quotient that changes by more than 1e-6 between h and h/2 straddles a branch
+// of the trajectory (a shape's own kink) and is not a derivative: such entries are skipped,
+// and at most one entry in twenty may be.
+TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
+  using namespace detail;
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const SolverTolerances tol;
+  int checked = 0, skipped = 0;
+  int per_shape[kShapeCount] = {};
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Train tr = random_train(rng);
+    const PhaseIntegrals integrals(tr);
+    const double v_top = integrals.top_speed_mps();
+    const LineScale scale(tr, v_top);
+    std::vector<BlockSpec> specs(3);
+    for (int b = 0; b < 3; ++b) {
+      specs[b].length_m = 500.0 + 5000.0 * u(rng);
+      specs[b].time_s = specs[b].length_m / (v_top * (0.2 + 0.6 * u(rng)));
+      specs[b].first = b == 0;
+      specs[b].final = b == 2;
+    }
+    std::vector<BlockShape> shapes(3);
+    for (;;) {
+      for (auto& sh : shapes) sh = static_cast<BlockShape>(rng() % kShapeCount);
+      bool fits = true;
+      for (int b = 0; b < 3; ++b)
+        fits = fits && shape_fits(shapes[b], b, 3, b < 2 ? shapes[b + 1] : BlockShape::kTangent);
+      if (fits) break;
+    }
+    std::vector<double> z(Unknowns::size_for(3));
+    auto xi_of = [&](double lo, double hi) {
+      return coord_of(v_top * (lo + (hi - lo) * u(rng)), v_top);
+    };
+    for (int b = 0; b < 3; ++b) {
+      double& w = z[Unknowns::index(b, Unknowns::kW)];
+      double& sg = z[Unknowns::index(b, Unknowns::kSigma)];
+      switch (shapes[b]) {
+        case BlockShape::kTangent: w = xi_of(0.3, 0.95); sg = 0.5 * u(rng); break;
+        case BlockShape::kPeak:
+        case BlockShape::kValley: w = xi_of(0.3, 0.95); sg = -0.01 - 0.5 * u(rng); break;
+        case BlockShape::kPure: w = 0.5 + u(rng); sg = 0.5 + u(rng); break;
+        case BlockShape::kIdle:
+        case BlockShape::kIdleLate:
+        case BlockShape::kWaitEndLate: w = 0.3 + 0.65 * u(rng); sg = 0.3 + 0.65 * u(rng); break;
+        case BlockShape::kWaitStart: w = tr.r0_mps2 / scale.lambda_ref * u(rng); sg = 0.5 * u(rng); break;
+        case BlockShape::kWaitEnd: w = -0.5 + 2.5 * u(rng); sg = 0.5 * u(rng); break;
+        case BlockShape::kCount: break;
+      }
+      if (b < 2) z[Unknowns::index(b, Unknowns::kU)] = xi_of(0.2, 0.95);
+    }
+    const BlockModel model(integrals, tol, specs, trial % 2 == 1);
+    std::vector<double> f, fp, fm, fp2, fm2;
+    JacobianEntries entries;
+    if (!model.residual(Unknowns(z), shapes, f, nullptr, &entries)) continue;
+    const int n = model.n_unknowns();
+    std::vector<double> jac(n * n, 0.0);
+    for (const auto& e : entries) jac[e.row() * n + e.col()] += e.value();
+    for (int c = 0; c < n; ++c) {
+      const double h = 1e-5 * std::max(1.0, std::abs(z[c]));
+      auto at = [&](double dz, std::vector<double>& out) {
+        std::vector<double> zz = z;
+        zz[c] += dz;
+        return model.residual(Unknowns(zz), shapes, out);
+      };
+      if (!at(h, fp) || !at(-h, fm) || !at(0.5 * h, fp2) || !at(-0.5 * h, fm2)) {
+        skipped += n;
+        continue;
+      }
+      for (int r = 0; r < n; ++r) {
+        const double d = (fp[r] - fm[r]) / (2.0 * h), d2 = (fp2[r] - fm2[r]) / h;
+        if (std::abs(d - d2) > 1e-6 * std::max(1.0, std::abs(d))) {
+          ++skipped;
+          continue;
+        }
+        ++checked;
+        ++per_shape[static_cast<int>(shapes[r / Unknowns::kPerBlock])];
+        EXPECT_CLOSE(jac[r * n + c], d2, 1e-6, 1e-6)
+            << "row " << r << " col " << c << " shapes " << to_string(shapes[0]) << " "
+            << to_string(shapes[1]) << " " << to_string(shapes[2]) << " brake exits "
+            << (trial % 2);
+      }
+    }
+  }
+  EXPECT_GE(checked, 19 * skipped);
+  for (int s = 0; s < kShapeCount; ++s)
+    EXPECT_GE(per_shape[s], 200) << to_string(static_cast<BlockShape>(s));
+  std::printf("[ jacobian ] %d entries checked, %d skipped\n", checked, skipped);
 }
 
 }  // namespace

@@ -1,0 +1,317 @@
+#include "inner/active_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "inner/fastest_run.hpp"
+#include "inner/pin_operations.hpp"
+#include "inner/single_journey.hpp"
+
+namespace ttsep::detail {
+
+WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
+                                bool brake_exits) {
+  WarmStart w;
+  for (const Pin& p : st.pins) {
+    w.signals_.push_back(p.signal);
+    w.bounds_.push_back(p.bound);
+  }
+  w.unknowns_ = st.z.values();
+  w.shapes_ = st.shapes;
+  w.fastest_times_s_ = fastest_times_s;
+  w.brake_exits_ = brake_exits;
+  return w;
+}
+
+WarmStart WarmStartAccess::fastest_only(const WarmStart& start) {
+  WarmStart w;
+  w.fastest_times_s_ = start.fastest_times_s_;
+  return w;
+}
+
+bool WarmStartAccess::chain(const WarmStart& start, const TimeWindows& windows, int n,
+                            PinnedChain& st) {
+  const size_t n_pins = start.signals_.size();
+  if (start.empty() || start.bounds_.size() != n_pins ||
+      start.unknowns_.size() != static_cast<size_t>(Unknowns::size_for(static_cast<int>(n_pins) + 1)) ||
+      start.shapes_.size() != n_pins + 1)
+    return false;
+  st.pins.clear();
+  for (size_t i = 0; i < n_pins; ++i) {
+    const int j = start.signals_[i];
+    const bool latest = start.bounds_[i] == BoundKind::kLatest;
+    if (!(j > 0 && j < n && (latest ? windows.has_latest(j) : windows.has_earliest(j)) &&
+          (i == 0 || start.signals_[i - 1] < j)))
+      return false;
+    st.pins.push_back(Pin{j, start.bounds_[i], latest ? windows.latest_s[j] : windows.earliest_s[j]});
+  }
+  st.z = Unknowns(start.unknowns_);
+  st.shapes = start.shapes_;
+  return true;
+}
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v;
+  return o.str();
+}
+
+// Necessary conditions from the fastest run; each is also sufficient for one-sided windows.
+bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows& w,
+                    double tolerance_s, const SolverTolerances& tol, Strategy& out) {
+  const int n = track.n_sections();
+  const double slack = w.arrive_s - w.depart_s - fr.journey_time_s();
+  Violation worst;
+  worst.seconds = 0.0;
+  auto consider = [&](int signal, BoundKind bound, double seconds) {
+    if (seconds > worst.seconds) worst = Violation{signal, bound, seconds};
+  };
+  consider(n, BoundKind::kArrival, -slack + tol.journey_slack_rel * std::max(1.0, fr.journey_time_s()));
+  for (int j = 1; j < n; ++j) {
+    const double earliest_possible = w.depart_s + fr.signal_times_s[j];
+    const double latest_possible = w.arrive_s - (fr.journey_time_s() - fr.signal_times_s[j]);
+    if (w.has_latest(j)) consider(j, BoundKind::kLatest, earliest_possible - w.latest_s[j]);
+    if (w.has_earliest(j)) consider(j, BoundKind::kEarliest, w.earliest_s[j] - latest_possible);
+    for (int i = 1; i < j; ++i) {
+      if (w.has_earliest(i) && w.has_latest(j)) {
+        const double need = fr.signal_times_s[j] - fr.signal_times_s[i];
+        consider(j, BoundKind::kLatest, w.earliest_s[i] + need - w.latest_s[j]);
+      }
+    }
+  }
+  // A window met by the fastest run to within rounding is met.
+  if (worst.seconds <= tolerance_s) return true;
+  out = failed(SolveStatus::kInfeasible, "");
+  out.violation = worst;
+  std::ostringstream msg;
+  if (worst.bound == BoundKind::kArrival) {
+    msg << "journey time " << fmt(w.arrive_s - w.depart_s) << " s is not above the minimum "
+        << fmt(fr.journey_time_s()) << " s (short by " << fmt(worst.seconds) << " s)";
+  } else {
+    msg << "signal " << worst.signal << ": " << to_string(worst.bound) << " time "
+        << fmt(worst.bound == BoundKind::kLatest ? w.latest_s[worst.signal]
+                                                 : w.earliest_s[worst.signal])
+        << " s cannot be met; missed by at least " << fmt(worst.seconds) << " s";
+  }
+  out.message = msg.str();
+  return false;
+}
+
+// ev: the evaluation of st (with the signals located) that the last check was made on.
+Strategy finish(const ChainContext& ctx, const PinnedChain& st, const Evaluated& ev) {
+  const Track& track = ctx.track;
+  Strategy s;
+  for (size_t j = 0; j < ev.t.size(); ++j) {
+    // Every number below is printed: none may be NaN, and time must run forward.
+    if (!std::isfinite(ev.t[j]) || !std::isfinite(ev.v[j]) || (j > 0 && !(ev.t[j] > ev.t[j - 1])))
+      return failed(SolveStatus::kNotConverged, "the strategy could not be located at signal " +
+                                                  std::to_string(j));
+  }
+  const int n = track.n_sections();
+  s.status = SolveStatus::kOptimal;
+  s.message = "optimal";
+  s.energy = ev.energy;
+  s.signal_times_s = ev.t;
+  s.signal_speeds_mps = ev.v;
+  s.phases = ev.phases;
+  s.d_energy_d_earliest.assign(n + 1, 0.0);
+  s.d_energy_d_latest.assign(n + 1, 0.0);
+  s.hold_speeds_mps.assign(n, kNaN);
+  int first_section = 0;
+  for (size_t b = 0; b < ev.blocks.size(); ++b) {
+    const auto& bt = ev.blocks[b];
+    Block blk;
+    blk.first_section = first_section;
+    blk.last_section = b < st.pins.size() ? st.pins[b].signal - 1 : n - 1;
+    blk.lambda = bt.lambda.value();
+    blk.mu = bt.mu.value();
+    blk.has_hold = shape_row(st.shapes[b]).has_hold;
+    blk.shape = to_string(st.shapes[b]);
+    blk.hold_speed_mps = st.shapes[b] == BlockShape::kPure ? ctx.tangent_point(blk.lambda)
+                         : w_is_speed(st.shapes[b])       ? ctx.speed(st.z.w(static_cast<int>(b)))
+                                                          : kNaN;
+    blk.hold_length_m = blk.has_hold ? std::max(0.0, bt.hold_length_m) : 0.0;
+    if (blk.has_hold) {
+      for (int k = blk.first_section; k <= blk.last_section; ++k) s.hold_speeds_mps[k] = blk.hold_speed_mps;
+    }
+    if (bt.brake_speed_mps > 0.0) s.brake_speed_mps = bt.brake_speed_mps;
+    s.blocks.push_back(blk);
+    first_section = blk.last_section + 1;
+  }
+  for (size_t i = 0; i < st.pins.size(); ++i) {
+    const int j = st.pins[i].signal;
+    const double dj = s.blocks[i + 1].mu - s.blocks[i].mu;
+    s.active.push_back(j);
+    s.active_bound.push_back(st.pins[i].bound);
+    if (st.pins[i].bound == BoundKind::kLatest) {
+      s.d_energy_d_latest[j] = dj;
+    } else {
+      s.d_energy_d_earliest[j] = dj;
+    }
+    s.signal_times_s[j] = st.pins[i].time_s;
+  }
+  s.d_energy_d_depart = s.blocks.front().mu;
+  s.d_energy_d_arrive = -s.blocks.back().mu;
+  return s;
+}
+
+
+}  // namespace
+
+Strategy failed(SolveStatus status, std::string message) {
+  Strategy s;
+  s.status = status;
+  s.message = std::move(message);
+  return s;
+}
+
+Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train& train,
+                          const Track& track, const TimeWindows& windows, const WarmStart& start,
+                          bool brake_exits) {
+  const SolverTolerances tol;
+  ChainContext ctx(options, tol, train, track, windows, brake_exits);
+  if (!start.empty()) {
+    ctx.budget_per_section = tol.newton_budget_per_section_warm;
+    ctx.quick_adds = true;
+  }
+  PinOperations ops(ctx);
+  Strategy out;
+  // The fastest run depends on the train and track only: a warm start carries it.
+  const int n = track.n_sections();
+  FastestRun fr;
+  if (WarmStartAccess::fastest_times_s(start).size() == static_cast<size_t>(n + 1)) {
+    fr.signal_times_s = WarmStartAccess::fastest_times_s(start);
+  } else {
+    fr = fastest_run(ctx.integrals, track);
+  }
+  if (!check_feasible(fr, track, windows, options.window_tolerance_s, tol, out)) return out;
+
+  const int max_iter = options.max_active_set_iterations > 0 ? options.max_active_set_iterations
+                                                             : 4 * n + 8;
+  PinnedChain st;
+  const bool warm = WarmStartAccess::chain(start, windows, n, st) && ctx.newton(st);
+  // A warm start whose Newton solve fails is far off: solve() takes the cold path, with its
+  // full budget and its own passes (this context has the warm budget and the warm start's
+  // brake exits, and would spend both on a cold solve it is not set up for).
+  if (!start.empty() && !warm) return failed(SolveStatus::kNotConverged, "warm start too far off");
+  if (!warm && !solve_single_journey(ctx, st))
+    return failed(SolveStatus::kNotConverged, "single journey did not converge");
+  Evaluated ev;
+  bool batching = true;
+  bool late_final_left = true;
+  for (int iter = 0; iter < max_iter; ++iter) {
+    if (!ops.settle(st, ev))
+      return failed(SolveStatus::kNotConverged, "no valid strategy for the active set");
+    // Drop the pin with the most wrongly signed multiplier first.
+    int worst_pin = -1;
+    double worst_mult = -options.multiplier_tolerance;
+    for (size_t i = 0; i < st.pins.size(); ++i) {
+      const double m = ChainContext::multiplier(ev, i, st.pins[i].bound);
+      const double scale = std::max(ev.blocks[i].mu.value(), ev.blocks[i + 1].mu.value());
+      if (m < worst_mult * std::max(1.0, scale)) {
+        worst_mult = m / std::max(1.0, scale);
+        worst_pin = static_cast<int>(i);
+      }
+    }
+    if (worst_pin >= 0) {
+      // From a warm start a release that needs a rebuild means the old active set was far
+      // off: the cold path (one pin at a time from the single journey) is cheaper, and
+      // solve() takes it when this one does not converge.
+      if (!ops.remove_pin(st, worst_pin, !warm)) {
+        if (warm) return failed(SolveStatus::kNotConverged, "warm start too far off");
+        return failed(SolveStatus::kNotConverged, "could not release a window");
+      }
+      continue;
+    }
+    // Otherwise pin the most violated window. The most violated one of every block is a
+    // candidate too: on a long line pinning them together in one Newton solve keeps the
+    // work linear in the line's length instead of one full solve per window.
+    std::vector<Pin> per_block(st.pins.size() + 1, Pin{-1, BoundKind::kLatest, 0.0});
+    std::vector<double> block_worst(st.pins.size() + 1, options.window_tolerance_s);
+    size_t block = 0;
+    for (int j = 1; j < n; ++j) {
+      if (block < st.pins.size() && st.pins[block].signal == j) {
+        ++block;
+        continue;
+      }
+      auto consider = [&](BoundKind bound, double violation, double time_s) {
+        if (violation > block_worst[block]) {
+          block_worst[block] = violation;
+          per_block[block] = Pin{j, bound, time_s};
+        }
+      };
+      if (windows.has_latest(j))
+        consider(BoundKind::kLatest, ev.t[j] - windows.latest_s[j], windows.latest_s[j]);
+      if (windows.has_earliest(j))
+        consider(BoundKind::kEarliest, windows.earliest_s[j] - ev.t[j], windows.earliest_s[j]);
+    }
+    // The most violated window of all (the first on a tie, as the loop meets them).
+    const size_t worst_block =
+        std::max_element(block_worst.begin(), block_worst.end()) - block_worst.begin();
+    const Pin add = per_block[worst_block];
+    // A zero-price final block may pass its signals late only because of the run drawn
+    // (it brakes first): the run that passes them earliest coasts, brakes to rest at x_n
+    // and waits, at the same (zero) cost. Tried once, before pinning its windows.
+    if (late_final_left && per_block.back().signal >= 0 &&
+        per_block.back().bound == BoundKind::kLatest && st.shapes.back() == BlockShape::kIdle) {
+      late_final_left = false;
+      if (ops.wait_late_at_end(st)) continue;
+    }
+    std::vector<Pin> batch;
+    for (const Pin& p : per_block) {
+      if (p.signal >= 0) batch.push_back(p);
+    }
+    // After a failed batch the windows go in one at a time: the failing one would stay in
+    // every later batch.
+    if (batching && batch.size() >= 2) {
+      if (ops.add_pins_at_once(st, ev, batch)) continue;
+      batching = false;
+    }
+    if (add.signal < 0) {
+      Strategy s = finish(ctx, st, ev);
+      s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits);
+      s.active_set_iterations = iter + 1;
+      s.newton_iterations = ctx.newton_iterations;
+      return s;
+    }
+    if (!ops.add_pin(st, add)) {
+      // As for a release: from a warm start a rebuild is the cold path's job (solve()).
+      if (warm) return failed(SolveStatus::kNotConverged, "warm start too far off");
+      std::vector<Pin> pins = st.pins;
+      pins.push_back(add);
+      sort_by_signal(pins);
+      if (!ops.build(st, pins))
+        return failed(SolveStatus::kNotConverged, "could not impose the window at signal " +
+                                                    std::to_string(add.signal));
+    }
+  }
+  return failed(SolveStatus::kNotConverged, "active-set iteration limit reached");
+}
+
+Strategy solve_pinned(const SingleTrainSolver::Options& options, const Train& train,
+                      const Track& track, const TimeWindows& windows, const std::vector<Pin>& pins) {
+  const SolverTolerances tol;
+  ChainContext ctx(options, tol, train, track, windows, false);
+  PinOperations ops(ctx);
+  Strategy out;
+  {
+    // Only the end-to-end time needs to be possible; the pins are checked by the solve itself.
+    TimeWindows ends = TimeWindows::unconstrained(track.n_sections(), windows.depart_s, windows.arrive_s);
+    if (!check_feasible(fastest_run(ctx.integrals, track), track, ends, options.window_tolerance_s,
+                        tol, out))
+      return out;
+  }
+  PinnedChain st;
+  if (!ops.build(st, pins)) return failed(SolveStatus::kNotConverged, "equality problem did not converge");
+  Evaluated ev;
+  if (!ops.settle(st, ev)) return failed(SolveStatus::kNotConverged, "no valid strategy for the pins");
+  Strategy s = finish(ctx, st, ev);
+  s.newton_iterations = ctx.newton_iterations;
+  return s;
+}
+
+}  // namespace ttsep::detail

@@ -1,0 +1,42 @@
+#pragma once
+// Internal to the inner solver: the active-set iteration. From the single journey (or a warm
+// start) it releases the pin with the most wrongly signed multiplier, or else pins the most
+// violated windows, until every window is met and every multiplier has its sign; the result
+// is the strategy of the final chain.
+
+#include <string>
+#include <vector>
+
+#include "inner/pinned_chain.hpp"
+
+namespace ttsep::detail {
+
+// Reads and writes the private state of a WarmStart (strategy.hpp).
+struct WarmStartAccess {
+  static WarmStart make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
+                        bool brake_exits);
+  // Only the fastest run (train and track), for a cold solve of the same train.
+  static WarmStart fastest_only(const WarmStart& start);
+  static bool brake_exits(const WarmStart& start) { return start.brake_exits_; }
+  static const std::vector<double>& fastest_times_s(const WarmStart& start) {
+    return start.fastest_times_s_;
+  }
+  // The chain of the warm start with the pins' times of `windows`; false when its active
+  // set does not fit them.
+  static bool chain(const WarmStart& start, const TimeWindows& windows, int n_sections,
+                    PinnedChain& st);
+};
+
+Strategy failed(SolveStatus status, std::string message);
+
+// One pass of the active-set iteration, blocks braking into a signal or not (brake_exits),
+// from `start` (an empty one: from the single journey). Its input is valid.
+Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train& train,
+                          const Track& track, const TimeWindows& windows, const WarmStart& start,
+                          bool brake_exits);
+
+// The equality problem: the pins imposed, all other windows ignored. Its input is valid.
+Strategy solve_pinned(const SingleTrainSolver::Options& options, const Train& train,
+                      const Track& track, const TimeWindows& windows, const std::vector<Pin>& pins);
+
+}  // namespace ttsep::detail

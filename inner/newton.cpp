@@ -1,0 +1,211 @@
+#include "inner/newton.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+
+namespace ttsep::detail {
+
+namespace {
+
+double max_abs(const std::vector<double>& f) {
+  double m = 0.0;
+  for (double v : f) m = std::max(m, std::abs(v));
+  return m;
+}
+
+// The Jacobian by one-sided differences, column by column: block b's unknowns w_b and
+// sigma_b enter only its own trajectory, u_b also the next one's; only those are recomputed,
+// and only the rows they enter (a column costs one or two trajectories). Used where the
+// exact Jacobian is singular: a block whose line only its continuity row sees (a cut before
+// a pure final block) until a brake into its end signal appears, a branch whose difference
+// quotient the step reaches and whose exact one-sided derivative is not this side's.
+bool difference_jacobian(const BlockModel& model, const Unknowns& z,
+                         const std::vector<BlockShape>& shapes, const std::vector<double>& f,
+                         JacobianEntries& entries) {
+  const int n = model.n_unknowns(), nb = model.n_blocks();
+  std::vector<BlockTrajectory> base;
+  std::vector<double> f_base;
+  if (!model.residual(z, shapes, f_base, &base)) return false;
+  entries.clear();
+  Unknowns z_pert = z;
+  BlockTrajectory pert[2];
+  for (int idx = 0; idx < n; ++idx) {
+    const int b = Unknowns::block_of(idx);
+    const Unknowns::Slot k = Unknowns::slot_of(idx);
+    const int b_hi = k == Unknowns::kU ? b + 1 : b;
+    // Speeds near zero (a crawl as its hold speed vanishes) have xi ~ v / v_top: the step
+    // shrinks with them so that it stays a small fraction of the speed.
+    const double scale = k == Unknowns::kSigma ? 1e-3 : std::clamp(1e3 * std::abs(z[idx]), 1e-12, 1.0);
+    const double h = 1e-7 * std::max(std::abs(z[idx]), scale);
+    auto traj = [&](int c) -> const BlockTrajectory& {
+      return c >= b && c <= b_hi ? pert[c - b] : base[c];
+    };
+    int rows[7], n_rows = 0;
+    double values[7];
+    double step = 0.0;
+    for (double sign : {1.0, -1.0}) {
+      step = sign * h;
+      z_pert[idx] = z[idx] + step;
+      bool ok = true;
+      for (int c = b; c <= b_hi && ok; ++c) {
+        pert[c - b] = model.trajectory(c, z_pert, shapes[c]);
+        ok = pert[c - b].finite;
+      }
+      n_rows = 0;
+      for (int c = b; c <= b_hi && ok; ++c) {
+        rows[n_rows] = Unknowns::index(c, Unknowns::kW);
+        values[n_rows++] = model.distance_row(c, traj(c)).value();
+        rows[n_rows] = Unknowns::index(c, Unknowns::kSigma);
+        values[n_rows++] = model.time_row(c, traj(c)).value();
+      }
+      for (int c = std::max(0, b - 1); c <= b_hi && ok; ++c) {
+        if (c + 1 >= nb) continue;
+        rows[n_rows] = Unknowns::index(c, Unknowns::kU);
+        values[n_rows++] =
+            model.continuity_row(c, traj(c), traj(c + 1), z_pert, shapes[c], nullptr, nullptr);
+      }
+      for (int r = 0; r < n_rows && ok; ++r) ok = std::isfinite(values[r]);
+      if (ok) break;
+      n_rows = -1;
+    }
+    z_pert[idx] = z[idx];
+    if (n_rows < 0) return false;
+    for (int r = 0; r < n_rows; ++r) entries.emplace_back(rows[r], idx, (values[r] - f[rows[r]]) / step);
+  }
+  return true;
+}
+
+}  // namespace
+
+NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options, Unknowns& z,
+                           std::vector<BlockShape>& shapes) {
+  const SolverTolerances& tol = model.tolerances();
+  NewtonSummary result;
+  const int n = model.n_unknowns();
+  std::vector<double> f, f_try;
+  shapes = model.update_shapes(z, shapes);
+  JacobianEntries entries, entries_try;
+  const bool exact_wanted = options.jacobian == NewtonOptions::Jacobian::kExact;
+  if (!model.residual(z, shapes, f, nullptr, exact_wanted ? &entries : nullptr)) return result;
+  double norm = max_abs(f);
+
+  const bool dense = n <= tol.dense_lu_max_unknowns;
+  Eigen::MatrixXd jd;
+  Eigen::SparseMatrix<double> js;
+  Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
+  // The Jacobian is banded (a block's rows reach one unknown back and five ahead): in the
+  // natural order LU with partial pivoting fills only the band, so no reordering is needed,
+  // and the pattern, fixed for a given chain of blocks, is analysed once.
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> sparse_lu;
+  bool pattern_analysed = false;
+  Eigen::VectorXd rhs(n), dz(n);
+
+  // The Jacobian at z (assembled with the residual), factorised; where it is singular, the
+  // difference quotient's.
+  std::vector<BlockShape> shapes_of_jacobian;
+  JacobianEntries differences;
+  auto factorise_entries = [&](const JacobianEntries& jac) -> bool {
+    for (const auto& e : jac) {
+      if (!std::isfinite(e.value())) return false;
+    }
+    if (dense) {
+      jd.setZero(n, n);
+      for (const auto& e : jac) jd(e.row(), e.col()) += e.value();
+      dense_lu.compute(jd);
+      return dense_lu.isInvertible();
+    }
+    js.resize(n, n);
+    js.setFromTriplets(jac.begin(), jac.end());
+    if (!pattern_analysed) {
+      sparse_lu.analyzePattern(js);
+      pattern_analysed = true;
+    }
+    sparse_lu.factorize(js);
+    return sparse_lu.info() == Eigen::Success;
+  };
+  bool exact = true;  // the factorised Jacobian is the exact one
+  auto factorise_differences = [&]() -> bool {
+    exact = false;
+    return difference_jacobian(model, z, shapes, f, differences) && factorise_entries(differences);
+  };
+  auto factorise = [&]() -> bool {
+    shapes_of_jacobian = shapes;
+    exact = true;
+    if (options.jacobian == NewtonOptions::Jacobian::kExact && factorise_entries(entries)) return true;
+    return factorise_differences();
+  };
+
+  // The Jacobian is kept while its steps contract the residual fast (chord steps); a slow
+  // or failed step, or a change of block shape, refreshes it.
+  bool have_jacobian = false;
+  double last_ratio = 1.0;
+  Unknowns z_try;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    result.iterations = it;
+    result.residual_norm = norm;
+    if (norm <= options.tolerance) {
+      result.converged = true;
+      return result;
+    }
+    bool fresh = false;
+    if (!have_jacobian || last_ratio > tol.chord_max_ratio || shapes != shapes_of_jacobian) {
+      if (!factorise()) return result;
+      have_jacobian = fresh = true;
+    }
+    bool accepted = false;
+    while (!accepted) {
+      for (int i = 0; i < n; ++i) rhs[i] = -f[i];
+      if (dense) {
+        dz = dense_lu.solve(rhs);
+      } else {
+        dz = sparse_lu.solve(rhs);
+        if (sparse_lu.info() != Eigen::Success) return result;
+      }
+      if (!dz.allFinite()) return result;
+      // Backtracking on the max-norm of the scaled residual.
+      double step = 1.0;
+      for (int ls = 0; ls < tol.max_backtracks && !accepted; ++ls) {
+        z_try = z;
+        for (int i = 0; i < n; ++i) z_try[i] += step * dz[i];
+        auto shapes_try = model.update_shapes(z_try, shapes);
+        if (model.residual(z_try, shapes_try, f_try, nullptr, exact_wanted ? &entries_try : nullptr)) {
+          const double norm_try = max_abs(f_try);
+          if (norm_try < (1.0 - tol.sufficient_decrease * step) * norm ||
+              norm_try <= options.tolerance) {
+            last_ratio = norm_try / norm;
+            z = z_try;
+            shapes = shapes_try;
+            f.swap(f_try);
+            entries.swap(entries_try);
+            norm = norm_try;
+            accepted = true;
+          }
+        }
+        step *= 0.5;
+      }
+      if (accepted) break;
+      // A fresh exact Jacobian without descent: z sits at a kink of the trajectory (a brake
+      // into the end signal appearing or vanishing), whose one-sided derivative points
+      // across it; the difference quotient's step reaches the other branch.
+      if (fresh && exact && options.jacobian == NewtonOptions::Jacobian::kExact) {
+        if (!factorise_differences()) return result;
+        continue;
+      }
+      if (fresh) {
+        result.residual_norm = norm;
+        return result;
+      }
+      // A stale Jacobian gave no descent: refresh it and try this iteration again.
+      if (!factorise()) return result;
+      fresh = true;
+    }
+  }
+  result.iterations = options.max_iterations;
+  result.residual_norm = norm;
+  result.converged = norm <= options.tolerance;
+  return result;
+}
+
+}  // namespace ttsep::detail

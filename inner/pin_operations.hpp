@@ -1,0 +1,50 @@
+#pragma once
+// Internal to the inner solver: the operations that change a chain's pins and keep it
+// solved: a pin added (split of a block, with continuation in its time and changes of
+// shape where it stalls), several pins added at once, a pin removed (blocks merged), a
+// chain rebuilt from the single journey, and a chain settled (shapes changed until
+// Pontryagin's conditions hold). Each leaves the chain unchanged when it fails.
+
+#include <initializer_list>
+#include <vector>
+
+#include "inner/pinned_chain.hpp"
+
+namespace ttsep::detail {
+
+class PinOperations {
+ public:
+  explicit PinOperations(ChainContext& ctx) : ctx_(ctx) {}
+
+  // Splits the block holding signal `pin.signal`, moving its time from the current
+  // trajectory's to the pinned one by continuation when one step is too far.
+  bool add_pin(PinnedChain& st, const Pin& pin);
+  // Pins in different blocks split from the evaluated trajectory `ev` of st and solved in
+  // one Newton solve, as add_pin's first guess does for one.
+  bool add_pins_at_once(PinnedChain& st, const Evaluated& ev, std::vector<Pin> pins);
+  // Merges the blocks on both sides of pin i; rebuilds from the single journey if that
+  // does not converge and allow_rebuild.
+  bool remove_pin(PinnedChain& st, int i, bool allow_rebuild = true);
+  // Rebuilds a chain with the given pins from the single journey, one pin at a time.
+  bool build(PinnedChain& st, const std::vector<Pin>& pins);
+  // Newton, then Pontryagin checks; a block whose shape is wrong restarts in another shape.
+  // ev receives the evaluation of the settled chain.
+  bool settle(PinnedChain& st, Evaluated& ev);
+  // The final zero-price block of st as the run that passes its signals earliest (coast,
+  // brake to rest at x_n, wait).
+  bool wait_late_at_end(PinnedChain& st);
+
+ private:
+  // The chain with `pin` inserted into block pos, its time moved to `target_s` (see .cpp).
+  PinnedChain split_guess(const PinnedChain& st, int pos, const Pin& pin, double t_nat,
+                          double v_nat, double xi_nat, double target_s,
+                          BlockShape force0 = BlockShape::kTangent,
+                          BlockShape force1 = BlockShape::kTangent, bool force = false) const;
+  // Where a continuation stalls: one of the given blocks changed to another shape,
+  // continuously from `good`.
+  bool switch_shape(PinnedChain& trial, const PinnedChain& good, std::initializer_list<int> blocks);
+
+  ChainContext& ctx_;
+};
+
+}  // namespace ttsep::detail

@@ -1,0 +1,306 @@
+#include "inner/pinned_chain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ttsep::detail {
+
+double toms748(const std::function<double(double)>& f, double lo, double hi) {
+  std::uintmax_t iters = 200;
+  boost::math::tools::eps_tolerance<double> tol(52);
+  try {
+    auto r = boost::math::tools::toms748_solve(f, lo, hi, tol, iters);
+    return 0.5 * (r.first + r.second);
+  } catch (const std::exception&) {
+    return kNaN;
+  }
+}
+
+std::vector<BlockSpec> ChainContext::specs_for(const std::vector<Pin>& pins) const {
+    std::vector<BlockSpec> specs;
+    int k_prev = 0;
+    double t_prev = windows.depart_s;
+    const int n = track.n_sections();
+    for (size_t i = 0; i <= pins.size(); ++i) {
+      const int k = i < pins.size() ? pins[i].signal : n;
+      const double t = i < pins.size() ? pins[i].time_s : windows.arrive_s;
+      BlockSpec s;
+      s.length_m = track.signals_m[k] - track.signals_m[k_prev];
+      s.time_s = t - t_prev;
+      s.first = i == 0;
+      s.final = i == pins.size();
+      specs.push_back(s);
+      k_prev = k;
+      t_prev = t;
+    }
+    return specs;
+  }
+
+bool ChainContext::newton(PinnedChain& st, int max_iterations) {
+  // A work budget: a failing solve must not cost a search seconds (a failure is reported as
+  // not converged).
+  if (newton_iterations >
+      budget_per_section * (track.n_sections() + tol.newton_budget_extra_sections))
+    return false;
+  auto specs = specs_for(st.pins);
+  for (const auto& s : specs) {
+    if (!(s.time_s > 0.0)) return false;
+  }
+  if (!st.z.fits(static_cast<int>(specs.size())) || st.shapes.size() != specs.size()) return false;
+  const BlockModel model(integrals, tol, std::move(specs), brake_exits);
+  NewtonOptions o;
+  o.tolerance = options.residual_tolerance;
+  o.max_iterations = max_iterations > 0 ? std::min(max_iterations, options.max_newton_iterations)
+                                        : options.max_newton_iterations;
+  const NewtonSummary res = solve_newton(model, o, st.z, st.shapes);
+  newton_iterations += res.iterations;
+  return res.converged;
+}
+
+Evaluated ChainContext::evaluate(const PinnedChain& st, bool locate_signals) const {
+    const BlockModel model = model_for(st.pins);
+    Evaluated ev;
+    const int n = track.n_sections();
+    ev.t.assign(n + 1, kNaN);
+    ev.log_gap.assign(n + 1, kUnknownGap);
+    ev.v.assign(n + 1, kNaN);
+    double x = track.signals_m[0], t = windows.depart_s;
+    for (int b = 0; b < model.n_blocks(); ++b) {
+      ev.blocks.push_back(model.trajectory(b, st.z, st.shapes[b]));
+      const auto& bt = ev.blocks.back();
+      ev.energy += bt.energy;
+      for (int p = 0; p < bt.n_pieces; ++p) {
+        const auto& pc = bt.pieces[p];
+        // A wait of no length (at the switch from a crawl or a coast to rest) is no phase.
+        if (pc.kind == PhaseKind::kWait &&
+            pc.integrals.time_s <= tol.wait_time_rel * std::max(1.0, journey_time_s()))
+          continue;
+        Phase ph;
+        ph.kind = pc.kind;
+        ph.x_start_m = x;
+        ph.t_start_s = t;
+        ph.v_start_mps = pc.v0_mps;
+        ph.v_end_mps = pc.v1_mps;
+        x += pc.integrals.distance_m;
+        t += pc.integrals.time_s;
+        ph.x_end_m = x;
+        ph.t_end_s = t;
+        ph.energy = pc.integrals.energy;
+        ev.phases.push_back(ph);
+        ev.log_gaps.emplace_back(pc.log_gap0, pc.log_gap1);
+      }
+      // Each block ends exactly at its signal and pinned time: Newton leaves a residual
+      // below its tolerance there, which must not show as 143999.99999997 m in the output.
+      const bool last_block = b + 1 == model.n_blocks();
+      x = track.signals_m[last_block ? n : st.pins[b].signal];
+      t = last_block ? windows.arrive_s : st.pins[b].time_s;
+      if (bt.n_pieces > 0) {
+        ev.phases.back().x_end_m = x;
+        ev.phases.back().t_end_s = t;
+        // A wait at the end stands exactly at x_n, after the motion that ends there.
+        if (ev.phases.back().kind == PhaseKind::kWait && ev.phases.size() >= 2) {
+          ev.phases.back().x_start_m = x;
+          ev.phases[ev.phases.size() - 2].x_end_m = x;
+        }
+      }
+    }
+    // Snap the pinned ends to their exact values: the residual is below tolerance.
+    ev.t[0] = windows.depart_s;
+    ev.v[0] = 0.0;
+    ev.t[n] = windows.arrive_s;
+    ev.v[n] = 0.0;
+    if (locate_signals) {
+      for (int j = 1; j < n; ++j) locate(ev, j);
+    }
+    for (size_t i = 0; i < st.pins.size(); ++i) {
+      ev.v[st.pins[i].signal] = speed(st.z.u(static_cast<int>(i)));
+    }
+    return ev;
+  }
+
+void ChainContext::locate(Evaluated& ev, int j) const {
+    const double xj = track.signals_m[j];
+    for (size_t k = 0; k < ev.phases.size(); ++k) {
+      const auto& ph = ev.phases[k];
+      if (ph.x_end_m - ph.x_start_m <= 0.0) continue;
+      if (xj < ph.x_start_m || xj > ph.x_end_m) continue;
+      const double dx = xj - ph.x_start_m;
+      if (ph.kind == PhaseKind::kHold) {
+        ev.v[j] = ph.v_start_mps;
+        ev.t[j] = ph.t_start_s + dx / ph.v_start_mps;
+        ev.log_gap[j] = ev.log_gaps[k].first;
+        return;
+      }
+      auto arc = [&](double v) {
+        switch (ph.kind) {
+          case PhaseKind::kPower: return integrals.power(ph.v_start_mps, v);
+          case PhaseKind::kCoast: return integrals.coast(ph.v_start_mps, v);
+          default: return integrals.brake(ph.v_start_mps, v);
+        }
+      };
+      const double full = ph.x_end_m - ph.x_start_m;
+      const double v_top = integrals.top_speed_mps();
+      const auto [lg0, lg1] = ev.log_gaps[k];
+      if (ph.kind == PhaseKind::kPower && dx > 0.0 && dx < full && std::isfinite(lg1)) {
+        // The arc's end is known by the log of its gap: search in that, as the block did.
+        const double lg_start =
+            std::isfinite(lg0) ? lg0
+                               : std::log((v_top - ph.v_start_mps) + integrals.top_speed_low_mps());
+        auto at = [&](double lg) {
+          return integrals.power_log_gap(ph.v_start_mps, v_top - std::exp(lg), lg0, lg);
+        };
+        auto f = [&](double lg) { return at(lg).distance_m - dx; };
+        if (f(lg1) >= 0.0 && f(lg_start) <= 0.0) {
+          const double s_star = toms748(f, lg1, lg_start);
+          ev.v[j] = v_top - std::exp(s_star);
+          ev.t[j] = ph.t_start_s + at(s_star).time_s;
+          ev.log_gap[j] = s_star;
+          return;
+        }
+      }
+      if (ph.kind == PhaseKind::kPower && dx > 0.0 && dx < full) {
+        // Near the top speed the distance is -A log(v_top - v): flat in v, so the signal is
+        // found in log(v_top - v) instead, with the gap passed on exactly.
+        auto at_gap = [&](double log_gap) {
+          const double g = std::exp(log_gap);
+          return integrals.power(ph.v_start_mps, v_top - g, -1.0, g);
+        };
+        const double lo = std::log(std::max(v_top - ph.v_end_mps, 1e-300 * v_top));
+        const double hi = std::log(v_top - ph.v_start_mps);
+        auto f = [&](double s) { return at_gap(s).distance_m - dx; };
+        if (f(lo) >= 0.0 && f(hi) <= 0.0) {
+          const double s_star = toms748(f, lo, hi);
+          ev.v[j] = v_top - std::exp(s_star);
+          ev.t[j] = ph.t_start_s + at_gap(s_star).time_s;
+          return;
+        }
+      }
+      double v;
+      if (dx <= 0.0) {
+        v = ph.v_start_mps;
+      } else if (dx >= full) {
+        v = ph.v_end_mps;
+      } else {
+        const double lo = std::min(ph.v_start_mps, ph.v_end_mps);
+        const double hi = std::max(ph.v_start_mps, ph.v_end_mps);
+        v = toms748([&](double v_) { return arc(v_).distance_m - dx; }, lo, hi);
+      }
+      ev.v[j] = v;
+      ev.t[j] = ph.t_start_s + arc(v).time_s;
+      return;
+    }
+  }
+
+Check ChainContext::check(const PinnedChain& st, const Evaluated& ev) const {
+    for (int b = 0; b < static_cast<int>(ev.blocks.size()); ++b) {
+      const auto& bt = ev.blocks[b];
+      for (int p = 0; p < bt.n_pieces; ++p) {
+        if (bt.pieces[p].integrals.distance_m < -tol.negative_piece_m) return {Check::kWrongShape, b};
+      }
+      // Where the line lies above phi a power or coast arc would have the wrong sign of the
+      // switching function; only a tangent or a cut may touch phi.
+      if (st.shapes[b] == BlockShape::kPure && bt.n_pieces > 0) {
+        const double v0 = bt.pieces[0].v0_mps;
+        const double v1 = bt.pieces[0].v1_mps;
+        const double w = tangent_point(bt.lambda.value());
+        const double lo = std::min(v0, v1), hi = std::max(v0, v1);
+        const double v_min = std::clamp(w, lo, hi);
+        const double g = train.phi(v_min) - (bt.lambda.value() * v_min - bt.mu.value());
+        if (g < -tol.line_above_phi_rel * std::max(1.0, train.phi(v_min))) return {Check::kWrongShape, b};
+      }
+      // A wait lasts a non-negative time, and its block's line stays below phi (lambda <= r0:
+      // phi(v) - lambda v = v (r(v) - lambda)); past these limits the crawl of the tangent
+      // family is the optimum again. Where the two families meet the crawl's hold speed falls
+      // below what Newton resolves (1e-7 m/s and less), so a line up to 1e-9 r0 above r0 is
+      // taken as the wait's: it lies above phi only below r(v) = lambda, a few mm/s at most,
+      // and the energy is continuous across the switch (checked in the tests).
+      const ShapeRow::Wait wait_kind = shape_row(st.shapes[b]).wait;
+      if (wait_kind != ShapeRow::Wait::kNone && bt.n_pieces > 0) {
+        const auto& wait =
+            bt.pieces[wait_kind == ShapeRow::Wait::kFirstPiece ? 0 : bt.n_pieces - 1];
+        if (wait.integrals.time_s < -tol.wait_time_rel * std::max(1.0, journey_time_s()))
+          return {Check::kWrongShape, b};
+        if (bt.lambda.value() > train.r0_mps2 * (1.0 + tol.wait_line_above_r0_rel))
+          return {Check::kWrongShape, b};
+      }
+      // Coasting below the line's zero would call for braking mid-journey.
+      for (int p = 0; p < bt.n_pieces; ++p) {
+        const auto& pc = bt.pieces[p];
+        if (pc.kind != PhaseKind::kCoast) continue;
+        const double v_low = std::min(pc.v0_mps, pc.v1_mps);
+        const double lambda = bt.lambda.value(), mu = bt.mu.value();
+        if (lambda * v_low - mu < -tol.line_below_zero_rel * std::max(1.0, mu))
+          return {Check::kBroken, b};
+      }
+    }
+    return {Check::kValid, -1};
+}
+
+double ChainContext::tangent_point(double lambda) const {
+  const Train& t = train;
+  if (t.r2_per_m > 0.0) {
+    const double disc = 4.0 * t.r1_per_s * t.r1_per_s - 12.0 * t.r2_per_m * (t.r0_mps2 - lambda);
+    return (-2.0 * t.r1_per_s + std::sqrt(std::max(0.0, disc))) / (6.0 * t.r2_per_m);
+  }
+  return (lambda - t.r0_mps2) / (2.0 * t.r1_per_s);
+}
+
+double ChainContext::clamped_tangent_point(double lambda) const {
+  return std::clamp(tangent_point(lambda), tol.min_guess_top_fraction * v_top,
+                    tol.max_guess_top_fraction * v_top);
+}
+
+void ChainContext::reset_holds(PinnedChain& st, std::initializer_list<int> blocks) const {
+  const BlockModel model = model_for(st.pins);
+  for (int b : blocks) {
+    if (b >= model.n_blocks() || st.shapes[b] != BlockShape::kTangent) continue;
+    Unknowns z = st.z;
+    z.sigma(b) = 0.0;
+    const auto bt = model.trajectory(b, z, BlockShape::kTangent);
+    if (!bt.finite) continue;
+    const double h = model.spec(b).length_m - bt.distance_m.value();
+    st.z.sigma(b) = h < 0.0 ? 0.0 : h / model.spec(b).length_m;
+  }
+  st.shapes = model.update_shapes(st.z, st.shapes);
+}
+
+GuessInput ChainContext::guess_input(const PinnedChain& st, const BlockTrajectory& bt, int k) const {
+  const bool final_block = k + 1 == st.n_blocks();
+  const double w_mps = w_is_speed(st.shapes[k]) ? speed(st.z.w(k))
+                                                : clamped_tangent_point(bt.lambda.value());
+  return GuessInput{st.shapes[k],
+                    bt,
+                    st.z.w(k),
+                    st.z.sigma(k),
+                    k == 0 ? 0.0 : speed(st.z.u(k - 1)),
+                    final_block ? 0.0 : speed(st.z.u(k)),
+                    w_mps,
+                    specs_for(st.pins)[k].time_s,
+                    final_block,
+                    train,
+                    v_top,
+                    scale,
+                    tol};
+}
+
+void ChainContext::apply_guess(PinnedChain& st, int k, BlockShape shape, bool restart,
+                               const GuessInput& in) const {
+  const ShapeRow& row = shape_row(shape);
+  const Guess g = restart ? row.restart_guess(in) : row.switch_guess(in);
+  st.shapes[k] = shape;
+  st.z.w(k) = g.first;
+  st.z.sigma(k) = g.second;
+}
+
+void sort_by_signal(std::vector<Pin>& pins) {
+  std::sort(pins.begin(), pins.end(), [](const Pin& a, const Pin& b) { return a.signal < b.signal; });
+}
+
+ChainContext::ChainContext(const SingleTrainSolver::Options& options, const SolverTolerances& tol,
+                           const Train& train, const Track& track, const TimeWindows& windows,
+                           bool brake_exits)
+    : options(options), tol(tol), train(train), track(track), windows(windows), integrals(train),
+      brake_exits(brake_exits), v_top(integrals.top_speed_mps()), scale(train, v_top),
+      budget_per_section(tol.newton_budget_per_section_cold) {}
+
+}  // namespace ttsep::detail

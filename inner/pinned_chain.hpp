@@ -1,0 +1,125 @@
+#pragma once
+// Internal to the inner solver: one solve's chain of blocks under a set of pins (time
+// constraints imposed as equalities), and what the engine's parts share about it: the
+// Newton solve of its unknowns, its evaluation (signal times and speeds) and the check of
+// Pontryagin's conditions block by block.
+
+#include <boost/math/tools/roots.hpp>
+#include <functional>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "inner/block_model.hpp"
+#include "inner/newton.hpp"
+#include "inner/single_train_solver.hpp"
+
+namespace ttsep::detail {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A root of f in [lo, hi]; NaN (never an exception) when they do not bracket one, so that a
+// degenerate trial point fails like any other instead of escaping the solver.
+double toms748(const std::function<double(double)>& f, double lo, double hi);
+
+// A constraint imposed as an equality: signal j passed at exactly `time_s`.
+struct Pin {
+  int signal;
+  BoundKind bound;
+  double time_s;
+};
+void sort_by_signal(std::vector<Pin>& pins);
+
+// An iterate of the active-set loop: the pins (sorted by signal), and the Newton unknowns
+// and shapes of their blocks (one more block than pins).
+struct PinnedChain {
+  std::vector<Pin> pins;
+  Unknowns z;
+  std::vector<BlockShape> shapes;
+  int n_blocks() const { return static_cast<int>(shapes.size()); }
+};
+
+// Signal times and speeds of the trajectory of a converged chain.
+struct Evaluated {
+  std::vector<BlockTrajectory> blocks;
+  std::vector<double> t, v;     // at each signal
+  std::vector<double> log_gap;  // ln of the true gap to the top speed at each, where known
+  std::vector<Phase> phases;
+  // ln of the true gaps to the top speed at each phase's ends where known (power arcs
+  // of speeds that are unknowns): locate() needs them within e^-37 of the top speed.
+  std::vector<std::pair<double, double>> log_gaps;
+  double energy = 0.0;
+};
+
+// Result of the Pontryagin check of a chain.
+struct Check {
+  enum Kind { kValid, kWrongShape, kBroken } kind;  // broken: no shape change can mend it
+  int block = -1;                                   // for kWrongShape
+};
+
+// What the parts of one solve share: the problem, the tolerances and the work done so far.
+class ChainContext {
+ public:
+  ChainContext(const SingleTrainSolver::Options& options, const SolverTolerances& tol,
+               const Train& train, const Track& track, const TimeWindows& windows,
+               bool brake_exits);
+
+  const SingleTrainSolver::Options& options;
+  const SolverTolerances& tol;
+  const Train& train;
+  const Track& track;
+  const TimeWindows& windows;
+  const PhaseIntegrals integrals;
+  const bool brake_exits;
+  const double v_top;
+  const LineScale scale;
+
+  // Work done, and allowed (a warm start has the smaller budget).
+  int newton_iterations = 0;
+  int budget_per_section;
+  // Set for a warm start: a pin that neither the direct split nor a short continuation
+  // imposes sends the solve to the cold path instead of the long fallbacks.
+  bool quick_adds = false;
+
+  double speed(double xi) const { return speed_of(xi, v_top); }
+  double coord(double v) const { return coord_of(v, v_top); }
+  double journey_time_s() const { return windows.arrive_s - windows.depart_s; }
+  std::vector<BlockSpec> specs_for(const std::vector<Pin>& pins) const;
+  BlockModel model_for(const std::vector<Pin>& pins) const {
+    return BlockModel(integrals, tol, specs_for(pins), brake_exits);
+  }
+
+  // Newton on the chain's unknowns (max_iterations > 0: a tighter budget than the options').
+  bool newton(PinnedChain& st, int max_iterations = 0);
+  // The trajectory; locating the inactive signals (a root solve each) is skipped when only
+  // the blocks are needed.
+  Evaluated evaluate(const PinnedChain& st, bool locate_signals = true) const;
+  // Time and speed where the trajectory passes signal j.
+  void locate(Evaluated& ev, int j) const;
+  Check check(const PinnedChain& st, const Evaluated& ev) const;
+  bool valid(const PinnedChain& st) const { return check(st, evaluate(st, false)).kind == Check::kValid; }
+  // Multiplier of pin i: the drop (latest) or rise (earliest) of the price of time across it.
+  static double multiplier(const Evaluated& ev, size_t i, BoundKind bound) {
+    const double drop = ev.blocks[i].mu.value() - ev.blocks[i + 1].mu.value();
+    return bound == BoundKind::kLatest ? drop : -drop;
+  }
+
+  // Where phi' equals lambda: the speed at which phi minus the line is least.
+  double tangent_point(double lambda) const;
+  // The same within the range initial guesses use.
+  double clamped_tangent_point(double lambda) const;
+  // The pure-shape unknowns of the line lambda v - mu.
+  Guess pure_params(double lambda, double mu) const {
+    return {lambda / scale.lambda_ref, mu / scale.mu_ref};
+  }
+  // A tangent block's sigma set to the hold its distance leaves (0 if none), for the given
+  // blocks; then the shapes updated.
+  void reset_holds(PinnedChain& st, std::initializer_list<int> blocks) const;
+  // What a shape's guess for block k of `st` (trajectory bt) may draw on.
+  GuessInput guess_input(const PinnedChain& st, const BlockTrajectory& bt, int k) const;
+  // Block k of `st` put into `shape` from the catalogue's guess (restart or switch).
+  void apply_guess(PinnedChain& st, int k, BlockShape shape, bool restart,
+                   const GuessInput& in) const;
+};
+
+}  // namespace ttsep::detail
