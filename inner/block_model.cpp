@@ -158,18 +158,17 @@ void scatter(JacobianEntries& jac, int row, const int cols[kJetSlots], const Jet
 }  // namespace
 
 bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shapes,
-                          std::vector<double>& f, std::vector<BlockTrajectory>* trajectories,
+                          std::vector<double>& f, std::vector<BlockTrajectory>& tr,
                           JacobianEntries* jacobian) const {
   const int nb = n_blocks();
   f.assign(n_unknowns(), 0.0);
-  if (trajectories) trajectories->resize(nb);
+  tr.resize(nb);
   if (jacobian) jacobian->clear();
-  BlockTrajectory next = trajectory(0, z, shapes[0]);
   int cols[kJetSlots], next_cols[kJetSlots];
+  tr[0] = trajectory(0, z, shapes[0]);
   for (int b = 0; b < nb; ++b) {
-    const BlockTrajectory cur = next;
+    const BlockTrajectory& cur = tr[b];
     if (!cur.finite) return false;
-    if (trajectories) (*trajectories)[b] = cur;
     const Jet dist = distance_row(b, cur), time = time_row(b, cur);
     f[Unknowns::index(b, Unknowns::kW)] = dist.value();
     f[Unknowns::index(b, Unknowns::kSigma)] = time.value();
@@ -179,7 +178,8 @@ bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shap
       scatter(*jacobian, Unknowns::index(b, Unknowns::kSigma), cols, time.derivatives());
     }
     if (!specs_[b].final) {
-      next = trajectory(b + 1, z, shapes[b + 1]);
+      tr[b + 1] = trajectory(b + 1, z, shapes[b + 1]);
+      const BlockTrajectory& next = tr[b + 1];
       if (!next.finite) return false;
       Jet::DerType d_cur, d_next;
       const int row = Unknowns::index(b, Unknowns::kU);

@@ -47,8 +47,13 @@ class BlockModel {
   // Scaled residuals; false when some trajectory is not finite. `trajectories`, when given,
   // receives every block's trajectory at z; `jacobian`, when given, the Jacobian's entries.
   bool residual(const Unknowns& z, const std::vector<BlockShape>& shapes, std::vector<double>& f,
-                std::vector<BlockTrajectory>* trajectories = nullptr,
+                std::vector<BlockTrajectory>& trajectories,
                 JacobianEntries* jacobian = nullptr) const;
+  bool residual(const Unknowns& z, const std::vector<BlockShape>& shapes,
+                std::vector<double>& f) const {
+    std::vector<BlockTrajectory> trajectories;
+    return residual(z, shapes, f, trajectories);
+  }
 
   // ln of the true gap to the top speed of the speed v with coordinate xi, where it matters.
   static double log_gap_of(const PhaseIntegrals& integrals, const SolverTolerances& tol,

@@ -27,7 +27,7 @@ bool difference_jacobian(const BlockModel& model, const Unknowns& z,
   const int n = model.n_unknowns(), nb = model.n_blocks();
   std::vector<BlockTrajectory> base;
   std::vector<double> f_base;
-  if (!model.residual(z, shapes, f_base, &base)) return false;
+  if (!model.residual(z, shapes, f_base, base)) return false;
   entries.clear();
   Unknowns z_pert = z;
   BlockTrajectory pert[2];
@@ -80,32 +80,36 @@ bool difference_jacobian(const BlockModel& model, const Unknowns& z,
 }  // namespace
 
 NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options, Unknowns& z,
-                           std::vector<BlockShape>& shapes) {
+                           std::vector<BlockShape>& shapes, NewtonWorkspace& ws) {
   const SolverTolerances& tol = model.tolerances();
   NewtonSummary result;
   const int n = model.n_unknowns();
-  std::vector<double> f, f_try;
+  std::vector<double>& f = ws.f;
+  std::vector<double>& f_try = ws.f_try;
   shapes = model.update_shapes(z, shapes);
-  JacobianEntries entries, entries_try;
+  JacobianEntries& entries = ws.entries;
+  JacobianEntries& entries_try = ws.entries_try;
   const bool exact_wanted = options.jacobian == NewtonOptions::Jacobian::kExact;
-  if (!model.residual(z, shapes, f, nullptr, exact_wanted ? &entries : nullptr)) return result;
+  if (!model.residual(z, shapes, f, ws.traj, exact_wanted ? &entries : nullptr)) return result;
   double norm = max_abs(f);
 
   const bool dense = n <= tol.dense_lu_max_unknowns;
-  Eigen::MatrixXd jd;
+  Eigen::MatrixXd& jd = ws.dense;
   Eigen::SparseMatrix<double> js;
-  Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
+  Eigen::FullPivLU<Eigen::MatrixXd>& dense_lu = ws.dense_lu;
   // The Jacobian is banded (a block's rows reach one unknown back and five ahead): in the
   // natural order LU with partial pivoting fills only the band, so no reordering is needed,
   // and the pattern, fixed for a given chain of blocks, is analysed once.
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> sparse_lu;
   bool pattern_analysed = false;
-  Eigen::VectorXd rhs(n), dz(n);
+  Eigen::VectorXd& rhs = ws.rhs;
+  Eigen::VectorXd& dz = ws.dz;
+  rhs.resize(n);
 
   // The Jacobian at z (assembled with the residual), factorised; where it is singular, the
   // difference quotient's.
   std::vector<BlockShape> shapes_of_jacobian;
-  JacobianEntries differences;
+  JacobianEntries& differences = ws.differences;
   auto factorise_entries = [&](const JacobianEntries& jac) -> bool {
     for (const auto& e : jac) {
       if (!std::isfinite(e.value())) return false;
@@ -141,7 +145,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   // or failed step, or a change of block shape, refreshes it.
   bool have_jacobian = false;
   double last_ratio = 1.0;
-  Unknowns z_try;
+  Unknowns& z_try = ws.z_try;
   for (int it = 0; it < options.max_iterations; ++it) {
     result.iterations = it;
     result.residual_norm = norm;
@@ -170,7 +174,8 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
         z_try = z;
         for (int i = 0; i < n; ++i) z_try[i] += step * dz[i];
         auto shapes_try = model.update_shapes(z_try, shapes);
-        if (model.residual(z_try, shapes_try, f_try, nullptr, exact_wanted ? &entries_try : nullptr)) {
+        if (model.residual(z_try, shapes_try, f_try, ws.traj_try,
+                           exact_wanted ? &entries_try : nullptr)) {
           const double norm_try = max_abs(f_try);
           if (norm_try < (1.0 - tol.sufficient_decrease * step) * norm ||
               norm_try <= options.tolerance) {

@@ -2,6 +2,7 @@
 // Internal to the inner solver: damped Newton on the block model's equations for a fixed
 // active set.
 
+#include <Eigen/Dense>
 #include <vector>
 
 #include "inner/block_model.hpp"
@@ -22,8 +23,19 @@ struct NewtonSummary {
   double residual_norm = 0.0;
 };
 
+// Storage that one solve's Newton calls share, so that they allocate only while it grows.
+struct NewtonWorkspace {
+  std::vector<double> f, f_try;
+  JacobianEntries entries, entries_try, differences;
+  std::vector<BlockTrajectory> traj, traj_try;
+  Unknowns z_try;
+  Eigen::MatrixXd dense;
+  Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
+  Eigen::VectorXd rhs, dz;
+};
+
 // Solves model(z) = 0 from z; the shapes evolve with the iterate (BlockModel::update_shapes).
 NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options, Unknowns& z,
-                           std::vector<BlockShape>& shapes);
+                           std::vector<BlockShape>& shapes, NewtonWorkspace& ws);
 
 }  // namespace ttsep::detail

@@ -5,16 +5,6 @@
 
 namespace ttsep::detail {
 
-double toms748(const std::function<double(double)>& f, double lo, double hi) {
-  std::uintmax_t iters = 200;
-  boost::math::tools::eps_tolerance<double> tol(52);
-  try {
-    auto r = boost::math::tools::toms748_solve(f, lo, hi, tol, iters);
-    return 0.5 * (r.first + r.second);
-  } catch (const std::exception&) {
-    return kNaN;
-  }
-}
 
 std::vector<BlockSpec> ChainContext::specs_for(const std::vector<Pin>& pins) const {
     std::vector<BlockSpec> specs;
@@ -52,7 +42,17 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
   o.tolerance = options.residual_tolerance;
   o.max_iterations = max_iterations > 0 ? std::min(max_iterations, options.max_newton_iterations)
                                         : options.max_newton_iterations;
-  const NewtonSummary res = solve_newton(model, o, st.z, st.shapes);
+  // The exact Jacobian first; where Newton with it does not converge the system sits at a
+  // kink of its trajectories (a brake into a signal appearing, a line only one row sees), and
+  // the difference quotient, whose step bridges the branches, gets the same start.
+  o.jacobian = NewtonOptions::Jacobian::kExact;
+  PinnedChain start = st;
+  NewtonSummary res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
+  newton_iterations += res.iterations;
+  if (res.converged) return true;
+  st = start;
+  o.jacobian = NewtonOptions::Jacobian::kDifferences;
+  res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
   newton_iterations += res.iterations;
   return res.converged;
 }

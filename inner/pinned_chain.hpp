@@ -5,7 +5,6 @@
 // Pontryagin's conditions block by block.
 
 #include <boost/math/tools/roots.hpp>
-#include <functional>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -19,8 +18,19 @@ namespace ttsep::detail {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A root of f in [lo, hi]; NaN (never an exception) when they do not bracket one, so that a
-// degenerate trial point fails like any other instead of escaping the solver.
-double toms748(const std::function<double(double)>& f, double lo, double hi);
+// degenerate trial point fails like any other instead of escaping the solver. (A template:
+// Boost copies the function at every step, a std::function would allocate each time.)
+template <class F>
+double toms748(const F& f, double lo, double hi) {
+  std::uintmax_t iters = 200;
+  boost::math::tools::eps_tolerance<double> tol(52);
+  try {
+    auto r = boost::math::tools::toms748_solve([&f](double x) { return f(x); }, lo, hi, tol, iters);
+    return 0.5 * (r.first + r.second);
+  } catch (const std::exception&) {
+    return kNaN;
+  }
+}
 
 // A constraint imposed as an equality: signal j passed at exactly `time_s`.
 struct Pin {
@@ -80,6 +90,7 @@ class ChainContext {
   // Set for a warm start: a pin that neither the direct split nor a short continuation
   // imposes sends the solve to the cold path instead of the long fallbacks.
   bool quick_adds = false;
+  NewtonWorkspace newton_workspace;
 
   double speed(double xi) const { return speed_of(xi, v_top); }
   double coord(double v) const { return coord_of(v, v_top); }

@@ -1000,8 +1000,9 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
     }
     const BlockModel model(integrals, tol, specs, trial % 2 == 1);
     std::vector<double> f, fp, fm, fp2, fm2;
+    std::vector<BlockTrajectory> trajectories;
     JacobianEntries entries;
-    if (!model.residual(Unknowns(z), shapes, f, nullptr, &entries)) continue;
+    if (!model.residual(Unknowns(z), shapes, f, trajectories, &entries)) continue;
     const int n = model.n_unknowns();
     std::vector<double> jac(n * n, 0.0);
     for (const auto& e : entries) jac[e.row() * n + e.col()] += e.value();
