@@ -27,18 +27,17 @@ Jet BlockModel::alpha(PhaseKind arc, const Jet& lambda, const Jet& mu, const Jet
   return line / Jet(tr.resistance(vv), r_slope * v.derivatives());
 }
 
-std::vector<BlockShape> BlockModel::update_shapes(Unknowns& z,
-                                                  const std::vector<BlockShape>& previous) const {
-  std::vector<BlockShape> shapes(previous);
+void BlockModel::update_shapes(Unknowns& z, std::vector<BlockShape>& shapes) const {
+  // Each block's new shape depends on its own previous one only: updated in place.
   for (int b = 0; b < n_blocks(); ++b) {
-    if (!shape_row(previous[b]).evolves) continue;
+    if (!shape_row(shapes[b]).evolves) continue;
     const double w = this->w(z, b);
     const double sigma = z.sigma(b);
     if (sigma >= 0.0) {
       shapes[b] = BlockShape::kTangent;
       continue;
     }
-    if (previous[b] != BlockShape::kTangent) continue;
+    if (shapes[b] != BlockShape::kTangent) continue;
     const PhaseKind entry = direction(u_in(z, b), w);
     const PhaseKind exit = specs_[b].final ? PhaseKind::kCoast : direction(w, u_out(z, b));
     if (entry == exit) {
@@ -50,7 +49,6 @@ std::vector<BlockShape> BlockModel::update_shapes(Unknowns& z,
       shapes[b] = entry == PhaseKind::kPower ? BlockShape::kPeak : BlockShape::kValley;
     }
   }
-  return shapes;
 }
 
 BlockTrajectory BlockModel::trajectory(int b, const Unknowns& z, BlockShape shape) const {

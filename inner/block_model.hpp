@@ -36,7 +36,7 @@ class BlockModel {
   // shape its arc directions imply; a peak or valley whose sigma turns positive is tangent
   // again; other shapes stay (a pure block's line may cut phi outside the speeds it uses).
   // Entering the pure shape rewrites the block's unknowns to its (unchanged) line.
-  std::vector<BlockShape> update_shapes(Unknowns& z, const std::vector<BlockShape>& previous) const;
+  void update_shapes(Unknowns& z, std::vector<BlockShape>& shapes) const;
 
   BlockTrajectory trajectory(int b, const Unknowns& z, BlockShape shape) const;
   double w(const Unknowns& z, int b) const { return speed_of(z.w(b), v_top_); }

@@ -86,7 +86,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   const int n = model.n_unknowns();
   std::vector<double>& f = ws.f;
   std::vector<double>& f_try = ws.f_try;
-  shapes = model.update_shapes(z, shapes);
+  model.update_shapes(z, shapes);
   JacobianEntries& entries = ws.entries;
   JacobianEntries& entries_try = ws.entries_try;
   const bool exact_wanted = options.jacobian == NewtonOptions::Jacobian::kExact;
@@ -134,10 +134,17 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
     exact = false;
     return difference_jacobian(model, z, shapes, f, differences) && factorise_entries(differences);
   };
+  // The exact entries are assembled by the trials of full steps (the ones a converging
+  // iteration accepts); a shorter accepted step leaves them to the next refresh.
+  bool entries_current = exact_wanted;
   auto factorise = [&]() -> bool {
     shapes_of_jacobian = shapes;
     exact = true;
-    if (options.jacobian == NewtonOptions::Jacobian::kExact && factorise_entries(entries)) return true;
+    if (exact_wanted) {
+      if (!entries_current && !model.residual(z, shapes, f, ws.traj, &entries)) return false;
+      entries_current = true;
+      if (factorise_entries(entries)) return true;
+    }
     return factorise_differences();
   };
 
@@ -146,6 +153,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   bool have_jacobian = false;
   double last_ratio = 1.0;
   Unknowns& z_try = ws.z_try;
+  std::vector<BlockShape>& shapes_try = ws.shapes_try;
   for (int it = 0; it < options.max_iterations; ++it) {
     result.iterations = it;
     result.residual_norm = norm;
@@ -173,9 +181,11 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       for (int ls = 0; ls < tol.max_backtracks && !accepted; ++ls) {
         z_try = z;
         for (int i = 0; i < n; ++i) z_try[i] += step * dz[i];
-        auto shapes_try = model.update_shapes(z_try, shapes);
+        shapes_try = shapes;
+        model.update_shapes(z_try, shapes_try);
+        const bool with_jacobian = exact_wanted && ls == 0;
         if (model.residual(z_try, shapes_try, f_try, ws.traj_try,
-                           exact_wanted ? &entries_try : nullptr)) {
+                           with_jacobian ? &entries_try : nullptr)) {
           const double norm_try = max_abs(f_try);
           if (norm_try < (1.0 - tol.sufficient_decrease * step) * norm ||
               norm_try <= options.tolerance) {
@@ -183,7 +193,8 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
             z = z_try;
             shapes = shapes_try;
             f.swap(f_try);
-            entries.swap(entries_try);
+            if (with_jacobian) entries.swap(entries_try);
+            entries_current = with_jacobian;
             norm = norm_try;
             accepted = true;
           }

@@ -29,6 +29,7 @@ struct NewtonWorkspace {
   JacobianEntries entries, entries_try, differences;
   std::vector<BlockTrajectory> traj, traj_try;
   Unknowns z_try;
+  std::vector<BlockShape> shapes_try;
   Eigen::MatrixXd dense;
   Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
   Eigen::VectorXd rhs, dz;

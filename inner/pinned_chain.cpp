@@ -49,7 +49,8 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
   PinnedChain start = st;
   NewtonSummary res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
   newton_iterations += res.iterations;
-  if (res.converged) return true;
+  // (One that ran out of iterations was making progress, only slowly: no kink stopped it.)
+  if (res.converged || res.iterations >= o.max_iterations) return res.converged;
   st = start;
   o.jacobian = NewtonOptions::Jacobian::kDifferences;
   res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
@@ -261,7 +262,7 @@ void ChainContext::reset_holds(PinnedChain& st, std::initializer_list<int> block
     const double h = model.spec(b).length_m - bt.distance_m.value();
     st.z.sigma(b) = h < 0.0 ? 0.0 : h / model.spec(b).length_m;
   }
-  st.shapes = model.update_shapes(st.z, st.shapes);
+  model.update_shapes(st.z, st.shapes);
 }
 
 GuessInput ChainContext::guess_input(const PinnedChain& st, const BlockTrajectory& bt, int k) const {
