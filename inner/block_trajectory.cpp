@@ -49,20 +49,14 @@ void TrajectoryBuilder::add_power(const Jet& v0, const Jet& v1, double gap0, dou
   t.pieces[t.n_pieces - 1].log_gap1 = gap1;
 }
 
-void TrajectoryBuilder::add_coast(const Jet& v0, const Jet& v1) {
+void TrajectoryBuilder::add_falling(PhaseKind kind, const Jet& v0, const Jet& v1) {
   // Speed falls from v0 to v1: the integrals run from v1 up to v0.
-  const ArcIntegrals a = integrals.coast(v0.value(), v1.value());
-  const ArcRates r0 = integrals.coast_rates(v0.value()), r1 = integrals.coast_rates(v1.value());
-  add(PhaseKind::kCoast, v0.value(), v1.value(), a,
-      integral(a.distance_m, r1.distance_s, v1, r0.distance_s, v0),
-      integral(a.time_s, r1.time_s2_per_m, v1, r0.time_s2_per_m, v0));
-}
-
-void TrajectoryBuilder::add_brake(const Jet& v0, const Jet& v1) {
-  const ArcIntegrals a = integrals.brake(v0.value(), v1.value());
-  const ArcRates r0 = integrals.brake_rates(v0.value()), r1 = integrals.brake_rates(v1.value());
-  add(PhaseKind::kBrake, v0.value(), v1.value(), a,
-      integral(a.distance_m, r1.distance_s, v1, r0.distance_s, v0),
+  const bool coast = kind == PhaseKind::kCoast;
+  const ArcIntegrals a = coast ? integrals.coast(v0.value(), v1.value())
+                               : integrals.brake(v0.value(), v1.value());
+  const ArcRates r0 = coast ? integrals.coast_rates(v0.value()) : integrals.brake_rates(v0.value());
+  const ArcRates r1 = coast ? integrals.coast_rates(v1.value()) : integrals.brake_rates(v1.value());
+  add(kind, v0.value(), v1.value(), a, integral(a.distance_m, r1.distance_s, v1, r0.distance_s, v0),
       integral(a.time_s, r1.time_s2_per_m, v1, r0.time_s2_per_m, v0));
 }
 

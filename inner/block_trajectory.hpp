@@ -97,8 +97,8 @@ class TrajectoryBuilder {
   Jet psi(const Jet& v) const;
 
   void add_power(const Jet& v0, const Jet& v1, double gap0, double gap1);
-  void add_coast(const Jet& v0, const Jet& v1);
-  void add_brake(const Jet& v0, const Jet& v1);
+  void add_coast(const Jet& v0, const Jet& v1) { add_falling(PhaseKind::kCoast, v0, v1); }
+  void add_brake(const Jet& v0, const Jet& v1) { add_falling(PhaseKind::kBrake, v0, v1); }
   // kPower or kCoast, as the shape's direction says.
   void add_arc(PhaseKind kind, const Jet& v0, const Jet& v1, double gap0 = kUnknownGap,
                double gap1 = kUnknownGap);
@@ -112,6 +112,7 @@ class TrajectoryBuilder {
   void add_exit(PhaseKind kind, const Jet& from, double gap_from);
 
  private:
+  void add_falling(PhaseKind kind, const Jet& v0, const Jet& v1);  // coast or brake
   void add(PhaseKind kind, double v0, double v1, const ArcIntegrals& a, const Jet& distance,
            const Jet& time);
 };

@@ -23,6 +23,34 @@ mkdir -p "$dir"
   warm=$(jq '[.benchmarks[] | select(.aggregate_name == "median" and .run_name == "BM_SeedTwoTrainEvaluationWarm")][0].cpu_time' "$dir/inner.json")
   echo "Seed J1+J2, cold / warm: $(jq -n "$cold / $warm * 10 | round / 10")x (target for one evaluation: 20 us)."
   echo
+  echo "Targets of the engine rebuild (issue 13; medians of this run; \"before\" as the issue measured"
+  echo "them on this machine before the rebuild):"
+  echo
+  python3 - "$dir/inner.json" <<'PY'
+import json, sys
+med = {}
+for b in json.load(open(sys.argv[1]))["benchmarks"]:
+    if b.get("aggregate_name") == "median":
+        scale = {"ms": 1000.0, "ns": 0.001}.get(b["time_unit"], 1.0)
+        med[b["run_name"]] = b["cpu_time"] * scale
+rows = [("seed J1 + J2, warm", "BM_SeedTwoTrainEvaluationWarm", "13.5-18 us", 5.0),
+        ("seed J1 + J2, cold", "BM_SeedTwoTrainEvaluation", "88-115 us", None),
+        ("4-section single train, cold", "BM_SingleTrainSections/4", "1.7 ms", 100.0),
+        ("64-section single train, cold", "BM_SingleTrainSections/64", "2.1 ms", None),
+        ("64-section single train, warm", "BM_SingleTrainSectionsWarm/64", "256-519 us", 150.0)]
+print("| case | before | now [us] | target [us] | met |")
+print("|---|---|---|---|---|")
+for label, name, before, target in rows:
+    t = med.get(name)
+    now = f"{t:.1f}" if t is not None else "-"
+    met = "" if target is None or t is None else ("yes" if t <= target else f"no ({t / target:.1f}x)")
+    print(f"| {label} | {before} | {now} | {'-' if target is None else f'{target:g}'} | {met} |")
+c4, c64 = med.get("BM_SingleTrainSections/4"), med.get("BM_SingleTrainSections/64")
+if c4 and c64:
+    print()
+    print(f"4-section cold / 64-section cold in this run: {c4 / c64:.2f}x.")
+PY
+  echo
   echo "Growth with the number of sections (same run; target linear: a 4x longer line should"
   echo "cost about 4x, i.e. the same time per section and per active window):"
   echo
