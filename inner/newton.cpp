@@ -90,7 +90,10 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   JacobianEntries& entries = ws.entries;
   JacobianEntries& entries_try = ws.entries_try;
   const bool exact_wanted = options.jacobian == NewtonOptions::Jacobian::kExact;
-  if (!model.residual(z, shapes, f, ws.traj, exact_wanted ? &entries : nullptr)) return result;
+  if (!model.residual(z, shapes, f, ws.traj, exact_wanted ? &entries : nullptr)) {
+    result.same_with_differences = true;
+    return result;
+  }
   double norm = max_abs(f);
 
   const bool dense = n <= tol.dense_lu_max_unknowns;
@@ -152,6 +155,12 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   // or failed step, or a change of block shape, refreshes it.
   bool have_jacobian = false;
   double last_ratio = 1.0;
+  // A failure in the first iteration with the difference quotient is what a run with it
+  // from the same start gives: its caller need not make that run.
+  auto failed_at = [&](int it) {
+    result.same_with_differences = it == 0 && !exact;
+    return result;
+  };
   Unknowns& z_try = ws.z_try;
   std::vector<BlockShape>& shapes_try = ws.shapes_try;
   for (int it = 0; it < options.max_iterations; ++it) {
@@ -163,7 +172,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
     }
     bool fresh = false;
     if (!have_jacobian || last_ratio > tol.chord_max_ratio || shapes != shapes_of_jacobian) {
-      if (!factorise()) return result;
+      if (!factorise()) return failed_at(it);
       have_jacobian = fresh = true;
     }
     bool accepted = false;
@@ -173,9 +182,9 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
         dz = dense_lu.solve(rhs);
       } else {
         dz = sparse_lu.solve(rhs);
-        if (sparse_lu.info() != Eigen::Success) return result;
+        if (sparse_lu.info() != Eigen::Success) return failed_at(it);
       }
-      if (!dz.allFinite()) return result;
+      if (!dz.allFinite()) return failed_at(it);
       // Backtracking on the max-norm of the scaled residual.
       double step = 1.0;
       for (int ls = 0; ls < tol.max_backtracks && !accepted; ++ls) {
@@ -206,15 +215,15 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       // into the end signal appearing or vanishing), whose one-sided derivative points
       // across it; the difference quotient's step reaches the other branch.
       if (fresh && exact && options.jacobian == NewtonOptions::Jacobian::kExact) {
-        if (!factorise_differences()) return result;
+        if (!factorise_differences()) return failed_at(it);
         continue;
       }
       if (fresh) {
         result.residual_norm = norm;
-        return result;
+        return failed_at(it);
       }
       // A stale Jacobian gave no descent: refresh it and try this iteration again.
-      if (!factorise()) return result;
+      if (!factorise()) return failed_at(it);
       fresh = true;
     }
   }

@@ -21,6 +21,9 @@ struct NewtonSummary {
   bool converged = false;
   int iterations = 0;
   double residual_norm = 0.0;
+  // Failed where a run with the difference quotient from the same start fails too (in its
+  // first iteration, with that Jacobian).
+  bool same_with_differences = false;
 };
 
 // Storage that one solve's Newton calls share, so that they allocate only while it grows.
