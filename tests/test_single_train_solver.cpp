@@ -946,10 +946,10 @@ TEST(SingleTrainSolver, BadParametersAreInvalidInputNamingTheField) {
 // shape each position allows, both exit rules. A central difference with step h errs by
 // ~h^2 |f'''| / 6 (truncation) plus ~eps |f| / h (rounding); with h = 1e-5 (relative to the
 // unknown) and residuals and unknowns of order one both stay below 1e-9, so a tolerance of
-// 1e-6 (relative to max(1, |J|)) passes an exact Jacobian and fails a wrong term by far. A
-// difference quotient that changes by more than 1e-6 between h and h/2 straddles a branch
-// of the trajectory (a shape's own kink) and is not a derivative: such entries are skipped,
-// and at most one entry in twenty may be.
+// 1e-6 (relative to max(1, |J|)) passes an exact Jacobian and fails a wrong term by far. An
+// entry whose forward and backward quotients differ by more than 1e-3 (relative; a smooth
+// residual gives h |f''| ~ 1e-5) straddles a branch of the trajectory (a shape's own kink,
+// where the derivative is one-sided) and is skipped; at most one entry in twenty may be.
 TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
   using namespace detail;
   std::mt19937_64 rng(20261218);
@@ -996,7 +996,10 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
         case BlockShape::kWaitEnd: w = -0.5 + 2.5 * u(rng); sg = 0.5 * u(rng); break;
         case BlockShape::kCount: break;
       }
-      if (b < 2) z[Unknowns::index(b, Unknowns::kU)] = xi_of(0.2, 0.95);
+      // A quarter of the end speeds lie within e^-5 to e^-20 of the top speed, where the
+      // continuity row is measured against the amplified rounding of a power arc's costate.
+      if (b < 2)
+        z[Unknowns::index(b, Unknowns::kU)] = u(rng) < 0.25 ? 5.0 + 15.0 * u(rng) : xi_of(0.2, 0.95);
     }
     const BlockModel model(integrals, tol, specs, trial % 2 == 1);
     std::vector<double> f, fp, fm, fp2, fm2;
@@ -1018,8 +1021,9 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
         continue;
       }
       for (int r = 0; r < n; ++r) {
-        const double d = (fp[r] - fm[r]) / (2.0 * h), d2 = (fp2[r] - fm2[r]) / h;
-        if (std::abs(d - d2) > 1e-6 * std::max(1.0, std::abs(d))) {
+        const double forward = (fp[r] - f[r]) / h, backward = (f[r] - fm[r]) / h;
+        const double d2 = (fp2[r] - fm2[r]) / h;  // central, step h/2
+        if (std::abs(forward - backward) > 1e-3 * std::max(1.0, std::abs(d2))) {
           ++skipped;
           continue;
         }
