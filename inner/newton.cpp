@@ -37,8 +37,10 @@ bool difference_jacobian(const BlockModel& model, const Unknowns& z,
     const int b_hi = k == Unknowns::kU ? b + 1 : b;
     // Speeds near zero (a crawl as its hold speed vanishes) have xi ~ v / v_top: the step
     // shrinks with them so that it stays a small fraction of the speed.
-    const double scale = k == Unknowns::kSigma ? 1e-3 : std::clamp(1e3 * std::abs(z[idx]), 1e-12, 1.0);
-    const double h = 1e-7 * std::max(std::abs(z[idx]), scale);
+    const SolverTolerances& tol = model.tolerances();
+    const double scale = k == Unknowns::kSigma ? tol.difference_sigma_floor
+                                               : std::clamp(1e3 * std::abs(z[idx]), 1e-12, 1.0);
+    const double h = tol.difference_step_rel * std::max(std::abs(z[idx]), scale);
     auto traj = [&](int c) -> const BlockTrajectory& {
       return c >= b && c <= b_hi ? pert[c - b] : base[c];
     };

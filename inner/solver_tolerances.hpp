@@ -26,6 +26,11 @@ struct SolverTolerances {
   int max_backtracks = 40;              // step halvings of one line search
   double sufficient_decrease = 1e-4;    // Armijo constant on the max-norm of the residual [-]
   double chord_max_ratio = 0.1;         // keep the Jacobian while steps contract this much [-]
+  // The difference quotient (where the exact Jacobian cannot serve): step = this times
+  // max(|z|, a floor); the floor is difference_sigma_floor for a sigma and, for a speed's
+  // xi, 1e3 |xi| within [1e-12, 1] (a crawl's xi ~ v / v_top: the step shrinks with it) [-].
+  double difference_step_rel = 1e-7;
+  double difference_sigma_floor = 1e-3;
 
   // --- work budgets (pinned_chain.cpp) ---
   // Newton iterations allowed per section (plus kBudgetSections): solved instances use at
