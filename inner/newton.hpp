@@ -1,0 +1,45 @@
+#pragma once
+// Internal to the inner solver: damped Newton on the block model's equations for a fixed
+// active set.
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "inner/block_model.hpp"
+
+namespace ttsep::detail {
+
+struct NewtonOptions {
+  double tolerance = 1e-12;  // max-norm of the scaled residual
+  int max_iterations = 60;
+  // kExact: assembled from the trajectories' derivatives (difference quotients only where
+  // it is singular or gives no descent); kDifferences: one-sided difference quotients.
+  enum class Jacobian { kExact, kDifferences } jacobian = Jacobian::kDifferences;
+};
+
+struct NewtonSummary {
+  bool converged = false;
+  int iterations = 0;
+  double residual_norm = 0.0;
+  // Failed where a run with the difference quotient from the same start fails too (in its
+  // first iteration, with that Jacobian).
+  bool same_with_differences = false;
+};
+
+// Storage that one solve's Newton calls share, so that they allocate only while it grows.
+struct NewtonWorkspace {
+  std::vector<double> f, f_try;
+  JacobianEntries entries, entries_try, differences;
+  std::vector<BlockTrajectory> traj, traj_try;
+  Unknowns z_try;
+  std::vector<BlockShape> shapes_try;
+  Eigen::MatrixXd dense;
+  Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
+  Eigen::VectorXd rhs, dz;
+};
+
+// Solves model(z) = 0 from z; the shapes evolve with the iterate (BlockModel::update_shapes).
+NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options, Unknowns& z,
+                           std::vector<BlockShape>& shapes, NewtonWorkspace& ws);
+
+}  // namespace ttsep::detail
