@@ -14,7 +14,7 @@
 #include "inner/speed_profile.hpp"
 #include "outer/outer_search.hpp"
 #include "outer/progress_sink.hpp"
-#include "outer/strategy_registry.hpp"
+#include "outer/algorithm_registry.hpp"
 #include "outer/thread_pool.hpp"
 
 namespace ttsep::app {
@@ -57,7 +57,7 @@ std::string duration_text(double s) {
 
 // A rough relative cost, so that long jobs start first and the pool's tail stays short.
 double estimated_cost(const CampaignJob& job, const CampaignLimits& limits) {
-  const outer::StrategyInfo* info = outer::find_strategy(job.strategy);
+  const outer::AlgorithmInfo* info = outer::find_algorithm(job.strategy);
   double per_start = 1.0;
   if (info) {
     if (info->global) per_start = static_cast<double>(limits.max_evals);

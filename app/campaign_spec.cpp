@@ -11,7 +11,7 @@
 
 #include "app/toml_input.hpp"
 
-#include "outer/strategy_registry.hpp"
+#include "outer/algorithm_registry.hpp"
 
 namespace ttsep::app {
 
@@ -403,8 +403,8 @@ CampaignSpec parse_campaign_spec(std::string_view toml_text, const std::string& 
       const std::string field = "strategies[" + std::to_string(i) + "]";
       const auto* s = arr->get(i)->as_string();
       if (!s) fail(source, field + " = " + describe(*arr->get(i)) + ": expected a strategy name");
-      if (!outer::find_strategy(s->get())) {
-        fail(source, field + " = \"" + s->get() + "\": unknown strategy (known: " + outer::strategy_names() + ")");
+      if (!outer::find_algorithm(s->get())) {
+        fail(source, field + " = \"" + s->get() + "\": unknown strategy (known: " + outer::algorithm_names() + ")");
       }
       if (std::find(spec.strategies.begin(), spec.strategies.end(), s->get()) != spec.strategies.end()) {
         fail(source, field + " = \"" + s->get() + "\": listed twice");

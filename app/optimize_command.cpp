@@ -12,7 +12,7 @@
 #include "app/scenario.hpp"
 #include "outer/outer_search.hpp"
 #include "outer/progress_sink.hpp"
-#include "outer/strategy_registry.hpp"
+#include "outer/algorithm_registry.hpp"
 #include "outer/terminal_progress_sink.hpp"
 #ifdef TTSEP_HAVE_LCM
 #include "outer/lcm_progress_sink.hpp"

@@ -8,7 +8,7 @@ add_library(ttsep_outer
   separation_problem.cpp
   certificate.cpp
   outer_search.cpp
-  strategy_registry.cpp
+  algorithm_registry.cpp
   nlopt_strategies.cpp
   coordinate_search.cpp
   terminal_progress_sink.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// Internal to outer/: one local (or global) run of one strategy from one start. The engines are
+// Internal to outer/: one local (or global) run of one strategy from one start. The backends are
 // the NLopt adapter (nlopt_strategies.cpp) and the coordinate search (coordinate_search.cpp);
 // no NLopt type appears here.
 
@@ -9,7 +9,7 @@
 
 #include "outer/outer_search.hpp"
 #include "outer/separation_problem.hpp"
-#include "outer/strategy_registry.hpp"
+#include "outer/algorithm_registry.hpp"
 
 namespace ttsep::outer::detail {
 
@@ -18,7 +18,7 @@ using EvaluationCallback = std::function<void(const SeparationEvaluation& evalua
 
 struct LocalSearchInput {
   const SeparationProblem* problem = nullptr;
-  const StrategyInfo* strategy = nullptr;
+  const AlgorithmInfo* strategy = nullptr;
   const OuterSearchOptions* options = nullptr;
   std::vector<double> x0;   // feasible, increasing free times
   std::uint64_t seed = 0;   // NLopt's generator for this start
@@ -45,9 +45,9 @@ struct LocalSearchOutput {
   LocalStop stop = LocalStop::kFailed;
 };
 
-// Runs input.strategy on its engine (Engine in strategy_registry.hpp).
+// Runs input.strategy on its backend (Backend in algorithm_registry.hpp).
 LocalSearchOutput run_local_search(const LocalSearchInput& input);
-// The engines themselves.
+// The backends themselves.
 LocalSearchOutput run_nlopt_search(const LocalSearchInput& input);
 LocalSearchOutput run_coordinate_search(const LocalSearchInput& input);
 

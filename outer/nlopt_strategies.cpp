@@ -1,4 +1,4 @@
-// The NLopt adapter: the registry's NLopt strategies (strategy_registry.cpp), the objective and
+// The NLopt adapter: the registry's NLopt strategies (algorithm_registry.cpp), the objective and
 // constraint callbacks, and the bookkeeping NLopt leaves to its caller (best feasible point,
 // exceptions, stop codes).
 //
@@ -8,7 +8,7 @@
 // HUGE_VAL objectives make COBYLA report success at a useless point, so only finite values are
 // returned; roundoff_limited is thrown even when the point is usable.
 //
-// The guided strategies (StrategyInfo::guided: cobyla, sbplx) stay derivative-free in their
+// The guided strategies (AlgorithmInfo::guided: cobyla, sbplx) stay derivative-free in their
 // steps, but the sensitivities stop and steer them (docs/theory.md §5):
 // - they search only the free times J depends on at the start (a gradient component or an
 //   active window), the others held fixed; where the sensitivities at the best point show a
@@ -30,7 +30,7 @@
 
 #include "outer/certificate.hpp"
 #include "outer/local_search.hpp"
-#include "outer/strategy_registry.hpp"
+#include "outer/algorithm_registry.hpp"
 
 namespace ttsep::outer::detail {
 
@@ -469,7 +469,7 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const SeparationProblem& problem = *input.problem;
-  const StrategyInfo& strategy = *input.strategy;
+  const AlgorithmInfo& strategy = *input.strategy;
   const OuterSearchOptions& options = *input.options;
   const unsigned m = static_cast<unsigned>(problem.n_free());
 

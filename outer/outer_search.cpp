@@ -8,7 +8,7 @@
 
 #include "outer/local_search.hpp"
 #include "inner/speed_profile.hpp"
-#include "outer/strategy_registry.hpp"
+#include "outer/algorithm_registry.hpp"
 #include "outer/thread_pool.hpp"
 
 namespace ttsep::outer {
@@ -106,21 +106,21 @@ std::vector<double> start_point(const SeparationProblem& problem, const OuterSea
 namespace detail {
 
 LocalSearchOutput run_local_search(const LocalSearchInput& input) {
-  switch (input.strategy->engine) {
-    case Engine::kNlopt: return run_nlopt_search(input);
-    case Engine::kCoordinate: return run_coordinate_search(input);
+  switch (input.strategy->backend) {
+    case Backend::kNlopt: return run_nlopt_search(input);
+    case Backend::kCoordinate: return run_coordinate_search(input);
   }
   LocalSearchOutput out;
   out.result.x0 = input.x0;
-  out.result.message = "strategy '" + input.strategy->name + "' has no engine";
+  out.result.message = "strategy '" + input.strategy->name + "' has no backend";
   return out;
 }
 
 }  // namespace detail
 
 std::string OuterSearchOptions::validate() const {
-  if (!find_strategy(strategy)) {
-    return "strategy '" + strategy + "' is unknown (known: " + strategy_names() + ")";
+  if (!find_algorithm(strategy)) {
+    return "strategy '" + strategy + "' is unknown (known: " + algorithm_names() + ")";
   }
   if (starts < 1) return "starts = " + std::to_string(starts) + ": must be >= 1";
   if (threads < 0) return "threads = " + std::to_string(threads) + ": must be >= 0 (0: all cores)";
@@ -244,7 +244,7 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
     publish_result();
     return summary;
   }
-  const StrategyInfo* strategy = find_strategy(options.strategy);
+  const AlgorithmInfo* strategy = find_algorithm(options.strategy);
 
   // Shared progress state (only for the messages; results never depend on it).
   std::mutex progress_mutex;
@@ -402,7 +402,7 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
     polish_options.initial_step_rel = std::min(options.initial_step_rel, 0.01);
     detail::LocalSearchInput in;
     in.problem = &problem;
-    in.strategy = find_strategy(polisher);
+    in.strategy = find_algorithm(polisher);
     in.options = &polish_options;
     in.x0 = problem.free_times(summary.s);
     in.seed = mix_seed(options.seed ^ 0x9011ull, 0);

@@ -24,7 +24,7 @@ struct OuterSearchOptions {
   double min_gap_s = 1e-3;        // ordering constraints s_j + min_gap_s <= s_{j+1}
   double bound_margin_s = 1e-3;   // see SeparationProblem
   double initial_step_rel = 0.1;  // initial step as a fraction of each variable's range
-  // The guided strategies (cobyla, sbplx; StrategyInfo::guided) stop once their best point is
+  // The guided strategies (cobyla, sbplx; AlgorithmInfo::guided) stop once their best point is
   // certified: KKT residual <= certified_stop_kkt_rel (relative, docs/theory.md §5) and the
   // probe passes. 0: they stop by NLopt's own tests only.
   double certified_stop_kkt_rel = 1e-6;

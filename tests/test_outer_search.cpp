@@ -23,7 +23,7 @@
 #include "outer/outer_search.hpp"
 #include "outer/progress_sink.hpp"
 #include "outer/separation_problem.hpp"
-#include "outer/strategy_registry.hpp"
+#include "outer/algorithm_registry.hpp"
 #include "outer/terminal_progress_sink.hpp"
 
 namespace {
@@ -208,10 +208,10 @@ TEST(OuterSearchOptions, ValidateNamesTheOption) {
 TEST(StrategyRegistry, HasTheRequiredStrategies) {
   for (const char* name : {"cobyla", "sbplx", "bobyqa", "neldermead", "praxis", "direct-l", "crs2",
                            "slsqp", "mma", "lbfgs", "coordinate"}) {
-    EXPECT_NE(find_strategy(name), nullptr) << name;
+    EXPECT_NE(find_algorithm(name), nullptr) << name;
   }
-  EXPECT_EQ(find_strategy("nope"), nullptr);
-  EXPECT_EQ(strategy_registry().front().name, "cobyla");
+  EXPECT_EQ(find_algorithm("nope"), nullptr);
+  EXPECT_EQ(algorithm_registry().front().name, "cobyla");
 }
 
 // The two strategies the user asked for reach the same optimum, certified.
@@ -244,7 +244,7 @@ TEST(OuterSearch, CobylaAndSbplxAgreeAndAreCertified) {
 TEST(OuterSearch, NoStrategyBeatsTheOptimum) {
   const SearchSummary ref = search(seed_problem(), "lbfgs");
   ASSERT_EQ(ref.status, SearchStatus::kConverged) << ref.short_report();
-  for (const StrategyInfo& s : strategy_registry()) {
+  for (const AlgorithmInfo& s : algorithm_registry()) {
     const SearchSummary r = search(seed_problem(), s.name, s.global ? 60 : 2000);
     ASSERT_TRUE(usable(r.status)) << s.name << ": " << r.short_report();
     EXPECT_GE(r.best.total_energy, ref.best.total_energy * (1.0 - 1e-10)) << s.name;
@@ -460,7 +460,7 @@ TEST(CoordinateSearch, FindsTheSeedOptimum) {
   ASSERT_EQ(ref.status, SearchStatus::kConverged) << ref.short_report();
   const SearchSummary r = search(seed_problem(), "coordinate");
   ASSERT_EQ(r.status, SearchStatus::kConverged) << r.short_report();
-  EXPECT_EQ(find_strategy("coordinate")->engine, Engine::kCoordinate);
+  EXPECT_EQ(find_algorithm("coordinate")->backend, Backend::kCoordinate);
   EXPECT_CLOSE(r.best.total_energy, ref.best.total_energy, 1e-8);
   EXPECT_GE(r.best.total_energy, ref.best.total_energy * (1.0 - 1e-10));
   EXPECT_TRUE(r.certificate.probe_ok) << r.short_report();

@@ -1,5 +1,7 @@
 #pragma once
-// The outer strategies selectable by name (`--strategy NAME`), without any NLopt type: the
+// The outer search algorithms selectable by name (`--strategy NAME`: the user-facing word stays
+// "strategy"; in code they are algorithms, so that inner/'s Strategy, a train's driving
+// strategy, has one meaning), without any NLopt type: the
 // NLopt adapter (nlopt_strategies.cpp) maps its entries to NLopt algorithms; the coordinate
 // search (coordinate_search.cpp) is ttsep's own.
 
@@ -21,30 +23,30 @@ enum class Formulation {
 const char* to_string(Formulation formulation);
 
 // Which implementation runs a strategy.
-enum class Engine {
+enum class Backend {
   kNlopt,       // nlopt_strategies.cpp
   kCoordinate,  // coordinate_search.cpp (no NLopt): the baseline of the benchmark
 };
-const char* to_string(Engine engine);
+const char* to_string(Backend backend);
 
-struct StrategyInfo {
+struct AlgorithmInfo {
   std::string name;
   std::string description;
   Formulation formulation = Formulation::kConstrained;
   bool uses_gradient = false;  // uses the exact sensitivities
   bool global = false;         // a global (space-filling) method: slow, for comparison
   bool random = false;         // uses NLopt's random generator (seeded per start)
-  Engine engine = Engine::kNlopt;
+  Backend backend = Backend::kNlopt;
   // Derivative-free steps, but the sensitivities stop the search (a certificate check) and
   // choose the free times it moves (nlopt_strategies.cpp; OuterSearchOptions).
   bool guided = false;
 };
 
 // Every strategy, in a fixed order (the first is the default).
-const std::vector<StrategyInfo>& strategy_registry();
+const std::vector<AlgorithmInfo>& algorithm_registry();
 // nullptr when unknown.
-const StrategyInfo* find_strategy(const std::string& name);
+const AlgorithmInfo* find_algorithm(const std::string& name);
 // "cobyla, sbplx, ..." for messages and --help.
-std::string strategy_names();
+std::string algorithm_names();
 
 }  // namespace ttsep::outer

@@ -1,4 +1,4 @@
-#include "outer/strategy_registry.hpp"
+#include "outer/algorithm_registry.hpp"
 
 namespace ttsep::outer {
 
@@ -10,24 +10,24 @@ const char* to_string(Formulation formulation) {
   return "unknown";
 }
 
-const char* to_string(Engine engine) {
-  switch (engine) {
-    case Engine::kNlopt: return "nlopt";
-    case Engine::kCoordinate: return "coordinate";
+const char* to_string(Backend backend) {
+  switch (backend) {
+    case Backend::kNlopt: return "nlopt";
+    case Backend::kCoordinate: return "coordinate";
   }
   return "unknown";
 }
 
-const std::vector<StrategyInfo>& strategy_registry() {
-  static const std::vector<StrategyInfo> registry = {
+const std::vector<AlgorithmInfo>& algorithm_registry() {
+  static const std::vector<AlgorithmInfo> registry = {
       {"cobyla",
        "COBYLA: linear approximations, bounds + ordering + inner-feasibility constraints; "
        "stopped by the certificate, on the free times that matter",
-       Formulation::kConstrained, false, false, false, Engine::kNlopt, true},
+       Formulation::kConstrained, false, false, false, Backend::kNlopt, true},
       {"sbplx",
        "Subplex (Nelder-Mead on subspaces) on the unit-box transformation; stopped by the "
        "certificate, on the free times that matter",
-       Formulation::kUnitBox, false, false, false, Engine::kNlopt, true},
+       Formulation::kUnitBox, false, false, false, Backend::kNlopt, true},
       {"bobyqa", "BOBYQA: quadratic models, on the unit-box transformation (needs >= 2 free times)",
        Formulation::kUnitBox, false, false, false},
       {"neldermead", "Nelder-Mead simplex on the unit-box transformation", Formulation::kUnitBox,
@@ -46,21 +46,21 @@ const std::vector<StrategyInfo>& strategy_registry() {
        Formulation::kUnitBox, true, false, false},
       {"coordinate",
        "Coordinate (compass) search on the times with step halving, no NLopt: the baseline",
-       Formulation::kConstrained, false, false, false, Engine::kCoordinate},
+       Formulation::kConstrained, false, false, false, Backend::kCoordinate},
   };
   return registry;
 }
 
-const StrategyInfo* find_strategy(const std::string& name) {
-  for (const StrategyInfo& s : strategy_registry()) {
+const AlgorithmInfo* find_algorithm(const std::string& name) {
+  for (const AlgorithmInfo& s : algorithm_registry()) {
     if (s.name == name) return &s;
   }
   return nullptr;
 }
 
-std::string strategy_names() {
+std::string algorithm_names() {
   std::string text;
-  for (const StrategyInfo& s : strategy_registry()) text += (text.empty() ? "" : ", ") + s.name;
+  for (const AlgorithmInfo& s : algorithm_registry()) text += (text.empty() ? "" : ", ") + s.name;
   return text;
 }
 
