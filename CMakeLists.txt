@@ -61,6 +61,7 @@ if(TTSEP_WITH_IPOPT)
 endif()
 
 add_subdirectory(app)
+add_subdirectory(tools)
 
 if(TTSEP_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,10 @@
+# ttsep_random_windows: the inner solver's random campaign (README "Random campaign").
+find_package(CLI11 CONFIG QUIET)
+add_executable(ttsep_random_windows random_windows.cpp)
+target_link_libraries(ttsep_random_windows PRIVATE ttsep_app Boost::boost)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(ttsep_random_windows PRIVATE CLI11::CLI11)
+else()
+  find_path(TTSEP_TOOLS_CLI11_INCLUDE_DIR NAMES CLI/CLI.hpp REQUIRED)
+  target_include_directories(ttsep_random_windows PRIVATE ${TTSEP_TOOLS_CLI11_INCLUDE_DIR})
+endif()
