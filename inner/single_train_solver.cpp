@@ -988,6 +988,112 @@ bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows&
   return false;
 }
 
+// A window on the bound of what the train can do (to within `tolerance_s`) leaves one run:
+// a latest time at the fastest run's own time at a signal it passes braking forces the whole
+// fastest run (then a wait at x_n), and an earliest time at the latest possible time at a
+// signal passed under full power forces the latest run (a wait at x_0, then the fastest run).
+// Returns false when no window forces the whole run; otherwise `out` is that run (optimal)
+// or, when it misses another window, infeasible. The blocks are not solved by Newton here:
+// at the bound the block from rest is the fastest arc, its price of time is unbounded
+// (J grows like the square root of the time taken away), and the equations are singular.
+bool forced_run(const PhaseIntegrals& integrals, const Track& track, const TimeWindows& w,
+                const FastestRun& fast_times, double tolerance_s, Strategy& out) {
+  const int n = track.n_sections();
+  const auto& tau = fast_times.signal_times_s;
+  const double slack = w.arrive_s - w.depart_s - tau[n];
+  int last_latest = -1, first_earliest = -1;
+  for (int j = 1; j < n; ++j) {
+    if (w.has_latest(j) && w.latest_s[j] - (w.depart_s + tau[j]) <= tolerance_s) last_latest = j;
+    if (first_earliest < 0 && w.has_earliest(j) &&
+        (w.arrive_s - tau[n] + tau[j]) - w.earliest_s[j] <= tolerance_s)
+      first_earliest = j;
+  }
+  if (last_latest < 0 && first_earliest < 0) return false;
+  // Only here is the switch needed: a warm start carries the signal times alone.
+  const FastestRun fr = fastest_run(integrals, track);
+  const bool leader_type = last_latest >= 0 && track.signals_m[last_latest] >= fr.switch_position_m;
+  const bool follower_type =
+      !leader_type && first_earliest >= 0 && track.signals_m[first_earliest] <= fr.switch_position_m;
+  if (!leader_type && !follower_type) return false;
+  const int forcing = leader_type ? last_latest : first_earliest;
+  const double wait_s = std::max(0.0, slack);
+  const double start_s = w.depart_s + (leader_type ? 0.0 : wait_s);
+  const double inf = std::numeric_limits<double>::infinity();
+
+  Strategy s;
+  s.signal_times_s.resize(n + 1);
+  s.signal_speeds_mps = fr.signal_speeds_mps;
+  for (int j = 0; j <= n; ++j) s.signal_times_s[j] = start_s + fr.signal_times_s[j];
+  s.signal_times_s[0] = w.depart_s;
+  s.signal_times_s[n] = w.arrive_s;
+  // Every other window must hold on the one run there is.
+  Violation worst;
+  for (int j = 1; j < n; ++j) {
+    const double t = start_s + fr.signal_times_s[j];
+    if (w.has_latest(j) && t - w.latest_s[j] > worst.seconds)
+      worst = Violation{j, BoundKind::kLatest, t - w.latest_s[j]};
+    if (w.has_earliest(j) && w.earliest_s[j] - t > worst.seconds)
+      worst = Violation{j, BoundKind::kEarliest, w.earliest_s[j] - t};
+  }
+  if (worst.seconds > tolerance_s) {
+    out = fail(SolveStatus::kInfeasible,
+               "signal " + std::to_string(forcing) + " leaves only the " +
+                   (leader_type ? "fastest" : "latest") + " run, which misses the " +
+                   to_string(worst.bound) + " time at signal " + std::to_string(worst.signal) +
+                   " by " + fmt(worst.seconds) + " s");
+    out.violation = worst;
+    return true;
+  }
+  const double x0 = track.signals_m[0], xn = track.signals_m[n];
+  const double u = fr.switch_speed_mps;
+  const double brake_s = integrals.brake(u, 0.0).time_s;
+  const double t_switch = start_s + fr.signal_times_s[n] - brake_s;
+  // Full power throughout the first arc: its energy is P times its time.
+  const double energy = integrals.train().power_w_per_kg * (t_switch - start_s);
+  const double wait_floor_s = 1e-9 * std::max(1.0, w.arrive_s - w.depart_s);
+  const bool has_wait = wait_s > wait_floor_s;
+  auto wait_phase = [&](double x, double t0) {
+    return Phase{PhaseKind::kWait, x, x, 0.0, 0.0, t0, t0 + wait_s, 0.0};
+  };
+  if (has_wait && follower_type) s.phases.push_back(wait_phase(x0, w.depart_s));
+  s.phases.push_back(Phase{PhaseKind::kPower, x0, fr.switch_position_m, 0.0, u, start_s, t_switch, energy});
+  s.phases.push_back(Phase{PhaseKind::kBrake, fr.switch_position_m, xn, u, 0.0, t_switch,
+                           has_wait && leader_type ? w.arrive_s - wait_s : w.arrive_s, 0.0});
+  if (has_wait && leader_type) s.phases.push_back(wait_phase(xn, w.arrive_s - wait_s));
+
+  // Two blocks split at the forcing window: the fastest arcs, whose price of time is
+  // unbounded, and the wait, where time is worth nothing (or the fastest arcs again).
+  const double kNaNv = std::numeric_limits<double>::quiet_NaN();
+  auto block = [&](int first, int last, bool wait) {
+    Block b;
+    b.first_section = first;
+    b.last_section = last;
+    b.lambda = wait ? 0.0 : kNaNv;
+    b.mu = wait ? 0.0 : inf;
+    b.shape = wait ? (leader_type ? "wait_end" : "wait_start") : "fastest";
+    b.hold_speed_mps = kNaNv;
+    return b;
+  };
+  s.blocks.push_back(block(0, forcing - 1, has_wait && follower_type));
+  s.blocks.push_back(block(forcing, n - 1, has_wait && leader_type));
+  s.status = SolveStatus::kOptimal;
+  s.message = "optimal";
+  s.energy = energy;
+  s.hold_speeds_mps.assign(n, kNaNv);
+  s.brake_speed_mps = u;
+  s.active = {forcing};
+  s.active_bound = {leader_type ? BoundKind::kLatest : BoundKind::kEarliest};
+  s.signal_times_s[forcing] = leader_type ? w.latest_s[forcing] : w.earliest_s[forcing];
+  s.d_energy_d_earliest.assign(n + 1, 0.0);
+  s.d_energy_d_latest.assign(n + 1, 0.0);
+  // One-sided: any time given back to the forcing window lowers J with unbounded slope.
+  (leader_type ? s.d_energy_d_latest : s.d_energy_d_earliest)[forcing] = leader_type ? -inf : inf;
+  s.d_energy_d_depart = s.blocks.front().mu;
+  s.d_energy_d_arrive = -s.blocks.back().mu;
+  out = s;
+  return true;
+}
+
 // ev: the evaluation of st (with the signals located) that the last check was made on.
 Strategy finish(const Engine& eng, const State& st, const Engine::Evaluated& ev,
                 const Track& track) {
@@ -1127,6 +1233,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
     fr = fastest_run(eng.integrals(), track);
   }
   if (!check_feasible(fr, track, windows, options_.window_tolerance_s, out)) return out;
+  if (forced_run(eng.integrals(), track, windows, fr, options_.window_tolerance_s, out)) return out;
 
   const int max_iter = options_.max_active_set_iterations > 0 ? options_.max_active_set_iterations
                                                               : 4 * n + 8;

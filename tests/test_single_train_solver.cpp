@@ -907,6 +907,70 @@ TEST(SingleTrainSolver, InfeasibleWindowNamesSignalAndSeconds) {
   EXPECT_CLOSE(sf.violation.seconds, 40.0, 1e-6);
 }
 
+// J(delta) of a window delta seconds off the train's bound behaves like J0 - c sqrt(delta):
+// J0 from two solves off the bound by the general (Newton) path, which the extreme run on
+// the bound does not use.
+double extrapolated_to_bound(const Train& tr, const Track& tk, TimeWindows w, double* bound_s,
+                             double sign) {
+  const double base = *bound_s;
+  double j[2];
+  const double d[2] = {1e-4, 4e-4};
+  for (int k = 0; k < 2; ++k) {
+    *bound_s = base + sign * d[k];
+    const Strategy st = SingleTrainSolver().solve(tr, tk, w);
+    EXPECT_TRUE(st.ok()) << "delta " << d[k] << ": " << st.short_report();
+    j[k] = st.energy;
+  }
+  *bound_s = base;
+  // sqrt(d1) = 2 sqrt(d0): J0 = J(d0) + (J(d0) - J(d1)).
+  return j[0] + (j[0] - j[1]);
+}
+
+// A latest time at the fastest run's own time at a signal it passes braking leaves one run:
+// the fastest, then a wait at x_n (random campaign, tools/random_windows.cpp: 3 of every 100
+// window sets on a bound ended not_converged).
+TEST(SingleTrainSolver, LatestTimeOnTheFastestRunGivesTheFastestRun) {
+  const Train tr{4.9623194106352742, 0.26122116489290748, 0.0083135645654050221, 0.0,
+                 2.6458364388769555e-05};
+  const Track tk{{0.0, 2180.2, 10070.5, 13398.9}};
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), tk);
+  ASSERT_GT(tk.signals_m[2], fr.switch_position_m);
+  TimeWindows w = TimeWindows::unconstrained(3, 0.0, 552.089);
+  w.latest_s[2] = fr.signal_times_s[2];
+  const Strategy st = SingleTrainSolver().solve(tr, tk, w);
+  ASSERT_TRUE(st.ok()) << st.short_report();
+  expect_forward_agrees(tr, tk, w, st, 1e-6);
+  EXPECT_CLOSE(st.signal_times_s[2], fr.signal_times_s[2], 1e-12);
+  EXPECT_CLOSE(st.energy, extrapolated_to_bound(tr, tk, w, &w.latest_s[2], 1.0), 1e-4);
+  ASSERT_EQ(st.active, std::vector<int>{2});
+  EXPECT_EQ(st.d_energy_d_latest[2], -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(st.d_energy_d_arrive, 0.0);  // the wait at x_n absorbs it
+  EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
+}
+
+// The mirror image: an earliest time at the latest possible time at a signal passed under
+// full power leaves the latest run, a wait at x_0 and then the fastest run.
+TEST(SingleTrainSolver, EarliestTimeAtTheLatestPossibleTimeGivesTheLatestRun) {
+  const Train tr = seed_train();
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), kSeedTrack);
+  ASSERT_LT(kSeedTrack.signals_m[3], fr.switch_position_m);
+  TimeWindows w = TimeWindows::unconstrained(4, 1200.0, 8400.0);
+  w.earliest_s[3] = 8400.0 - (fr.journey_time_s() - fr.signal_times_s[3]);
+  const Strategy st = SingleTrainSolver().solve(tr, kSeedTrack, w);
+  ASSERT_TRUE(st.ok()) << st.short_report();
+  expect_forward_agrees(tr, kSeedTrack, w, st, 1e-6);
+  EXPECT_CLOSE(st.energy, extrapolated_to_bound(tr, kSeedTrack, w, &w.earliest_s[3], -1.0), 1e-4);
+  EXPECT_EQ(st.d_energy_d_earliest[3], std::numeric_limits<double>::infinity());
+  EXPECT_EQ(st.d_energy_d_depart, 0.0);  // the wait at x_0 absorbs it
+  EXPECT_EQ(st.phases.front().kind, PhaseKind::kWait);
+  // The one run there is misses a latest time elsewhere: infeasible, with the seconds.
+  w.latest_s[1] = 1200.0 + (8400.0 - 1200.0 - fr.journey_time_s()) + fr.signal_times_s[1] - 5.0;
+  const Strategy bad = SingleTrainSolver().solve(tr, kSeedTrack, w);
+  EXPECT_EQ(bad.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(bad.violation.signal, 1);
+  EXPECT_CLOSE(bad.violation.seconds, 5.0, 1e-6);
+}
+
 TEST(SingleTrainSolver, BadParametersAreInvalidInputNamingTheField) {
   const SingleTrainSolver solver;
   Train bad = seed_train();
