@@ -36,9 +36,12 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_key.toml "${TTSEP_CLI_BAD_KEY}")
 add_test(NAME cli_bad_scenario_fails COMMAND ttsep solve ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_power.toml)
 set_tests_properties(cli_bad_scenario_fails PROPERTIES WILL_FAIL TRUE)
 
-function(ttsep_cli_test name args rc)
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ttsep> "-DARGS=${args}"
+function(ttsep_cli_test_exe name exe args rc)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DEXE=${exe} "-DARGS=${args}"
            "-DEXPECT_RC=${rc}" ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
+endfunction()
+function(ttsep_cli_test name args rc)
+  ttsep_cli_test_exe(${name} $<TARGET_FILE:ttsep> "${args}" "${rc}" ${ARGN})
 endfunction()
 ttsep_cli_test(cli_missing_file_exit2 "solve|/nonexistent.toml" 2
                "-DSTDERR_REGEX=ttsep: error: .*/nonexistent\\.toml")
@@ -248,3 +251,26 @@ set_tests_properties(cli_campaign_dev_zero_exit2 PROPERTIES TIMEOUT 30)
 
 # The threaded tests (multi-start pool, campaign pool): what .ci/run runs under ThreadSanitizer.
 set_tests_properties(cli_campaign_kill_resume cli_output_faults PROPERTIES LABELS threaded)
+
+# --- random campaign of window sets (issue 13, tools/random_windows.cpp) ---
+# The tool's plumbing: a small seeded run that writes a summary and valid reproducers (exit 0:
+# every set solved, 1: some not; 2 and 3 are its own errors).
+ttsep_cli_test_exe(random_windows_tool_runs $<TARGET_FILE:ttsep_random_windows>
+                   "--seed|3|--scenarios|4|--sets|10|--threads|1|--out-dir|${CMAKE_CURRENT_BINARY_DIR}/random_windows_out"
+                   "0|1" "-DSTDOUT_REGEX=\"window_sets\": 40")
+# Zero not_converged on feasible input, on a seeded sample of 2,000 window sets. Disabled
+# until the classes listed in README "Random campaign" are solved (it fails on them today);
+# run it with `ctest -R random_windows_sample` after removing DISABLED, or run the command.
+add_test(NAME random_windows_sample
+         COMMAND ttsep_random_windows --seed 2 --scenarios 40 --sets 50 --threads 1
+                 --out-dir ${CMAKE_CURRENT_BINARY_DIR}/random_windows_sample --json -)
+set_tests_properties(random_windows_sample PROPERTIES LABELS random_campaign TIMEOUT 900 DISABLED TRUE)
+# Reproducers: fixed ones must stay solved; the known ones are disabled until their class is.
+file(GLOB TTSEP_RANDOM_WINDOWS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/random_windows/*.toml)
+foreach(file ${TTSEP_RANDOM_WINDOWS_FILES})
+  get_filename_component(stem ${file} NAME_WE)
+  ttsep_cli_test(random_windows_${stem} "solve|${file}" 0)
+  if(stem MATCHES "^known-")
+    set_tests_properties(random_windows_${stem} PROPERTIES LABELS random_campaign DISABLED TRUE)
+  endif()
+endforeach()
