@@ -1,22 +1,12 @@
 #include "inner/forced_run.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <limits>
+#include <sstream>
 
 #include "inner/active_set.hpp"
 
 namespace ttsep::detail {
-
-namespace {
-
-std::string seconds_text(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
-
-}  // namespace
 
 bool forced_run(const PhaseIntegrals& integrals, const Track& track, const TimeWindows& w,
                 const FastestRun& fast_times, double tolerance_s, double wait_time_rel,
@@ -59,11 +49,12 @@ bool forced_run(const PhaseIntegrals& integrals, const Track& track, const TimeW
       worst = Violation{j, BoundKind::kEarliest, w.earliest_s[j] - t};
   }
   if (worst.seconds > tolerance_s) {
-    out = failed(SolveStatus::kInfeasible,
-               "signal " + std::to_string(forcing) + " leaves only the " +
-                   (leader_type ? "fastest" : "latest") + " run, which misses the " +
-                   to_string(worst.bound) + " time at signal " + std::to_string(worst.signal) +
-                   " by " + seconds_text(worst.seconds) + " s");
+    std::ostringstream msg;
+    msg.precision(10);
+    msg << "signal " << forcing << " leaves only the " << (leader_type ? "fastest" : "latest")
+        << " run, which misses the " << to_string(worst.bound) << " time at signal "
+        << worst.signal << " by " << worst.seconds << " s";
+    out = failed(SolveStatus::kInfeasible, msg.str());
     out.violation = worst;
     return true;
   }
@@ -112,7 +103,7 @@ bool forced_run(const PhaseIntegrals& integrals, const Track& track, const TimeW
   // One-sided: any time given back to the forcing window lowers J with unbounded slope.
   (leader_type ? s.d_energy_d_latest : s.d_energy_d_earliest)[forcing] = leader_type ? -inf : inf;
   s.d_energy_d_depart = s.blocks.front().mu;
-  s.d_energy_d_arrive = -s.blocks.back().mu;
+  s.d_energy_d_arrive = 0.0 - s.blocks.back().mu;  // +0, not -0, where the wait absorbs it
   out = s;
   return true;
 }

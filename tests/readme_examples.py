@@ -50,6 +50,7 @@ NOT_RUN = {
     "ttsep-lcm-spy": "a Swing window: needs a display and a full JRE",
     "cmake --install build --prefix ~/.local": "installs into the user's home; the test install_prefix_runs installs into the build tree and runs the installed ttsep",
     "export PATH=": "sets PATH for the Slurm recipe's next line",
+    "build/tools/ttsep_random_windows": "10^5 window sets take many minutes; ctest random_windows_tool_runs runs the tool on a small seeded sample",
     "scripts/slurm/submit.sh": "submits to a Slurm cluster; the test slurm_cluster_campaign runs it on a cluster it starts",
 }
 

@@ -949,6 +949,7 @@ TEST(SingleTrainSolver, LatestTimeOnTheFastestRunGivesTheFastestRun) {
   ASSERT_EQ(st.active, std::vector<int>{2});
   EXPECT_EQ(st.d_energy_d_latest[2], -std::numeric_limits<double>::infinity());
   EXPECT_EQ(st.d_energy_d_arrive, 0.0);  // the wait at x_n absorbs it
+  EXPECT_FALSE(std::signbit(st.d_energy_d_arrive));  // printed as 0, not -0
   EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
 }
 
