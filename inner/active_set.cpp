@@ -291,15 +291,9 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
       // The pins reached so far may lie off the path to the optimum's active set (a window
       // pinned first that the optimum leaves inactive, and with it the new one cannot be
       // imposed): start again from the new window alone; the loop pins the others again
-      // where they are still violated. Not in a chain with a block where time costs nothing
-      // (zero price, or a terminal wait): there many runs are optimal, the pins reached so
-      // far choose one of them, and the rebuild keeps that choice.
-      bool free_time_chain = false;
-      for (BlockShape shape : st.shapes)
-        free_time_chain = free_time_chain || zero_price(shape) ||
-                          shape_row(shape).wait != ShapeRow::Wait::kNone;
+      // where they are still violated.
       PinnedChain alone;
-      if (!st.pins.empty() && !free_time_chain && ops.build(alone, {add})) {
+      if (!st.pins.empty() && ops.build(alone, {add})) {
         st = alone;
       } else if (!ops.build(st, pins)) {
         return failed(SolveStatus::kNotConverged, "could not impose the window at signal " +

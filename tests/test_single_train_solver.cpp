@@ -976,7 +976,7 @@ TEST(SingleTrainSolver, EarliestTimeAtTheLatestPossibleTimeGivesTheLatestRun) {
   EXPECT_CLOSE(bad.violation.seconds, 5.0, 1e-6);
 }
 
-// Issue 13's two followers more than 1 s from every bound (tests/random_windows/issue13-interior-*):
+// Issue 13's two followers more than 1 s from every bound (tests/random_windows/known-issue13-*):
 // the first window pinned (signal 1 of the second) is inactive at the optimum, and with it the
 // next one could not be imposed; the loop now restarts from the new window alone.
 TEST(SingleTrainSolver, Issue13FollowersPastAnInactivePinAreSolved) {
