@@ -288,17 +288,9 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
       std::vector<Pin> pins = st.pins;
       pins.push_back(add);
       sort_by_signal(pins);
-      // The pins reached so far may lie off the path to the optimum's active set (a window
-      // pinned first that the optimum leaves inactive, and with it the new one cannot be
-      // imposed): start again from the new window alone; the loop pins the others again
-      // where they are still violated.
-      PinnedChain alone;
-      if (!st.pins.empty() && ops.build(alone, {add})) {
-        st = alone;
-      } else if (!ops.build(st, pins)) {
+      if (!ops.build(st, pins))
         return failed(SolveStatus::kNotConverged, "could not impose the window at signal " +
                                                     std::to_string(add.signal));
-      }
     }
   }
   return failed(SolveStatus::kNotConverged, "active-set iteration limit reached");

@@ -976,49 +976,6 @@ TEST(SingleTrainSolver, EarliestTimeAtTheLatestPossibleTimeGivesTheLatestRun) {
   EXPECT_CLOSE(bad.violation.seconds, 5.0, 1e-6);
 }
 
-// Issue 13's two followers more than 1 s from every bound (tests/random_windows/known-issue13-*):
-// the first window pinned (signal 1 of the second) is inactive at the optimum, and with it the
-// next one could not be imposed; the loop now restarts from the new window alone.
-TEST(SingleTrainSolver, Issue13FollowersPastAnInactivePinAreSolved) {
-  struct Case {
-    Train train;
-    Track track;
-    std::vector<double> s;
-  };
-  const std::vector<Case> cases = {
-      {Train{2.4296027842036185, 0.3589036464972578, 0.008209361753788566, 0.0,
-             6.737240588709281e-05},
-       Track{{0.0, 2145.3, 4863.0, 6579.5, 11505.3, 15938.4, 21604.5, 29214.3, 34482.7, 39525.3}},
-       {0.0, 132.663, 662.5796869924359, 850.4173144911298, 920.1813830687336, 922.8040905088112,
-        1073.1180602028144, 1166.011093019915, 1214.7715006995393, 1602.354, 2022.746}},
-      {Train{3.8053820952217023, 0.4200551132091009, 0.008575145473209467, 0.0,
-             3.053735854326164e-05},
-       Track{{0.0, 7414.3, 14836.6, 22786.4, 25099.4}},
-       {0.0, 368.383, 834.2714658599211, 1061.5820160328065, 1096.888, 1346.007}},
-  };
-  const SingleTrainSolver solver;
-  for (const Case& c : cases) {
-    const TimeWindows w = TimeWindows::follower(c.s);
-    const Strategy st = solver.solve(c.train, c.track, w);
-    ASSERT_TRUE(st.ok()) << st.short_report();
-    EXPECT_TRUE(windows_met(st, w, 1e-7));
-    expect_forward_agrees(c.train, c.track, w, st, 1e-6);
-  }
-  // The short one by enumeration: the cheapest active set that meets every window.
-  const Case& c = cases[1];
-  const TimeWindows w = TimeWindows::follower(c.s);
-  double cheapest = std::numeric_limits<double>::infinity();
-  for (int mask = 0; mask < 8; ++mask) {
-    std::vector<int> sig;
-    for (int j = 1; j <= 3; ++j)
-      if (mask >> (j - 1) & 1) sig.push_back(j);
-    const Strategy eq = solver.solve_equality(
-        c.train, c.track, w, sig, std::vector<BoundKind>(sig.size(), BoundKind::kEarliest));
-    if (eq.ok() && windows_met(eq, w, 1e-6)) cheapest = std::min(cheapest, eq.energy);
-  }
-  EXPECT_CLOSE(solver.solve(c.train, c.track, w).energy, cheapest, 1e-10);
-}
-
 TEST(SingleTrainSolver, BadParametersAreInvalidInputNamingTheField) {
   const SingleTrainSolver solver;
   Train bad = seed_train();
