@@ -12,6 +12,7 @@ add_library(ttsep_inner
   single_journey.cpp
   pin_operations.cpp
   active_set.cpp
+  forced_run.cpp
   single_train_solver.cpp
   fastest_run.cpp
   speed_profile.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "inner/fastest_run.hpp"
+#include "inner/forced_run.hpp"
 #include "inner/pin_operations.hpp"
 #include "inner/single_journey.hpp"
 
@@ -189,6 +190,9 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     fr = fastest_run(ctx.integrals, track);
   }
   if (!check_feasible(fr, track, windows, options.window_tolerance_s, tol, out)) return out;
+  if (forced_run(ctx.integrals, track, windows, fr, options.window_tolerance_s, tol.wait_time_rel,
+                 out))
+    return out;
 
   const int max_iter = options.max_active_set_iterations > 0 ? options.max_active_set_iterations
                                                              : 4 * n + 8;
