@@ -29,7 +29,7 @@ std::string Certificate::short_report() const {
   std::string out = line;
   if (at_floor) {
     std::snprintf(line, sizeof line,
-                  "KKT residual %.3g J/kg/s (%.3g relative); at the floor (both trains alone): "
+                  "KKT residual %.3g J/kg/s (%.3g relative); at the floor (every train alone): "
                   "a global optimum, not probed",
                   kkt_residual, kkt_residual_rel);
     out = line;

@@ -49,7 +49,7 @@ void TerminalProgressSink::show(std::int64_t evaluations, bool has_best, double 
     n += std::snprintf(text + n, room(), "best J = %.6f J/kg", best);
     if (options_.has_bound) {
       const double gap = best - options_.bound_total_energy;
-      n += std::snprintf(text + n, room(), " (%+.6f J/kg, %+.4f %% over both trains alone)", gap,
+      n += std::snprintf(text + n, room(), " (%+.6f J/kg, %+.4f %% over the trains alone)", gap,
                          100.0 * gap / std::abs(options_.bound_total_energy));
     }
   }

@@ -103,7 +103,7 @@ endif()
 # Progress on stderr once a run is long (--progress-after 0: every run), one line at a time
 # when stderr is not a terminal; --quiet: none.
 ttsep_cli_test(cli_optimize_progress_lines "optimize|--no-lcm|--progress-after|0" 0
-               "-DSTDERR_REGEX=^ttsep optimize: 1 evaluations, .*\nttsep optimize: [0-9]+ evaluations, best J = [0-9.]+ J/kg \\(\\+[0-9.]+ J/kg, \\+[0-9.]+ % over both trains alone\\), [0-9.]+ s, done\n$")
+               "-DSTDERR_REGEX=^ttsep optimize: 1 evaluations, .*\nttsep optimize: [0-9]+ evaluations, best J = [0-9.]+ J/kg \\(\\+[0-9.]+ J/kg, \\+[0-9.]+ % over the trains alone\\), [0-9.]+ s, done\n$")
 ttsep_cli_test(cli_optimize_quiet "optimize|--no-lcm|--quiet|--progress-after|0" 0 "-DSTDERR_EMPTY=1")
 ttsep_cli_test(cli_optimize_bad_progress_after_exit2 "optimize|--no-lcm|--progress-after|-1" 2
                "-DSTDERR_REGEX=error: --progress-after = -1: must be finite and >= 0")

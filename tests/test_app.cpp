@@ -783,7 +783,7 @@ TEST(AppRunOptimize, ProgressGoesToStderrUnlessQuiet) {
   EXPECT_EQ(last.rfind(expected, 0), 0u) << last;
   // The gap to the both-trains-alone bound, from the JSON's own numbers.
   const double gap = j["total_energy"].get<double>() - j["unconstrained_energy"].get<double>();
-  std::snprintf(expected, sizeof expected, "(%+.6f J/kg, %+.4f %% over both trains alone)", gap,
+  std::snprintf(expected, sizeof expected, "(%+.6f J/kg, %+.4f %% over the trains alone)", gap,
                 100.0 * gap / j["unconstrained_energy"].get<double>());
   EXPECT_NE(last.find(expected), std::string::npos) << last << expected;
   EXPECT_NE(last.find(", done\n"), std::string::npos) << last;

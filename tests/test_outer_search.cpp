@@ -357,11 +357,11 @@ TEST(TerminalProgress, LogGetsALineEveryIntervalOnceTheRunIsLong) {
   // Lines at 1 s (evaluation 8: J = 1099, 99 J/kg = 9.9 % over 1000), then every 5 s: 6 s
   // (48: 1094), 11 s (88: 1089), 16 s (128: 1084), and the final numbers.
   EXPECT_EQ(run.out.str(),
-            "ttsep optimize: 8 evaluations, best J = 1099.000000 J/kg (+99.000000 J/kg, +9.9000 % over both trains alone), 1.0 s\n"
-            "ttsep optimize: 48 evaluations, best J = 1094.000000 J/kg (+94.000000 J/kg, +9.4000 % over both trains alone), 6.0 s\n"
-            "ttsep optimize: 88 evaluations, best J = 1089.000000 J/kg (+89.000000 J/kg, +8.9000 % over both trains alone), 11.0 s\n"
-            "ttsep optimize: 128 evaluations, best J = 1084.000000 J/kg (+84.000000 J/kg, +8.4000 % over both trains alone), 16.0 s\n"
-            "ttsep optimize: 160 evaluations, best J = 1080.000000 J/kg (+80.000000 J/kg, +8.0000 % over both trains alone), 20.5 s, done\n");
+            "ttsep optimize: 8 evaluations, best J = 1099.000000 J/kg (+99.000000 J/kg, +9.9000 % over the trains alone), 1.0 s\n"
+            "ttsep optimize: 48 evaluations, best J = 1094.000000 J/kg (+94.000000 J/kg, +9.4000 % over the trains alone), 6.0 s\n"
+            "ttsep optimize: 88 evaluations, best J = 1089.000000 J/kg (+89.000000 J/kg, +8.9000 % over the trains alone), 11.0 s\n"
+            "ttsep optimize: 128 evaluations, best J = 1084.000000 J/kg (+84.000000 J/kg, +8.4000 % over the trains alone), 16.0 s\n"
+            "ttsep optimize: 160 evaluations, best J = 1080.000000 J/kg (+80.000000 J/kg, +8.0000 % over the trains alone), 20.5 s, done\n");
   EXPECT_EQ(run.sink.updates(), 5);
 }
 
