@@ -163,6 +163,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
     result.same_with_differences = it == 0 && !exact;
     return result;
   };
+  int stalled_in_a_row = 0;
   Unknowns& z_try = ws.z_try;
   std::vector<BlockShape>& shapes_try = ws.shapes_try;
   for (int it = 0; it < options.max_iterations; ++it) {
@@ -201,6 +202,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
           if (norm_try < (1.0 - tol.sufficient_decrease * step) * norm ||
               norm_try <= options.tolerance) {
             last_ratio = norm_try / norm;
+            stalled_in_a_row = last_ratio > 1.0 - tol.stall_decrease ? stalled_in_a_row + 1 : 0;
             z = z_try;
             shapes = shapes_try;
             f.swap(f_try);
@@ -227,6 +229,12 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       // A stale Jacobian gave no descent: refresh it and try this iteration again.
       if (!factorise()) return failed_at(it);
       fresh = true;
+    }
+    if (stalled_in_a_row >= tol.max_stalled_iterations && norm > options.tolerance) {
+      result.iterations = it + 1;
+      result.residual_norm = norm;
+      result.stalled = true;
+      return result;
     }
   }
   result.iterations = options.max_iterations;

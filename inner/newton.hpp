@@ -24,6 +24,11 @@ struct NewtonSummary {
   // Failed where a run with the difference quotient from the same start fails too (in its
   // first iteration, with that Jacobian).
   bool same_with_differences = false;
+  // Failed because the residual stopped falling: max_stalled_iterations iterations in a row
+  // each took it down by less than stall_decrease (steps cut to a few ulps at a point the
+  // system cannot leave), and as many again after a step with the difference quotient. A
+  // run with the difference quotient from the same start stalls there too.
+  bool stalled = false;
 };
 
 // Storage that one solve's Newton calls share, so that they allocate only while it grows.

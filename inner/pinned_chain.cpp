@@ -50,7 +50,8 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
   NewtonSummary res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
   newton_iterations += res.iterations;
   // (One that ran out of iterations was making progress, only slowly: no kink stopped it.)
-  if (res.converged || res.iterations >= o.max_iterations || res.same_with_differences)
+  if (res.converged || res.iterations >= o.max_iterations || res.same_with_differences ||
+      res.stalled)
     return res.converged;
   st = start;
   o.jacobian = NewtonOptions::Jacobian::kDifferences;

@@ -26,6 +26,11 @@ struct SolverTolerances {
   int max_backtracks = 40;              // step halvings of one line search
   double sufficient_decrease = 1e-4;    // Armijo constant on the max-norm of the residual [-]
   double chord_max_ratio = 0.1;         // keep the Jacobian while steps contract this much [-]
+  // An iteration stalls when it takes the residual down by less than this fraction; this
+  // many stalled iterations in a row end the run as failed (otherwise it would spend up to
+  // max_backtracks trajectories per iteration to its budget without moving) [-, iterations].
+  double stall_decrease = 1e-6;
+  int max_stalled_iterations = 10;
   // The difference quotient (where the exact Jacobian cannot serve): step = this times
   // max(|z|, a floor); the floor is difference_sigma_floor for a sigma and, for a speed's
   // xi, 1e3 |xi| within [1e-12, 1] (a crawl's xi ~ v / v_top: the step shrinks with it) [-].
