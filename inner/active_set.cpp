@@ -11,7 +11,7 @@
 namespace ttsep::detail {
 
 WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
-                                bool brake_exits) {
+                                bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals) {
   WarmStart w;
   for (const Pin& p : st.pins) {
     w.signals_.push_back(p.signal);
@@ -21,12 +21,20 @@ WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>
   w.shapes_ = st.shapes;
   w.fastest_times_s_ = fastest_times_s;
   w.brake_exits_ = brake_exits;
+  w.integrals_ = std::move(integrals);
   return w;
+}
+
+std::shared_ptr<const PhaseIntegrals> WarmStartAccess::integrals(const WarmStart& start,
+                                                                 const Train& train) {
+  if (start.integrals_ && start.integrals_->train() == train) return start.integrals_;
+  return std::make_shared<const PhaseIntegrals>(train);
 }
 
 WarmStart WarmStartAccess::fastest_only(const WarmStart& start) {
   WarmStart w;
   w.fastest_times_s_ = start.fastest_times_s_;
+  w.integrals_ = start.integrals_;
   return w;
 }
 
@@ -173,7 +181,8 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
                           const Track& track, const TimeWindows& windows, const WarmStart& start,
                           bool brake_exits) {
   const SolverTolerances tol;
-  ChainContext ctx(options, tol, train, track, windows, brake_exits);
+  ChainContext ctx(options, tol, train, track, windows, brake_exits,
+                   WarmStartAccess::integrals(start, train));
   if (!start.empty()) {
     ctx.budget_per_section = tol.newton_budget_per_section_warm;
     ctx.quick_adds = true;
@@ -273,7 +282,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     }
     if (add.signal < 0) {
       Strategy s = finish(ctx, st, ev);
-      s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits);
+      s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits, ctx.integrals_ptr);
       s.active_set_iterations = iter + 1;
       s.newton_iterations = ctx.newton_iterations;
       return s;
@@ -295,7 +304,8 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
 Strategy solve_pinned(const SingleTrainSolver::Options& options, const Train& train,
                       const Track& track, const TimeWindows& windows, const std::vector<Pin>& pins) {
   const SolverTolerances tol;
-  ChainContext ctx(options, tol, train, track, windows, false);
+  ChainContext ctx(options, tol, train, track, windows, false,
+                   std::make_shared<const PhaseIntegrals>(train));
   PinOperations ops(ctx);
   Strategy out;
   {

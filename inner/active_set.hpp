@@ -4,6 +4,7 @@
 // violated windows, until every window is met and every multiplier has its sign; the result
 // is the strategy of the final chain.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,9 @@ namespace ttsep::detail {
 // Reads and writes the private state of a WarmStart (strategy.hpp).
 struct WarmStartAccess {
   static WarmStart make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
-                        bool brake_exits);
+                        bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals);
+  // The closed forms of `train`: the warm start's where they are this train's.
+  static std::shared_ptr<const PhaseIntegrals> integrals(const WarmStart& start, const Train& train);
   // Only the fastest run (train and track), for a cold solve of the same train.
   static WarmStart fastest_only(const WarmStart& start);
   static bool brake_exits(const WarmStart& start) { return start.brake_exits_; }

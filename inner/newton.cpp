@@ -81,6 +81,18 @@ bool difference_jacobian(const BlockModel& model, const Unknowns& z,
 
 }  // namespace
 
+void NewtonWorkspace::reserve(int max_blocks) {
+  const auto n = static_cast<size_t>(Unknowns::size_for(max_blocks));
+  // Per block: distance and time rows of 4 local columns, continuity of 4 + 4.
+  const size_t nonzeros = 16 * static_cast<size_t>(max_blocks);
+  f.reserve(n);
+  f_try.reserve(n);
+  for (JacobianEntries* e : {&entries, &entries_try, &differences}) e->reserve(nonzeros);
+  traj.reserve(max_blocks);
+  traj_try.reserve(max_blocks);
+  shapes_try.reserve(max_blocks);
+}
+
 NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options, Unknowns& z,
                            std::vector<BlockShape>& shapes, NewtonWorkspace& ws) {
   const SolverTolerances& tol = model.tolerances();

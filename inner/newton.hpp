@@ -26,8 +26,8 @@ struct NewtonSummary {
   bool same_with_differences = false;
   // Failed because the residual stopped falling: max_stalled_iterations iterations in a row
   // each took it down by less than stall_decrease (steps cut to a few ulps at a point the
-  // system cannot leave), and as many again after a step with the difference quotient. A
-  // run with the difference quotient from the same start stalls there too.
+  // system cannot leave; the run alternates the exact Jacobian with the difference quotient
+  // there already), so no second run with the difference quotient is made.
   bool stalled = false;
 };
 
@@ -41,6 +41,8 @@ struct NewtonWorkspace {
   Eigen::MatrixXd dense;
   Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
   Eigen::VectorXd rhs, dz;
+  // Room for chains of up to max_blocks blocks, so that a solve allocates only here.
+  void reserve(int max_blocks);
 };
 
 // Solves model(z) = 0 from z; the shapes evolve with the iterate (BlockModel::update_shapes).

@@ -301,9 +301,12 @@ void sort_by_signal(std::vector<Pin>& pins) {
 
 ChainContext::ChainContext(const SingleTrainSolver::Options& options, const SolverTolerances& tol,
                            const Train& train, const Track& track, const TimeWindows& windows,
-                           bool brake_exits)
-    : options(options), tol(tol), train(train), track(track), windows(windows), integrals(train),
-      brake_exits(brake_exits), v_top(integrals.top_speed_mps()), scale(train, v_top),
-      budget_per_section(tol.newton_budget_per_section_cold) {}
+                           bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals)
+    : options(options), tol(tol), train(train), track(track), windows(windows),
+      integrals_ptr(std::move(integrals)), integrals(*integrals_ptr), brake_exits(brake_exits),
+      v_top(this->integrals.top_speed_mps()), scale(train, v_top),
+      budget_per_section(tol.newton_budget_per_section_cold) {
+  newton_workspace.reserve(track.n_sections());
+}
 
 }  // namespace ttsep::detail

@@ -6,6 +6,7 @@
 
 #include <boost/math/tools/roots.hpp>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -72,14 +73,15 @@ class ChainContext {
  public:
   ChainContext(const SingleTrainSolver::Options& options, const SolverTolerances& tol,
                const Train& train, const Track& track, const TimeWindows& windows,
-               bool brake_exits);
+               bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals);
 
   const SingleTrainSolver::Options& options;
   const SolverTolerances& tol;
   const Train& train;
   const Track& track;
   const TimeWindows& windows;
-  const PhaseIntegrals integrals;
+  const std::shared_ptr<const PhaseIntegrals> integrals_ptr;  // the train's, never null
+  const PhaseIntegrals& integrals;
   const bool brake_exits;
   const double v_top;
   const LineScale scale;

@@ -1,6 +1,7 @@
 #pragma once
 // The result of the inner solver: one train's energy-optimal driving strategy.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,8 @@ struct Block {
   double hold_length_m = 0.0;
 };
 
+class PhaseIntegrals;  // inner/phase_integrals.hpp
+
 namespace detail {
 enum class BlockShape : int;  // inner/block_shapes.hpp
 struct WarmStartAccess;       // inner/active_set.hpp
@@ -69,6 +72,9 @@ class WarmStart {
   std::vector<double> unknowns_;
   std::vector<detail::BlockShape> shapes_;
   std::vector<double> fastest_times_s_;  // the train's fastest run at each signal
+  // The train's closed forms, built once per train rather than once per solve (shared:
+  // copying a strategy copies no tables).
+  std::shared_ptr<const PhaseIntegrals> integrals_;
   bool brake_exits_ = false;             // solved with blocks that may brake into a signal
 };
 

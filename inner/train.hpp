@@ -24,6 +24,7 @@ struct Train {
   double psi(double v_mps) const { return v_mps * v_mps * resistance_slope(v_mps); }
   // Top speed: phi(v_top) = P. Unique because phi is increasing from 0.
   double top_speed_mps() const;
+  bool operator==(const Train&) const = default;
 
   // Empty when valid, otherwise a message naming the field and its value.
   std::string validate(const std::string& prefix = "train") const;

@@ -413,6 +413,29 @@ TEST(SingleTrainSolver, WarmStartGivesTheColdAnswer) {
   EXPECT_GT(changed_active, 0);
 }
 
+// A warm start carries its train's closed forms (built once per train, not per solve): one
+// handed to another train must not lend it them. A 10 % stronger train from the seed
+// train's warm start gets its own cold answer, not the seed train's energy.
+TEST(SingleTrainSolver, WarmStartOfAnotherTrainKeepsItsOwnClosedForms) {
+  const Train tr = seed_train();
+  Train stronger = tr;
+  stronger.power_w_per_kg *= 1.1;
+  const SingleTrainSolver solver;
+  const TimeWindows w =
+      TimeWindows::leader(std::vector<double>(kSeedTimes.begin(), kSeedTimes.begin() + 5));
+  const Strategy first = solver.solve(tr, kSeedTrack, w);
+  ASSERT_TRUE(first.ok());
+  const Strategy cold = solver.solve(stronger, kSeedTrack, w);
+  const Strategy warm = solver.solve(stronger, kSeedTrack, w, first.warm_start);
+  ASSERT_TRUE(cold.ok() && warm.ok()) << cold.message << " / " << warm.message;
+  EXPECT_CLOSE(warm.energy, cold.energy, 1e-11);
+  EXPECT_GT(std::abs(cold.energy - first.energy), 1e-6 * first.energy);
+  // And back: the stronger train's warm start on the seed train.
+  const Strategy back = solver.solve(tr, kSeedTrack, w, warm.warm_start);
+  ASSERT_TRUE(back.ok()) << back.message;
+  EXPECT_CLOSE(back.energy, first.energy, 1e-11);
+}
+
 // A latest time so early that the rest of the run has more time than any run without a stop
 // can use: the optimum comes to rest at x_n early and waits there (the limit of runs that
 // crawl the last metres at a vanishing speed). Checked independently: the forward
