@@ -8,6 +8,7 @@ add_library(ttsep_inner
   block_shapes.cpp
   block_model.cpp
   newton.cpp
+  banded_lu.cpp
   pinned_chain.cpp
   single_journey.cpp
   pin_operations.cpp

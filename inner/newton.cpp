@@ -1,7 +1,8 @@
 #include "inner/newton.hpp"
 
+#include "inner/banded_lu.hpp"
+
 #include <Eigen/Dense>
-#include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
 
@@ -112,13 +113,10 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
 
   const bool dense = n <= tol.dense_lu_max_unknowns;
   Eigen::MatrixXd& jd = ws.dense;
-  Eigen::SparseMatrix<double> js;
   Eigen::FullPivLU<Eigen::MatrixXd>& dense_lu = ws.dense_lu;
-  // The Jacobian is banded (a block's rows reach one unknown back and five ahead): in the
-  // natural order LU with partial pivoting fills only the band, so no reordering is needed,
-  // and the pattern, fixed for a given chain of blocks, is analysed once.
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> sparse_lu;
-  bool pattern_analysed = false;
+  // The Jacobian is banded (a block's rows reach one unknown back and five ahead): banded LU
+  // with partial pivoting fills only the band.
+  BandedLU& banded_lu = ws.banded_lu;
   Eigen::VectorXd& rhs = ws.rhs;
   Eigen::VectorXd& dz = ws.dz;
   rhs.resize(n);
@@ -137,14 +135,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       dense_lu.compute(jd);
       return dense_lu.isInvertible();
     }
-    js.resize(n, n);
-    js.setFromTriplets(jac.begin(), jac.end());
-    if (!pattern_analysed) {
-      sparse_lu.analyzePattern(js);
-      pattern_analysed = true;
-    }
-    sparse_lu.factorize(js);
-    return sparse_lu.info() == Eigen::Success;
+    return banded_lu.factorize(n, jac);
   };
   bool exact = true;  // the factorised Jacobian is the exact one
   auto factorise_differences = [&]() -> bool {
@@ -196,8 +187,8 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       if (dense) {
         dz = dense_lu.solve(rhs);
       } else {
-        dz = sparse_lu.solve(rhs);
-        if (sparse_lu.info() != Eigen::Success) return failed_at(it);
+        dz = rhs;
+        banded_lu.solve(dz);
       }
       if (!dz.allFinite()) return failed_at(it);
       // Backtracking on the max-norm of the scaled residual.

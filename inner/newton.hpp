@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "inner/banded_lu.hpp"
 #include "inner/block_model.hpp"
 
 namespace ttsep::detail {
@@ -40,6 +41,7 @@ struct NewtonWorkspace {
   std::vector<BlockShape> shapes_try;
   Eigen::MatrixXd dense;
   Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
+  BandedLU banded_lu;
   Eigen::VectorXd rhs, dz;
   // Room for chains of up to max_blocks blocks, so that a solve allocates only here.
   void reserve(int max_blocks);

@@ -9,9 +9,12 @@
 #include <cstdio>
 #include <random>
 
+#include <Eigen/Dense>
+
 #include "expect_close.hpp"
 #include "forward_integration.hpp"
 #include "random_trains.hpp"
+#include "inner/banded_lu.hpp"
 #include "inner/block_model.hpp"
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
@@ -1063,6 +1066,42 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
   for (int s = 0; s < kShapeCount; ++s)
     EXPECT_GE(per_shape[s], 200) << to_string(static_cast<BlockShape>(s));
   std::printf("[ jacobian ] %d entries checked, %d skipped\n", checked, skipped);
+}
+
+// The Newton step of a long chain is solved by banded LU (inner/banded_lu.hpp): on random
+// matrices of the Jacobian's band (three sub- and three super-diagonals, zero diagonals
+// among them so that rows must be exchanged, repeated entries summed) it gives the dense
+// fully pivoted LU's solution, and it reports a singular matrix as such.
+TEST(SingleTrainSolver, BandedLUSolvesAsDenseLU) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 20 + 17 * trial;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = std::max(0, i - 3); j <= std::min(n - 1, i + 3); ++j) {
+        if (i == j && (i + trial) % 3 == 0) continue;  // a zero pivot unless rows exchange
+        const double a = u(rng);
+        entries.emplace_back(i, j, 0.25 * a);
+        entries.emplace_back(i, j, 0.75 * a);
+        dense(i, j) = a;
+      }
+    }
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&]() { return u(rng); });
+    detail::BandedLU lu;
+    ASSERT_TRUE(lu.factorize(n, entries)) << n;
+    Eigen::VectorXd x = b;
+    lu.solve(x);
+    const Eigen::VectorXd x_dense = dense.fullPivLu().solve(b);
+    const double cond = dense.norm() * dense.inverse().norm();
+    EXPECT_LT((x - x_dense).norm(), 1e-13 * cond * x_dense.norm()) << n;
+    EXPECT_LT((dense * x - b).norm(), 1e-12 * cond * b.norm()) << n;
+  }
+  // Two equal rows: singular.
+  std::vector<Eigen::Triplet<double>> singular{{0, 0, 1.0}, {0, 1, 2.0}, {1, 0, 1.0}, {1, 1, 2.0}};
+  detail::BandedLU lu;
+  EXPECT_FALSE(lu.factorize(2, singular));
 }
 
 }  // namespace
