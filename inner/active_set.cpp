@@ -27,7 +27,7 @@ WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>
 
 std::shared_ptr<const PhaseIntegrals> WarmStartAccess::integrals(const WarmStart& start,
                                                                  const Train& train) {
-  if (start.integrals_ && start.integrals_->train() == train) return start.integrals_;
+  if (of_train(start, train)) return start.integrals_;
   return std::make_shared<const PhaseIntegrals>(train);
 }
 
@@ -189,10 +189,12 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
   }
   PinOperations ops(ctx);
   Strategy out;
-  // The fastest run depends on the train and track only: a warm start carries it.
+  // The fastest run depends on the train and track only: a warm start of this train carries
+  // it (another train's would misjudge feasibility).
   const int n = track.n_sections();
   FastestRun fr;
-  if (WarmStartAccess::fastest_times_s(start).size() == static_cast<size_t>(n + 1)) {
+  if (WarmStartAccess::of_train(start, train) &&
+      WarmStartAccess::fastest_times_s(start).size() == static_cast<size_t>(n + 1)) {
     fr.signal_times_s = WarmStartAccess::fastest_times_s(start);
   } else {
     fr = fastest_run(ctx.integrals, track);

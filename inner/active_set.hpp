@@ -16,6 +16,11 @@ namespace ttsep::detail {
 struct WarmStartAccess {
   static WarmStart make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
                         bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals);
+  // Whether the warm start was made for this train (its closed forms and fastest run are
+  // this train's).
+  static bool of_train(const WarmStart& start, const Train& train) {
+    return start.integrals_ && start.integrals_->train() == train;
+  }
   // The closed forms of `train`: the warm start's where they are this train's.
   static std::shared_ptr<const PhaseIntegrals> integrals(const WarmStart& start, const Train& train);
   // Only the fastest run (train and track), for a cold solve of the same train.

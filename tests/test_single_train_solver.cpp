@@ -437,6 +437,18 @@ TEST(SingleTrainSolver, WarmStartOfAnotherTrainKeepsItsOwnClosedForms) {
   const Strategy back = solver.solve(tr, kSeedTrack, w, warm.warm_start);
   ASSERT_TRUE(back.ok()) << back.message;
   EXPECT_CLOSE(back.energy, first.energy, 1e-11);
+  // Nor its fastest run: a journey time between the two trains' minima is infeasible for
+  // the seed train, with the seed train's own shortfall, whatever the warm start.
+  const FastestRun slow = fastest_run(PhaseIntegrals(tr), kSeedTrack);
+  const FastestRun quick = fastest_run(PhaseIntegrals(stronger), kSeedTrack);
+  ASSERT_LT(quick.journey_time_s(), slow.journey_time_s() - 10.0);
+  const double journey_s = 0.5 * (quick.journey_time_s() + slow.journey_time_s());
+  const TimeWindows tight = TimeWindows::unconstrained(4, 0.0, journey_s);
+  const Strategy from_quick = solver.solve(stronger, kSeedTrack, tight);
+  ASSERT_TRUE(from_quick.ok()) << from_quick.message;
+  const Strategy infeasible = solver.solve(tr, kSeedTrack, tight, from_quick.warm_start);
+  EXPECT_EQ(infeasible.status, SolveStatus::kInfeasible) << infeasible.message;
+  EXPECT_CLOSE(infeasible.violation.seconds, slow.journey_time_s() - journey_s, 1e-6);
 }
 
 // A latest time so early that the rest of the run has more time than any run without a stop
