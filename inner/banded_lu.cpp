@@ -16,7 +16,8 @@ bool BandedLU::factorize(int n, const std::vector<Eigen::Triplet<double>>& entri
   }
   width_ = 2 * kl_ + ku_ + 1;
   band_.assign(static_cast<size_t>(n) * width_, 0.0);
-  lower_.assign(static_cast<size_t>(n) * std::max(kl_, 1), 0.0);
+  lower_stride_ = std::max(kl_, 1);
+  lower_.assign(static_cast<size_t>(n) * lower_stride_, 0.0);
   pivot_.assign(n, 0);
   for (const auto& e : entries) at(e.row(), e.col()) += e.value();
   const int upper = kl_ + ku_;
@@ -35,7 +36,7 @@ bool BandedLU::factorize(int n, const std::vector<Eigen::Triplet<double>>& entri
     }
     for (int i = k + 1; i <= last_row; ++i) {
       const double l = at(i, k) / pivot;
-      lower_[static_cast<size_t>(k) * std::max(kl_, 1) + (i - k - 1)] = l;
+      lower_[static_cast<size_t>(k) * lower_stride_ + (i - k - 1)] = l;
       at(i, k) = 0.0;
       if (l == 0.0) continue;
       for (int j = k + 1; j <= last_col; ++j) at(i, j) -= l * at(k, j);
@@ -50,7 +51,7 @@ void BandedLU::solve(Eigen::VectorXd& b) const {
     if (pivot_[k] != k) std::swap(b[k], b[pivot_[k]]);
     const int last_row = std::min(n - 1, k + kl_);
     for (int i = k + 1; i <= last_row; ++i)
-      b[i] -= lower_[static_cast<size_t>(k) * std::max(kl_, 1) + (i - k - 1)] * b[k];
+      b[i] -= lower_[static_cast<size_t>(k) * lower_stride_ + (i - k - 1)] * b[k];
   }
   const int upper = kl_ + ku_;
   for (int k = n - 1; k >= 0; --k) {

@@ -24,7 +24,7 @@ class BandedLU {
   double& at(int i, int j) { return band_[static_cast<size_t>(i) * width_ + (j - i + kl_)]; }
   double at(int i, int j) const { return band_[static_cast<size_t>(i) * width_ + (j - i + kl_)]; }
 
-  int n_ = 0, kl_ = 0, ku_ = 0, width_ = 1;
+  int n_ = 0, kl_ = 0, ku_ = 0, width_ = 1, lower_stride_ = 1;
   std::vector<double> band_;
   std::vector<double> lower_;  // the multipliers of column k: rows k + 1 .. k + kl_
   std::vector<int> pivot_;     // the row exchanged with row k at step k
