@@ -1,7 +1,8 @@
 #include "inner/newton.hpp"
 
+#include "inner/banded_lu.hpp"
+
 #include <Eigen/Dense>
-#include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
 
@@ -81,6 +82,18 @@ bool difference_jacobian(const BlockModel& model, const Unknowns& z,
 
 }  // namespace
 
+void NewtonWorkspace::reserve(int max_blocks) {
+  const auto n = static_cast<size_t>(Unknowns::size_for(max_blocks));
+  // Per block: distance and time rows of 4 local columns, continuity of 4 + 4.
+  const size_t nonzeros = 16 * static_cast<size_t>(max_blocks);
+  f.reserve(n);
+  f_try.reserve(n);
+  for (JacobianEntries* e : {&entries, &entries_try, &differences}) e->reserve(nonzeros);
+  traj.reserve(max_blocks);
+  traj_try.reserve(max_blocks);
+  shapes_try.reserve(max_blocks);
+}
+
 NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options, Unknowns& z,
                            std::vector<BlockShape>& shapes, NewtonWorkspace& ws) {
   const SolverTolerances& tol = model.tolerances();
@@ -100,13 +113,10 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
 
   const bool dense = n <= tol.dense_lu_max_unknowns;
   Eigen::MatrixXd& jd = ws.dense;
-  Eigen::SparseMatrix<double> js;
   Eigen::FullPivLU<Eigen::MatrixXd>& dense_lu = ws.dense_lu;
-  // The Jacobian is banded (a block's rows reach one unknown back and five ahead): in the
-  // natural order LU with partial pivoting fills only the band, so no reordering is needed,
-  // and the pattern, fixed for a given chain of blocks, is analysed once.
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> sparse_lu;
-  bool pattern_analysed = false;
+  // The Jacobian is banded (a block's rows reach one unknown back and five ahead): banded LU
+  // with partial pivoting fills only the band.
+  BandedLU& banded_lu = ws.banded_lu;
   Eigen::VectorXd& rhs = ws.rhs;
   Eigen::VectorXd& dz = ws.dz;
   rhs.resize(n);
@@ -125,14 +135,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       dense_lu.compute(jd);
       return dense_lu.isInvertible();
     }
-    js.resize(n, n);
-    js.setFromTriplets(jac.begin(), jac.end());
-    if (!pattern_analysed) {
-      sparse_lu.analyzePattern(js);
-      pattern_analysed = true;
-    }
-    sparse_lu.factorize(js);
-    return sparse_lu.info() == Eigen::Success;
+    return banded_lu.factorize(n, jac);
   };
   bool exact = true;  // the factorised Jacobian is the exact one
   auto factorise_differences = [&]() -> bool {
@@ -163,6 +166,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
     result.same_with_differences = it == 0 && !exact;
     return result;
   };
+  int stalled_in_a_row = 0;
   Unknowns& z_try = ws.z_try;
   std::vector<BlockShape>& shapes_try = ws.shapes_try;
   for (int it = 0; it < options.max_iterations; ++it) {
@@ -183,8 +187,8 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       if (dense) {
         dz = dense_lu.solve(rhs);
       } else {
-        dz = sparse_lu.solve(rhs);
-        if (sparse_lu.info() != Eigen::Success) return failed_at(it);
+        dz = rhs;
+        banded_lu.solve(dz);
       }
       if (!dz.allFinite()) return failed_at(it);
       // Backtracking on the max-norm of the scaled residual.
@@ -201,6 +205,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
           if (norm_try < (1.0 - tol.sufficient_decrease * step) * norm ||
               norm_try <= options.tolerance) {
             last_ratio = norm_try / norm;
+            stalled_in_a_row = last_ratio > 1.0 - tol.stall_decrease ? stalled_in_a_row + 1 : 0;
             z = z_try;
             shapes = shapes_try;
             f.swap(f_try);
@@ -227,6 +232,12 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       // A stale Jacobian gave no descent: refresh it and try this iteration again.
       if (!factorise()) return failed_at(it);
       fresh = true;
+    }
+    if (stalled_in_a_row >= tol.max_stalled_iterations && norm > options.tolerance) {
+      result.iterations = it + 1;
+      result.residual_norm = norm;
+      result.stalled = true;
+      return result;
     }
   }
   result.iterations = options.max_iterations;

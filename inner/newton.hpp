@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "inner/banded_lu.hpp"
 #include "inner/block_model.hpp"
 
 namespace ttsep::detail {
@@ -24,6 +25,11 @@ struct NewtonSummary {
   // Failed where a run with the difference quotient from the same start fails too (in its
   // first iteration, with that Jacobian).
   bool same_with_differences = false;
+  // Failed because the residual stopped falling: max_stalled_iterations iterations in a row
+  // each took it down by less than stall_decrease (steps cut to a few ulps at a point the
+  // system cannot leave; the run alternates the exact Jacobian with the difference quotient
+  // there already), so no second run with the difference quotient is made.
+  bool stalled = false;
 };
 
 // Storage that one solve's Newton calls share, so that they allocate only while it grows.
@@ -35,7 +41,10 @@ struct NewtonWorkspace {
   std::vector<BlockShape> shapes_try;
   Eigen::MatrixXd dense;
   Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
+  BandedLU banded_lu;
   Eigen::VectorXd rhs, dz;
+  // Room for chains of up to max_blocks blocks, so that a solve allocates only here.
+  void reserve(int max_blocks);
 };
 
 // Solves model(z) = 0 from z; the shapes evolve with the iterate (BlockModel::update_shapes).

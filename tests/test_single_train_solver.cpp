@@ -9,9 +9,12 @@
 #include <cstdio>
 #include <random>
 
+#include <Eigen/Dense>
+
 #include "expect_close.hpp"
 #include "forward_integration.hpp"
 #include "random_trains.hpp"
+#include "inner/banded_lu.hpp"
 #include "inner/block_model.hpp"
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
@@ -411,6 +414,41 @@ TEST(SingleTrainSolver, WarmStartGivesTheColdAnswer) {
     changed_active += cold.active != first.active ? 1 : 0;
   }
   EXPECT_GT(changed_active, 0);
+}
+
+// A warm start carries its train's closed forms (built once per train, not per solve): one
+// handed to another train must not lend it them. A 10 % stronger train from the seed
+// train's warm start gets its own cold answer, not the seed train's energy.
+TEST(SingleTrainSolver, WarmStartOfAnotherTrainKeepsItsOwnClosedForms) {
+  const Train tr = seed_train();
+  Train stronger = tr;
+  stronger.power_w_per_kg *= 1.1;
+  const SingleTrainSolver solver;
+  const TimeWindows w =
+      TimeWindows::leader(std::vector<double>(kSeedTimes.begin(), kSeedTimes.begin() + 5));
+  const Strategy first = solver.solve(tr, kSeedTrack, w);
+  ASSERT_TRUE(first.ok());
+  const Strategy cold = solver.solve(stronger, kSeedTrack, w);
+  const Strategy warm = solver.solve(stronger, kSeedTrack, w, first.warm_start);
+  ASSERT_TRUE(cold.ok() && warm.ok()) << cold.message << " / " << warm.message;
+  EXPECT_CLOSE(warm.energy, cold.energy, 1e-11);
+  EXPECT_GT(std::abs(cold.energy - first.energy), 1e-6 * first.energy);
+  // And back: the stronger train's warm start on the seed train.
+  const Strategy back = solver.solve(tr, kSeedTrack, w, warm.warm_start);
+  ASSERT_TRUE(back.ok()) << back.message;
+  EXPECT_CLOSE(back.energy, first.energy, 1e-11);
+  // Nor its fastest run: a journey time between the two trains' minima is infeasible for
+  // the seed train, with the seed train's own shortfall, whatever the warm start.
+  const FastestRun slow = fastest_run(PhaseIntegrals(tr), kSeedTrack);
+  const FastestRun quick = fastest_run(PhaseIntegrals(stronger), kSeedTrack);
+  ASSERT_LT(quick.journey_time_s(), slow.journey_time_s() - 10.0);
+  const double journey_s = 0.5 * (quick.journey_time_s() + slow.journey_time_s());
+  const TimeWindows tight = TimeWindows::unconstrained(4, 0.0, journey_s);
+  const Strategy from_quick = solver.solve(stronger, kSeedTrack, tight);
+  ASSERT_TRUE(from_quick.ok()) << from_quick.message;
+  const Strategy infeasible = solver.solve(tr, kSeedTrack, tight, from_quick.warm_start);
+  EXPECT_EQ(infeasible.status, SolveStatus::kInfeasible) << infeasible.message;
+  EXPECT_CLOSE(infeasible.violation.seconds, slow.journey_time_s() - journey_s, 1e-6);
 }
 
 // A latest time so early that the rest of the run has more time than any run without a stop
@@ -1105,6 +1143,42 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
   for (int s = 0; s < kShapeCount; ++s)
     EXPECT_GE(per_shape[s], 200) << to_string(static_cast<BlockShape>(s));
   std::printf("[ jacobian ] %d entries checked, %d skipped\n", checked, skipped);
+}
+
+// The Newton step of a long chain is solved by banded LU (inner/banded_lu.hpp): on random
+// matrices of the Jacobian's band (three sub- and three super-diagonals, zero diagonals
+// among them so that rows must be exchanged, repeated entries summed) it gives the dense
+// fully pivoted LU's solution, and it reports a singular matrix as such.
+TEST(SingleTrainSolver, BandedLUSolvesAsDenseLU) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 20 + 17 * trial;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = std::max(0, i - 3); j <= std::min(n - 1, i + 3); ++j) {
+        if (i == j && (i + trial) % 3 == 0) continue;  // a zero pivot unless rows exchange
+        const double a = u(rng);
+        entries.emplace_back(i, j, 0.25 * a);
+        entries.emplace_back(i, j, 0.75 * a);
+        dense(i, j) = a;
+      }
+    }
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&]() { return u(rng); });
+    detail::BandedLU lu;
+    ASSERT_TRUE(lu.factorize(n, entries)) << n;
+    Eigen::VectorXd x = b;
+    lu.solve(x);
+    const Eigen::VectorXd x_dense = dense.fullPivLu().solve(b);
+    const double cond = dense.norm() * dense.inverse().norm();
+    EXPECT_LT((x - x_dense).norm(), 1e-13 * cond * x_dense.norm()) << n;
+    EXPECT_LT((dense * x - b).norm(), 1e-12 * cond * b.norm()) << n;
+  }
+  // Two equal rows: singular.
+  std::vector<Eigen::Triplet<double>> singular{{0, 0, 1.0}, {0, 1, 2.0}, {1, 0, 1.0}, {1, 1, 2.0}};
+  detail::BandedLU lu;
+  EXPECT_FALSE(lu.factorize(2, singular));
 }
 
 }  // namespace
