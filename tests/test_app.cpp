@@ -724,12 +724,15 @@ TEST(AppRunOptimize, FleetOutputPerTrainAndPair) {
   for (const nlohmann::json& p : j["pairs"]) pairs.push_back(p["s"].get<std::vector<double>>());
   const outer::SeparationEvaluation e = problem.evaluate_full(problem.timetable().join_pairs(pairs));
   ASSERT_TRUE(e.feasible) << e.message;
-  EXPECT_CLOSE(j["total_energy"].get<double>(), e.total_energy, 1e-12);
+  // The search's energies come from warm-started solves, this one is cold: the inner solver
+  // promises warm = cold to 1e-11 relative (SingleTrainSolver.WarmStartGivesTheColdAnswer).
+  constexpr double kWarmColdRel = 1e-11;
+  EXPECT_CLOSE(j["total_energy"].get<double>(), e.total_energy, kWarmColdRel);
   double sum = 0.0;
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(j["trains"][i]["name"], names[i]);
-    EXPECT_CLOSE(j["trains"][i]["energy"].get<double>(), e.trains[static_cast<std::size_t>(i)].energy, 1e-12);
-    EXPECT_CLOSE(j["trains"][i]["strategy"]["energy"].get<double>(), e.trains[static_cast<std::size_t>(i)].energy, 1e-12);
+    EXPECT_CLOSE(j["trains"][i]["energy"].get<double>(), e.trains[static_cast<std::size_t>(i)].energy, kWarmColdRel);
+    EXPECT_CLOSE(j["trains"][i]["strategy"]["energy"].get<double>(), e.trains[static_cast<std::size_t>(i)].energy, kWarmColdRel);
     sum += j["trains"][i]["energy"].get<double>();
   }
   EXPECT_CLOSE(sum, j["total_energy"].get<double>(), 1e-12);
