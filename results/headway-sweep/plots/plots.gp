@@ -87,9 +87,9 @@ plot "convergence-bobyqa.dat" using 1:2 with steps linewidth 1 linecolor 1 title
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-slsqp-b61fe6fcdec4d6d2-speed.png"
+set output "seed-example-bobyqa-090c75342dcfe093-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 648, slsqp, J1 + J2 = 10718.537 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 648, bobyqa, J1 + J2 = 10718.537 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -101,12 +101,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-slsqp-b61fe6fcdec4d6d2-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-b61fe6fcdec4d6d2-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-slsqp-b61fe6fcdec4d6d2-speed.svg"
+set output "seed-example-bobyqa-090c75342dcfe093-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 648, slsqp, J1 + J2 = 10718.537 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 648, bobyqa, J1 + J2 = 10718.537 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -118,13 +118,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-slsqp-b61fe6fcdec4d6d2-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-b61fe6fcdec4d6d2-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-slsqp-b61fe6fcdec4d6d2-time-distance.png"
+set output "seed-example-bobyqa-090c75342dcfe093-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 648, slsqp, J1 + J2 = 10718.537 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 648, bobyqa, J1 + J2 = 10718.537 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -137,19 +137,19 @@ set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 20,10.8 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,10.8 to 84,49.40104280626558 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,49.40104280626558 to 132,92.7664984209522 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,92.7664984209522 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,10.8 to 20,49.40104280626558 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,49.40104280626558 to 84,92.7664984209522 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,92.7664984209522 to 132,121.77462428713311 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,121.77462428713311 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-slsqp-b61fe6fcdec4d6d2-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-b61fe6fcdec4d6d2-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 2 rectangle from 20,10.8 to 84,49.40105032379124 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,49.40105032379124 to 132,92.76650264641715 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,92.76650264641715 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,10.8 to 20,49.40105032379124 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,49.40105032379124 to 84,92.76650264641715 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,92.76650264641715 to 132,121.77462517621827 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,121.77462517621827 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-slsqp-b61fe6fcdec4d6d2-time-distance.svg"
+set output "seed-example-bobyqa-090c75342dcfe093-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 648, slsqp, J1 + J2 = 10718.537 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 648, bobyqa, J1 + J2 = 10718.537 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -162,20 +162,20 @@ set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 20,10.8 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,10.8 to 84,49.40104280626558 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,49.40104280626558 to 132,92.7664984209522 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,92.7664984209522 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,10.8 to 20,49.40104280626558 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,49.40104280626558 to 84,92.7664984209522 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,92.7664984209522 to 132,121.77462428713311 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,121.77462428713311 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-slsqp-b61fe6fcdec4d6d2-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-b61fe6fcdec4d6d2-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 2 rectangle from 20,10.8 to 84,49.40105032379124 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,49.40105032379124 to 132,92.76650264641715 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,92.76650264641715 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,10.8 to 20,49.40105032379124 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,49.40105032379124 to 84,92.76650264641715 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,92.76650264641715 to 132,121.77462517621827 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,121.77462517621827 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-bobyqa-0b50ffb87b9139d9-speed.png"
+set output "seed-example-cobyla-d1eefd1df714c4f1-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 700, bobyqa, J1 + J2 = 10506.413 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -187,12 +187,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-bobyqa-0b50ffb87b9139d9-speed.svg"
+set output "seed-example-cobyla-d1eefd1df714c4f1-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 700, bobyqa, J1 + J2 = 10506.413 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -204,13 +204,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-bobyqa-0b50ffb87b9139d9-time-distance.png"
+set output "seed-example-cobyla-d1eefd1df714c4f1-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, bobyqa, J1 + J2 = 10506.413 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -223,19 +223,19 @@ set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 20,11.666666666666666 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,11.666666666666666 to 84,50.472822239182356 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,50.472822239182356 to 132,93.70462468543586 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,93.70462468543586 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,11.666666666666666 to 20,50.472822239182356 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,50.472822239182356 to 84,93.70462468543586 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,93.70462468543586 to 132,122.65627107960259 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,122.65627107960259 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 2 rectangle from 20,11.666666666666666 to 84,50.47282850213362 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.47282850213362 to 132,93.70462150165217 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,93.70462150165217 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,11.666666666666666 to 20,50.47282850213362 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.47282850213362 to 84,93.70462150165217 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,93.70462150165217 to 132,122.65627040161561 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,122.65627040161561 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-bobyqa-0b50ffb87b9139d9-time-distance.svg"
+set output "seed-example-cobyla-d1eefd1df714c4f1-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, bobyqa, J1 + J2 = 10506.413 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -248,14 +248,14 @@ set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 20,11.666666666666666 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,11.666666666666666 to 84,50.472822239182356 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,50.472822239182356 to 132,93.70462468543586 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,93.70462468543586 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,11.666666666666666 to 20,50.472822239182356 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,50.472822239182356 to 84,93.70462468543586 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,93.70462468543586 to 132,122.65627107960259 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,122.65627107960259 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 2 rectangle from 20,11.666666666666666 to 84,50.47282850213362 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.47282850213362 to 132,93.70462150165217 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,93.70462150165217 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,11.666666666666666 to 20,50.47282850213362 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.47282850213362 to 84,93.70462150165217 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,93.70462150165217 to 132,122.65627040161561 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,122.65627040161561 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -308,14 +308,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,12.912431562826665 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,12.912431562826665 to 84,51.862701895331256 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,51.862701895331256 to 132,95.19215646971995 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,95.19215646971995 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,13.333333333333334 to 20,51.862701895331256 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,51.862701895331256 to 84,95.19215646971995 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,95.19215646971995 to 132,124.28521775323283 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,124.28521775323283 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,12.912430442903165 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.912430442903165 to 84,51.86269663006363 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,51.86269663006363 to 132,95.19215252912741 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,95.19215252912741 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,13.333333333333334 to 20,51.86269663006363 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,51.86269663006363 to 84,95.19215252912741 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,95.19215252912741 to 132,124.28521692272513 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,124.28521692272513 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -333,21 +333,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,12.912431562826665 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,12.912431562826665 to 84,51.862701895331256 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,51.862701895331256 to 132,95.19215646971995 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,95.19215646971995 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,13.333333333333334 to 20,51.862701895331256 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,51.862701895331256 to 84,95.19215646971995 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,95.19215646971995 to 132,124.28521775323283 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,124.28521775323283 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,12.912430442903165 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.912430442903165 to 84,51.86269663006363 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,51.86269663006363 to 132,95.19215252912741 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,95.19215252912741 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,13.333333333333334 to 20,51.86269663006363 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,51.86269663006363 to 84,95.19215252912741 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,95.19215252912741 to 132,124.28521692272513 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,124.28521692272513 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-slsqp-7edb6d0b6935cb5c-speed.png"
+set output "seed-example-cobyla-306c15797a79890d-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 900, slsqp, J1 + J2 = 10070.939 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 900, cobyla, J1 + J2 = 10070.939 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -359,12 +359,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-slsqp-7edb6d0b6935cb5c-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-7edb6d0b6935cb5c-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-cobyla-306c15797a79890d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-306c15797a79890d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-slsqp-7edb6d0b6935cb5c-speed.svg"
+set output "seed-example-cobyla-306c15797a79890d-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 900, slsqp, J1 + J2 = 10070.939 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 900, cobyla, J1 + J2 = 10070.939 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -376,13 +376,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-slsqp-7edb6d0b6935cb5c-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-7edb6d0b6935cb5c-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-cobyla-306c15797a79890d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-306c15797a79890d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-slsqp-7edb6d0b6935cb5c-time-distance.png"
+set output "seed-example-cobyla-306c15797a79890d-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, slsqp, J1 + J2 = 10070.939 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, cobyla, J1 + J2 = 10070.939 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -394,20 +394,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.048063179169846 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.048063179169846 to 84,52.50818593698996 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,52.50818593698996 to 132,96.32653534310333 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,96.32653534310333 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,15 to 20,52.50818593698996 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,52.50818593698996 to 84,96.32653534310333 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,96.32653534310333 to 132,125.83982796348978 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,125.83982796348978 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-slsqp-7edb6d0b6935cb5c-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-7edb6d0b6935cb5c-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.048065024582714 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.048065024582714 to 84,52.50819452872101 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,52.50819452872101 to 132,96.32654006302401 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,96.32654006302401 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,15 to 20,52.50819452872101 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,52.50819452872101 to 84,96.32654006302401 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,96.32654006302401 to 132,125.83982895813413 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,125.83982895813413 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-306c15797a79890d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-306c15797a79890d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-slsqp-7edb6d0b6935cb5c-time-distance.svg"
+set output "seed-example-cobyla-306c15797a79890d-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, slsqp, J1 + J2 = 10070.939 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, cobyla, J1 + J2 = 10070.939 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -419,21 +419,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.048063179169846 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.048063179169846 to 84,52.50818593698996 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,52.50818593698996 to 132,96.32653534310333 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,96.32653534310333 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,15 to 20,52.50818593698996 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,52.50818593698996 to 84,96.32653534310333 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,96.32653534310333 to 132,125.83982796348978 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,125.83982796348978 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-slsqp-7edb6d0b6935cb5c-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-7edb6d0b6935cb5c-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.048065024582714 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.048065024582714 to 84,52.50819452872101 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,52.50819452872101 to 132,96.32654006302401 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,96.32654006302401 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,15 to 20,52.50819452872101 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,52.50819452872101 to 84,96.32654006302401 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,96.32654006302401 to 132,125.83982895813413 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,125.83982895813413 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-cobyla-306c15797a79890d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-306c15797a79890d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-slsqp-e6d1587b1beaddda-speed.png"
+set output "seed-example-bobyqa-7db8ec336155e83b-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 1000, slsqp, J1 + J2 = 9883.04 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 1000, bobyqa, J1 + J2 = 9883.04 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -445,12 +445,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-slsqp-e6d1587b1beaddda-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-e6d1587b1beaddda-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-slsqp-e6d1587b1beaddda-speed.svg"
+set output "seed-example-bobyqa-7db8ec336155e83b-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 1000, slsqp, J1 + J2 = 9883.04 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 1000, bobyqa, J1 + J2 = 9883.04 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -462,13 +462,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-slsqp-e6d1587b1beaddda-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-e6d1587b1beaddda-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-slsqp-e6d1587b1beaddda-time-distance.png"
+set output "seed-example-bobyqa-7db8ec336155e83b-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1000, slsqp, J1 + J2 = 9883.04 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1000, bobyqa, J1 + J2 = 9883.04 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -480,20 +480,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.183857086808072 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.183857086808072 to 84,53.15009905220781 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,53.15009905220781 to 132,97.44395799724958 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,97.44395799724958 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,16.666666666666668 to 20,53.15009905220781 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,53.15009905220781 to 84,97.44395799724958 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,97.44395799724958 to 132,127.3906830856206 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,127.3906830856206 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-slsqp-e6d1587b1beaddda-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-e6d1587b1beaddda-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.183858026740069 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.183858026740069 to 84,53.15010337237936 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,53.15010337237936 to 132,97.44395845187364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,97.44395845187364 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,16.666666666666668 to 20,53.15010337237936 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,53.15010337237936 to 84,97.44395845187364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,97.44395845187364 to 132,127.39068317959777 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,127.39068317959777 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-slsqp-e6d1587b1beaddda-time-distance.svg"
+set output "seed-example-bobyqa-7db8ec336155e83b-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1000, slsqp, J1 + J2 = 9883.04 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1000, bobyqa, J1 + J2 = 9883.04 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -505,15 +505,15 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.183857086808072 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.183857086808072 to 84,53.15009905220781 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,53.15009905220781 to 132,97.44395799724958 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,97.44395799724958 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,16.666666666666668 to 20,53.15009905220781 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,53.15009905220781 to 84,97.44395799724958 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,97.44395799724958 to 132,127.3906830856206 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,127.3906830856206 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-slsqp-e6d1587b1beaddda-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-e6d1587b1beaddda-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.183858026740069 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.183858026740069 to 84,53.15010337237936 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,53.15010337237936 to 132,97.44395845187364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,97.44395845187364 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,16.666666666666668 to 20,53.15010337237936 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,53.15010337237936 to 84,97.44395845187364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,97.44395845187364 to 132,127.39068317959777 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,127.39068317959777 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -566,14 +566,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.453966090891226 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.453966090891226 to 84,54.415354777271766 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,54.415354777271766 to 132,99.60833204848467 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,99.60833204848467 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,54.415354777271766 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,54.415354777271766 to 84,99.60833204848467 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,99.60833204848467 to 132,130.47694733161467 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,130.47694733161467 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,13.453970688549559 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.453970688549559 to 84,54.41537608170862 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,54.41537608170862 to 132,99.6083607755573 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.6083607755573 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,54.41537608170862 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,54.41537608170862 to 84,99.6083607755573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.6083607755573 to 132,130.47695342550008 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,130.47695342550008 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -591,14 +591,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.453966090891226 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.453966090891226 to 84,54.415354777271766 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,54.415354777271766 to 132,99.60833204848467 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,99.60833204848467 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,54.415354777271766 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,54.415354777271766 to 84,99.60833204848467 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,99.60833204848467 to 132,130.47694733161467 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,130.47694733161467 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,13.453970688549559 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.453970688549559 to 84,54.41537608170862 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,54.41537608170862 to 132,99.6083607755573 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.6083607755573 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,54.41537608170862 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,54.41537608170862 to 84,99.6083607755573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.6083607755573 to 132,130.47695342550008 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,130.47695342550008 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
@@ -652,14 +652,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.846120101139187 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.846120101139187 to 84,56.228151657550775 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,56.228151657550775 to 132,102.57898489602081 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,102.57898489602081 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,25 to 20,56.228151657550775 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,56.228151657550775 to 84,102.57898489602081 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,102.57898489602081 to 132,135.0463654754678 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,135.0463654754678 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,13.846118640875426 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.846118640875426 to 84,56.228145181447914 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.228145181447914 to 132,102.57898986011536 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,102.57898986011536 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,25 to 20,56.228145181447914 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.228145181447914 to 84,102.57898986011536 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,102.57898986011536 to 132,135.046366535205 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,135.046366535205 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -677,14 +677,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.846120101139187 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.846120101139187 to 84,56.228151657550775 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,56.228151657550775 to 132,102.57898489602081 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,102.57898489602081 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,25 to 20,56.228151657550775 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,56.228151657550775 to 84,102.57898489602081 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,102.57898489602081 to 132,135.0463654754678 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,135.0463654754678 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,13.846118640875426 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.846118640875426 to 84,56.228145181447914 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.228145181447914 to 132,102.57898986011536 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,102.57898986011536 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,25 to 20,56.228145181447914 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.228145181447914 to 84,102.57898986011536 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,102.57898986011536 to 132,135.046366535205 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,135.046366535205 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
@@ -738,14 +738,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.209532754019145 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.209532754019145 to 84,57.88474272926841 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,57.88474272926841 to 132,105.03600439308613 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.03600439308613 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,30 to 20,57.88474272926841 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,57.88474272926841 to 84,105.03600439308613 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,105.03600439308613 to 132,139.50445779577797 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,139.50445779577797 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,14.209532358630263 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.209532358630263 to 84,57.88474087989277 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,57.88474087989277 to 132,105.0359976603744 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.0359976603744 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,30 to 20,57.88474087989277 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,57.88474087989277 to 84,105.0359976603744 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.0359976603744 to 132,139.50445635756938 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,139.50445635756938 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -763,14 +763,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.209532754019145 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.209532754019145 to 84,57.88474272926841 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,57.88474272926841 to 132,105.03600439308613 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.03600439308613 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,30 to 20,57.88474272926841 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,57.88474272926841 to 84,105.03600439308613 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,105.03600439308613 to 132,139.50445779577797 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,139.50445779577797 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,14.209532358630263 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.209532358630263 to 84,57.88474087989277 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,57.88474087989277 to 132,105.0359976603744 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.0359976603744 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,30 to 20,57.88474087989277 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,57.88474087989277 to 84,105.0359976603744 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.0359976603744 to 132,139.50445635756938 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,139.50445635756938 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
@@ -824,14 +824,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.608461460056711 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.608461460056711 to 84,59.664832405142306 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,59.664832405142306 to 132,106.14703732841465 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.14703732841465 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,35 to 20,59.664832405142306 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,59.664832405142306 to 84,107.90374214891969 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,107.90374214891969 to 132,144.04856614055254 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,144.04856614055254 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,14.60846659432256 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.60846659432256 to 84,59.66485510658489 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.66485510658489 to 132,106.14704251960426 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.14704251960426 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,35 to 20,59.66485510658489 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.66485510658489 to 84,107.90375331630503 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,107.90375331630503 to 132,144.04856853164378 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,144.04856853164378 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -849,14 +849,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.608461460056711 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.608461460056711 to 84,59.664832405142306 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,59.664832405142306 to 132,106.14703732841465 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.14703732841465 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,35 to 20,59.664832405142306 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,59.664832405142306 to 84,107.90374214891969 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,107.90374214891969 to 132,144.04856614055254 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,144.04856614055254 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,14.60846659432256 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.60846659432256 to 84,59.66485510658489 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.66485510658489 to 132,106.14704251960426 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.14704251960426 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,35 to 20,59.66485510658489 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.66485510658489 to 84,107.90375331630503 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,107.90375331630503 to 132,144.04856853164378 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,144.04856853164378 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
@@ -910,14 +910,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.105964389161292 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.105964389161292 to 84,61.8565284592181 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,61.8565284592181 to 132,106.64356669410138 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.64356669410138 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,40 to 20,61.8565284592181 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,61.8565284592181 to 84,111.52222957338216 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,111.52222957338216 to 132,148.75249645930933 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,148.75249645930933 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,15.105968054667708 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.105968054667708 to 84,61.85654455633214 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.85654455633214 to 132,106.64357030864625 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64357030864625 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,40 to 20,61.85654455633214 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.85654455633214 to 84,111.5222374915155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,111.5222374915155 to 132,148.7524981577052 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.7524981577052 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -935,14 +935,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.105964389161292 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.105964389161292 to 84,61.8565284592181 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,61.8565284592181 to 132,106.64356669410138 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.64356669410138 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,40 to 20,61.8565284592181 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,61.8565284592181 to 84,111.52222957338216 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,111.52222957338216 to 132,148.75249645930933 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,148.75249645930933 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,15.105968054667708 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.105968054667708 to 84,61.85654455633214 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.85654455633214 to 132,106.64357030864625 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64357030864625 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,40 to 20,61.85654455633214 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.85654455633214 to 84,111.5222374915155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,111.5222374915155 to 132,148.7524981577052 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.7524981577052 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
@@ -996,14 +996,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.699664309999399 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.699664309999399 to 84,64.45721513155144 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,64.45721513155144 to 132,107.22208980409295 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.22208980409295 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,45 to 20,64.45721513155144 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,64.45721513155144 to 84,115.3425054972167 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,115.3425054972167 to 132,153.499279705607 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,153.499279705607 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,15.69966231618682 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.69966231618682 to 84,64.45720641401441 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,64.45720641401441 to 132,107.2220878819633 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.2220878819633 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,45 to 20,64.45720641401441 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,64.45720641401441 to 84,115.34250121387974 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,115.34250121387974 to 132,153.49927878562661 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,153.49927878562661 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -1021,21 +1021,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.699664309999399 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.699664309999399 to 84,64.45721513155144 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,64.45721513155144 to 132,107.22208980409295 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.22208980409295 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,45 to 20,64.45721513155144 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,64.45721513155144 to 84,115.3425054972167 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,115.3425054972167 to 132,153.499279705607 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,153.499279705607 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,15.69966231618682 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.69966231618682 to 84,64.45720641401441 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,64.45720641401441 to 132,107.2220878819633 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.2220878819633 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,45 to 20,64.45720641401441 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,64.45720641401441 to 84,115.34250121387974 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,115.34250121387974 to 132,153.49927878562661 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,153.49927878562661 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-6982969e749d830f-speed.png"
+set output "seed-example-bobyqa-bf2b172865187d27-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 3000, cobyla, J1 + J2 = 7973.49 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 3000, bobyqa, J1 + J2 = 7973.49 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -1047,12 +1047,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-6982969e749d830f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-6982969e749d830f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-6982969e749d830f-speed.svg"
+set output "seed-example-bobyqa-bf2b172865187d27-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 3000, cobyla, J1 + J2 = 7973.49 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 3000, bobyqa, J1 + J2 = 7973.49 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -1064,13 +1064,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-6982969e749d830f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-6982969e749d830f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-6982969e749d830f-time-distance.png"
+set output "seed-example-bobyqa-bf2b172865187d27-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3000, cobyla, J1 + J2 = 7973.49 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3000, bobyqa, J1 + J2 = 7973.49 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -1082,20 +1082,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,16.39594008585233 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,16.39594008585233 to 84,67.49975818784236 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,67.49975818784236 to 132,107.88689957983867 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.88689957983867 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,50 to 20,67.49975818784236 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,67.49975818784236 to 84,119.38196508230718 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,119.38196508230718 to 132,158.29287140045594 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,158.29287140045594 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-6982969e749d830f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6982969e749d830f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,16.395937504191338 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.395937504191338 to 84,67.4997469034831 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,67.4997469034831 to 132,107.88689713491613 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.88689713491613 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,50 to 20,67.4997469034831 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,67.4997469034831 to 84,119.38195955518098 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,119.38195955518098 to 132,158.2928702121753 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,158.2928702121753 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-6982969e749d830f-time-distance.svg"
+set output "seed-example-bobyqa-bf2b172865187d27-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3000, cobyla, J1 + J2 = 7973.49 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 3000, bobyqa, J1 + J2 = 7973.49 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -1107,15 +1107,15 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,16.39594008585233 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,16.39594008585233 to 84,67.49975818784236 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,67.49975818784236 to 132,107.88689957983867 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.88689957983867 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,50 to 20,67.49975818784236 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,67.49975818784236 to 84,119.38196508230718 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,119.38196508230718 to 132,158.29287140045594 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,158.29287140045594 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-6982969e749d830f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6982969e749d830f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,16.395937504191338 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.395937504191338 to 84,67.4997469034831 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,67.4997469034831 to 132,107.88689713491613 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.88689713491613 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,50 to 20,67.4997469034831 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,67.4997469034831 to 84,119.38195955518098 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,119.38195955518098 to 132,158.2928702121753 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,158.2928702121753 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"

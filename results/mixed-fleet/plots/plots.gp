@@ -87,7 +87,7 @@ plot "convergence-bobyqa.dat" using 1:2 with steps linewidth 1 linecolor 1 title
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-7a8934498630a09f-speed.png"
+set output "passenger-freight-bobyqa-eef3c8ee7f45aa37-speed.png"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 7600, bobyqa, J1 + J2 = 11017.849 J/kg"
 set xlabel "distance [km]"
@@ -101,10 +101,10 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-7a8934498630a09f-speed.svg"
+set output "passenger-freight-bobyqa-eef3c8ee7f45aa37-speed.svg"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 7600, bobyqa, J1 + J2 = 11017.849 J/kg"
 set xlabel "distance [km]"
@@ -118,11 +118,11 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-7a8934498630a09f-time-distance.png"
+set output "passenger-freight-bobyqa-eef3c8ee7f45aa37-time-distance.png"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 7600, bobyqa, J1 + J2 = 11017.849 J/kg"
 set xlabel "distance [km]"
@@ -136,18 +136,18 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,12.622832247290656 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,12.622832247290656 to 84,50.572892515909885 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,50.572892515909885 to 132,99.65039682164749 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,99.65039682164749 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,50.572892515909885 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,50.572892515909885 to 84,99.65039682164749 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,99.65039682164749 to 132,136.03458816563406 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,136.03458816563406 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,12.622832247285844 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.622832247285844 to 84,50.57289251588856 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.57289251588856 to 132,99.65039682167935 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.65039682167935 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,50.57289251588856 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.57289251588856 to 84,99.65039682167935 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.65039682167935 to 132,136.03458816566592 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,136.03458816566592 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-7a8934498630a09f-time-distance.svg"
+set output "passenger-freight-bobyqa-eef3c8ee7f45aa37-time-distance.svg"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 7600, bobyqa, J1 + J2 = 11017.849 J/kg"
 set xlabel "distance [km]"
@@ -161,19 +161,19 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,12.622832247290656 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,12.622832247290656 to 84,50.572892515909885 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,50.572892515909885 to 132,99.65039682164749 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,99.65039682164749 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,50.572892515909885 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,50.572892515909885 to 84,99.65039682164749 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,99.65039682164749 to 132,136.03458816563406 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,136.03458816563406 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-7a8934498630a09f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,12.622832247285844 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.622832247285844 to 84,50.57289251588856 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.57289251588856 to 132,99.65039682167935 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.65039682167935 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,50.57289251588856 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.57289251588856 to 84,99.65039682167935 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.65039682167935 to 132,136.03458816566592 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,136.03458816566592 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-slsqp-376888e14625307a-speed.png"
+set output "passenger-freight-slsqp-63295da2e727622a-speed.png"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8000, slsqp, J1 + J2 = 10292.283 J/kg"
 set xlabel "distance [km]"
@@ -187,10 +187,10 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-slsqp-376888e14625307a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-376888e14625307a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-slsqp-376888e14625307a-speed.svg"
+set output "passenger-freight-slsqp-63295da2e727622a-speed.svg"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8000, slsqp, J1 + J2 = 10292.283 J/kg"
 set xlabel "distance [km]"
@@ -204,11 +204,11 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-slsqp-376888e14625307a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-376888e14625307a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-slsqp-376888e14625307a-time-distance.png"
+set output "passenger-freight-slsqp-63295da2e727622a-time-distance.png"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8000, slsqp, J1 + J2 = 10292.283 J/kg"
 set xlabel "distance [km]"
@@ -222,18 +222,18 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.56842479251297 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.56842479251297 to 84,55.013106217827335 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,55.013106217827335 to 132,105.0576059820244 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.0576059820244 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,55.013106217827335 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,55.013106217827335 to 84,105.0576059820244 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,105.0576059820244 to 132,142.13559324238545 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,142.13559324238545 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-slsqp-376888e14625307a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-376888e14625307a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.568424792512992 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.568424792512992 to 84,55.013106217827364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,55.013106217827364 to 132,105.05760598202447 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.05760598202447 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,55.013106217827364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,55.013106217827364 to 84,105.05760598202447 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.05760598202447 to 132,142.13559324238636 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,142.13559324238636 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-slsqp-376888e14625307a-time-distance.svg"
+set output "passenger-freight-slsqp-63295da2e727622a-time-distance.svg"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8000, slsqp, J1 + J2 = 10292.283 J/kg"
 set xlabel "distance [km]"
@@ -247,21 +247,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.56842479251297 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.56842479251297 to 84,55.013106217827335 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,55.013106217827335 to 132,105.0576059820244 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.0576059820244 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,55.013106217827335 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,55.013106217827335 to 84,105.0576059820244 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,105.0576059820244 to 132,142.13559324238545 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,142.13559324238545 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-slsqp-376888e14625307a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-376888e14625307a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.568424792512992 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.568424792512992 to 84,55.013106217827364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,55.013106217827364 to 132,105.05760598202447 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.05760598202447 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,55.013106217827364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,55.013106217827364 to 84,105.05760598202447 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.05760598202447 to 132,142.13559324238636 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,142.13559324238636 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-slsqp-95464e72b8eda232-speed.png"
+set output "passenger-freight-cobyla-1b5d947e084c4723-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, slsqp, J1 + J2 = 9751.01 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, cobyla, J1 + J2 = 9751.01 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -273,12 +273,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-slsqp-95464e72b8eda232-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-95464e72b8eda232-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-slsqp-95464e72b8eda232-speed.svg"
+set output "passenger-freight-cobyla-1b5d947e084c4723-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, slsqp, J1 + J2 = 9751.01 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, cobyla, J1 + J2 = 9751.01 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -290,13 +290,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-slsqp-95464e72b8eda232-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-95464e72b8eda232-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-slsqp-95464e72b8eda232-time-distance.png"
+set output "passenger-freight-cobyla-1b5d947e084c4723-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, slsqp, J1 + J2 = 9751.01 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, cobyla, J1 + J2 = 9751.01 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -308,20 +308,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.9435720177871 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.9435720177871 to 84,56.70533220324009 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,56.70533220324009 to 132,105.46054617236487 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.46054617236487 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,56.70533220324009 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,56.70533220324009 to 84,109.22600265513314 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,109.22600265513314 to 132,148.30343528986182 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,148.30343528986182 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-slsqp-95464e72b8eda232-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-95464e72b8eda232-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.943571430118997 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.943571430118997 to 84,56.705329567024386 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.705329567024386 to 132,105.46054555152935 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.46054555152935 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,56.705329567024386 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.705329567024386 to 84,109.22600133047936 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,109.22600133047936 to 132,148.30343502453027 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.30343502453027 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-slsqp-95464e72b8eda232-time-distance.svg"
+set output "passenger-freight-cobyla-1b5d947e084c4723-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, slsqp, J1 + J2 = 9751.01 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, cobyla, J1 + J2 = 9751.01 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -333,19 +333,19 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.9435720177871 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.9435720177871 to 84,56.70533220324009 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,56.70533220324009 to 132,105.46054617236487 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.46054617236487 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,56.70533220324009 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,56.70533220324009 to 84,109.22600265513314 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,109.22600265513314 to 132,148.30343528986182 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,148.30343528986182 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-slsqp-95464e72b8eda232-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-95464e72b8eda232-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.943571430118997 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.943571430118997 to 84,56.705329567024386 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.705329567024386 to 132,105.46054555152935 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.46054555152935 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,56.705329567024386 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.705329567024386 to 84,109.22600133047936 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,109.22600133047936 to 132,148.30343502453027 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.30343502453027 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-6b7b1eac1adfc73b-speed.png"
+set output "passenger-freight-bobyqa-78336e956717064b-speed.png"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8800, bobyqa, J1 + J2 = 9286.258 J/kg"
 set xlabel "distance [km]"
@@ -359,10 +359,10 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-6b7b1eac1adfc73b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-6b7b1eac1adfc73b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-6b7b1eac1adfc73b-speed.svg"
+set output "passenger-freight-bobyqa-78336e956717064b-speed.svg"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8800, bobyqa, J1 + J2 = 9286.258 J/kg"
 set xlabel "distance [km]"
@@ -376,11 +376,11 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-6b7b1eac1adfc73b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-6b7b1eac1adfc73b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-6b7b1eac1adfc73b-time-distance.png"
+set output "passenger-freight-bobyqa-78336e956717064b-time-distance.png"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8800, bobyqa, J1 + J2 = 9286.258 J/kg"
 set xlabel "distance [km]"
@@ -394,18 +394,18 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.284454231522085 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.284454231522085 to 84,58.22795138266283 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,58.22795138266283 to 132,105.81626180808372 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.81626180808372 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,58.22795138266283 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,58.22795138266283 to 84,113.35456560601291 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,113.35456560601291 to 132,154.46026588320862 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,154.46026588320862 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-6b7b1eac1adfc73b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-6b7b1eac1adfc73b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.284450780408864 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.284450780408864 to 84,58.227936028610635 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,58.227936028610635 to 132,105.81625824908848 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.81625824908848 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,58.227936028610635 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,58.227936028610635 to 84,113.35455798233966 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,113.35455798233966 to 132,154.4602643477342 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,154.4602643477342 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-6b7b1eac1adfc73b-time-distance.svg"
+set output "passenger-freight-bobyqa-78336e956717064b-time-distance.svg"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8800, bobyqa, J1 + J2 = 9286.258 J/kg"
 set xlabel "distance [km]"
@@ -419,19 +419,19 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.284454231522085 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.284454231522085 to 84,58.22795138266283 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,58.22795138266283 to 132,105.81626180808372 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.81626180808372 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,58.22795138266283 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,58.22795138266283 to 84,113.35456560601291 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,113.35456560601291 to 132,154.46026588320862 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,154.46026588320862 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-6b7b1eac1adfc73b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-6b7b1eac1adfc73b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.284450780408864 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.284450780408864 to 84,58.227936028610635 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,58.227936028610635 to 132,105.81625824908848 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.81625824908848 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,58.227936028610635 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,58.227936028610635 to 84,113.35455798233966 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,113.35455798233966 to 132,154.4602643477342 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,154.4602643477342 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-7361bcb46846425f-speed.png"
+set output "passenger-freight-cobyla-affdef93e0d1a057-speed.png"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
 set xlabel "distance [km]"
@@ -445,10 +445,10 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-7361bcb46846425f-speed.svg"
+set output "passenger-freight-cobyla-affdef93e0d1a057-speed.svg"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
 set xlabel "distance [km]"
@@ -462,11 +462,11 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-7361bcb46846425f-time-distance.png"
+set output "passenger-freight-cobyla-affdef93e0d1a057-time-distance.png"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
 set xlabel "distance [km]"
@@ -480,18 +480,18 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.592215638410492 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.592215638410492 to 84,59.59299071432073 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,59.59299071432073 to 132,106.1306038065574 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.1306038065574 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,59.59299071432073 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,59.59299071432073 to 84,117.42154823167229 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,117.42154823167229 to 132,160.602073546515 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,160.602073546515 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.592215638605968 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.592215638605968 to 84,59.592990715181074 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.592990715181074 to 132,106.13060380676312 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.13060380676312 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,59.592990715181074 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.592990715181074 to 84,117.42154823209692 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,117.42154823209692 to 132,160.6020735466009 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,160.6020735466009 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-7361bcb46846425f-time-distance.svg"
+set output "passenger-freight-cobyla-affdef93e0d1a057-time-distance.svg"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
 set xlabel "distance [km]"
@@ -505,21 +505,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.592215638410492 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.592215638410492 to 84,59.59299071432073 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,59.59299071432073 to 132,106.1306038065574 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.1306038065574 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,59.59299071432073 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,59.59299071432073 to 84,117.42154823167229 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,117.42154823167229 to 132,160.602073546515 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,160.602073546515 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-7361bcb46846425f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.592215638605968 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.592215638605968 to 84,59.592990715181074 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.592990715181074 to 132,106.13060380676312 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.13060380676312 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,59.592990715181074 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.592990715181074 to 84,117.42154823209692 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,117.42154823209692 to 132,160.6020735466009 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,160.6020735466009 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-1dfd5f04bcb56787-speed.png"
+set output "passenger-freight-cobyla-38b742cd5e2df7a7-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, cobyla, J1 + J2 = 8538.049 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -531,12 +531,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-1dfd5f04bcb56787-speed.svg"
+set output "passenger-freight-cobyla-38b742cd5e2df7a7-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, cobyla, J1 + J2 = 8538.049 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -548,13 +548,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-1dfd5f04bcb56787-time-distance.png"
+set output "passenger-freight-cobyla-38b742cd5e2df7a7-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, cobyla, J1 + J2 = 8538.049 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -566,20 +566,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.867072714213979 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.867072714213979 to 84,60.80597405636877 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,60.80597405636877 to 132,106.40668940379716 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.40668940379716 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,60.80597405636877 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,60.80597405636877 to 84,121.42208811128846 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,121.42208811128846 to 132,166.72816411026955 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,166.72816411026955 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.867074905222374 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.867074905222374 to 84,60.80598370608298 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,60.80598370608298 to 132,106.40669158882596 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.40669158882596 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,60.80598370608298 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,60.80598370608298 to 84,121.42209285671997 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,121.42209285671997 to 132,166.72816507425588 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,166.72816507425588 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-1dfd5f04bcb56787-time-distance.svg"
+set output "passenger-freight-cobyla-38b742cd5e2df7a7-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, cobyla, J1 + J2 = 8538.049 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -591,21 +591,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.867072714213979 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.867072714213979 to 84,60.80597405636877 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,60.80597405636877 to 132,106.40668940379716 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.40668940379716 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,60.80597405636877 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,60.80597405636877 to 84,121.42208811128846 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,121.42208811128846 to 132,166.72816411026955 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,166.72816411026955 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-1dfd5f04bcb56787-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.867074905222374 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.867074905222374 to 84,60.80598370608298 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,60.80598370608298 to 132,106.40669158882596 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.40669158882596 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,60.80598370608298 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,60.80598370608298 to 84,121.42209285671997 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,121.42209285671997 to 132,166.72816507425588 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,166.72816507425588 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-87b9c0e6352d2e31-speed.png"
+set output "passenger-freight-cobyla-cd339d875ae59c19-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10000, bobyqa, J1 + J2 = 8236.249 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10000, cobyla, J1 + J2 = 8236.249 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -617,12 +617,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-87b9c0e6352d2e31-speed.svg"
+set output "passenger-freight-cobyla-cd339d875ae59c19-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10000, bobyqa, J1 + J2 = 8236.249 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10000, cobyla, J1 + J2 = 8236.249 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -634,13 +634,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-87b9c0e6352d2e31-time-distance.png"
+set output "passenger-freight-cobyla-cd339d875ae59c19-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10000, bobyqa, J1 + J2 = 8236.249 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10000, cobyla, J1 + J2 = 8236.249 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -652,20 +652,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.110061165560042 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.110061165560042 to 84,61.87451908558201 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,61.87451908558201 to 132,106.64760616177249 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.64760616177249 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,61.87451908558201 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,61.87451908558201 to 84,125.35670038789593 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,125.35670038789593 to 132,172.8389073104686 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,172.8389073104686 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.110063719676408 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.110063719676408 to 84,61.87453030148772 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.87453030148772 to 132,106.64760867994482 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64760867994482 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,61.87453030148772 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.87453030148772 to 84,125.35670589058573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,125.35670589058573 to 132,172.83890843190645 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,172.83890843190645 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-87b9c0e6352d2e31-time-distance.svg"
+set output "passenger-freight-cobyla-cd339d875ae59c19-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10000, bobyqa, J1 + J2 = 8236.249 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10000, cobyla, J1 + J2 = 8236.249 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -677,21 +677,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.110061165560042 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.110061165560042 to 84,61.87451908558201 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,61.87451908558201 to 132,106.64760616177249 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.64760616177249 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,61.87451908558201 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,61.87451908558201 to 84,125.35670038789593 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,125.35670038789593 to 132,172.8389073104686 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,172.8389073104686 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-87b9c0e6352d2e31-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.110063719676408 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.110063719676408 to 84,61.87453030148772 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.87453030148772 to 132,106.64760867994482 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64760867994482 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,61.87453030148772 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.87453030148772 to 84,125.35670589058573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,125.35670589058573 to 132,172.83890843190645 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,172.83890843190645 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-2e527ab9340ee911-speed.png"
+set output "passenger-freight-cobyla-824bc29c4f5a3f79-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, bobyqa, J1 + J2 = 7973.047 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -703,12 +703,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-2e527ab9340ee911-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-2e527ab9340ee911-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-2e527ab9340ee911-speed.svg"
+set output "passenger-freight-cobyla-824bc29c4f5a3f79-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, bobyqa, J1 + J2 = 7973.047 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -720,13 +720,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-bobyqa-2e527ab9340ee911-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-2e527ab9340ee911-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-bobyqa-2e527ab9340ee911-time-distance.png"
+set output "passenger-freight-cobyla-824bc29c4f5a3f79-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, bobyqa, J1 + J2 = 7973.047 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -738,20 +738,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.323062411303187 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.323062411303187 to 84,62.808894252862295 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,62.808894252862295 to 132,106.85665514503026 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.85665514503026 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,62.808894252862295 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,62.808894252862295 to 84,129.22878028045008 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,129.22878028045008 to 132,178.9352494301894 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,178.9352494301894 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-2e527ab9340ee911-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-2e527ab9340ee911-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.323063787272309 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.323063787272309 to 84,62.80890028297189 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,62.80890028297189 to 132,106.85665648957134 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.85665648957134 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,62.80890028297189 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,62.80890028297189 to 84,129.22878323408196 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,129.22878323408196 to 132,178.93525003374128 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,178.93525003374128 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-bobyqa-2e527ab9340ee911-time-distance.svg"
+set output "passenger-freight-cobyla-824bc29c4f5a3f79-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, bobyqa, J1 + J2 = 7973.047 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -763,19 +763,19 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.323062411303187 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.323062411303187 to 84,62.808894252862295 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,62.808894252862295 to 132,106.85665514503026 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.85665514503026 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,62.808894252862295 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,62.808894252862295 to 84,129.22878028045008 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,129.22878028045008 to 132,178.9352494301894 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,178.9352494301894 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-bobyqa-2e527ab9340ee911-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-2e527ab9340ee911-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.323063787272309 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.323063787272309 to 84,62.80890028297189 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,62.80890028297189 to 132,106.85665648957134 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.85665648957134 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,62.80890028297189 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,62.80890028297189 to 84,129.22878323408196 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,129.22878323408196 to 132,178.93525003374128 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,178.93525003374128 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-809fe66223294b59-speed.png"
+set output "passenger-freight-cobyla-ddee9f35e93941d9-speed.png"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
 set xlabel "distance [km]"
@@ -789,10 +789,10 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-809fe66223294b59-speed.svg"
+set output "passenger-freight-cobyla-ddee9f35e93941d9-speed.svg"
 reset
 set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
 set xlabel "distance [km]"
@@ -806,11 +806,11 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-809fe66223294b59-time-distance.png"
+set output "passenger-freight-cobyla-ddee9f35e93941d9-time-distance.png"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
 set xlabel "distance [km]"
@@ -824,18 +824,18 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.508598639767818 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.508598639767818 to 84,63.621434419306226 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,63.621434419306226 to 132,107.03730614035301 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.03730614035301 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,63.621434419306226 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,63.621434419306226 to 84,133.04344833414922 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,133.04344833414922 to 132,185.01848411313367 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,185.01848411313367 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.508598642296265 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.508598642296265 to 84,63.621434430364424 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,63.621434430364424 to 132,107.03730614280376 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.03730614280376 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,63.621434430364424 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,63.621434430364424 to 84,133.04344833955886 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,133.04344833955886 to 132,185.0184841142409 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,185.0184841142409 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-809fe66223294b59-time-distance.svg"
+set output "passenger-freight-cobyla-ddee9f35e93941d9-time-distance.svg"
 reset
 set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
 set xlabel "distance [km]"
@@ -849,14 +849,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.508598639767818 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.508598639767818 to 84,63.621434419306226 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,63.621434419306226 to 132,107.03730614035301 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.03730614035301 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,63.621434419306226 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,63.621434419306226 to 84,133.04344833414922 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,133.04344833414922 to 132,185.01848411313367 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,185.01848411313367 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-809fe66223294b59-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.508598642296265 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.508598642296265 to 84,63.621434430364424 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,63.621434430364424 to 132,107.03730614280376 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.03730614280376 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,63.621434430364424 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,63.621434430364424 to 84,133.04344833955886 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,133.04344833955886 to 132,185.0184841142409 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,185.0184841142409 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
