@@ -223,6 +223,23 @@ TEST(FleetProblem, ThreeMixedTrainsCertifiedByCobylaItself) {
   EXPECT_CLOSE(c.best.total_energy, r.best.total_energy, 1e-6);
 }
 
+TEST(FleetProblem, ThreeMixedTrainsCertifiedBySbplxItselfAtCobylasOptimum) {
+  // Issue 15: sbplx, too, stops by its own test on the 3-train, 8-section case, and both
+  // derivative-free methods end at the same optimum (1e-9 relative, the issue's gap).
+  const SeparationProblem p(fleet_of(fleet_toml(kLine8, mixed(3, 215.0, 1350.0))));
+  const SearchSummary cobyla = run_outer_search(p, OuterSearchOptions{});
+  OuterSearchOptions o;
+  o.strategy = "sbplx";
+  const SearchSummary sbplx = run_outer_search(p, o);
+  ASSERT_TRUE(usable(cobyla.status)) << cobyla.message;
+  ASSERT_TRUE(usable(sbplx.status)) << sbplx.message;
+  ASSERT_EQ(sbplx.starts.size(), 1u);
+  EXPECT_EQ(sbplx.starts[0].nlopt_result, "certified") << sbplx.message;
+  EXPECT_TRUE(sbplx.certificate.probe_ok);
+  expect_separated(p, sbplx.best);
+  EXPECT_CLOSE(sbplx.best.total_energy, cobyla.best.total_energy, 1e-9);
+}
+
 TEST(FleetProblem, FourMixedTrainsCertified) { expect_certified_fleet(fleet_toml(kLine8, mixed(4, 215.0, 1350.0))); }
 
 TEST(FleetProblem, FourHomogeneousTrainsCertified) {
