@@ -455,6 +455,23 @@ Scenario load_scenario(const std::string& path) {
   return parse_scenario(text, path);
 }
 
+namespace {
+// Appointed times, two-train or a fleet's pair: every entry finite, strictly increasing.
+void check_finite_increasing(const std::vector<double>& s, const std::string& field) {
+  auto at = [&](std::size_t i) { return field + "[" + std::to_string(i) + "]"; };
+  auto value = [&](std::size_t i) { return at(i) + " = " + format_number(s[i]); };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!std::isfinite(s[i])) throw ScenarioError(value(i) + ": must be finite");
+  }
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    if (!(s[i] > s[i - 1])) {
+      throw ScenarioError(value(i) + ": must be > " + at(i - 1) + " = " + format_number(s[i - 1]) +
+                          " (strictly increasing)");
+    }
+  }
+}
+}  // namespace
+
 void validate_times(const Scenario& sc, const std::vector<double>& s, const std::string& field) {
   const int n = sc.n_sections();
   const std::size_t expected = static_cast<std::size_t>(n) + 2;
@@ -465,15 +482,7 @@ void validate_times(const Scenario& sc, const std::vector<double>& s, const std:
     throw ScenarioError(field + " has " + std::to_string(s.size()) + " entries, expected " +
                         std::to_string(expected) + " (s_0..s_{n+1})");
   }
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!std::isfinite(s[i])) throw ScenarioError(value(i) + ": must be finite");
-  }
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    if (!(s[i] > s[i - 1])) {
-      throw ScenarioError(value(i) + ": must be > " + at(i - 1) + " = " + format_number(s[i - 1]) +
-                          " (strictly increasing)");
-    }
-  }
+  check_finite_increasing(s, field);
   if (!same_time(s[0], 0.0)) throw ScenarioError(value(0) + ": must be 0 (the leader departs)");
   if (!same_time(s[1], sc.follower_depart_s)) {
     throw ScenarioError(value(1) + ": must equal follower.depart = " +
@@ -509,15 +518,7 @@ void validate_pair_times(const Scenario& sc, int pair, const std::vector<double>
                         std::to_string(expected) + " (s_0..s_{n+1} of trains '" + a.name + "' and '" +
                         b.name + "')");
   }
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!std::isfinite(s[i])) throw ScenarioError(value(i) + ": must be finite");
-  }
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    if (!(s[i] > s[i - 1])) {
-      throw ScenarioError(value(i) + ": must be > " + at(i - 1) + " = " + format_number(s[i - 1]) +
-                          " (strictly increasing)");
-    }
-  }
+  check_finite_increasing(s, field);
   const auto un = static_cast<std::size_t>(n);
   const struct {
     std::size_t i;
