@@ -347,7 +347,7 @@ outer::TwoTrainLine line_of(const Scenario& sc) {
 outer::FleetLine fleet_of(const Scenario& sc) {
   outer::FleetLine fleet;
   fleet.track = sc.track;
-  for (const ScenarioTrain& t : sc.trains) fleet.trains.push_back({t.name, t.train, t.depart_s, t.journey_s});
+  fleet.trains = sc.trains;
   fleet.reference_pair_times_s = sc.pair_times;
   return fleet;
 }

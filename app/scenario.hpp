@@ -13,6 +13,7 @@
 #include "inner/time_windows.hpp"
 #include "inner/track.hpp"
 #include "inner/train.hpp"
+#include "outer/fleet.hpp"
 
 namespace ttsep::app {
 
@@ -21,14 +22,9 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// One train of a fleet ([[train]], or the [leader]/[follower] shorthand named so).
-struct ScenarioTrain {
-  std::string name;
-  Train train;
-  double depart_s = 0.0;
-  double journey_s = 0.0;
-  double arrive_s() const { return depart_s + journey_s; }
-};
+// One train of a fleet ([[train]], or the [leader]/[follower] shorthand named so): the search's
+// own FleetTrain, so that a scenario's trains become the fleet without a field-by-field copy.
+using ScenarioTrain = outer::FleetTrain;
 
 struct Scenario {
   std::string name;
