@@ -12,7 +12,9 @@ option(TTSEP_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(TTSEP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TTSEP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
-add_compile_options(-Wall -Wextra)
+# The model's structs (Track, Train, ...) are aggregates whose every member has a default, so an
+# initializer that names only the leading members is complete: the warning would be noise.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 if(TTSEP_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,5 +1,6 @@
 #include "inner/single_train_solver.hpp"
 
+#include <limits>
 #include <sstream>
 
 #include "inner/active_set.hpp"
@@ -37,7 +38,22 @@ std::string validate_all(const SingleTrainSolver::Options& options, const Train&
   if (e.empty()) e = train.validate();
   if (e.empty()) e = track.validate();
   if (e.empty()) e = windows.validate(track.n_sections());
-  return e;
+  if (!e.empty()) return e;
+  // Until the catalogue has the shapes of graded and limited lines (issue 14), such input is
+  // refused rather than solved as if it were level.
+  if (!track.is_level())
+    return "track.gradient: the exact solver does not yet solve graded track; `ttsep reference` "
+           "does";
+  if (track.has_speed_limits())
+    return "track.speed_limit: the exact solver does not yet solve speed limits; `ttsep "
+           "reference` does";
+  if (train.force_limit_mps2 != std::numeric_limits<double>::infinity())
+    return "train.max_force: the exact solver does not yet solve a force limit; `ttsep "
+           "reference` does";
+  if (train.max_speed_mps < train.top_speed_mps())
+    return "train.max_speed: the exact solver does not yet solve a maximum speed below the top "
+           "speed; `ttsep reference` does";
+  return {};
 }
 
 }  // namespace

@@ -20,6 +20,11 @@ std::string format(double value) {
 
 }  // namespace
 
+double Train::energy_kwh(double j_per_kg) const {
+  if (!(mass_kg > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return j_per_kg * mass_kg * (1.0 + rotating_mass_factor) / 3.6e6;
+}
+
 double Train::top_speed_mps() const {
   const double P = power_w_per_kg, r0 = r0_mps2, r1 = r1_per_s, r2 = r2_per_m;
   if (!validate().empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -75,6 +80,15 @@ std::string Train::validate(const std::string& prefix) const {
         nonnegative(0, r0_mps2), nonnegative(1, r1_per_s), nonnegative(2, r2_per_m)}) {
     if (!message.empty()) return message;
   }
+  if (!(force_limit_mps2 > 0.0) || std::isnan(force_limit_mps2))
+    return prefix + ".max_force = " + format(force_limit_mps2) +
+           ": must be > 0 (per unit effective mass, m/s^2; omit it for no limit)";
+  if (!(max_speed_mps > 0.0) || std::isnan(max_speed_mps))
+    return prefix + ".max_speed = " + format(max_speed_mps) + ": must be > 0 (m/s)";
+  if (!(std::isfinite(rotating_mass_factor) && rotating_mass_factor >= 0.0))
+    return prefix + ".rho = " + format(rotating_mass_factor) + ": must be finite and >= 0";
+  if (!(std::isfinite(mass_kg) && mass_kg >= 0.0))
+    return prefix + ".mass = " + format(mass_kg) + ": must be finite and >= 0 (0: not given)";
   if (!(r1_per_s + r2_per_m > 0.0)) {
     return prefix + ".resistance[1] + " + prefix + ".resistance[2] = " +
            format(r1_per_s + r2_per_m) +

@@ -232,6 +232,67 @@ TEST(Track, ValidateNamesIndexAndValues) {
   EXPECT_CONTAINS((Track{{0.0, 20000.0, 10000.0}}.validate("route")), "route[2] = 10000 is not greater than route[1] = 20000");
 }
 
+TEST(Track, ProfilesAreLookedUpAndValidated) {
+  Track t{{0.0, 1000.0, 3000.0}};
+  EXPECT_TRUE(t.is_level());
+  EXPECT_FALSE(t.has_speed_limits());
+  EXPECT_EQ(t.permille_at(500.0), 0.0);
+  EXPECT_EQ(t.speed_limit_mps_at(500.0), kInf);
+  t.gradients = {{0.0, 0.0}, {800.0, 5.0}, {2000.0, -3.0}};
+  t.speed_limits = {{0.0, kInf}, {1500.0, 25.0}};
+  EXPECT_EQ(t.validate(), "");
+  EXPECT_FALSE(t.is_level());
+  EXPECT_TRUE(t.has_speed_limits());
+  EXPECT_EQ(t.permille_at(799.0), 0.0);
+  EXPECT_EQ(t.permille_at(800.0), 5.0);  // a change holds from its position on
+  EXPECT_EQ(t.permille_at(2999.0), -3.0);
+  EXPECT_EQ(t.speed_limit_mps_at(1499.0), kInf);
+  EXPECT_EQ(t.speed_limit_mps_at(1500.0), 25.0);
+
+  auto with_gradients = [&](std::vector<GradientChange> g) {
+    Track u{{0.0, 1000.0, 3000.0}};
+    u.gradients = std::move(g);
+    return u.validate();
+  };
+  EXPECT_CONTAINS(with_gradients({{100.0, 1.0}}), "track.gradient[0] position = 100");
+  EXPECT_CONTAINS(with_gradients({{0.0, 1.0}, {500.0, 2.0}, {400.0, 1.0}}),
+                  "track.gradient[2] position = 400 is not greater");
+  EXPECT_CONTAINS(with_gradients({{0.0, 1.0}, {3000.0, 2.0}}), "outside the line");
+  EXPECT_CONTAINS(with_gradients({{0.0, kNaN}}), "track.gradient[0] per mille = nan");
+  EXPECT_CONTAINS(with_gradients({{0.0, 1200.0}}), "per mille = 1200");
+  Track u{{0.0, 1000.0}};
+  u.speed_limits = {{0.0, -5.0}};
+  EXPECT_CONTAINS(u.validate(), "track.speed_limit[0] = -5 m/s: must be > 0");
+  u.speed_limits = {{0.0, kNaN}};
+  EXPECT_CONTAINS(u.validate(), "track.speed_limit[0] = nan");
+}
+
+TEST(Train, RealTrainFieldsAreValidated) {
+  Train train;
+  EXPECT_TRUE(train.is_power_limited_only());
+  EXPECT_TRUE(std::isnan(train.energy_kwh(1000.0)));  // no mass given
+  train.mass_kg = 360000.0;
+  train.rotating_mass_factor = 0.08;
+  // 1 J per kg of effective mass is m (1 + rho) J for the train.
+  EXPECT_DOUBLE_EQ(train.energy_kwh(3.6e6), 360000.0 * 1.08);
+  // A 10 per mille climb decelerates by g/100 per unit of static mass, less per effective mass.
+  EXPECT_DOUBLE_EQ(train.gradient_accel_mps2(10.0), -9.81 * 10.0 / 1080.0);
+  train.force_limit_mps2 = -1.0;
+  EXPECT_CONTAINS(train.validate(), "train.max_force = -1");
+  train.force_limit_mps2 = 0.8;
+  EXPECT_FALSE(train.is_power_limited_only());
+  train.max_speed_mps = 0.0;
+  EXPECT_CONTAINS(train.validate(), "train.max_speed = 0");
+  train.max_speed_mps = 40.0;
+  train.rotating_mass_factor = kNaN;
+  EXPECT_CONTAINS(train.validate(), "train.rho = nan");
+  train.rotating_mass_factor = 0.1;
+  train.mass_kg = -1.0;
+  EXPECT_CONTAINS(train.validate(), "train.mass = -1");
+  train.mass_kg = 1.0;
+  EXPECT_EQ(train.validate(), "");
+}
+
 // ---------------------------------------------------------------------------------------------
 // TimeWindows
 

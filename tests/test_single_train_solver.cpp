@@ -3,6 +3,7 @@
 
 #include "inner/single_train_solver.hpp"
 
+#include <limits>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -1041,6 +1042,28 @@ TEST(SingleTrainSolver, BadParametersAreInvalidInputNamingTheField) {
 
   st = solver.solve(seed_train(), kSeedTrack, TimeWindows::unconstrained(4, 100, 50));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+}
+
+// What the exact solver cannot solve yet is refused by name, never solved as level track.
+TEST(SingleTrainSolver, RealLineInputItCannotSolveIsRefusedByName) {
+  const SingleTrainSolver solver;
+  const TimeWindows w = TimeWindows::unconstrained(4, 0, 7200);
+  Track graded = kSeedTrack;
+  graded.gradients = {{0.0, 0.0}, {30000.0, 4.0}};
+  Strategy st = solver.solve(seed_train(), graded, w);
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("track.gradient"), std::string::npos) << st.message;
+  Track flat_rows = kSeedTrack;
+  flat_rows.gradients = {{0.0, 0.0}};
+  flat_rows.speed_limits = {{0.0, std::numeric_limits<double>::infinity()}};
+  EXPECT_EQ(solver.solve(seed_train(), flat_rows, w).status, SolveStatus::kOptimal);
+  Train limited = seed_train();
+  limited.max_speed_mps = 30.0;
+  st = solver.solve(limited, kSeedTrack, w);
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
+  limited.max_speed_mps = 200.0;  // above the top speed: no constraint
+  EXPECT_EQ(solver.solve(limited, kSeedTrack, w).status, SolveStatus::kOptimal);
 }
 
 // The Newton Jacobian is assembled from the derivatives the block shapes carry (the phase
