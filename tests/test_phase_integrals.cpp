@@ -814,6 +814,293 @@ TEST(FastestRun, InvalidTrackGivesNaN) {
   EXPECT_TRUE(std::isnan(run.switch_speed_mps));
 }
 
+
+// ---------------------------------------------------------------------------------------------
+// FastestRun on graded and limited lines, with a force limit and a maximum speed.
+
+// An odeint integration in time of the run's own controls (traction p = min(P, F v), hold,
+// full brake), the gradient and cap taken from the track at the train's position, carried
+// through the whole run from rest without restarting at the arcs. It checks the arcs' integrals
+// and switch points: every arc must end where and at the speed the run says, the last brake
+// must stop the train at x_n, and the speed must never exceed the cap.
+struct OdeCheck {
+  std::vector<double> signal_times, signal_speeds;
+  std::vector<double> arc_end_speeds;
+  double stop_position = kNaN;
+  double max_cap_excess = 0.0;  // max (v - cap(x)), m/s
+};
+
+OdeCheck ode_check(const Train& train, const Track& track, const FastestRun& run) {
+  namespace ode = boost::numeric::odeint;
+  OdeCheck out;
+  const auto& xs = track.signals_m;
+  out.signal_times.assign(xs.size(), kNaN);
+  out.signal_speeds.assign(xs.size(), kNaN);
+  out.signal_times[0] = 0.0;
+  out.signal_speeds[0] = 0.0;
+  auto cap = [&](double x) { return std::min(track.speed_limit_mps_at(x), train.max_speed_mps); };
+  // Start a hair after rest: v ~ F t with a force limit, v ~ sqrt(2 P t) without.
+  double t = 1e-9;
+  const double a0 = train.gradient_accel_mps2(track.permille_at(0.0));
+  State s = std::isfinite(train.force_limit_mps2)
+                ? State{0.0, (train.force_limit_mps2 - train.r0_mps2 + a0) * t}
+                : State{0.0, std::sqrt(2.0 * train.power_w_per_kg * t)};
+  std::size_t next_signal = 1;
+  for (std::size_t k = 0; k < run.arcs.size(); ++k) {
+    const FastestArc& arc = run.arcs[k];
+    const bool last = k + 1 == run.arcs.size();
+    const double hold_v = arc.v_start_mps;
+    if (arc.kind == FastestArcKind::kHold) {
+      // A hold is exact: constant speed.
+      s[1] = hold_v;
+      const double t0 = t, x0 = s[0];
+      while (next_signal < xs.size() && xs[next_signal] <= arc.x_end_m) {
+        out.signal_times[next_signal] = t0 + (xs[next_signal] - x0) / hold_v;
+        out.signal_speeds[next_signal] = hold_v;
+        ++next_signal;
+      }
+      t += (arc.x_end_m - x0) / hold_v;
+      s[0] = arc.x_end_m;
+      out.arc_end_speeds.push_back(hold_v);
+      out.max_cap_excess = std::max(out.max_cap_excess, hold_v - cap(x0));
+      continue;
+    }
+    // The gradient of the arc's stretch of track (steps may overshoot the arc's end).
+    const double a =
+        train.gradient_accel_mps2(track.permille_at(0.5 * (arc.x_start_m + arc.x_end_m)));
+    auto rhs = [&](const State& y, State& d, double) {
+      const double v = std::max(y[1], 1e-300);
+      const double r = train.resistance(v);
+      d[0] = v;
+      if (arc.kind == FastestArcKind::kTraction)
+        d[1] = std::min(train.power_w_per_kg / v, train.force_limit_mps2) - r + a;
+      else
+        d[1] = -train.brake_mps2 - r + a;
+    };
+    auto stepper = ode::make_dense_output(1e-13, 1e-13, ode::runge_kutta_dopri5<State>());
+    stepper.initialize(s, t, 1e-3);
+    auto done = [&](const State& y) { return last ? y[1] <= 0.0 : y[0] >= arc.x_end_m; };
+    int guard = 0;
+    while (!done(stepper.current_state()) && ++guard < 10000000) {
+      stepper.do_step(rhs);
+      const State& y = stepper.current_state();
+      // (A step past the arc's end runs the arc's control too far; its end is checked below.)
+      if (y[0] <= arc.x_end_m) out.max_cap_excess = std::max(out.max_cap_excess, y[1] - cap(y[0]));
+      while (next_signal + 1 < xs.size() && xs[next_signal] <= std::min(y[0], arc.x_end_m)) {
+        const auto [ts, vs] = PowerOde::locate(stepper, xs[next_signal]);
+        out.signal_times[next_signal] = ts;
+        out.signal_speeds[next_signal] = vs;
+        ++next_signal;
+      }
+    }
+    if (last) {
+      // Where the speed reaches zero, by bisection on the dense output.
+      double lo = stepper.previous_time(), hi = stepper.current_time();
+      State y;
+      for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi) break;
+        stepper.calc_state(mid, y);
+        (y[1] > 0.0 ? lo : hi) = mid;
+      }
+      stepper.calc_state(hi, y);
+      out.stop_position = y[0];
+      out.signal_times.back() = hi;
+      out.signal_speeds.back() = 0.0;
+      out.arc_end_speeds.push_back(0.0);
+    } else {
+      const auto [te, ve] = PowerOde::locate(stepper, arc.x_end_m);
+      stepper.calc_state(te, s);
+      t = te;
+      s[0] = arc.x_end_m;
+      out.arc_end_speeds.push_back(ve);
+    }
+  }
+  return out;
+}
+
+Train real_train() {
+  Train t = make_train(8.0, 0.8, 1.2e-2, 2.5e-4, 5e-5);  // ~ a regional EMU, per kg
+  t.force_limit_mps2 = 0.9;
+  t.max_speed_mps = 160.0 / 3.6;
+  t.rotating_mass_factor = 0.06;
+  return t;
+}
+
+// 24 km with gentle and steep grades both ways and limits that bind: a drop reached on a steep
+// uphill (the run slows under traction into it), a downhill held at a limit with the brake.
+Track real_track() {
+  Track track;
+  track.signals_m = {0.0, 1800.0, 3500.0, 5200.0, 7000.0, 9100.0, 11000.0, 12600.0, 14500.0,
+                     16300.0, 18000.0, 20100.0, 22000.0, 24000.0};
+  track.gradients = {{0.0, 0.0},     {1200.0, 4.0},  {3000.0, -6.0}, {6500.0, 12.0},
+                     {9000.0, -2.5}, {11500.0, 22.0}, {13800.0, -14.0}, {16000.0, 1.5},
+                     {19500.0, -8.0}, {21000.0, 3.0}};
+  track.speed_limits = {{0.0, 120.0 / 3.6},     {4000.0, 80.0 / 3.6},  {5500.0, 140.0 / 3.6},
+                        {13000.0, 60.0 / 3.6},  {14200.0, 100.0 / 3.6}, {17500.0, 70.0 / 3.6},
+                        {18200.0, 160.0 / 3.6}, {22500.0, 90.0 / 3.6}};
+  return track;
+}
+
+void expect_matches_ode(const Train& train, const Track& track, double time_tol_s) {
+  const FastestRun run = fastest_run(PhaseIntegrals(train), track);
+  ASSERT_TRUE(run.ok()) << run.message;
+  const OdeCheck ref = ode_check(train, track, run);
+  ASSERT_EQ(ref.arc_end_speeds.size(), run.arcs.size());
+  for (std::size_t k = 0; k < run.arcs.size(); ++k) {
+    SCOPED_TRACE("arc " + std::to_string(k) + " " + to_string(run.arcs[k].kind));
+    EXPECT_CLOSE(ref.arc_end_speeds[k], run.arcs[k].v_end_mps, 1e-8, 1e-7);
+    if (k > 0) {
+      EXPECT_EQ(run.arcs[k].x_start_m, run.arcs[k - 1].x_end_m);
+      EXPECT_EQ(run.arcs[k].t_start_s, run.arcs[k - 1].t_end_s);
+      EXPECT_EQ(run.arcs[k].v_start_mps, run.arcs[k - 1].v_end_mps);
+    }
+  }
+  EXPECT_CLOSE(ref.stop_position, track.signals_m.back(), 0.0, 1e-5);
+  EXPECT_LT(ref.max_cap_excess, 1e-7);
+  for (std::size_t j = 1; j < track.signals_m.size(); ++j) {
+    SCOPED_TRACE("signal " + std::to_string(j));
+    EXPECT_CLOSE(run.signal_times_s[j], ref.signal_times[j], 0.0, time_tol_s);
+    EXPECT_CLOSE(run.signal_speeds_mps[j], ref.signal_speeds[j], 1e-8, 1e-7);
+    EXPECT_GT(run.signal_times_s[j], run.signal_times_s[j - 1]);
+  }
+}
+
+TEST(FastestRunGraded, GradedLimitedForceLimitedLineMatchesOdeint) {
+  expect_matches_ode(real_train(), real_track(), 1e-8);
+}
+
+TEST(FastestRunGraded, EveryTrainOnGradedLimitedLineMatchesOdeint) {
+  for (const auto& [name, base] : trains()) {
+    SCOPED_TRACE(name);
+    Train train = base;
+    train.force_limit_mps2 = 0.6 * train.brake_mps2 + 0.3;
+    Track track = real_track();
+    // Grades each train can climb and brake on: within its traction at the lowest limit and
+    // its brake.
+    for (auto& g : track.gradients) g.permille = std::clamp(g.permille, -10.0, 8.0);
+    const FastestRun run = fastest_run(PhaseIntegrals(train), track);
+    ASSERT_TRUE(run.ok()) << run.message;
+    expect_matches_ode(train, track, 1e-8);
+  }
+}
+
+TEST(FastestRunGraded, ForceLimitOnLevelTrackMatchesOdeint) {
+  Train train = make_train(3.0, 0.3, 6.75e-3, 0.0, 5e-5);
+  train.force_limit_mps2 = 0.2;  // binds below P / F = 15 m/s
+  expect_matches_ode(train, Track{{0.0, 2000.0, 7000.0, 20000.0}}, 1e-8);
+}
+
+TEST(FastestRunGraded, NeverExceedsTheCap) {
+  const Train train = real_train();
+  const Track track = real_track();
+  const FastestRun run = fastest_run(PhaseIntegrals(train), track);
+  ASSERT_TRUE(run.ok()) << run.message;
+  for (const FastestArc& arc : run.arcs) {
+    // Both ends of every arc and the signal speeds stay under the cap, on both sides of a change
+    // (an arc lies on one piece, so its end at a drop is under the lower limit).
+    const double lo_cap = std::min(track.speed_limit_mps_at(arc.x_start_m),
+                                   track.speed_limit_mps_at(std::nextafter(arc.x_end_m, 0.0)));
+    EXPECT_LE(arc.v_start_mps, std::min(lo_cap, train.max_speed_mps) * (1 + 1e-15));
+    EXPECT_LE(arc.v_end_mps, std::min(track.speed_limit_mps_at(arc.x_end_m), lo_cap) * (1 + 1e-15))
+        << "at x = " << arc.x_end_m;
+    if (arc.kind == FastestArcKind::kHold) {
+      EXPECT_EQ(arc.v_start_mps, std::min(track.speed_limit_mps_at(arc.x_start_m),
+                                          train.max_speed_mps));
+    }
+  }
+  // Every binding limit is held somewhere, and the steep uphill at 11.5 km slows the run.
+  int holds = 0;
+  bool slowed = false;
+  for (const FastestArc& arc : run.arcs) {
+    holds += arc.kind == FastestArcKind::kHold;
+    slowed = slowed || (arc.kind == FastestArcKind::kTraction && arc.v_end_mps < arc.v_start_mps);
+  }
+  EXPECT_GE(holds, 4);
+  EXPECT_TRUE(slowed);
+}
+
+// A constant gradient is level track with r0 shifted by -a (per unit effective mass): the general
+// path against the seed's closed forms on the shifted train.
+TEST(FastestRunGraded, ConstantGradientIsLevelTrackWithShiftedR0) {
+  for (const double permille : {3.0, 0.5, -0.6, 10.0}) {
+    for (const auto& [name, base] : trains()) {
+      SCOPED_TRACE(std::string(name) + " at " + std::to_string(permille) + " per mille");
+      Train graded = base;
+      graded.rotating_mass_factor = 0.08;
+      const double a = graded.gradient_accel_mps2(permille);
+      if (base.r0_mps2 - a < 0.0) continue;  // the shifted train must be a valid level train
+      Train shifted = base;
+      shifted.r0_mps2 = base.r0_mps2 - a;
+      shifted.brake_mps2 = base.brake_mps2;
+      Track level{{0.0, 1500.0, 6000.0, 15000.0, 16500.0}};
+      Track track = level;
+      track.gradients = {{0.0, permille}};
+      const FastestRun run = fastest_run(PhaseIntegrals(graded), track);
+      const FastestRun ref = fastest_run(PhaseIntegrals(shifted), level);
+      ASSERT_TRUE(run.ok()) << run.message;
+      ASSERT_TRUE(fastest_run_is_seed_case(shifted, level));
+      for (std::size_t j = 1; j < level.signals_m.size(); ++j) {
+        SCOPED_TRACE(j);
+        EXPECT_CLOSE(run.signal_times_s[j], ref.signal_times_s[j], 1e-11);
+        EXPECT_CLOSE(run.signal_speeds_mps[j], ref.signal_speeds_mps[j], 1e-9, 1e-12);
+      }
+      EXPECT_CLOSE(run.switch_position_m, ref.switch_position_m, 1e-11);
+    }
+  }
+}
+
+// A limit above everything the train reaches takes the general path and must give the seed's
+// numbers; level track with no limit takes the seed's path, bit for bit as before.
+TEST(FastestRunGraded, UnbindingLimitAndLevelTrackGiveTheSeedsNumbers) {
+  for (const auto& [name, train] : trains()) {
+    SCOPED_TRACE(name);
+    const Track level{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
+    Track limited = level;
+    limited.speed_limits = {{0.0, 2.0 * train.top_speed_mps()}, {50000.0, 3.0 * train.top_speed_mps()}};
+    const FastestRun seed = fastest_run(PhaseIntegrals(train), level);
+    const FastestRun general = fastest_run(PhaseIntegrals(train), limited);
+    ASSERT_TRUE(general.ok()) << general.message;
+    EXPECT_TRUE(fastest_run_is_seed_case(train, level));
+    EXPECT_FALSE(fastest_run_is_seed_case(train, limited));
+    for (std::size_t j = 1; j < level.signals_m.size(); ++j) {
+      SCOPED_TRACE(j);
+      EXPECT_CLOSE(general.signal_times_s[j], seed.signal_times_s[j], 1e-11);
+    }
+  }
+  // The seed's journey, exactly as before issue 14.
+  const FastestRun seed = fastest_run(PhaseIntegrals(Train{}), Track{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}});
+  EXPECT_EQ(seed.arcs.size(), 2u);
+  EXPECT_EQ(seed.status, FastestRunStatus::kOk);
+}
+
+TEST(FastestRunGraded, InfeasibleLinesSayWhy) {
+  Train weak = make_train(0.3, 0.3, 1e-2, 2e-4, 2e-5);
+  weak.force_limit_mps2 = 0.1;
+  Track steep{{0.0, 5000.0, 10000.0}};
+  steep.gradients = {{0.0, 0.0}, {2000.0, 12.0}};  // a = -0.118 > F - r: it stalls
+  FastestRun run = fastest_run(PhaseIntegrals(weak), steep);
+  EXPECT_EQ(run.status, FastestRunStatus::kInfeasible);
+  EXPECT_CONTAINS(run.message, "stalls");
+  EXPECT_TRUE(std::isnan(run.journey_time_s()));
+
+  steep.gradients = {{0.0, 12.0}};  // cannot even start
+  run = fastest_run(PhaseIntegrals(weak), steep);
+  EXPECT_EQ(run.status, FastestRunStatus::kInfeasible);
+  EXPECT_CONTAINS(run.message, "cannot start");
+
+  steep.gradients = {{0.0, 0.0}, {2000.0, -40.0}};  // a = 0.39 > Q + r0
+  run = fastest_run(PhaseIntegrals(weak), steep);
+  EXPECT_EQ(run.status, FastestRunStatus::kInfeasible);
+  EXPECT_CONTAINS(run.message, "brake");
+
+  Train bad = weak;
+  bad.force_limit_mps2 = -1.0;
+  run = fastest_run(PhaseIntegrals(bad), steep);
+  EXPECT_EQ(run.status, FastestRunStatus::kInvalidInput);
+  EXPECT_CONTAINS(run.message, "max_force");
+}
+
 }  // namespace
 }  // namespace ttsep
 
