@@ -26,6 +26,9 @@ reference::ReferenceTrain train_of(const Train& t, double depart_s, double arriv
   r.r0_mps2 = t.r0_mps2;
   r.r1_per_s = t.r1_per_s;
   r.r2_per_m = t.r2_per_m;
+  r.force_limit_mps2 = t.force_limit_mps2;
+  r.max_speed_mps = t.max_speed_mps;
+  r.rotating_mass_factor = t.rotating_mass_factor;
   r.depart_s = depart_s;
   r.arrive_s = arrive_s;
   return r;
@@ -273,6 +276,9 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
 reference::ReferenceProblem reference_problem_of(const Scenario& sc) {
   reference::ReferenceProblem p;
   p.signals_m = sc.track.signals_m;
+  for (const GradientChange& g : sc.track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
+  for (const SpeedLimitChange& l : sc.track.speed_limits)
+    p.speed_limit_mps.push_back({l.start_m, l.limit_mps});
   for (const ScenarioTrain& t : sc.trains)
     p.trains.push_back(train_of(t.train, t.depart_s, t.arrive_s(), t.name));
   p.separation = reference::standard_separation(sc.n_sections());

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "reference/ipopt_transcription.hpp"
@@ -30,6 +31,10 @@ std::string validate_train(const ReferenceTrain& t, const std::string& name) {
   if (!(std::isfinite(t.r1_per_s) && t.r1_per_s >= 0)) return bad("r1", t.r1_per_s, "must be finite and >= 0");
   if (!(std::isfinite(t.r2_per_m) && t.r2_per_m >= 0)) return bad("r2", t.r2_per_m, "must be finite and >= 0");
   if (!(t.r1_per_s + t.r2_per_m > 0)) return bad("r1 + r2", t.r1_per_s + t.r2_per_m, "must be > 0");
+  if (!(t.force_limit_mps2 > 0)) return bad("force_limit", t.force_limit_mps2, "must be > 0 (+inf: none)");
+  if (!(t.max_speed_mps > 0)) return bad("max_speed", t.max_speed_mps, "must be > 0 (+inf: none)");
+  if (!(std::isfinite(t.rotating_mass_factor) && t.rotating_mass_factor >= 0))
+    return bad("rho", t.rotating_mass_factor, "must be finite and >= 0");
   if (!std::isfinite(t.depart_s)) return bad("depart_s", t.depart_s, "must be finite");
   if (!(std::isfinite(t.arrive_s) && t.arrive_s > t.depart_s))
     return bad("arrive_s", t.arrive_s, ("must be finite and > depart_s = " + num(t.depart_s)).c_str());
@@ -81,6 +86,30 @@ std::vector<SeparationPair> standard_separation(int n_sections) {
   return pairs;
 }
 
+namespace {
+
+// The row in force just after x: the last one starting at or before it.
+const ProfileRow* row_at(const std::vector<ProfileRow>& rows, double x) {
+  const ProfileRow* found = nullptr;
+  for (const ProfileRow& r : rows) {
+    if (r.start_m > x) break;
+    found = &r;
+  }
+  return found;
+}
+
+}  // namespace
+
+double ReferenceProblem::permille_at(double x_m) const {
+  const ProfileRow* r = row_at(gradient_permille, x_m);
+  return r ? r->value : 0.0;
+}
+
+double ReferenceProblem::speed_limit_at(double x_m) const {
+  const ProfileRow* r = row_at(speed_limit_mps, x_m);
+  return r ? r->value : std::numeric_limits<double>::infinity();
+}
+
 std::string ReferenceProblem::train_name(int i) const {
   const std::string& n = trains[static_cast<std::size_t>(i)].name;
   return n.empty() ? "trains[" + std::to_string(i) + "]" : n;
@@ -97,6 +126,29 @@ std::string ReferenceProblem::validate() const {
       return "signals_m[" + std::to_string(j) + "] = " + num(signals_m[j]) +
              ": must be > signals_m[" + std::to_string(j - 1) + "] = " + num(signals_m[j - 1]);
   }
+  const double end = signals_m.back();
+  for (const auto& [rows, field] : {std::pair{&gradient_permille, "gradient_permille"},
+                                    std::pair{&speed_limit_mps, "speed_limit_mps"}}) {
+    for (std::size_t i = 0; i < rows->size(); ++i) {
+      const ProfileRow& r = (*rows)[i];
+      const std::string at = std::string(field) + "[" + std::to_string(i) + "]";
+      if (!std::isfinite(r.start_m)) return at + ".start_m = " + num(r.start_m) + ": must be finite";
+      if (i == 0 && r.start_m != 0.0) return at + ".start_m = " + num(r.start_m) + ": the first row must be at 0";
+      if (r.start_m < 0.0 || r.start_m >= end)
+        return at + ".start_m = " + num(r.start_m) + ": outside the line [0, " + num(end) + ")";
+      if (i > 0 && !(r.start_m > (*rows)[i - 1].start_m))
+        return at + ".start_m = " + num(r.start_m) + ": must be > the previous row's " +
+               num((*rows)[i - 1].start_m);
+    }
+  }
+  for (std::size_t i = 0; i < gradient_permille.size(); ++i)
+    if (!(std::isfinite(gradient_permille[i].value) && std::abs(gradient_permille[i].value) <= 1000.0))
+      return "gradient_permille[" + std::to_string(i) + "].value = " + num(gradient_permille[i].value) +
+             ": must be finite and within [-1000, 1000]";
+  for (std::size_t i = 0; i < speed_limit_mps.size(); ++i)
+    if (!(speed_limit_mps[i].value > 0.0))
+      return "speed_limit_mps[" + std::to_string(i) + "].value = " + num(speed_limit_mps[i].value) +
+             ": must be > 0 (+inf: none)";
   if (trains.empty()) return "trains is empty: need at least 1 train";
   for (int i = 0; i < n_trains(); ++i) {
     const ReferenceTrain& tr = trains[static_cast<std::size_t>(i)];

@@ -4,13 +4,17 @@
 // independent of inner/ and outer/. Its input is its own plain struct, so nothing of ttsep's
 // exact solver can leak into the answer it checks. The two-train problem is the case k = 2.
 //
-// Continuous model (docs/theory.md §1), per unit mass: dE/dx = f - q - r(v) with E = v^2/2,
-// traction force f >= 0 with f v <= P, brake 0 <= q <= Q, dt/dx = 1/v, energy J = int f dx.
+// Continuous model (docs/theory.md §1, docs/real-lines.md), per unit effective mass m (1 + rho):
+// dE/dx = f - q - r(v) + a(x) with E = v^2/2, traction force 0 <= f <= F with f v <= P, brake
+// 0 <= q <= Q, dt/dx = 1/v, v <= min(V(x), v_max), energy J = int f dx. The gradient gamma(x) (per
+// mille, uphill positive) gives a(x) = -g gamma / (1000 (1 + rho)); the gradient and the speed
+// limit are piecewise constant, as rows [start, value].
 // Train i departs x_0 at rest at depart_s and arrives at x_n at rest at arrive_s exactly; for
 // every consecutive pair of trains (i, i + 1) the separation t_i(x_a) <= t_{i+1}(x_b) holds for
 // every signal pair (a, b) (normally b = a - 1, a = 1..n). There are no appointed times: the
 // program chooses every train's clearance times itself.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,8 +32,24 @@ struct ReferenceTrain {
   // timetable to compare one train with ttsep's inner solver at given appointed times.
   std::vector<double> earliest_s, latest_s;
   std::string name;  // in messages; empty: "trains[i]"
+  // Real-train data (docs/real-lines.md); the defaults are the seed's model. Last, so that
+  // positional initialisers of the fields above keep their meaning.
+  double force_limit_mps2 = std::numeric_limits<double>::infinity();  // F, per unit effective mass
+  double max_speed_mps = std::numeric_limits<double>::infinity();
+  double rotating_mass_factor = 0.0;  // rho
 
   double resistance(double v_mps) const { return r0_mps2 + v_mps * (r1_per_s + r2_per_m * v_mps); }
+  // a = -g gamma / (1000 (1 + rho)), g = 9.81 m/s^2.
+  double gradient_accel_mps2(double permille) const {
+    return -9.81 * permille / (1000.0 * (1.0 + rotating_mass_factor));
+  }
+};
+
+// A row of a piecewise-constant profile: `value` holds from start_m to the next row's start (or
+// the end of the line).
+struct ProfileRow {
+  double start_m = 0.0;
+  double value = 0.0;
 };
 
 // Within a consecutive pair of trains (i, i + 1): t_i(x_leader_signal) <= t_{i+1}(x_follower_signal).
@@ -43,11 +63,18 @@ std::vector<SeparationPair> standard_separation(int n_sections);
 
 struct ReferenceProblem {
   std::vector<double> signals_m;  // x_0 = 0 < x_1 < ... < x_n
+  // Empty: level. Otherwise the first row at x_0 = 0, starts strictly increasing inside [0, x_n).
+  std::vector<ProfileRow> gradient_permille;
+  // Empty: no limit. The same rules; values > 0 (m/s, +inf: none).
+  std::vector<ProfileRow> speed_limit_mps;
   std::vector<ReferenceTrain> trains;      // k >= 1, in running order (none overtakes another)
   std::vector<SeparationPair> separation;  // for every consecutive pair of trains
 
   int n_sections() const { return static_cast<int>(signals_m.size()) - 1; }
   int n_trains() const { return static_cast<int>(trains.size()); }
+  // The gradient (per mille) and the limit (m/s, +inf where none) in force just after x_m.
+  double permille_at(double x_m) const;
+  double speed_limit_at(double x_m) const;
   // trains[i].name, or "trains[i]" when it has none.
   std::string train_name(int i) const;
   // Empty when valid, otherwise a message naming the field and the value.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ttsep::reference {
 
@@ -26,6 +27,10 @@ Transcription::Transcription(const ReferenceProblem& problem, const ReferenceOpt
 void Transcription::build_mesh(const ReferenceOptions& options) {
   const std::vector<double>& s = problem_.signals_m;
   const int n = static_cast<int>(s.size()) - 1;
+  std::vector<double> changes;
+  for (const ProfileRow& r : problem_.gradient_permille) changes.push_back(r.start_m);
+  for (const ProfileRow& r : problem_.speed_limit_mps) changes.push_back(r.start_m);
+  std::sort(changes.begin(), changes.end());
   x_.assign(1, s.front());
   signal_node_.assign(1, 0);
   for (int j = 1; j <= n; ++j) {
@@ -33,28 +38,64 @@ void Transcription::build_mesh(const ReferenceOptions& options) {
     const int m = std::max(options.min_intervals_per_section,
                            static_cast<int>(std::ceil(options.points_per_km * len / 1000.0 - 1e-9)));
     const double h = len / m;
-    // Graded stretches at x_0 (j = 1) and x_n (j = n): a whole number of uniform intervals, at
-    // most kGradedLength_m, at most half the section when it has both.
-    const bool start = options.graded_ends && j == 1, end = options.graded_ends && j == n;
-    const int cap = (start && end) ? m / 2 : m;
-    const int g = std::min(cap, static_cast<int>(std::floor(kGradedLength_m / h + 1e-9)));
-    const int g_start = start ? std::max(g, 0) : 0, g_end = end ? std::max(g, 0) : 0;
-    // x = a + L u^3 from the start, x = b - L u^3 towards the end, u = k / M: M = 3 g makes the
-    // graded interval next to the uniform ones as long as they are.
-    for (int k = 1; k <= 3 * g_start; ++k) {
-      const double u = static_cast<double>(k) / (3 * g_start);
-      x_.push_back(a + g_start * h * u * u * u);
-    }
-    for (int k = g_start + 1; k <= m - g_end; ++k) x_.push_back(k == m ? b : a + h * k);
-    for (int k = 3 * g_end - 1; k >= 0; --k) {
-      const double u = static_cast<double>(k) / (3 * g_end);
-      x_.push_back(k == 0 ? b : b - g_end * h * u * u * u);
+    // The section's pieces between profile changes, each meshed at about the section's spacing
+    // (a section without a change is one piece of m intervals, as on level track).
+    std::vector<double> cut = {a};
+    for (double c : changes)
+      if (c > a && c < b && c > cut.back()) cut.push_back(c);
+    cut.push_back(b);
+    const int pieces = static_cast<int>(cut.size()) - 1;
+    for (int p = 0; p < pieces; ++p) {
+      const int mp = pieces == 1
+                         ? m
+                         : std::max(1, static_cast<int>(std::ceil((cut[p + 1] - cut[p]) / h - 1e-9)));
+      mesh_piece(cut[p], cut[p + 1], mp, options.graded_ends && j == 1 && p == 0,
+                 options.graded_ends && j == n && p == pieces - 1);
     }
     signal_node_.push_back(static_cast<int>(x_.size()) - 1);
   }
   n_ = static_cast<int>(x_.size()) - 1;
   dx_.resize(n_);
   for (int k = 0; k < n_; ++k) dx_[k] = x_[k + 1] - x_[k];
+  // Each interval lies on one piece: its gradient and limit are those at its midpoint.
+  std::vector<double> limit(n_), permille(n_);
+  for (int k = 0; k < n_; ++k) {
+    const double mid = 0.5 * (x_[k] + x_[k + 1]);
+    limit[k] = problem_.speed_limit_at(mid);
+    permille[k] = problem_.permille_at(mid);
+  }
+  node_limit_.assign(n_ + 1, std::numeric_limits<double>::infinity());
+  for (int k = 0; k <= n_; ++k) {
+    if (k > 0) node_limit_[k] = std::min(node_limit_[k], limit[k - 1]);
+    if (k < n_) node_limit_[k] = std::min(node_limit_[k], limit[k]);
+  }
+  accel_.assign(k_, std::vector<double>(n_));
+  for (int i = 0; i < k_; ++i)
+    for (int k = 0; k < n_; ++k) accel_[i][k] = train(i).gradient_accel_mps2(permille[k]);
+}
+
+void Transcription::mesh_piece(double a, double b, int m, bool start, bool end) {
+  const double h = (b - a) / m;
+  // Graded stretches at x_0 and x_n: a whole number of uniform intervals, at most
+  // kGradedLength_m, at most half the piece when it has both.
+  const int cap = (start && end) ? m / 2 : m;
+  const int g = std::min(cap, static_cast<int>(std::floor(kGradedLength_m / h + 1e-9)));
+  const int g_start = start ? std::max(g, 0) : 0, g_end = end ? std::max(g, 0) : 0;
+  // x = a + L u^3 from the start, x = b - L u^3 towards the end, u = k / M: M = 3 g makes the
+  // graded interval next to the uniform ones as long as they are.
+  for (int k = 1; k <= 3 * g_start; ++k) {
+    const double u = static_cast<double>(k) / (3 * g_start);
+    x_.push_back(a + g_start * h * u * u * u);
+  }
+  for (int k = g_start + 1; k <= m - g_end; ++k) x_.push_back(k == m ? b : a + h * k);
+  for (int k = 3 * g_end - 1; k >= 0; --k) {
+    const double u = static_cast<double>(k) / (3 * g_end);
+    x_.push_back(k == 0 ? b : b - g_end * h * u * u * u);
+  }
+}
+
+double Transcription::speed_cap(int i, int k) const {
+  return std::min(node_limit_[k], train(i).max_speed_mps);
 }
 
 void Transcription::build_structure() {
@@ -105,12 +146,12 @@ void Transcription::bounds(double* x_lo, double* x_hi, double* g_lo, double* g_h
     const ReferenceTrain& tr = train(i);
     for (int k = 0; k <= n_; ++k) {
       x_lo[v_index(i, k)] = 0.0;
-      x_hi[v_index(i, k)] = (k == 0 || k == n_) ? 0.0 : inf;
+      x_hi[v_index(i, k)] = (k == 0 || k == n_) ? 0.0 : std::min(speed_cap(i, k), inf);
       x_lo[t_index(i, k)] = k == n_ ? tr.arrive_s : tr.depart_s;
       x_hi[t_index(i, k)] = k == 0 ? tr.depart_s : tr.arrive_s;
       if (k == n_) break;
       x_lo[f_index(i, k)] = 0.0;
-      x_hi[f_index(i, k)] = inf;
+      x_hi[f_index(i, k)] = std::min(tr.force_limit_mps2, inf);
       x_lo[b_index(i, k)] = 0.0;
       x_hi[b_index(i, k)] = tr.brake_mps2;
     }
@@ -150,27 +191,37 @@ double top_speed(const ReferenceTrain& tr) {
 }  // namespace
 
 std::vector<double> Transcription::drivable_profile(int i, const std::vector<double>& cap) const {
-  // Speeds under the caps reachable with 70 % of the power from rest and braking at 50 % of Q into
-  // x_n and into every lower cap: forward and backward passes in E = v^2 / 2.
+  // Speeds under the caps (and the speed limits) reachable with 70 % of the traction from rest and
+  // braking at 50 % of Q into x_n and into every lower cap: forward and backward passes in
+  // E = v^2 / 2. On a gradient the traction may not keep a speed: the pass then lets it fall, but
+  // to no less than half (a starting point, not a run).
   constexpr double kPowerShare = 0.7, kBrakeShare = 0.5;
   const ReferenceTrain& tr = train(i);
   std::vector<double> v(n_ + 1);
   v[0] = 0.0;
   for (int k = 0; k < n_; ++k) {
+    const double a = accel_[i][k];
     double reach;
     if (v[k] == 0.0) {
       reach = std::cbrt(3.0 * kPowerShare * tr.power_w_per_kg * dx_[k]);  // v^3 = 3 P x from rest
+      if (std::isfinite(tr.force_limit_mps2))
+        reach = std::min(reach, std::sqrt(2.0 * dx_[k] * kPowerShare * tr.force_limit_mps2));
     } else {
-      const double accel = std::max(kPowerShare * (tr.power_w_per_kg / v[k] - tr.resistance(v[k])), 0.0);
-      reach = std::sqrt(v[k] * v[k] + 2.0 * dx_[k] * accel);
+      const double force = std::min(tr.power_w_per_kg / v[k], tr.force_limit_mps2);
+      const double accel = kPowerShare * (force - tr.resistance(v[k])) + a;
+      reach = std::sqrt(std::max(v[k] * v[k] + 2.0 * dx_[k] * accel, 0.25 * v[k] * v[k]));
     }
-    v[k + 1] = std::min(reach, cap[k + 1]);
+    v[k + 1] = std::min({reach, cap[k + 1], speed_cap(i, k + 1)});
   }
   v[n_] = 0.0;
   for (int k = n_ - 1; k > 0; --k) {
-    const double decel = kBrakeShare * tr.brake_mps2 + tr.resistance(v[k + 1]);
+    const double decel =
+        std::max(kBrakeShare * tr.brake_mps2 + tr.resistance(v[k + 1]) - accel_[i][k],
+                 0.1 * tr.brake_mps2);
     v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2.0 * dx_[k] * decel));
   }
+  // The time rows divide by v_k + v_{k+1}: keep every interior speed positive.
+  for (int k = 1; k < n_; ++k) v[k] = std::max(v[k], 1e-3);
   return v;
 }
 
@@ -255,8 +306,9 @@ void Transcription::set_train(int i, const std::vector<double>& speed,
   x[t_index(i, n_)] = tr.arrive_s;
   for (int k = 0; k < n_; ++k) {
     const double v = speed[k], v1 = speed[k + 1];
-    const double net = (v1 * v1 - v * v) / (2.0 * dx_[k]) + 0.5 * (tr.resistance(v) + tr.resistance(v1));
-    x[f_index(i, k)] = std::max(net, 0.0);
+    const double net = (v1 * v1 - v * v) / (2.0 * dx_[k]) +
+                       0.5 * (tr.resistance(v) + tr.resistance(v1)) - accel_[i][k];
+    x[f_index(i, k)] = std::min(std::max(net, 0.0), tr.force_limit_mps2);
     x[b_index(i, k)] = std::min(std::max(-net, 0.0), tr.brake_mps2);
   }
 }
@@ -340,8 +392,8 @@ void Transcription::constraints(const double* x, double* g) const {
       const double v0 = x[v_index(i, k)], v1 = x[v_index(i, k + 1)];
       const double f = x[f_index(i, k)], b = x[b_index(i, k)];
       const double dt = x[t_index(i, k + 1)] - x[t_index(i, k)];
-      g[motion_row(i, k)] =
-          (v1 * v1 - v0 * v0) / (2.0 * dx_[k]) - f + b + 0.5 * (tr.resistance(v0) + tr.resistance(v1));
+      g[motion_row(i, k)] = (v1 * v1 - v0 * v0) / (2.0 * dx_[k]) - f + b +
+                            0.5 * (tr.resistance(v0) + tr.resistance(v1)) - accel_[i][k];
       g[time_row(i, k)] = dt - 2.0 * dx_[k] / (v0 + v1);
       g[power_row(i, k)] = f * dx_[k] / tr.power_w_per_kg - dt;
     }

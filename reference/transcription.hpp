@@ -5,9 +5,12 @@
 //
 // Mesh: nodes x_0 < ... < x_N shared by all k trains, with every signal a node. Per train,
 // variables at node k: speed v_k >= 0 and time t_k; per interval k (x_k, x_{k+1}), dx_k:
-// traction force f_k >= 0 and brake b_k in [0, Q] (per unit mass, m/s^2). Each interval has
-//   motion   (v_{k+1}^2 - v_k^2) / (2 dx_k) - f_k + b_k          dE/dx = f - b - r, E = v^2/2, with
-//              + (r(v_k) + r(v_{k+1})) / 2 = 0                    r by the trapezoid rule (r at the
+// traction force f_k in [0, F] and brake b_k in [0, Q] (per unit effective mass, m/s^2). Every
+// gradient and speed-limit change is a node too, so each interval has one gradient acceleration
+// a_k; each interior node's speed is bounded by v_max and by the lower of the limits of its two
+// intervals (where two limits meet, the lower applies). Each interval has
+//   motion   (v_{k+1}^2 - v_k^2) / (2 dx_k) - f_k + b_k          dE/dx = f - b - r + a, E = v^2/2,
+//              + (r(v_k) + r(v_{k+1})) / 2 - a_k = 0              r by the trapezoid rule (r at the
 //                                                                 mean speed would leave an odd-even
 //                                                                 mode v_k = V +- e free in a hold)
 //   time     t_{k+1} - t_k - 2 dx_k / (v_k + v_{k+1}) = 0         exact for a constant acceleration
@@ -99,6 +102,10 @@ class Transcription {
   int separation_row(int i, int p) const { return 3 * k_ * n_ + i * n_separation() + p; }
 
   void build_mesh(const ReferenceOptions& options);
+  // Appends the nodes of (a, b] in m intervals (graded towards the ends asked for).
+  void mesh_piece(double a, double b, int m, bool graded_start, bool graded_end);
+  // Upper bound of train i's speed at node k (+inf: none).
+  double speed_cap(int i, int k) const;
   // Starting point helpers: a speed profile of train i under per-node caps, and its node times.
   std::vector<double> drivable_profile(int i, const std::vector<double>& cap) const;
   std::vector<double> node_times(const std::vector<double>& v) const;  // from 0
@@ -112,6 +119,8 @@ class Transcription {
   ReferenceProblem problem_;
   std::vector<double> x_, dx_;     // nodes and interval lengths, m
   std::vector<int> signal_node_;   // node of signal j
+  std::vector<double> node_limit_; // lower of the speed limits of the intervals at node k, m/s
+  std::vector<std::vector<double>> accel_;  // per train, per interval: a_k, m/s^2
   int n_ = 0;                      // intervals per train
   int k_ = 0;                      // trains
   int per_train_ = 0;              // 4 N + 2 variables per train

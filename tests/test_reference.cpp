@@ -27,6 +27,8 @@
 #include "app/reference_command.hpp"
 #include "app/scenario.hpp"
 #include "expect_close.hpp"
+#include "inner/fastest_run.hpp"
+#include "inner/phase_integrals.hpp"
 #include "inner/single_train_solver.hpp"
 #include "outer/fleet.hpp"
 #include "outer/outer_search.hpp"
@@ -234,7 +236,10 @@ void expect_derivatives_match(const ReferenceProblem& p) {
     std::vector<double> xp = x, xm = x;
     xp[c] += step;
     xm[c] -= step;
-    EXPECT_CLOSE((t.objective(xp.data()) - t.objective(xm.data())) / (2 * step), grad[c], 1e-7, 1e-9);
+    // The objective is linear: the difference is exact but for the rounding of the two sums.
+    const double jp = t.objective(xp.data()), jm = t.objective(xm.data());
+    const double rounding = 4 * std::numeric_limits<double>::epsilon() * (std::abs(jp) + std::abs(jm)) / (2 * step);
+    EXPECT_CLOSE((jp - jm) / (2 * step), grad[c], 1e-7, 1e-9 + rounding);
     std::vector<double> gp(m), gm(m);
     t.constraints(xp.data(), gp.data());
     t.constraints(xm.data(), gm.data());
@@ -288,7 +293,10 @@ void expect_satisfies_the_model(const ReferenceProblem& p, const ReferenceSummar
       ASSERT_LE(b, train.brake_mps2 + 1e-9);
       const double accel = (v1 * v1 - v0 * v0) / (2 * dx);
       const double resist = 0.5 * (train.resistance(v0) + train.resistance(v1));
-      ASSERT_NEAR(accel, f - b - resist, 1e-7) << "train " << i << " interval " << k;
+      // The gradient of the interval's midpoint (every change is a node).
+      const double grade = train.gradient_accel_mps2(p.permille_at(0.5 * (tr.x_m[k] + tr.x_m[k + 1])));
+      ASSERT_NEAR(accel, f - b - resist + grade, 1e-7) << "train " << i << " interval " << k;
+      ASSERT_LE(f, train.force_limit_mps2 + 1e-9) << "train " << i << " interval " << k;
       ASSERT_NEAR(dt, 2 * dx / (v0 + v1), 1e-7) << "train " << i << " interval " << k;
       ASSERT_LE(f * dx, train.power_w_per_kg * dt + 1e-6) << "train " << i << " interval " << k;
       energy += f * dx;
@@ -837,6 +845,268 @@ TEST(ReferenceCommand, TwoTrainJsonKeepsItsKeysAndGainsTrains) {
   EXPECT_EQ(j["trains"][1]["energy"], j["follower_energy"]);
   EXPECT_EQ(j["trains"][1]["clearance_times_s"], j["clearance_times_s"]["follower"]);
   EXPECT_EQ(j["pairs"].size(), 1u);
+}
+
+}  // namespace
+
+namespace {
+
+// ---- Real lines: gradients, speed limits, force limit, effective mass (issue 14) -------------
+
+// A regional EMU per unit effective mass, and 10 km with grades both ways (one steep uphill),
+// limits that bind, and a gradient change that is not a signal.
+Train real_train() {
+  Train t;
+  t.power_w_per_kg = 8.0;
+  t.brake_mps2 = 0.8;
+  t.r0_mps2 = 1.2e-2;
+  t.r1_per_s = 2.5e-4;
+  t.r2_per_m = 5e-5;
+  t.force_limit_mps2 = 0.9;
+  t.max_speed_mps = 140.0 / 3.6;
+  t.rotating_mass_factor = 0.06;
+  return t;
+}
+
+Track real_track() {
+  Track track;
+  track.signals_m = {0.0, 2000.0, 4000.0, 6000.0, 8000.0, 10000.0};
+  track.gradients = {{0.0, 0.0}, {1300.0, 6.0}, {3100.0, -9.0}, {5200.0, 18.0},
+                     {6500.0, -3.0}, {8700.0, 2.0}};
+  track.speed_limits = {{0.0, 100.0 / 3.6}, {3500.0, 70.0 / 3.6}, {4600.0, 140.0 / 3.6},
+                        {8900.0, 80.0 / 3.6}};
+  return track;
+}
+
+app::Scenario real_scenario(int trains, double factor) {
+  app::Scenario sc = app::default_scenario();
+  sc.name = "real-line";
+  sc.track = real_track();
+  const FastestRun run = fastest_run(PhaseIntegrals(real_train()), sc.track);
+  const double fastest = run.journey_time_s();
+  sc.trains.resize(static_cast<std::size_t>(trains));
+  for (int i = 0; i < trains; ++i) {
+    app::ScenarioTrain& t = sc.trains[static_cast<std::size_t>(i)];
+    t.train = real_train();
+    t.name = i == 0 ? "leader" : "follower";
+    // The follower departs soon after the leader could have cleared x_1 at the earliest.
+    t.depart_s = i * 1.5 * run.signal_times_s[1];
+    // A follower with less time catches up with the leader: the separation binds.
+    t.journey_s = (i == 0 ? factor : 1.0 + 0.6 * (factor - 1.0)) * fastest;
+  }
+  return sc;
+}
+
+// Speeds under the caps at every node (the lower limit where two meet), forces under F.
+void expect_within_the_limits(const ReferenceProblem& p, const ReferenceSummary& r) {
+  for (int i = 0; i < p.n_trains(); ++i) {
+    const ReferenceTrain& tr = p.trains[static_cast<std::size_t>(i)];
+    const ReferenceTrainResult& res = r.trains[static_cast<std::size_t>(i)];
+    for (std::size_t k = 0; k < res.x_m.size(); ++k) {
+      const double x = res.x_m[k];
+      const double left = k > 0 ? p.speed_limit_at(0.5 * (res.x_m[k - 1] + x)) : p.speed_limit_at(x);
+      const double cap = std::min({left, p.speed_limit_at(x), tr.max_speed_mps});
+      ASSERT_LE(res.v_mps[k], cap * (1 + 1e-9) + 1e-9) << "train " << i << " at x = " << x;
+    }
+    for (double f : res.traction_mps2) ASSERT_LE(f, tr.force_limit_mps2 * (1 + 1e-9));
+  }
+}
+
+TEST(ReferenceRealLine, ScenarioCarriesTheProfilesAndTheTrainData) {
+  const app::Scenario sc = real_scenario(2, 1.2);
+  const ReferenceProblem p = app::reference_problem_of(sc);
+  ASSERT_EQ(p.gradient_permille.size(), sc.track.gradients.size());
+  ASSERT_EQ(p.speed_limit_mps.size(), sc.track.speed_limits.size());
+  for (std::size_t i = 0; i < p.gradient_permille.size(); ++i) {
+    EXPECT_EQ(p.gradient_permille[i].start_m, sc.track.gradients[i].start_m);
+    EXPECT_EQ(p.gradient_permille[i].value, sc.track.gradients[i].permille);
+  }
+  for (std::size_t i = 0; i < p.speed_limit_mps.size(); ++i) {
+    EXPECT_EQ(p.speed_limit_mps[i].start_m, sc.track.speed_limits[i].start_m);
+    EXPECT_EQ(p.speed_limit_mps[i].value, sc.track.speed_limits[i].limit_mps);
+  }
+  EXPECT_EQ(p.trains[1].force_limit_mps2, 0.9);
+  EXPECT_EQ(p.trains[1].max_speed_mps, 140.0 / 3.6);
+  EXPECT_EQ(p.trains[1].rotating_mass_factor, 0.06);
+  // The reference's own gradient term against the model's (inner/train.hpp).
+  EXPECT_EQ(p.trains[0].gradient_accel_mps2(18.0), real_train().gradient_accel_mps2(18.0));
+  EXPECT_EQ(p.validate(), "");
+}
+
+TEST(ReferenceRealLine, ValidateNamesTheProfileRow) {
+  ReferenceProblem p = app::reference_problem_of(real_scenario(1, 1.2));
+  ReferenceProblem q = p;
+  q.gradient_permille[0].start_m = 5.0;
+  EXPECT_NE(q.validate().find("gradient_permille[0].start_m = 5: the first row must be at 0"),
+            std::string::npos) << q.validate();
+  q = p;
+  q.gradient_permille[3].start_m = 1000.0;
+  EXPECT_NE(q.validate().find("gradient_permille[3].start_m = 1000: must be > the previous"),
+            std::string::npos) << q.validate();
+  q = p;
+  q.speed_limit_mps[2].start_m = 10000.0;
+  EXPECT_NE(q.validate().find("speed_limit_mps[2].start_m = 10000: outside the line"),
+            std::string::npos) << q.validate();
+  q = p;
+  q.speed_limit_mps[1].value = 0.0;
+  EXPECT_NE(q.validate().find("speed_limit_mps[1].value = 0: must be > 0"), std::string::npos)
+      << q.validate();
+  q = p;
+  q.gradient_permille[1].value = std::nan("");
+  EXPECT_NE(q.validate().find("gradient_permille[1].value = nan"), std::string::npos) << q.validate();
+  q = p;
+  q.trains[0].force_limit_mps2 = -1.0;
+  EXPECT_NE(q.validate().find("force_limit = -1"), std::string::npos) << q.validate();
+  q = p;
+  q.trains[0].rotating_mass_factor = -0.1;
+  EXPECT_NE(q.validate().find("rho = -0.1"), std::string::npos) << q.validate();
+}
+
+TEST(ReferenceRealLine, MeshHasANodeAtEveryChange) {
+  const ReferenceProblem p = app::reference_problem_of(real_scenario(1, 1.2));
+  for (double k : {2.0, 10.0}) {
+    ReferenceOptions o;
+    o.points_per_km = k;
+    const Transcription t(p, o);
+    const std::vector<double>& x = t.nodes_m();
+    for (std::size_t i = 1; i < x.size(); ++i) ASSERT_GT(x[i], x[i - 1]);
+    for (const auto* rows : {&p.gradient_permille, &p.speed_limit_mps})
+      for (const ProfileRow& r : *rows)
+        EXPECT_NE(std::find(x.begin(), x.end(), r.start_m), x.end()) << "change at " << r.start_m;
+    for (int j = 0; j <= p.n_sections(); ++j) EXPECT_EQ(x[t.signal_nodes()[j]], p.signals_m[j]);
+    // About the spacing asked for: no interval longer than the section's 1/K km.
+    for (std::size_t i = 1; i < x.size(); ++i)
+      EXPECT_LE(x[i] - x[i - 1], std::max(1000.0 / k, 2000.0 / o.min_intervals_per_section) + 1e-9);
+  }
+}
+
+TEST(ReferenceRealLine, DerivativesMatchCentralDifferences) {
+  ReferenceProblem p = app::reference_problem_of(real_scenario(2, 1.2));
+  expect_derivatives_match(p);
+}
+
+// A constant gradient is level track with r0 shifted by -a: the same program, so the same
+// optimum; and the exact solver on the shifted level train gives the continuous optimum, which
+// the reference approaches within its mesh error.
+TEST(ReferenceRealLine, ConstantGradientIsLevelTrackWithShiftedR0) {
+  const double permille = 4.0;
+  Train train = real_train();
+  train.force_limit_mps2 = std::numeric_limits<double>::infinity();
+  train.max_speed_mps = std::numeric_limits<double>::infinity();
+  train.power_w_per_kg = 1.5;
+  Track level{{0.0, 3000.0, 6000.0, 9000.0}};
+  Track graded = level;
+  graded.gradients = {{0.0, permille}};
+  Train shifted = train;
+  shifted.rotating_mass_factor = 0.0;
+  shifted.r0_mps2 = train.r0_mps2 - train.gradient_accel_mps2(permille);
+  const double journey = 1.25 * fastest_run(PhaseIntegrals(shifted), level).journey_time_s();
+  auto problem = [&](const Train& tr, const Track& tk) {
+    app::Scenario sc = app::default_scenario();
+    sc.track = tk;
+    sc.trains.resize(1);
+    sc.trains[0].train = tr;
+    sc.trains[0].name = "alone";
+    sc.trains[0].depart_s = 0.0;
+    sc.trains[0].journey_s = journey;
+    return app::reference_problem_of(sc);
+  };
+  const SingleTrainSolver solver;
+  const TimeWindows w = TimeWindows::unconstrained(3, 0.0, journey);
+  const Strategy exact = solver.solve(shifted, level, w);
+  ASSERT_EQ(exact.status, SolveStatus::kOptimal) << exact.message;
+  std::vector<double> energies;
+  for (double k : {5.0, 10.0, 20.0}) {
+    ReferenceOptions o;
+    o.points_per_km = k;
+    const ReferenceSummary on_grade = solve_reference(problem(train, graded), o);
+    const ReferenceSummary on_level = solve_reference(problem(shifted, level), o);
+    ASSERT_TRUE(on_grade.ok()) << on_grade.short_report();
+    ASSERT_TRUE(on_level.ok()) << on_level.short_report();
+    EXPECT_CLOSE(on_grade.total_energy, on_level.total_energy, 1e-8);
+    energies.push_back(on_grade.total_energy);
+  }
+  const double e0 = std::abs(energies[0] - exact.energy), e1 = std::abs(energies[1] - exact.energy),
+               e2 = std::abs(energies[2] - exact.energy);
+  EXPECT_LT(e1, e0);
+  EXPECT_LT(e2, e1);
+  EXPECT_LE(std::abs(energies[2] - exact.energy), std::abs(energies[2] - energies[1]));
+}
+
+// On the graded, limited line with a force limit: the energy converges as the mesh doubles
+// (differences shrink), the limits and F hold at every node, and the speed holds the limit
+// where it binds.
+TEST(ReferenceRealLine, SingleTrainConvergesWithTheMesh) {
+  const app::Scenario sc = real_scenario(1, 1.15);
+  const ReferenceProblem p = app::reference_problem_of(sc);
+  std::vector<double> energies;
+  for (double k : {5.0, 10.0, 20.0, 40.0}) {
+    ReferenceOptions o;
+    o.points_per_km = k;
+    const ReferenceSummary r = solve_reference(p, o);
+    ASSERT_TRUE(r.ok()) << "K = " << k << ": " << r.short_report();
+    expect_within_the_limits(p, r);
+    energies.push_back(r.total_energy);
+    std::cout << "real line, K = " << k << ": " << r.short_report() << "\n";
+  }
+  const double d0 = std::abs(energies[1] - energies[0]), d1 = std::abs(energies[2] - energies[1]),
+               d2 = std::abs(energies[3] - energies[2]);
+  EXPECT_LT(d1, d0);
+  EXPECT_LT(d2, d1);
+  EXPECT_LT(d2, 1e-3 * energies[3]);
+}
+
+// The fastest run is the feasibility bound: the transcription (which knows nothing of it) can
+// drive the line a little slower than it, and not a little faster.
+TEST(ReferenceRealLine, FastestRunIsTheFeasibilityBound) {
+  for (double factor : {1.02, 0.98}) {
+    SCOPED_TRACE(factor);
+    const ReferenceProblem p = app::reference_problem_of(real_scenario(1, factor));
+    ReferenceOptions o;
+    o.points_per_km = 10.0;
+    o.max_iterations = 400;
+    o.max_wall_s = 15.0;
+    const ReferenceSummary r = solve_reference(p, o);
+    if (factor > 1.0) {
+      EXPECT_TRUE(r.ok()) << r.short_report();
+    } else {
+      EXPECT_FALSE(r.ok()) << r.short_report();
+    }
+  }
+}
+
+// Two trains on the real line: the joint transcription keeps the separation and the limits, and
+// converges with the mesh.
+TEST(ReferenceRealLine, TwoTrainsKeepTheSeparationAndConverge) {
+  const app::Scenario sc = real_scenario(2, 1.25);
+  const ReferenceProblem p = app::reference_problem_of(sc);
+  std::vector<double> energies;
+  for (double k : {5.0, 10.0, 20.0}) {
+    ReferenceOptions o;
+    o.points_per_km = k;
+    const ReferenceSummary r = solve_reference(p, o);
+    ASSERT_TRUE(r.ok()) << "K = " << k << ": " << r.short_report();
+    expect_satisfies_the_model(p, r);
+    expect_within_the_limits(p, r);
+    energies.push_back(r.total_energy);
+    std::cout << "real line, two trains, K = " << k << ": " << r.short_report() << "\n";
+  }
+  EXPECT_LT(std::abs(energies[2] - energies[1]), std::abs(energies[1] - energies[0]));
+  // The separation costs the follower energy: it would rather run as the leader does, later.
+  ReferenceOptions o;
+  o.points_per_km = 20.0;
+  const ReferenceSummary r = solve_reference(p, o);
+  ASSERT_TRUE(r.ok()) << r.short_report();
+  ReferenceProblem alone = p;
+  alone.trains.erase(alone.trains.begin());
+  const ReferenceSummary free_run = solve_reference(alone, o);
+  ASSERT_TRUE(free_run.ok()) << free_run.short_report();
+  EXPECT_GT(r.trains[1].energy, free_run.trains[0].energy * (1 + 1e-4));
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const SeparationPair& s : p.separation)
+    smallest = std::min(smallest, r.trains[1].clearance_s[s.follower_signal] -
+                                      r.trains[0].clearance_s[s.leader_signal]);
+  EXPECT_LT(smallest, 1e-3);
 }
 
 }  // namespace
