@@ -1,9 +1,11 @@
 #include "app/reference_command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -95,8 +97,23 @@ nlohmann::json trains_json(const Scenario& sc, const reference::ReferenceSummary
                       {"clearance_times_s", have ? times_json(r.trains[i].clearance_s) : none},
                       {"signal_speeds_mps",
                        have ? times_json(r.trains[i].signal_speed_mps) : none}});
+    // The whole train's energy where its mass is given (docs/real-lines.md); absent otherwise,
+    // so a per-unit-mass scenario's output is unchanged.
+    if (t.train.mass_kg > 0.0)
+      trains.back()["energy_kwh"] = have ? json_number(t.train.energy_kwh(r.trains[i].energy)) : none;
   }
   return trains;
+}
+
+// The trains' kWh total when every train has a mass (NaN unless solved), else nullopt.
+std::optional<double> total_kwh(const Scenario& sc, const reference::ReferenceSummary& r) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < sc.trains.size(); ++i) {
+    const Train& t = sc.trains[i].train;
+    if (!(t.mass_kg > 0.0)) return std::nullopt;
+    total += r.ok() ? t.energy_kwh(r.trains[i].energy) : std::nan("");
+  }
+  return sc.trains.empty() ? std::nullopt : std::optional<double>(total);
 }
 
 // Per consecutive pair: its trains and the separation margins t_{i+1}(x_{j-1}) - t_i(x_j),
@@ -157,11 +174,11 @@ void print_fleet(const Scenario& sc, const reference::ReferenceSummary& r, std::
     out << "\n";
   }
   row("total", r.total_energy);
+  if (const auto kwh = total_kwh(sc, r)) out << fmt(" = %.3f kWh", *kwh);
   out << " (discretised: compare meshes, README 'Reference solver')\n";
 }
 
-int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
-  const Scenario sc = args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
+int reference(const Scenario& sc, const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
   const reference::ReferenceOptions options = options_of(args);
   std::optional<std::vector<double>> times;
   if (args.times) {
@@ -213,6 +230,8 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
       j["follower_energy"] = r.ok() ? json_number(r.trains[1].energy) : nlohmann::json(nullptr);
     }
     j["total_energy"] = r.ok() ? json_number(r.total_energy) : nlohmann::json(nullptr);
+    if (const auto kwh = total_kwh(sc, r))
+      j["total_energy_kwh"] = r.ok() ? json_number(*kwh) : nlohmann::json(nullptr);
     j["wall_s"] = r.wall_s;
     j["points_per_km"] = r.points_per_km;
     j["hessian"] = reference::to_string(options.hessian);
@@ -241,6 +260,9 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
         << r.n_variables << " variables, " << r.n_constraints << " constraints, hessian "
         << reference::to_string(options.hessian)
         << (times ? ", at the appointed times of --times" : "") << "\n";
+    if (!sc.track.gradients.empty() || sc.track.has_speed_limits())
+      out << "line: " << sc.track.gradients.size() << " gradient rows, "
+          << sc.track.speed_limits.size() << " speed-limit rows (nodes at every change)\n";
     out << "status: " << reference::to_string(r.status) << " (" << r.message << "), "
         << r.iterations << " iterations, " << fmt("%.3f", r.wall_s) << " s\n";
     if (r.ok() && !sc.two_train()) {
@@ -259,8 +281,9 @@ int reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
       }
       out << "\nleader energy   " << fmt("%.6f", lead.energy) << " J/kg\n"
           << "follower energy " << fmt("%.6f", follow.energy) << " J/kg\n"
-          << "total energy    " << fmt("%.6f", r.total_energy)
-          << " J/kg (discretised: compare meshes, README 'Reference solver')\n";
+          << "total energy    " << fmt("%.6f", r.total_energy) << " J/kg"
+          << (total_kwh(sc, r) ? fmt(" = %.3f kWh", *total_kwh(sc, r)) : std::string())
+          << " (discretised: compare meshes, README 'Reference solver')\n";
     }
   }
   if (!r.ok()) {
@@ -299,7 +322,18 @@ reference::ReferenceProblem reference_problem_of(const Scenario& sc, const std::
 }
 
 int run_reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
-  return run_guarded([&] { return reference(args, out, err); }, err);
+  return run_guarded(
+      [&] {
+        const Scenario sc =
+            args.scenario_path ? load_scenario(*args.scenario_path) : default_scenario();
+        return reference(sc, args, out, err);
+      },
+      err);
+}
+
+int run_reference(const Scenario& scenario, const ReferenceArgs& args, std::ostream& out,
+                  std::ostream& err) {
+  return run_guarded([&] { return reference(scenario, args, out, err); }, err);
 }
 
 #else
@@ -308,6 +342,10 @@ int run_reference(const ReferenceArgs&, std::ostream&, std::ostream& err) {
   err << "ttsep: error: ttsep was built without IPOPT (TTSEP_WITH_IPOPT=OFF, or pkg-config found "
          "no ipopt): no reference solver; install coinor-libipopt-dev and reconfigure\n";
   return kExitBadInput;
+}
+
+int run_reference(const Scenario&, const ReferenceArgs& args, std::ostream& out, std::ostream& err) {
+  return run_reference(args, out, err);
 }
 
 #endif

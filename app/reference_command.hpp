@@ -43,5 +43,8 @@ reference::ReferenceProblem reference_problem_of(const Scenario& sc, const std::
 // Returns an ExitCode (commands.hpp): 0 when IPOPT solved it, 1 when it did not (the message
 // gives IPOPT's status), 2 for bad input or a build without IPOPT, 3 on a bug.
 int run_reference(const ReferenceArgs& args, std::ostream& out, std::ostream& err);
+// The same on a scenario in memory (args.scenario_path is not read).
+int run_reference(const Scenario& scenario, const ReferenceArgs& args, std::ostream& out,
+                  std::ostream& err);
 
 }  // namespace ttsep::app

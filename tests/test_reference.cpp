@@ -1075,6 +1075,48 @@ TEST(ReferenceRealLine, FastestRunIsTheFeasibilityBound) {
   }
 }
 
+// `ttsep reference` on a real line: the library's solve of the scenario's profiles and train
+// data, and with masses the whole trains' energies in kWh, E = J m (1 + rho) / 3.6e6.
+TEST(ReferenceRealLine, CommandGivesTheLibrarysSolveAndKwh) {
+  app::Scenario sc = real_scenario(2, 1.25);
+  sc.trains[0].train.mass_kg = 210000.0;
+  sc.trains[1].train.mass_kg = 180000.0;
+  ReferenceOptions o;
+  o.points_per_km = 4.0;
+  const ReferenceSummary lib = solve_reference(app::reference_problem_of(sc), o);
+  ASSERT_TRUE(lib.ok()) << lib.short_report();
+  app::ReferenceArgs args;
+  args.points_per_km = 4.0;
+  args.json = true;
+  std::ostringstream out, err;
+  ASSERT_EQ(app::run_reference(sc, args, out, err), 0) << err.str();
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  EXPECT_EQ(j["total_energy"].get<double>(), lib.total_energy);
+  double total_kwh = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const nlohmann::json& tj = j["trains"][i];
+    EXPECT_EQ(tj["energy"].get<double>(), lib.trains[i].energy);
+    const double kwh = lib.trains[i].energy * sc.trains[i].train.mass_kg * 1.06 / 3.6e6;
+    EXPECT_CLOSE(tj["energy_kwh"].get<double>(), kwh, 1e-14);
+    total_kwh += kwh;
+  }
+  EXPECT_CLOSE(j["total_energy_kwh"].get<double>(), total_kwh, 1e-14);
+  // Without masses the output has no kWh keys (as before issue 14).
+  sc.trains[0].train.mass_kg = 0.0;
+  std::ostringstream out2;
+  ASSERT_EQ(app::run_reference(sc, args, out2, err), 0) << err.str();
+  const nlohmann::json j2 = nlohmann::json::parse(out2.str());
+  EXPECT_FALSE(j2.contains("total_energy_kwh"));
+  EXPECT_FALSE(j2["trains"][0].contains("energy_kwh"));
+  EXPECT_TRUE(j2["trains"][1].contains("energy_kwh"));
+  // The tables name the profiles.
+  args.json = false;
+  std::ostringstream text;
+  ASSERT_EQ(app::run_reference(sc, args, text, err), 0) << err.str();
+  EXPECT_NE(text.str().find("line: 6 gradient rows, 4 speed-limit rows"), std::string::npos)
+      << text.str();
+}
+
 // Two trains on the real line: the joint transcription keeps the separation and the limits, and
 // converges with the mesh.
 TEST(ReferenceRealLine, TwoTrainsKeepTheSeparationAndConverge) {
