@@ -230,20 +230,25 @@ class PieceDynamics {
     if (v0 == v1) return 0.0;
     if (!has_eq_) return integrate([&](double u) { return u / net_traction(u); }, v0, v1, v_c_);
     const double pole = c_ * std::log1p((v1 - v0) / (v_eq_ - v1));
-    return pole + integrate([&](double u) { return smooth_distance(u); }, v0, v1, v_c_);
+    return pole + smooth_distance_integral(v0, v1);
   }
   // The same from v0 to the speed at the gap g = |V_e - v| on v0's side.
   double traction_distance_gap(double v0, double log_gap0, double log_gap) const {
     const double sigma = v_eq_ > v0 ? 1.0 : -1.0;
     const double v = v_eq_ - sigma * std::exp(log_gap);
-    return c_ * (log_gap0 - log_gap) +
-           integrate([&](double u) { return smooth_distance(u); }, v0, v, v_c_);
+    return c_ * (log_gap0 - log_gap) + smooth_distance_integral(v0, v);
   }
   // Time of a traction arc of length dx from v0 to v1.
   double traction_time(double v0, double v1, double dx) const {
     if (!has_eq_) return integrate([&](double u) { return 1.0 / net_traction(u); }, v0, v1, v_c_);
     if (v0 == v1) return dx / v_eq_;
-    return dx / v_eq_ + integrate([&](double u) { return excess_time(u); }, v0, v1, v_c_);
+    const double excess = branchwise(
+        v0, v1,
+        [&](double a, double b) {
+          return on_power_branch_ ? excess_time_power_(a, b) : linear_reciprocal(a, b) / v_eq_;
+        },
+        [&](double u) { return excess_time(u); });
+    return dx / v_eq_ + excess;
   }
   // The speed after a traction arc of length d from v0; NaN when the train stalls first.
   double traction_speed_after(double v0, double d) const {
@@ -318,6 +323,49 @@ class PieceDynamics {
     q0_ = P_ / v_eq_;
     q_eq_ = (r2_ * v_eq_ + q1_) * v_eq_ + q0_;
     c_ = v_eq_ * v_eq_ / q_eq_;
+    const detail::Quadratic q = detail::Quadratic::make(r2_, q1_, q0_);  // every coefficient >= 0
+    smooth_power_ = detail::RationalIntegral::make(q, -(q1_ * v_eq_ + q0_) / q_eq_,
+                                                   -v_eq_ * q0_ / q_eq_);
+    excess_time_power_ = detail::RationalIntegral::make(q, 1.0 / v_eq_, 0.0);
+  }
+  // Signed int_{v0}^{v1}: `closed(a, b)` on the pole's branch (the factored integrands are
+  // rational with a closed form there), Gauss-Kronrod of f on the other.
+  template <class Closed, class F>
+  double branchwise(double v0, double v1, const Closed& closed, const F& f) const {
+    if (v0 == v1) return 0.0;
+    const bool swap = v1 < v0;
+    const double lo = swap ? v1 : v0, hi = swap ? v0 : v1;
+    double r = 0.0;
+    auto piece = [&](double a, double b) {
+      if (!(a < b)) return;
+      if (power_branch(0.5 * (a + b)) == on_power_branch_)
+        r += closed(a, b);
+      else
+        r += integrate(f, a, b, v_c_);
+    };
+    if (v_c_ > lo && v_c_ < hi) {
+      piece(lo, v_c_);
+      piece(v_c_, hi);
+    } else {
+      piece(lo, hi);
+    }
+    return swap ? -r : r;
+  }
+  // int h: on the power branch h = -((q1 V + q0) u + V q0) / (q(V) q(u)), on the force branch
+  // h = -(r1 + r2 V) / (m(V) m(u)).
+  double smooth_distance_integral(double v0, double v1) const {
+    return branchwise(
+        v0, v1,
+        [&](double a, double b) {
+          return on_power_branch_ ? smooth_power_(a, b)
+                                  : -(r1_ + r2_ * v_eq_) / m_eq_ * linear_reciprocal(a, b);
+        },
+        [&](double u) { return smooth_distance(u); });
+  }
+  // int_a^b du / m(u), m linear: (b - a)/m(a) log1p(z)/z with z = r2 (b - a)/m(a).
+  double linear_reciprocal(double a, double b) const {
+    const double ma = m(a);
+    return (b - a) / ma * detail::log1p_over(r2_ * (b - a) / ma);
   }
   // P - phi_a(u) = (V_e - u) q(u) and F + a - r(u) = (V_e - u) m(u).
   double q(double u) const { return (r2_ * u + q1_) * u + q0_; }
@@ -345,6 +393,7 @@ class PieceDynamics {
   double q1_ = 0.0, q0_ = 0.0, q_eq_ = 0.0, m_eq_ = 0.0;
   detail::Quadratic brake_q_;
   detail::RationalIntegral brake_dist_;
+  detail::RationalIntegral smooth_power_, excess_time_power_;  // h and (V_e - u)/(V_e n) there
 };
 
 struct Piece {

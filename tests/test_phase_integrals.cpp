@@ -991,6 +991,30 @@ TEST(FastestRunGraded, ForceLimitOnLevelTrackMatchesOdeint) {
   expect_matches_ode(train, Track{{0.0, 2000.0, 7000.0, 20000.0}}, 1e-8);
 }
 
+// A climb so steep that the equilibrium speed of full traction is below P/F: there the pole's
+// branch is the force-limited one (its own closed forms).
+TEST(FastestRunGraded, EquilibriumOnTheForceLimitedBranchMatchesOdeint) {
+  Train train = real_train();
+  train.force_limit_mps2 = 0.3;
+  Track track{{0.0, 2500.0, 6000.0, 9000.0, 14000.0, 16000.0}};
+  track.gradients = {{0.0, 0.0}, {3000.0, 28.0}, {13000.0, -5.0}};
+  track.speed_limits = {{0.0, 35.0}, {14500.0, 20.0}};
+  const FastestRun run = fastest_run(PhaseIntegrals(train), track);
+  ASSERT_TRUE(run.ok()) << run.message;
+  // The climb ends below P/F, still slowing towards V_e: r(V_e) = F + a.
+  const double e = train.force_limit_mps2 + train.gradient_accel_mps2(28.0) - train.r0_mps2;
+  const double v_e = (-train.r1_per_s + std::sqrt(train.r1_per_s * train.r1_per_s +
+                                                  4.0 * train.r2_per_m * e)) /
+                     (2.0 * train.r2_per_m);
+  const double pf = train.power_w_per_kg / train.force_limit_mps2;
+  double v_climb_end = 0.0;
+  for (const FastestArc& arc : run.arcs)
+    if (arc.x_end_m == 13000.0) v_climb_end = arc.v_end_mps;
+  EXPECT_LT(v_climb_end, pf - 1.0);
+  EXPECT_GT(v_climb_end, v_e);
+  expect_matches_ode(train, track, 1e-8);
+}
+
 TEST(FastestRunGraded, NeverExceedsTheCap) {
   const Train train = real_train();
   const Track track = real_track();
