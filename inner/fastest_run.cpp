@@ -24,9 +24,10 @@
 // one zero, the equilibrium speed V_e.  Near it dx/dv has a simple pole, taken out in closed form:
 // v/n = c/(V_e - v) + h(v) with h written without the cancellation (P - phi_a = (V_e - v) q(v),
 // or F + a - r = (V_e - v) m(v) on the force-limited branch), and, as on level track,
-// t = x/V_e + int (V_e - v)/(V_e n(v)) dv, whose integrand has no pole.  The smooth remainders are
-// integrated by Gauss-Kronrod quadrature (61 points: exact to rounding for these rational
-// functions), split at the branch point v_c = P/F.  Brake arcs have the closed forms of the
+// t = x/V_e + int (V_e - v)/(V_e n(v)) dv, whose integrand has no pole.  On the equilibrium's
+// branch both remainders are rational with a quadratic (or linear) denominator and have the
+// phase integrals' closed forms; on the other branch of v_c = P/F they are integrated by
+// Gauss-Kronrod quadrature (61 points: exact to rounding for these smooth rational functions).  Brake arcs have the closed forms of the
 // phase integrals with r0 shifted to r0 - a (which needs Q + r0 - a > 0: the brake can stop the
 // train on the gradient).  Computed once per solve, so the quadrature's cost is acceptable here.
 
