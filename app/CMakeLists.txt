@@ -44,6 +44,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 
 add_library(ttsep_app
   scenario.cpp
+  train_input.cpp
   toml_input.cpp
   output.cpp
   commands.cpp

@@ -1,6 +1,7 @@
 #include "app/scenario.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "app/toml_input.hpp"
+#include "app/train_input.hpp"
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
 #include "inner/single_train_solver.hpp"
@@ -81,6 +83,10 @@ class Reader {
   // Every key of `table` must be in `allowed`.
   void check_keys(const toml::table& table, const std::string& prefix,
                   std::initializer_list<std::string_view> allowed) const {
+    check_keys(table, prefix, std::vector<std::string_view>(allowed));
+  }
+  void check_keys(const toml::table& table, const std::string& prefix,
+                  const std::vector<std::string_view>& allowed) const {
     for (const auto& [key, node] : table) {
       if (std::find(allowed.begin(), allowed.end(), key.str()) == allowed.end()) {
         std::string known;
@@ -168,18 +174,12 @@ void require_non_negative(const Reader& r, const std::string& field, double valu
   }
 }
 
-// The ranges ttsep supports (README, "Supported ranges"): seeded random scenarios across them
-// are all solved; outside them the inner solver was seen to end not_converged (no resistance
-// at rest, r0 = 0; power 1e300) or the times lose their digits (depart 1e308).
+// The ranges ttsep supports (README, "Supported ranges"; a train's are in app/train_input.cpp):
+// outside them the times lose their digits (depart 1e308).
 struct Range {
   double lo, hi;
   const char* unit;
 };
-constexpr Range kPowerRange{0.1, 100.0, "W/kg"};
-constexpr Range kBrakeRange{0.01, 10.0, "m/s^2"};
-constexpr Range kR0Range{1e-5, 0.1, "m/s^2"};
-constexpr Range kR1Range{1e-6, 0.1, "1/s"};  // or 0
-constexpr Range kR2Range{1e-7, 0.01, "1/m"};  // or 0
 constexpr Range kSectionRange{10.0, 1e5, "m"};
 constexpr Range kTimeRange{0.0, 1e6, "s"};
 // A journey time must exceed the train's fastest run by this fraction: closer to it the
@@ -213,37 +213,74 @@ void require_journey_margin(const Reader& r, const std::string& field, double jo
   }
 }
 
+// The keys of a train table ([leader], [follower], [[train]]) besides `extra` (its timing).
+std::vector<std::string_view> train_keys(std::initializer_list<std::string_view> extra) {
+  std::vector<std::string_view> keys = {"power", "power_w", "brake", "brake_n", "resistance", "davis_n",
+                                        "max_force", "max_force_n", "max_speed", "mass", "rho"};
+  keys.insert(keys.end(), extra.begin(), extra.end());
+  return keys;
+}
+
+// [leader], [follower] or one [[train]]: the keys read into a TrainInput, then converted by
+// to_model_train (app/train_input.hpp), the one place that knows the units.
 Train read_train(const Reader& r, const toml::table& t, const std::string& prefix) {
-  Train train;
-  train.power_w_per_kg = r.number(t, prefix, "power");
-  require_positive(r, prefix + ".power", train.power_w_per_kg);
-  require_in(r, prefix + ".power", train.power_w_per_kg, kPowerRange);
-  train.brake_mps2 = r.number(t, prefix, "brake");
-  require_positive(r, prefix + ".brake", train.brake_mps2);
-  require_in(r, prefix + ".brake", train.brake_mps2, kBrakeRange);
+  TrainInput in;
+  const auto scalar = [&](std::string_view key, std::optional<double>& to) {
+    if (const toml::node* node = t.get(key)) to = r.number(*node, prefix + "." + std::string(key));
+  };
+  const auto triple = [&](std::string_view key, std::optional<std::array<double, 3>>& to, const char* names) {
+    if (!t.get(key)) return;
+    const std::vector<double> v = r.numbers(t, prefix, key);
+    if (v.size() != 3) {
+      r.fail(prefix + "." + std::string(key) + " has " + std::to_string(v.size()) + " entries, expected 3 (" + names +
+             ")");
+    }
+    to = std::array<double, 3>{v[0], v[1], v[2]};
+  };
+  scalar("mass", in.mass_kg);
+  scalar("rho", in.rho);
+  scalar("power", in.power_w_per_kg);
+  scalar("power_w", in.power_w);
+  scalar("brake", in.brake_mps2);
+  scalar("brake_n", in.brake_n);
+  triple("resistance", in.resistance, "r0, r1, r2");
+  triple("davis_n", in.davis_n, "A N, B N/(m/s), C N/(m/s)^2");
+  scalar("max_force", in.max_force_mps2);
+  scalar("max_force_n", in.max_force_n);
+  scalar("max_speed", in.max_speed_kmh);
+  try {
+    return to_model_train(in, prefix);
+  } catch (const ScenarioError& e) {
+    r.fail(e.what());
+  }
+}
 
-  const std::vector<double> res = r.numbers(t, prefix, "resistance");
-  const std::string field = prefix + ".resistance";
-  if (res.size() != 3) {
-    r.fail(field + " has " + std::to_string(res.size()) + " entries, expected 3 (r0, r1, r2)");
+// [track] gradient = [[x_m, per mille], ...] or speed_limit = [[x_m, km/h], ...]: the rows as
+// (position, value) pairs; the values are checked here (finite; a limit > 0), the positions by
+// Track::validate (sorted, first at 0, inside the line).
+std::vector<std::pair<double, double>> read_profile(const Reader& r, const toml::table& track, std::string_view key,
+                                                    const char* value_name) {
+  std::vector<std::pair<double, double>> rows;
+  const toml::node* node = track.get(key);
+  if (!node) return rows;
+  const std::string field = "track." + std::string(key);
+  const toml::array* a = node->as_array();
+  const std::string shape = std::string("[[position m, ") + value_name + "], ...]";
+  if (!a) r.fail(field + " = " + Reader::describe(*node) + ": expected an array of rows " + shape);
+  if (a->empty()) r.fail(field + " = []: give at least one row " + shape + " or leave the key out");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    const toml::array* row = (*a)[i].as_array();
+    if (!row || row->size() != 2) {
+      r.fail(at + " = " + Reader::describe((*a)[i]) + ": expected a row [position m, " + value_name + "]");
+    }
+    const double x = r.number((*row)[0], at + " position");
+    const double v = r.number((*row)[1], at + " " + value_name);
+    if (!std::isfinite(x)) r.fail(at + " position = " + format_number(x) + ": must be finite");
+    if (!std::isfinite(v)) r.fail(at + " " + value_name + " = " + format_number(v) + ": must be finite");
+    rows.emplace_back(x, v);
   }
-  for (std::size_t i = 0; i < 3; ++i) {
-    require_non_negative(r, field + "[" + std::to_string(i) + "]", res[i]);
-  }
-  if (!(res[1] + res[2] > 0.0)) {
-    r.fail(field + " = [" + format_number(res[0]) + ", " + format_number(res[1]) + ", " +
-           format_number(res[2]) + "]: r1 + r2 must be > 0");
-  }
-  require_in(r, field + "[0]", res[0], kR0Range);
-  require_in(r, field + "[1]", res[1], kR1Range, true);
-  require_in(r, field + "[2]", res[2], kR2Range, true);
-  train.r0_mps2 = res[0];
-  train.r1_per_s = res[1];
-  train.r2_per_m = res[2];
-
-  // The inner library's own checks, as a backstop.
-  if (const std::string msg = train.validate(prefix); !msg.empty()) r.fail(msg);
-  return train;
+  return rows;
 }
 
 // Appointed times must match the journey times to 1e-9 s.
@@ -264,7 +301,7 @@ void read_fleet(const Reader& r, const toml::table& root, Scenario& sc) {
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::table& t = *(*a)[i].as_table();
     const std::string prefix = "train[" + std::to_string(i) + "]";
-    r.check_keys(t, prefix, {"name", "power", "brake", "resistance", "depart", "journey_time"});
+    r.check_keys(t, prefix, train_keys({"name", "depart", "journey_time"}));
     ScenarioTrain st;
     st.name = "train" + std::to_string(i + 1);
     if (const toml::node* name = r.optional(t, "name")) st.name = r.string(*name, prefix + ".name");
@@ -336,7 +373,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
 
   // [track]
   const toml::table& track = r.table(root, "", "track");
-  r.check_keys(track, "track", {"signals"});
+  r.check_keys(track, "track", {"signals", "gradient", "speed_limit"});
   sc.track.signals_m = r.numbers(track, "track", "signals");
   {
     const auto& x = sc.track.signals_m;
@@ -358,6 +395,16 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
                "] = " + format_number(x[i - 1]) + " (strictly increasing)");
       }
     }
+    for (const auto& [x_m, permille] : read_profile(r, track, "gradient", "per mille"))
+      sc.track.gradients.push_back({x_m, permille});
+    const auto limits = read_profile(r, track, "speed_limit", "km/h");
+    for (std::size_t i = 0; i < limits.size(); ++i) {
+      if (!(limits[i].second > 0.0)) {
+        r.fail("track.speed_limit[" + std::to_string(i) + "] km/h = " + format_number(limits[i].second) +
+               ": must be > 0");
+      }
+      sc.track.speed_limits.push_back({limits[i].first, limits[i].second / 3.6});
+    }
     if (const std::string msg = sc.track.validate("track.signals"); !msg.empty()) r.fail(msg);
     for (std::size_t i = 1; i < x.size(); ++i) {
       const double length = x[i] - x[i - 1];
@@ -377,7 +424,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
   } else {
     // [leader]
     const toml::table& leader = r.table(root, "", "leader");
-    r.check_keys(leader, "leader", {"power", "brake", "resistance", "journey_time"});
+    r.check_keys(leader, "leader", train_keys({"journey_time"}));
     sc.leader = read_train(r, leader, "leader");
     sc.leader_journey_s = r.number(leader, "leader", "journey_time");
     require_positive(r, "leader.journey_time", sc.leader_journey_s);
@@ -386,7 +433,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
 
     // [follower]
     const toml::table& follower = r.table(root, "", "follower");
-    r.check_keys(follower, "follower", {"power", "brake", "resistance", "depart", "journey_time"});
+    r.check_keys(follower, "follower", train_keys({"depart", "journey_time"}));
     sc.follower = read_train(r, follower, "follower");
     sc.follower_depart_s = r.number(follower, "follower", "depart");
     require_non_negative(r, "follower.depart", sc.follower_depart_s);

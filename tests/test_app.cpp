@@ -255,6 +255,165 @@ TEST(AppScenarioErrors, TomlSyntaxErrorNamesTheSource) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Real lines (docs/real-lines.md): track profiles and the train's mass, rho, limits and
+// absolute units
+
+// A graded, limited line and a real train in absolute units (the VIRM6 of TTOBench, rounded).
+const std::string kRealLine = R"(name = "real"
+[track]
+signals = [0, 2000, 5000, 9000]
+gradient = [[0, 2.5], [1500, -4], [6000.5, 0]]
+speed_limit = [[0, 140], [4000, 100]]
+[leader]
+mass = 391000
+rho = 0.06
+power_w = 2157000
+brake = 0.66
+davis_n = [5854, 74.16, 12.96]
+max_force_n = 213900
+max_speed = 140
+journey_time = 600
+[follower]
+power = 3.0
+brake = 0.3
+resistance = [6.75e-3, 0.0, 5e-5]
+depart = 300
+journey_time = 700
+)";
+
+std::string real_replaced(const std::string& from, const std::string& to) {
+  std::string text = kRealLine;
+  const std::size_t pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+TEST(AppRealLine, ProfilesAndAbsoluteUnitsArePerUnitEffectiveMass) {
+  const Scenario sc = parse_scenario(kRealLine, "real.toml");
+  EXPECT_EQ(sc.track.gradients, (std::vector<GradientChange>{{0, 2.5}, {1500, -4}, {6000.5, 0}}));
+  ASSERT_EQ(sc.track.speed_limits.size(), 2u);
+  EXPECT_EQ(sc.track.speed_limits[0].start_m, 0.0);
+  EXPECT_EQ(sc.track.speed_limits[1].start_m, 4000.0);
+  EXPECT_CLOSE(sc.track.speed_limits[0].limit_mps, 140.0 * 1000.0 / 3600.0, 1e-15);
+  EXPECT_CLOSE(sc.track.speed_limits[1].limit_mps, 100.0 * 1000.0 / 3600.0, 1e-15);
+  const Train& t = sc.leader;
+  const double m_eff = 391000.0 * 1.06;  // kg
+  EXPECT_EQ(t.mass_kg, 391000.0);
+  EXPECT_EQ(t.rotating_mass_factor, 0.06);
+  EXPECT_CLOSE(t.power_w_per_kg, 2157000.0 / m_eff, 1e-15);
+  EXPECT_EQ(t.brake_mps2, 0.66);
+  EXPECT_CLOSE(t.r0_mps2, 5854.0 / m_eff, 1e-15);
+  EXPECT_CLOSE(t.r1_per_s, 74.16 / m_eff, 1e-15);
+  EXPECT_CLOSE(t.r2_per_m, 12.96 / m_eff, 1e-15);
+  EXPECT_CLOSE(t.force_limit_mps2, 213900.0 / m_eff, 1e-15);
+  EXPECT_CLOSE(t.max_speed_mps, 140.0 / 3.6, 1e-15);
+  // The whole train's energy: J per kg of effective mass times m (1 + rho), in kWh.
+  EXPECT_CLOSE(t.energy_kwh(3.6e6 / m_eff), 1.0, 1e-15);
+  // The follower gave none of the new keys: the seed's train, bit for bit.
+  EXPECT_EQ(sc.follower, default_scenario().leader);
+  EXPECT_TRUE(sc.follower.is_power_limited_only());
+  EXPECT_EQ(sc.follower.mass_kg, 0.0);
+  EXPECT_EQ(sc.follower.rotating_mass_factor, 0.0);
+}
+
+TEST(AppRealLine, SeedKeysAloneGiveTodaysModel) {
+  const Scenario sc = parse_scenario(kSeed, "seed");
+  EXPECT_TRUE(sc.track.gradients.empty());
+  EXPECT_TRUE(sc.track.speed_limits.empty());
+  EXPECT_TRUE(sc.track.is_level());
+  EXPECT_FALSE(sc.track.has_speed_limits());
+  for (const Train* t : {&sc.leader, &sc.follower}) {
+    EXPECT_EQ(*t, Train{});
+    EXPECT_TRUE(std::isnan(t->energy_kwh(1.0)));  // no mass: no kWh
+  }
+}
+
+TEST(AppRealLine, PerUnitAndAbsoluteKeysGiveTheSameTrain) {
+  const Scenario absolute = parse_scenario(kRealLine, "a");
+  const Train& a = absolute.leader;
+  const double m_eff = 391000.0 * 1.06;
+  std::string per_unit = real_replaced("power_w = 2157000", "power = " + format_number(a.power_w_per_kg));
+  per_unit.replace(per_unit.find("davis_n = [5854, 74.16, 12.96]"), 30,
+                   "resistance = [" + format_number(a.r0_mps2) + ", " + format_number(a.r1_per_s) + ", " +
+                       format_number(a.r2_per_m) + "]");
+  per_unit.replace(per_unit.find("max_force_n = 213900"), 20, "max_force = " + format_number(a.force_limit_mps2));
+  per_unit.replace(per_unit.find("brake = 0.66"), 12, "brake_n = " + format_number(0.66 * m_eff));
+  const Train b = parse_scenario(per_unit, "b").leader;
+  EXPECT_EQ(b.power_w_per_kg, a.power_w_per_kg);
+  EXPECT_EQ(b.r0_mps2, a.r0_mps2);
+  EXPECT_EQ(b.r1_per_s, a.r1_per_s);
+  EXPECT_EQ(b.r2_per_m, a.r2_per_m);
+  EXPECT_EQ(b.force_limit_mps2, a.force_limit_mps2);
+  EXPECT_CLOSE(b.brake_mps2, 0.66, 1e-15);
+  // In a fleet the same keys are read.
+  const std::string fleet = "[track]\nsignals = [0, 9000]\n[[train]]\nmass = 1e5\npower_w = 3e5\nbrake = 0.5\n"
+                            "davis_n = [1000, 0, 5]\nmax_speed = 90\njourney_time = 900\n[[train]]\npower = 3\n"
+                            "brake = 0.3\nresistance = [6.75e-3, 0, 5e-5]\ndepart = 100\njourney_time = 900\n";
+  const Scenario f = parse_scenario(fleet, "fleet");
+  EXPECT_EQ(f.trains[0].train.power_w_per_kg, 3.0);
+  EXPECT_EQ(f.trains[0].train.r0_mps2, 0.01);
+  EXPECT_CLOSE(f.trains[0].train.max_speed_mps, 25.0, 1e-15);
+}
+
+TEST(AppRealLine, BadProfilesNameTheFieldAndValue) {
+  const auto grad = [](const std::string& rows) {
+    return real_replaced("gradient = [[0, 2.5], [1500, -4], [6000.5, 0]]", "gradient = " + rows);
+  };
+  const auto limit = [](const std::string& rows) {
+    return real_replaced("speed_limit = [[0, 140], [4000, 100]]", "speed_limit = " + rows);
+  };
+  expect_error(grad("[[0, 1], [3000, 2], [2000, 3]]"), {"track.gradient[2] position = 2000", "not greater", "sorted"});
+  expect_error(grad("[[0, 1], [3000, 2], [3000, 3]]"), {"track.gradient[2] position = 3000", "must not overlap"});
+  expect_error(grad("[[0, 1], [9000, 2]]"), {"track.gradient[1] position = 9000", "outside the line [0, 9000)"});
+  expect_error(grad("[[0, 1], [-5, 2]]"), {"track.gradient[1] position = -5"});
+  expect_error(grad("[[100, 1]]"), {"track.gradient[0] position = 100", "first row must be at x_0 = 0"});
+  expect_error(grad("[[0, nan]]"), {"track.gradient[0] per mille = nan", "must be finite"});
+  expect_error(grad("[[0, 1], [inf, 2]]"), {"track.gradient[1] position = inf", "must be finite"});
+  expect_error(grad("[[0, 1e4]]"), {"track.gradient[0] per mille = 10000", "[-1000, 1000]"});
+  expect_error(grad("[[0, 1, 2]]"), {"track.gradient[0] = [ 0, 1, 2 ]", "expected a row [position m, per mille]"});
+  expect_error(grad("[0, 1]"), {"track.gradient[0] = 0", "expected a row"});
+  expect_error(grad("[]"), {"track.gradient = []", "at least one row"});
+  expect_error(grad("5"), {"track.gradient = 5", "expected an array of rows"});
+  expect_error(grad("[[0, \"steep\"]]"), {"track.gradient[0] per mille = \"steep\"", "expected a number"});
+  expect_error(limit("[[0, -80]]"), {"track.speed_limit[0] km/h = -80", "must be > 0"});
+  expect_error(limit("[[0, 0]]"), {"track.speed_limit[0] km/h = 0", "must be > 0"});
+  expect_error(limit("[[0, inf]]"), {"track.speed_limit[0] km/h = inf", "must be finite"});
+  expect_error(limit("[[0, 140], [4000, 100], [2000, 80]]"), {"track.speed_limit[2] position = 2000", "sorted"});
+  expect_error(limit("[[0, 140], [9500, 100]]"), {"track.speed_limit[1] position = 9500", "outside the line"});
+}
+
+TEST(AppRealLine, BadTrainKeysNameTheFieldAndValue) {
+  expect_error(real_replaced("mass = 391000\n", ""),
+               {"leader.power_w is in absolute units and needs leader.mass (kg)"});
+  expect_error(real_replaced("power_w = 2157000", "power_w = 2157000\npower = 3"),
+               {"leader.power and leader.power_w both given"});
+  expect_error(real_replaced("davis_n = [5854, 74.16, 12.96]", "davis_n = [5854, 74.16, 12.96]\nresistance = [0.01, 0, 1e-5]"),
+               {"leader.resistance and leader.davis_n both given"});
+  expect_error(real_replaced("max_force_n = 213900", "max_force_n = 213900\nmax_force = 1"),
+               {"leader.max_force and leader.max_force_n both given"});
+  expect_error(real_replaced("brake = 0.66", "brake = 0.66\nbrake_n = 1e5"), {"leader.brake and leader.brake_n both given"});
+  expect_error(real_replaced("power_w = 2157000\n", ""), {"missing required key 'leader.power' (or 'leader.power_w'"});
+  expect_error(real_replaced("mass = 391000", "mass = -1"), {"leader.mass = -1", "must be finite and > 0"});
+  expect_error(real_replaced("mass = 391000", "mass = nan"), {"leader.mass = nan"});
+  expect_error(real_replaced("rho = 0.06", "rho = 6"), {"leader.rho = 6", "outside the supported range [0, 1]"});
+  expect_error(real_replaced("rho = 0.06", "rho = -0.1"), {"leader.rho = -0.1", "must be finite and >= 0"});
+  expect_error(real_replaced("max_speed = 140", "max_speed = -140"), {"leader.max_speed = -140", "must be finite and > 0"});
+  expect_error(real_replaced("max_speed = 140", "max_speed = inf"), {"leader.max_speed = inf"});
+  expect_error(real_replaced("max_force_n = 213900", "max_force_n = -1"), {"leader.max_force_n = -1", "> 0"});
+  expect_error(real_replaced("max_force_n = 213900", "max_force_n = 1000"),
+               {"leader.max_force_n = 1000", "must exceed the resistance at rest", "cannot start"});
+  expect_error(real_replaced("power_w = 2157000", "power_w = 2157"),
+               {"leader.power_w = 2157 W is ", "W/kg per unit effective mass", "[0.1, 100] W/kg"});
+  expect_error(real_replaced("davis_n = [5854, 74.16, 12.96]", "davis_n = [5854, 74.16, -1]"),
+               {"leader.davis_n[2] = -1", "must be finite and >= 0"});
+  expect_error(real_replaced("davis_n = [5854, 74.16, 12.96]", "davis_n = [5854, 74.16]"),
+               {"leader.davis_n has 2 entries, expected 3"});
+  expect_error(real_replaced("davis_n = [5854, 74.16, 12.96]", "davis_n = [5854, 0, 0]"), {"leader.davis_n", "B + C must be > 0"});
+  expect_error(real_replaced("max_speed = 140", "max_speed = \"fast\""), {"leader.max_speed = \"fast\"", "expected a number"});
+}
+
+// ---------------------------------------------------------------------------------------------
 // --times
 
 TEST(AppTimesList, ParsesNumbers) {
