@@ -45,6 +45,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 add_library(ttsep_app
   scenario.cpp
   train_input.cpp
+  import_command.cpp
   toml_input.cpp
   output.cpp
   commands.cpp

@@ -10,6 +10,7 @@
 
 #include "app/campaign_command.hpp"
 #include "app/commands.hpp"
+#include "app/import_command.hpp"
 #include "app/optimize_command.hpp"
 #include "app/reference_command.hpp"
 
@@ -129,6 +130,35 @@ int main(int argc, char** argv) {
     merge->add_option("--out", merge_out, "Output folder (without --out: the first folder given)");
     merge->add_option("dirs", merge_dirs, "[OUT] DIR...: the shard output folders")->required();
 
+    ImportArgs imp_args;
+    std::string imp_follower_train, imp_signals;
+    double imp_block = 0.0, imp_journey = 0.0, imp_factor = 0.0, imp_depart = 0.0, imp_follower_factor = 0.0;
+    int imp_from = 0, imp_to = 0;
+    CLI::App* import = app.add_subcommand(
+        "import", "Write a scenario from a data set's track and train(s): ttsep import ttobench --track T.json "
+                  "--train R.json (--signals X1,... | --block-length M) (--journey-time S | --journey-factor F) --out S.toml");
+    import->add_option("format", imp_args.format, "The data set: ttobench (TTOBench JSON, data/ttobench/)")->required();
+    import->add_option("--track", imp_args.track_path, "TTOBench track JSON file")->required();
+    import->add_option("--train", imp_args.train_path, "TTOBench train JSON file (the leader; the follower too unless --follower-train)")
+        ->required();
+    import->add_option("--follower-train", imp_follower_train, "TTOBench train JSON file of the follower");
+    import->add_option("--signals", imp_signals, "Inner signals x_1,...,x_{n-1} in m from the leg's start");
+    import->add_option("--block-length", imp_block, "Or: ceil(L / M) equal sections of at most M metres");
+    import->add_option("--from-stop", imp_from, "The leg's first stop (index into the track's stops; default 0)");
+    import->add_option("--to-stop", imp_to, "The leg's last stop (default: the last)");
+    import->add_option("--journey-time", imp_journey, "The leader's journey time, s");
+    import->add_option("--journey-factor", imp_factor, "Or: that multiple (> 1) of the leader's fastest run");
+    import->add_option("--follower-depart", imp_depart,
+                       "The follower's departure s_1, s (default: twice the leader's time for the longest section at "
+                       "its average speed)");
+    import->add_option("--follower-journey-factor", imp_follower_factor,
+                       "The follower's journey as a multiple of its fastest run (default: --journey-factor, or the "
+                       "leader's journey time)");
+    import->add_option("--r2", imp_args.r2, "The Davis r2 of the data: auto (halved where it is the Sauthoff "
+                                            "formula's second derivative), as-given or halve")
+        ->capture_default_str();
+    import->add_option("--out", imp_args.out_path, "The scenario TOML file to write")->required();
+
     std::string help_topic;
     CLI::App* help = app.add_subcommand("help", "Show the usage of ttsep or of one COMMAND");
     help->add_option("command", help_topic, "The command to describe (omit for the overview)");
@@ -176,6 +206,20 @@ int main(int argc, char** argv) {
       if (reference->count("--profile-csv")) ref_args.profile_csv = ref_profile_csv;
       if (reference->count("--times")) ref_args.times = ref_times;
       return run_reference(ref_args, std::cout, std::cerr);
+    }
+    if (import->parsed()) {
+      if (import->count("--follower-train")) imp_args.follower_train_path = imp_follower_train;
+      if (import->count("--signals")) imp_args.signals = imp_signals;
+      if (import->count("--block-length")) imp_args.block_length_m = imp_block;
+      if (import->count("--from-stop")) imp_args.from_stop = imp_from;
+      if (import->count("--to-stop")) imp_args.to_stop = imp_to;
+      if (import->count("--journey-time")) imp_args.journey_time_s = imp_journey;
+      if (import->count("--journey-factor")) imp_args.journey_factor = imp_factor;
+      if (import->count("--follower-depart")) imp_args.follower_depart_s = imp_depart;
+      if (import->count("--follower-journey-factor")) imp_args.follower_journey_factor = imp_follower_factor;
+      imp_args.command_line = "ttsep";
+      for (int i = 1; i < argc; ++i) imp_args.command_line += std::string(" ") + argv[i];
+      return run_import(imp_args, std::cout, std::cerr);
     }
     if (campaign->parsed()) {
       if (campaign->count("--out")) camp_args.out_dir = camp_out;

@@ -22,6 +22,11 @@ ttsep_add_test(test_app)
 target_link_libraries(test_app PRIVATE ttsep_app)
 target_compile_definitions(test_app PRIVATE TTSEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# `ttsep import ttobench`: reads the project's copy of the data (data/ttobench/), never ../shared.
+ttsep_add_test(test_import)
+target_link_libraries(test_import PRIVATE ttsep_app)
+target_compile_definitions(test_import PRIVATE TTSEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_test(NAME cli_bad_input COMMAND ttsep solve /nonexistent.toml)
 set_tests_properties(cli_bad_input PROPERTIES WILL_FAIL TRUE)
 
@@ -65,6 +70,20 @@ ttsep_cli_test(cli_usage_hint_names_command "campaign|--bogus" 2
 ttsep_cli_test(cli_usage_hint_no_command "--bogus" 2 "-DSTDERR_REGEX=Run 'ttsep --help'")
 # The embedded default runs end to end (exit 1 only while a train is not solved).
 ttsep_cli_test(cli_default_json "solve|--json" "0|1" "-DSTDOUT_REGEX=\"total_energy\"")
+# `ttsep import ttobench` writes a scenario that `ttsep solve` reads; bad flags are exit 2, named.
+set(TTSEP_DATA ${PROJECT_SOURCE_DIR}/data/ttobench)
+ttsep_cli_test(cli_import_ttobench
+               "import|ttobench|--track|${TTSEP_DATA}/tracks/CH_StGallen_Wil.json|--train|${TTSEP_DATA}/trains/CH_Stadler_KISS_SBB.json|--block-length|2000|--journey-time|1500|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_import.toml" 0
+               "-DSTDOUT_REGEX=wrote .*cli_import\\.toml: 'CH_StGallen_Wil-CH_Stadler_KISS_SBB', 29556\\.1 m, 15 sections, 153 gradient rows, 13 speed-limit rows")
+ttsep_cli_test(cli_import_no_signals_exit2
+               "import|ttobench|--track|${TTSEP_DATA}/tracks/CH_StGallen_Wil.json|--train|${TTSEP_DATA}/trains/CH_Stadler_KISS_SBB.json|--journey-time|1500|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_import_bad.toml" 2
+               "-DSTDERR_REGEX=ttsep: error: give the signals: --signals X1,X2,\\.\\.\\. \\(m from the leg start\\) or --block-length M")
+ttsep_cli_test(cli_import_bad_stop_exit2
+               "import|ttobench|--track|${TTSEP_DATA}/tracks/00_reference.json|--train|${TTSEP_DATA}/trains/NL_Intercity_VIRM6.json|--block-length|2000|--journey-factor|1.2|--from-stop|2|--to-stop|1|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_import_bad.toml" 2
+               "-DSTDERR_REGEX=--to-stop = 1: must be after --from-stop = 2")
+ttsep_cli_test(cli_import_missing_out_exit2
+               "import|ttobench|--track|${TTSEP_DATA}/tracks/00_reference.json|--train|${TTSEP_DATA}/trains/NL_Intercity_VIRM6.json" 2
+               "-DSTDERR_REGEX=--out is required.*Run 'ttsep import --help'")
 
 # --- outer search (outer/) ---
 ttsep_add_test(test_outer_search LABELS threaded)
