@@ -26,10 +26,23 @@ std::string list_text(const std::vector<double>& values, double scale = 1.0) {
   return text;
 }
 
+// Per unit effective mass; the real-train data only where given (the seed's line is unchanged).
 std::string train_text(const Train& t) {
-  return "P = " + format_number(t.power_w_per_kg) + " W/kg, Q = " + format_number(t.brake_mps2) +
-         " m/s^2, r(v) = " + format_number(t.r0_mps2) + " + " + format_number(t.r1_per_s) +
-         " v + " + format_number(t.r2_per_m) + " v^2";
+  std::string text = "P = " + format_number(t.power_w_per_kg) + " W/kg, Q = " + format_number(t.brake_mps2) +
+                     " m/s^2, r(v) = " + format_number(t.r0_mps2) + " + " + format_number(t.r1_per_s) +
+                     " v + " + format_number(t.r2_per_m) + " v^2";
+  if (std::isfinite(t.force_limit_mps2)) text += ", F = " + format_number(t.force_limit_mps2) + " m/s^2";
+  if (std::isfinite(t.max_speed_mps)) text += ", v_max = " + format_number(t.max_speed_mps * 3.6) + " km/h";
+  if (t.mass_kg > 0.0) text += ", m = " + format_number(t.mass_kg) + " kg";
+  if (t.rotating_mass_factor != 0.0) text += ", rho = " + format_number(t.rotating_mass_factor);
+  return text;
+}
+
+// " (G gradient rows, L speed-limit rows)" where the track has them.
+std::string profile_text(const Track& t) {
+  if (t.gradients.empty() && t.speed_limits.empty()) return {};
+  return " (" + std::to_string(t.gradients.size()) + " gradient rows, " + std::to_string(t.speed_limits.size()) +
+         " speed-limit rows)";
 }
 
 void report_unsolved(std::ostream& err, const char* name, const Strategy& s) {
@@ -64,6 +77,12 @@ int solve_fleet(const Scenario& sc, const SolveArgs& args, std::ostream& out, st
     all_ok = all_ok && strategies.back().ok();
     total += strategies.back().energy;
   }
+  std::vector<const Train*> fleet_trains;
+  std::vector<const Strategy*> fleet_strategies;
+  for (int i = 0; i < k; ++i) {
+    fleet_trains.push_back(&sc.trains[static_cast<std::size_t>(i)].train);
+    fleet_strategies.push_back(&strategies[static_cast<std::size_t>(i)]);
+  }
   std::vector<SeparationReport> separation;
   for (int p = 0; p + 1 < k; ++p) {
     separation.push_back(check_separation(sc.track, strategies[static_cast<std::size_t>(p)],
@@ -76,8 +95,10 @@ int solve_fleet(const Scenario& sc, const SolveArgs& args, std::ostream& out, st
     j["times"] = sc.pair_times ? nlohmann::json(*sc.pair_times) : nlohmann::json(nullptr);
     nlohmann::json trains = nlohmann::json::array();
     for (int i = 0; i < k; ++i) {
-      trains.push_back({{"name", sc.trains[static_cast<std::size_t>(i)].name},
-                        {"strategy", strategy_to_json(strategies[static_cast<std::size_t>(i)])}});
+      nlohmann::json t = {{"name", sc.trains[static_cast<std::size_t>(i)].name},
+                          {"strategy", strategy_to_json(strategies[static_cast<std::size_t>(i)])}};
+      add_energy_kwh(t, sc.trains[static_cast<std::size_t>(i)].train, strategies[static_cast<std::size_t>(i)]);
+      trains.push_back(std::move(t));
     }
     j["trains"] = trains;
     nlohmann::json pairs = nlohmann::json::array();
@@ -88,10 +109,12 @@ int solve_fleet(const Scenario& sc, const SolveArgs& args, std::ostream& out, st
     }
     j["pairs"] = pairs;
     j["total_energy"] = all_ok ? json_number(total) : nlohmann::json(nullptr);
+    add_total_energy_kwh(j, fleet_trains, fleet_strategies);
     out << j.dump(2) << "\n";
   } else {
     out << "ttsep solve: scenario '" << sc.name << "', a fleet of " << k << " trains\n";
-    out << "track: " << n << " sections, signals at " << list_text(sc.track.signals_m, 1e-3) << " km\n";
+    out << "track: " << n << " sections, signals at " << list_text(sc.track.signals_m, 1e-3) << " km"
+        << profile_text(sc.track) << "\n";
     for (const ScenarioTrain& t : sc.trains) {
       out << t.name << ": " << train_text(t.train) << "; departs " << format_number(t.depart_s) << " s, journey "
           << format_number(t.journey_s) << " s\n";
@@ -100,7 +123,7 @@ int solve_fleet(const Scenario& sc, const SolveArgs& args, std::ostream& out, st
         << "\n";
     for (int i = 0; i < k; ++i) {
       print_strategy_table(out, sc.trains[static_cast<std::size_t>(i)].name, sc.track, windows[static_cast<std::size_t>(i)],
-                           strategies[static_cast<std::size_t>(i)]);
+                           strategies[static_cast<std::size_t>(i)], &sc.trains[static_cast<std::size_t>(i)].train);
       out << "\n";
     }
     for (int p = 0; p + 1 < k; ++p) {
@@ -113,8 +136,8 @@ int solve_fleet(const Scenario& sc, const SolveArgs& args, std::ostream& out, st
     }
     if (all_ok) {
       char line[120];
-      std::snprintf(line, sizeof line, "total energy: %.6f J/kg (m^2/s^2)\n", total);
-      out << line;
+      std::snprintf(line, sizeof line, "total energy: %.6f J/kg (m^2/s^2)", total);
+      out << line << kwh_text(fleet_trains, fleet_strategies) << "\n";
     } else {
       out << "total energy: n/a (a train is not solved)\n";
     }
@@ -158,15 +181,18 @@ int solve(const SolveArgs& args, std::ostream& out, std::ostream& err) {
     j["scenario"] = sc.name;
     j["times"] = times ? nlohmann::json(*times) : nlohmann::json(nullptr);
     j["leader"] = strategy_to_json(leader);
+    add_energy_kwh(j["leader"], sc.leader, leader);
     j["follower"] = strategy_to_json(follower);
+    add_energy_kwh(j["follower"], sc.follower, follower);
     j["total_energy"] = both_ok ? json_number(leader.energy + follower.energy)
                                 : nlohmann::json(nullptr);
+    add_total_energy_kwh(j, {&sc.leader, &sc.follower}, {&leader, &follower});
     j["separation"] = separation_to_json(separation, mode);
     out << j.dump(2) << "\n";
   } else {
     out << "ttsep solve: scenario '" << sc.name << "'\n";
     out << "track: " << sc.n_sections() << " sections, signals at "
-        << list_text(sc.track.signals_m, 1e-3) << " km\n";
+        << list_text(sc.track.signals_m, 1e-3) << " km" << profile_text(sc.track) << "\n";
     out << "leader:   " << train_text(sc.leader) << "; departs 0 s, journey "
         << format_number(sc.leader_journey_s) << " s\n";
     out << "follower: " << train_text(sc.follower) << "; departs "
@@ -179,9 +205,9 @@ int solve(const SolveArgs& args, std::ostream& out, std::ostream& err) {
       out << "appointed times: none; each train is solved alone (unconstrained)\n";
     }
     out << "\n";
-    print_strategy_table(out, "leader", sc.track, w1, leader);
+    print_strategy_table(out, "leader", sc.track, w1, leader, &sc.leader);
     out << "\n";
-    print_strategy_table(out, "follower", sc.track, w2, follower);
+    print_strategy_table(out, "follower", sc.track, w2, follower, &sc.follower);
     out << "\n";
 
     out << "separation (" << mode << " runs): ";
@@ -202,9 +228,9 @@ int solve(const SolveArgs& args, std::ostream& out, std::ostream& err) {
     }
     if (both_ok) {
       char line[120];
-      std::snprintf(line, sizeof line, "total energy: %.6f J/kg (m^2/s^2)\n",
+      std::snprintf(line, sizeof line, "total energy: %.6f J/kg (m^2/s^2)",
                     leader.energy + follower.energy);
-      out << line;
+      out << line << kwh_text({&sc.leader, &sc.follower}, {&leader, &follower}) << "\n";
     } else {
       out << "total energy: n/a (a train is not solved)\n";
     }

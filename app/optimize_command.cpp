@@ -69,6 +69,11 @@ nlohmann::json trains_json(const outer::SeparationProblem& problem, const outer:
                         {"journey_time", json_number(t.journey_s)},
                         {"energy", have ? json_number(r.best.trains[static_cast<std::size_t>(i)].energy) : nlohmann::json(nullptr)},
                         {"alone_energy", problem.alone(i).ok() ? json_number(problem.alone(i).energy) : nlohmann::json(nullptr)}};
+    if (t.train.mass_kg > 0.0) {  // the whole train's energy (docs/real-lines.md)
+      j["energy_kwh"] = have && r.best.trains[static_cast<std::size_t>(i)].ok()
+                            ? json_number(t.train.energy_kwh(r.best.trains[static_cast<std::size_t>(i)].energy))
+                            : nlohmann::json(nullptr);
+    }
     if (problem.n_trains() != 2) {
       j["strategy"] = have ? strategy_to_json(r.best.trains[static_cast<std::size_t>(i)]) : nlohmann::json(nullptr);
     }
@@ -129,15 +134,19 @@ void print_fleet(std::ostream& out, const outer::SeparationProblem& problem, con
   out << "\n";
   for (int i = 0; i < problem.n_trains(); ++i) {
     print_strategy_table(out, trains[static_cast<std::size_t>(i)].name, problem.fleet().track, tt.windows(i, r.s),
-                         r.best.trains[static_cast<std::size_t>(i)]);
+                         r.best.trains[static_cast<std::size_t>(i)], &trains[static_cast<std::size_t>(i)].train);
     out << "\n";
   }
   out << fmt("total energy: %.9f J/kg (", r.best.total_energy);
+  std::vector<const Train*> models;
+  std::vector<const Strategy*> strategies;
   for (int i = 0; i < problem.n_trains(); ++i) {
     out << (i ? ", " : "") << trains[static_cast<std::size_t>(i)].name
         << fmt(" %.6f", r.best.trains[static_cast<std::size_t>(i)].energy);
+    models.push_back(&trains[static_cast<std::size_t>(i)].train);
+    strategies.push_back(&r.best.trains[static_cast<std::size_t>(i)]);
   }
-  out << ")\n";
+  out << ")" << kwh_text(models, strategies) << "\n";
 }
 
 int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
@@ -206,6 +215,15 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
   if (terminal) sinks.add(&*terminal);
   const outer::SearchSummary r = outer::run_outer_search(problem, options, sinks.empty() ? nullptr : &sinks);
   const bool ok = outer::usable(r.status);
+  // The whole trains' energies in kWh where every train has a mass (docs/real-lines.md).
+  std::vector<const Train*> fleet_trains;
+  std::vector<const Strategy*> best_strategies;
+  bool all_have_mass = true;
+  for (std::size_t i = 0; i < sc.trains.size(); ++i) {
+    fleet_trains.push_back(&sc.trains[i].train);
+    all_have_mass = all_have_mass && sc.trains[i].train.mass_kg > 0.0;
+    if (ok && i < r.best.trains.size()) best_strategies.push_back(&r.best.trains[i]);
+  }
 
   std::optional<outer::SeparationEvaluation> reference;
   if (sc.pair_times) reference = problem.evaluate_full(problem.timetable().join_pairs(*sc.pair_times));
@@ -236,6 +254,15 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
     j["total_energy"] = ok ? json_number(r.best.total_energy) : nlohmann::json(nullptr);
     j["leader"] = ok && two ? strategy_to_json(r.best.leader) : nlohmann::json(nullptr);
     j["follower"] = ok && two ? strategy_to_json(r.best.follower) : nlohmann::json(nullptr);
+    if (ok && two) {
+      add_energy_kwh(j["leader"], sc.leader, r.best.leader);
+      add_energy_kwh(j["follower"], sc.follower, r.best.follower);
+    }
+    if (ok) {
+      add_total_energy_kwh(j, fleet_trains, best_strategies);
+    } else if (all_have_mass) {
+      j["total_energy_kwh"] = nullptr;
+    }
     j["trains"] = trains_json(problem, r, ok);
     j["pairs"] = pairs_json(problem, r, ok);
     j["evaluations"] = r.evaluations;
@@ -297,12 +324,14 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
       out << head << role << grad << "\n";
     }
     out << "\n";
-    print_strategy_table(out, "leader", sc.track, problem.timetable().windows(0, r.s), r.best.leader);
+    print_strategy_table(out, "leader", sc.track, problem.timetable().windows(0, r.s), r.best.leader, &sc.leader);
     out << "\n";
-    print_strategy_table(out, "follower", sc.track, problem.timetable().windows(1, r.s), r.best.follower);
+    print_strategy_table(out, "follower", sc.track, problem.timetable().windows(1, r.s), r.best.follower,
+                         &sc.follower);
     out << "\n";
     out << fmt("total energy: %.9f J/kg", r.best.total_energy)
-        << fmt(" (leader %.6f", r.best.leader_energy) << fmt(", follower %.6f)\n", r.best.follower_energy);
+        << fmt(" (leader %.6f", r.best.leader_energy) << fmt(", follower %.6f)", r.best.follower_energy)
+        << kwh_text(fleet_trains, best_strategies) << "\n";
   } else {
     print_fleet(out, problem, r);
   }

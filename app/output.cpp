@@ -138,13 +138,48 @@ nlohmann::json strategy_to_json(const Strategy& s) {
   return j;
 }
 
+void add_energy_kwh(nlohmann::json& object, const Train& train, const Strategy& s) {
+  if (!(train.mass_kg > 0.0)) return;
+  object["energy_kwh"] = s.status == SolveStatus::kOptimal ? json_number(train.energy_kwh(s.energy)) : json(nullptr);
+}
+
+namespace {
+// The trains' kWh total, NaN unless every one has a mass and is solved; `all_mass` says whether
+// every one has a mass.
+double total_kwh(const std::vector<const Train*>& trains, const std::vector<const Strategy*>& strategies,
+                 bool& all_mass) {
+  all_mass = !trains.empty();
+  double total = 0.0;
+  for (std::size_t i = 0; i < trains.size(); ++i) {
+    if (!(trains[i]->mass_kg > 0.0)) all_mass = false;
+    const bool solved = i < strategies.size() && strategies[i]->status == SolveStatus::kOptimal;
+    total += solved ? trains[i]->energy_kwh(strategies[i]->energy) : std::nan("");
+  }
+  return all_mass ? total : std::nan("");
+}
+}  // namespace
+
+void add_total_energy_kwh(nlohmann::json& object, const std::vector<const Train*>& trains,
+                          const std::vector<const Strategy*>& strategies) {
+  bool all_mass = false;
+  const double total = total_kwh(trains, strategies, all_mass);
+  if (all_mass) object["total_energy_kwh"] = json_number(total);
+}
+
+std::string kwh_text(const std::vector<const Train*>& trains, const std::vector<const Strategy*>& strategies) {
+  bool all_mass = false;
+  const double total = total_kwh(trains, strategies, all_mass);
+  return all_mass && std::isfinite(total) ? printf_string(" = %.3f kWh", total) : std::string();
+}
+
 void print_strategy_table(std::ostream& out, const std::string& title, const Track& track,
-                          const TimeWindows& windows, const Strategy& s) {
+                          const TimeWindows& windows, const Strategy& s, const Train* train) {
   const int n = track.n_sections();
   const bool feasible = s.status == SolveStatus::kOptimal;
   if (feasible) {
     out << title << ": " << to_string(s.status)
-        << printf_string(", energy %.6f J/kg (m^2/s^2), ", s.energy)
+        << printf_string(", energy %.6f J/kg (m^2/s^2)", s.energy)
+        << (train ? kwh_text({train}, {&s}) : std::string()) << ", "
         << (s.brake_speed_mps > 0.0 ? printf_string("final brake from %.4f m/s\n", s.brake_speed_mps)
                                     : std::string("no final brake (coasts to rest)\n"));
     // A terminal wait is the limit of runs crawling at a vanishing speed (README, "Waiting

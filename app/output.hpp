@@ -6,6 +6,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "inner/strategy.hpp"
 #include "inner/time_windows.hpp"
@@ -29,11 +30,24 @@ nlohmann::json json_number(double value);
 //   and, only when status == kInfeasible, violation {signal, bound, seconds}.
 nlohmann::json strategy_to_json(const Strategy& strategy);
 
+// Whole-train energies (docs/real-lines.md): where a train's mass is given, its strategy object
+// gets "energy_kwh" (Train::energy_kwh of its J per kg of effective mass; null unless feasible).
+// Without a mass nothing is added, so a per-unit-mass scenario's output is unchanged.
+void add_energy_kwh(nlohmann::json& object, const Train& train, const Strategy& strategy);
+// "total_energy_kwh", the sum over `trains`, when every one has a mass (null unless all are
+// solved); otherwise nothing.
+void add_total_energy_kwh(nlohmann::json& object, const std::vector<const Train*>& trains,
+                          const std::vector<const Strategy*>& strategies);
+// " = 123.456 kWh" for tables when every train has a mass and is solved, "" otherwise.
+std::string kwh_text(const std::vector<const Train*>& trains, const std::vector<const Strategy*>& strategies);
+
 // A fixed-width table, one row per signal j = 0..n:
 //   j, x [km], window, t [s], v [m/s], hold speed of section j (x_{j-1}, x_j), active marker, dJ/ds.
 // Preceded by a status line (with the message and violation when the train is not solved).
+// With `train` given and a mass in it, the status line gives the whole train's energy in kWh too.
 void print_strategy_table(std::ostream& out, const std::string& title, const Track& track,
-                          const TimeWindows& windows, const Strategy& strategy);
+                          const TimeWindows& windows, const Strategy& strategy,
+                          const Train* train = nullptr);
 
 // Profile CSV: header "train,phase,kind,x_m,v_mps,t_s", then `samples` points per phase.
 // Power, coast and brake phases are sampled evenly in speed between v_start and v_end, with x and

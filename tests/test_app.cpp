@@ -413,6 +413,63 @@ TEST(AppRealLine, BadTrainKeysNameTheFieldAndValue) {
   expect_error(real_replaced("max_speed = 140", "max_speed = \"fast\""), {"leader.max_speed = \"fast\"", "expected a number"});
 }
 
+// With masses, solve and optimize report the whole trains' energies in kWh; the J/kg are those
+// of the same trains without mass (on level track rho changes nothing but the kWh).
+TEST(AppRealLine, EnergyKwhWhereAMassIsGiven) {
+  const std::string with_mass = replaced("power = 3.0\n", "power = 3.0\nmass = 4e5\nrho = 0.06\n");
+  const std::string both = replaced("power = 3.0\n", "power = 3.0\nmass = 4e5\nrho = 0.06\n")
+                               .replace(with_mass.find("power = 3.0\n", with_mass.find("[follower]")), 12,
+                                        "power = 3.0\nmass = 2.5e5\n");
+  const auto solve_json = [](const std::string& text, const std::string& name) {
+    const std::string path = temp_path(name);
+    write_file(path, text);
+    SolveArgs args;
+    args.scenario_path = path;
+    args.json = true;
+    std::ostringstream out, err;
+    EXPECT_EQ(run_solve(args, out, err), kExitOk) << err.str();
+    return nlohmann::json::parse(out.str());
+  };
+  const nlohmann::json seed = solve_json(kSeed, "kwh-seed.toml");
+  EXPECT_EQ(seed.dump().find("kwh"), std::string::npos);  // no mass: today's output
+  const nlohmann::json one = solve_json(with_mass, "kwh-one.toml");
+  const double e1 = seed["leader"]["energy"].get<double>(), e2 = seed["follower"]["energy"].get<double>();
+  EXPECT_EQ(one["leader"]["energy"].get<double>(), e1);
+  EXPECT_CLOSE(one["leader"]["energy_kwh"].get<double>(), e1 * 4e5 * 1.06 / 3.6e6, 1e-15);
+  EXPECT_FALSE(one["follower"].contains("energy_kwh"));
+  EXPECT_FALSE(one.contains("total_energy_kwh"));  // the follower has no mass
+  const nlohmann::json two = solve_json(both, "kwh-both.toml");
+  EXPECT_CLOSE(two["follower"]["energy_kwh"].get<double>(), e2 * 2.5e5 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(two["total_energy_kwh"].get<double>(), e1 * 4e5 * 1.06 / 3.6e6 + e2 * 2.5e5 / 3.6e6, 1e-15);
+
+  // Tables: the whole train's energy beside the J/kg, the total where every train has a mass.
+  const std::string path = temp_path("kwh-both.toml");
+  SolveArgs args;
+  args.scenario_path = path;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_solve(args, out, err), kExitOk) << err.str();
+  char kwh[64];
+  std::snprintf(kwh, sizeof kwh, " J/kg (m^2/s^2) = %.3f kWh, ", e1 * 4e5 * 1.06 / 3.6e6);
+  EXPECT_NE(out.str().find(kwh), std::string::npos) << out.str();
+  std::snprintf(kwh, sizeof kwh, " = %.3f kWh\n", two["total_energy_kwh"].get<double>());
+  EXPECT_NE(out.str().find(kwh), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("m = 4e+05 kg, rho = 0.06"), std::string::npos) << out.str();
+
+  // optimize: per train and in total, from its own optimum's energies.
+  OptimizeArgs opt;
+  opt.scenario_path = path;
+  opt.no_lcm = true;
+  opt.quiet = true;
+  opt.json = true;
+  std::ostringstream jout, jerr;
+  ASSERT_EQ(run_optimize(opt, jout, jerr), kExitOk) << jerr.str();
+  const nlohmann::json j = nlohmann::json::parse(jout.str());
+  const double j1 = j["leader"]["energy"].get<double>(), j2 = j["follower"]["energy"].get<double>();
+  EXPECT_CLOSE(j["leader"]["energy_kwh"].get<double>(), j1 * 4e5 * 1.06 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(j["trains"][1]["energy_kwh"].get<double>(), j2 * 2.5e5 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(j["total_energy_kwh"].get<double>(), j1 * 4e5 * 1.06 / 3.6e6 + j2 * 2.5e5 / 3.6e6, 1e-15);
+}
+
 // ---------------------------------------------------------------------------------------------
 // --times
 
