@@ -101,7 +101,7 @@ json record_to_json(const JobRecord& r) {
                       {"times", i < r.train_times_s.size() ? json(r.train_times_s[i]) : json::array()},
                       {"profile", i < r.train_profiles.size() ? profile_to_json(r.train_profiles[i]) : json(nullptr)}});
   }
-  return {{"id", r.id},
+  json record = {{"id", r.id},
           {"scenario", r.scenario},
           {"strategy", r.strategy},
           {"starts", r.starts},
@@ -129,6 +129,18 @@ json record_to_json(const JobRecord& r) {
           {"follower_profile", profile_to_json(r.follower_profile)},
           {"trains", trains},
           {"convergence", conv}};
+  // The line's profiles only where it has them: records of level lines stay as they were.
+  if (!r.gradients.empty()) {
+    json rows = json::array();
+    for (const GradientChange& g : r.gradients) rows.push_back({g.start_m, g.permille});
+    record["gradient"] = rows;
+  }
+  if (!r.speed_limits.empty()) {
+    json rows = json::array();
+    for (const SpeedLimitChange& l : r.speed_limits) rows.push_back({l.start_m, number_or_null(true, l.limit_mps)});
+    record["speed_limit_mps"] = rows;
+  }
+  return record;
 }
 
 JobRecord record_from_json(const json& j) {
@@ -179,6 +191,15 @@ JobRecord record_from_json(const json& j) {
       }
     }
     for (const json& e : j.at("convergence")) r.convergence.emplace_back(e.at(0).get<std::int64_t>(), e.at(1).get<double>());
+    if (const auto g = j.find("gradient"); g != j.end()) {
+      for (const json& row : *g) r.gradients.push_back({row.at(0).get<double>(), row.at(1).get<double>()});
+    }
+    if (const auto l = j.find("speed_limit_mps"); l != j.end()) {
+      for (const json& row : *l) {
+        r.speed_limits.push_back({row.at(0).get<double>(), row.at(1).is_null() ? std::numeric_limits<double>::infinity()
+                                                                              : row.at(1).get<double>()});
+      }
+    }
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("malformed job record: ") + e.what());
@@ -590,6 +611,8 @@ void write_campaign_outputs(const std::string& dir, const CampaignManifest& m,
     run.title = job.scenario_name + (job.parameters.empty() ? "" : ", " + param_text(job)) + ", " + job.strategy +
                 (p.best->train_names.size() > 2 ? ", J = " : ", J1 + J2 = ") + format_number(std::round(p.best->total_energy * 1000.0) / 1000.0) + " J/kg";
     run.signals_m = p.best->signals_m;
+    run.gradients = p.best->gradients;
+    run.speed_limits = p.best->speed_limits;
     run.leader_times_s = p.best->leader_times_s;
     run.follower_times_s = p.best->follower_times_s;
     run.leader = p.best->leader_profile;

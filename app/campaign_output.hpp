@@ -18,6 +18,7 @@
 
 #include "app/campaign_spec.hpp"
 #include "inner/speed_profile.hpp"
+#include "inner/track.hpp"
 
 namespace ttsep::app {
 
@@ -45,6 +46,8 @@ struct JobRecord {
   bool probe_ok = false;
   std::vector<double> s;                       // s_0..s_{n+1}, if ok
   std::vector<double> signals_m;               // x_0..x_n
+  std::vector<GradientChange> gradients;       // the line's profiles, for the plots (may be empty)
+  std::vector<SpeedLimitChange> speed_limits;
   std::vector<double> leader_times_s, follower_times_s;  // at x_0..x_n, if ok
   SpeedProfile leader_profile, follower_profile;         // if ok (two trains)
   // Every train (a fleet; two trains too), running order, if ok.

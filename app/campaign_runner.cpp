@@ -87,6 +87,8 @@ JobRecord run_job(const CampaignJob& job, const CampaignLimits& limits) {
   try {
     const Scenario sc = parse_scenario(job.scenario_toml, job.id);
     r.signals_m = sc.track.signals_m;
+    r.gradients = sc.track.gradients;
+    r.speed_limits = sc.track.speed_limits;
     outer::OuterSearchOptions options;
     options.strategy = job.strategy;
     options.starts = job.starts;

@@ -109,18 +109,74 @@ std::string profile_data(const PlotRun& run) {
   return d.str();
 }
 
-std::string speed_body(const PlotRun& run, const std::string& data) {
+// Rows of a piecewise-constant profile as gnuplot `steps` data (x km, value), closed at the
+// line's end; values scaled by `scale`, rows without a finite value break the line.
+template <class Rows, class Value>
+std::string step_rows(const Rows& rows, double end_m, Value value, double scale) {
+  std::ostringstream d;
+  for (const auto& r : rows) {
+    const double v = value(r);
+    d << num(r.start_m / 1000.0) << " " << (std::isfinite(v) ? num(v * scale) : std::string("NaN")) << "\n";
+  }
+  if (!rows.empty()) {
+    const double v = value(rows.back());
+    d << num(end_m / 1000.0) << " " << (std::isfinite(v) ? num(v * scale) : std::string("NaN")) << "\n";
+  }
+  return d.str();
+}
+
+bool has_limits(const PlotRun& run) {
+  for (const SpeedLimitChange& l : run.speed_limits)
+    if (std::isfinite(l.limit_mps)) return true;
+  return false;
+}
+
+bool has_gradient(const PlotRun& run) {
+  for (const GradientChange& g : run.gradients)
+    if (g.permille != 0.0) return true;
+  return false;
+}
+
+// <stem>-line.dat: block 0 the speed limit (x km, km/h), block 1 the gradient (x km, per mille).
+std::string line_data(const PlotRun& run) {
+  const double end_m = run.signals_m.empty() ? 0.0 : run.signals_m.back();
+  std::ostringstream d;
+  d << "# x_km limit_kmh (block 0); x_km gradient_permille (block 1); piecewise constant from each row on\n"
+    << step_rows(run.speed_limits, end_m, [](const SpeedLimitChange& l) { return l.limit_mps; }, 3.6) << "\n\n"
+    << step_rows(run.gradients, end_m, [](const GradientChange& g) { return g.permille; }, 1.0) << "\n\n";
+  return d.str();
+}
+
+std::string speed_body(const PlotRun& run, const std::string& data, const std::string& line) {
+  const bool limits = has_limits(run), gradient = has_gradient(run);
   std::ostringstream b;
-  b << "reset\nset title " << quoted("Speed profiles v(x): " + run.title) << "\n"
-    << "set xlabel \"distance [km]\"\nset ylabel \"speed [km/h]\"\nset grid\nset key top right\n"
-    << "set yrange [0:*]\n"
+  b << "reset\n";
+  // With a gradient: the speeds in the upper 70 %, the gradient below on the same distances.
+  if (gradient) b << "set multiplot\nset lmargin 10\nset rmargin 3\nset origin 0,0.3\nset size 1,0.7\n";
+  b << "set title " << quoted("Speed profiles v(x): " + run.title) << "\n"
+    << (gradient ? "unset xlabel\n" : "set xlabel \"distance [km]\"\n")
+    << "set ylabel \"speed [km/h]\"\nset grid\nset key top right\n"
+    << "set yrange [0:*]\n" << (limits ? "set offsets 0, 0, graph 0.06, 0\n" : "")  // the limit off the frame
     << signal_lines(run.signals_m, true) << "plot ";
   const std::vector<DrawnTrain> trains = drawn_trains(run);
   for (std::size_t i = 0; i < trains.size(); ++i) {
     b << (i ? ", " : "") << quoted(data) << " index " << i << " using 1:2 with lines linewidth 2 linecolor rgb \""
       << trains[i].colour << "\" title " << quoted(trains[i].name);
   }
+  if (limits) {
+    b << ", " << quoted(line) << " index 0 using 1:2 with steps linewidth 1.5 dashtype 2 linecolor rgb \"#b00000\" "
+      << "title \"speed limit\"";
+  }
   b << "\n";
+  if (gradient) {
+    b << "unset title\nunset arrow\nset origin 0,0\nset size 1,0.3\nset xlabel \"distance [km]\"\n"
+      << "set ylabel \"gradient [per mille]\"\n"
+      << "set yrange [*:*]\nset offsets 0, 0, graph 0.12, graph 0.12\nset key top right\n"
+      << signal_lines(run.signals_m, true)
+      << "plot " << quoted(line) << " index 1 using 1:2 with steps linewidth 1.5 linecolor rgb \"#4d4d4d\" "
+      << "title \"gradient (uphill > 0)\", 0 with lines dashtype 3 linecolor rgb \"#808080\" notitle\n"
+      << "unset multiplot\n";
+  }
   return b.str();
 }
 
@@ -385,7 +441,9 @@ PlotSummary write_plots(const std::string& dir, const PlotSet& plots, int thread
     const std::string stem = safe_file(run.file_stem);
     const std::string data = stem + "-profile.dat";
     write_text(fs::path(dir) / data, profile_data(run));
-    both_terminals(gp, stem + "-speed", speed_body(run, data));
+    const std::string line = stem + "-line.dat";
+    if (has_limits(run) || has_gradient(run)) write_text(fs::path(dir) / line, line_data(run));
+    both_terminals(gp, stem + "-speed", speed_body(run, data, line), 1000, has_gradient(run) ? 820 : 620);
     both_terminals(gp, stem + "-time-distance", time_distance_body(run, data), 1000, 800);
   }
   std::string script = "# Campaign '" + plots.campaign_name + "': run `gnuplot plots.gp` in this folder.\n\n";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "inner/speed_profile.hpp"
+#include "inner/track.hpp"
 
 namespace ttsep::app {
 
@@ -22,6 +23,10 @@ struct PlotRun {
   double total_energy = 0.0;  // J/kg
   std::vector<std::pair<std::string, std::string>> links;  // further files of the job: text, relative URL
   std::vector<double> signals_m;                         // x_0..x_n
+  // The line's profiles (inner/track.hpp), drawn under the speed profiles where given: the
+  // speed limit as a ceiling on the speed axis, the gradient in a panel below.
+  std::vector<GradientChange> gradients;
+  std::vector<SpeedLimitChange> speed_limits;
   std::vector<double> leader_times_s, follower_times_s;  // at x_0..x_n
   SpeedProfile leader, follower;
   // A fleet: every train in running order (when empty, the two trains above).

@@ -909,6 +909,71 @@ TEST(Plots, TheIndexEscapesTextAndLinksEveryRunsFiles) {
   }
 }
 
+// A real line's speed limit is drawn over the speed profiles and its gradient in a panel below
+// (issue 14); a level line without limits keeps today's figure and writes no line data.
+TEST(Plots, GradientAndSpeedLimitUnderTheSpeedProfile) {
+  const fs::path d = fresh_dir("real_line_plot");
+  PlotSet set;
+  set.campaign_name = "real";
+  PlotRun run;
+  run.file_stem = run.job_id = "graded";
+  run.title = "graded";
+  run.signals_m = {0.0, 2000.0, 5000.0};
+  run.gradients = {{0.0, 2.5}, {1500.0, -4.0}};
+  run.speed_limits = {{0.0, 100.0 / 3.6}, {4000.0, 80.0 / 3.6}};
+  run.leader_times_s = run.follower_times_s = {0.0, 100.0, 250.0};
+  run.leader.x_m = run.follower.x_m = {0.0, 2500.0, 5000.0};
+  run.leader.v_mps = run.follower.v_mps = {0.0, 25.0, 0.0};
+  run.leader.t_s = run.follower.t_s = {0.0, 120.0, 250.0};
+  run.leader.phase = run.follower.phase = {0, 0, 0};
+  PlotRun level = run;
+  level.file_stem = level.job_id = "level";
+  level.gradients = {{0.0, 0.0}};
+  level.speed_limits.clear();
+  set.runs = {run, level};
+  const PlotSummary summary = write_plots(d.string(), set, 1);
+  // The line data: steps closed at the line's end, limits in km/h.
+  EXPECT_EQ(read(d / "graded-line.dat"),
+            "# x_km limit_kmh (block 0); x_km gradient_permille (block 1); piecewise constant from each row on\n"
+            "0 100\n4 80\n5 80\n\n\n0 2.5\n1.5 -4\n5 -4\n\n\n");
+  EXPECT_FALSE(fs::exists(d / "level-line.dat"));
+  const std::string gp = read(d / "plots.gp");
+  const std::string graded_block = gp.substr(gp.find("set output \"graded-speed.png\""));
+  const std::string speed = graded_block.substr(0, graded_block.find("unset output"));
+  EXPECT_NE(speed.find("\"graded-line.dat\" index 0 using 1:2 with steps"), std::string::npos) << speed;
+  EXPECT_NE(speed.find("title \"speed limit\""), std::string::npos);
+  EXPECT_NE(speed.find("set multiplot"), std::string::npos);
+  EXPECT_NE(speed.find("\"graded-line.dat\" index 1 using 1:2 with steps"), std::string::npos);
+  EXPECT_NE(speed.find("gradient [per mille]"), std::string::npos);
+  const std::string level_block = gp.substr(gp.find("set output \"level-speed.png\""));
+  const std::string level_speed = level_block.substr(0, level_block.find("unset output"));
+  EXPECT_EQ(level_speed.find("multiplot"), std::string::npos) << level_speed;
+  EXPECT_EQ(level_speed.find("line.dat"), std::string::npos);
+  if (summary.gnuplot_ran) {  // gnuplot accepted the script: the figures exist
+    EXPECT_GT(fs::file_size(d / "graded-speed.png"), 1000u);
+    EXPECT_GT(fs::file_size(d / "graded-speed.svg"), 1000u);
+  } else {
+    EXPECT_NE(summary.message.find("not found"), std::string::npos) << summary.message;
+  }
+}
+
+TEST(CampaignRecords, LineProfilesRoundTripAndStayOutOfLevelRecords) {
+  JobRecord r;
+  r.id = "j";
+  r.status = "converged";
+  r.gradients = {{0.0, 2.5}, {1500.0, -4.0}};
+  r.speed_limits = {{0.0, 25.0}};
+  const nlohmann::json j = record_to_json(r);
+  EXPECT_EQ(j.at("gradient"), nlohmann::json::parse("[[0.0, 2.5], [1500.0, -4.0]]"));
+  const JobRecord back = record_from_json(j);
+  EXPECT_EQ(back.gradients, r.gradients);
+  EXPECT_EQ(back.speed_limits, r.speed_limits);
+  JobRecord level;
+  level.id = "k";
+  EXPECT_FALSE(record_to_json(level).contains("gradient"));
+  EXPECT_FALSE(record_to_json(level).contains("speed_limit_mps"));
+}
+
 TEST(Plots, PastNinePanelsTheEnergyFigureContinuesOnAnotherPage) {
   const fs::path d = fresh_dir("pages");
   PlotSet set;
