@@ -395,7 +395,7 @@ std::string import_ttobench(const ImportArgs& a) {
   double longest_m = 0.0;
   for (std::size_t j = 1; j < track.signals_m.size(); ++j) longest_m = std::max(longest_m, track.signals_m[j] - track.signals_m[j - 1]);
   const double depart_s = a.follower_depart_s ? *a.follower_depart_s
-                                              : std::min(lead_journey_s, 2.0 * lead_journey_s * longest_m / leg.length_m);
+                                              : std::min(lead_journey_s, std::ceil(2.0 * lead_journey_s * longest_m / leg.length_m));
 
   const int from = a.from_stop.value_or(0), to = a.to_stop.value_or(last);
   std::ostringstream o;
@@ -411,7 +411,7 @@ std::string import_ttobench(const ImportArgs& a) {
     << "; positions from the leg's start\n"
     << "# leader " << lead.id << " (" << lead.version << "): " << lead.r2_note << "\n"
     << "# follower " << follow.id << " (" << follow.version << "): " << follow.r2_note << "\n"
-    << "# fastest runs (inner/fastest_run" << (kFastestRunKnowsRealLines || !real_line(lead_model, track) ? "" : ", level track only")
+    << "# fastest runs (inner/fastest_run.hpp" << (kFastestRunKnowsRealLines || !real_line(lead_model, track) ? "" : ", level track only")
     << "): leader " << format_number(lead_fastest_s) << " s, follower " << format_number(follow_fastest_s) << " s\n";
   o << "name = \"" << data.id << (from != 0 || to != last ? "-" + std::to_string(from) + "-" + std::to_string(to) : "")
     << "-" << lead.id << (follow.id != lead.id ? "-" + follow.id : "") << "\"\n\n";

@@ -75,7 +75,7 @@ Leg leg_of(const TtobenchTrack& track, int from, int to);
 Track track_of(const Leg& leg, const std::vector<double>& signals_m);
 
 // The fastest run's time of `train` on `track`, the bound that --journey-factor multiplies: the
-// one place where the import calls inner/fastest_run.
+// one place where the import calls inner/fastest_run.hpp.
 double fastest_journey_s(const Train& train, const Track& track);
 
 // The scenario's TOML text (validated by parse_scenario). Throws ScenarioError for bad input.

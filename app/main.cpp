@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
     import->add_option("--journey-factor", imp_factor, "Or: that multiple (> 1) of the leader's fastest run");
     import->add_option("--follower-depart", imp_depart,
                        "The follower's departure s_1, s (default: twice the leader's time for the longest section at "
-                       "its average speed)");
+                       "its average speed, rounded up to a second)");
     import->add_option("--follower-journey-factor", imp_follower_factor,
                        "The follower's journey as a multiple of its fastest run (default: --journey-factor, or the "
                        "leader's journey time)");

@@ -18,7 +18,7 @@ import re
 import sys
 
 TOP_DIRS = ["docs", "inner", "outer", "app", "reference", "lcmtypes", "tests", "bench",
-            "scripts", "results", "campaigns", ".ci"]
+            "scripts", "results", "campaigns", "data", ".ci"]
 SOURCE_EXT = (".cpp", ".hpp", ".h", ".cmake", ".sh", ".py", ".toml", ".md", ".lcm", ".java",
               ".gp", ".txt")
 SOURCE_NAMES = ("CMakeLists.txt", "run", "lcm-spy")

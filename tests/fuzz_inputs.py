@@ -129,6 +129,42 @@ def mutate_scenario(rng, text):
     return "\n".join(lines) + "\n"
 
 
+# Real-line keys (docs/real-lines.md, "Scenario keys"), valid-looking and hostile.
+REAL_TRACK_KEYS = {
+    "gradient": ["[[0, 2.5], [30000, -4]]", "[[0, 1], [30000, 2], [20000, 3]]", "[[0, 1], [5, 1]]",
+                 "[[0, 1], [144000, 2]]", "[[10, 1]]", "[[0, nan]]", "[[0, 1e400]]", "[]", "[[0]]",
+                 "[[0, 1, 2]]", "[0, 1]", "[[0, \"x\"]]", "[[0, 1e4]]", "[[0, -1e-300]]"],
+    "speed_limit": ["[[0, 140], [50000, 100]]", "[[0, -80]]", "[[0, 0]]", "[[0, inf]]",
+                    "[[0, 140], [50000, 100], [40000, 80]]", "[[0, 1e-300]]", "[[0, 1e300]]"],
+}
+REAL_TRAIN_KEYS = {
+    "mass": ["4e5", "0", "-1", "nan", "1e300", "1e-300"],
+    "rho": ["0.06", "6", "-0.1", "inf"],
+    "max_speed": ["140", "1", "0", "-140", "1e300"],
+    "max_force": ["1.0", "0", "1e-9", "nan"],
+    "max_force_n": ["2e5", "-1", "1"],
+    "power_w": ["1.2e6", "1e-300", "1e300"],
+    "brake_n": ["1.2e5", "0"],
+    "davis_n": ["[2700, 0, 20]", "[0, 0, 0]", "[1, 2]", "[nan, 0, 1]", "[1e300, 0, 1]"],
+}
+
+
+def real_line_scenario(rng, text):
+    """The seed with a few real-line keys, each valid-looking or hostile."""
+    lines = text.splitlines()
+    for _ in range(rng.randint(1, 4)):
+        if rng.random() < 0.4:
+            key = rng.choice(sorted(REAL_TRACK_KEYS))
+            at = lines.index("[track]") + 1
+            value = rng.choice(REAL_TRACK_KEYS[key])
+        else:
+            key = rng.choice(sorted(REAL_TRAIN_KEYS))
+            at = lines.index(rng.choice(["[leader]", "[follower]"])) + 1
+            value = rng.choice(REAL_TRAIN_KEYS[key] + HOSTILE_VALUES[:6])
+        lines.insert(at, f"{key} = {value}")
+    return "\n".join(lines) + "\n"
+
+
 SEED_SPEC = """name = "fuzz"
 scenarios = ["default"]
 strategies = ["slsqp"]
@@ -269,6 +305,15 @@ def main():
         if k % 4 == 0:
             fz.run(case + " optimize", ["optimize", path, "--json", "--no-lcm", "--max-evals", "30",
                                         "--max-time", "2", "--strategy", "slsqp"], [path], json_out=True)
+
+    # Real-line keys (own generator, so that the cases above keep their seeds): exit 0, 1 or 2,
+    # an exit 2 naming the file; a key given twice in one table is a TOML error, also exit 2.
+    real_rng = random.Random(a.seed + 14)
+    for k in range(a.cases // 4):
+        path = os.path.join(a.work, f"real-{k}.toml")
+        with open(path, "w") as f:
+            f.write(real_line_scenario(real_rng, seed))
+        fz.run(f"real-{k}.toml solve", ["solve", path, "--json"], [path], json_out=True)
 
     # Scenarios inside the supported ranges: solved or infeasible, never not_converged.
     for k in range(a.cases // 3):

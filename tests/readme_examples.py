@@ -79,7 +79,11 @@ MESSAGE_SAMPLES = {
 REWRITES = [
     ("udpm://239.255.76.67:7667?ttl=0", "{tcp_hub}",
      "tests never multicast: LCM's own TCP hub on the loopback stands in for the UDP group"),
+    (" data/ttobench/", " {repo}/data/ttobench/",
+     "the commands run in a temporary folder; the TTOBench copy is in the repository (README's folder)"),
 ]
+# The repository (the README's folder), for REWRITES.
+REPO = "."
 # Environment of every command: LCM's default URL (UDP multicast) would leave the machine.
 ENVIRONMENT = {"LCM_DEFAULT_URL": "memq://"}
 
@@ -274,7 +278,7 @@ def run_sh_block(line, text, blocks, ttsep, hub, failures):
                         failures.add(line, f"needs LCM's TCP hub (java and lcm.jar): {cmd.strip()}")
                         run_cmd = None
                         break
-                    run_cmd = run_cmd.replace(old, new.format(tcp_hub=hub.url))
+                    run_cmd = run_cmd.replace(old, new.format(tcp_hub=hub.url, repo=shlex.quote(REPO)))
             if run_cmd is None:
                 continue
             bare = shlex.split(cmd, comments=True)
@@ -381,7 +385,9 @@ def main():
     if not 3 <= len(sys.argv) <= 5:
         print(__doc__, file=sys.stderr)
         return 2
+    global REPO
     readme, ttsep = sys.argv[1], os.path.abspath(sys.argv[2])
+    REPO = os.path.dirname(os.path.abspath(readme))
     java, lcm_jar = (sys.argv[3], sys.argv[4]) if len(sys.argv) == 5 else (None, None)  # else: no hub
     blocks = fenced_blocks(open(readme, encoding="utf-8").read())
     failures = Failures()

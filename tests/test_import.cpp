@@ -1,4 +1,4 @@
-// `ttsep import ttobench` (app/import_command): TTOBench units, the r2 caveat, legs between
+// `ttsep import ttobench` (app/import_command.cpp): TTOBench units, the r2 caveat, legs between
 // stops, signals, journey times, and the round trip import -> scenario file -> Track/Train. The
 // data are the project's copy (data/ttobench/), never ../shared.
 
@@ -279,7 +279,7 @@ TEST(ImportTtobench, BadArgumentsAndDataNameTheFlagOrField) {
 }
 
 // The fastest run on a limited line can be no faster than running the whole line at the limit.
-// Pending: inner/fastest_run is the level track's until helper 'oracle' lands (issue 14 stage 1);
+// Pending: inner/fastest_run.hpp is the level track's until helper 'oracle' lands (issue 14 stage 1);
 // then --journey-factor multiplies the real-line bound and this test is enabled.
 TEST(ImportTtobench, DISABLED_FastestRunOnALimitedLegRespectsTheLimit) {
   ImportArgs a = args_for("00_var_speed_limit_100", "NL_Intercity_VIRM6");
