@@ -271,6 +271,12 @@ add_test(NAME reference_long_lines_script
                  ${CMAKE_CURRENT_SOURCE_DIR}/reference_long_lines_stub.sh
                  ${CMAKE_CURRENT_BINARY_DIR}/reference-long-lines.md)
 set_tests_properties(reference_long_lines_script PROPERTIES ENVIRONMENT "TTSEP_REAL=$<TARGET_FILE:ttsep>")
+# scripts/import-acceptance.sh imports issue 14's acceptance matrix: 11 lines x 3 trains x 3
+# journey factors, every file read back by `ttsep import` itself.
+add_test(NAME import_acceptance_script
+         COMMAND bash -c "bash \"$0\" \"$1\" \"$2\" && test $(ls \"$2\"/*.toml | wc -l) -eq 99"
+                 ${PROJECT_SOURCE_DIR}/scripts/import-acceptance.sh $<TARGET_FILE:ttsep>
+                 ${CMAKE_CURRENT_BINARY_DIR}/acceptance-scenarios)
 # The two documentation checks catch what they are for (a new unclassified example, a stale path).
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/docs_bad/README.md
      "see `docs/missing.md` and theory.md section 3\n```sh\nttsep-new-tool --flag\n```\n```\nsome new text block\n```\n")  # check_citations: not a citation

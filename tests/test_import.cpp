@@ -124,7 +124,7 @@ TEST(ImportTtobench, R2OfFlirtAndKissIsTheSauthoffSecondDerivative) {
     const Train given = to_model_train(read_ttobench_train(train_file(id), R2Rule::kAsGiven).input, "t");
     EXPECT_CLOSE(given.r2_per_m, 2.0 * halved.r2_per_m, 1e-15);
     // Halved, the Davis polynomial is the Sauthoff formula at every speed (to the data's 6 or 7
-    // digits); as given it is not (at 160 km/h, 19 % too much for FLIRT).
+    // digits); as given it is not (at 160 km/h 70 % too much for FLIRT, 61 % for KISS).
     for (double v : {0.0, 40.0, 80.0, 120.0, 160.0}) {
       EXPECT_CLOSE(davis_kn(halved, v), sauthoff_kn(v, mass, coaches), 2e-6) << id << " at " << v << " km/h";
     }
