@@ -95,11 +95,23 @@ json record_to_json(const JobRecord& r) {
   for (const JobParameter& p : r.parameters) params[p.name] = p.value;
   // Every train (a fleet's too): name, energy, times at the signals, sampled profile.
   json trains = json::array();
+  double total_kwh = 0.0;
+  bool all_mass = !r.train_names.empty();
   for (std::size_t i = 0; i < r.train_names.size(); ++i) {
-    trains.push_back({{"name", r.train_names[i]},
-                      {"energy", number_or_null(i < r.train_energy.size(), i < r.train_energy.size() ? r.train_energy[i] : 0.0)},
-                      {"times", i < r.train_times_s.size() ? json(r.train_times_s[i]) : json::array()},
-                      {"profile", i < r.train_profiles.size() ? profile_to_json(r.train_profiles[i]) : json(nullptr)}});
+    json t = {{"name", r.train_names[i]},
+              {"energy", number_or_null(i < r.train_energy.size(), i < r.train_energy.size() ? r.train_energy[i] : 0.0)},
+              {"times", i < r.train_times_s.size() ? json(r.train_times_s[i]) : json::array()},
+              {"profile", i < r.train_profiles.size() ? profile_to_json(r.train_profiles[i]) : json(nullptr)}};
+    // The whole train's energy where its mass is given (records of per-unit trains unchanged).
+    const double m_eff = i < r.train_effective_mass_kg.size() ? r.train_effective_mass_kg[i] : 0.0;
+    if (m_eff > 0.0 && i < r.train_energy.size()) {
+      t["effective_mass_kg"] = m_eff;
+      t["energy_kwh"] = number_or_null(true, r.train_energy[i] * m_eff / 3.6e6);
+      total_kwh += r.train_energy[i] * m_eff / 3.6e6;
+    } else {
+      all_mass = false;
+    }
+    trains.push_back(std::move(t));
   }
   json record = {{"id", r.id},
           {"scenario", r.scenario},
@@ -129,6 +141,7 @@ json record_to_json(const JobRecord& r) {
           {"follower_profile", profile_to_json(r.follower_profile)},
           {"trains", trains},
           {"convergence", conv}};
+  if (all_mass) record["total_energy_kwh"] = number_or_null(true, total_kwh);
   // The line's profiles only where it has them: records of level lines stay as they were.
   if (!r.gradients.empty()) {
     json rows = json::array();
@@ -188,6 +201,7 @@ JobRecord record_from_json(const json& j) {
         r.train_energy.push_back(number_from(e, "energy"));
         r.train_times_s.push_back(e.at("times").get<std::vector<double>>());
         r.train_profiles.push_back(e.at("profile").is_null() ? SpeedProfile{} : profile_from_json(e.at("profile")));
+        r.train_effective_mass_kg.push_back(e.value("effective_mass_kg", 0.0));
       }
     }
     for (const json& e : j.at("convergence")) r.convergence.emplace_back(e.at(0).get<std::int64_t>(), e.at(1).get<double>());

@@ -53,6 +53,9 @@ struct JobRecord {
   // Every train (a fleet; two trains too), running order, if ok.
   std::vector<std::string> train_names;
   std::vector<double> train_energy;
+  // m (1 + rho) of each train whose mass is given, 0 where none: its energy in kWh is
+  // train_energy * m (1 + rho) / 3.6e6 (docs/real-lines.md).
+  std::vector<double> train_effective_mass_kg;
   std::vector<std::vector<double>> train_times_s;
   std::vector<SpeedProfile> train_profiles;
   // Best-so-far total energy after each improving evaluation (evaluation number, J/kg).

@@ -123,6 +123,8 @@ JobRecord run_job(const CampaignJob& job, const CampaignLimits& limits) {
       for (std::size_t i = 0; i < s.best.trains.size(); ++i) {
         r.train_names.push_back(sc.trains[i].name);
         r.train_energy.push_back(s.best.trains[i].energy);
+        const Train& model = sc.trains[i].train;
+        r.train_effective_mass_kg.push_back(model.mass_kg > 0.0 ? model.mass_kg * (1.0 + model.rotating_mass_factor) : 0.0);
         r.train_times_s.push_back(s.best.trains[i].signal_times_s);
         r.train_profiles.push_back(sample_speed_profile(sc.trains[i].train, s.best.trains[i]));
       }

@@ -957,6 +957,33 @@ TEST(Plots, GradientAndSpeedLimitUnderTheSpeedProfile) {
   }
 }
 
+// A job whose trains have masses records their energies in kWh too (docs/real-lines.md).
+TEST(CampaignRecords, EnergyKwhWhereTheTrainsHaveMasses) {
+  CampaignJob job;
+  job.id = "kwh-slsqp-0";
+  job.scenario_name = "kwh";
+  job.strategy = "slsqp";
+  job.scenario_toml = "name = \"kwh\"\n[track]\nsignals = [0, 20000, 84000, 132000, 144000]\n"
+                      "[leader]\nmass = 4e5\nrho = 0.06\npower = 3\nbrake = 0.3\nresistance = [6.75e-3, 0, 5e-5]\n"
+                      "journey_time = 7200\n[follower]\nmass = 2.5e5\npower = 3\nbrake = 0.3\n"
+                      "resistance = [6.75e-3, 0, 5e-5]\ndepart = 1200\njourney_time = 7200\n";
+  CampaignLimits limits;
+  limits.max_evals = 200;
+  const JobRecord r = run_job(job, limits);
+  ASSERT_TRUE(r.ok) << r.status << ": " << r.message;
+  const nlohmann::json j = record_to_json(r);
+  const double e1 = j.at("trains").at(0).at("energy").get<double>(), e2 = j.at("trains").at(1).at("energy").get<double>();
+  EXPECT_CLOSE(j.at("trains").at(0).at("energy_kwh").get<double>(), e1 * 4e5 * 1.06 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(j.at("trains").at(1).at("energy_kwh").get<double>(), e2 * 2.5e5 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(j.at("total_energy_kwh").get<double>(), (e1 * 4e5 * 1.06 + e2 * 2.5e5) / 3.6e6, 1e-15);
+  const JobRecord back = record_from_json(j);
+  EXPECT_EQ(record_to_json(back).at("total_energy_kwh"), j.at("total_energy_kwh"));
+  // Without masses: no kWh keys.
+  JobRecord level = r;
+  level.train_effective_mass_kg.assign(2, 0.0);
+  EXPECT_EQ(record_to_json(level).dump().find("energy_kwh"), std::string::npos);
+}
+
 TEST(CampaignRecords, LineProfilesRoundTripAndStayOutOfLevelRecords) {
   JobRecord r;
   r.id = "j";
