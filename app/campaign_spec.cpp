@@ -136,6 +136,10 @@ std::string apply_parameter(toml::table& scenario, const std::string& name, doub
   }
   if (key == "r0" || key == "r1" || key == "r2") {
     toml::array* res = (*t)["resistance"].as_array();
+    if (!res && t->contains("davis_n")) {
+      return train + " gives its resistance in N (davis_n); " + name +
+             " sweeps the per-unit resistance: give " + train + ".resistance instead";
+    }
     if (!res || res->size() != 3) return train + ".resistance is not a list of 3 numbers (needed for " + name + ")";
     const std::size_t i = static_cast<std::size_t>(key[1] - '0');
     res->replace(res->begin() + static_cast<std::ptrdiff_t>(i), value);

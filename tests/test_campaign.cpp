@@ -212,6 +212,33 @@ depart = [1500, 1200, 900]
   EXPECT_EQ(a.spec_hash, spec_of("strategies = [\"cobyla\", \"slsqp\"]\n[sweep.follower]\ndepart = [900, 1200]\n").spec_hash);
 }
 
+// Sweeps change the per-unit keys; a train given in absolute units says which key to use.
+TEST(CampaignSpec, SweepsOfATrainInAbsoluteUnitsNameTheKey) {
+  const fs::path dir = fresh_dir("absolute");
+  std::ofstream(dir / "real.toml") << "name = \"real\"\n[track]\nsignals = [0, 2000, 4000, 6000, 8000]\n"
+                                      "[leader]\nmass = 391000\nrho = 0.06\npower_w = 2157000\nbrake = 0.66\n"
+                                      "davis_n = [5854, 74.16, 12.96]\njourney_time = 480\n"
+                                      "[follower]\npower = 3\nbrake = 0.3\nresistance = [6.75e-3, 0, 5e-5]\n"
+                                      "depart = 120\njourney_time = 480\n";
+  const auto spec = [&](const std::string& text) {
+    return parse_campaign_spec("scenarios = [\"real.toml\"]\n" + text, "spec.toml", dir.string());
+  };
+  const CampaignSpec r0 = spec("[sweep.leader]\nr0 = [0.01]\n");
+  ASSERT_EQ(r0.jobs.size(), 1u);
+  EXPECT_NE(r0.jobs[0].error.find("leader gives its resistance in N (davis_n); leader.r0 sweeps the per-unit "
+                                  "resistance: give leader.resistance instead"),
+            std::string::npos)
+      << r0.jobs[0].error;
+  const CampaignSpec power = spec("[sweep.leader]\npower = [5.0]\n");
+  ASSERT_EQ(power.jobs.size(), 1u);
+  EXPECT_NE(power.jobs[0].error.find("leader.power and leader.power_w both given"), std::string::npos)
+      << power.jobs[0].error;
+  // The per-unit follower sweeps as before.
+  const CampaignSpec ok = spec("[sweep.follower]\npower = [2.5]\n");
+  ASSERT_EQ(ok.jobs.size(), 1u);
+  EXPECT_TRUE(ok.jobs[0].error.empty()) << ok.jobs[0].error;
+}
+
 TEST(CampaignSpec, FleetSweepsAddressTrainsByNameOrPosition) {
   const fs::path dir = fresh_dir("fleet");
   std::ofstream(dir / "fleet.toml") << R"(name = "fleet"
