@@ -195,15 +195,6 @@ std::vector<double> signals_of(const ImportArgs& a, double length_m) {
   return x;
 }
 
-// Until the fastest run knows gradients, speed limits, the force limit and the maximum speed
-// (issue 14 stage 1, helper 'oracle'), fastest_run is the level track's: on a graded or limited
-// leg its time is too short. The integrator sets this when that lands.
-constexpr bool kFastestRunKnowsRealLines = false;
-
-bool real_line(const Train& t, const Track& track) {
-  return !track.is_level() || track.has_speed_limits() || !t.is_power_limited_only();
-}
-
 }  // namespace
 
 const char* to_string(R2Rule rule) {
@@ -348,8 +339,12 @@ Track track_of(const Leg& leg, const std::vector<double>& signals_m) {
   return t;
 }
 
-double fastest_journey_s(const Train& train, const Track& track) {
-  return fastest_run(PhaseIntegrals(train), track).journey_time_s();
+double fastest_journey_s(const Train& train, const Track& track, const std::string& who) {
+  const FastestRun run = fastest_run(PhaseIntegrals(train), track);
+  if (!run.ok()) {
+    throw ScenarioError("the " + who + " cannot run the leg (" + to_string(run.status) + "): " + run.message);
+  }
+  return run.journey_time_s();
 }
 
 std::string import_ttobench(const ImportArgs& a) {
@@ -381,8 +376,8 @@ std::string import_ttobench(const ImportArgs& a) {
   const Train lead_model = to_model_train(lead.input, "leader");
   const Train follow_model = to_model_train(follow.input, "follower");
 
-  const double lead_fastest_s = fastest_journey_s(lead_model, track);
-  const double follow_fastest_s = fastest_journey_s(follow_model, track);
+  const double lead_fastest_s = fastest_journey_s(lead_model, track, "leader (" + lead.id + ")");
+  const double follow_fastest_s = fastest_journey_s(follow_model, track, "follower (" + follow.id + ")");
   const double lead_journey_s = a.journey_time_s ? *a.journey_time_s : *a.journey_factor * lead_fastest_s;
   double follow_journey_s = lead_journey_s;
   if (a.follower_journey_factor) {
@@ -411,8 +406,8 @@ std::string import_ttobench(const ImportArgs& a) {
     << "; positions from the leg's start\n"
     << "# leader " << lead.id << " (" << lead.version << "): " << lead.r2_note << "\n"
     << "# follower " << follow.id << " (" << follow.version << "): " << follow.r2_note << "\n"
-    << "# fastest runs (inner/fastest_run.hpp" << (kFastestRunKnowsRealLines || !real_line(lead_model, track) ? "" : ", level track only")
-    << "): leader " << format_number(lead_fastest_s) << " s, follower " << format_number(follow_fastest_s) << " s\n";
+    << "# fastest runs (inner/fastest_run.hpp): leader " << format_number(lead_fastest_s) << " s, follower "
+    << format_number(follow_fastest_s) << " s\n";
   o << "name = \"" << data.id << (from != 0 || to != last ? "-" + std::to_string(from) + "-" + std::to_string(to) : "")
     << "-" << lead.id << (follow.id != lead.id ? "-" + follow.id : "") << "\"\n\n";
   o << "[track]\nsignals = [" << list_text(track.signals_m) << "]\n";
@@ -445,11 +440,6 @@ int run_import(const ImportArgs& args, std::ostream& out, std::ostream& err) {
             << sc.track.speed_limits.size() << " speed-limit rows; leader journey " << format_number(sc.leader_journey_s)
             << " s, follower departs " << format_number(sc.follower_depart_s) << " s, journey "
             << format_number(sc.follower_journey_s) << " s\n";
-        if (!kFastestRunKnowsRealLines && (args.journey_factor || args.follower_journey_factor) &&
-            (real_line(sc.leader, sc.track) || real_line(sc.follower, sc.track))) {
-          err << "ttsep: warning: the fastest run does not yet know gradients, speed limits, the force limit and the "
-                 "maximum speed: the journey times of --journey-factor are multiples of the level track's, too short\n";
-        }
         return kExitOk;
       },
       err);

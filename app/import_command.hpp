@@ -74,9 +74,11 @@ Leg leg_of(const TtobenchTrack& track, int from, int to);
 // The Track of a leg with signals x_0 = 0 < x_1 < ... < x_n = length (the model's units).
 Track track_of(const Leg& leg, const std::vector<double>& signals_m);
 
-// The fastest run's time of `train` on `track`, the bound that --journey-factor multiplies: the
-// one place where the import calls inner/fastest_run.hpp.
-double fastest_journey_s(const Train& train, const Track& track);
+// The fastest run's time of `train` on `track` (gradients, limits, force limit and maximum speed
+// included), the bound that --journey-factor multiplies: the one place where the import calls
+// inner/fastest_run.hpp. A train that cannot run the leg (it stalls uphill, cannot start or
+// cannot hold a limit downhill) is a ScenarioError naming `who` and why.
+double fastest_journey_s(const Train& train, const Track& track, const std::string& who = "train");
 
 // The scenario's TOML text (validated by parse_scenario). Throws ScenarioError for bad input.
 std::string import_ttobench(const ImportArgs& args);

@@ -2,8 +2,8 @@
 # The acceptance matrix of issue 14 as scenario files, imported from data/ttobench/: the gradient
 # and speed-limit variants of the reference line and three real lines, each with VIRM6, FLIRT
 # and KISS (the same train leading and following), signals every 2 km, journey times 1.05, 1.2
-# and 1.4 times the fastest run (docs/real-lines.md, "Importing TTOBench": until the fastest run
-# knows real lines those multiply the level track's time). One file per case:
+# and 1.4 times the fastest run on the line (docs/real-lines.md, "Importing TTOBench"). One file
+# per case:
 # OUT/<line>-<train>-<factor>.toml.
 #   usage: scripts/import-acceptance.sh [path/to/ttsep [OUT_DIR]]
 set -euo pipefail

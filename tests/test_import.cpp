@@ -273,15 +273,20 @@ TEST(ImportTtobench, BadArgumentsAndDataNameTheFlagOrField) {
   expect_error([&] { (void)import_ttobench(a); }, {"'speed limits'.values[0] = -80 km/h: must be > 0"});
   a.track_path = write_temp("bad4.json", "{\"metadata\": {\"id\": \"x\"}, \"stops\": {\"unit\": \"m\", \"values\": [0, 1000]}");
   expect_error([&] { (void)import_ttobench(a); }, {"bad4.json: not valid JSON"});
+  // A leg the train cannot climb: 100 per mille is beyond VIRM6's traction force.
+  a.track_path = write_temp("steep.json", "{\"metadata\": {\"id\": \"steep\"}, \"stops\": {\"unit\": \"m\", \"values\": [0, 5000]},"
+                                          " \"gradients\": {\"units\": {\"position\": \"m\", \"slope\": \"permil\"},"
+                                          " \"values\": [[0, 0], [2000, 100]]}}");
+  a.train_path = train_file("NL_Intercity_VIRM6");
+  expect_error([&] { (void)import_ttobench(a); }, {"the leader (NL_Intercity_VIRM6) cannot run the leg (infeasible): "});
   a.track_path = track_file("CH_StGallen_Wil");
   a.train_path = write_temp("train.json", "{\"metadata\": {\"id\": \"x\"}, \"mass\": {\"unit\": \"kg\", \"value\": 1e5}}");
   expect_error([&] { (void)import_ttobench(a); }, {"train.json: missing field 'max traction power'"});
 }
 
-// The fastest run on a limited line can be no faster than running the whole line at the limit.
-// Pending: inner/fastest_run.hpp is the level track's until helper 'oracle' lands (issue 14 stage 1);
-// then --journey-factor multiplies the real-line bound and this test is enabled.
-TEST(ImportTtobench, DISABLED_FastestRunOnALimitedLegRespectsTheLimit) {
+// --journey-factor multiplies the fastest run on the real line: on a limited line it can be no
+// faster than running the whole line at the limits.
+TEST(ImportTtobench, FastestRunOnALimitedLegRespectsTheLimit) {
   ImportArgs a = args_for("00_var_speed_limit_100", "NL_Intercity_VIRM6");
   const Scenario sc = parse_scenario(import_ttobench(a), "limited");
   double at_limits_s = 0.0;
