@@ -364,6 +364,12 @@ std::string import_ttobench(const ImportArgs& a) {
     }
   };
   if (a.journey_factor) check_factor("--journey-factor", *a.journey_factor);
+  if (a.journey_time_s && !(std::isfinite(*a.journey_time_s) && *a.journey_time_s > 0.0)) {
+    throw ScenarioError("--journey-time = " + format_number(*a.journey_time_s) + ": must be finite and > 0 (s)");
+  }
+  if (a.follower_depart_s && !(std::isfinite(*a.follower_depart_s) && *a.follower_depart_s >= 0.0)) {
+    throw ScenarioError("--follower-depart = " + format_number(*a.follower_depart_s) + ": must be finite and >= 0 (s)");
+  }
   if (a.follower_journey_factor) check_factor("--follower-journey-factor", *a.follower_journey_factor);
 
   const TtobenchTrack data = read_ttobench_track(a.track_path);
@@ -384,6 +390,16 @@ std::string import_ttobench(const ImportArgs& a) {
     follow_journey_s = *a.follower_journey_factor * follow_fastest_s;
   } else if (a.journey_factor) {
     follow_journey_s = *a.journey_factor * follow_fastest_s;
+  }
+  // Below a fastest run the train could not keep its journey time: refused here, where the flag
+  // that caused it is known.
+  if (a.journey_time_s && lead_journey_s < lead_fastest_s) {
+    throw ScenarioError("--journey-time = " + format_number(lead_journey_s) + ": below the leader's fastest run on the leg (" +
+                        format_number(lead_fastest_s) + " s)");
+  }
+  if (!a.journey_factor && !a.follower_journey_factor && follow_journey_s < follow_fastest_s) {
+    throw ScenarioError("--journey-time = " + format_number(follow_journey_s) + " (also the follower's): below the follower's fastest run on the leg (" +
+                        format_number(follow_fastest_s) + " s); give --follower-journey-factor");
   }
   // Without --follower-depart: long enough for the leader, at its average speed, to cross the
   // longest section twice (capped at its journey): a start, not an optimum.

@@ -251,6 +251,24 @@ TEST(ImportTtobench, BadArgumentsAndDataNameTheFlagOrField) {
   a.follower_journey_factor = std::nan("");
   expect_error([&] { (void)import_ttobench(a); }, {"--follower-journey-factor = nan"});
   a.follower_journey_factor.reset();
+  a.journey_factor.reset();
+  a.journey_time_s = -5.0;
+  expect_error([&] { (void)import_ttobench(a); }, {"--journey-time = -5: must be finite and > 0"});
+  a.journey_time_s = 900.0;  // FLIRT's fastest run on the line is 994 s
+  expect_error([&] { (void)import_ttobench(a); },
+               {"--journey-time = 900: below the leader's fastest run on the leg (" +
+                format_number(fastest_journey_s(to_model_train(read_ttobench_train(a.train_path, R2Rule::kAuto).input, "t"),
+                                                track_of(leg_of(read_ttobench_track(a.track_path), 0, 1), {0.0, 29556.1}))) +
+                " s)"});
+  a.journey_time_s = 1000.0;  // enough for FLIRT, not for VIRM6 (1038 s)
+  a.follower_train_path = train_file("NL_Intercity_VIRM6");
+  expect_error([&] { (void)import_ttobench(a); }, {"--journey-time = 1000 (also the follower's): below the follower's fastest run"});
+  a.follower_train_path.reset();
+  a.journey_time_s.reset();
+  a.journey_factor = 1.2;
+  a.follower_depart_s = -1.0;
+  expect_error([&] { (void)import_ttobench(a); }, {"--follower-depart = -1: must be finite and >= 0"});
+  a.follower_depart_s.reset();
   a.r2 = "double";
   expect_error([&] { (void)import_ttobench(a); }, {"--r2 = 'double'", "auto, as-given or halve"});
   a.r2 = "auto";
