@@ -22,7 +22,7 @@ ttsep_add_test(test_app)
 target_link_libraries(test_app PRIVATE ttsep_app)
 target_compile_definitions(test_app PRIVATE TTSEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# `ttsep import ttobench`: reads the project's copy of the data (data/ttobench/), never ../shared.
+# `ttsep import ttobench`: reads the project's copy of the data, data/ttobench/.
 ttsep_add_test(test_import)
 target_link_libraries(test_import PRIVATE ttsep_app)
 target_compile_definitions(test_import PRIVATE TTSEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

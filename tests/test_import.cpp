@@ -1,6 +1,6 @@
 // `ttsep import ttobench` (app/import_command.cpp): TTOBench units, the r2 caveat, legs between
 // stops, signals, journey times, and the round trip import -> scenario file -> Track/Train. The
-// data are the project's copy (data/ttobench/), never ../shared.
+// data are the project's copy, data/ttobench/.
 
 #include <gtest/gtest.h>
 
