@@ -379,8 +379,17 @@ std::string import_ttobench(const ImportArgs& a) {
 
   const TtobenchTrain lead = read_ttobench_train(a.train_path, rule);
   const TtobenchTrain follow = a.follower_train_path ? read_ttobench_train(*a.follower_train_path, rule) : lead;
-  const Train lead_model = to_model_train(lead.input, "leader");
-  const Train follow_model = to_model_train(follow.input, "follower");
+  // The data as scenario keys, converted as the scenario reader will: a value outside ttsep's
+  // supported ranges is named by its key and its file.
+  const auto model_of = [](const TtobenchTrain& t, const std::string& path, const char* role) {
+    try {
+      return to_model_train(t.input, role);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(path + " (" + t.id + " as the " + role + "'s scenario keys): " + e.what());
+    }
+  };
+  const Train lead_model = model_of(lead, a.train_path, "leader");
+  const Train follow_model = model_of(follow, a.follower_train_path.value_or(a.train_path), "follower");
 
   const double lead_fastest_s = fastest_journey_s(lead_model, track, "leader (" + lead.id + ")");
   const double follow_fastest_s = fastest_journey_s(follow_model, track, "follower (" + follow.id + ")");

@@ -300,6 +300,14 @@ TEST(ImportTtobench, BadArgumentsAndDataNameTheFlagOrField) {
   a.track_path = track_file("CH_StGallen_Wil");
   a.train_path = write_temp("train.json", "{\"metadata\": {\"id\": \"x\"}, \"mass\": {\"unit\": \"kg\", \"value\": 1e5}}");
   expect_error([&] { (void)import_ttobench(a); }, {"train.json: missing field 'max traction power'"});
+  // Data outside ttsep's supported ranges: the file, the train and the scenario key.
+  std::ifstream in(train_file("NL_Intercity_VIRM6"));
+  nlohmann::json weak = nlohmann::json::parse(in);
+  weak["max traction power"]["value"] = 1.0;  // 1 kW for 391 t
+  a.train_path = write_temp("weak.json", weak.dump());
+  expect_error([&] { (void)import_ttobench(a); },
+               {"weak.json (NL_Intercity_VIRM6 as the leader's scenario keys): leader.power_w = 1000 W is ",
+                "outside the supported range [0.1, 100] W/kg"});
 }
 
 // --journey-factor multiplies the fastest run on the real line: on a limited line it can be no
