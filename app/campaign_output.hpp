@@ -18,6 +18,7 @@
 
 #include "app/campaign_spec.hpp"
 #include "inner/speed_profile.hpp"
+#include "inner/track.hpp"
 
 namespace ttsep::app {
 
@@ -45,11 +46,16 @@ struct JobRecord {
   bool probe_ok = false;
   std::vector<double> s;                       // s_0..s_{n+1}, if ok
   std::vector<double> signals_m;               // x_0..x_n
+  std::vector<GradientChange> gradients;       // the line's profiles, for the plots (may be empty)
+  std::vector<SpeedLimitChange> speed_limits;
   std::vector<double> leader_times_s, follower_times_s;  // at x_0..x_n, if ok
   SpeedProfile leader_profile, follower_profile;         // if ok (two trains)
   // Every train (a fleet; two trains too), running order, if ok.
   std::vector<std::string> train_names;
   std::vector<double> train_energy;
+  // m (1 + rho) of each train whose mass is given, 0 where none: its energy in kWh is
+  // train_energy * m (1 + rho) / 3.6e6 (docs/real-lines.md).
+  std::vector<double> train_effective_mass_kg;
   std::vector<std::vector<double>> train_times_s;
   std::vector<SpeedProfile> train_profiles;
   // Best-so-far total energy after each improving evaluation (evaluation number, J/kg).

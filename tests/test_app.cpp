@@ -255,6 +255,222 @@ TEST(AppScenarioErrors, TomlSyntaxErrorNamesTheSource) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Real lines (docs/real-lines.md): track profiles and the train's mass, rho, limits and
+// absolute units
+
+// A graded, limited line and a real train in absolute units (the VIRM6 of TTOBench, rounded).
+const std::string kRealLine = R"(name = "real"
+[track]
+signals = [0, 2000, 5000, 9000]
+gradient = [[0, 2.5], [1500, -4], [6000.5, 0]]
+speed_limit = [[0, 140], [4000, 100]]
+[leader]
+mass = 391000
+rho = 0.06
+power_w = 2157000
+brake = 0.66
+davis_n = [5854, 74.16, 12.96]
+max_force_n = 213900
+max_speed = 140
+journey_time = 600
+[follower]
+power = 3.0
+brake = 0.3
+resistance = [6.75e-3, 0.0, 5e-5]
+depart = 300
+journey_time = 700
+)";
+
+std::string real_replaced(const std::string& from, const std::string& to) {
+  std::string text = kRealLine;
+  const std::size_t pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+TEST(AppRealLine, ProfilesAndAbsoluteUnitsArePerUnitEffectiveMass) {
+  const Scenario sc = parse_scenario(kRealLine, "real.toml");
+  EXPECT_EQ(sc.track.gradients, (std::vector<GradientChange>{{0, 2.5}, {1500, -4}, {6000.5, 0}}));
+  ASSERT_EQ(sc.track.speed_limits.size(), 2u);
+  EXPECT_EQ(sc.track.speed_limits[0].start_m, 0.0);
+  EXPECT_EQ(sc.track.speed_limits[1].start_m, 4000.0);
+  EXPECT_CLOSE(sc.track.speed_limits[0].limit_mps, 140.0 * 1000.0 / 3600.0, 1e-15);
+  EXPECT_CLOSE(sc.track.speed_limits[1].limit_mps, 100.0 * 1000.0 / 3600.0, 1e-15);
+  const Train& t = sc.leader;
+  const double m_eff = 391000.0 * 1.06;  // kg
+  EXPECT_EQ(t.mass_kg, 391000.0);
+  EXPECT_EQ(t.rotating_mass_factor, 0.06);
+  EXPECT_CLOSE(t.power_w_per_kg, 2157000.0 / m_eff, 1e-15);
+  EXPECT_EQ(t.brake_mps2, 0.66);
+  EXPECT_CLOSE(t.r0_mps2, 5854.0 / m_eff, 1e-15);
+  EXPECT_CLOSE(t.r1_per_s, 74.16 / m_eff, 1e-15);
+  EXPECT_CLOSE(t.r2_per_m, 12.96 / m_eff, 1e-15);
+  EXPECT_CLOSE(t.force_limit_mps2, 213900.0 / m_eff, 1e-15);
+  EXPECT_CLOSE(t.max_speed_mps, 140.0 / 3.6, 1e-15);
+  // The whole train's energy: J per kg of effective mass times m (1 + rho), in kWh.
+  EXPECT_CLOSE(t.energy_kwh(3.6e6 / m_eff), 1.0, 1e-15);
+  // The follower gave none of the new keys: the seed's train, bit for bit.
+  EXPECT_EQ(sc.follower, default_scenario().leader);
+  EXPECT_TRUE(sc.follower.is_power_limited_only());
+  EXPECT_EQ(sc.follower.mass_kg, 0.0);
+  EXPECT_EQ(sc.follower.rotating_mass_factor, 0.0);
+}
+
+TEST(AppRealLine, SeedKeysAloneGiveTodaysModel) {
+  const Scenario sc = parse_scenario(kSeed, "seed");
+  EXPECT_TRUE(sc.track.gradients.empty());
+  EXPECT_TRUE(sc.track.speed_limits.empty());
+  EXPECT_TRUE(sc.track.is_level());
+  EXPECT_FALSE(sc.track.has_speed_limits());
+  for (const Train* t : {&sc.leader, &sc.follower}) {
+    EXPECT_EQ(*t, Train{});
+    EXPECT_TRUE(std::isnan(t->energy_kwh(1.0)));  // no mass: no kWh
+  }
+}
+
+TEST(AppRealLine, PerUnitAndAbsoluteKeysGiveTheSameTrain) {
+  const Scenario absolute = parse_scenario(kRealLine, "a");
+  const Train& a = absolute.leader;
+  const double m_eff = 391000.0 * 1.06;
+  std::string per_unit = real_replaced("power_w = 2157000", "power = " + format_number(a.power_w_per_kg));
+  per_unit.replace(per_unit.find("davis_n = [5854, 74.16, 12.96]"), 30,
+                   "resistance = [" + format_number(a.r0_mps2) + ", " + format_number(a.r1_per_s) + ", " +
+                       format_number(a.r2_per_m) + "]");
+  per_unit.replace(per_unit.find("max_force_n = 213900"), 20, "max_force = " + format_number(a.force_limit_mps2));
+  per_unit.replace(per_unit.find("brake = 0.66"), 12, "brake_n = " + format_number(0.66 * m_eff));
+  const Train b = parse_scenario(per_unit, "b").leader;
+  EXPECT_EQ(b.power_w_per_kg, a.power_w_per_kg);
+  EXPECT_EQ(b.r0_mps2, a.r0_mps2);
+  EXPECT_EQ(b.r1_per_s, a.r1_per_s);
+  EXPECT_EQ(b.r2_per_m, a.r2_per_m);
+  EXPECT_EQ(b.force_limit_mps2, a.force_limit_mps2);
+  EXPECT_CLOSE(b.brake_mps2, 0.66, 1e-15);
+  // In a fleet the same keys are read.
+  const std::string fleet = "[track]\nsignals = [0, 9000]\n[[train]]\nmass = 1e5\npower_w = 3e5\nbrake = 0.5\n"
+                            "davis_n = [1000, 0, 5]\nmax_speed = 90\njourney_time = 900\n[[train]]\npower = 3\n"
+                            "brake = 0.3\nresistance = [6.75e-3, 0, 5e-5]\ndepart = 100\njourney_time = 900\n";
+  const Scenario f = parse_scenario(fleet, "fleet");
+  EXPECT_EQ(f.trains[0].train.power_w_per_kg, 3.0);
+  EXPECT_EQ(f.trains[0].train.r0_mps2, 0.01);
+  EXPECT_CLOSE(f.trains[0].train.max_speed_mps, 25.0, 1e-15);
+}
+
+TEST(AppRealLine, BadProfilesNameTheFieldAndValue) {
+  const auto grad = [](const std::string& rows) {
+    return real_replaced("gradient = [[0, 2.5], [1500, -4], [6000.5, 0]]", "gradient = " + rows);
+  };
+  const auto limit = [](const std::string& rows) {
+    return real_replaced("speed_limit = [[0, 140], [4000, 100]]", "speed_limit = " + rows);
+  };
+  expect_error(grad("[[0, 1], [3000, 2], [2000, 3]]"), {"track.gradient[2] position = 2000", "not greater", "sorted"});
+  expect_error(grad("[[0, 1], [3000, 2], [3000, 3]]"), {"track.gradient[2] position = 3000", "must not overlap"});
+  expect_error(grad("[[0, 1], [9000, 2]]"), {"track.gradient[1] position = 9000", "outside the line [0, 9000)"});
+  expect_error(grad("[[0, 1], [-5, 2]]"), {"track.gradient[1] position = -5"});
+  expect_error(grad("[[100, 1]]"), {"track.gradient[0] position = 100", "first row must be at x_0 = 0"});
+  expect_error(grad("[[0, nan]]"), {"track.gradient[0] per mille = nan", "must be finite"});
+  expect_error(grad("[[0, 1], [inf, 2]]"), {"track.gradient[1] position = inf", "must be finite"});
+  expect_error(grad("[[0, 1e4]]"), {"track.gradient[0] per mille = 10000", "[-1000, 1000]"});
+  expect_error(grad("[[0, 1, 2]]"), {"track.gradient[0] = [ 0, 1, 2 ]", "expected a row [position m, per mille]"});
+  expect_error(grad("[0, 1]"), {"track.gradient[0] = 0", "expected a row"});
+  expect_error(grad("[]"), {"track.gradient = []", "at least one row"});
+  expect_error(grad("5"), {"track.gradient = 5", "expected an array of rows"});
+  expect_error(grad("[[0, \"steep\"]]"), {"track.gradient[0] per mille = \"steep\"", "expected a number"});
+  expect_error(limit("[[0, -80]]"), {"track.speed_limit[0] km/h = -80", "must be > 0"});
+  expect_error(limit("[[0, 0]]"), {"track.speed_limit[0] km/h = 0", "must be > 0"});
+  expect_error(limit("[[0, inf]]"), {"track.speed_limit[0] km/h = inf", "must be finite"});
+  expect_error(limit("[[0, 140], [4000, 100], [2000, 80]]"), {"track.speed_limit[2] position = 2000", "sorted"});
+  expect_error(limit("[[0, 140], [9500, 100]]"), {"track.speed_limit[1] position = 9500", "outside the line"});
+}
+
+TEST(AppRealLine, BadTrainKeysNameTheFieldAndValue) {
+  expect_error(real_replaced("mass = 391000\n", ""),
+               {"leader.power_w is in absolute units and needs leader.mass (kg)"});
+  expect_error(real_replaced("power_w = 2157000", "power_w = 2157000\npower = 3"),
+               {"leader.power and leader.power_w both given"});
+  expect_error(real_replaced("davis_n = [5854, 74.16, 12.96]", "davis_n = [5854, 74.16, 12.96]\nresistance = [0.01, 0, 1e-5]"),
+               {"leader.resistance and leader.davis_n both given"});
+  expect_error(real_replaced("max_force_n = 213900", "max_force_n = 213900\nmax_force = 1"),
+               {"leader.max_force and leader.max_force_n both given"});
+  expect_error(real_replaced("brake = 0.66", "brake = 0.66\nbrake_n = 1e5"), {"leader.brake and leader.brake_n both given"});
+  expect_error(real_replaced("power_w = 2157000\n", ""), {"missing required key 'leader.power' (or 'leader.power_w'"});
+  expect_error(real_replaced("mass = 391000", "mass = -1"), {"leader.mass = -1", "must be finite and > 0"});
+  expect_error(real_replaced("mass = 391000", "mass = nan"), {"leader.mass = nan"});
+  expect_error(real_replaced("rho = 0.06", "rho = 6"), {"leader.rho = 6", "outside the supported range [0, 1]"});
+  expect_error(real_replaced("rho = 0.06", "rho = -0.1"), {"leader.rho = -0.1", "must be finite and >= 0"});
+  expect_error(real_replaced("max_speed = 140", "max_speed = -140"), {"leader.max_speed = -140", "must be finite and > 0"});
+  expect_error(real_replaced("max_speed = 140", "max_speed = inf"), {"leader.max_speed = inf"});
+  expect_error(real_replaced("max_force_n = 213900", "max_force_n = -1"), {"leader.max_force_n = -1", "> 0"});
+  expect_error(real_replaced("max_force_n = 213900", "max_force_n = 1000"),
+               {"leader.max_force_n = 1000", "must exceed the resistance at rest", "cannot start"});
+  expect_error(real_replaced("power_w = 2157000", "power_w = 2157"),
+               {"leader.power_w = 2157 W is ", "W/kg per unit effective mass", "[0.1, 100] W/kg"});
+  expect_error(real_replaced("davis_n = [5854, 74.16, 12.96]", "davis_n = [5854, 74.16, -1]"),
+               {"leader.davis_n[2] = -1", "must be finite and >= 0"});
+  expect_error(real_replaced("davis_n = [5854, 74.16, 12.96]", "davis_n = [5854, 74.16]"),
+               {"leader.davis_n has 2 entries, expected 3"});
+  expect_error(real_replaced("davis_n = [5854, 74.16, 12.96]", "davis_n = [5854, 0, 0]"), {"leader.davis_n", "B + C must be > 0"});
+  expect_error(real_replaced("max_speed = 140", "max_speed = \"fast\""), {"leader.max_speed = \"fast\"", "expected a number"});
+}
+
+// With masses, solve and optimize report the whole trains' energies in kWh; the J/kg are those
+// of the same trains without mass (on level track rho changes nothing but the kWh).
+TEST(AppRealLine, EnergyKwhWhereAMassIsGiven) {
+  const std::string with_mass = replaced("power = 3.0\n", "power = 3.0\nmass = 4e5\nrho = 0.06\n");
+  const std::string both = replaced("power = 3.0\n", "power = 3.0\nmass = 4e5\nrho = 0.06\n")
+                               .replace(with_mass.find("power = 3.0\n", with_mass.find("[follower]")), 12,
+                                        "power = 3.0\nmass = 2.5e5\n");
+  const auto solve_json = [](const std::string& text, const std::string& name) {
+    const std::string path = temp_path(name);
+    write_file(path, text);
+    SolveArgs args;
+    args.scenario_path = path;
+    args.json = true;
+    std::ostringstream out, err;
+    EXPECT_EQ(run_solve(args, out, err), kExitOk) << err.str();
+    return nlohmann::json::parse(out.str());
+  };
+  const nlohmann::json seed = solve_json(kSeed, "kwh-seed.toml");
+  EXPECT_EQ(seed.dump().find("kwh"), std::string::npos);  // no mass: today's output
+  const nlohmann::json one = solve_json(with_mass, "kwh-one.toml");
+  const double e1 = seed["leader"]["energy"].get<double>(), e2 = seed["follower"]["energy"].get<double>();
+  EXPECT_EQ(one["leader"]["energy"].get<double>(), e1);
+  EXPECT_CLOSE(one["leader"]["energy_kwh"].get<double>(), e1 * 4e5 * 1.06 / 3.6e6, 1e-15);
+  EXPECT_FALSE(one["follower"].contains("energy_kwh"));
+  EXPECT_FALSE(one.contains("total_energy_kwh"));  // the follower has no mass
+  const nlohmann::json two = solve_json(both, "kwh-both.toml");
+  EXPECT_CLOSE(two["follower"]["energy_kwh"].get<double>(), e2 * 2.5e5 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(two["total_energy_kwh"].get<double>(), e1 * 4e5 * 1.06 / 3.6e6 + e2 * 2.5e5 / 3.6e6, 1e-15);
+
+  // Tables: the whole train's energy beside the J/kg, the total where every train has a mass.
+  const std::string path = temp_path("kwh-both.toml");
+  SolveArgs args;
+  args.scenario_path = path;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_solve(args, out, err), kExitOk) << err.str();
+  char kwh[64];
+  std::snprintf(kwh, sizeof kwh, " J/kg (m^2/s^2) = %.3f kWh, ", e1 * 4e5 * 1.06 / 3.6e6);
+  EXPECT_NE(out.str().find(kwh), std::string::npos) << out.str();
+  std::snprintf(kwh, sizeof kwh, " = %.3f kWh\n", two["total_energy_kwh"].get<double>());
+  EXPECT_NE(out.str().find(kwh), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("m = 4e+05 kg, rho = 0.06"), std::string::npos) << out.str();
+
+  // optimize: per train and in total, from its own optimum's energies.
+  OptimizeArgs opt;
+  opt.scenario_path = path;
+  opt.no_lcm = true;
+  opt.quiet = true;
+  opt.json = true;
+  std::ostringstream jout, jerr;
+  ASSERT_EQ(run_optimize(opt, jout, jerr), kExitOk) << jerr.str();
+  const nlohmann::json j = nlohmann::json::parse(jout.str());
+  const double j1 = j["leader"]["energy"].get<double>(), j2 = j["follower"]["energy"].get<double>();
+  EXPECT_CLOSE(j["leader"]["energy_kwh"].get<double>(), j1 * 4e5 * 1.06 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(j["trains"][1]["energy_kwh"].get<double>(), j2 * 2.5e5 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(j["total_energy_kwh"].get<double>(), j1 * 4e5 * 1.06 / 3.6e6 + j2 * 2.5e5 / 3.6e6, 1e-15);
+}
+
+// ---------------------------------------------------------------------------------------------
 // --times
 
 TEST(AppTimesList, ParsesNumbers) {

@@ -212,6 +212,33 @@ depart = [1500, 1200, 900]
   EXPECT_EQ(a.spec_hash, spec_of("strategies = [\"cobyla\", \"slsqp\"]\n[sweep.follower]\ndepart = [900, 1200]\n").spec_hash);
 }
 
+// Sweeps change the per-unit keys; a train given in absolute units says which key to use.
+TEST(CampaignSpec, SweepsOfATrainInAbsoluteUnitsNameTheKey) {
+  const fs::path dir = fresh_dir("absolute");
+  std::ofstream(dir / "real.toml") << "name = \"real\"\n[track]\nsignals = [0, 2000, 4000, 6000, 8000]\n"
+                                      "[leader]\nmass = 391000\nrho = 0.06\npower_w = 2157000\nbrake = 0.66\n"
+                                      "davis_n = [5854, 74.16, 12.96]\njourney_time = 480\n"
+                                      "[follower]\npower = 3\nbrake = 0.3\nresistance = [6.75e-3, 0, 5e-5]\n"
+                                      "depart = 120\njourney_time = 480\n";
+  const auto spec = [&](const std::string& text) {
+    return parse_campaign_spec("scenarios = [\"real.toml\"]\n" + text, "spec.toml", dir.string());
+  };
+  const CampaignSpec r0 = spec("[sweep.leader]\nr0 = [0.01]\n");
+  ASSERT_EQ(r0.jobs.size(), 1u);
+  EXPECT_NE(r0.jobs[0].error.find("leader gives its resistance in N (davis_n); leader.r0 sweeps the per-unit "
+                                  "resistance: give leader.resistance instead"),
+            std::string::npos)
+      << r0.jobs[0].error;
+  const CampaignSpec power = spec("[sweep.leader]\npower = [5.0]\n");
+  ASSERT_EQ(power.jobs.size(), 1u);
+  EXPECT_NE(power.jobs[0].error.find("leader.power and leader.power_w both given"), std::string::npos)
+      << power.jobs[0].error;
+  // The per-unit follower sweeps as before.
+  const CampaignSpec ok = spec("[sweep.follower]\npower = [2.5]\n");
+  ASSERT_EQ(ok.jobs.size(), 1u);
+  EXPECT_TRUE(ok.jobs[0].error.empty()) << ok.jobs[0].error;
+}
+
 TEST(CampaignSpec, FleetSweepsAddressTrainsByNameOrPosition) {
   const fs::path dir = fresh_dir("fleet");
   std::ofstream(dir / "fleet.toml") << R"(name = "fleet"
@@ -907,6 +934,98 @@ TEST(Plots, TheIndexEscapesTextAndLinksEveryRunsFiles) {
                            "j-1-profile.dat", "../jobs/j-1.json"}) {
     EXPECT_NE(index.find(std::string("href=\"") + href + "\""), std::string::npos) << href;
   }
+}
+
+// A real line's speed limit is drawn over the speed profiles and its gradient in a panel below
+// (issue 14); a level line without limits keeps today's figure and writes no line data.
+TEST(Plots, GradientAndSpeedLimitUnderTheSpeedProfile) {
+  const fs::path d = fresh_dir("real_line_plot");
+  PlotSet set;
+  set.campaign_name = "real";
+  PlotRun run;
+  run.file_stem = run.job_id = "graded";
+  run.title = "graded";
+  run.signals_m = {0.0, 2000.0, 5000.0};
+  run.gradients = {{0.0, 2.5}, {1500.0, -4.0}};
+  run.speed_limits = {{0.0, 100.0 / 3.6}, {4000.0, 80.0 / 3.6}};
+  run.leader_times_s = run.follower_times_s = {0.0, 100.0, 250.0};
+  run.leader.x_m = run.follower.x_m = {0.0, 2500.0, 5000.0};
+  run.leader.v_mps = run.follower.v_mps = {0.0, 25.0, 0.0};
+  run.leader.t_s = run.follower.t_s = {0.0, 120.0, 250.0};
+  run.leader.phase = run.follower.phase = {0, 0, 0};
+  PlotRun level = run;
+  level.file_stem = level.job_id = "level";
+  level.gradients = {{0.0, 0.0}};
+  level.speed_limits.clear();
+  set.runs = {run, level};
+  const PlotSummary summary = write_plots(d.string(), set, 1);
+  // The line data: steps closed at the line's end, limits in km/h.
+  EXPECT_EQ(read(d / "graded-line.dat"),
+            "# x_km limit_kmh (block 0); x_km gradient_permille (block 1); piecewise constant from each row on\n"
+            "0 100\n4 80\n5 80\n\n\n0 2.5\n1.5 -4\n5 -4\n\n\n");
+  EXPECT_FALSE(fs::exists(d / "level-line.dat"));
+  const std::string gp = read(d / "plots.gp");
+  const std::string graded_block = gp.substr(gp.find("set output \"graded-speed.png\""));
+  const std::string speed = graded_block.substr(0, graded_block.find("unset output"));
+  EXPECT_NE(speed.find("\"graded-line.dat\" index 0 using 1:2 with steps"), std::string::npos) << speed;
+  EXPECT_NE(speed.find("title \"speed limit\""), std::string::npos);
+  EXPECT_NE(speed.find("set multiplot"), std::string::npos);
+  EXPECT_NE(speed.find("\"graded-line.dat\" index 1 using 1:2 with steps"), std::string::npos);
+  EXPECT_NE(speed.find("gradient [per mille]"), std::string::npos);
+  const std::string level_block = gp.substr(gp.find("set output \"level-speed.png\""));
+  const std::string level_speed = level_block.substr(0, level_block.find("unset output"));
+  EXPECT_EQ(level_speed.find("multiplot"), std::string::npos) << level_speed;
+  EXPECT_EQ(level_speed.find("line.dat"), std::string::npos);
+  if (summary.gnuplot_ran) {  // gnuplot accepted the script: the figures exist
+    EXPECT_GT(fs::file_size(d / "graded-speed.png"), 1000u);
+    EXPECT_GT(fs::file_size(d / "graded-speed.svg"), 1000u);
+  } else {
+    EXPECT_NE(summary.message.find("not found"), std::string::npos) << summary.message;
+  }
+}
+
+// A job whose trains have masses records their energies in kWh too (docs/real-lines.md).
+TEST(CampaignRecords, EnergyKwhWhereTheTrainsHaveMasses) {
+  CampaignJob job;
+  job.id = "kwh-slsqp-0";
+  job.scenario_name = "kwh";
+  job.strategy = "slsqp";
+  job.scenario_toml = "name = \"kwh\"\n[track]\nsignals = [0, 20000, 84000, 132000, 144000]\n"
+                      "[leader]\nmass = 4e5\nrho = 0.06\npower = 3\nbrake = 0.3\nresistance = [6.75e-3, 0, 5e-5]\n"
+                      "journey_time = 7200\n[follower]\nmass = 2.5e5\npower = 3\nbrake = 0.3\n"
+                      "resistance = [6.75e-3, 0, 5e-5]\ndepart = 1200\njourney_time = 7200\n";
+  CampaignLimits limits;
+  limits.max_evals = 200;
+  const JobRecord r = run_job(job, limits);
+  ASSERT_TRUE(r.ok) << r.status << ": " << r.message;
+  const nlohmann::json j = record_to_json(r);
+  const double e1 = j.at("trains").at(0).at("energy").get<double>(), e2 = j.at("trains").at(1).at("energy").get<double>();
+  EXPECT_CLOSE(j.at("trains").at(0).at("energy_kwh").get<double>(), e1 * 4e5 * 1.06 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(j.at("trains").at(1).at("energy_kwh").get<double>(), e2 * 2.5e5 / 3.6e6, 1e-15);
+  EXPECT_CLOSE(j.at("total_energy_kwh").get<double>(), (e1 * 4e5 * 1.06 + e2 * 2.5e5) / 3.6e6, 1e-15);
+  const JobRecord back = record_from_json(j);
+  EXPECT_EQ(record_to_json(back).at("total_energy_kwh"), j.at("total_energy_kwh"));
+  // Without masses: no kWh keys.
+  JobRecord level = r;
+  level.train_effective_mass_kg.assign(2, 0.0);
+  EXPECT_EQ(record_to_json(level).dump().find("energy_kwh"), std::string::npos);
+}
+
+TEST(CampaignRecords, LineProfilesRoundTripAndStayOutOfLevelRecords) {
+  JobRecord r;
+  r.id = "j";
+  r.status = "converged";
+  r.gradients = {{0.0, 2.5}, {1500.0, -4.0}};
+  r.speed_limits = {{0.0, 25.0}};
+  const nlohmann::json j = record_to_json(r);
+  EXPECT_EQ(j.at("gradient"), nlohmann::json::parse("[[0.0, 2.5], [1500.0, -4.0]]"));
+  const JobRecord back = record_from_json(j);
+  EXPECT_EQ(back.gradients, r.gradients);
+  EXPECT_EQ(back.speed_limits, r.speed_limits);
+  JobRecord level;
+  level.id = "k";
+  EXPECT_FALSE(record_to_json(level).contains("gradient"));
+  EXPECT_FALSE(record_to_json(level).contains("speed_limit_mps"));
 }
 
 TEST(Plots, PastNinePanelsTheEnergyFigureContinuesOnAnotherPage) {
