@@ -16,6 +16,7 @@ add_library(ttsep_inner
   forced_run.cpp
   single_train_solver.cpp
   fastest_run.cpp
+  graded_journey.cpp
   speed_profile.cpp
 )
 target_include_directories(ttsep_inner PUBLIC ${PROJECT_SOURCE_DIR})

@@ -24,7 +24,10 @@
 // Q + r0, b = r1, a = r2) via the shared helpers in rational_integrals.hpp; the time integral is
 // a single term (atan or log1p form), the distance integral uses the Taylor series below R/8.
 
+#include <algorithm>
+#include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace ttsep {
@@ -59,7 +62,28 @@ double phi_minus_power(const Train& train, double v) {
 }  // namespace
 
 PhaseIntegrals::PhaseIntegrals(const Train& train)
-    : train_(train), v_top_(train.top_speed_mps()) {
+    : PhaseIntegrals(train, train.top_speed_mps(), false) {}
+
+PhaseIntegrals PhaseIntegrals::on_gradient(const Train& train, double gradient_accel_mps2) {
+  if (gradient_accel_mps2 == 0.0) return PhaseIntegrals(train);
+  Train shifted = train;
+  shifted.r0_mps2 = train.r0_mps2 - gradient_accel_mps2;
+  // phi_a(v) = phi(v) - a v is convex with phi_a(0) = 0 < P: one positive root of phi_a = P.
+  const double P = train.power_w_per_kg;
+  auto f = [&](double v) { return shifted.phi(v) - P; };
+  double hi = std::max(1.0, train.top_speed_mps());
+  while (f(hi) <= 0.0) hi *= 2.0;
+  std::uintmax_t max_iter = 200;
+  const auto bracket = boost::math::tools::toms748_solve(
+      f, 0.0, hi, -P, f(hi),
+      boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits), max_iter);
+  const double a = bracket.first, b = bracket.second;
+  const double vt = std::abs(f(a)) <= std::abs(f(b)) ? a : b;
+  return PhaseIntegrals(shifted, vt, true);
+}
+
+PhaseIntegrals::PhaseIntegrals(const Train& train, double top_speed_mps, bool shifted)
+    : train_(train), v_top_(top_speed_mps) {
   const double r0 = train.r0_mps2, r1 = train.r1_per_s, r2 = train.r2_per_m;
   const double P = train.power_w_per_kg, Q = train.brake_mps2;
   const double vt = v_top_;
@@ -103,8 +127,11 @@ PhaseIntegrals::PhaseIntegrals(const Train& train)
     if (m >= 3) acc += r2 * t[m - 3];
     t[m] = acc / P;
   }
-  f_time_series_ = detail::PowerSeries::make(t, 1, vt / 8.0);
-  f_dist_series_ = detail::PowerSeries::make(t, 2, vt / 8.0);
+  // Level track: the roots of P - phi have modulus >= v_top. With r0 - a < 0 the complex
+  // roots of q can lie nearer 0 than v_top, and the series' radius is their modulus.
+  const double f_limit = shifted ? std::min(vt, q_power_.radius) / 8.0 : vt / 8.0;
+  f_time_series_ = detail::PowerSeries::make(t, 1, f_limit);
+  f_dist_series_ = detail::PowerSeries::make(t, 2, f_limit);
 
   coast_dist_ = detail::RationalIntegral::make(detail::Quadratic::make(r2, r1, r0), 1.0, 0.0);
   brake_dist_ =

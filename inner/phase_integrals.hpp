@@ -28,6 +28,12 @@ struct ArcRates {
 class PhaseIntegrals {
  public:
   explicit PhaseIntegrals(const Train& train);
+  // The closed forms on a constant gradient of acceleration a (Train::gradient_accel_mps2):
+  // the train with r0 replaced by r0 - a (negative on a downhill steeper than r0, where a coast
+  // has the equilibrium speed r(v) = a; the coast and brake forms hold for speeds on one side
+  // of it) and the top speed where phi(v) - a v = P. a = 0 is the level train exactly.
+  // train().resistance() is then r(v) - a. Used by inner/graded_journey.
+  static PhaseIntegrals on_gradient(const Train& train, double gradient_accel_mps2);
 
   const Train& train() const { return train_; }
   double top_speed_mps() const { return v_top_; }
@@ -77,6 +83,7 @@ class PhaseIntegrals {
  private:
   ArcIntegrals power_impl(double v0_mps, double v1_mps, double gap0_mps, double gap1_mps,
                           double log_gap0, double log_gap1) const;
+  PhaseIntegrals(const Train& train, double top_speed_mps, bool shifted);
 
   Train train_;
   double v_top_;

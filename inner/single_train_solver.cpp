@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "inner/active_set.hpp"
+#include "inner/graded_journey.hpp"
 
 namespace ttsep {
 
@@ -39,11 +40,9 @@ std::string validate_all(const SingleTrainSolver::Options& options, const Train&
   if (e.empty()) e = track.validate();
   if (e.empty()) e = windows.validate(track.n_sections());
   if (!e.empty()) return e;
-  // Until the catalogue has the shapes of graded and limited lines (issue 14), such input is
-  // refused rather than solved as if it were level.
-  if (!track.is_level())
-    return "track.gradient: the exact solver does not yet solve graded track; `ttsep reference` "
-           "does";
+  // Until the engine has the shapes of limited lines (issue 14), such input is refused rather
+  // than solved as if it were unlimited. Graded track is solved by detail::solve_graded_journey,
+  // which refuses by name what it does not solve.
   if (track.has_speed_limits())
     return "track.speed_limit: the exact solver does not yet solve speed limits; `ttsep "
            "reference` does";
@@ -67,6 +66,7 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows, const WarmStart& start) const {
   auto unsolved = [](const Strategy& x) { return x.status == SolveStatus::kNotConverged; };
   Strategy s = solve_once(train, track, windows, start, WarmStartAccess::brake_exits(start));
+  if (!track.is_level()) return s;  // one path, no warm start: nothing to retry
   const WarmStart cold = WarmStartAccess::fastest_only(start);
   // A warm start can lead Newton into the basin of a state the active-set loop cannot leave;
   // the answer must not depend on the start, so the cold path has the last word.
@@ -88,6 +88,8 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
                                        bool brake_exits) const {
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return failed(SolveStatus::kInvalidInput, e);
+  // Graded track has its own path (level track never reaches it, so its results are unchanged).
+  if (!track.is_level()) return detail::solve_graded_journey(options_, train, track, windows);
   return detail::solve_active_set(options_, train, track, windows, start, brake_exits);
 }
 
@@ -99,6 +101,15 @@ Strategy SingleTrainSolver::solve_equality(const Train& train, const Track& trac
     return failed(SolveStatus::kInvalidInput, e);
   if (signals.size() != bound_kind.size())
     return failed(SolveStatus::kInvalidInput, "signals and bound_kind differ in size");
+  if (!track.is_level()) {
+    if (!signals.empty())
+      return failed(SolveStatus::kInvalidInput,
+                    "track.gradient: pinned windows on graded track are not yet solved exactly "
+                    "(`ttsep reference` solves them)");
+    return detail::solve_graded_journey(
+        options_, train, track,
+        TimeWindows::unconstrained(track.n_sections(), windows.depart_s, windows.arrive_s));
+  }
   std::vector<detail::Pin> pins;
   for (size_t i = 0; i < signals.size(); ++i) {
     const int j = signals[i];

@@ -2,7 +2,8 @@
 // Independent check of a strategy: integrate its controls forward in time with an adaptive
 // Runge-Kutta (Boost.Odeint), not with the solver's closed forms. The state is kinetic
 // energy per unit mass e = v^2/2, so that starting from rest is not singular:
-//   de/dt = p - q v - v r(v),  dx/dt = v,  dJ/dt = p.
+//   de/dt = p - q v - v r(v) + a(x) v,  dx/dt = v,  dJ/dt = p
+// (a: the gradient's acceleration, docs/real-lines.md).
 // Each phase applies its control from its start position until its end position (found on
 // the dense output by bisection); signal times are read the same way.
 
@@ -50,7 +51,10 @@ inline ForwardResult integrate_forward(const Train& train, const Track& track,
     if (ph.x_end_m <= ph.x_start_m) continue;
     // The last motion (a brake, or a coast to rest before a wait) runs until the train stops.
     const bool last = k == last_moving;
-    const double hold_power = train.phi(ph.v_start_mps);
+    // The gradient's acceleration a (0 on level track): constant over a phase, because the
+    // graded solver ends a phase at every gradient change. A hold at V then needs phi(V) - a V.
+    const double a = track.is_level() ? 0.0 : train.gradient_accel_mps2(track.permille_at(ph.x_start_m));
+    const double hold_power = train.phi(ph.v_start_mps) - a * ph.v_start_mps;
     auto rhs = [&](const State& st, State& d, double) {
       const double v = std::sqrt(2.0 * std::max(st[0], 0.0));
       double p = 0.0, q = 0.0;
@@ -61,7 +65,7 @@ inline ForwardResult integrate_forward(const Train& train, const Track& track,
         case PhaseKind::kBrake: q = train.brake_mps2; break;
         case PhaseKind::kWait: break;
       }
-      d[0] = p - q * v - train.phi(v);
+      d[0] = p - q * v - train.phi(v) + a * v;
       d[1] = v;
       d[2] = p;
     };

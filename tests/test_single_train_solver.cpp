@@ -1048,8 +1048,8 @@ TEST(SingleTrainSolver, BadParametersAreInvalidInputNamingTheField) {
 TEST(SingleTrainSolver, RealLineInputItCannotSolveIsRefusedByName) {
   const SingleTrainSolver solver;
   const TimeWindows w = TimeWindows::unconstrained(4, 0, 7200);
-  Track graded = kSeedTrack;
-  graded.gradients = {{0.0, 0.0}, {30000.0, 4.0}};
+  Track graded = kSeedTrack;  // a steep uphill (full power holds only ~14 m/s on 25 per mille)
+  graded.gradients = {{0.0, 0.0}, {30000.0, 25.0}, {32000.0, 0.0}};
   Strategy st = solver.solve(seed_train(), graded, w);
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("track.gradient"), std::string::npos) << st.message;

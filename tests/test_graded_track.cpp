@@ -1,0 +1,208 @@
+// Tests of the exact solver on graded track (inner/graded_journey.cpp) against independent
+// computations: the level engine with r0 shifted by a constant gradient, a forward ODE
+// integration of the returned controls (Boost.Odeint), central differences of the energy in
+// the journey time, and perturbed runs of the same journey time, which never cost less.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "expect_close.hpp"
+#include "forward_integration.hpp"
+#include "inner/phase_integrals.hpp"
+#include "inner/single_train_solver.hpp"
+
+namespace ttsep {
+namespace {
+
+using testing::integrate_forward;
+
+Train seed_train() { return Train{3.0, 0.3, 6.75e-3, 0.0, 5e-5}; }
+
+// A 30 km line with signals every 6 km and rolling gradients: uphills, a mild downhill
+// (a < r0) and downhills where r0 - a < 0 (a coast there has a positive equilibrium speed, up
+// to 12.6 m/s on -1.5 per mille; the journeys' hold speeds are above it: non-steep).
+Track rolling_line() {
+  Track t;
+  t.signals_m = {0.0, 6000.0, 12000.0, 18000.0, 24000.0, 30000.0};
+  t.gradients = {{0.0, 2.0},      {2500.0, -0.5}, {7000.0, -1.5}, {9000.0, 4.0},
+                 {13000.0, 0.0},  {15500.0, -1.2}, {21000.0, 1.5}, {26000.0, -1.0},
+                 {28500.0, -1.5}};
+  return t;
+}
+
+// Energy of the strategy and its signal times against the forward integration of its controls.
+void expect_matches_forward(const Train& train, const Track& track, const TimeWindows& w,
+                            const Strategy& st) {
+  const auto f = integrate_forward(train, track, st, w.depart_s);
+  ASSERT_TRUE(f.ok);
+  // The ODE runs at 1e-13 tolerances over ~1e3 steps: 1e-8 relative is far above its error and
+  // far below any wrong closed form or switching point (a 1 m error in a switching point moves
+  // the stop by ~1 m, the energy by ~1e-4 relative).
+  EXPECT_CLOSE(f.energy, st.energy, 1e-8);
+  EXPECT_CLOSE(f.stop_position_m, track.signals_m.back(), 0.0, 1e-4);
+  EXPECT_CLOSE(f.stop_time_s, w.arrive_s, 0.0, 1e-5);
+  for (int j = 1; j < track.n_sections(); ++j)
+    EXPECT_CLOSE(f.signal_times_s[j], st.signal_times_s[j], 0.0, 1e-5) << "signal " << j;
+}
+
+// A constant gradient is level track with r0 - a: the graded path against the level engine.
+TEST(GradedTrack, ConstantGradientIsLevelTrackWithShiftedResistance) {
+  const SingleTrainSolver solver;
+  for (double permille : {3.0, 0.5, -0.5}) {  // uphill, and downhills with r0 - a > 0
+    Track graded{{0.0, 8000.0, 20000.0, 30000.0}};
+    graded.gradients = {{0.0, permille}};
+    const Train train = seed_train();
+    Train shifted = train;
+    shifted.r0_mps2 -= train.gradient_accel_mps2(permille);
+    ASSERT_GE(shifted.r0_mps2, 0.0);
+    const Track level{graded.signals_m};
+    for (double T : {1400.0, 1800.0, 2600.0}) {
+      const TimeWindows w = TimeWindows::unconstrained(3, 0.0, T);
+      const Strategy g = solver.solve(train, graded, w);
+      const Strategy l = solver.solve(shifted, level, w);
+      ASSERT_TRUE(g.ok()) << g.message;
+      ASSERT_TRUE(l.ok()) << l.message;
+      // Two different engines to their residual tolerances (1e-12): 1e-10 leaves room for the
+      // conditioning of the hold speed in the time.
+      EXPECT_CLOSE(g.energy, l.energy, 1e-10) << permille << " per mille, T = " << T;
+      EXPECT_CLOSE(g.hold_speeds_mps[0], l.hold_speeds_mps[0], 1e-10);
+      EXPECT_CLOSE(g.brake_speed_mps, l.brake_speed_mps, 1e-9);
+      EXPECT_CLOSE(g.d_energy_d_arrive, l.d_energy_d_arrive, 1e-9);
+      for (int j = 1; j < 3; ++j) EXPECT_CLOSE(g.signal_times_s[j], l.signal_times_s[j], 1e-10);
+    }
+  }
+}
+
+TEST(GradedTrack, RollingLineMatchesForwardIntegration) {
+  const SingleTrainSolver solver;
+  const Track track = rolling_line();
+  const Train train = seed_train();
+  int solved = 0;
+  for (double T : {1300.0, 1500.0, 1800.0, 2100.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 100.0, 100.0 + T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << "T = " << T << ": " << st.message;
+    ++solved;
+    expect_matches_forward(train, track, w, st);
+    // Gradients cut the arcs: more phases than power, hold, coast, brake.
+    EXPECT_GT(st.phases.size(), 4u);
+    EXPECT_STREQ(st.blocks.at(0).shape, "tangent");
+  }
+  EXPECT_EQ(solved, 4);
+}
+
+// Random trains and gradient profiles (including downhills with r0 - a < 0 and a coast or brake
+// across several changes), forward-integrated.
+TEST(GradedTrack, RandomLinesMatchForwardIntegration) {
+  std::mt19937_64 rng(20261220);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const SingleTrainSolver solver;
+  int solved = 0, refused = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Train train = seed_train();
+    train.power_w_per_kg = 1.0 + 3.0 * u(rng);
+    train.r0_mps2 = 0.01 * u(rng);
+    train.r1_per_s = u(rng) < 0.5 ? 0.0 : 1e-3 * u(rng);
+    train.r2_per_m = 2e-5 + 6e-5 * u(rng);
+    train.brake_mps2 = 0.2 + 0.5 * u(rng);
+    Track track;
+    const int n = 2 + static_cast<int>(4 * u(rng));
+    track.signals_m = {0.0};
+    for (int j = 0; j < n; ++j) track.signals_m.push_back(track.signals_m.back() + 2000.0 + 6000.0 * u(rng));
+    const double X = track.signals_m.back();
+    double x = 0.0;
+    while (x < X) {
+      track.gradients.push_back({x, -2.0 + 5.0 * u(rng)});
+      x += 300.0 + 3000.0 * u(rng);
+    }
+    // A journey at a mean speed of 45-80 % of the level top speed.
+    const double T = X / ((0.45 + 0.35 * u(rng)) * train.top_speed_mps());
+    const TimeWindows w = TimeWindows::unconstrained(n, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    if (st.status == SolveStatus::kInvalidInput) {
+      // Refused by name: a steep section or a journey too short for a hold.
+      EXPECT_TRUE(st.message.find("track.gradient") != std::string::npos ||
+                  st.message.find("windows.arrive_s") != std::string::npos)
+          << st.message;
+      ++refused;
+      continue;
+    }
+    ASSERT_TRUE(st.ok()) << "trial " << trial << ": " << st.message;
+    ++solved;
+    expect_matches_forward(train, track, w, st);
+  }
+  EXPECT_GE(solved, 20);
+  RecordProperty("solved", solved);
+  RecordProperty("refused", refused);
+}
+
+// dJ/d(arrival) = -mu and dJ/d(departure) = mu against central differences of J.
+TEST(GradedTrack, SensitivitiesMatchCentralDifferences) {
+  const SingleTrainSolver solver;
+  const Track track = rolling_line();
+  const Train train = seed_train();
+  for (double T : {1400.0, 2200.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    // h = 0.5 s: truncation h^2 |J'''| / 6 ~ 1e-9 J/kg/s, rounding 1e-12 J / h ~ 1e-8.
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    const Strategy late = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), h, T));
+    const Strategy early = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), -h, T));
+    ASSERT_TRUE(late.ok() && early.ok());
+    EXPECT_CLOSE(st.d_energy_d_depart, (late.energy - early.energy) / (2.0 * h), 1e-6);
+    EXPECT_LT(st.d_energy_d_arrive, 0.0);
+  }
+}
+
+// What is not solved exactly is refused by name; level track never reaches the graded path.
+TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  Track steep{{0.0, 10000.0, 20000.0}};
+  steep.gradients = {{0.0, 0.0}, {4000.0, 25.0}, {6000.0, 0.0}};  // full power holds < 14 m/s
+  Strategy st = solver.solve(train, steep, TimeWindows::unconstrained(2, 0.0, 1000.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("track.gradient"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("x = 4000"), std::string::npos) << st.message;
+
+  Track down{{0.0, 10000.0, 20000.0}};
+  down.gradients = {{0.0, 0.0}, {4000.0, -6.0}, {6000.0, 0.0}};  // coasting holds ~21 m/s
+  st = solver.solve(train, down, TimeWindows::unconstrained(2, 0.0, 3000.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("downhill"), std::string::npos) << st.message;
+
+  Track graded = steep;
+  graded.gradients = {{0.0, 1.0}};
+  const Strategy alone = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  ASSERT_TRUE(alone.ok()) << alone.message;
+  TimeWindows w = TimeWindows::unconstrained(2, 0.0, 1200.0);
+  w.latest_s[1] = alone.signal_times_s[1] - 10.0;  // binds
+  st = solver.solve(train, graded, w);
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("windows.latest_s[1]"), std::string::npos) << st.message;
+  w.latest_s[1] = alone.signal_times_s[1] + 10.0;  // does not bind: the same optimum
+  st = solver.solve(train, graded, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_EQ(st.energy, alone.energy);
+
+  st = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, 500.0));  // too short
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("windows.arrive_s"), std::string::npos) << st.message;
+
+  Track limited = graded;
+  limited.speed_limits = {{0.0, 20.0}};
+  st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("track.speed_limit"), std::string::npos) << st.message;
+}
+
+}  // namespace
+}  // namespace ttsep
