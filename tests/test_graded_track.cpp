@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <limits>
 #include <random>
 
@@ -160,6 +162,88 @@ TEST(GradedTrack, SensitivitiesMatchCentralDifferences) {
     EXPECT_CLOSE(st.d_energy_d_depart, (late.energy - early.energy) / (2.0 * h), 1e-6);
     EXPECT_LT(st.d_energy_d_arrive, 0.0);
   }
+}
+
+// Brute force: runs of the same journey time with another hold power (holding V' = V + dv on
+// every segment, the speed relaxing to V' from the power's end) and the coast and brake points
+// moved so that the run still stops at x_n at the arrival time, all integrated forward (no
+// closed form of the solver). Every such admissible run costs at least the solver's energy; a
+// wrong costate jump at a gradient change would put the brake point, and so the optimum of this
+// family, elsewhere.
+TEST(GradedTrack, PerturbedRunsOfTheSameTimeNeverCostLess) {
+  const SingleTrainSolver solver;
+  const Track track = rolling_line();
+  const Train train = seed_train();
+  const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, 1500.0);
+  const Strategy st = solver.solve(train, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  int last_hold = -1, first_brake = -1;
+  for (int i = 0; i < static_cast<int>(st.phases.size()); ++i) {
+    if (st.phases[i].kind == PhaseKind::kHold) last_hold = i;
+    if (st.phases[i].kind == PhaseKind::kBrake && first_brake < 0) first_brake = i;
+  }
+  ASSERT_GE(last_hold, 0);
+  ASSERT_GT(first_brake, last_hold + 1);  // a coast between
+  // The coast crosses a gradient change (a costate jump).
+  EXPECT_NE(track.permille_at(st.phases[last_hold + 1].x_start_m),
+            track.permille_at(st.phases[first_brake - 1].x_start_m));
+  // The shifts stay inside the phases they move (and so inside their gradient segments).
+  auto length = [&](int i) { return st.phases[i].x_end_m - st.phases[i].x_start_m; };
+  const double room = std::min({length(last_hold), length(last_hold + 1), length(first_brake - 1),
+                                length(first_brake)});
+  struct Outcome {
+    double stop_m, time_s, energy;
+  };
+  auto run = [&](double v_hold, double d_coast, double d_brake) {
+    Strategy p = st;
+    for (Phase& ph : p.phases)
+      if (ph.kind == PhaseKind::kHold) ph.v_start_mps = ph.v_end_mps = v_hold;
+    p.phases[last_hold].x_end_m += d_coast;
+    p.phases[last_hold + 1].x_start_m += d_coast;
+    p.phases[first_brake - 1].x_end_m += d_brake;
+    p.phases[first_brake].x_start_m += d_brake;
+    const auto f = integrate_forward(train, track, p, w.depart_s);
+    EXPECT_TRUE(f.ok);
+    return Outcome{f.stop_position_m, f.stop_time_s, f.energy};
+  };
+  const double V = st.hold_speeds_mps[0];
+  const Outcome base = run(V, 0.0, 0.0);
+  EXPECT_CLOSE(base.energy, st.energy, 1e-8);
+  int cheaper = 0;
+  std::map<double, double> excess;
+  for (double dv : {-0.2, -0.05, -0.015, 0.015, 0.05, 0.2}) {
+    // Newton in (d_coast, d_brake) on (stop - x_n, arrival - T), difference quotients of 0.5 m.
+    double dc = 0.0, db = 0.0;
+    Outcome o = run(V + dv, dc, db);
+    for (int it = 0; it < 20; ++it) {
+      const double r0 = o.stop_m - track.signals_m.back(), r1 = o.time_s - w.arrive_s;
+      if (std::abs(r0) < 1e-6 && std::abs(r1) < 1e-6) break;
+      const double h = 0.5;
+      const Outcome oc = run(V + dv, dc + h, db), ob = run(V + dv, dc, db + h);
+      const double j00 = (oc.stop_m - o.stop_m) / h, j01 = (ob.stop_m - o.stop_m) / h;
+      const double j10 = (oc.time_s - o.time_s) / h, j11 = (ob.time_s - o.time_s) / h;
+      const double det = j00 * j11 - j01 * j10;
+      dc -= (j11 * r0 - j01 * r1) / det;
+      db -= (-j10 * r0 + j00 * r1) / det;
+      ASSERT_LT(std::max(std::abs(dc), std::abs(db)), room) << "dv = " << dv;
+      o = run(V + dv, dc, db);
+    }
+    ASSERT_LT(std::abs(o.stop_m - track.signals_m.back()), 1e-6) << "dv = " << dv;
+    ASSERT_LT(std::abs(o.time_s - w.arrive_s), 1e-6) << "dv = " << dv;
+    // The ODE's error (1e-8 relative, see expect_matches_forward) bounds what counts as equal.
+    if (o.energy < st.energy * (1.0 - 1e-8)) ++cheaper;
+    EXPECT_GT(o.energy, st.energy * (1.0 - 1e-8)) << "dv = " << dv;
+    // The family's energy grows quadratically away from V: the check can see a displaced optimum.
+    if (std::abs(dv) >= 0.05) {
+      EXPECT_GT(o.energy - st.energy, 1e-6 * st.energy) << "dv = " << dv;
+    }
+    excess[dv] = o.energy - st.energy;
+  }
+  EXPECT_EQ(cheaper, 0);
+  // Symmetric to first order: the family's minimum lies within 0.1 * 0.015 m/s of V (a slope of
+  // the excess at V would show as an asymmetry of its two sides).
+  const double a = excess[-0.015], b = excess[0.015];
+  EXPECT_LT(std::abs(a - b), 0.1 * (a + b)) << a << " vs " << b;
 }
 
 // What is not solved exactly is refused by name; level track never reaches the graded path.
