@@ -113,63 +113,146 @@ double equilibrium_speed(const PhaseIntegrals& I) {
   return root(f, 0.0, hi, f(0.0), f(hi)).value_or(kNoValue);
 }
 
+std::string fmt(double v, int precision = 6) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+enum class RunStatus { kOk, kNoHold, kUnsupported, kFailed };
+
+// An interruption of the hold at a steep stretch: a coast (steep downhill) or full power (steep
+// uphill) from x_a, where the speed is V, to x_b beyond the stretch, where it is V again and
+// alpha = V (the hold resumes with its tangent line).
+struct Interruption {
+  PhaseKind kind = PhaseKind::kCoast;
+  double x_a_m = 0.0, x_b_m = 0.0;
+  int stretch_first = 0, stretch_last = 0;  // its steep segments
+  std::vector<Arc> arcs;
+};
+
 // The run for one hold speed V.
 class Run {
  public:
-  Run(const Line& line, const Train& train, double v_hold) : line_(&line), train_(&train), V_(v_hold) {}
+  Run(const Line& line, const Train& train, double v_hold)
+      : line_(&line), train_(&train), V_(v_hold), mu_(train.psi(v_hold)) {}
 
-  // Power from rest to V; false when the line ends first.
-  bool power() {
+  // Where the hold at V cannot be kept: coasting accelerates (r(V) <= a) or full power cannot
+  // hold it (phi_a(V) >= P).
+  bool steep_down(const Segment& s) const { return !(line_->of(s).train().resistance(V_) > 0.0); }
+  bool steep_up(const Segment& s) const {
+    return !(line_->of(s).train().phi(V_) < train_->power_w_per_kg);
+  }
+  bool steep(const Segment& s) const { return steep_down(s) || steep_up(s); }
+
+  // Power from rest to V, then the interruptions of the hold at the steep stretches after it.
+  RunStatus prepare() {
     power_.clear();
+    interruptions_.clear();
+    const int n_seg = static_cast<int>(line_->segments.size());
     double x = line_->segments.front().x0_m, v = 0.0;
-    for (int k = 0; k < static_cast<int>(line_->segments.size()); ++k) {
+    bool reached = false;
+    for (int k = 0; k < n_seg && !reached; ++k) {
       const Segment& s = line_->segments[k];
-      if (x >= s.x1_m) continue;
       const PhaseIntegrals& I = line_->of(s);
       const double len = s.x1_m - x;
-      const ArcIntegrals full = I.power(v, V_);
-      if (full.distance_m <= len) {
-        power_.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, V_, full.time_s, full.energy});
-        x_power_end_ = x + full.distance_m;
-        power_end_segment_ = k;
-        return true;
+      if (V_ < I.top_speed_mps() && v < V_) {
+        const ArcIntegrals full = I.power(v, V_);
+        if (full.distance_m <= len) {
+          power_.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, V_, full.time_s,
+                            full.energy});
+          x_power_end_ = x + full.distance_m;
+          power_end_segment_ = k;
+          reached = true;
+          break;
+        }
       }
-      auto g = [&](double w) { return I.power(v, w).distance_m - len; };
-      const auto w = root(g, v, V_, -len, full.distance_m - len);
-      if (!w) return false;
+      const auto w = arc_end_speed(I, PhaseKind::kPower, v, len);
+      if (!w) return RunStatus::kFailed;
       const ArcIntegrals a = I.power(v, *w);
       power_.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy});
       x = s.x1_m;
       v = *w;
     }
-    return false;
+    if (!reached) return RunStatus::kNoHold;
+    // The power's lines, back from the tangent at V (alpha continuous, lambda jumps).
+    double lambda = train_->phi_slope(V_) - line_->segments[power_end_segment_].accel_mps2;
+    for (int i = static_cast<int>(power_.size()) - 1; i >= 0; --i) {
+      Arc& a = power_[i];
+      a.lambda = lambda;
+      if (i == 0) break;
+      const Train& sh = line_->of(line_->segments[a.segment]).train();
+      const double u = a.v0_mps;
+      const double alpha = u * (train_->power_w_per_kg - (lambda * u - mu_)) /
+                           (train_->power_w_per_kg - sh.phi(u));
+      lambda += alpha / u * (line_->segments[a.segment].accel_mps2 -
+                             line_->segments[power_[i - 1].segment].accel_mps2);
+    }
+    if (steep(line_->segments[power_end_segment_])) {
+      message_ = "the power from rest ends on a segment steep at the hold speed (x = " +
+                 fmt(line_->segments[power_end_segment_].x0_m) + " m)";
+      return RunStatus::kUnsupported;
+    }
+    // The steep stretches after the power, each interrupted.
+    double x_free = x_power_end_;  // the hold resumes here
+    for (int k = power_end_segment_ + 1; k < n_seg;) {
+      if (!steep(line_->segments[k])) {
+        ++k;
+        continue;
+      }
+      const bool down = steep_down(line_->segments[k]);
+      int last = k;
+      while (last + 1 < n_seg && steep(line_->segments[last + 1])) {
+        if (steep_down(line_->segments[last + 1]) != down) {
+          message_ = "a steep downhill next to a steep uphill at x = " +
+                     fmt(line_->segments[last + 1].x0_m) + " m";
+          return RunStatus::kUnsupported;
+        }
+        ++last;
+      }
+      if (last + 1 >= n_seg) {
+        message_ = std::string("the steep ") + (down ? "downhill" : "uphill") + " from x = " +
+                   fmt(line_->segments[k].x0_m) + " m reaches the end of the line";
+        return RunStatus::kUnsupported;
+      }
+      Interruption in;
+      in.kind = down ? PhaseKind::kCoast : PhaseKind::kPower;
+      in.stretch_first = k;
+      in.stretch_last = last;
+      const RunStatus st = interrupt(in, x_free);
+      if (st != RunStatus::kOk) return st;
+      x_free = in.x_b_m;
+      interruptions_.push_back(std::move(in));
+      k = last + 1;
+    }
+    x_free_ = x_free;
+    return RunStatus::kOk;
   }
-  double x_power_end_m() const { return x_power_end_; }
+  // The earliest point of the final coast: after the power and every interruption.
+  double x_free_m() const { return x_free_; }
+  bool interrupted() const { return !interruptions_.empty(); }
+  const std::string& message() const { return message_; }
 
-  // Hold from the end of the power to x_c, coast until alpha = 0, brake to rest. The result is
-  // the stop position minus x_n (> 0 also when the coast passes x_n).
+  // Hold (with its interruptions) from the end of the power to x_c >= x_free_m(), coast until
+  // alpha = 0, brake to rest. The result is the stop position minus x_n (> 0 also when the coast
+  // passes x_n).
   double finish(double x_coast) {
     tail_.clear();
     brake_speed_ = kNoValue;
     const double x_end = line_->segments.back().x1_m;
     const int n_seg = static_cast<int>(line_->segments.size());
-    int k = power_end_segment_;
     double x = x_power_end_;
-    // Hold.
-    while (x < x_coast) {
-      const Segment& s = line_->segments[k];
-      const double x1 = std::min(s.x1_m, x_coast);
-      if (x1 > x) {
-        const ArcIntegrals h = line_->of(s).hold(V_, x1 - x);
-        tail_.push_back({PhaseKind::kHold, k, x, x1, V_, V_, h.time_s, h.energy});
-      }
-      x = x1;
-      if (x >= s.x1_m && x < x_coast) ++k;
+    for (const Interruption& in : interruptions_) {
+      hold(x, in.x_a_m);
+      tail_.insert(tail_.end(), in.arcs.begin(), in.arcs.end());
+      x = in.x_b_m;
     }
-    // The coast begins on the segment that starts at or contains x_c.
-    while (k + 1 < n_seg && line_->segments[k].x1_m <= x) ++k;
+    hold(x, x_coast);
+    x = std::max(x, x_coast);
     if (x >= x_end) return x_end - line_->segments.front().x0_m + 1.0;
-    const double mu = train_->psi(V_);
+    int k = segment_from(x);
+    const double mu = mu_;
     double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
     lambda_coast_start_ = lambda;
     double v = V_;
@@ -203,20 +286,7 @@ class Run {
       }
       double w = v;
       if (r_in != 0.0) {
-        const double v_eq = equilibrium_speed(I);
-        auto g = [&](double z) { return I.coast(v, z).distance_m - len; };
-        // The far end of the bracket: towards the equilibrium speed (never reached) or rest.
-        double far = v_eq, g_far = kNoValue;
-        if (v_eq == 0.0 && r_in > 0.0) {
-          g_far = g(0.0);
-        } else {
-          for (int i = 1; i <= 60; ++i) {
-            far = v_eq + (v - v_eq) * std::ldexp(1.0, -i);
-            g_far = g(far);
-            if (g_far > 0.0) break;
-          }
-        }
-        const auto z = root(g, far, v, g_far, -len);
+        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len);
         if (!z) return kNoValue;
         w = *z;
       }
@@ -267,40 +337,191 @@ class Run {
   double lambda_coast_start() const { return lambda_coast_start_; }
 
  private:
+  // The segment that starts at or contains x.
+  int segment_from(double x) const {
+    int k = 0;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    while (k + 1 < n_seg && line_->segments[k].x1_m <= x) ++k;
+    return k;
+  }
+
+  // Hold arcs on [x0, x1], cut at the segments.
+  void hold(double x0, double x1) {
+    for (int k = segment_from(x0); x0 < x1; ++k) {
+      const Segment& s = line_->segments[k];
+      const double e = std::min(s.x1_m, x1);
+      if (e > x0) {
+        const ArcIntegrals h = line_->of(s).hold(V_, e - x0);
+        tail_.push_back({PhaseKind::kHold, k, x0, e, V_, V_, h.time_s, h.energy,
+                         train_->phi_slope(V_) - s.accel_mps2});
+      }
+      x0 = e;
+    }
+  }
+
+  // The speed after a distance len of a power or coast arc from v on one segment; the arc tends
+  // to its limit (the segment's top speed, or the coast's equilibrium speed or rest) and never
+  // passes it. nullopt when a coast stops first.
+  std::optional<double> arc_end_speed(const PhaseIntegrals& I, PhaseKind kind, double v,
+                                      double len) const {
+    auto dist = [&](double z) {
+      return kind == PhaseKind::kPower ? I.power(v, z).distance_m : I.coast(v, z).distance_m;
+    };
+    const double limit = kind == PhaseKind::kPower ? I.top_speed_mps() : equilibrium_speed(I);
+    if (v == limit) return v;
+    auto g = [&](double z) { return dist(z) - len; };
+    double far = limit, g_far = kNoValue;
+    if (kind == PhaseKind::kCoast && limit == 0.0 && I.train().resistance(v) > 0.0) {
+      g_far = g(0.0);
+    } else {
+      for (int i = 1; i <= 60; ++i) {
+        far = limit + (v - limit) * std::ldexp(1.0, -i);
+        g_far = g(far);
+        if (g_far > 0.0) break;
+      }
+    }
+    return root(g, far, v, g_far, -len);
+  }
+
+  // alpha at speed w on an arc of `kind` with line lambda v - mu on a segment.
+  double alpha_at(PhaseKind kind, const PhaseIntegrals& I, double lambda, double w) const {
+    const double L = lambda * w - mu_;
+    if (kind == PhaseKind::kCoast) return L / I.train().resistance(w);
+    const double P = train_->power_w_per_kg;
+    return w * (P - L) / (P - I.train().phi(w));
+  }
+
+  // The arc of in.kind from (x_a, V) until the speed is V again beyond the stretch; alpha there
+  // minus V, nullopt where the speed does not return to V before the next steep segment.
+  std::optional<double> interruption_residual(Interruption& in, double x_a) const {
+    in.arcs.clear();
+    const int n_seg = static_cast<int>(line_->segments.size());
+    const double x_resume = line_->segments[in.stretch_last].x1_m;
+    int k = segment_from(x_a);
+    double x = x_a, v = V_, alpha = V_;
+    double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
+    for (; k < n_seg; ++k) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      if (s.x0_m >= x_resume) {
+        if (steep(s)) return std::nullopt;
+        const bool back = in.kind == PhaseKind::kCoast ? v > V_ : v < V_;
+        if (back) {
+          const ArcIntegrals a = in.kind == PhaseKind::kCoast ? I.coast(v, V_) : I.power(v, V_);
+          if (a.distance_m <= len) {
+            in.arcs.push_back({in.kind, k, x, x + a.distance_m, v, V_, a.time_s, a.energy, lambda});
+            in.x_b_m = x + a.distance_m;
+            return alpha_at(in.kind, I, lambda, V_) - V_;
+          }
+        }
+      }
+      const auto w = arc_end_speed(I, in.kind, v, len);
+      if (!w) return std::nullopt;
+      const ArcIntegrals a = in.kind == PhaseKind::kCoast ? I.coast(v, *w) : I.power(v, *w);
+      in.arcs.push_back({in.kind, k, x, s.x1_m, v, *w, a.time_s, a.energy, lambda});
+      if (*w != v) alpha = alpha_at(in.kind, I, lambda, *w);
+      if (k + 1 < n_seg) lambda -= alpha / *w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+      x = s.x1_m;
+      v = *w;
+    }
+    return std::nullopt;
+  }
+
+  // x_a in [x_free, start of the stretch] where the hold resumes with alpha = V.
+  RunStatus interrupt(Interruption& in, double x_free) {
+    const double g_s = line_->segments[in.stretch_first].x0_m;
+    const std::string where = std::string("the steep ") +
+                              (in.kind == PhaseKind::kCoast ? "downhill" : "uphill") +
+                              " from x = " + fmt(g_s) + " m";
+    auto F = [&](double x_a) { return interruption_residual(in, x_a); };
+    const auto f0 = F(g_s);
+    if (!f0) {
+      message_ = where + ": the hold does not resume after it";
+      return RunStatus::kUnsupported;
+    }
+    // Back from the stretch's start by doubling steps to a change of sign; where the hold no
+    // longer resumes, bisect towards the last point where it does.
+    double x_in = g_s, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
+    for (double d = 1.0;; d *= 2.0) {
+      const double x_a = std::max(g_s - d, x_free);
+      const auto f = F(x_a);
+      if (f && (*f < 0.0) != (f_in < 0.0)) {
+        x_out = x_a;
+        f_out = *f;
+        break;
+      }
+      if (!f) {
+        double good = x_in, bad = x_a;
+        for (int i = 0; i < 60 && std::isnan(x_out); ++i) {
+          const double mid = 0.5 * (good + bad);
+          const auto fm = F(mid);
+          if (!fm) {
+            bad = mid;
+          } else if ((*fm < 0.0) != (f_in < 0.0)) {
+            x_out = mid;
+            f_out = *fm;
+          } else {
+            good = mid;
+            x_in = mid;
+            f_in = *fm;
+          }
+        }
+        break;
+      }
+      x_in = x_a;
+      f_in = *f;
+      if (x_a <= x_free) break;
+    }
+    if (std::isnan(x_out)) {
+      message_ = where + ": no coast or power point before it lets the hold resume" +
+                 (x_free > line_->segments.front().x0_m ? " after the previous one" : "");
+      return RunStatus::kUnsupported;
+    }
+    auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+    const auto x_a = root(Fv, x_out, x_in, f_out, f_in);
+    if (!x_a || !F(*x_a)) return RunStatus::kFailed;
+    in.x_a_m = *x_a;
+    return RunStatus::kOk;
+  }
+
   const Line* line_;
   const Train* train_;
-  double V_;
+  double V_, mu_;
   std::vector<Arc> power_, tail_;
-  double x_power_end_ = 0.0;
+  std::vector<Interruption> interruptions_;
+  double x_power_end_ = 0.0, x_free_ = 0.0;
   int power_end_segment_ = 0;
   double brake_speed_ = kNoValue;
   double lambda_coast_start_ = kNoValue;
+  std::string message_;
 };
-
-enum class RunStatus { kOk, kNoHold, kFailed };
 
 struct RunResult {
   RunStatus status = RunStatus::kFailed;
   double x_coast_m = kNoValue;
   double time_s = kNoValue;
+  std::string message;
 };
 
 // The run at V whose brake stops at x_n.
 RunResult run_at(const Line& line, Run& run) {
   RunResult out;
-  if (!run.power()) {
-    out.status = RunStatus::kNoHold;
-    return out;
-  }
+  out.status = run.prepare();
+  out.message = run.message();
+  if (out.status != RunStatus::kOk) return out;
+  out.status = RunStatus::kFailed;
   const double x_end = line.segments.back().x1_m;
-  const double x_p = run.x_power_end_m();
+  const double x_free = run.x_free_m();
   auto f = [&](double xc) { return run.finish(xc); };
-  const double f_lo = f(x_p);
+  const double f_lo = f(x_free);
   if (!(f_lo < 0.0)) {
-    out.status = std::isnan(f_lo) ? RunStatus::kFailed : RunStatus::kNoHold;
+    if (std::isnan(f_lo)) return out;
+    out.status = run.interrupted() ? RunStatus::kUnsupported : RunStatus::kNoHold;
+    out.message = "the final coast would begin before the hold resumes after a steep section";
     return out;
   }
-  const auto xc = root(f, x_p, x_end, f_lo, f(x_end));
+  const auto xc = root(f, x_free, x_end, f_lo, f(x_end));
   if (!xc) return out;
   const double miss = run.finish(*xc);
   if (!(std::abs(miss) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
@@ -310,12 +531,6 @@ RunResult run_at(const Line& line, Run& run) {
   return out;
 }
 
-std::string fmt(double v, int precision = 6) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
 
 // min and max of g(v) = phi_a(v) - (lambda v - mu) on [lo, hi] (a cubic: the ends and the
 // roots of g' in between).
@@ -364,87 +579,88 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
                         fmt(s.x0_m) + " m is steeper than the brake can hold (train.brake = " +
                         fmt(train.brake_mps2) + " m/s^2)");
   }
-  // The hold at V is possible on every segment for V in (v_lo, v_hi): above the downhills'
-  // equilibrium speeds (r(V) > a) and below the uphills' top speeds (phi_a(V) < P).
-  double v_lo = 0.0, v_hi = std::numeric_limits<double>::infinity();
-  const Segment *steep_down = nullptr, *steep_up = nullptr;
-  for (const Segment& s : line.segments) {
-    const PhaseIntegrals& I = line.of(s);
-    const double eq = equilibrium_speed(I);
-    if (eq > v_lo) {
-      v_lo = eq;
-      steep_down = &s;
-    }
-    if (I.top_speed_mps() < v_hi) {
-      v_hi = I.top_speed_mps();
-      steep_up = &s;
+  // T(V) decreases in V. Bracket from the mean speed (T(X/T) > T: the run also accelerates and
+  // brakes) up by 5 % steps, so that every run tried has a hold speed near the answer; then
+  // bisection down to adjacent doubles. A hold speed whose run has a shape not yet solved
+  // refuses the journey (never a wrong answer).
+  double v_max = 0.0;
+  for (const Segment& s : line.segments) v_max = std::max(v_max, line.of(s).top_speed_mps());
+  Run run(line, train, 0.0);
+  auto refuse = [&](const RunResult& r, double V) {
+    return failed(SolveStatus::kInvalidInput,
+                  "track.gradient: " + r.message + " (hold speed " + fmt(V) +
+                      " m/s): not yet solved exactly (`ttsep reference` solves it)");
+  };
+  auto not_closed = [&](double V) {
+    return failed(SolveStatus::kNotConverged,
+                  "graded track: the run at the hold speed " + fmt(V, 17) + " m/s did not close");
+  };
+  const std::string too_short =
+      "windows.arrive_s: the journey time " + fmt(T) +
+      " s is too short for a run with a hold on this graded line (power would meet coast, or "
+      "the journey is faster than the fastest run)" + refuse_tail;
+  double lo = std::min(track.length_m() / T, 0.5 * v_max), hi = kNoValue;
+  double t_lo = kNoValue;
+  bool no_hold_hi = false;
+  {
+    run = Run(line, train, lo);
+    const RunResult r = run_at(line, run);
+    if (r.status == RunStatus::kUnsupported) return refuse(r, lo);
+    if (r.status == RunStatus::kFailed) return not_closed(lo);
+    if (r.status == RunStatus::kNoHold) return failed(SolveStatus::kInvalidInput, too_short);
+    if (r.time_s < T) {
+      // Only on a line where the mean speed is below half the top speed and the journey longer
+      // than the run at that speed: search downwards.
+      hi = lo;
+      for (int i = 0; i < 200 && r.time_s < T; ++i) {
+        lo *= 0.5;
+        run = Run(line, train, lo);
+        const RunResult q = run_at(line, run);
+        if (q.status == RunStatus::kUnsupported) return refuse(q, lo);
+        if (q.status != RunStatus::kOk) return not_closed(lo);
+        if (q.time_s >= T) {
+          t_lo = q.time_s;
+          break;
+        }
+        hi = lo;
+      }
+      if (std::isnan(t_lo)) return failed(SolveStatus::kInvalidInput, too_short);
+    } else {
+      t_lo = r.time_s;
+      for (double V = lo * 1.05;; V *= 1.05) {
+        if (!(V < v_max)) V = 0.5 * (lo + v_max);
+        run = Run(line, train, V);
+        const RunResult q = run_at(line, run);
+        if (q.status == RunStatus::kUnsupported) return refuse(q, V);
+        if (q.status == RunStatus::kFailed) return not_closed(V);
+        if (q.status == RunStatus::kNoHold || q.time_s < T) {
+          hi = V;
+          no_hold_hi = q.status == RunStatus::kNoHold;
+          break;
+        }
+        lo = V;
+        t_lo = q.time_s;
+        if (v_max - lo < 1e-9 * v_max) return failed(SolveStatus::kInvalidInput, too_short);
+      }
     }
   }
-  if (!(v_lo < v_hi) || std::isnan(v_lo))
-    return failed(SolveStatus::kInvalidInput,
-                  "track.gradient: no hold speed is non-steep on the whole line (the downhill from "
-                  "x = " + fmt(steep_down ? steep_down->x0_m : 0.0) + " m and the uphill from x = " +
-                      fmt(steep_up ? steep_up->x0_m : 0.0) +
-                      " m): steep sections are not yet solved exactly (`ttsep reference` does)");
-
-  // Bisection in V (T(V) decreasing; a V without a hold counts as too fast) down to adjacent
-  // doubles.
-  Run run(line, train, 0.0);
-  // A hold speed within 1e-6 of a limit is refused as steep: there the coast's costate
-  // L / r_a is 0 / 0 to rounding, and the answer is not certifiable.
-  constexpr double kSteepMargin = 1e-6;
-  double lo = v_lo * (1.0 + kSteepMargin), hi = v_hi * (1.0 - kSteepMargin);
-  v_lo = lo;
-  v_hi = hi;
-  // T(V) >= T: lo moves up (slower than needed); T(V) < T or no hold: hi moves down.
-  bool any_slow = false, any_fast = false, no_hold_hi = false;
-  double t_lo = kNoValue;
   for (int it = 0; it < 200; ++it) {
     const double V = 0.5 * (lo + hi);
     if (!(V > lo && V < hi)) break;
     run = Run(line, train, V);
     const RunResult r = run_at(line, run);
-    if (r.status == RunStatus::kFailed)
-      return failed(SolveStatus::kNotConverged,
-                    "graded track: the run at the hold speed " + fmt(V, 17) + " m/s did not close");
+    if (r.status == RunStatus::kUnsupported) return refuse(r, V);
+    if (r.status == RunStatus::kFailed) return not_closed(V);
     if (r.status == RunStatus::kNoHold || r.time_s < T) {
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
-      any_fast = any_fast || r.status == RunStatus::kOk;
     } else {
       lo = V;
       t_lo = r.time_s;
-      any_slow = true;
     }
-  }
-  const std::string too_short =
-      "windows.arrive_s: the journey time " + fmt(T) +
-      " s is too short for a run with a hold on this graded line (power would meet coast, or "
-      "the journey is faster than the fastest run)" + refuse_tail;
-  if (!any_slow && !any_fast) return failed(SolveStatus::kInvalidInput, too_short);
-  if (!any_slow) {
-    // Even the lowest non-steep hold speed arrives early: the run needs a slower hold, which
-    // coasting on the steepest downhill would exceed.
-    return failed(SolveStatus::kInvalidInput,
-                  "track.gradient: the downhill of " +
-                      fmt(steep_down ? steep_down->permille : 0.0) + " per mille from x = " +
-                      fmt(steep_down ? steep_down->x0_m : 0.0) + " m is steep for the journey time " +
-                      fmt(T) + " s (its hold speed is below " + fmt(v_lo) +
-                      " m/s, where coasting there accelerates): steep sections are not yet solved "
-                      "exactly (`ttsep reference` does)");
   }
   if (no_hold_hi && t_lo - T > options.residual_tolerance * T + 1e-9)
     return failed(SolveStatus::kInvalidInput, too_short);
-  if (!any_fast && !no_hold_hi) {
-    // Even a hold speed just below the steepest uphill's top speed arrives late.
-    return failed(SolveStatus::kInvalidInput,
-                  "track.gradient: the uphill of " + fmt(steep_up ? steep_up->permille : 0.0) +
-                      " per mille from x = " + fmt(steep_up ? steep_up->x0_m : 0.0) +
-                      " m is steep for the journey time " + fmt(T) +
-                      " s (its hold speed is above " + fmt(v_hi) +
-                      " m/s, which full power cannot hold there): steep sections are not yet "
-                      "solved exactly (`ttsep reference` does)");
-  }
   // Of the two adjacent hold speeds, the one whose time is nearer T.
   double V = lo;
   run = Run(line, train, V);
@@ -472,23 +688,17 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
                   "graded track: " + what + " on the " + to_string(a.kind) + " arc from x = " +
                       fmt(a.x0_m) + " m (hold speed " + fmt(V) + " m/s)");
   };
-  // The line on each power arc, back from the hold: the tangent on the power's last segment.
-  {
-    int last = -1;
-    for (size_t i = 0; i < arcs.size(); ++i)
-      if (arcs[i].kind == PhaseKind::kPower) last = static_cast<int>(i);
-    double lambda = last >= 0 ? train.phi_slope(V) - line.segments[arcs[last].segment].accel_mps2 : 0.0;
-    for (int i = last; i >= 0; --i) {
-      const Arc& a = arcs[i];
-      const Train& sh = line.of(line.segments[a.segment]).train();
-      if (gap_range(sh, lambda, mu, a.v0_mps, a.v1_mps).first < -tol)
-        return broken("eta < 0 (power where the line is above phi_a)", a);
-      if (i > 0) {
-        const double u = a.v0_mps;  // the speed at the gradient change before this arc
-        const double alpha = u * (P - (lambda * u - mu)) / (P - sh.phi(u));
-        lambda += alpha / u * (line.segments[a.segment].accel_mps2 -
-                               line.segments[arcs[i - 1].segment].accel_mps2);
-      }
+  // Power on its recorded lines (carried back from the tangent at V, or forward through an
+  // interruption), and every hold non-steep.
+  for (const Arc& a : arcs) {
+    const Train& sh = line.of(line.segments[a.segment]).train();
+    if (a.kind == PhaseKind::kHold && !(sh.resistance(V) >= 0.0 && sh.phi(V) <= P))
+      return broken("a hold where the hold speed is steep", a);
+    if (a.kind == PhaseKind::kPower) {
+      // eta = (phi_a - L) / (P - phi_a) >= 0; above a steep uphill's top speed P - phi_a < 0.
+      const auto [gmin, gmax] = gap_range(sh, a.lambda, mu, a.v0_mps, a.v1_mps);
+      const bool below_top = sh.phi(0.5 * (a.v0_mps + a.v1_mps)) < P;
+      if (below_top ? gmin < -tol : gmax > tol) return broken("eta < 0 on full power", a);
     }
   }
   // Coast and brake on the lines the run carried across the gradient changes.

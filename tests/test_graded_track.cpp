@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <map>
 #include <limits>
 #include <random>
@@ -98,12 +101,13 @@ TEST(GradedTrack, RollingLineMatchesForwardIntegration) {
 
 // Random trains and gradient profiles (including downhills with r0 - a < 0 and a coast or brake
 // across several changes), forward-integrated.
-TEST(GradedTrack, RandomLinesMatchForwardIntegration) {
+void random_lines_match_forward_integration(double min_permille, double max_permille, int trials,
+                                            int min_solved) {
   std::mt19937_64 rng(20261220);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const SingleTrainSolver solver;
   int solved = 0, refused = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     Train train = seed_train();
     train.power_w_per_kg = 1.0 + 3.0 * u(rng);
     train.r0_mps2 = 0.01 * u(rng);
@@ -117,7 +121,7 @@ TEST(GradedTrack, RandomLinesMatchForwardIntegration) {
     const double X = track.signals_m.back();
     double x = 0.0;
     while (x < X) {
-      track.gradients.push_back({x, -2.0 + 5.0 * u(rng)});
+      track.gradients.push_back({x, min_permille + (max_permille - min_permille) * u(rng)});
       x += 300.0 + 3000.0 * u(rng);
     }
     // A journey at a mean speed of 45-80 % of the level top speed.
@@ -130,16 +134,27 @@ TEST(GradedTrack, RandomLinesMatchForwardIntegration) {
                   st.message.find("windows.arrive_s") != std::string::npos)
           << st.message;
       ++refused;
+      if (getenv("GRADED_DEBUG")) fprintf(stderr, "%s\n", st.message.c_str());
       continue;
     }
     ASSERT_TRUE(st.ok()) << "trial " << trial << ": " << st.message;
     ++solved;
     expect_matches_forward(train, track, w, st);
   }
-  EXPECT_GE(solved, 20);
-  RecordProperty("solved", solved);
-  RecordProperty("refused", refused);
+  EXPECT_GE(solved, min_solved);
+  ::testing::Test::RecordProperty("solved", solved);
+  ::testing::Test::RecordProperty("refused", refused);
 }
+
+TEST(GradedTrack, RandomLinesMatchForwardIntegration) {
+  random_lines_match_forward_integration(-2.0, 3.0, 60, 25);
+}
+
+// Steep sections: many holds interrupted by a coast or full power.
+TEST(GradedTrack, RandomSteepLinesMatchForwardIntegration) {
+  random_lines_match_forward_integration(-8.0, 12.0, 60, 1);
+}
+
 
 // dJ/d(arrival) = -mu and dJ/d(departure) = mu against central differences of J.
 TEST(GradedTrack, SensitivitiesMatchCentralDifferences) {
@@ -164,12 +179,71 @@ TEST(GradedTrack, SensitivitiesMatchCentralDifferences) {
   }
 }
 
-// Brute force: runs of the same journey time with another hold power (holding V' = V + dv on
-// every segment, the speed relaxing to V' from the power's end) and the coast and brake points
-// moved so that the run still stops at x_n at the arrival time, all integrated forward (no
-// closed form of the solver). Every such admissible run costs at least the solver's energy; a
-// wrong costate jump at a gradient change would put the brake point, and so the optimum of this
-// family, elsewhere.
+// Brute force: admissible runs of the same journey time, integrated forward (no closed form of
+// the solver), never cost less than the solver's. A family is a change `perturb(phases, p)` of
+// the strategy's controls by a parameter p; the final coast and brake points are then moved
+// (Newton on difference quotients) so that the run still stops at x_n at the arrival time. The
+// excesses are returned by p.
+using Perturbation = std::function<void(std::vector<Phase>&, double)>;
+std::map<double, double> excess_of_perturbed_runs(const Train& train, const Track& track,
+                                                  const TimeWindows& w, const Strategy& st,
+                                                  const Perturbation& perturb,
+                                                  const std::vector<double>& params) {
+  std::map<double, double> excess;
+  int last_hold = -1, first_brake = -1;
+  for (int i = 0; i < static_cast<int>(st.phases.size()); ++i) {
+    if (st.phases[i].kind == PhaseKind::kHold) last_hold = i;
+    if (st.phases[i].kind == PhaseKind::kBrake && first_brake < 0) first_brake = i;
+  }
+  EXPECT_GE(last_hold, 0);
+  EXPECT_GT(first_brake, last_hold + 1);  // a coast between
+  if (last_hold < 0 || first_brake <= last_hold + 1) return excess;
+  auto length = [&](int i) { return st.phases[i].x_end_m - st.phases[i].x_start_m; };
+  const double room = std::min({length(last_hold), length(last_hold + 1), length(first_brake - 1),
+                                length(first_brake)});
+  struct Outcome {
+    double stop_m, time_s, energy;
+  };
+  auto run = [&](double p_value, double d_coast, double d_brake) {
+    Strategy p = st;
+    perturb(p.phases, p_value);
+    p.phases[last_hold].x_end_m += d_coast;
+    p.phases[last_hold + 1].x_start_m += d_coast;
+    p.phases[first_brake - 1].x_end_m += d_brake;
+    p.phases[first_brake].x_start_m += d_brake;
+    const auto f = integrate_forward(train, track, p, w.depart_s);
+    EXPECT_TRUE(f.ok);
+    return Outcome{f.stop_position_m, f.stop_time_s, f.energy};
+  };
+  EXPECT_CLOSE(run(0.0, 0.0, 0.0).energy, st.energy, 1e-8);
+  for (double pv : params) {
+    double dc = 0.0, db = 0.0;
+    Outcome o = run(pv, dc, db);
+    for (int it = 0; it < 20; ++it) {
+      const double r0 = o.stop_m - track.signals_m.back(), r1 = o.time_s - w.arrive_s;
+      if (std::abs(r0) < 1e-6 && std::abs(r1) < 1e-6) break;
+      const double h = 0.5;
+      const Outcome oc = run(pv, dc + h, db), ob = run(pv, dc, db + h);
+      const double j00 = (oc.stop_m - o.stop_m) / h, j01 = (ob.stop_m - o.stop_m) / h;
+      const double j10 = (oc.time_s - o.time_s) / h, j11 = (ob.time_s - o.time_s) / h;
+      const double det = j00 * j11 - j01 * j10;
+      dc -= (j11 * r0 - j01 * r1) / det;
+      db -= (-j10 * r0 + j00 * r1) / det;
+      if (!(std::max(std::abs(dc), std::abs(db)) < room)) break;
+      o = run(pv, dc, db);
+    }
+    EXPECT_LT(std::abs(o.stop_m - track.signals_m.back()), 1e-6) << "p = " << pv;
+    EXPECT_LT(std::abs(o.time_s - w.arrive_s), 1e-6) << "p = " << pv;
+    excess[pv] = o.energy - st.energy;
+    // The ODE's error (1e-8 relative, see expect_matches_forward) bounds what counts as equal.
+    EXPECT_GT(o.energy, st.energy * (1.0 - 1e-8)) << "p = " << pv;
+  }
+  return excess;
+}
+
+// Another hold power (holding V' = V + dv on every segment, the speed relaxing to V' from the
+// power's end): a wrong costate jump at a gradient change would put the brake point, and so
+// the optimum of this family, elsewhere.
 TEST(GradedTrack, PerturbedRunsOfTheSameTimeNeverCostLess) {
   const SingleTrainSolver solver;
   const Track track = rolling_line();
@@ -182,68 +256,85 @@ TEST(GradedTrack, PerturbedRunsOfTheSameTimeNeverCostLess) {
     if (st.phases[i].kind == PhaseKind::kHold) last_hold = i;
     if (st.phases[i].kind == PhaseKind::kBrake && first_brake < 0) first_brake = i;
   }
-  ASSERT_GE(last_hold, 0);
-  ASSERT_GT(first_brake, last_hold + 1);  // a coast between
+  ASSERT_GT(first_brake, last_hold + 1);
   // The coast crosses a gradient change (a costate jump).
   EXPECT_NE(track.permille_at(st.phases[last_hold + 1].x_start_m),
             track.permille_at(st.phases[first_brake - 1].x_start_m));
-  // The shifts stay inside the phases they move (and so inside their gradient segments).
-  auto length = [&](int i) { return st.phases[i].x_end_m - st.phases[i].x_start_m; };
-  const double room = std::min({length(last_hold), length(last_hold + 1), length(first_brake - 1),
-                                length(first_brake)});
-  struct Outcome {
-    double stop_m, time_s, energy;
-  };
-  auto run = [&](double v_hold, double d_coast, double d_brake) {
-    Strategy p = st;
-    for (Phase& ph : p.phases)
-      if (ph.kind == PhaseKind::kHold) ph.v_start_mps = ph.v_end_mps = v_hold;
-    p.phases[last_hold].x_end_m += d_coast;
-    p.phases[last_hold + 1].x_start_m += d_coast;
-    p.phases[first_brake - 1].x_end_m += d_brake;
-    p.phases[first_brake].x_start_m += d_brake;
-    const auto f = integrate_forward(train, track, p, w.depart_s);
-    EXPECT_TRUE(f.ok);
-    return Outcome{f.stop_position_m, f.stop_time_s, f.energy};
-  };
   const double V = st.hold_speeds_mps[0];
-  const Outcome base = run(V, 0.0, 0.0);
-  EXPECT_CLOSE(base.energy, st.energy, 1e-8);
-  int cheaper = 0;
-  std::map<double, double> excess;
-  for (double dv : {-0.2, -0.05, -0.015, 0.015, 0.05, 0.2}) {
-    // Newton in (d_coast, d_brake) on (stop - x_n, arrival - T), difference quotients of 0.5 m.
-    double dc = 0.0, db = 0.0;
-    Outcome o = run(V + dv, dc, db);
-    for (int it = 0; it < 20; ++it) {
-      const double r0 = o.stop_m - track.signals_m.back(), r1 = o.time_s - w.arrive_s;
-      if (std::abs(r0) < 1e-6 && std::abs(r1) < 1e-6) break;
-      const double h = 0.5;
-      const Outcome oc = run(V + dv, dc + h, db), ob = run(V + dv, dc, db + h);
-      const double j00 = (oc.stop_m - o.stop_m) / h, j01 = (ob.stop_m - o.stop_m) / h;
-      const double j10 = (oc.time_s - o.time_s) / h, j11 = (ob.time_s - o.time_s) / h;
-      const double det = j00 * j11 - j01 * j10;
-      dc -= (j11 * r0 - j01 * r1) / det;
-      db -= (-j10 * r0 + j00 * r1) / det;
-      ASSERT_LT(std::max(std::abs(dc), std::abs(db)), room) << "dv = " << dv;
-      o = run(V + dv, dc, db);
-    }
-    ASSERT_LT(std::abs(o.stop_m - track.signals_m.back()), 1e-6) << "dv = " << dv;
-    ASSERT_LT(std::abs(o.time_s - w.arrive_s), 1e-6) << "dv = " << dv;
-    // The ODE's error (1e-8 relative, see expect_matches_forward) bounds what counts as equal.
-    if (o.energy < st.energy * (1.0 - 1e-8)) ++cheaper;
-    EXPECT_GT(o.energy, st.energy * (1.0 - 1e-8)) << "dv = " << dv;
-    // The family's energy grows quadratically away from V: the check can see a displaced optimum.
-    if (std::abs(dv) >= 0.05) {
-      EXPECT_GT(o.energy - st.energy, 1e-6 * st.energy) << "dv = " << dv;
-    }
-    excess[dv] = o.energy - st.energy;
-  }
-  EXPECT_EQ(cheaper, 0);
+  auto hold_at = [V](std::vector<Phase>& phases, double dv) {
+    for (Phase& ph : phases)
+      if (ph.kind == PhaseKind::kHold) ph.v_start_mps = ph.v_end_mps = V + dv;
+  };
+  auto excess = excess_of_perturbed_runs(train, track, w, st, hold_at,
+                                         {-0.2, -0.05, -0.015, 0.015, 0.05, 0.2});
+  // The family's energy grows quadratically away from V: the check can see a displaced optimum.
+  for (double dv : {-0.2, -0.05, 0.05, 0.2}) EXPECT_GT(excess[dv], 1e-6 * st.energy) << dv;
   // Symmetric to first order: the family's minimum lies within 0.1 * 0.015 m/s of V (a slope of
   // the excess at V would show as an asymmetry of its two sides).
   const double a = excess[-0.015], b = excess[0.015];
   EXPECT_LT(std::abs(a - b), 0.1 * (a + b)) << a << " vs " << b;
+}
+
+// A steep uphill (25 per mille: full power holds only ~11.8 m/s) and a steep downhill (-6 per
+// mille: coasting accelerates below ~32 m/s) inside the line: the hold is interrupted by full
+// power, or a coast, that starts before the steep section and ends where the speed is V again
+// with alpha = V.
+Track steep_line(double permille) {
+  Track t{{0.0, 10000.0, 20000.0}};
+  t.gradients = {{0.0, 0.0}, {4000.0, permille}, {6000.0, 0.0}};
+  return t;
+}
+
+TEST(GradedTrack, SteepSectionsInterruptTheHold) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  struct Case {
+    double permille, T;
+    PhaseKind interruption;
+  };
+  for (const Case& c : {Case{25.0, 1000.0, PhaseKind::kPower}, Case{25.0, 1300.0, PhaseKind::kPower},
+                        Case{-6.0, 1000.0, PhaseKind::kCoast}, Case{-6.0, 3000.0, PhaseKind::kCoast}}) {
+    const Track track = steep_line(c.permille);
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, c.T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << c.permille << " per mille, T = " << c.T << ": " << st.message;
+    expect_matches_forward(train, track, w, st);
+    // hold, interruption starting before x = 4000, hold again after x = 6000.
+    int start = -1, resume = -1;
+    for (int i = 1; i + 1 < static_cast<int>(st.phases.size()); ++i) {
+      if (st.phases[i - 1].kind == PhaseKind::kHold && st.phases[i].kind == c.interruption && start < 0)
+        start = i;
+      if (start >= 0 && resume < 0 && i > start && st.phases[i].kind == PhaseKind::kHold) resume = i;
+    }
+    ASSERT_GE(start, 0) << c.permille << " " << c.T;
+    ASSERT_GT(resume, start);
+    EXPECT_LT(st.phases[start].x_start_m, 4000.0);
+    EXPECT_GT(st.phases[resume].x_start_m, 6000.0);
+    const double V = st.hold_speeds_mps[0];
+    EXPECT_CLOSE(st.phases[resume].v_start_mps, V, 1e-12);
+
+    // dJ/dT against a central difference.
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+
+    // Brute force: the interruption started earlier or later (its controls unchanged, the hold
+    // after it relaxing back to V) costs more, symmetrically to first order.
+    auto shift_start = [start](std::vector<Phase>& phases, double dx) {
+      phases[start - 1].x_end_m += dx;
+      phases[start].x_start_m += dx;
+    };
+    const double room = std::min(st.phases[start - 1].x_end_m - st.phases[start - 1].x_start_m,
+                                 st.phases[start].x_end_m - st.phases[start].x_start_m);
+    const double d = std::min({20.0, 0.5 * room, 0.5 * V});  // compensable by the final coast
+    auto excess = excess_of_perturbed_runs(train, track, w, st, shift_start, {-d, -0.25 * d, 0.25 * d, d});
+    EXPECT_GT(excess[-d], 1e-7 * st.energy) << c.permille << " " << c.T;
+    EXPECT_GT(excess[d], 1e-7 * st.energy) << c.permille << " " << c.T;
+    const double a = excess[-0.25 * d], b = excess[0.25 * d];
+    EXPECT_LT(std::abs(a - b), 0.2 * (a + b)) << c.permille << " " << c.T << ": " << a << " vs " << b;
+  }
 }
 
 // What is not solved exactly is refused by name; level track never reaches the graded path.
@@ -251,14 +342,14 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   const SingleTrainSolver solver;
   const Train train = seed_train();
   Track steep{{0.0, 10000.0, 20000.0}};
-  steep.gradients = {{0.0, 0.0}, {4000.0, 25.0}, {6000.0, 0.0}};  // full power holds < 14 m/s
+  steep.gradients = {{0.0, 0.0}, {16000.0, 25.0}};  // steep to the end: not yet solved
   Strategy st = solver.solve(train, steep, TimeWindows::unconstrained(2, 0.0, 1000.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("track.gradient"), std::string::npos) << st.message;
-  EXPECT_NE(st.message.find("x = 4000"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("x = 16000"), std::string::npos) << st.message;
 
   Track down{{0.0, 10000.0, 20000.0}};
-  down.gradients = {{0.0, 0.0}, {4000.0, -6.0}, {6000.0, 0.0}};  // coasting holds ~21 m/s
+  down.gradients = {{0.0, 0.0}, {16000.0, -6.0}};
   st = solver.solve(train, down, TimeWindows::unconstrained(2, 0.0, 3000.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("downhill"), std::string::npos) << st.message;
