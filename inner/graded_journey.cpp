@@ -176,27 +176,17 @@ class Run {
       v = *w;
     }
     if (!reached) return RunStatus::kNoHold;
-    // The power's lines, back from the tangent at V (alpha continuous, lambda jumps).
-    double lambda = train_->phi_slope(V_) - line_->segments[power_end_segment_].accel_mps2;
-    for (int i = static_cast<int>(power_.size()) - 1; i >= 0; --i) {
-      Arc& a = power_[i];
-      a.lambda = lambda;
-      if (i == 0) break;
-      const Train& sh = line_->of(line_->segments[a.segment]).train();
-      const double u = a.v0_mps;
-      const double alpha = u * (train_->power_w_per_kg - (lambda * u - mu_)) /
-                           (train_->power_w_per_kg - sh.phi(u));
-      lambda += alpha / u * (line_->segments[a.segment].accel_mps2 -
-                             line_->segments[power_[i - 1].segment].accel_mps2);
-    }
-    if (steep(line_->segments[power_end_segment_])) {
+    set_power_lines(train_->phi_slope(V_) - line_->segments[power_end_segment_].accel_mps2);
+    if (steep_up(line_->segments[power_end_segment_])) {
       message_ = "the power from rest ends on a segment steep at the hold speed (x = " +
                  fmt(line_->segments[power_end_segment_].x0_m) + " m)";
       return RunStatus::kUnsupported;
     }
     // The steep stretches after the power, each interrupted.
     double x_free = x_power_end_;  // the hold resumes here
-    for (int k = power_end_segment_ + 1; k < n_seg;) {
+    // A steep downhill where the power ends is interrupted from a point of the power arc.
+    for (int k = power_end_segment_ + (steep_down(line_->segments[power_end_segment_]) ? 0 : 1);
+         k < n_seg;) {
       if (!steep(line_->segments[k])) {
         ++k;
         continue;
@@ -222,6 +212,7 @@ class Run {
       in.stretch_last = last;
       const RunStatus st = interrupt(in, x_free);
       if (st != RunStatus::kOk) return st;
+      if (in.x_a_m < x_power_end_) cut_power(in.x_a_m);
       x_free = in.x_b_m;
       interruptions_.push_back(std::move(in));
       k = last + 1;
@@ -345,6 +336,55 @@ class Run {
     return k;
   }
 
+  // The lines of the power arcs, back from lambda_last on the last one (alpha continuous,
+  // lambda jumps by (alpha / u) (a+ - a-) going back across a change at speed u).
+  void set_power_lines(double lambda_last) {
+    double lambda = lambda_last;
+    for (int i = static_cast<int>(power_.size()) - 1; i >= 0; --i) {
+      Arc& a = power_[i];
+      a.lambda = lambda;
+      if (i == 0) break;
+      const Train& sh = line_->of(line_->segments[a.segment]).train();
+      const double u = a.v0_mps;
+      const double alpha = u * (train_->power_w_per_kg - (lambda * u - mu_)) /
+                           (train_->power_w_per_kg - sh.phi(u));
+      lambda += alpha / u * (line_->segments[a.segment].accel_mps2 -
+                             line_->segments[power_[i - 1].segment].accel_mps2);
+    }
+  }
+
+  // The speed of the power from rest at x (<= its end), and the index of its arc there.
+  std::optional<double> power_speed_at(double x, int* arc_index = nullptr) const {
+    for (int i = 0; i < static_cast<int>(power_.size()); ++i) {
+      const Arc& a = power_[i];
+      if (x > a.x1_m) continue;
+      if (arc_index) *arc_index = i;
+      if (x == a.x1_m) return a.v1_mps;
+      const PhaseIntegrals& I = line_->of(line_->segments[a.segment]);
+      auto g = [&](double z) { return I.power(a.v0_mps, z).distance_m - (x - a.x0_m); };
+      return root(g, a.v0_mps, a.v1_mps, -(x - a.x0_m), a.x1_m - x);
+    }
+    return std::nullopt;
+  }
+
+  // The power from rest ends at x_a < its end (where a coast begins): alpha = v there, so the
+  // line cuts phi_a at v: lambda = (phi_a(v) + mu) / v.
+  void cut_power(double x_a) {
+    int i = 0;
+    const double v_a = power_speed_at(x_a, &i).value_or(kNoValue);
+    power_.resize(i + 1);
+    Arc& a = power_.back();
+    const PhaseIntegrals& I = line_->of(line_->segments[a.segment]);
+    const ArcIntegrals c = I.power(a.v0_mps, v_a);
+    a.x1_m = x_a;
+    a.v1_mps = v_a;
+    a.time_s = c.time_s;
+    a.energy = c.energy;
+    x_power_end_ = x_a;
+    power_end_segment_ = a.segment;
+    set_power_lines((I.train().phi(v_a) + mu_) / v_a);
+  }
+
   // Hold arcs on [x0, x1], cut at the segments.
   void hold(double x0, double x1) {
     for (int k = segment_from(x0); x0 < x1; ++k) {
@@ -400,6 +440,13 @@ class Run {
     int k = segment_from(x_a);
     double x = x_a, v = V_, alpha = V_;
     double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
+    if (x_a < x_power_end_) {
+      // From the power arc at speed v < V: alpha = v, the line through phi_a(v).
+      const auto va = power_speed_at(x_a);
+      if (!va || !(*va > 0.0)) return std::nullopt;
+      v = alpha = *va;
+      lambda = (line_->of(line_->segments[k]).train().phi(v) + mu_) / v;
+    }
     for (; k < n_seg; ++k) {
       const Segment& s = line_->segments[k];
       const PhaseIntegrals& I = line_->of(s);
@@ -435,16 +482,20 @@ class Run {
                               (in.kind == PhaseKind::kCoast ? "downhill" : "uphill") +
                               " from x = " + fmt(g_s) + " m";
     auto F = [&](double x_a) { return interruption_residual(in, x_a); };
-    const auto f0 = F(g_s);
+    // The first interruption may start on the power from rest (a power - coast switch).
+    const bool first = interruptions_.empty() && in.kind == PhaseKind::kCoast;
+    const double x_start = first && g_s <= x_power_end_ ? x_power_end_ : g_s;
+    if (first) x_free = line_->segments.front().x0_m;
+    const auto f0 = F(x_start);
     if (!f0) {
       message_ = where + ": the hold does not resume after it";
       return RunStatus::kUnsupported;
     }
     // Back from the stretch's start by doubling steps to a change of sign; where the hold no
     // longer resumes, bisect towards the last point where it does.
-    double x_in = g_s, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
+    double x_in = x_start, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
     for (double d = 1.0;; d *= 2.0) {
-      const double x_a = std::max(g_s - d, x_free);
+      const double x_a = std::max(x_start - d, x_free);
       const auto f = F(x_a);
       if (f && (*f < 0.0) != (f_in < 0.0)) {
         x_out = x_a;

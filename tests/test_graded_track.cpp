@@ -279,9 +279,9 @@ TEST(GradedTrack, PerturbedRunsOfTheSameTimeNeverCostLess) {
 // mille: coasting accelerates below ~32 m/s) inside the line: the hold is interrupted by full
 // power, or a coast, that starts before the steep section and ends where the speed is V again
 // with alpha = V.
-Track steep_line(double permille) {
+Track steep_line(double permille, double start_m = 4000.0) {
   Track t{{0.0, 10000.0, 20000.0}};
-  t.gradients = {{0.0, 0.0}, {4000.0, permille}, {6000.0, 0.0}};
+  t.gradients = {{0.0, 0.0}, {start_m, permille}, {start_m + 2000.0, 0.0}};
   return t;
 }
 
@@ -291,25 +291,32 @@ TEST(GradedTrack, SteepSectionsInterruptTheHold) {
   struct Case {
     double permille, T;
     PhaseKind interruption;
+    double start_m = 4000.0;
   };
+  // The last case: the downhill begins at 300 m, so the power from rest switches straight to
+  // the coast (alpha = v there, no hold before the downhill).
   for (const Case& c : {Case{25.0, 1000.0, PhaseKind::kPower}, Case{25.0, 1300.0, PhaseKind::kPower},
-                        Case{-6.0, 1000.0, PhaseKind::kCoast}, Case{-6.0, 3000.0, PhaseKind::kCoast}}) {
-    const Track track = steep_line(c.permille);
+                        Case{-6.0, 1000.0, PhaseKind::kCoast}, Case{-6.0, 3000.0, PhaseKind::kCoast},
+                        Case{-6.0, 1000.0, PhaseKind::kCoast, 300.0}}) {
+    const Track track = steep_line(c.permille, c.start_m);
     const TimeWindows w = TimeWindows::unconstrained(2, 0.0, c.T);
     const Strategy st = solver.solve(train, track, w);
     ASSERT_TRUE(st.ok()) << c.permille << " per mille, T = " << c.T << ": " << st.message;
     expect_matches_forward(train, track, w, st);
     // hold, interruption starting before x = 4000, hold again after x = 6000.
     int start = -1, resume = -1;
+    const PhaseKind before = c.start_m < 1000.0 ? PhaseKind::kPower : PhaseKind::kHold;
     for (int i = 1; i + 1 < static_cast<int>(st.phases.size()); ++i) {
-      if (st.phases[i - 1].kind == PhaseKind::kHold && st.phases[i].kind == c.interruption && start < 0)
+      if (st.phases[i - 1].kind == before && st.phases[i].kind == c.interruption && start < 0)
         start = i;
       if (start >= 0 && resume < 0 && i > start && st.phases[i].kind == PhaseKind::kHold) resume = i;
     }
     ASSERT_GE(start, 0) << c.permille << " " << c.T;
     ASSERT_GT(resume, start);
-    EXPECT_LT(st.phases[start].x_start_m, 4000.0);
-    EXPECT_GT(st.phases[resume].x_start_m, 6000.0);
+    if (before == PhaseKind::kHold) {
+      EXPECT_LT(st.phases[start].x_start_m, c.start_m);
+    }
+    EXPECT_GT(st.phases[resume].x_start_m, c.start_m + 2000.0);
     const double V = st.hold_speeds_mps[0];
     EXPECT_CLOSE(st.phases[resume].v_start_mps, V, 1e-12);
 
