@@ -149,7 +149,9 @@ class Run {
   // Power from rest to V, then the interruptions of the hold at the steep stretches after it.
   RunStatus prepare() {
     power_.clear();
+    uncut_power_.clear();
     interruptions_.clear();
+    coast_limit_ = line_->segments.back().x1_m;
     const int n_seg = static_cast<int>(line_->segments.size());
     double x = line_->segments.front().x0_m, v = 0.0;
     bool reached = false;
@@ -202,9 +204,9 @@ class Run {
         ++last;
       }
       if (last + 1 >= n_seg) {
-        message_ = std::string("the steep ") + (down ? "downhill" : "uphill") + " from x = " +
-                   fmt(line_->segments[k].x0_m) + " m reaches the end of the line";
-        return RunStatus::kUnsupported;
+        // The hold cannot resume before x_n: the final coast must begin before the stretch.
+        coast_limit_ = line_->segments[k].x0_m;
+        break;
       }
       Interruption in;
       in.kind = down ? PhaseKind::kCoast : PhaseKind::kPower;
@@ -212,7 +214,11 @@ class Run {
       in.stretch_last = last;
       const RunStatus st = interrupt(in, x_free);
       if (st != RunStatus::kOk) return st;
-      if (in.x_a_m < x_power_end_) cut_power(in.x_a_m);
+      if (in.x_a_m < x_power_end_) {
+        uncut_power_ = power_;
+        uncut_power_end_ = {x_power_end_, static_cast<double>(power_end_segment_)};
+        cut_power(in.x_a_m);
+      }
       x_free = in.x_b_m;
       interruptions_.push_back(std::move(in));
       k = last + 1;
@@ -222,6 +228,22 @@ class Run {
   }
   // The earliest point of the final coast: after the power and every interruption.
   double x_free_m() const { return x_free_; }
+  // The latest: x_n, or the start of a steep stretch the hold cannot resume after.
+  double coast_limit_m() const { return coast_limit_; }
+  // The final coast begins before the last interruption instead (it coasts, or powers, through
+  // that stretch and never resumes the hold).
+  void drop_last_interruption() {
+    const Interruption& in = interruptions_.back();
+    coast_limit_ = line_->segments[in.stretch_first].x0_m;
+    if (interruptions_.size() == 1 && !uncut_power_.empty()) {
+      power_ = uncut_power_;
+      x_power_end_ = uncut_power_end_.first;
+      power_end_segment_ = static_cast<int>(uncut_power_end_.second);
+      uncut_power_.clear();
+    }
+    interruptions_.pop_back();
+    x_free_ = interruptions_.empty() ? x_power_end_ : interruptions_.back().x_b_m;
+  }
   bool interrupted() const { return !interruptions_.empty(); }
   const std::string& message() const { return message_; }
 
@@ -541,7 +563,9 @@ class Run {
   double V_, mu_;
   std::vector<Arc> power_, tail_;
   std::vector<Interruption> interruptions_;
-  double x_power_end_ = 0.0, x_free_ = 0.0;
+  double x_power_end_ = 0.0, x_free_ = 0.0, coast_limit_ = 0.0;
+  std::vector<Arc> uncut_power_;                  // the power before a power - coast switch
+  std::pair<double, double> uncut_power_end_{};  // its end and its segment
   int power_end_segment_ = 0;
   double brake_speed_ = kNoValue;
   double lambda_coast_start_ = kNoValue;
@@ -563,16 +587,26 @@ RunResult run_at(const Line& line, Run& run) {
   if (out.status != RunStatus::kOk) return out;
   out.status = RunStatus::kFailed;
   const double x_end = line.segments.back().x1_m;
-  const double x_free = run.x_free_m();
   auto f = [&](double xc) { return run.finish(xc); };
-  const double f_lo = f(x_free);
+  double f_lo = f(run.x_free_m());
+  // Where the final coast must begin before an interruption, it replaces it.
+  while (!(f_lo < 0.0) && run.interrupted()) {
+    run.drop_last_interruption();
+    f_lo = f(run.x_free_m());
+  }
   if (!(f_lo < 0.0)) {
-    if (std::isnan(f_lo)) return out;
-    out.status = run.interrupted() ? RunStatus::kUnsupported : RunStatus::kNoHold;
-    out.message = "the final coast would begin before the hold resumes after a steep section";
+    if (!std::isnan(f_lo)) out.status = RunStatus::kNoHold;
     return out;
   }
-  const auto xc = root(f, x_free, x_end, f_lo, f(x_end));
+  const double x_free = run.x_free_m(), x_hi = run.coast_limit_m();
+  const double f_hi = x_hi < x_end ? f(x_hi) : f(x_end);
+  if (!(f_hi >= 0.0)) {
+    out.status = RunStatus::kUnsupported;
+    out.message = "the final coast from the start of the steep section at x = " + fmt(x_hi) +
+                  " m stops before x_n";
+    return out;
+  }
+  const auto xc = root(f, x_free, x_hi, f_lo, f_hi);
   if (!xc) return out;
   const double miss = run.finish(*xc);
   if (!(std::abs(miss) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;

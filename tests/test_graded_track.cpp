@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <map>
 #include <limits>
@@ -134,7 +132,6 @@ void random_lines_match_forward_integration(double min_permille, double max_perm
                   st.message.find("windows.arrive_s") != std::string::npos)
           << st.message;
       ++refused;
-      if (getenv("GRADED_DEBUG")) fprintf(stderr, "%s\n", st.message.c_str());
       continue;
     }
     ASSERT_TRUE(st.ok()) << "trial " << trial << ": " << st.message;
@@ -152,7 +149,7 @@ TEST(GradedTrack, RandomLinesMatchForwardIntegration) {
 
 // Steep sections: many holds interrupted by a coast or full power.
 TEST(GradedTrack, RandomSteepLinesMatchForwardIntegration) {
-  random_lines_match_forward_integration(-8.0, 12.0, 60, 1);
+  random_lines_match_forward_integration(-8.0, 12.0, 60, 4);
 }
 
 
@@ -344,6 +341,44 @@ TEST(GradedTrack, SteepSectionsInterruptTheHold) {
   }
 }
 
+// A steep downhill to the end of the line: the final coast begins before it, crosses it
+// (faster, then slower) and brakes where its line reaches zero; the hold never resumes.
+TEST(GradedTrack, FinalCoastAcrossASteepDownhill) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  Track track{{0.0, 10000.0, 20000.0}};
+  track.gradients = {{0.0, 0.0}, {16000.0, -6.0}};
+  for (double T : {1000.0, 1400.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << "T = " << T << ": " << st.message;
+    expect_matches_forward(train, track, w, st);
+    double last_hold_end = 0.0;
+    bool speeds_up = false;  // the downhill speeds the coast up
+    for (const Phase& ph : st.phases) {
+      if (ph.kind == PhaseKind::kHold) last_hold_end = ph.x_end_m;
+      if (ph.kind == PhaseKind::kCoast && ph.v_end_mps > ph.v_start_mps) speeds_up = true;
+    }
+    EXPECT_LT(last_hold_end, 16000.0);
+    EXPECT_TRUE(speeds_up);
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    const double V = st.hold_speeds_mps[0];
+    auto hold_at = [V](std::vector<Phase>& phases, double dv) {
+      for (Phase& ph : phases)
+        if (ph.kind == PhaseKind::kHold) ph.v_start_mps = ph.v_end_mps = V + dv;
+    };
+    auto excess = excess_of_perturbed_runs(train, track, w, st, hold_at, {-0.1, -0.02, 0.02, 0.1});
+    EXPECT_GT(excess[-0.1], 1e-7 * st.energy) << T;
+    EXPECT_GT(excess[0.1], 1e-7 * st.energy) << T;
+    const double a = excess[-0.02], b = excess[0.02];
+    EXPECT_LT(std::abs(a - b), 0.2 * (a + b)) << T << ": " << a << " vs " << b;
+  }
+}
+
 // What is not solved exactly is refused by name; level track never reaches the graded path.
 TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   const SingleTrainSolver solver;
@@ -355,11 +390,12 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   EXPECT_NE(st.message.find("track.gradient"), std::string::npos) << st.message;
   EXPECT_NE(st.message.find("x = 16000"), std::string::npos) << st.message;
 
-  Track down{{0.0, 10000.0, 20000.0}};
-  down.gradients = {{0.0, 0.0}, {16000.0, -6.0}};
-  st = solver.solve(train, down, TimeWindows::unconstrained(2, 0.0, 3000.0));
+  Track mixed{{0.0, 10000.0, 20000.0}};
+  mixed.gradients = {{0.0, 0.0}, {4000.0, -6.0}, {5000.0, 25.0}, {6000.0, 0.0}};
+  st = solver.solve(train, mixed, TimeWindows::unconstrained(2, 0.0, 1000.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(st.message.find("downhill"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("steep downhill next to a steep uphill at x = 5000"), std::string::npos)
+      << st.message;
 
   Track graded = steep;
   graded.gradients = {{0.0, 1.0}};
