@@ -656,6 +656,12 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   const double T = windows.arrive_s - windows.depart_s;
   const std::string refuse_tail = "; the exact solver does not yet solve it (`ttsep reference` does)";
 
+  if (train.force_limit_mps2 != std::numeric_limits<double>::infinity())
+    return failed(SolveStatus::kInvalidInput,
+                  "train.max_force = " + fmt(train.force_limit_mps2) +
+                      " m/s^2: the force limit binds on the power from rest (below P / F = " +
+                      fmt(P / train.force_limit_mps2) +
+                      " m/s); not yet solved exactly (`ttsep reference` solves it)");
   // The brake must stop the train on every downhill.
   for (const Segment& s : line.segments) {
     if (!(train.brake_mps2 + train.r0_mps2 - s.accel_mps2 > 0.0))
@@ -801,6 +807,35 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       if (!ok) return broken("eta outside [-1, 0]", a);
     } else if (std::max(L0, L1) > tol) {
       return broken("eta > -1 (brake where the line is above zero)", a);
+    }
+  }
+
+  // Speed limits and the maximum speed: the run is optimal for the limited problem where it
+  // keeps them (the limits are then inactive); a binding limit is refused. Every arc's speed is
+  // monotone (one segment, one control), so its highest speed is at an end.
+  for (const Arc& a : arcs) {
+    const double v_top = std::max(a.v0_mps, a.v1_mps);
+    double limit = train.max_speed_mps, limit_at = a.x0_m;
+    bool from_track = false;
+    for (size_t i = 0; i < track.speed_limits.size(); ++i) {
+      const double x0 = track.speed_limits[i].start_m;
+      const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
+                                                           : track.signals_m.back();
+      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
+      if (track.speed_limits[i].limit_mps < limit) {
+        limit = track.speed_limits[i].limit_mps;
+        limit_at = x0;
+        from_track = true;
+      }
+    }
+    if (v_top > limit * (1.0 + 1e-12)) {
+      return failed(SolveStatus::kInvalidInput,
+                    std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
+                        fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
+                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
+                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) +
+                        " m); binding speed limits are not yet solved exactly (`ttsep reference` "
+                        "solves them)");
     }
   }
 

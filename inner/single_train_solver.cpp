@@ -40,19 +40,18 @@ std::string validate_all(const SingleTrainSolver::Options& options, const Train&
   if (e.empty()) e = track.validate();
   if (e.empty()) e = windows.validate(track.n_sections());
   if (!e.empty()) return e;
-  // Until the engine has the shapes of limited lines (issue 14), such input is refused rather
-  // than solved as if it were unlimited. Graded track is solved by detail::solve_graded_journey,
-  // which refuses by name what it does not solve.
-  if (track.has_speed_limits())
-    return "track.speed_limit: the exact solver does not yet solve speed limits; `ttsep "
-           "reference` does";
-  if (train.force_limit_mps2 != std::numeric_limits<double>::infinity())
-    return "train.max_force: the exact solver does not yet solve a force limit; `ttsep "
-           "reference` does";
-  if (train.max_speed_mps < train.top_speed_mps())
-    return "train.max_speed: the exact solver does not yet solve a maximum speed below the top "
-           "speed; `ttsep reference` does";
+  // Real-line input goes to detail::solve_graded_journey, which refuses by name what it does
+  // not solve (binding speed limits, the force limit, ...): never solved as if it were absent.
   return {};
+}
+
+// Level track with no limit binding by construction takes the engine of docs/inner-solver.md;
+// anything else (a gradient, a speed limit, a force limit, a maximum speed below the top speed)
+// the real-line path.
+bool real_line(const Train& train, const Track& track) {
+  return !track.is_level() || track.has_speed_limits() ||
+         train.force_limit_mps2 != std::numeric_limits<double>::infinity() ||
+         train.max_speed_mps < train.top_speed_mps();
 }
 
 }  // namespace
@@ -66,7 +65,7 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows, const WarmStart& start) const {
   auto unsolved = [](const Strategy& x) { return x.status == SolveStatus::kNotConverged; };
   Strategy s = solve_once(train, track, windows, start, WarmStartAccess::brake_exits(start));
-  if (!track.is_level()) return s;  // one path, no warm start: nothing to retry
+  if (real_line(train, track)) return s;  // one path, no warm start: nothing to retry
   const WarmStart cold = WarmStartAccess::fastest_only(start);
   // A warm start can lead Newton into the basin of a state the active-set loop cannot leave;
   // the answer must not depend on the start, so the cold path has the last word.
@@ -89,7 +88,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return failed(SolveStatus::kInvalidInput, e);
   // Graded track has its own path (level track never reaches it, so its results are unchanged).
-  if (!track.is_level()) return detail::solve_graded_journey(options_, train, track, windows);
+  if (real_line(train, track)) return detail::solve_graded_journey(options_, train, track, windows);
   return detail::solve_active_set(options_, train, track, windows, start, brake_exits);
 }
 
@@ -101,7 +100,7 @@ Strategy SingleTrainSolver::solve_equality(const Train& train, const Track& trac
     return failed(SolveStatus::kInvalidInput, e);
   if (signals.size() != bound_kind.size())
     return failed(SolveStatus::kInvalidInput, "signals and bound_kind differ in size");
-  if (!track.is_level()) {
+  if (real_line(train, track)) {
     if (!signals.empty())
       return failed(SolveStatus::kInvalidInput,
                     "track.gradient: pinned windows on graded track are not yet solved exactly "

@@ -20,6 +20,8 @@
 namespace ttsep {
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 using testing::integrate_forward;
 
 Train seed_train() { return Train{3.0, 0.3, 6.75e-3, 0.0, 5e-5}; }
@@ -415,11 +417,35 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("windows.arrive_s"), std::string::npos) << st.message;
 
+  // A speed limit the run alone exceeds binds (refused); one it keeps is inactive (the same
+  // optimum), on graded and on level track.
   Track limited = graded;
-  limited.speed_limits = {{0.0, 20.0}};
+  limited.speed_limits = {{0.0, kInf}, {5000.0, 15.0}, {8000.0, kInf}};
   st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(st.message.find("track.speed_limit"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("track.speed_limit: the limit of 15 m/s from x = 5000 m binds"),
+            std::string::npos)
+      << st.message;
+  limited.speed_limits = {{0.0, kInf}, {5000.0, alone.hold_speeds_mps[0] + 0.01}};
+  st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_EQ(st.energy, alone.energy);
+  Train slow = train;
+  slow.max_speed_mps = alone.hold_speeds_mps[0] - 0.01;
+  st = solver.solve(slow, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
+  Track level{graded.signals_m};
+  level.speed_limits = {{0.0, 30.0}};
+  const Strategy level_alone = solver.solve(train, Track{graded.signals_m}, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  st = solver.solve(train, level, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  ASSERT_TRUE(st.ok() && level_alone.ok()) << st.message;
+  EXPECT_CLOSE(st.energy, level_alone.energy, 1e-10);  // the two engines agree
+  Train forced = train;
+  forced.force_limit_mps2 = 0.5;
+  st = solver.solve(forced, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("train.max_force"), std::string::npos) << st.message;
 }
 
 }  // namespace

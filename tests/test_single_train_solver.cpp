@@ -1048,8 +1048,8 @@ TEST(SingleTrainSolver, BadParametersAreInvalidInputNamingTheField) {
 TEST(SingleTrainSolver, RealLineInputItCannotSolveIsRefusedByName) {
   const SingleTrainSolver solver;
   const TimeWindows w = TimeWindows::unconstrained(4, 0, 7200);
-  Track graded = kSeedTrack;  // a steep uphill (full power holds only ~14 m/s on 25 per mille)
-  graded.gradients = {{0.0, 0.0}, {30000.0, 25.0}, {32000.0, 0.0}};
+  Track graded = kSeedTrack;  // a steep downhill next to a steep uphill: not yet solved
+  graded.gradients = {{0.0, 0.0}, {30000.0, -8.0}, {31000.0, 25.0}, {32000.0, 0.0}};
   Strategy st = solver.solve(seed_train(), graded, w);
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("track.gradient"), std::string::npos) << st.message;
@@ -1058,10 +1058,14 @@ TEST(SingleTrainSolver, RealLineInputItCannotSolveIsRefusedByName) {
   flat_rows.speed_limits = {{0.0, std::numeric_limits<double>::infinity()}};
   EXPECT_EQ(solver.solve(seed_train(), flat_rows, w).status, SolveStatus::kOptimal);
   Train limited = seed_train();
-  limited.max_speed_mps = 30.0;
+  limited.max_speed_mps = 15.0;  // below the run's hold speed (~20 m/s): binds
   st = solver.solve(limited, kSeedTrack, w);
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
+  limited.max_speed_mps = 30.0;  // above it: inactive, the level optimum (another engine)
+  st = solver.solve(limited, kSeedTrack, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_CLOSE(st.energy, solver.solve(seed_train(), kSeedTrack, w).energy, 1e-10);
   limited.max_speed_mps = 200.0;  // above the top speed: no constraint
   EXPECT_EQ(solver.solve(limited, kSeedTrack, w).status, SolveStatus::kOptimal);
 }
