@@ -49,14 +49,31 @@ struct Arc {
   int segment = 0;
   double x0_m = 0.0, x1_m = 0.0, v0_mps = 0.0, v1_mps = 0.0;
   double time_s = 0.0, energy = 0.0;
-  double lambda = 0.0;  // the costate line's slope on a coast or brake arc (mu is psi(V))
+  double lambda = 0.0;  // the costate line's slope on the arc (mu is psi(V))
+  bool force = false;   // full traction at the force limit, p = F v (below P / F)
 };
 
 // The line cut at every gradient change and every signal, with the closed forms per gradient.
+// Full traction at the force limit on a constant gradient: v dv/dx = F - (r(v) - a), so
+// dx = v dv / (F - r_a), dt = dv / (F - r_a): the brake's forms with Q = -F. Their denominator
+// q = r_a - F is negative from rest up to the force equilibrium speed (q's positive root, where
+// F no longer outgrows the resistance), the partial-fraction form of rational_integrals.hpp.
+struct ForceArcForms {
+  detail::RationalIntegral dist;  // int v / q
+  double equilibrium_mps = 0.0;   // the positive root of q
+  ArcIntegrals operator()(double force_mps2, double v0, double v1) const {
+    const double t = v1 < v0 ? dist.q.reciprocal_integral(v1, v0) : -dist.q.reciprocal_integral(v0, v1);
+    const double x = -dist(v0, v1);
+    return {x, t, force_mps2 * x};
+  }
+};
+
 struct Line {
   std::vector<Segment> segments;
   std::vector<PhaseIntegrals> integrals;
+  std::vector<ForceArcForms> force;  // parallel to integrals; empty without a force limit
   const PhaseIntegrals& of(const Segment& s) const { return integrals[s.integrals]; }
+  const ForceArcForms& force_of(const Segment& s) const { return force[s.integrals]; }
 
   Line(const Train& train, const Track& track) {
     std::vector<double> cuts = track.signals_m;
@@ -73,7 +90,18 @@ struct Line {
       s.permille = track.permille_at(s.x0_m);
       s.accel_mps2 = train.gradient_accel_mps2(s.permille);
       auto [it, inserted] = by_accel.emplace(s.accel_mps2, static_cast<int>(integrals.size()));
-      if (inserted) integrals.push_back(PhaseIntegrals::on_gradient(train, s.accel_mps2));
+      if (inserted) {
+        integrals.push_back(PhaseIntegrals::on_gradient(train, s.accel_mps2));
+        const double F = train.force_limit_mps2;
+        if (std::isfinite(F)) {
+          const Train& sh = integrals.back().train();
+          ForceArcForms f;
+          const auto q = detail::Quadratic::make(sh.r2_per_m, sh.r1_per_s, sh.r0_mps2 - F);
+          f.dist = detail::RationalIntegral::make(q, 1.0, 0.0);
+          f.equilibrium_mps = q.partial ? q.rho_plus : kNoValue;
+          force.push_back(f);
+        }
+      }
       s.integrals = it->second;
       segments.push_back(s);
     }
@@ -141,9 +169,13 @@ class Run {
   // Where the hold at V cannot be kept: coasting accelerates (r(V) <= a) or full power cannot
   // hold it (phi_a(V) >= P).
   bool steep_down(const Segment& s) const { return !(line_->of(s).train().resistance(V_) > 0.0); }
-  bool steep_up(const Segment& s) const {
-    return !(line_->of(s).train().phi(V_) < train_->power_w_per_kg);
+  bool steep_up(const Segment& s) const { return !(line_->of(s).train().phi(V_) < traction(V_)); }
+  // The most traction at v: min(P, F v).
+  double traction(double v) const {
+    return std::min(train_->power_w_per_kg, train_->force_limit_mps2 * v);
   }
+  // P / F: below it the force limit binds (0 without one).
+  double force_speed() const { return train_->power_w_per_kg / train_->force_limit_mps2; }
   bool steep(const Segment& s) const { return steep_down(s) || steep_up(s); }
 
   // Power from rest to V, then the interruptions of the hold at the steep stretches after it.
@@ -155,9 +187,48 @@ class Run {
     const int n_seg = static_cast<int>(line_->segments.size());
     double x = line_->segments.front().x0_m, v = 0.0;
     bool reached = false;
+    const double v_force = force_speed();  // below it the force limit binds
     for (int k = 0; k < n_seg && !reached; ++k) {
       const Segment& s = line_->segments[k];
       const PhaseIntegrals& I = line_->of(s);
+      // At the force limit up to min(P / F, V), then at full power.
+      if (v < v_force) {
+        const ForceArcForms& f = line_->force_of(s);
+        const double F = train_->force_limit_mps2;
+        const double target = std::min(v_force, V_);
+        if (!(f.equilibrium_mps > target)) {
+          message_ = "the force limit cannot accelerate the train past " +
+                     fmt(f.equilibrium_mps) + " m/s on the segment from x = " + fmt(s.x0_m) + " m";
+          return RunStatus::kUnsupported;
+        }
+        const double len = s.x1_m - x;
+        const ArcIntegrals full = f(F, v, target);
+        if (full.distance_m <= len) {
+          power_.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, target, full.time_s,
+                            full.energy, 0.0, true});
+          x += full.distance_m;
+          v = target;
+          if (v == V_) {
+            x_power_end_ = x;
+            power_end_segment_ = k;
+            reached = true;
+            break;
+          }
+        } else {
+          auto g = [&](double z) { return f(F, v, z).distance_m - len; };
+          const auto w = root(g, v, target, -len, full.distance_m - len);
+          if (!w) return RunStatus::kFailed;
+          const ArcIntegrals a = f(F, v, *w);
+          power_.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy, 0.0, true});
+          x = s.x1_m;
+          v = *w;
+          continue;
+        }
+      }
+      if (I.top_speed_mps() < v_force) {
+        message_ = "the force limit binds on full power on the steep uphill from x = " + fmt(s.x0_m) + " m";
+        return RunStatus::kUnsupported;
+      }
       const double len = s.x1_m - x;
       if (V_ < I.top_speed_mps() && v < V_) {
         const ArcIntegrals full = I.power(v, V_);
@@ -368,8 +439,8 @@ class Run {
       if (i == 0) break;
       const Train& sh = line_->of(line_->segments[a.segment]).train();
       const double u = a.v0_mps;
-      const double alpha = u * (train_->power_w_per_kg - (lambda * u - mu_)) /
-                           (train_->power_w_per_kg - sh.phi(u));
+      const double alpha = u * (traction(u) - (lambda * u - mu_)) / (traction(u) - sh.phi(u));
+      // A change from force to power traction inside a segment leaves lambda as it is.
       lambda += alpha / u * (line_->segments[a.segment].accel_mps2 -
                              line_->segments[power_[i - 1].segment].accel_mps2);
     }
@@ -382,11 +453,17 @@ class Run {
       if (x > a.x1_m) continue;
       if (arc_index) *arc_index = i;
       if (x == a.x1_m) return a.v1_mps;
-      const PhaseIntegrals& I = line_->of(line_->segments[a.segment]);
-      auto g = [&](double z) { return I.power(a.v0_mps, z).distance_m - (x - a.x0_m); };
+      auto g = [&](double z) { return power_arc(a, a.v0_mps, z).distance_m - (x - a.x0_m); };
       return root(g, a.v0_mps, a.v1_mps, -(x - a.x0_m), a.x1_m - x);
     }
     return std::nullopt;
+  }
+
+  // The integrals of a power arc (at the force limit or full power) between two speeds.
+  ArcIntegrals power_arc(const Arc& a, double v0, double v1) const {
+    const Segment& s = line_->segments[a.segment];
+    return a.force ? line_->force_of(s)(train_->force_limit_mps2, v0, v1)
+                   : line_->of(s).power(v0, v1);
   }
 
   // The power from rest ends at x_a < its end (where a coast begins): alpha = v there, so the
@@ -397,7 +474,7 @@ class Run {
     power_.resize(i + 1);
     Arc& a = power_.back();
     const PhaseIntegrals& I = line_->of(line_->segments[a.segment]);
-    const ArcIntegrals c = I.power(a.v0_mps, v_a);
+    const ArcIntegrals c = power_arc(a, a.v0_mps, v_a);
     a.x1_m = x_a;
     a.v1_mps = v_a;
     a.time_s = c.time_s;
@@ -449,8 +526,7 @@ class Run {
   double alpha_at(PhaseKind kind, const PhaseIntegrals& I, double lambda, double w) const {
     const double L = lambda * w - mu_;
     if (kind == PhaseKind::kCoast) return L / I.train().resistance(w);
-    const double P = train_->power_w_per_kg;
-    return w * (P - L) / (P - I.train().phi(w));
+    return w * (traction(w) - L) / (traction(w) - I.train().phi(w));
   }
 
   // The arc of in.kind from (x_a, V) until the speed is V again beyond the stretch; alpha there
@@ -487,6 +563,8 @@ class Run {
       }
       const auto w = arc_end_speed(I, in.kind, v, len);
       if (!w) return std::nullopt;
+      // Full power below P / F would be at the force limit: not in an interruption yet.
+      if (in.kind == PhaseKind::kPower && std::min(v, *w) < force_speed()) return std::nullopt;
       const ArcIntegrals a = in.kind == PhaseKind::kCoast ? I.coast(v, *w) : I.power(v, *w);
       in.arcs.push_back({in.kind, k, x, s.x1_m, v, *w, a.time_s, a.energy, lambda});
       if (*w != v) alpha = alpha_at(in.kind, I, lambda, *w);
@@ -656,12 +734,6 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   const double T = windows.arrive_s - windows.depart_s;
   const std::string refuse_tail = "; the exact solver does not yet solve it (`ttsep reference` does)";
 
-  if (train.force_limit_mps2 != std::numeric_limits<double>::infinity())
-    return failed(SolveStatus::kInvalidInput,
-                  "train.max_force = " + fmt(train.force_limit_mps2) +
-                      " m/s^2: the force limit binds on the power from rest (below P / F = " +
-                      fmt(P / train.force_limit_mps2) +
-                      " m/s); not yet solved exactly (`ttsep reference` solves it)");
   // The brake must stop the train on every downhill.
   for (const Segment& s : line.segments) {
     if (!(train.brake_mps2 + train.r0_mps2 - s.accel_mps2 > 0.0))
@@ -783,12 +855,14 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   // interruption), and every hold non-steep.
   for (const Arc& a : arcs) {
     const Train& sh = line.of(line.segments[a.segment]).train();
-    if (a.kind == PhaseKind::kHold && !(sh.resistance(V) >= 0.0 && sh.phi(V) <= P))
+    if (a.kind == PhaseKind::kHold &&
+        !(sh.resistance(V) >= 0.0 && sh.phi(V) <= std::min(P, train.force_limit_mps2 * V)))
       return broken("a hold where the hold speed is steep", a);
     if (a.kind == PhaseKind::kPower) {
       // eta = (phi_a - L) / (P - phi_a) >= 0; above a steep uphill's top speed P - phi_a < 0.
       const auto [gmin, gmax] = gap_range(sh, a.lambda, mu, a.v0_mps, a.v1_mps);
-      const bool below_top = sh.phi(0.5 * (a.v0_mps + a.v1_mps)) < P;
+      const double mid = 0.5 * (a.v0_mps + a.v1_mps);
+      const bool below_top = sh.phi(mid) < std::min(P, train.force_limit_mps2 * mid);
       if (below_top ? gmin < -tol : gmax > tol) return broken("eta < 0 on full power", a);
     }
   }

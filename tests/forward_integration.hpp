@@ -59,7 +59,11 @@ inline ForwardResult integrate_forward(const Train& train, const Track& track,
       const double v = std::sqrt(2.0 * std::max(st[0], 0.0));
       double p = 0.0, q = 0.0;
       switch (ph.kind) {
-        case PhaseKind::kPower: p = train.power_w_per_kg; break;
+        // Full traction is min(P, F v) (the force limit; without one, F = inf gives P).
+        case PhaseKind::kPower:
+          p = train.force_limit_mps2 * v < train.power_w_per_kg ? train.force_limit_mps2 * v
+                                                                : train.power_w_per_kg;
+          break;
         case PhaseKind::kHold: p = hold_power; break;
         case PhaseKind::kCoast: break;
         case PhaseKind::kBrake: q = train.brake_mps2; break;
@@ -69,6 +73,15 @@ inline ForwardResult integrate_forward(const Train& train, const Track& track,
       d[1] = v;
       d[2] = p;
     };
+    if (ph.kind == PhaseKind::kPower && y[0] == 0.0 && std::isfinite(train.force_limit_mps2)) {
+      // From rest at the force limit de/dt = (F - r(0) + a) v vanishes at e = 0 (the ODE in e
+      // does not leave rest); the first millisecond in closed form: dv/dt = F - r(0) + a (its
+      // error, of order r1 F dt^2, is below 1e-9 m/s).
+      const double acc = train.force_limit_mps2 - train.resistance(0.0) + a, dt0 = 1e-3;
+      const double dx = 0.5 * acc * dt0 * dt0;
+      y = {0.5 * acc * acc * dt0 * dt0, y[1] + dx, y[2] + train.force_limit_mps2 * dx};
+      t += dt0;
+    }
     auto stepper = odeint::make_dense_output(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>());
     stepper.initialize(y, t, 0.05);
     // The brake of the last phase runs until the train stops; every other phase until x_end.

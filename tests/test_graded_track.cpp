@@ -48,9 +48,12 @@ void expect_matches_forward(const Train& train, const Track& track, const TimeWi
   // the stop by ~1 m, the energy by ~1e-4 relative).
   EXPECT_CLOSE(f.energy, st.energy, 1e-8);
   EXPECT_CLOSE(f.stop_position_m, track.signals_m.back(), 0.0, 1e-4);
-  EXPECT_CLOSE(f.stop_time_s, w.arrive_s, 0.0, 1e-5);
+  // The stop is a double root of e = v^2/2 in t (e ~ Q^2 (t_stop - t)^2 / 2), so the ODE's error
+  // in e (~1e-13) moves the time it finds by ~sqrt(2e-13)/Q ~ 1e-6 s: 1e-4 s is that with room,
+  // and far below a wrong switching point (1 m moves the arrival by ~0.05 s).
+  EXPECT_CLOSE(f.stop_time_s, w.arrive_s, 0.0, 1e-4);
   for (int j = 1; j < track.n_sections(); ++j)
-    EXPECT_CLOSE(f.signal_times_s[j], st.signal_times_s[j], 0.0, 1e-5) << "signal " << j;
+    EXPECT_CLOSE(f.signal_times_s[j], st.signal_times_s[j], 0.0, 1e-8) << "signal " << j;
 }
 
 // A constant gradient is level track with r0 - a: the graded path against the level engine.
@@ -114,6 +117,7 @@ void random_lines_match_forward_integration(double min_permille, double max_perm
     train.r1_per_s = u(rng) < 0.5 ? 0.0 : 1e-3 * u(rng);
     train.r2_per_m = 2e-5 + 6e-5 * u(rng);
     train.brake_mps2 = 0.2 + 0.5 * u(rng);
+    if (u(rng) < 0.5) train.force_limit_mps2 = 0.25 + 0.5 * u(rng);  // P / F of 1.3-16 m/s
     Track track;
     const int n = 2 + static_cast<int>(4 * u(rng));
     track.signals_m = {0.0};
@@ -381,6 +385,53 @@ TEST(GradedTrack, FinalCoastAcrossASteepDownhill) {
   }
 }
 
+// A force limit (p <= min(P, F v)): the power from rest runs at the force limit up to P / F,
+// then at full power; checked on rolling lines, with steep sections, against forward
+// integration, central differences and other hold powers.
+TEST(GradedTrack, ForceLimitedStart) {
+  const SingleTrainSolver solver;
+  Train train = seed_train();
+  train.force_limit_mps2 = 0.3;  // P / F = 10 m/s
+  const Strategy level_unlimited =
+      solver.solve(seed_train(), Track{rolling_line().signals_m},
+                   TimeWindows::unconstrained(rolling_line().n_sections(), 0.0, 1500.0));
+  struct Case {
+    Track track;
+    double T;
+  };
+  for (const Case& c : {Case{rolling_line(), 1500.0}, Case{rolling_line(), 2000.0},
+                        Case{Track{rolling_line().signals_m}, 1500.0},
+                        Case{steep_line(25.0), 1300.0}, Case{steep_line(-6.0, 300.0), 1000.0}}) {
+    const TimeWindows w = TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T);
+    const Strategy st = solver.solve(train, c.track, w);
+    ASSERT_TRUE(st.ok()) << "T = " << c.T << ": " << st.message;
+    expect_matches_forward(train, c.track, w, st);
+    // The first power arc ends at P / F (or at the hold speed below it).
+    ASSERT_FALSE(st.phases.empty());
+    EXPECT_LE(st.phases[0].v_end_mps, 10.0 + 1e-9);
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, c.track, TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T + h));
+    const Strategy dn = solver.solve(train, c.track, TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    const double V = st.hold_speeds_mps[0];
+    auto hold_at = [V](std::vector<Phase>& phases, double dv) {
+      for (Phase& ph : phases)
+        if (ph.kind == PhaseKind::kHold) ph.v_start_mps = ph.v_end_mps = V + dv;
+    };
+    auto excess = excess_of_perturbed_runs(train, c.track, w, st, hold_at, {-0.05, -0.01, 0.01, 0.05});
+    EXPECT_GT(excess[-0.05], 1e-8 * st.energy);
+    EXPECT_GT(excess[0.05], 1e-8 * st.energy);
+    const double a = excess[-0.01], b = excess[0.01];
+    EXPECT_LT(std::abs(a - b), 0.2 * (a + b)) << a << " vs " << b;
+  }
+  // The force limit costs time at the start, so the same journey needs more energy.
+  const Strategy level_forced = solver.solve(train, Track{rolling_line().signals_m},
+                                             TimeWindows::unconstrained(rolling_line().n_sections(), 0.0, 1500.0));
+  ASSERT_TRUE(level_forced.ok() && level_unlimited.ok());
+  EXPECT_GT(level_forced.energy, level_unlimited.energy);
+}
+
 // What is not solved exactly is refused by name; level track never reaches the graded path.
 TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   const SingleTrainSolver solver;
@@ -441,11 +492,13 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   st = solver.solve(train, level, TimeWindows::unconstrained(2, 0.0, 1200.0));
   ASSERT_TRUE(st.ok() && level_alone.ok()) << st.message;
   EXPECT_CLOSE(st.energy, level_alone.energy, 1e-10);  // the two engines agree
-  Train forced = train;
-  forced.force_limit_mps2 = 0.5;
-  st = solver.solve(forced, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  Train weak = train;  // a force limit that cannot even start the train on 25 per mille
+  weak.force_limit_mps2 = 0.2;
+  Track uphill = graded;
+  uphill.gradients = {{0.0, 25.0}, {3000.0, 0.0}};
+  st = solver.solve(weak, uphill, TimeWindows::unconstrained(2, 0.0, 1500.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(st.message.find("train.max_force"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("force limit cannot accelerate"), std::string::npos) << st.message;
 }
 
 }  // namespace
