@@ -432,6 +432,54 @@ TEST(GradedTrack, ForceLimitedStart) {
   EXPECT_GT(level_forced.energy, level_unlimited.energy);
 }
 
+// TTOBench's reference line (48.5 km, a 10 km section of +-5 per mille from 25 km; signals every
+// 2 km) with its VIRM6 (391 t, rho 6 %, 2157 kW, 213.9 kN, 0.66 m/s^2, Davis 5.854 kN,
+// 0.0206 kN/(km/h), 0.001 kN/(km/h)^2, 140 km/h, the line's limit 140 km/h): a force-limited
+// start, inactive limits, a steep downhill. Where the hold at V covers the section on both
+// variants (non-steep), the two optima differ by the potential energy alone: the same run,
+// J(+5) - J(-5) = 2 a L with a = g 5/1000/(1 + rho), L = 10 km.
+TEST(GradedTrack, TtobenchReferenceLineWithVirm6) {
+  const double m = 391000.0 * 1.06;
+  Train train{2157e3 / m, 0.66, 5854.0 / m, 20.6 * 3.6 / m, 1.0 * 3.6 * 3.6 / m};
+  train.force_limit_mps2 = 213.9e3 / m;
+  train.max_speed_mps = 140.0 / 3.6;
+  train.rotating_mass_factor = 0.06;
+  train.mass_kg = 391000.0;
+  Track line;
+  for (double x = 0.0; x < 48531.0; x += 2000.0) line.signals_m.push_back(x);
+  line.signals_m.push_back(48531.0);
+  line.speed_limits = {{0.0, 140.0 / 3.6}};
+  const SingleTrainSolver solver;
+  for (double T : {1600.0, 1800.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(line.n_sections(), 0.0, T);
+    Track down = line, up = line;
+    down.gradients = {{0.0, 0.0}, {25000.0, -5.0}, {35000.0, 0.0}};
+    up.gradients = {{0.0, 0.0}, {25000.0, 5.0}, {35000.0, 0.0}};
+    const Strategy d = solver.solve(train, down, w), u = solver.solve(train, up, w);
+    ASSERT_TRUE(d.ok()) << d.message;
+    ASSERT_TRUE(u.ok()) << u.message;
+    expect_matches_forward(train, down, w, d);
+    expect_matches_forward(train, up, w, u);
+    EXPECT_CLOSE(d.hold_speeds_mps[0], u.hold_speeds_mps[0], 1e-9);
+    const double a = 9.81 * 5.0 / (1000.0 * 1.06);
+    EXPECT_CLOSE(u.energy - d.energy, 2.0 * a * 10000.0, 1e-9);
+  }
+  // At 2000 s the hold speed (~26 m/s) is below the downhill's equilibrium speed (~29.4 m/s):
+  // steep, a coast before it.
+  Track down = line;
+  down.gradients = {{0.0, 0.0}, {25000.0, -5.0}, {35000.0, 0.0}};
+  const TimeWindows w = TimeWindows::unconstrained(line.n_sections(), 0.0, 2000.0);
+  const Strategy st = solver.solve(train, down, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(train, down, w, st);
+  bool coast_before = false;
+  for (size_t i = 1; i < st.phases.size(); ++i)
+    if (st.phases[i - 1].kind == PhaseKind::kHold && st.phases[i].kind == PhaseKind::kCoast &&
+        st.phases[i].x_start_m < 25000.0 && st.phases[i].x_start_m > 20000.0)
+      coast_before = true;
+  EXPECT_TRUE(coast_before);
+}
+
 // What is not solved exactly is refused by name; level track never reaches the graded path.
 TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   const SingleTrainSolver solver;
