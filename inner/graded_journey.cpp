@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "inner/active_set.hpp"
+#include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
 
 namespace ttsep::detail {
@@ -734,6 +735,36 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   const double T = windows.arrive_s - windows.depart_s;
   const std::string refuse_tail = "; the exact solver does not yet solve it (`ttsep reference` does)";
 
+  // Infeasible input is reported as such (from the fastest run, inner/fastest_run), before any
+  // shape is tried: a journey below the fastest run, a window no run can meet.
+  {
+    const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
+    if (!fr.ok()) return failed(SolveStatus::kInfeasible, fr.message);
+    Violation worst;
+    auto consider = [&](int signal, BoundKind bound, double seconds) {
+      if (seconds > worst.seconds) worst = Violation{signal, bound, seconds};
+    };
+    consider(n, BoundKind::kArrival, fr.journey_time_s() - T);
+    for (int j = 1; j < n; ++j) {
+      if (windows.has_latest(j))
+        consider(j, BoundKind::kLatest, windows.depart_s + fr.signal_times_s[j] - windows.latest_s[j]);
+      if (windows.has_earliest(j))
+        consider(j, BoundKind::kEarliest,
+                 windows.earliest_s[j] - (windows.arrive_s - (fr.journey_time_s() - fr.signal_times_s[j])));
+    }
+    if (worst.seconds > options.window_tolerance_s) {
+      Strategy out = failed(SolveStatus::kInfeasible,
+                            worst.bound == BoundKind::kArrival
+                                ? "journey time " + fmt(T, 10) + " s is not above the minimum " +
+                                      fmt(fr.journey_time_s(), 10) + " s (short by " +
+                                      fmt(worst.seconds, 10) + " s)"
+                                : "signal " + std::to_string(worst.signal) + ": " +
+                                      to_string(worst.bound) + " time cannot be met; missed by at least " +
+                                      fmt(worst.seconds, 10) + " s");
+      out.violation = worst;
+      return out;
+    }
+  }
   // The brake must stop the train on every downhill.
   for (const Segment& s : line.segments) {
     if (!(train.brake_mps2 + train.r0_mps2 - s.accel_mps2 > 0.0))
@@ -760,8 +791,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   };
   const std::string too_short =
       "windows.arrive_s: the journey time " + fmt(T) +
-      " s is too short for a run with a hold on this graded line (power would meet coast, or "
-      "the journey is faster than the fastest run)" + refuse_tail;
+      " s is too short for a run with a hold on this line (power would meet coast)" + refuse_tail;
   double lo = std::min(track.length_m() / T, 0.5 * v_max), hi = kNoValue;
   double t_lo = kNoValue;
   bool no_hold_hi = false;

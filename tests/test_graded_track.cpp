@@ -14,6 +14,7 @@
 
 #include "expect_close.hpp"
 #include "forward_integration.hpp"
+#include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
 #include "inner/single_train_solver.hpp"
 
@@ -128,8 +129,11 @@ void random_lines_match_forward_integration(double min_permille, double max_perm
       track.gradients.push_back({x, min_permille + (max_permille - min_permille) * u(rng)});
       x += 300.0 + 3000.0 * u(rng);
     }
-    // A journey at a mean speed of 45-80 % of the level top speed.
-    const double T = X / ((0.45 + 0.35 * u(rng)) * train.top_speed_mps());
+    // A journey of 1.05-1.6 times the fastest run (as the acceptance cases of issue 14).
+    const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
+    if (!fr.ok()) continue;  // the train cannot drive this line at all
+    const double T = fr.journey_time_s() * (1.05 + 0.55 * u(rng));
+    (void)X;
     const TimeWindows w = TimeWindows::unconstrained(n, 0.0, T);
     const Strategy st = solver.solve(train, track, w);
     if (st.status == SolveStatus::kInvalidInput) {
@@ -150,12 +154,12 @@ void random_lines_match_forward_integration(double min_permille, double max_perm
 }
 
 TEST(GradedTrack, RandomLinesMatchForwardIntegration) {
-  random_lines_match_forward_integration(-2.0, 3.0, 60, 25);
+  random_lines_match_forward_integration(-2.0, 3.0, 60, 45);
 }
 
 // Steep sections: many holds interrupted by a coast or full power.
 TEST(GradedTrack, RandomSteepLinesMatchForwardIntegration) {
-  random_lines_match_forward_integration(-8.0, 12.0, 60, 4);
+  random_lines_match_forward_integration(-8.0, 12.0, 60, 15);
 }
 
 
@@ -512,9 +516,21 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   ASSERT_TRUE(st.ok()) << st.message;
   EXPECT_EQ(st.energy, alone.energy);
 
-  st = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, 500.0));  // too short
+  st = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, 500.0));  // below the fastest run
+  EXPECT_EQ(st.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(st.violation.bound, BoundKind::kArrival);
+  EXPECT_GT(st.violation.seconds, 0.0);
+  const FastestRun fr = fastest_run(PhaseIntegrals(train), graded);
+  ASSERT_TRUE(fr.ok());
+  // Just above the fastest run: feasible, but power meets the coast (no hold yet).
+  st = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, fr.journey_time_s() + 1.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("windows.arrive_s"), std::string::npos) << st.message;
+  TimeWindows early = TimeWindows::unconstrained(2, 0.0, 1200.0);
+  early.latest_s[1] = 0.5 * fr.signal_times_s[1];  // no run passes x_1 that early
+  st = solver.solve(train, graded, early);
+  EXPECT_EQ(st.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(st.violation.signal, 1);
 
   // A speed limit the run alone exceeds binds (refused); one it keeps is inactive (the same
   // optimum), on graded and on level track.
@@ -545,8 +561,8 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   Track uphill = graded;
   uphill.gradients = {{0.0, 25.0}, {3000.0, 0.0}};
   st = solver.solve(weak, uphill, TimeWindows::unconstrained(2, 0.0, 1500.0));
-  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(st.message.find("force limit cannot accelerate"), std::string::npos) << st.message;
+  EXPECT_EQ(st.status, SolveStatus::kInfeasible);
+  EXPECT_NE(st.message.find("cannot start"), std::string::npos) << st.message;
 }
 
 }  // namespace
