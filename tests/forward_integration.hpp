@@ -2,7 +2,8 @@
 // Independent check of a strategy: integrate its controls forward in time with an adaptive
 // Runge-Kutta (Boost.Odeint), not with the solver's closed forms. The state is kinetic
 // energy per unit mass e = v^2/2, so that starting from rest is not singular:
-//   de/dt = p - q v - v r(v),  dx/dt = v,  dJ/dt = p.
+//   de/dt = p - q v - v r(v) + a(x) v,  dx/dt = v,  dJ/dt = p
+// (a: the gradient's acceleration, docs/real-lines.md).
 // Each phase applies its control from its start position until its end position (found on
 // the dense output by bisection); signal times are read the same way.
 
@@ -50,21 +51,37 @@ inline ForwardResult integrate_forward(const Train& train, const Track& track,
     if (ph.x_end_m <= ph.x_start_m) continue;
     // The last motion (a brake, or a coast to rest before a wait) runs until the train stops.
     const bool last = k == last_moving;
-    const double hold_power = train.phi(ph.v_start_mps);
+    // The gradient's acceleration a (0 on level track): constant over a phase, because the
+    // graded solver ends a phase at every gradient change. A hold at V then needs phi(V) - a V.
+    const double a = track.is_level() ? 0.0 : train.gradient_accel_mps2(track.permille_at(ph.x_start_m));
+    const double hold_power = train.phi(ph.v_start_mps) - a * ph.v_start_mps;
     auto rhs = [&](const State& st, State& d, double) {
       const double v = std::sqrt(2.0 * std::max(st[0], 0.0));
       double p = 0.0, q = 0.0;
       switch (ph.kind) {
-        case PhaseKind::kPower: p = train.power_w_per_kg; break;
+        // Full traction is min(P, F v) (the force limit; without one, F = inf gives P).
+        case PhaseKind::kPower:
+          p = train.force_limit_mps2 * v < train.power_w_per_kg ? train.force_limit_mps2 * v
+                                                                : train.power_w_per_kg;
+          break;
         case PhaseKind::kHold: p = hold_power; break;
         case PhaseKind::kCoast: break;
         case PhaseKind::kBrake: q = train.brake_mps2; break;
         case PhaseKind::kWait: break;
       }
-      d[0] = p - q * v - train.phi(v);
+      d[0] = p - q * v - train.phi(v) + a * v;
       d[1] = v;
       d[2] = p;
     };
+    if (ph.kind == PhaseKind::kPower && y[0] == 0.0 && std::isfinite(train.force_limit_mps2)) {
+      // From rest at the force limit de/dt = (F - r(0) + a) v vanishes at e = 0 (the ODE in e
+      // does not leave rest); the first millisecond in closed form: dv/dt = F - r(0) + a (its
+      // error, of order r1 F dt^2, is below 1e-9 m/s).
+      const double acc = train.force_limit_mps2 - train.resistance(0.0) + a, dt0 = 1e-3;
+      const double dx = 0.5 * acc * dt0 * dt0;
+      y = {0.5 * acc * acc * dt0 * dt0, y[1] + dx, y[2] + train.force_limit_mps2 * dx};
+      t += dt0;
+    }
     auto stepper = odeint::make_dense_output(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>());
     stepper.initialize(y, t, 0.05);
     // The brake of the last phase runs until the train stops; every other phase until x_end.

@@ -1,0 +1,1020 @@
+#include "inner/graded_journey.hpp"
+
+// The exact run on graded track without a binding window (docs/inner-solver.md "Graded
+// track"). For a hold speed V the run is built forward segment by segment: full power from
+// rest until v = V; hold V up to the coast point x_c; coast until alpha = 0 (the line of the
+// segment reaches zero, v = mu / lambda); full brake to rest. x_c is the root of "the brake
+// stops at x_n", and V the root of "the run takes the journey time" (decreasing in V). Both are
+// bracketed one-dimensional roots of continuous monotone functions (TOMS 748), so no Newton
+// system is needed; the closed forms are those of the level track with r0 replaced by r0 - a.
+//
+// The costate line L_k(v) = lambda_k v - mu has one mu = psi(V) on the whole run (t does not
+// appear in the dynamics) and a lambda per segment: on the hold lambda_k = phi'(V) - a_k (the
+// tangent of phi_a at V), and where an arc crosses a gradient change at speed u, alpha is
+// continuous and lambda jumps by -(alpha / u) (a+ - a-) (docs/theory.md §6, from the jump of
+// H at a state-independent discontinuity of the dynamics in x).
+
+#include <algorithm>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "inner/active_set.hpp"
+#include "inner/fastest_run.hpp"
+#include "inner/phase_integrals.hpp"
+
+namespace ttsep::detail {
+
+namespace {
+
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+// The sign conditions of eta are checked on values of phi_a - L (W/kg); the tangency at the
+// hold makes that 0 up to rounding of terms of size P, so a margin of 1e-9 P separates a
+// rounding error (~1e-15 P) from a broken condition by six orders either way.
+constexpr double kSignMargin = 1e-9;
+
+struct Segment {
+  double x0_m = 0.0, x1_m = 0.0;
+  double permille = 0.0;
+  double accel_mps2 = 0.0;  // a = Train::gradient_accel_mps2(permille)
+  int integrals = 0;        // index into Line::integrals
+};
+
+struct Arc {
+  PhaseKind kind = PhaseKind::kPower;
+  int segment = 0;
+  double x0_m = 0.0, x1_m = 0.0, v0_mps = 0.0, v1_mps = 0.0;
+  double time_s = 0.0, energy = 0.0;
+  double lambda = 0.0;  // the costate line's slope on the arc (mu is psi(V))
+  bool force = false;   // full traction at the force limit, p = F v (below P / F)
+};
+
+// The line cut at every gradient change and every signal, with the closed forms per gradient.
+// Full traction at the force limit on a constant gradient: v dv/dx = F - (r(v) - a), so
+// dx = v dv / (F - r_a), dt = dv / (F - r_a): the brake's forms with Q = -F. Their denominator
+// q = r_a - F is negative from rest up to the force equilibrium speed (q's positive root, where
+// F no longer outgrows the resistance), the partial-fraction form of rational_integrals.hpp.
+struct ForceArcForms {
+  detail::RationalIntegral dist;  // int v / q
+  double equilibrium_mps = 0.0;   // the positive root of q
+  ArcIntegrals operator()(double force_mps2, double v0, double v1) const {
+    const double t = v1 < v0 ? dist.q.reciprocal_integral(v1, v0) : -dist.q.reciprocal_integral(v0, v1);
+    const double x = -dist(v0, v1);
+    return {x, t, force_mps2 * x};
+  }
+};
+
+struct Line {
+  std::vector<Segment> segments;
+  std::vector<PhaseIntegrals> integrals;
+  std::vector<ForceArcForms> force;  // parallel to integrals; empty without a force limit
+  const PhaseIntegrals& of(const Segment& s) const { return integrals[s.integrals]; }
+  const ForceArcForms& force_of(const Segment& s) const { return force[s.integrals]; }
+
+  Line(const Train& train, const Track& track) {
+    std::vector<double> cuts = track.signals_m;
+    for (const GradientChange& g : track.gradients)
+      if (g.start_m > track.signals_m.front() && g.start_m < track.signals_m.back())
+        cuts.push_back(g.start_m);
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    std::map<double, int> by_accel;
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+      Segment s;
+      s.x0_m = cuts[i];
+      s.x1_m = cuts[i + 1];
+      s.permille = track.permille_at(s.x0_m);
+      s.accel_mps2 = train.gradient_accel_mps2(s.permille);
+      auto [it, inserted] = by_accel.emplace(s.accel_mps2, static_cast<int>(integrals.size()));
+      if (inserted) {
+        integrals.push_back(PhaseIntegrals::on_gradient(train, s.accel_mps2));
+        const double F = train.force_limit_mps2;
+        if (std::isfinite(F)) {
+          const Train& sh = integrals.back().train();
+          ForceArcForms f;
+          const auto q = detail::Quadratic::make(sh.r2_per_m, sh.r1_per_s, sh.r0_mps2 - F);
+          f.dist = detail::RationalIntegral::make(q, 1.0, 0.0);
+          f.equilibrium_mps = q.partial ? q.rho_plus : kNoValue;
+          force.push_back(f);
+        }
+      }
+      s.integrals = it->second;
+      segments.push_back(s);
+    }
+  }
+};
+
+// A root of f on [lo, hi] with f(lo), f(hi) of opposite signs (or one of them 0), to adjacent
+// doubles; the end with the smaller |f|. nullopt when the signs do not bracket.
+template <class F>
+std::optional<double> root(const F& f, double lo, double hi, double f_lo, double f_hi) {
+  if (f_lo == 0.0) return lo;
+  if (f_hi == 0.0) return hi;
+  if (hi < lo) {
+    std::swap(lo, hi);
+    std::swap(f_lo, f_hi);
+  }
+  if (!(std::isfinite(f_lo) && std::isfinite(f_hi)) || (f_lo < 0.0) == (f_hi < 0.0))
+    return std::nullopt;
+  std::uintmax_t max_iter = 200;
+  try {
+    const auto r = boost::math::tools::toms748_solve(
+        f, lo, hi, f_lo, f_hi,
+        boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits), max_iter);
+    return std::abs(f(r.first)) <= std::abs(f(r.second)) ? r.first : r.second;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// The positive speed where r(v) = a on a segment (the coast's equilibrium), 0 where none.
+double equilibrium_speed(const PhaseIntegrals& I) {
+  const Train& t = I.train();  // shifted: resistance is r - a
+  if (t.r0_mps2 >= 0.0) return 0.0;
+  auto f = [&](double v) { return t.resistance(v); };
+  double hi = 1.0;
+  while (f(hi) <= 0.0) hi *= 2.0;
+  return root(f, 0.0, hi, f(0.0), f(hi)).value_or(kNoValue);
+}
+
+std::string fmt(double v, int precision = 6) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+enum class RunStatus { kOk, kNoHold, kUnsupported, kFailed };
+
+// An interruption of the hold at a steep stretch: a coast (steep downhill) or full power (steep
+// uphill) from x_a, where the speed is V, to x_b beyond the stretch, where it is V again and
+// alpha = V (the hold resumes with its tangent line).
+struct Interruption {
+  PhaseKind kind = PhaseKind::kCoast;
+  double x_a_m = 0.0, x_b_m = 0.0;
+  int stretch_first = 0, stretch_last = 0;  // its steep segments
+  std::vector<Arc> arcs;
+};
+
+// The run for one hold speed V.
+class Run {
+ public:
+  Run(const Line& line, const Train& train, double v_hold)
+      : line_(&line), train_(&train), V_(v_hold), mu_(train.psi(v_hold)) {}
+
+  // Where the hold at V cannot be kept: coasting accelerates (r(V) <= a) or full power cannot
+  // hold it (phi_a(V) >= P).
+  bool steep_down(const Segment& s) const { return !(line_->of(s).train().resistance(V_) > 0.0); }
+  bool steep_up(const Segment& s) const { return !(line_->of(s).train().phi(V_) < traction(V_)); }
+  // The most traction at v: min(P, F v).
+  double traction(double v) const {
+    return std::min(train_->power_w_per_kg, train_->force_limit_mps2 * v);
+  }
+  // P / F: below it the force limit binds (0 without one).
+  double force_speed() const { return train_->power_w_per_kg / train_->force_limit_mps2; }
+  bool steep(const Segment& s) const { return steep_down(s) || steep_up(s); }
+
+  // Power from rest to V, then the interruptions of the hold at the steep stretches after it.
+  RunStatus prepare() {
+    power_.clear();
+    uncut_power_.clear();
+    interruptions_.clear();
+    coast_limit_ = line_->segments.back().x1_m;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    double x = line_->segments.front().x0_m, v = 0.0;
+    bool reached = false;
+    const double v_force = force_speed();  // below it the force limit binds
+    for (int k = 0; k < n_seg && !reached; ++k) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      // At the force limit up to min(P / F, V), then at full power.
+      if (v < v_force) {
+        const ForceArcForms& f = line_->force_of(s);
+        const double F = train_->force_limit_mps2;
+        const double target = std::min(v_force, V_);
+        if (!(f.equilibrium_mps > target)) {
+          message_ = "the force limit cannot accelerate the train past " +
+                     fmt(f.equilibrium_mps) + " m/s on the segment from x = " + fmt(s.x0_m) + " m";
+          return RunStatus::kUnsupported;
+        }
+        const double len = s.x1_m - x;
+        const ArcIntegrals full = f(F, v, target);
+        if (full.distance_m <= len) {
+          power_.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, target, full.time_s,
+                            full.energy, 0.0, true});
+          x += full.distance_m;
+          v = target;
+          if (v == V_) {
+            x_power_end_ = x;
+            power_end_segment_ = k;
+            reached = true;
+            break;
+          }
+        } else {
+          auto g = [&](double z) { return f(F, v, z).distance_m - len; };
+          const auto w = root(g, v, target, -len, full.distance_m - len);
+          if (!w) return RunStatus::kFailed;
+          const ArcIntegrals a = f(F, v, *w);
+          power_.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy, 0.0, true});
+          x = s.x1_m;
+          v = *w;
+          continue;
+        }
+      }
+      if (I.top_speed_mps() < v_force) {
+        message_ = "the force limit binds on full power on the steep uphill from x = " + fmt(s.x0_m) + " m";
+        return RunStatus::kUnsupported;
+      }
+      const double len = s.x1_m - x;
+      if (V_ < I.top_speed_mps() && v < V_) {
+        const ArcIntegrals full = I.power(v, V_);
+        if (full.distance_m <= len) {
+          power_.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, V_, full.time_s,
+                            full.energy});
+          x_power_end_ = x + full.distance_m;
+          power_end_segment_ = k;
+          reached = true;
+          break;
+        }
+      }
+      const auto w = arc_end_speed(I, PhaseKind::kPower, v, len);
+      if (!w) return RunStatus::kFailed;
+      const ArcIntegrals a = I.power(v, *w);
+      power_.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy});
+      x = s.x1_m;
+      v = *w;
+    }
+    if (!reached) return RunStatus::kNoHold;
+    set_power_lines(train_->phi_slope(V_) - line_->segments[power_end_segment_].accel_mps2);
+    if (steep_up(line_->segments[power_end_segment_])) {
+      message_ = "the power from rest ends on a segment steep at the hold speed (x = " +
+                 fmt(line_->segments[power_end_segment_].x0_m) + " m)";
+      return RunStatus::kUnsupported;
+    }
+    // The steep stretches after the power, each interrupted.
+    double x_free = x_power_end_;  // the hold resumes here
+    // A steep downhill where the power ends is interrupted from a point of the power arc.
+    for (int k = power_end_segment_ + (steep_down(line_->segments[power_end_segment_]) ? 0 : 1);
+         k < n_seg;) {
+      if (!steep(line_->segments[k])) {
+        ++k;
+        continue;
+      }
+      const bool down = steep_down(line_->segments[k]);
+      int last = k;
+      while (last + 1 < n_seg && steep(line_->segments[last + 1])) {
+        if (steep_down(line_->segments[last + 1]) != down) {
+          message_ = "a steep downhill next to a steep uphill at x = " +
+                     fmt(line_->segments[last + 1].x0_m) + " m";
+          return RunStatus::kUnsupported;
+        }
+        ++last;
+      }
+      if (last + 1 >= n_seg) {
+        // The hold cannot resume before x_n: the final coast must begin before the stretch.
+        coast_limit_ = line_->segments[k].x0_m;
+        break;
+      }
+      Interruption in;
+      in.kind = down ? PhaseKind::kCoast : PhaseKind::kPower;
+      in.stretch_first = k;
+      in.stretch_last = last;
+      const RunStatus st = interrupt(in, x_free);
+      if (st != RunStatus::kOk) return st;
+      if (in.x_a_m < x_power_end_) {
+        uncut_power_ = power_;
+        uncut_power_end_ = {x_power_end_, static_cast<double>(power_end_segment_)};
+        cut_power(in.x_a_m);
+      }
+      x_free = in.x_b_m;
+      interruptions_.push_back(std::move(in));
+      k = last + 1;
+    }
+    x_free_ = x_free;
+    return RunStatus::kOk;
+  }
+  // The earliest point of the final coast: after the power and every interruption.
+  double x_free_m() const { return x_free_; }
+  // The latest: x_n, or the start of a steep stretch the hold cannot resume after.
+  double coast_limit_m() const { return coast_limit_; }
+  // The final coast begins before the last interruption instead (it coasts, or powers, through
+  // that stretch and never resumes the hold).
+  void drop_last_interruption() {
+    const Interruption& in = interruptions_.back();
+    coast_limit_ = line_->segments[in.stretch_first].x0_m;
+    if (interruptions_.size() == 1 && !uncut_power_.empty()) {
+      power_ = uncut_power_;
+      x_power_end_ = uncut_power_end_.first;
+      power_end_segment_ = static_cast<int>(uncut_power_end_.second);
+      uncut_power_.clear();
+    }
+    interruptions_.pop_back();
+    x_free_ = interruptions_.empty() ? x_power_end_ : interruptions_.back().x_b_m;
+  }
+  bool interrupted() const { return !interruptions_.empty(); }
+  const std::string& message() const { return message_; }
+
+  // Hold (with its interruptions) from the end of the power to x_c >= x_free_m(), coast until
+  // alpha = 0, brake to rest. The result is the stop position minus x_n (> 0 also when the coast
+  // passes x_n).
+  double finish(double x_coast) {
+    tail_.clear();
+    brake_speed_ = kNoValue;
+    const double x_end = line_->segments.back().x1_m;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    double x = x_power_end_;
+    for (const Interruption& in : interruptions_) {
+      hold(x, in.x_a_m);
+      tail_.insert(tail_.end(), in.arcs.begin(), in.arcs.end());
+      x = in.x_b_m;
+    }
+    hold(x, x_coast);
+    x = std::max(x, x_coast);
+    if (x >= x_end) return x_end - line_->segments.front().x0_m + 1.0;
+    int k = segment_from(x);
+    const double mu = mu_;
+    double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
+    lambda_coast_start_ = lambda;
+    double v = V_;
+    // Coast. alpha is carried across segments: where the speed has not moved (a coast that
+    // begins at a gradient change) it is still V, and L / r_a is 0 / 0 at a hold speed equal to
+    // a downhill's equilibrium speed.
+    double alpha = V_;
+    for (;; ++k) {
+      if (k >= n_seg) return x_end - line_->segments.front().x0_m + 1.0;  // passed x_n
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      const double r_in = I.train().resistance(v);
+      std::optional<double> switch_speed;
+      if (!(alpha > 0.0)) {
+        switch_speed = v;
+      } else if (lambda > 0.0 && r_in != 0.0) {
+        const double u = mu / lambda;
+        const double v_eq = equilibrium_speed(I);
+        const bool reachable = r_in > 0.0 ? (u <= v && u > v_eq) : (u >= v && u < v_eq);
+        if (reachable && I.coast(v, u).distance_m <= len) switch_speed = u;
+      }
+      if (switch_speed) {
+        const ArcIntegrals c = I.coast(v, *switch_speed);
+        if (c.distance_m > 0.0)
+          tail_.push_back({PhaseKind::kCoast, k, x, x + c.distance_m, v, *switch_speed, c.time_s,
+                           0.0, lambda});
+        x += c.distance_m;
+        v = *switch_speed;
+        break;
+      }
+      double w = v;
+      if (r_in != 0.0) {
+        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len);
+        if (!z) return kNoValue;
+        w = *z;
+      }
+      const ArcIntegrals c = I.coast(v, w);
+      tail_.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, w, r_in != 0.0 ? c.time_s : len / v,
+                       0.0, lambda});
+      if (w != v) alpha = (lambda * w - mu) / I.train().resistance(w);
+      x = s.x1_m;
+      v = w;
+      if (k + 1 < n_seg) lambda -= alpha / w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+    }
+    brake_speed_ = v;
+    // Brake: alpha = L / (Q + r_a).
+    for (;; ++k) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      const ArcIntegrals full = I.brake(v, 0.0);
+      if (full.distance_m <= len || k + 1 == n_seg) {
+        tail_.push_back({PhaseKind::kBrake, k, x, std::min(x + full.distance_m, s.x1_m), v, 0.0,
+                         full.time_s, 0.0, lambda});
+        return x + full.distance_m - x_end;
+      }
+      auto g = [&](double z) { return I.brake(v, z).distance_m - len; };
+      const auto w = root(g, 0.0, v, full.distance_m - len, -len);
+      if (!w) return kNoValue;
+      const ArcIntegrals b = I.brake(v, *w);
+      tail_.push_back({PhaseKind::kBrake, k, x, s.x1_m, v, *w, b.time_s, 0.0, lambda});
+      const double alpha_b = (lambda * *w - mu) / (train_->brake_mps2 + I.train().resistance(*w));
+      lambda -= alpha_b / *w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+      x = s.x1_m;
+      v = *w;
+    }
+  }
+
+  double time_s() const {
+    double t = 0.0;
+    for (const Arc& a : power_) t += a.time_s;
+    for (const Arc& a : tail_) t += a.time_s;
+    return t;
+  }
+  std::vector<Arc> arcs() const {
+    std::vector<Arc> all = power_;
+    all.insert(all.end(), tail_.begin(), tail_.end());
+    return all;
+  }
+  double brake_speed_mps() const { return brake_speed_; }
+  double lambda_coast_start() const { return lambda_coast_start_; }
+
+ private:
+  // The segment that starts at or contains x.
+  int segment_from(double x) const {
+    int k = 0;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    while (k + 1 < n_seg && line_->segments[k].x1_m <= x) ++k;
+    return k;
+  }
+
+  // The lines of the power arcs, back from lambda_last on the last one (alpha continuous,
+  // lambda jumps by (alpha / u) (a+ - a-) going back across a change at speed u).
+  void set_power_lines(double lambda_last) {
+    double lambda = lambda_last;
+    for (int i = static_cast<int>(power_.size()) - 1; i >= 0; --i) {
+      Arc& a = power_[i];
+      a.lambda = lambda;
+      if (i == 0) break;
+      const Train& sh = line_->of(line_->segments[a.segment]).train();
+      const double u = a.v0_mps;
+      const double alpha = u * (traction(u) - (lambda * u - mu_)) / (traction(u) - sh.phi(u));
+      // A change from force to power traction inside a segment leaves lambda as it is.
+      lambda += alpha / u * (line_->segments[a.segment].accel_mps2 -
+                             line_->segments[power_[i - 1].segment].accel_mps2);
+    }
+  }
+
+  // The speed of the power from rest at x (<= its end), and the index of its arc there.
+  std::optional<double> power_speed_at(double x, int* arc_index = nullptr) const {
+    for (int i = 0; i < static_cast<int>(power_.size()); ++i) {
+      const Arc& a = power_[i];
+      if (x > a.x1_m) continue;
+      if (arc_index) *arc_index = i;
+      if (x == a.x1_m) return a.v1_mps;
+      auto g = [&](double z) { return power_arc(a, a.v0_mps, z).distance_m - (x - a.x0_m); };
+      return root(g, a.v0_mps, a.v1_mps, -(x - a.x0_m), a.x1_m - x);
+    }
+    return std::nullopt;
+  }
+
+  // The integrals of a power arc (at the force limit or full power) between two speeds.
+  ArcIntegrals power_arc(const Arc& a, double v0, double v1) const {
+    const Segment& s = line_->segments[a.segment];
+    return a.force ? line_->force_of(s)(train_->force_limit_mps2, v0, v1)
+                   : line_->of(s).power(v0, v1);
+  }
+
+  // The power from rest ends at x_a < its end (where a coast begins): alpha = v there, so the
+  // line cuts phi_a at v: lambda = (phi_a(v) + mu) / v.
+  void cut_power(double x_a) {
+    int i = 0;
+    const double v_a = power_speed_at(x_a, &i).value_or(kNoValue);
+    power_.resize(i + 1);
+    Arc& a = power_.back();
+    const PhaseIntegrals& I = line_->of(line_->segments[a.segment]);
+    const ArcIntegrals c = power_arc(a, a.v0_mps, v_a);
+    a.x1_m = x_a;
+    a.v1_mps = v_a;
+    a.time_s = c.time_s;
+    a.energy = c.energy;
+    x_power_end_ = x_a;
+    power_end_segment_ = a.segment;
+    set_power_lines((I.train().phi(v_a) + mu_) / v_a);
+  }
+
+  // Hold arcs on [x0, x1], cut at the segments.
+  void hold(double x0, double x1) {
+    for (int k = segment_from(x0); x0 < x1; ++k) {
+      const Segment& s = line_->segments[k];
+      const double e = std::min(s.x1_m, x1);
+      if (e > x0) {
+        const ArcIntegrals h = line_->of(s).hold(V_, e - x0);
+        tail_.push_back({PhaseKind::kHold, k, x0, e, V_, V_, h.time_s, h.energy,
+                         train_->phi_slope(V_) - s.accel_mps2});
+      }
+      x0 = e;
+    }
+  }
+
+  // The speed after a distance len of a power or coast arc from v on one segment; the arc tends
+  // to its limit (the segment's top speed, or the coast's equilibrium speed or rest) and never
+  // passes it. nullopt when a coast stops first.
+  std::optional<double> arc_end_speed(const PhaseIntegrals& I, PhaseKind kind, double v,
+                                      double len) const {
+    auto dist = [&](double z) {
+      return kind == PhaseKind::kPower ? I.power(v, z).distance_m : I.coast(v, z).distance_m;
+    };
+    const double limit = kind == PhaseKind::kPower ? I.top_speed_mps() : equilibrium_speed(I);
+    if (v == limit) return v;
+    auto g = [&](double z) { return dist(z) - len; };
+    double far = limit, g_far = kNoValue;
+    if (kind == PhaseKind::kCoast && limit == 0.0 && I.train().resistance(v) > 0.0) {
+      g_far = g(0.0);
+    } else {
+      for (int i = 1; i <= 60; ++i) {
+        far = limit + (v - limit) * std::ldexp(1.0, -i);
+        g_far = g(far);
+        if (g_far > 0.0) break;
+      }
+    }
+    return root(g, far, v, g_far, -len);
+  }
+
+  // alpha at speed w on an arc of `kind` with line lambda v - mu on a segment.
+  double alpha_at(PhaseKind kind, const PhaseIntegrals& I, double lambda, double w) const {
+    const double L = lambda * w - mu_;
+    if (kind == PhaseKind::kCoast) return L / I.train().resistance(w);
+    return w * (traction(w) - L) / (traction(w) - I.train().phi(w));
+  }
+
+  // The arc of in.kind from (x_a, V) until the speed is V again beyond the stretch; alpha there
+  // minus V, nullopt where the speed does not return to V before the next steep segment.
+  std::optional<double> interruption_residual(Interruption& in, double x_a) const {
+    in.arcs.clear();
+    const int n_seg = static_cast<int>(line_->segments.size());
+    const double x_resume = line_->segments[in.stretch_last].x1_m;
+    int k = segment_from(x_a);
+    double x = x_a, v = V_, alpha = V_;
+    double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
+    if (x_a < x_power_end_) {
+      // From the power arc at speed v < V: alpha = v, the line through phi_a(v).
+      const auto va = power_speed_at(x_a);
+      if (!va || !(*va > 0.0)) return std::nullopt;
+      v = alpha = *va;
+      lambda = (line_->of(line_->segments[k]).train().phi(v) + mu_) / v;
+    }
+    for (; k < n_seg; ++k) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      if (s.x0_m >= x_resume) {
+        if (steep(s)) return std::nullopt;
+        const bool back = in.kind == PhaseKind::kCoast ? v > V_ : v < V_;
+        if (back) {
+          const ArcIntegrals a = in.kind == PhaseKind::kCoast ? I.coast(v, V_) : I.power(v, V_);
+          if (a.distance_m <= len) {
+            in.arcs.push_back({in.kind, k, x, x + a.distance_m, v, V_, a.time_s, a.energy, lambda});
+            in.x_b_m = x + a.distance_m;
+            return alpha_at(in.kind, I, lambda, V_) - V_;
+          }
+        }
+      }
+      const auto w = arc_end_speed(I, in.kind, v, len);
+      if (!w) return std::nullopt;
+      // Full power below P / F would be at the force limit: not in an interruption yet.
+      if (in.kind == PhaseKind::kPower && std::min(v, *w) < force_speed()) return std::nullopt;
+      const ArcIntegrals a = in.kind == PhaseKind::kCoast ? I.coast(v, *w) : I.power(v, *w);
+      in.arcs.push_back({in.kind, k, x, s.x1_m, v, *w, a.time_s, a.energy, lambda});
+      if (*w != v) alpha = alpha_at(in.kind, I, lambda, *w);
+      if (k + 1 < n_seg) lambda -= alpha / *w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+      x = s.x1_m;
+      v = *w;
+    }
+    return std::nullopt;
+  }
+
+  // x_a in [x_free, start of the stretch] where the hold resumes with alpha = V.
+  RunStatus interrupt(Interruption& in, double x_free) {
+    const double g_s = line_->segments[in.stretch_first].x0_m;
+    const std::string where = std::string("the steep ") +
+                              (in.kind == PhaseKind::kCoast ? "downhill" : "uphill") +
+                              " from x = " + fmt(g_s) + " m";
+    auto F = [&](double x_a) { return interruption_residual(in, x_a); };
+    // The first interruption may start on the power from rest (a power - coast switch).
+    const bool first = interruptions_.empty() && in.kind == PhaseKind::kCoast;
+    const double x_start = first && g_s <= x_power_end_ ? x_power_end_ : g_s;
+    if (first) x_free = line_->segments.front().x0_m;
+    const auto f0 = F(x_start);
+    if (!f0) {
+      message_ = where + ": the hold does not resume after it";
+      return RunStatus::kUnsupported;
+    }
+    // Back from the stretch's start by doubling steps to a change of sign; where the hold no
+    // longer resumes, bisect towards the last point where it does.
+    double x_in = x_start, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
+    for (double d = 1.0;; d *= 2.0) {
+      const double x_a = std::max(x_start - d, x_free);
+      const auto f = F(x_a);
+      if (f && (*f < 0.0) != (f_in < 0.0)) {
+        x_out = x_a;
+        f_out = *f;
+        break;
+      }
+      if (!f) {
+        double good = x_in, bad = x_a;
+        for (int i = 0; i < 60 && std::isnan(x_out); ++i) {
+          const double mid = 0.5 * (good + bad);
+          const auto fm = F(mid);
+          if (!fm) {
+            bad = mid;
+          } else if ((*fm < 0.0) != (f_in < 0.0)) {
+            x_out = mid;
+            f_out = *fm;
+          } else {
+            good = mid;
+            x_in = mid;
+            f_in = *fm;
+          }
+        }
+        break;
+      }
+      x_in = x_a;
+      f_in = *f;
+      if (x_a <= x_free) break;
+    }
+    if (std::isnan(x_out)) {
+      message_ = where + ": no coast or power point before it lets the hold resume" +
+                 (x_free > line_->segments.front().x0_m ? " after the previous one" : "");
+      return RunStatus::kUnsupported;
+    }
+    auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+    const auto x_a = root(Fv, x_out, x_in, f_out, f_in);
+    if (!x_a || !F(*x_a)) return RunStatus::kFailed;
+    in.x_a_m = *x_a;
+    return RunStatus::kOk;
+  }
+
+  const Line* line_;
+  const Train* train_;
+  double V_, mu_;
+  std::vector<Arc> power_, tail_;
+  std::vector<Interruption> interruptions_;
+  double x_power_end_ = 0.0, x_free_ = 0.0, coast_limit_ = 0.0;
+  std::vector<Arc> uncut_power_;                  // the power before a power - coast switch
+  std::pair<double, double> uncut_power_end_{};  // its end and its segment
+  int power_end_segment_ = 0;
+  double brake_speed_ = kNoValue;
+  double lambda_coast_start_ = kNoValue;
+  std::string message_;
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::kFailed;
+  double x_coast_m = kNoValue;
+  double time_s = kNoValue;
+  std::string message;
+};
+
+// The run at V whose brake stops at x_n.
+RunResult run_at(const Line& line, Run& run) {
+  RunResult out;
+  out.status = run.prepare();
+  out.message = run.message();
+  if (out.status != RunStatus::kOk) return out;
+  out.status = RunStatus::kFailed;
+  const double x_end = line.segments.back().x1_m;
+  auto f = [&](double xc) { return run.finish(xc); };
+  double f_lo = f(run.x_free_m());
+  // Where the final coast must begin before an interruption, it replaces it.
+  while (!(f_lo < 0.0) && run.interrupted()) {
+    run.drop_last_interruption();
+    f_lo = f(run.x_free_m());
+  }
+  if (!(f_lo < 0.0)) {
+    if (!std::isnan(f_lo)) out.status = RunStatus::kNoHold;
+    return out;
+  }
+  const double x_free = run.x_free_m(), x_hi = run.coast_limit_m();
+  const double f_hi = x_hi < x_end ? f(x_hi) : f(x_end);
+  if (!(f_hi >= 0.0)) {
+    out.status = RunStatus::kUnsupported;
+    out.message = "the final coast from the start of the steep section at x = " + fmt(x_hi) +
+                  " m stops before x_n";
+    return out;
+  }
+  const auto xc = root(f, x_free, x_hi, f_lo, f_hi);
+  if (!xc) return out;
+  const double miss = run.finish(*xc);
+  if (!(std::abs(miss) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
+  out.status = RunStatus::kOk;
+  out.x_coast_m = *xc;
+  out.time_s = run.time_s();
+  return out;
+}
+
+
+// min and max of g(v) = phi_a(v) - (lambda v - mu) on [lo, hi] (a cubic: the ends and the
+// roots of g' in between).
+std::pair<double, double> gap_range(const Train& shifted, double lambda, double mu, double lo,
+                                    double hi) {
+  if (lo > hi) std::swap(lo, hi);
+  auto g = [&](double v) { return shifted.phi(v) - (lambda * v - mu); };
+  double mn = std::min(g(lo), g(hi)), mx = std::max(g(lo), g(hi));
+  // g' = 3 r2 v^2 + 2 r1 v + (r0 - lambda).
+  const double A = 3.0 * shifted.r2_per_m, B = 2.0 * shifted.r1_per_s, C = shifted.r0_mps2 - lambda;
+  std::vector<double> crit;
+  if (A == 0.0) {
+    if (B != 0.0) crit.push_back(-C / B);
+  } else {
+    const double disc = B * B - 4.0 * A * C;
+    if (disc >= 0.0) {
+      const double s = std::sqrt(disc);
+      crit.push_back((-B - s) / (2.0 * A));
+      crit.push_back((-B + s) / (2.0 * A));
+    }
+  }
+  for (double v : crit) {
+    if (v > lo && v < hi) {
+      mn = std::min(mn, g(v));
+      mx = std::max(mx, g(v));
+    }
+  }
+  return {mn, mx};
+}
+
+}  // namespace
+
+Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const Train& train,
+                              const Track& track, const TimeWindows& windows) {
+  const int n = track.n_sections();
+  const Line line(train, track);
+  const double P = train.power_w_per_kg;
+  const double T = windows.arrive_s - windows.depart_s;
+  const std::string refuse_tail = "; the exact solver does not yet solve it (`ttsep reference` does)";
+
+  // Infeasible input is reported as such (from the fastest run, inner/fastest_run), before any
+  // shape is tried: a journey below the fastest run, a window no run can meet.
+  {
+    const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
+    if (!fr.ok()) return failed(SolveStatus::kInfeasible, fr.message);
+    Violation worst;
+    auto consider = [&](int signal, BoundKind bound, double seconds) {
+      if (seconds > worst.seconds) worst = Violation{signal, bound, seconds};
+    };
+    consider(n, BoundKind::kArrival, fr.journey_time_s() - T);
+    for (int j = 1; j < n; ++j) {
+      if (windows.has_latest(j))
+        consider(j, BoundKind::kLatest, windows.depart_s + fr.signal_times_s[j] - windows.latest_s[j]);
+      if (windows.has_earliest(j))
+        consider(j, BoundKind::kEarliest,
+                 windows.earliest_s[j] - (windows.arrive_s - (fr.journey_time_s() - fr.signal_times_s[j])));
+    }
+    if (worst.seconds > options.window_tolerance_s) {
+      Strategy out = failed(SolveStatus::kInfeasible,
+                            worst.bound == BoundKind::kArrival
+                                ? "journey time " + fmt(T, 10) + " s is not above the minimum " +
+                                      fmt(fr.journey_time_s(), 10) + " s (short by " +
+                                      fmt(worst.seconds, 10) + " s)"
+                                : "signal " + std::to_string(worst.signal) + ": " +
+                                      to_string(worst.bound) + " time cannot be met; missed by at least " +
+                                      fmt(worst.seconds, 10) + " s");
+      out.violation = worst;
+      return out;
+    }
+  }
+  // The brake must stop the train on every downhill.
+  for (const Segment& s : line.segments) {
+    if (!(train.brake_mps2 + train.r0_mps2 - s.accel_mps2 > 0.0))
+      return failed(SolveStatus::kInvalidInput,
+                    "track.gradient: the downhill of " + fmt(s.permille) + " per mille from x = " +
+                        fmt(s.x0_m) + " m is steeper than the brake can hold (train.brake = " +
+                        fmt(train.brake_mps2) + " m/s^2)");
+  }
+  // T(V) decreases in V. Bracket from the mean speed (T(X/T) > T: the run also accelerates and
+  // brakes) up by 5 % steps, so that every run tried has a hold speed near the answer; then
+  // bisection down to adjacent doubles. A hold speed whose run has a shape not yet solved
+  // refuses the journey (never a wrong answer).
+  double v_max = 0.0;
+  for (const Segment& s : line.segments) v_max = std::max(v_max, line.of(s).top_speed_mps());
+  Run run(line, train, 0.0);
+  auto refuse = [&](const RunResult& r, double V) {
+    return failed(SolveStatus::kInvalidInput,
+                  "track.gradient: " + r.message + " (hold speed " + fmt(V) +
+                      " m/s): not yet solved exactly (`ttsep reference` solves it)");
+  };
+  auto not_closed = [&](double V) {
+    return failed(SolveStatus::kNotConverged,
+                  "graded track: the run at the hold speed " + fmt(V, 17) + " m/s did not close");
+  };
+  const std::string too_short =
+      "windows.arrive_s: the journey time " + fmt(T) +
+      " s is too short for a run with a hold on this line (power would meet coast)" + refuse_tail;
+  double lo = std::min(track.length_m() / T, 0.5 * v_max), hi = kNoValue;
+  double t_lo = kNoValue;
+  bool no_hold_hi = false;
+  {
+    run = Run(line, train, lo);
+    const RunResult r = run_at(line, run);
+    if (r.status == RunStatus::kUnsupported) return refuse(r, lo);
+    if (r.status == RunStatus::kFailed) return not_closed(lo);
+    if (r.status == RunStatus::kNoHold) return failed(SolveStatus::kInvalidInput, too_short);
+    if (r.time_s < T) {
+      // Only on a line where the mean speed is below half the top speed and the journey longer
+      // than the run at that speed: search downwards.
+      hi = lo;
+      for (int i = 0; i < 200 && r.time_s < T; ++i) {
+        lo *= 0.5;
+        run = Run(line, train, lo);
+        const RunResult q = run_at(line, run);
+        if (q.status == RunStatus::kUnsupported) return refuse(q, lo);
+        if (q.status != RunStatus::kOk) return not_closed(lo);
+        if (q.time_s >= T) {
+          t_lo = q.time_s;
+          break;
+        }
+        hi = lo;
+      }
+      if (std::isnan(t_lo)) return failed(SolveStatus::kInvalidInput, too_short);
+    } else {
+      t_lo = r.time_s;
+      for (double V = lo * 1.05;; V *= 1.05) {
+        if (!(V < v_max)) V = 0.5 * (lo + v_max);
+        run = Run(line, train, V);
+        const RunResult q = run_at(line, run);
+        if (q.status == RunStatus::kUnsupported) return refuse(q, V);
+        if (q.status == RunStatus::kFailed) return not_closed(V);
+        if (q.status == RunStatus::kNoHold || q.time_s < T) {
+          hi = V;
+          no_hold_hi = q.status == RunStatus::kNoHold;
+          break;
+        }
+        lo = V;
+        t_lo = q.time_s;
+        if (v_max - lo < 1e-9 * v_max) return failed(SolveStatus::kInvalidInput, too_short);
+      }
+    }
+  }
+  for (int it = 0; it < 200; ++it) {
+    const double V = 0.5 * (lo + hi);
+    if (!(V > lo && V < hi)) break;
+    run = Run(line, train, V);
+    const RunResult r = run_at(line, run);
+    if (r.status == RunStatus::kUnsupported) return refuse(r, V);
+    if (r.status == RunStatus::kFailed) return not_closed(V);
+    if (r.status == RunStatus::kNoHold || r.time_s < T) {
+      hi = V;
+      no_hold_hi = r.status == RunStatus::kNoHold;
+    } else {
+      lo = V;
+      t_lo = r.time_s;
+    }
+  }
+  if (no_hold_hi && t_lo - T > options.residual_tolerance * T + 1e-9)
+    return failed(SolveStatus::kInvalidInput, too_short);
+  // Of the two adjacent hold speeds, the one whose time is nearer T.
+  double V = lo;
+  run = Run(line, train, V);
+  RunResult r = run_at(line, run);
+  {
+    Run other(line, train, hi);
+    const RunResult rh = run_at(line, other);
+    if (rh.status == RunStatus::kOk && std::abs(rh.time_s - T) < std::abs(r.time_s - T)) {
+      V = hi;
+      run = Run(line, train, V);
+      r = run_at(line, run);
+    }
+  }
+  if (r.status != RunStatus::kOk || !(std::abs(r.time_s - T) <= options.residual_tolerance * T + 1e-9))
+    return failed(SolveStatus::kNotConverged,
+                  "graded track: the hold speed's run misses the journey time by " +
+                      fmt(r.time_s - T) + " s");
+
+  // Pontryagin's conditions on every arc (docs/theory.md §2.2 with phi_a, §6).
+  const std::vector<Arc> arcs = run.arcs();
+  const double mu = train.psi(V);
+  const double tol = kSignMargin * P;
+  auto broken = [&](const std::string& what, const Arc& a) {
+    return failed(SolveStatus::kNotConverged,
+                  "graded track: " + what + " on the " + to_string(a.kind) + " arc from x = " +
+                      fmt(a.x0_m) + " m (hold speed " + fmt(V) + " m/s)");
+  };
+  // Power on its recorded lines (carried back from the tangent at V, or forward through an
+  // interruption), and every hold non-steep.
+  for (const Arc& a : arcs) {
+    const Train& sh = line.of(line.segments[a.segment]).train();
+    if (a.kind == PhaseKind::kHold &&
+        !(sh.resistance(V) >= 0.0 && sh.phi(V) <= std::min(P, train.force_limit_mps2 * V)))
+      return broken("a hold where the hold speed is steep", a);
+    if (a.kind == PhaseKind::kPower) {
+      // eta = (phi_a - L) / (P - phi_a) >= 0; above a steep uphill's top speed P - phi_a < 0.
+      const auto [gmin, gmax] = gap_range(sh, a.lambda, mu, a.v0_mps, a.v1_mps);
+      const double mid = 0.5 * (a.v0_mps + a.v1_mps);
+      const bool below_top = sh.phi(mid) < std::min(P, train.force_limit_mps2 * mid);
+      if (below_top ? gmin < -tol : gmax > tol) return broken("eta < 0 on full power", a);
+    }
+  }
+  // Coast and brake on the lines the run carried across the gradient changes.
+  for (const Arc& a : arcs) {
+    if (a.kind != PhaseKind::kCoast && a.kind != PhaseKind::kBrake) continue;
+    const Train& sh = line.of(line.segments[a.segment]).train();
+    const double lambda = a.lambda;
+    const double L0 = lambda * a.v0_mps - mu, L1 = lambda * a.v1_mps - mu;
+    if (a.kind == PhaseKind::kCoast) {
+      const auto [gmin, gmax] = gap_range(sh, lambda, mu, a.v0_mps, a.v1_mps);
+      const bool resisting = sh.resistance(0.5 * (a.v0_mps + a.v1_mps)) > 0.0;
+      // alpha = L / r_a in [0, v]: L >= 0 and L <= phi_a where r_a > 0, both reversed where not.
+      const bool ok = resisting ? (std::min(L0, L1) >= -tol && gmin >= -tol)
+                                : (std::max(L0, L1) <= tol && gmax <= tol);
+      if (!ok) return broken("eta outside [-1, 0]", a);
+    } else if (std::max(L0, L1) > tol) {
+      return broken("eta > -1 (brake where the line is above zero)", a);
+    }
+  }
+
+  // Speed limits and the maximum speed: the run is optimal for the limited problem where it
+  // keeps them (the limits are then inactive); a binding limit is refused. Every arc's speed is
+  // monotone (one segment, one control), so its highest speed is at an end.
+  for (const Arc& a : arcs) {
+    const double v_top = std::max(a.v0_mps, a.v1_mps);
+    double limit = train.max_speed_mps, limit_at = a.x0_m;
+    bool from_track = false;
+    for (size_t i = 0; i < track.speed_limits.size(); ++i) {
+      const double x0 = track.speed_limits[i].start_m;
+      const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
+                                                           : track.signals_m.back();
+      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
+      if (track.speed_limits[i].limit_mps < limit) {
+        limit = track.speed_limits[i].limit_mps;
+        limit_at = x0;
+        from_track = true;
+      }
+    }
+    if (v_top > limit * (1.0 + 1e-12)) {
+      return failed(SolveStatus::kInvalidInput,
+                    std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
+                        fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
+                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
+                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) +
+                        " m); binding speed limits are not yet solved exactly (`ttsep reference` "
+                        "solves them)");
+    }
+  }
+
+  // The strategy.
+  Strategy st;
+  st.signal_times_s.assign(n + 1, kNoValue);
+  st.signal_speeds_mps.assign(n + 1, kNoValue);
+  st.signal_times_s[0] = windows.depart_s;
+  st.signal_speeds_mps[0] = 0.0;
+  double t = windows.depart_s, energy = 0.0, hold_length = 0.0;
+  int next = 1;
+  for (const Arc& a : arcs) {
+    Phase ph;
+    ph.kind = a.kind;
+    ph.x_start_m = a.x0_m;
+    ph.x_end_m = a.x1_m;
+    ph.v_start_mps = a.v0_mps;
+    ph.v_end_mps = a.v1_mps;
+    ph.t_start_s = t;
+    t += a.time_s;
+    ph.t_end_s = t;
+    ph.energy = a.energy;
+    energy += a.energy;
+    if (a.kind == PhaseKind::kHold) hold_length += a.x1_m - a.x0_m;
+    st.phases.push_back(ph);
+    while (next < n && a.x1_m >= track.signals_m[next]) {
+      if (a.x1_m == track.signals_m[next] || a.kind == PhaseKind::kHold) {
+        // Phases end at every segment end, so a signal is the end of one.
+        const double frac = a.kind == PhaseKind::kHold
+                                ? (track.signals_m[next] - a.x0_m) / (a.x1_m - a.x0_m)
+                                : 1.0;
+        st.signal_times_s[next] = ph.t_start_s + frac * a.time_s;
+        st.signal_speeds_mps[next] = a.kind == PhaseKind::kHold ? V : a.v1_mps;
+      }
+      ++next;
+    }
+  }
+  st.phases.back().x_end_m = track.signals_m.back();
+  st.signal_times_s[n] = windows.arrive_s;
+  st.signal_speeds_mps[n] = 0.0;
+  for (int j = 1; j < n; ++j) {
+    if (std::isnan(st.signal_times_s[j]))
+      return failed(SolveStatus::kNotConverged, "graded track: signal " + std::to_string(j) + " not passed");
+    const double tj = st.signal_times_s[j];
+    const bool late = windows.has_latest(j) && tj > windows.latest_s[j] + options.window_tolerance_s;
+    const bool early = windows.has_earliest(j) && tj < windows.earliest_s[j] - options.window_tolerance_s;
+    if (late || early)
+      return failed(SolveStatus::kInvalidInput,
+                    std::string("windows.") + (late ? "latest_s[" : "earliest_s[") +
+                        std::to_string(j) + "] = " + fmt(late ? windows.latest_s[j] : windows.earliest_s[j], 10) +
+                        ": binds on graded track (the train alone passes at " + fmt(tj, 10) +
+                        " s); binding windows on graded track are not yet solved exactly "
+                        "(`ttsep reference` solves them)");
+  }
+  st.status = SolveStatus::kOptimal;
+  st.energy = energy;
+  st.hold_speeds_mps.assign(n, V);
+  st.brake_speed_mps = run.brake_speed_mps();
+  st.d_energy_d_earliest.assign(n + 1, 0.0);
+  st.d_energy_d_latest.assign(n + 1, 0.0);
+  st.d_energy_d_depart = mu;
+  st.d_energy_d_arrive = -mu;
+  Block b;
+  b.first_section = 0;
+  b.last_section = n - 1;
+  b.lambda = run.lambda_coast_start();
+  b.mu = mu;
+  b.has_hold = true;
+  b.shape = "tangent";
+  b.hold_speed_mps = V;
+  b.hold_length_m = hold_length;
+  st.blocks.push_back(b);
+  st.message = "graded track: power, hold, coast, brake with one hold speed on " +
+               std::to_string(line.segments.size()) + " segments";
+  return st;
+}
+
+}  // namespace ttsep::detail

@@ -1,0 +1,569 @@
+// Tests of the exact solver on graded track (inner/graded_journey.cpp) against independent
+// computations: the level engine with r0 shifted by a constant gradient, a forward ODE
+// integration of the returned controls (Boost.Odeint), central differences of the energy in
+// the journey time, and perturbed runs of the same journey time, which never cost less.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <limits>
+#include <random>
+
+#include "expect_close.hpp"
+#include "forward_integration.hpp"
+#include "inner/fastest_run.hpp"
+#include "inner/phase_integrals.hpp"
+#include "inner/single_train_solver.hpp"
+
+namespace ttsep {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using testing::integrate_forward;
+
+Train seed_train() { return Train{3.0, 0.3, 6.75e-3, 0.0, 5e-5}; }
+
+// A 30 km line with signals every 6 km and rolling gradients: uphills, a mild downhill
+// (a < r0) and downhills where r0 - a < 0 (a coast there has a positive equilibrium speed, up
+// to 12.6 m/s on -1.5 per mille; the journeys' hold speeds are above it: non-steep).
+Track rolling_line() {
+  Track t;
+  t.signals_m = {0.0, 6000.0, 12000.0, 18000.0, 24000.0, 30000.0};
+  t.gradients = {{0.0, 2.0},      {2500.0, -0.5}, {7000.0, -1.5}, {9000.0, 4.0},
+                 {13000.0, 0.0},  {15500.0, -1.2}, {21000.0, 1.5}, {26000.0, -1.0},
+                 {28500.0, -1.5}};
+  return t;
+}
+
+// Energy of the strategy and its signal times against the forward integration of its controls.
+void expect_matches_forward(const Train& train, const Track& track, const TimeWindows& w,
+                            const Strategy& st) {
+  const auto f = integrate_forward(train, track, st, w.depart_s);
+  ASSERT_TRUE(f.ok);
+  // The ODE runs at 1e-13 tolerances over ~1e3 steps: 1e-8 relative is far above its error and
+  // far below any wrong closed form or switching point (a 1 m error in a switching point moves
+  // the stop by ~1 m, the energy by ~1e-4 relative).
+  EXPECT_CLOSE(f.energy, st.energy, 1e-8);
+  EXPECT_CLOSE(f.stop_position_m, track.signals_m.back(), 0.0, 1e-4);
+  // The stop is a double root of e = v^2/2 in t (e ~ Q^2 (t_stop - t)^2 / 2), so the ODE's error
+  // in e (~1e-13) moves the time it finds by ~sqrt(2e-13)/Q ~ 1e-6 s: 1e-4 s is that with room,
+  // and far below a wrong switching point (1 m moves the arrival by ~0.05 s).
+  EXPECT_CLOSE(f.stop_time_s, w.arrive_s, 0.0, 1e-4);
+  for (int j = 1; j < track.n_sections(); ++j)
+    EXPECT_CLOSE(f.signal_times_s[j], st.signal_times_s[j], 0.0, 1e-8) << "signal " << j;
+}
+
+// A constant gradient is level track with r0 - a: the graded path against the level engine.
+TEST(GradedTrack, ConstantGradientIsLevelTrackWithShiftedResistance) {
+  const SingleTrainSolver solver;
+  for (double permille : {3.0, 0.5, -0.5}) {  // uphill, and downhills with r0 - a > 0
+    Track graded{{0.0, 8000.0, 20000.0, 30000.0}};
+    graded.gradients = {{0.0, permille}};
+    const Train train = seed_train();
+    Train shifted = train;
+    shifted.r0_mps2 -= train.gradient_accel_mps2(permille);
+    ASSERT_GE(shifted.r0_mps2, 0.0);
+    const Track level{graded.signals_m};
+    for (double T : {1400.0, 1800.0, 2600.0}) {
+      const TimeWindows w = TimeWindows::unconstrained(3, 0.0, T);
+      const Strategy g = solver.solve(train, graded, w);
+      const Strategy l = solver.solve(shifted, level, w);
+      ASSERT_TRUE(g.ok()) << g.message;
+      ASSERT_TRUE(l.ok()) << l.message;
+      // Two different engines to their residual tolerances (1e-12): 1e-10 leaves room for the
+      // conditioning of the hold speed in the time.
+      EXPECT_CLOSE(g.energy, l.energy, 1e-10) << permille << " per mille, T = " << T;
+      EXPECT_CLOSE(g.hold_speeds_mps[0], l.hold_speeds_mps[0], 1e-10);
+      EXPECT_CLOSE(g.brake_speed_mps, l.brake_speed_mps, 1e-9);
+      EXPECT_CLOSE(g.d_energy_d_arrive, l.d_energy_d_arrive, 1e-9);
+      for (int j = 1; j < 3; ++j) EXPECT_CLOSE(g.signal_times_s[j], l.signal_times_s[j], 1e-10);
+    }
+  }
+}
+
+TEST(GradedTrack, RollingLineMatchesForwardIntegration) {
+  const SingleTrainSolver solver;
+  const Track track = rolling_line();
+  const Train train = seed_train();
+  int solved = 0;
+  for (double T : {1300.0, 1500.0, 1800.0, 2100.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 100.0, 100.0 + T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << "T = " << T << ": " << st.message;
+    ++solved;
+    expect_matches_forward(train, track, w, st);
+    // Gradients cut the arcs: more phases than power, hold, coast, brake.
+    EXPECT_GT(st.phases.size(), 4u);
+    EXPECT_STREQ(st.blocks.at(0).shape, "tangent");
+  }
+  EXPECT_EQ(solved, 4);
+}
+
+// Random trains and gradient profiles (including downhills with r0 - a < 0 and a coast or brake
+// across several changes), forward-integrated.
+void random_lines_match_forward_integration(double min_permille, double max_permille, int trials,
+                                            int min_solved) {
+  std::mt19937_64 rng(20261220);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const SingleTrainSolver solver;
+  int solved = 0, refused = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    Train train = seed_train();
+    train.power_w_per_kg = 1.0 + 3.0 * u(rng);
+    train.r0_mps2 = 0.01 * u(rng);
+    train.r1_per_s = u(rng) < 0.5 ? 0.0 : 1e-3 * u(rng);
+    train.r2_per_m = 2e-5 + 6e-5 * u(rng);
+    train.brake_mps2 = 0.2 + 0.5 * u(rng);
+    if (u(rng) < 0.5) train.force_limit_mps2 = 0.25 + 0.5 * u(rng);  // P / F of 1.3-16 m/s
+    Track track;
+    const int n = 2 + static_cast<int>(4 * u(rng));
+    track.signals_m = {0.0};
+    for (int j = 0; j < n; ++j) track.signals_m.push_back(track.signals_m.back() + 2000.0 + 6000.0 * u(rng));
+    const double X = track.signals_m.back();
+    double x = 0.0;
+    while (x < X) {
+      track.gradients.push_back({x, min_permille + (max_permille - min_permille) * u(rng)});
+      x += 300.0 + 3000.0 * u(rng);
+    }
+    // A journey of 1.05-1.6 times the fastest run (as the acceptance cases of issue 14).
+    const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
+    if (!fr.ok()) continue;  // the train cannot drive this line at all
+    const double T = fr.journey_time_s() * (1.05 + 0.55 * u(rng));
+    (void)X;
+    const TimeWindows w = TimeWindows::unconstrained(n, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    if (st.status == SolveStatus::kInvalidInput) {
+      // Refused by name: a steep section or a journey too short for a hold.
+      EXPECT_TRUE(st.message.find("track.gradient") != std::string::npos ||
+                  st.message.find("windows.arrive_s") != std::string::npos)
+          << st.message;
+      ++refused;
+      continue;
+    }
+    ASSERT_TRUE(st.ok()) << "trial " << trial << ": " << st.message;
+    ++solved;
+    expect_matches_forward(train, track, w, st);
+  }
+  EXPECT_GE(solved, min_solved);
+  ::testing::Test::RecordProperty("solved", solved);
+  ::testing::Test::RecordProperty("refused", refused);
+}
+
+TEST(GradedTrack, RandomLinesMatchForwardIntegration) {
+  random_lines_match_forward_integration(-2.0, 3.0, 60, 45);
+}
+
+// Steep sections: many holds interrupted by a coast or full power.
+TEST(GradedTrack, RandomSteepLinesMatchForwardIntegration) {
+  random_lines_match_forward_integration(-8.0, 12.0, 60, 15);
+}
+
+
+// dJ/d(arrival) = -mu and dJ/d(departure) = mu against central differences of J.
+TEST(GradedTrack, SensitivitiesMatchCentralDifferences) {
+  const SingleTrainSolver solver;
+  const Track track = rolling_line();
+  const Train train = seed_train();
+  for (double T : {1400.0, 2200.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    // h = 0.5 s: truncation h^2 |J'''| / 6 ~ 1e-9 J/kg/s, rounding 1e-12 J / h ~ 1e-8.
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    const Strategy late = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), h, T));
+    const Strategy early = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), -h, T));
+    ASSERT_TRUE(late.ok() && early.ok());
+    EXPECT_CLOSE(st.d_energy_d_depart, (late.energy - early.energy) / (2.0 * h), 1e-6);
+    EXPECT_LT(st.d_energy_d_arrive, 0.0);
+  }
+}
+
+// Brute force: admissible runs of the same journey time, integrated forward (no closed form of
+// the solver), never cost less than the solver's. A family is a change `perturb(phases, p)` of
+// the strategy's controls by a parameter p; the final coast and brake points are then moved
+// (Newton on difference quotients) so that the run still stops at x_n at the arrival time. The
+// excesses are returned by p.
+using Perturbation = std::function<void(std::vector<Phase>&, double)>;
+std::map<double, double> excess_of_perturbed_runs(const Train& train, const Track& track,
+                                                  const TimeWindows& w, const Strategy& st,
+                                                  const Perturbation& perturb,
+                                                  const std::vector<double>& params) {
+  std::map<double, double> excess;
+  int last_hold = -1, first_brake = -1;
+  for (int i = 0; i < static_cast<int>(st.phases.size()); ++i) {
+    if (st.phases[i].kind == PhaseKind::kHold) last_hold = i;
+    if (st.phases[i].kind == PhaseKind::kBrake && first_brake < 0) first_brake = i;
+  }
+  EXPECT_GE(last_hold, 0);
+  EXPECT_GT(first_brake, last_hold + 1);  // a coast between
+  if (last_hold < 0 || first_brake <= last_hold + 1) return excess;
+  auto length = [&](int i) { return st.phases[i].x_end_m - st.phases[i].x_start_m; };
+  const double room = std::min({length(last_hold), length(last_hold + 1), length(first_brake - 1),
+                                length(first_brake)});
+  struct Outcome {
+    double stop_m, time_s, energy;
+  };
+  auto run = [&](double p_value, double d_coast, double d_brake) {
+    Strategy p = st;
+    perturb(p.phases, p_value);
+    p.phases[last_hold].x_end_m += d_coast;
+    p.phases[last_hold + 1].x_start_m += d_coast;
+    p.phases[first_brake - 1].x_end_m += d_brake;
+    p.phases[first_brake].x_start_m += d_brake;
+    const auto f = integrate_forward(train, track, p, w.depart_s);
+    EXPECT_TRUE(f.ok);
+    return Outcome{f.stop_position_m, f.stop_time_s, f.energy};
+  };
+  EXPECT_CLOSE(run(0.0, 0.0, 0.0).energy, st.energy, 1e-8);
+  for (double pv : params) {
+    double dc = 0.0, db = 0.0;
+    Outcome o = run(pv, dc, db);
+    for (int it = 0; it < 20; ++it) {
+      const double r0 = o.stop_m - track.signals_m.back(), r1 = o.time_s - w.arrive_s;
+      if (std::abs(r0) < 1e-6 && std::abs(r1) < 1e-6) break;
+      const double h = 0.5;
+      const Outcome oc = run(pv, dc + h, db), ob = run(pv, dc, db + h);
+      const double j00 = (oc.stop_m - o.stop_m) / h, j01 = (ob.stop_m - o.stop_m) / h;
+      const double j10 = (oc.time_s - o.time_s) / h, j11 = (ob.time_s - o.time_s) / h;
+      const double det = j00 * j11 - j01 * j10;
+      dc -= (j11 * r0 - j01 * r1) / det;
+      db -= (-j10 * r0 + j00 * r1) / det;
+      if (!(std::max(std::abs(dc), std::abs(db)) < room)) break;
+      o = run(pv, dc, db);
+    }
+    EXPECT_LT(std::abs(o.stop_m - track.signals_m.back()), 1e-6) << "p = " << pv;
+    EXPECT_LT(std::abs(o.time_s - w.arrive_s), 1e-6) << "p = " << pv;
+    excess[pv] = o.energy - st.energy;
+    // The ODE's error (1e-8 relative, see expect_matches_forward) bounds what counts as equal.
+    EXPECT_GT(o.energy, st.energy * (1.0 - 1e-8)) << "p = " << pv;
+  }
+  return excess;
+}
+
+// Another hold power (holding V' = V + dv on every segment, the speed relaxing to V' from the
+// power's end): a wrong costate jump at a gradient change would put the brake point, and so
+// the optimum of this family, elsewhere.
+TEST(GradedTrack, PerturbedRunsOfTheSameTimeNeverCostLess) {
+  const SingleTrainSolver solver;
+  const Track track = rolling_line();
+  const Train train = seed_train();
+  const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, 1500.0);
+  const Strategy st = solver.solve(train, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  int last_hold = -1, first_brake = -1;
+  for (int i = 0; i < static_cast<int>(st.phases.size()); ++i) {
+    if (st.phases[i].kind == PhaseKind::kHold) last_hold = i;
+    if (st.phases[i].kind == PhaseKind::kBrake && first_brake < 0) first_brake = i;
+  }
+  ASSERT_GT(first_brake, last_hold + 1);
+  // The coast crosses a gradient change (a costate jump).
+  EXPECT_NE(track.permille_at(st.phases[last_hold + 1].x_start_m),
+            track.permille_at(st.phases[first_brake - 1].x_start_m));
+  const double V = st.hold_speeds_mps[0];
+  auto hold_at = [V](std::vector<Phase>& phases, double dv) {
+    for (Phase& ph : phases)
+      if (ph.kind == PhaseKind::kHold) ph.v_start_mps = ph.v_end_mps = V + dv;
+  };
+  auto excess = excess_of_perturbed_runs(train, track, w, st, hold_at,
+                                         {-0.2, -0.05, -0.015, 0.015, 0.05, 0.2});
+  // The family's energy grows quadratically away from V: the check can see a displaced optimum.
+  for (double dv : {-0.2, -0.05, 0.05, 0.2}) EXPECT_GT(excess[dv], 1e-6 * st.energy) << dv;
+  // Symmetric to first order: the family's minimum lies within 0.1 * 0.015 m/s of V (a slope of
+  // the excess at V would show as an asymmetry of its two sides).
+  const double a = excess[-0.015], b = excess[0.015];
+  EXPECT_LT(std::abs(a - b), 0.1 * (a + b)) << a << " vs " << b;
+}
+
+// A steep uphill (25 per mille: full power holds only ~11.8 m/s) and a steep downhill (-6 per
+// mille: coasting accelerates below ~32 m/s) inside the line: the hold is interrupted by full
+// power, or a coast, that starts before the steep section and ends where the speed is V again
+// with alpha = V.
+Track steep_line(double permille, double start_m = 4000.0) {
+  Track t{{0.0, 10000.0, 20000.0}};
+  t.gradients = {{0.0, 0.0}, {start_m, permille}, {start_m + 2000.0, 0.0}};
+  return t;
+}
+
+TEST(GradedTrack, SteepSectionsInterruptTheHold) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  struct Case {
+    double permille, T;
+    PhaseKind interruption;
+    double start_m = 4000.0;
+  };
+  // The last case: the downhill begins at 300 m, so the power from rest switches straight to
+  // the coast (alpha = v there, no hold before the downhill).
+  for (const Case& c : {Case{25.0, 1000.0, PhaseKind::kPower}, Case{25.0, 1300.0, PhaseKind::kPower},
+                        Case{-6.0, 1000.0, PhaseKind::kCoast}, Case{-6.0, 3000.0, PhaseKind::kCoast},
+                        Case{-6.0, 1000.0, PhaseKind::kCoast, 300.0}}) {
+    const Track track = steep_line(c.permille, c.start_m);
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, c.T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << c.permille << " per mille, T = " << c.T << ": " << st.message;
+    expect_matches_forward(train, track, w, st);
+    // hold, interruption starting before x = 4000, hold again after x = 6000.
+    int start = -1, resume = -1;
+    const PhaseKind before = c.start_m < 1000.0 ? PhaseKind::kPower : PhaseKind::kHold;
+    for (int i = 1; i + 1 < static_cast<int>(st.phases.size()); ++i) {
+      if (st.phases[i - 1].kind == before && st.phases[i].kind == c.interruption && start < 0)
+        start = i;
+      if (start >= 0 && resume < 0 && i > start && st.phases[i].kind == PhaseKind::kHold) resume = i;
+    }
+    ASSERT_GE(start, 0) << c.permille << " " << c.T;
+    ASSERT_GT(resume, start);
+    if (before == PhaseKind::kHold) {
+      EXPECT_LT(st.phases[start].x_start_m, c.start_m);
+    }
+    EXPECT_GT(st.phases[resume].x_start_m, c.start_m + 2000.0);
+    const double V = st.hold_speeds_mps[0];
+    EXPECT_CLOSE(st.phases[resume].v_start_mps, V, 1e-12);
+
+    // dJ/dT against a central difference.
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+
+    // Brute force: the interruption started earlier or later (its controls unchanged, the hold
+    // after it relaxing back to V) costs more, symmetrically to first order.
+    auto shift_start = [start](std::vector<Phase>& phases, double dx) {
+      phases[start - 1].x_end_m += dx;
+      phases[start].x_start_m += dx;
+    };
+    const double room = std::min(st.phases[start - 1].x_end_m - st.phases[start - 1].x_start_m,
+                                 st.phases[start].x_end_m - st.phases[start].x_start_m);
+    const double d = std::min({20.0, 0.5 * room, 0.5 * V});  // compensable by the final coast
+    auto excess = excess_of_perturbed_runs(train, track, w, st, shift_start, {-d, -0.25 * d, 0.25 * d, d});
+    EXPECT_GT(excess[-d], 1e-7 * st.energy) << c.permille << " " << c.T;
+    EXPECT_GT(excess[d], 1e-7 * st.energy) << c.permille << " " << c.T;
+    const double a = excess[-0.25 * d], b = excess[0.25 * d];
+    EXPECT_LT(std::abs(a - b), 0.2 * (a + b)) << c.permille << " " << c.T << ": " << a << " vs " << b;
+  }
+}
+
+// A steep downhill to the end of the line: the final coast begins before it, crosses it
+// (faster, then slower) and brakes where its line reaches zero; the hold never resumes.
+TEST(GradedTrack, FinalCoastAcrossASteepDownhill) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  Track track{{0.0, 10000.0, 20000.0}};
+  track.gradients = {{0.0, 0.0}, {16000.0, -6.0}};
+  for (double T : {1000.0, 1400.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << "T = " << T << ": " << st.message;
+    expect_matches_forward(train, track, w, st);
+    double last_hold_end = 0.0;
+    bool speeds_up = false;  // the downhill speeds the coast up
+    for (const Phase& ph : st.phases) {
+      if (ph.kind == PhaseKind::kHold) last_hold_end = ph.x_end_m;
+      if (ph.kind == PhaseKind::kCoast && ph.v_end_mps > ph.v_start_mps) speeds_up = true;
+    }
+    EXPECT_LT(last_hold_end, 16000.0);
+    EXPECT_TRUE(speeds_up);
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    const double V = st.hold_speeds_mps[0];
+    auto hold_at = [V](std::vector<Phase>& phases, double dv) {
+      for (Phase& ph : phases)
+        if (ph.kind == PhaseKind::kHold) ph.v_start_mps = ph.v_end_mps = V + dv;
+    };
+    auto excess = excess_of_perturbed_runs(train, track, w, st, hold_at, {-0.1, -0.02, 0.02, 0.1});
+    EXPECT_GT(excess[-0.1], 1e-7 * st.energy) << T;
+    EXPECT_GT(excess[0.1], 1e-7 * st.energy) << T;
+    const double a = excess[-0.02], b = excess[0.02];
+    EXPECT_LT(std::abs(a - b), 0.2 * (a + b)) << T << ": " << a << " vs " << b;
+  }
+}
+
+// A force limit (p <= min(P, F v)): the power from rest runs at the force limit up to P / F,
+// then at full power; checked on rolling lines, with steep sections, against forward
+// integration, central differences and other hold powers.
+TEST(GradedTrack, ForceLimitedStart) {
+  const SingleTrainSolver solver;
+  Train train = seed_train();
+  train.force_limit_mps2 = 0.3;  // P / F = 10 m/s
+  const Strategy level_unlimited =
+      solver.solve(seed_train(), Track{rolling_line().signals_m},
+                   TimeWindows::unconstrained(rolling_line().n_sections(), 0.0, 1500.0));
+  struct Case {
+    Track track;
+    double T;
+  };
+  for (const Case& c : {Case{rolling_line(), 1500.0}, Case{rolling_line(), 2000.0},
+                        Case{Track{rolling_line().signals_m}, 1500.0},
+                        Case{steep_line(25.0), 1300.0}, Case{steep_line(-6.0, 300.0), 1000.0}}) {
+    const TimeWindows w = TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T);
+    const Strategy st = solver.solve(train, c.track, w);
+    ASSERT_TRUE(st.ok()) << "T = " << c.T << ": " << st.message;
+    expect_matches_forward(train, c.track, w, st);
+    // The first power arc ends at P / F (or at the hold speed below it).
+    ASSERT_FALSE(st.phases.empty());
+    EXPECT_LE(st.phases[0].v_end_mps, 10.0 + 1e-9);
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, c.track, TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T + h));
+    const Strategy dn = solver.solve(train, c.track, TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    const double V = st.hold_speeds_mps[0];
+    auto hold_at = [V](std::vector<Phase>& phases, double dv) {
+      for (Phase& ph : phases)
+        if (ph.kind == PhaseKind::kHold) ph.v_start_mps = ph.v_end_mps = V + dv;
+    };
+    auto excess = excess_of_perturbed_runs(train, c.track, w, st, hold_at, {-0.05, -0.01, 0.01, 0.05});
+    EXPECT_GT(excess[-0.05], 1e-8 * st.energy);
+    EXPECT_GT(excess[0.05], 1e-8 * st.energy);
+    const double a = excess[-0.01], b = excess[0.01];
+    EXPECT_LT(std::abs(a - b), 0.2 * (a + b)) << a << " vs " << b;
+  }
+  // The force limit costs time at the start, so the same journey needs more energy.
+  const Strategy level_forced = solver.solve(train, Track{rolling_line().signals_m},
+                                             TimeWindows::unconstrained(rolling_line().n_sections(), 0.0, 1500.0));
+  ASSERT_TRUE(level_forced.ok() && level_unlimited.ok());
+  EXPECT_GT(level_forced.energy, level_unlimited.energy);
+}
+
+// TTOBench's reference line (48.5 km, a 10 km section of +-5 per mille from 25 km; signals every
+// 2 km) with its VIRM6 (391 t, rho 6 %, 2157 kW, 213.9 kN, 0.66 m/s^2, Davis 5.854 kN,
+// 0.0206 kN/(km/h), 0.001 kN/(km/h)^2, 140 km/h, the line's limit 140 km/h): a force-limited
+// start, inactive limits, a steep downhill. Where the hold at V covers the section on both
+// variants (non-steep), the two optima differ by the potential energy alone: the same run,
+// J(+5) - J(-5) = 2 a L with a = g 5/1000/(1 + rho), L = 10 km.
+TEST(GradedTrack, TtobenchReferenceLineWithVirm6) {
+  const double m = 391000.0 * 1.06;
+  Train train{2157e3 / m, 0.66, 5854.0 / m, 20.6 * 3.6 / m, 1.0 * 3.6 * 3.6 / m};
+  train.force_limit_mps2 = 213.9e3 / m;
+  train.max_speed_mps = 140.0 / 3.6;
+  train.rotating_mass_factor = 0.06;
+  train.mass_kg = 391000.0;
+  Track line;
+  for (double x = 0.0; x < 48531.0; x += 2000.0) line.signals_m.push_back(x);
+  line.signals_m.push_back(48531.0);
+  line.speed_limits = {{0.0, 140.0 / 3.6}};
+  const SingleTrainSolver solver;
+  for (double T : {1600.0, 1800.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(line.n_sections(), 0.0, T);
+    Track down = line, up = line;
+    down.gradients = {{0.0, 0.0}, {25000.0, -5.0}, {35000.0, 0.0}};
+    up.gradients = {{0.0, 0.0}, {25000.0, 5.0}, {35000.0, 0.0}};
+    const Strategy d = solver.solve(train, down, w), u = solver.solve(train, up, w);
+    ASSERT_TRUE(d.ok()) << d.message;
+    ASSERT_TRUE(u.ok()) << u.message;
+    expect_matches_forward(train, down, w, d);
+    expect_matches_forward(train, up, w, u);
+    EXPECT_CLOSE(d.hold_speeds_mps[0], u.hold_speeds_mps[0], 1e-9);
+    const double a = 9.81 * 5.0 / (1000.0 * 1.06);
+    EXPECT_CLOSE(u.energy - d.energy, 2.0 * a * 10000.0, 1e-9);
+  }
+  // At 2000 s the hold speed (~26 m/s) is below the downhill's equilibrium speed (~29.4 m/s):
+  // steep, a coast before it.
+  Track down = line;
+  down.gradients = {{0.0, 0.0}, {25000.0, -5.0}, {35000.0, 0.0}};
+  const TimeWindows w = TimeWindows::unconstrained(line.n_sections(), 0.0, 2000.0);
+  const Strategy st = solver.solve(train, down, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(train, down, w, st);
+  bool coast_before = false;
+  for (size_t i = 1; i < st.phases.size(); ++i)
+    if (st.phases[i - 1].kind == PhaseKind::kHold && st.phases[i].kind == PhaseKind::kCoast &&
+        st.phases[i].x_start_m < 25000.0 && st.phases[i].x_start_m > 20000.0)
+      coast_before = true;
+  EXPECT_TRUE(coast_before);
+}
+
+// What is not solved exactly is refused by name; level track never reaches the graded path.
+TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  Track steep{{0.0, 10000.0, 20000.0}};
+  steep.gradients = {{0.0, 0.0}, {16000.0, 25.0}};  // steep to the end: not yet solved
+  Strategy st = solver.solve(train, steep, TimeWindows::unconstrained(2, 0.0, 1000.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("track.gradient"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("x = 16000"), std::string::npos) << st.message;
+
+  Track mixed{{0.0, 10000.0, 20000.0}};
+  mixed.gradients = {{0.0, 0.0}, {4000.0, -6.0}, {5000.0, 25.0}, {6000.0, 0.0}};
+  st = solver.solve(train, mixed, TimeWindows::unconstrained(2, 0.0, 1000.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("steep downhill next to a steep uphill at x = 5000"), std::string::npos)
+      << st.message;
+
+  Track graded = steep;
+  graded.gradients = {{0.0, 1.0}};
+  const Strategy alone = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  ASSERT_TRUE(alone.ok()) << alone.message;
+  TimeWindows w = TimeWindows::unconstrained(2, 0.0, 1200.0);
+  w.latest_s[1] = alone.signal_times_s[1] - 10.0;  // binds
+  st = solver.solve(train, graded, w);
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("windows.latest_s[1]"), std::string::npos) << st.message;
+  w.latest_s[1] = alone.signal_times_s[1] + 10.0;  // does not bind: the same optimum
+  st = solver.solve(train, graded, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_EQ(st.energy, alone.energy);
+
+  st = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, 500.0));  // below the fastest run
+  EXPECT_EQ(st.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(st.violation.bound, BoundKind::kArrival);
+  EXPECT_GT(st.violation.seconds, 0.0);
+  const FastestRun fr = fastest_run(PhaseIntegrals(train), graded);
+  ASSERT_TRUE(fr.ok());
+  // Just above the fastest run: feasible, but power meets the coast (no hold yet).
+  st = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, fr.journey_time_s() + 1.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("windows.arrive_s"), std::string::npos) << st.message;
+  TimeWindows early = TimeWindows::unconstrained(2, 0.0, 1200.0);
+  early.latest_s[1] = 0.5 * fr.signal_times_s[1];  // no run passes x_1 that early
+  st = solver.solve(train, graded, early);
+  EXPECT_EQ(st.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(st.violation.signal, 1);
+
+  // A speed limit the run alone exceeds binds (refused); one it keeps is inactive (the same
+  // optimum), on graded and on level track.
+  Track limited = graded;
+  limited.speed_limits = {{0.0, kInf}, {5000.0, 15.0}, {8000.0, kInf}};
+  st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("track.speed_limit: the limit of 15 m/s from x = 5000 m binds"),
+            std::string::npos)
+      << st.message;
+  limited.speed_limits = {{0.0, kInf}, {5000.0, alone.hold_speeds_mps[0] + 0.01}};
+  st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_EQ(st.energy, alone.energy);
+  Train slow = train;
+  slow.max_speed_mps = alone.hold_speeds_mps[0] - 0.01;
+  st = solver.solve(slow, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
+  Track level{graded.signals_m};
+  level.speed_limits = {{0.0, 30.0}};
+  const Strategy level_alone = solver.solve(train, Track{graded.signals_m}, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  st = solver.solve(train, level, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  ASSERT_TRUE(st.ok() && level_alone.ok()) << st.message;
+  EXPECT_CLOSE(st.energy, level_alone.energy, 1e-10);  // the two engines agree
+  Train weak = train;  // a force limit that cannot even start the train on 25 per mille
+  weak.force_limit_mps2 = 0.2;
+  Track uphill = graded;
+  uphill.gradients = {{0.0, 25.0}, {3000.0, 0.0}};
+  st = solver.solve(weak, uphill, TimeWindows::unconstrained(2, 0.0, 1500.0));
+  EXPECT_EQ(st.status, SolveStatus::kInfeasible);
+  EXPECT_NE(st.message.find("cannot start"), std::string::npos) << st.message;
+}
+
+}  // namespace
+}  // namespace ttsep
