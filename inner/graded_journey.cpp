@@ -735,7 +735,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   const double T = windows.arrive_s - windows.depart_s;
   const std::string refuse_tail = "; the exact solver does not yet solve it (`ttsep reference` does)";
 
-  // Infeasible input is reported as such (from the fastest run, inner/fastest_run), before any
+  // Infeasible input is reported as such (from the fastest run, inner/fastest_run.hpp), before any
   // shape is tried: a journey below the fastest run, a window no run can meet.
   {
     const FastestRun fr = fastest_run(PhaseIntegrals(train), track);

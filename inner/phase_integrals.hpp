@@ -32,7 +32,7 @@ class PhaseIntegrals {
   // the train with r0 replaced by r0 - a (negative on a downhill steeper than r0, where a coast
   // has the equilibrium speed r(v) = a; the coast and brake forms hold for speeds on one side
   // of it) and the top speed where phi(v) - a v = P. a = 0 is the level train exactly.
-  // train().resistance() is then r(v) - a. Used by inner/graded_journey.
+  // train().resistance() is then r(v) - a. Used by inner/graded_journey.cpp.
   static PhaseIntegrals on_gradient(const Train& train, double gradient_accel_mps2);
 
   const Train& train() const { return train_; }

@@ -1058,7 +1058,8 @@ TEST(SingleTrainSolver, RealLineInputItCannotSolveIsRefusedByName) {
   flat_rows.speed_limits = {{0.0, std::numeric_limits<double>::infinity()}};
   EXPECT_EQ(solver.solve(seed_train(), flat_rows, w).status, SolveStatus::kOptimal);
   Train limited = seed_train();
-  limited.max_speed_mps = 15.0;  // below the run's hold speed (~20 m/s): binds
+  // Just below the run's hold speed: feasible, and binding.
+  limited.max_speed_mps = solver.solve(seed_train(), kSeedTrack, w).hold_speeds_mps[0] - 0.1;
   st = solver.solve(limited, kSeedTrack, w);
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
