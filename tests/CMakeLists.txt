@@ -172,6 +172,13 @@ if(TTSEP_HAVE_IPOPT)
     TTSEP_REFERENCE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/reference_scenarios")
   ttsep_cli_test(cli_reference_json "reference|--json|--points-per-km|2" 0
                  "-DSTDOUT_REGEX=\"status\": \"optimal\"")
+  # A real line end to end: profiles, force limit, maximum speed and masses from the scenario.
+  ttsep_cli_test(cli_reference_real_line_json
+                 "reference|${CMAKE_CURRENT_SOURCE_DIR}/real_line_reference.toml|--json|--points-per-km|4" 0
+                 "-DSTDOUT_REGEX=\"status\": \"optimal\".*\"total_energy_kwh\": 48\\.2[0-9]*")
+  ttsep_cli_test(cli_reference_real_line_tables
+                 "reference|${CMAKE_CURRENT_SOURCE_DIR}/real_line_reference.toml|--points-per-km|4" 0
+                 "-DSTDOUT_REGEX=line: 6 gradient rows, 4 speed-limit rows.*total energy +1091\\.[0-9]+ J/kg = 48\\.20[0-9] kWh")
   ttsep_cli_test(cli_reference_tables "reference|--points-per-km|2" 0
                  "-DSTDOUT_REGEX=total energy +9[0-9][0-9][0-9]\\.[0-9]+ J/kg")
   ttsep_cli_test(cli_reference_bad_points_exit2 "reference|--points-per-km|0" 2
