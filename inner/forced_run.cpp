@@ -22,6 +22,18 @@ bool forced_run(const PhaseIntegrals& integrals, const Track& track, const TimeW
       first_earliest = j;
   }
   if (last_latest < 0 && first_earliest < 0) return false;
+  // A latest time met by the fastest run only to within rounding is common (a long journey
+  // powers through its first signals as the fastest run does), and the switch below costs a
+  // root solve per signal. On level track the fastest run brakes from below the top speed,
+  // so it switches no earlier than the brake distance from the top speed before x_n: a
+  // forcing latest time before that (and no earliest one) forces nothing, switch or not.
+  if (first_earliest < 0 && track.is_level()) {
+    const double xn = track.signals_m[n];
+    const double brake_max_m = integrals.brake(integrals.top_speed_mps(), 0.0).distance_m;
+    // (A metre's margin: the switch is a root, the bound a closed form.)
+    if (std::isfinite(brake_max_m) && track.signals_m[last_latest] < xn - brake_max_m - 1.0)
+      return false;
+  }
   // Only here is the switch needed: a warm start carries the signal times alone.
   const FastestRun fr = fastest_run(integrals, track);
   const bool leader_type = last_latest >= 0 && track.signals_m[last_latest] >= fr.switch_position_m;
