@@ -173,17 +173,31 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
 }
 
 
-bool PinOperations::tail_without_traction(const Pin& pin, double v_mps) const {
-  // The quickest run without traction over the rest of the line from v_mps coasts to where a
-  // full brake stops at x_n (as wait_late_at_end draws it): a 1-D root in the brake speed.
-  const double length_m = ctx_.track.length_m() - (ctx_.track.signals_m[pin.signal] - ctx_.track.signals_m[0]);
-  const double time_s = ctx_.windows.arrive_s - pin.time_s;
+bool PinOperations::tail_without_traction(const PinnedChain& st, int pos, const Pin& pin,
+                                          double v_mps) const {
+  // The new block after the pin ends at the next pin, or at rest at x_n.
+  const bool final_block = pos == static_cast<int>(st.pins.size());
+  const int end_signal = final_block ? ctx_.track.n_sections() : st.pins[pos].signal;
+  const double end_s = final_block ? ctx_.windows.arrive_s : st.pins[pos].time_s;
+  const double length_m = ctx_.track.signals_m[end_signal] - ctx_.track.signals_m[pin.signal];
+  const double time_s = end_s - pin.time_s;
+  if (!(v_mps > 0.0) || !(length_m > 0.0)) return false;
+  if (!final_block) {
+    // Inside a zero-price tail the quickest such run coasts into its end signal.
+    const double u_lo = ctx_.tol.min_brake_speed_fraction * v_mps;
+    auto short_of = [&](double u) { return ctx_.integrals.coast(v_mps, u).distance_m - length_m; };
+    if (!(short_of(u_lo) > 0.0)) return false;
+    const double u_end = toms748(short_of, u_lo, v_mps);
+    return ctx_.integrals.coast(v_mps, u_end).time_s <= time_s;
+  }
+  // At the end of the line it coasts to where a full brake stops at x_n (as
+  // wait_late_at_end draws it): a 1-D root in the brake speed.
   auto rest = [&](double u_b) {
     return ctx_.integrals.coast(v_mps, u_b).distance_m + ctx_.integrals.brake(u_b, 0.0).distance_m -
            length_m;
   };
   const double u_lo = ctx_.tol.min_brake_speed_fraction * v_mps;
-  if (!(v_mps > 0.0) || !(length_m > 0.0) || !(rest(u_lo) > 0.0) || !(rest(v_mps) < 0.0)) return false;
+  if (!(rest(u_lo) > 0.0) || !(rest(v_mps) < 0.0)) return false;
   const double u_b = toms748(rest, u_lo, v_mps);
   const double motion_s = ctx_.integrals.coast(v_mps, u_b).time_s + ctx_.integrals.brake(u_b, 0.0).time_s;
   return motion_s <= time_s;
@@ -198,16 +212,19 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
   const int pos = position_of(st.pins, pin.signal);
   // Within e^-37 of the top speed v_nat has lost its gap; the arc it lies on has not.
   const double xi_nat = ctx_.integrals.log_top_speed() - ev.log_gap[pin.signal];
-  // A pin that leaves the final block at least the time of the quickest run without
-  // traction from the signal's speed turns that block to zero price, which neither the
-  // direct split nor the continuation reaches (their Newton runs stall, at up to 40
-  // trajectories an iteration): the pairs with a zero-price final block go first there.
-  if (!ctx_.quick_adds && pos == static_cast<int>(st.pins.size()) &&
-      tail_without_traction(pin, v_nat)) {
+  // A pin that leaves the block after it at least the time of the quickest run without
+  // traction from the signal's speed, where that block is final or followed by a zero-price
+  // one, turns it to zero price, which neither the direct split nor the continuation
+  // reaches (their Newton runs stall, at up to 40 trajectories an iteration): the pairs
+  // with a zero-price block after the pin go first there.
+  const bool final_after = pos == static_cast<int>(st.pins.size());
+  if (!ctx_.quick_adds && (final_after || zero_price(st.shapes[pos + 1])) &&
+      tail_without_traction(st, pos, pin, v_nat)) {
     const int n_after = st.n_blocks() + 1;
+    const BlockShape after = final_after ? BlockShape::kTangent : st.shapes[pos + 1];
     for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
       if (!shape_fits(r0->shape, pos, n_after, BlockShape::kIdle) ||
-          !shape_fits(BlockShape::kIdle, pos + 1, n_after, BlockShape::kTangent))
+          !shape_fits(BlockShape::kIdle, pos + 1, n_after, after))
         continue;
       PinnedChain trial =
           split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s, r0->shape, BlockShape::kIdle, true);

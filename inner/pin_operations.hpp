@@ -40,10 +40,10 @@ class PinOperations {
                           double v_nat, double xi_nat, double target_s,
                           BlockShape force0 = BlockShape::kTangent,
                           BlockShape force1 = BlockShape::kTangent, bool force = false) const;
-  // Whether the final block after a new `pin` has at least the time of the quickest run
-  // without traction from speed v_mps at its signal (a predictor: such a block is usually
-  // at zero price).
-  bool tail_without_traction(const Pin& pin, double v_mps) const;
+  // Whether the block after a new `pin` in block pos of st has at least the time of the
+  // quickest run without traction from speed v_mps at the pin's signal (a predictor: where
+  // that block is final or followed by a zero-price one, it is usually at zero price).
+  bool tail_without_traction(const PinnedChain& st, int pos, const Pin& pin, double v_mps) const;
   // Where a continuation stalls: one of the given blocks changed to another shape,
   // continuously from `good`.
   bool switch_shape(PinnedChain& trial, const PinnedChain& good, std::initializer_list<int> blocks);
