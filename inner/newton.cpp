@@ -209,6 +209,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
             z = z_try;
             shapes = shapes_try;
             f.swap(f_try);
+            ws.traj.swap(ws.traj_try);
             if (with_jacobian) entries.swap(entries_try);
             entries_current = with_jacobian;
             norm = norm_try;

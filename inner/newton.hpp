@@ -36,6 +36,7 @@ struct NewtonSummary {
 struct NewtonWorkspace {
   std::vector<double> f, f_try;
   JacobianEntries entries, entries_try, differences;
+  // traj: every block's trajectory at the iterate (at the solution, once converged).
   std::vector<BlockTrajectory> traj, traj_try;
   Unknowns z_try;
   std::vector<BlockShape> shapes_try;
