@@ -50,15 +50,35 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
   NewtonSummary res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
   newton_iterations += res.iterations;
   // (One that ran out of iterations was making progress, only slowly: no kink stopped it.)
-  if (res.converged || res.iterations >= o.max_iterations || res.same_with_differences ||
-      res.stalled)
-    return res.converged;
-  st = start;
-  o.jacobian = NewtonOptions::Jacobian::kDifferences;
-  res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
-  newton_iterations += res.iterations;
+  if (!(res.converged || res.iterations >= o.max_iterations || res.same_with_differences ||
+        res.stalled)) {
+    st = start;
+    o.jacobian = NewtonOptions::Jacobian::kDifferences;
+    res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
+    newton_iterations += res.iterations;
+  }
+  if (res.converged) {
+    converged.pins = st.pins;
+    converged.z = st.z;
+    converged.shapes = st.shapes;
+    converged.trajectories.swap(newton_workspace.traj);
+    converged.set = true;
+  }
   return res.converged;
 }
+
+namespace {
+
+bool same_pins(const std::vector<Pin>& a, const std::vector<Pin>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].signal != b[i].signal || a[i].bound != b[i].bound || a[i].time_s != b[i].time_s)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 Evaluated ChainContext::evaluate(const PinnedChain& st, bool locate_signals) const {
     const BlockModel model = model_for(st.pins);
@@ -68,8 +88,12 @@ Evaluated ChainContext::evaluate(const PinnedChain& st, bool locate_signals) con
     ev.log_gap.assign(n + 1, kUnknownGap);
     ev.v.assign(n + 1, kNaN);
     double x = track.signals_m[0], t = windows.depart_s;
+    const bool solved = converged.set && converged.z == st.z && converged.shapes == st.shapes &&
+                        same_pins(converged.pins, st.pins) &&
+                        converged.trajectories.size() == static_cast<size_t>(model.n_blocks());
+    ev.blocks.reserve(model.n_blocks());
     for (int b = 0; b < model.n_blocks(); ++b) {
-      ev.blocks.push_back(model.trajectory(b, st.z, st.shapes[b]));
+      ev.blocks.push_back(solved ? converged.trajectories[b] : model.trajectory(b, st.z, st.shapes[b]));
       const auto& bt = ev.blocks.back();
       ev.energy += bt.energy;
       for (int p = 0; p < bt.n_pieces; ++p) {

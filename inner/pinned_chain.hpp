@@ -93,6 +93,16 @@ class ChainContext {
   // imposes sends the solve to the cold path instead of the long fallbacks.
   bool quick_adds = false;
   NewtonWorkspace newton_workspace;
+  // The chain of the last Newton solve that converged, with its blocks' trajectories:
+  // evaluate() and valid() right after it reuse them (a trajectory is a function of the
+  // pins, unknowns and shapes alone) instead of drawing every block again.
+  struct Converged {
+    std::vector<Pin> pins;
+    Unknowns z;
+    std::vector<BlockShape> shapes;
+    std::vector<BlockTrajectory> trajectories;
+    bool set = false;
+  } converged;
 
   double speed(double xi) const { return speed_of(xi, v_top); }
   double coord(double v) const { return coord_of(v, v_top); }
