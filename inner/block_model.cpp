@@ -147,9 +147,9 @@ void local_columns(int b, bool final, int cols[kJetSlots]) {
   cols[kJetUOut] = final ? -1 : Unknowns::index(b, Unknowns::kU);
 }
 
-void scatter(JacobianEntries& jac, int row, const int cols[kJetSlots], const Jet::DerType& d) {
+void scatter(BandMatrix& jac, int row, const int cols[kJetSlots], const Jet::DerType& d) {
   for (int s = 0; s < kJetSlots; ++s) {
-    if (cols[s] >= 0) jac.emplace_back(row, cols[s], d[s]);
+    if (cols[s] >= 0) jac.add(row, cols[s], d[s]);
   }
 }
 
@@ -157,11 +157,11 @@ void scatter(JacobianEntries& jac, int row, const int cols[kJetSlots], const Jet
 
 bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shapes,
                           std::vector<double>& f, std::vector<BlockTrajectory>& tr,
-                          JacobianEntries* jacobian) const {
+                          BandMatrix* jacobian) const {
   const int nb = n_blocks();
   f.assign(n_unknowns(), 0.0);
   tr.resize(nb);
-  if (jacobian) jacobian->clear();
+  if (jacobian) jacobian->reset(n_unknowns());
   int cols[kJetSlots], next_cols[kJetSlots];
   tr[0] = trajectory(0, z, shapes[0]);
   for (int b = 0; b < nb; ++b) {
@@ -196,6 +196,18 @@ bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shap
     }
   }
   return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); });
+}
+
+bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shapes,
+                          std::vector<double>& f, std::vector<BlockTrajectory>& trajectories,
+                          JacobianEntries* jacobian) const {
+  BandMatrix band;
+  const bool ok = residual(z, shapes, f, trajectories, jacobian ? &band : nullptr);
+  if (jacobian) {
+    jacobian->clear();
+    band.for_each([&](int r, int c, double v) { jacobian->emplace_back(r, c, v); });
+  }
+  return ok;
 }
 
 }  // namespace ttsep::detail

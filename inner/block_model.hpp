@@ -12,12 +12,13 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "inner/band_matrix.hpp"
 #include "inner/block_shapes.hpp"
 #include "inner/unknowns.hpp"
 
 namespace ttsep::detail {
 
-// Nonzeros of the Jacobian, every entry of the fixed pattern (zeros too).
+// Nonzeros of the Jacobian as triplets, every entry of the fixed pattern (zeros too).
 using JacobianEntries = std::vector<Eigen::Triplet<double>>;
 
 class BlockModel {
@@ -44,11 +45,13 @@ class BlockModel {
   double u_in(const Unknowns& z, int b) const { return b == 0 ? 0.0 : speed_of(z.u(b - 1), v_top_); }
   double u_out(const Unknowns& z, int b) const { return speed_of(z.u(b), v_top_); }
 
-  // Scaled residuals; false when some trajectory is not finite. `trajectories`, when given,
-  // receives every block's trajectory at z; `jacobian`, when given, the Jacobian's entries.
+  // Scaled residuals; false when some trajectory is not finite. `trajectories` receives
+  // every block's trajectory at z; `jacobian`, when given, the Jacobian.
   bool residual(const Unknowns& z, const std::vector<BlockShape>& shapes, std::vector<double>& f,
-                std::vector<BlockTrajectory>& trajectories,
-                JacobianEntries* jacobian = nullptr) const;
+                std::vector<BlockTrajectory>& trajectories, BandMatrix* jacobian = nullptr) const;
+  // The same with the Jacobian as triplets (every entry of the band).
+  bool residual(const Unknowns& z, const std::vector<BlockShape>& shapes, std::vector<double>& f,
+                std::vector<BlockTrajectory>& trajectories, JacobianEntries* jacobian) const;
   bool residual(const Unknowns& z, const std::vector<BlockShape>& shapes,
                 std::vector<double>& f) const {
     std::vector<BlockTrajectory> trajectories;

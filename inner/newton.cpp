@@ -24,12 +24,12 @@ double max_abs(const std::vector<double>& f) {
 // quotient the step reaches and whose exact one-sided derivative is not this side's.
 bool difference_jacobian(const BlockModel& model, const Unknowns& z,
                          const std::vector<BlockShape>& shapes, const std::vector<double>& f,
-                         JacobianEntries& entries) {
+                         BandMatrix& entries) {
   const int n = model.n_unknowns(), nb = model.n_blocks();
   std::vector<BlockTrajectory> base;
   std::vector<double> f_base;
   if (!model.residual(z, shapes, f_base, base)) return false;
-  entries.clear();
+  entries.reset(n);
   Unknowns z_pert = z;
   BlockTrajectory pert[2];
   for (int idx = 0; idx < n; ++idx) {
@@ -75,7 +75,7 @@ bool difference_jacobian(const BlockModel& model, const Unknowns& z,
     }
     z_pert[idx] = z[idx];
     if (n_rows < 0) return false;
-    for (int r = 0; r < n_rows; ++r) entries.emplace_back(rows[r], idx, (values[r] - f[rows[r]]) / step);
+    for (int r = 0; r < n_rows; ++r) entries.add(rows[r], idx, (values[r] - f[rows[r]]) / step);
   }
   return true;
 }
@@ -84,11 +84,9 @@ bool difference_jacobian(const BlockModel& model, const Unknowns& z,
 
 void NewtonWorkspace::reserve(int max_blocks) {
   const auto n = static_cast<size_t>(Unknowns::size_for(max_blocks));
-  // Per block: distance and time rows of 4 local columns, continuity of 4 + 4.
-  const size_t nonzeros = 16 * static_cast<size_t>(max_blocks);
   f.reserve(n);
   f_try.reserve(n);
-  for (JacobianEntries* e : {&entries, &entries_try, &differences}) e->reserve(nonzeros);
+  for (BandMatrix* e : {&entries, &entries_try, &differences}) e->reserve(static_cast<int>(n));
   traj.reserve(max_blocks);
   traj_try.reserve(max_blocks);
   shapes_try.reserve(max_blocks);
@@ -102,8 +100,8 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   std::vector<double>& f = ws.f;
   std::vector<double>& f_try = ws.f_try;
   model.update_shapes(z, shapes);
-  JacobianEntries& entries = ws.entries;
-  JacobianEntries& entries_try = ws.entries_try;
+  BandMatrix& entries = ws.entries;
+  BandMatrix& entries_try = ws.entries_try;
   const bool exact_wanted = options.jacobian == NewtonOptions::Jacobian::kExact;
   if (!model.residual(z, shapes, f, ws.traj, exact_wanted ? &entries : nullptr)) {
     result.same_with_differences = true;
@@ -124,18 +122,16 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   // The Jacobian at z (assembled with the residual), factorised; where it is singular, the
   // difference quotient's.
   std::vector<BlockShape> shapes_of_jacobian;
-  JacobianEntries& differences = ws.differences;
-  auto factorise_entries = [&](const JacobianEntries& jac) -> bool {
-    for (const auto& e : jac) {
-      if (!std::isfinite(e.value())) return false;
-    }
+  BandMatrix& differences = ws.differences;
+  auto factorise_entries = [&](const BandMatrix& jac) -> bool {
+    if (!jac.all_finite()) return false;
     if (dense) {
       jd.setZero(n, n);
-      for (const auto& e : jac) jd(e.row(), e.col()) += e.value();
+      jac.for_each([&](int r, int c, double v) { jd(r, c) += v; });
       dense_lu.compute(jd);
       return dense_lu.isInvertible();
     }
-    return banded_lu.factorize(n, jac);
+    return banded_lu.factorize(jac);
   };
   bool exact = true;  // the factorised Jacobian is the exact one
   auto factorise_differences = [&]() -> bool {

@@ -35,7 +35,7 @@ struct NewtonSummary {
 // Storage that one solve's Newton calls share, so that they allocate only while it grows.
 struct NewtonWorkspace {
   std::vector<double> f, f_try;
-  JacobianEntries entries, entries_try, differences;
+  BandMatrix entries, entries_try, differences;
   // traj: every block's trajectory at the iterate (at the solution, once converged).
   std::vector<BlockTrajectory> traj, traj_try;
   Unknowns z_try;
