@@ -12,8 +12,14 @@
 namespace ttsep::detail {
 
 WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
-                                bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals) {
+                                bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
+                                const std::vector<BlockSpec>& specs,
+                                std::vector<BlockTrajectory>&& trajectories) {
   WarmStart w;
+  if (trajectories.size() == specs.size() && specs.size() == st.shapes.size()) {
+    w.trajectories_ = std::make_shared<const std::vector<BlockTrajectory>>(std::move(trajectories));
+    for (const BlockSpec& s : specs) w.block_lengths_m_.push_back(s.length_m);
+  }
   for (const Pin& p : st.pins) {
     w.signals_.push_back(p.signal);
     w.bounds_.push_back(p.bound);
@@ -58,6 +64,19 @@ bool WarmStartAccess::chain(const WarmStart& start, const TimeWindows& windows, 
   st.z = Unknowns(start.unknowns_);
   st.shapes = start.shapes_;
   return true;
+}
+
+void WarmStartAccess::prime_newton(const WarmStart& start, ChainContext& ctx,
+                                   const PinnedChain& st) {
+  if (!start.trajectories_ || start.trajectories_->size() != st.shapes.size() ||
+      start.brake_exits_ != ctx.brake_exits)
+    return;
+  const std::vector<BlockSpec> specs = ctx.specs_for(st.pins);
+  for (size_t b = 0; b < specs.size(); ++b) {
+    if (specs[b].length_m != start.block_lengths_m_[b]) return;
+  }
+  ctx.newton_workspace.traj = *start.trajectories_;
+  ctx.newton_workspace.trajectories_at_start = true;
 }
 
 namespace {
@@ -208,7 +227,9 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
   const int max_iter = options.max_active_set_iterations > 0 ? options.max_active_set_iterations
                                                              : 4 * n + 8;
   PinnedChain st;
-  const bool warm = WarmStartAccess::chain(start, windows, n, st) && ctx.newton(st);
+  bool warm = WarmStartAccess::chain(start, windows, n, st);
+  if (warm) WarmStartAccess::prime_newton(start, ctx, st);
+  warm = warm && ctx.newton(st);
   // A warm start whose Newton solve fails is far off: solve() takes the cold path, with its
   // full budget and its own passes (this context has the warm budget and the warm start's
   // brake exits, and would spend both on a cold solve it is not set up for).
@@ -288,7 +309,8 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     }
     if (add.signal < 0) {
       Strategy s = finish(ctx, st, ev);
-      s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits, ctx.integrals_ptr);
+      s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits, ctx.integrals_ptr,
+                                           ctx.specs_for(st.pins), std::move(ev.blocks));
       s.active_set_iterations = iter + 1;
       s.newton_iterations = ctx.newton_iterations;
       return s;

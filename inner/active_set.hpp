@@ -14,8 +14,11 @@ namespace ttsep::detail {
 
 // Reads and writes the private state of a WarmStart (strategy.hpp).
 struct WarmStartAccess {
+  // trajectories: those of st's blocks (moved from).
   static WarmStart make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
-                        bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals);
+                        bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
+                        const std::vector<BlockSpec>& specs,
+                        std::vector<BlockTrajectory>&& trajectories);
   // Whether the warm start was made for this train (its closed forms and fastest run are
   // this train's).
   static bool of_train(const WarmStart& start, const Train& train) {
@@ -33,6 +36,9 @@ struct WarmStartAccess {
   // set does not fit them.
   static bool chain(const WarmStart& start, const TimeWindows& windows, int n_sections,
                     PinnedChain& st);
+  // The warm start's trajectories handed to ctx's next Newton solve, the one of the chain
+  // that chain() made, where its blocks have the same lengths.
+  static void prime_newton(const WarmStart& start, ChainContext& ctx, const PinnedChain& st);
 };
 
 Strategy failed(SolveStatus status, std::string message);

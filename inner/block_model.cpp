@@ -157,13 +157,18 @@ void scatter(BandMatrix& jac, int row, const int cols[kJetSlots], const Jet::Der
 
 bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shapes,
                           std::vector<double>& f, std::vector<BlockTrajectory>& tr,
-                          BandMatrix* jacobian) const {
+                          BandMatrix* jacobian, bool known) const {
   const int nb = n_blocks();
   f.assign(n_unknowns(), 0.0);
   tr.resize(nb);
   if (jacobian) jacobian->reset(n_unknowns());
-  int cols[kJetSlots], next_cols[kJetSlots];
-  tr[0] = trajectory(0, z, shapes[0]);
+  int cols[kJetSlots] = {-1, -1, -1, -1}, next_cols[kJetSlots] = {-1, -1, -1, -1};
+  // Of the shapes only the waits draw with the block's time (z_sigma is a fraction of it).
+  auto draw = [&](int b) {
+    if (!known || shape_row(shapes[b]).wait != ShapeRow::Wait::kNone)
+      tr[b] = trajectory(b, z, shapes[b]);
+  };
+  draw(0);
   for (int b = 0; b < nb; ++b) {
     const BlockTrajectory& cur = tr[b];
     if (!cur.finite) return false;
@@ -176,7 +181,7 @@ bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shap
       scatter(*jacobian, Unknowns::index(b, Unknowns::kSigma), cols, time.derivatives());
     }
     if (!specs_[b].final) {
-      tr[b + 1] = trajectory(b + 1, z, shapes[b + 1]);
+      draw(b + 1);
       const BlockTrajectory& next = tr[b + 1];
       if (!next.finite) return false;
       Jet::DerType d_cur, d_next;

@@ -47,8 +47,12 @@ class BlockModel {
 
   // Scaled residuals; false when some trajectory is not finite. `trajectories` receives
   // every block's trajectory at z; `jacobian`, when given, the Jacobian.
+  // known: `trajectories` holds them at z already, for these blocks' lengths (their times
+  // may differ): only the blocks whose trajectory depends on the block's time (a wait) are
+  // drawn again.
   bool residual(const Unknowns& z, const std::vector<BlockShape>& shapes, std::vector<double>& f,
-                std::vector<BlockTrajectory>& trajectories, BandMatrix* jacobian = nullptr) const;
+                std::vector<BlockTrajectory>& trajectories, BandMatrix* jacobian = nullptr,
+                bool known = false) const;
   // The same with the Jacobian as triplets (every entry of the band).
   bool residual(const Unknowns& z, const std::vector<BlockShape>& shapes, std::vector<double>& f,
                 std::vector<BlockTrajectory>& trajectories, JacobianEntries* jacobian) const;

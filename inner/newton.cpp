@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ttsep::detail {
 
@@ -99,11 +100,16 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   const int n = model.n_unknowns();
   std::vector<double>& f = ws.f;
   std::vector<double>& f_try = ws.f_try;
+  // Trajectories known at the start serve where the shapes stay as they are.
+  bool known = std::exchange(ws.trajectories_at_start, false) &&
+               ws.traj.size() == static_cast<size_t>(model.n_blocks());
+  if (known) ws.shapes_try = shapes;
   model.update_shapes(z, shapes);
+  known = known && shapes == ws.shapes_try;
   BandMatrix& entries = ws.entries;
   BandMatrix& entries_try = ws.entries_try;
   const bool exact_wanted = options.jacobian == NewtonOptions::Jacobian::kExact;
-  if (!model.residual(z, shapes, f, ws.traj, exact_wanted ? &entries : nullptr)) {
+  if (!model.residual(z, shapes, f, ws.traj, exact_wanted ? &entries : nullptr, known)) {
     result.same_with_differences = true;
     return result;
   }

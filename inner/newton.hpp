@@ -38,6 +38,10 @@ struct NewtonWorkspace {
   BandMatrix entries, entries_try, differences;
   // traj: every block's trajectory at the iterate (at the solution, once converged).
   std::vector<BlockTrajectory> traj, traj_try;
+  // Set by the caller: traj holds the trajectories at the next solve's start, for its blocks'
+  // lengths (a warm start); the first residual redraws only the blocks whose trajectory
+  // depends on their time. Cleared by the solve.
+  bool trajectories_at_start = false;
   Unknowns z_try;
   std::vector<BlockShape> shapes_try;
   Eigen::MatrixXd dense;

@@ -55,6 +55,7 @@ class PhaseIntegrals;  // inner/phase_integrals.hpp
 
 namespace detail {
 enum class BlockShape : int;  // inner/block_shapes.hpp
+struct BlockTrajectory;       // inner/block_trajectory.hpp
 struct WarmStartAccess;       // inner/active_set.hpp
 }  // namespace detail
 
@@ -76,6 +77,11 @@ class WarmStart {
   // copying a strategy copies no tables).
   std::shared_ptr<const PhaseIntegrals> integrals_;
   bool brake_exits_ = false;             // solved with blocks that may brake into a signal
+  // The blocks' trajectories at the unknowns and their lengths: a warm solve's first Newton
+  // residual redraws only the blocks whose trajectory depends on the windows (shared, as
+  // the closed forms).
+  std::shared_ptr<const std::vector<detail::BlockTrajectory>> trajectories_;
+  std::vector<double> block_lengths_m_;
 };
 
 struct Strategy {
