@@ -1,18 +1,28 @@
 #!/usr/bin/env bash
 # Inner-solver benchmarks (bench/bench_inner.cpp): writes results/bench/inner.json and a table
 # in results/bench/inner.md. Ratios are taken within this one run (the machines are noisy).
-#   usage: scripts/bench-inner.sh [path/to/bench_inner]
+# With a second binary (a baseline, e.g. main's bench_inner built elsewhere) both run in this
+# one session, one after the other, and inner.md compares them case by case.
+#   usage: scripts/bench-inner.sh [path/to/bench_inner [path/to/baseline/bench_inner]]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bench="${1:-$root/build/bench/bench_inner}"
+baseline="${2:-}"
 dir="$root/results/bench"
 mkdir -p "$dir"
+load_before="$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo '?')"
 "$bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out="$dir/inner.json" --benchmark_out_format=json > /dev/null
+if [ -n "$baseline" ]; then
+  "$baseline" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$dir/inner-baseline.json" --benchmark_out_format=json > /dev/null
+fi
+load_after="$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo '?')"
 {
   echo "# Inner solver benchmarks"
   echo
-  echo "Regenerate: \`scripts/bench-inner.sh\` (Google Benchmark, 3 repetitions, medians; $(date -u +%Y-%m-%d), 2-core machine)."
+  echo "Regenerate: \`scripts/bench-inner.sh\` (Google Benchmark, 3 repetitions, medians; $(date -u +%Y-%m-%d), 2-core machine;"
+  echo "load average $load_before before, $load_after after: CPU times move with the load, ratios within one run much less)."
   echo
   echo "| benchmark | median CPU time [us] | active windows |"
   echo "|---|---|---|"
@@ -74,5 +84,27 @@ for name, rs in rows.items():
         print(f"| {name} | {n}{flag} | {t:.1f} | {a:g} | {t / n:.1f} | {per_active} | {ratio} |")
         prev = t
 PY
+  if [ -n "$baseline" ]; then
+    echo
+    echo "Against the baseline \`$baseline\`, run right after this build in the same session"
+    echo "(baseline / this build: above 1 is faster now):"
+    echo
+    python3 - "$dir/inner.json" "$dir/inner-baseline.json" <<'PY'
+import json, sys
+def medians(path):
+    out = {}
+    for b in json.load(open(path))["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            scale = {"ms": 1000.0, "ns": 0.001}.get(b["time_unit"], 1.0)
+            out[b["run_name"]] = b["cpu_time"] * scale
+    return out
+now, base = medians(sys.argv[1]), medians(sys.argv[2])
+print("| benchmark | baseline [us] | this build [us] | baseline / this build |")
+print("|---|---|---|---|")
+for name, t in now.items():
+    if name in base:
+        print(f"| {name} | {base[name]:.1f} | {t:.1f} | {base[name] / t:.2f}x |")
+PY
+  fi
 } > "$dir/inner.md"
 cat "$dir/inner.md"
