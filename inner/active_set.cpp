@@ -68,8 +68,10 @@ bool WarmStartAccess::chain(const WarmStart& start, const TimeWindows& windows, 
 
 void WarmStartAccess::prime_newton(const WarmStart& start, ChainContext& ctx,
                                    const PinnedChain& st) {
+  // The trajectories are those of this train's closed forms, brake exits and block lengths
+  // only (a warm start of another train or line restarts from its unknowns alone).
   if (!start.trajectories_ || start.trajectories_->size() != st.shapes.size() ||
-      start.brake_exits_ != ctx.brake_exits)
+      start.brake_exits_ != ctx.brake_exits || !of_train(start, ctx.train))
     return;
   const std::vector<BlockSpec> specs = ctx.specs_for(st.pins);
   for (size_t b = 0; b < specs.size(); ++b) {

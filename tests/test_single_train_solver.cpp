@@ -452,6 +452,31 @@ TEST(SingleTrainSolver, WarmStartOfAnotherTrainKeepsItsOwnClosedForms) {
   EXPECT_CLOSE(infeasible.violation.seconds, slow.journey_time_s() - journey_s, 1e-6);
 }
 
+// A warm start carries its blocks' trajectories for the first Newton residual: on another
+// line with as many sections (other lengths, or the same sections in reverse order), the
+// warm solve still gets that line's cold answer.
+TEST(SingleTrainSolver, WarmStartOfAnotherLineGivesItsColdAnswer) {
+  const Train tr = seed_train();
+  const SingleTrainSolver solver;
+  const TimeWindows w =
+      TimeWindows::leader(std::vector<double>(kSeedTimes.begin(), kSeedTimes.begin() + 5));
+  const Strategy first = solver.solve(tr, kSeedTrack, w);
+  ASSERT_TRUE(first.ok());
+  Track longer = kSeedTrack, reversed = kSeedTrack;
+  longer.signals_m[2] += 3000.0;
+  longer.signals_m[3] += 2000.0;
+  for (size_t j = 0; j < reversed.signals_m.size(); ++j)
+    reversed.signals_m[j] = kSeedTrack.signals_m.back() - kSeedTrack.signals_m[kSeedTrack.signals_m.size() - 1 - j];
+  for (const Track& line : {longer, reversed}) {
+    const Strategy cold = solver.solve(tr, line, w);
+    const Strategy warm = solver.solve(tr, line, w, first.warm_start);
+    ASSERT_TRUE(cold.ok() && warm.ok()) << cold.message << " / " << warm.message;
+    EXPECT_CLOSE(warm.energy, cold.energy, 1e-11);
+    EXPECT_EQ(warm.active, cold.active);
+  }
+  EXPECT_GT(std::abs(solver.solve(tr, longer, w).energy - first.energy), 1e-6 * first.energy);
+}
+
 // A latest time so early that the rest of the run has more time than any run without a stop
 // can use: the optimum comes to rest at x_n early and waits there (the limit of runs that
 // crawl the last metres at a vanishing speed). Checked independently: the forward
