@@ -13,12 +13,11 @@ namespace ttsep::detail {
 
 WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
                                 bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
-                                const std::vector<BlockSpec>& specs,
-                                std::vector<BlockTrajectory>&& trajectories) {
+                                const Track& track, std::vector<BlockTrajectory>&& trajectories) {
   WarmStart w;
-  if (trajectories.size() == specs.size() && specs.size() == st.shapes.size()) {
+  if (trajectories.size() == st.shapes.size()) {
     w.trajectories_ = std::make_shared<const std::vector<BlockTrajectory>>(std::move(trajectories));
-    for (const BlockSpec& s : specs) w.block_lengths_m_.push_back(s.length_m);
+    w.track_ = track;
   }
   for (const Pin& p : st.pins) {
     w.signals_.push_back(p.signal);
@@ -68,15 +67,14 @@ bool WarmStartAccess::chain(const WarmStart& start, const TimeWindows& windows, 
 
 void WarmStartAccess::prime_newton(const WarmStart& start, ChainContext& ctx,
                                    const PinnedChain& st) {
-  // The trajectories are those of this train's closed forms, brake exits and block lengths
-  // only (a warm start of another train or line restarts from its unknowns alone).
+  // The trajectories are those of this train's closed forms, brake exits and line only (a
+  // warm start of another train or line restarts from its unknowns alone).
+  const Track& line = start.track_;
   if (!start.trajectories_ || start.trajectories_->size() != st.shapes.size() ||
-      start.brake_exits_ != ctx.brake_exits || !of_train(start, ctx.train))
+      start.brake_exits_ != ctx.brake_exits || !of_train(start, ctx.train) ||
+      line.signals_m != ctx.track.signals_m || line.gradients != ctx.track.gradients ||
+      line.speed_limits != ctx.track.speed_limits)
     return;
-  const std::vector<BlockSpec> specs = ctx.specs_for(st.pins);
-  for (size_t b = 0; b < specs.size(); ++b) {
-    if (specs[b].length_m != start.block_lengths_m_[b]) return;
-  }
   ctx.newton_workspace.traj = *start.trajectories_;
   ctx.newton_workspace.trajectories_at_start = true;
 }
@@ -312,7 +310,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     if (add.signal < 0) {
       Strategy s = finish(ctx, st, ev);
       s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits, ctx.integrals_ptr,
-                                           ctx.specs_for(st.pins), std::move(ev.blocks));
+                                           track, std::move(ev.blocks));
       s.active_set_iterations = iter + 1;
       s.newton_iterations = ctx.newton_iterations;
       return s;

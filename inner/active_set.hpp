@@ -17,8 +17,7 @@ struct WarmStartAccess {
   // trajectories: those of st's blocks (moved from).
   static WarmStart make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
                         bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
-                        const std::vector<BlockSpec>& specs,
-                        std::vector<BlockTrajectory>&& trajectories);
+                        const Track& track, std::vector<BlockTrajectory>&& trajectories);
   // Whether the warm start was made for this train (its closed forms and fastest run are
   // this train's).
   static bool of_train(const WarmStart& start, const Train& train) {
@@ -37,7 +36,7 @@ struct WarmStartAccess {
   static bool chain(const WarmStart& start, const TimeWindows& windows, int n_sections,
                     PinnedChain& st);
   // The warm start's trajectories handed to ctx's next Newton solve, the one of the chain
-  // that chain() made, where its blocks have the same lengths.
+  // that chain() made, where they were drawn for this train and line.
   static void prime_newton(const WarmStart& start, ChainContext& ctx, const PinnedChain& st);
 };
 

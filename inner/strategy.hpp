@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "inner/time_windows.hpp"
+#include "inner/track.hpp"
 
 namespace ttsep {
 
@@ -77,11 +78,11 @@ class WarmStart {
   // copying a strategy copies no tables).
   std::shared_ptr<const PhaseIntegrals> integrals_;
   bool brake_exits_ = false;             // solved with blocks that may brake into a signal
-  // The blocks' trajectories at the unknowns and their lengths: a warm solve's first Newton
-  // residual redraws only the blocks whose trajectory depends on the windows (shared, as
-  // the closed forms).
+  // The blocks' trajectories at the unknowns and the line they were drawn on: a warm solve's
+  // first Newton residual on that line redraws only the blocks whose trajectory depends on
+  // the windows (shared, as the closed forms).
   std::shared_ptr<const std::vector<detail::BlockTrajectory>> trajectories_;
-  std::vector<double> block_lengths_m_;
+  Track track_;
 };
 
 struct Strategy {
