@@ -201,6 +201,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     fr = fastest_run(ctx.integrals, track);
   }
   if (!check_feasible(fr, track, windows, options.window_tolerance_s, tol, out)) return out;
+  ctx.fastest_times_s = fr.signal_times_s;
   if (forced_run(ctx.integrals, track, windows, fr, options.window_tolerance_s, tol.wait_time_rel,
                  out))
     return out;

@@ -104,6 +104,16 @@ double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const Block
     }
     return z.sigma(b) - 1.0;
   }
+  // After the fastest arcs (an unbounded price of time) no continuity holds: the row fixes
+  // the unused w.
+  if (unbounded_price(shape)) {
+    if (d_cur) {
+      d_cur->setZero();
+      (*d_cur)[kJetW] = 1.0;
+      d_next->setZero();
+    }
+    return z.w(b);
+  }
   const double u = u_out(z, b);
   const double du = v_top_ * std::exp(-z.u(b));
   // Near the top speed P - phi(u) must come from the exact gap (as in trajectory()): from

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ttsep::detail {
 
@@ -146,6 +147,19 @@ void wait_end(TrajectoryBuilder& tb) {
   tb.add_wait(wait);
 }
 
+// Full power from rest into the end signal; the wait before it takes up the rounding by
+// which the pinned time exceeds the fastest run's (ChainContext::check bounds it by the
+// window tolerance).
+void fastest(TrajectoryBuilder& tb) {
+  auto& t = tb.t;
+  if (!tb.spec.first || tb.spec.final) return tb.fail();
+  t.lambda = constant(0.0);
+  t.mu = constant(std::numeric_limits<double>::infinity());
+  t.entry = t.exit = PhaseKind::kPower;
+  tb.add_wait(tb.sigma * tb.spec.time_s);
+  tb.add_power(constant(0.0), tb.u_out, kUnknownGap, tb.out_gap);
+}
+
 // --- guesses --------------------------------------------------------------------------
 
 double xi(const GuessInput& in, double v) { return coord_of(v, in.v_top_mps); }
@@ -212,6 +226,7 @@ Guess switch_idle(const GuessInput& in) {
   return {1.0 - in.tol.zero_price_entry_offset, std::min(1.0, in.traj.brake_speed_mps / in.u_in_mps)};
 }
 Guess switch_idle_late(const GuessInput& in) { return {1.0 - in.tol.zero_price_entry_offset, 1.0}; }
+Guess fastest_guess(const GuessInput&) { return {0.0, 0.0}; }
 
 constexpr Placement kAnywhere{true, true, true, true, false};
 constexpr Placement kTailOrLast{false, true, true, false, true};
@@ -221,25 +236,27 @@ constexpr Placement kLastOfSeveral{false, false, true, false, false};
 
 // clang-format off
 constexpr ShapeRow kRows[kShapeCount] = {
-  // shape                  name               placement        speed  zero   after0 evolves hold   wait
-  {BlockShape::kTangent,    "tangent",         kAnywhere,       true,  false, false, true,   true,  Wait::kNone,
+  // shape                  name               placement        speed  zero   after0 evolves hold   mu=inf wait
+  {BlockShape::kTangent,    "tangent",         kAnywhere,       true,  false, false, true,   true, false,  Wait::kNone,
    tangent,       restart_tangent,     switch_tangent},
-  {BlockShape::kPure,       "pure",            kAnywhere,       false, false, false, false,  false, Wait::kNone,
+  {BlockShape::kPure,       "pure",            kAnywhere,       false, false, false, false,  false, false, Wait::kNone,
    pure,          pure_line,           pure_line},
-  {BlockShape::kPeak,       "peak",            kAnywhere,       true,  false, false, true,   false, Wait::kNone,
+  {BlockShape::kPeak,       "peak",            kAnywhere,       true,  false, false, true,   false, false, Wait::kNone,
    peak,          restart_cut,         switch_peak},
-  {BlockShape::kValley,     "valley",          kAnywhere,       true,  false, false, true,   false, Wait::kNone,
+  {BlockShape::kValley,     "valley",          kAnywhere,       true,  false, false, true,   false, false, Wait::kNone,
    valley,        restart_cut,         switch_valley},
-  {BlockShape::kIdle,       "zero_price",      kTailOrLast,     false, true,  true,  false,  false, Wait::kNone,
+  {BlockShape::kIdle,       "zero_price",      kTailOrLast,     false, true,  true,  false,  false, false, Wait::kNone,
    idle,          restart_idle,        switch_idle},
-  {BlockShape::kWaitStart,  "wait_start",      kFirstOfSeveral, false, false, false, false,  false, Wait::kFirstPiece,
+  {BlockShape::kWaitStart,  "wait_start",      kFirstOfSeveral, false, false, false, false,  false, false, Wait::kFirstPiece,
    wait_start,    wait_start_guess,    wait_start_guess},
-  {BlockShape::kWaitEnd,    "wait_end",        kLastOfSeveral,  false, false, true,  false,  false, Wait::kLastPiece,
+  {BlockShape::kWaitEnd,    "wait_end",        kLastOfSeveral,  false, false, true,  false,  false, false, Wait::kLastPiece,
    wait_end,      wait_end_guess,      wait_end_guess},
-  {BlockShape::kIdleLate,   "zero_price_late", kTailInside,     false, true,  true,  false,  false, Wait::kNone,
+  {BlockShape::kIdleLate,   "zero_price_late", kTailInside,     false, true,  true,  false,  false, false, Wait::kNone,
    idle_late,     restart_idle_late,   switch_idle_late},
-  {BlockShape::kWaitEndLate, "wait_end_late",  kLastOfSeveral,  false, false, true,  false,  false, Wait::kLastPiece,
+  {BlockShape::kWaitEndLate, "wait_end_late",  kLastOfSeveral,  false, false, true,  false,  false, false, Wait::kLastPiece,
    wait_end_late, wait_end_late_guess, wait_end_late_guess},
+  {BlockShape::kFastest,    "fastest",         kFirstOfSeveral, false, false, false, false,  false, true, Wait::kNone,
+   fastest,       fastest_guess,       fastest_guess},
 };
 // clang-format on
 

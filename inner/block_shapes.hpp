@@ -46,6 +46,11 @@ enum class BlockShape : int {
   kWaitEndLate,  // final zero-price block (not first) that coasts to z_w u_in, brakes to rest
                  // exactly at x_n and waits z_sigma * time: of the runs without traction the
                  // one that passes every signal of the block earliest (kIdle brakes first).
+  kFastest,  // first block (not final) whose latest time at its end signal is the fastest
+             // run's: full power from rest (after a wait of z_sigma * time, within the window
+             // tolerance of zero), the only run that meets it. Its price of time is unbounded
+             // (mu = +inf), so no costate continuity holds at its end: that row fixes the
+             // unused z_w instead.
   kCount
 };
 constexpr int kShapeCount = static_cast<int>(BlockShape::kCount);
@@ -86,6 +91,7 @@ struct ShapeRow {
   bool may_follow_zero_price;  // may come after a zero-price block (on the zero line)
   bool evolves;                // update_shapes may move it within tangent/peak/valley
   bool has_hold;
+  bool unbounded_price;        // mu = +inf (the fastest arcs): its continuity row fixes z_w
   enum class Wait { kNone, kFirstPiece, kLastPiece } wait;  // its terminal wait, if any
   // The block's trajectory from the builder's inputs (speeds and unknowns, with derivatives).
   void (*trajectory)(TrajectoryBuilder& tb);
@@ -103,6 +109,7 @@ const ShapeRow* shape_rows_end();
 
 inline bool zero_price(BlockShape s) { return shape_row(s).zero_price; }
 inline bool w_is_speed(BlockShape s) { return shape_row(s).w_is_speed; }
+inline bool unbounded_price(BlockShape s) { return shape_row(s).unbounded_price; }
 
 // Whether block k of n may take `shape` when the block after it has shape `next` (ignored
 // for the final block).

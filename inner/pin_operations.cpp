@@ -84,6 +84,9 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
     s0 = BlockShape::kIdleLate;
     s1 = BlockShape::kWaitEndLate;
   }
+  // A latest time on the fastest run's leaves only full power from rest before it.
+  const bool fastest = b == 0 && ctx_.on_fastest_bound(pin);
+  if (fastest) s0 = BlockShape::kFastest;
   if (force) {
     s0 = force0;
     s1 = force1;
@@ -91,6 +94,7 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
   const auto [xi_line, sigma_line] = ctx_.pure_params(bt.lambda.value(), bt.mu.value());
   auto params = [&](BlockShape shape, double scale) -> std::pair<double, double> {
     if (shape == BlockShape::kIdle) return {0.8, 0.6};
+    if (shape == BlockShape::kFastest) return {0.0, 0.0};
     if (shape == BlockShape::kIdleLate) return {late_wait ? 1.0 - tol.zero_price_entry_offset : 0.9, 1.0};
     if (shape == BlockShape::kWaitEndLate) {
       // Same brake speed (relative to the new entry speed v_nat), the wait as before.
@@ -175,6 +179,15 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
 
 bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
   const SolverTolerances& tol = ctx_.tol;
+  // The fastest arcs before this pin meet every window before it (the input is feasible):
+  // the pins there go, and the chain is rebuilt with this one first.
+  if (ctx_.on_fastest_bound(pin) && !st.pins.empty() && st.pins[0].signal < pin.signal) {
+    std::vector<Pin> pins{pin};
+    for (const Pin& p : st.pins) {
+      if (p.signal > pin.signal) pins.push_back(p);
+    }
+    return build(st, pins);
+  }
   Evaluated ev = ctx_.evaluate(st, false);
   ctx_.locate(ev, pin.signal);
   const double t_nat = ev.t[pin.signal];

@@ -194,9 +194,23 @@ void ChainContext::locate(Evaluated& ev, int j) const {
     }
   }
 
+bool ChainContext::on_fastest_bound(const Pin& pin) const {
+  return pin.bound == BoundKind::kLatest &&
+         static_cast<size_t>(pin.signal) < fastest_times_s.size() &&
+         pin.time_s - (windows.depart_s + fastest_times_s[pin.signal]) <= options.window_tolerance_s;
+}
+
 Check ChainContext::check(const PinnedChain& st, const Evaluated& ev) const {
     for (int b = 0; b < static_cast<int>(ev.blocks.size()); ++b) {
       const auto& bt = ev.blocks[b];
+      // The fastest arcs end at a latest time that only they meet: the time they leave
+      // (their wait) is within the window tolerance of zero.
+      if (unbounded_price(st.shapes[b])) {
+        if (b != 0 || st.pins.empty() || st.pins[0].bound != BoundKind::kLatest || bt.n_pieces < 2 ||
+            std::abs(bt.pieces[0].integrals.time_s) > options.window_tolerance_s)
+          return {Check::kWrongShape, b};
+        continue;
+      }
       for (int p = 0; p < bt.n_pieces; ++p) {
         if (bt.pieces[p].integrals.distance_m < -tol.negative_piece_m) return {Check::kWrongShape, b};
       }

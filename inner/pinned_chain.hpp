@@ -86,6 +86,12 @@ class ChainContext {
   const double v_top;
   const LineScale scale;
 
+  // The fastest run's signal times from the departure (empty: not known to this solve).
+  std::vector<double> fastest_times_s;
+  // A latest time at the fastest run's time at its signal (within the window tolerance):
+  // only full power from rest meets it, and the block before it is the fastest arcs.
+  bool on_fastest_bound(const Pin& pin) const;
+
   // Work done, and allowed (a warm start has the smaller budget).
   int newton_iterations = 0;
   int budget_per_section;
