@@ -258,6 +258,31 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
     st = good;
     return true;
   }
+  // Where neither the split at the natural time (the signal at a kink of the old block, such
+  // as the start of its final brake) nor any pair at the pinned time converges, a pair of
+  // shapes may still hold part of the way: each pair is tried at fractions of the move, and
+  // the continuation resumes from the first that converges.
+  for (const double theta0 : tol.pair_start_fractions) {
+    for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
+      for (const ShapeRow* r1 = shape_rows_begin(); r1 != shape_rows_end(); ++r1) {
+        const BlockShape s0 = r0->shape, s1 = r1->shape;
+        if (!shape_fits(s0, pos, n_after, s1) || !shape_fits(s1, pos + 1, n_after, after)) continue;
+        const double t0 = t_nat + theta0 * (pin.time_s - t_nat);
+        PinnedChain trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t0, s0, s1, true);
+        if (!ctx_.newton(trial) || !ctx_.valid(trial)) continue;
+        good = trial;
+        good.pins[pos].time_s = t0;
+        // The continuation measures theta from t_nat: the pair's state is theta0's.
+        theta_ok = theta0;
+        step = std::min(0.5, theta0);
+        attempt = 0;
+        if (continuation(std::numeric_limits<int>::max() / 2)) {
+          st = good;
+          return true;
+        }
+      }
+    }
+  }
   return false;
 }
 

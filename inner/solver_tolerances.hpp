@@ -52,6 +52,9 @@ struct SolverTolerances {
   double min_continuation_step = 1e-7;    // fraction of the pin's move [-]
   double shape_switch_below_step = 1e-2;  // steps this small try a change of shape [-]
   int max_settle_attempts = 12;
+  // Where a pin's continuation has no converged start, pairs of shapes are tried at these
+  // fractions of the pin's move, and the continuation resumes from the first that holds [-].
+  double pair_start_fractions[4] = {1e-3, 0.03, 0.2, 0.6};
 
   // --- the single journey (single_journey.cpp) ---
   // xi = 34 leaves the speed 15 ulps below the top speed: the block model's limit [-].
