@@ -178,12 +178,17 @@ void ChainContext::locate(Evaluated& ev, int j) const {
           return;
         }
       }
+      // At a phase's end its time is known (a pin's, or the sum of the arcs'): from the end
+      // speed it is not where that speed rounds to the top speed (a power arc's time diverges).
+      if (dx <= 0.0 || dx >= full) {
+        const bool at_end = dx >= full;
+        ev.v[j] = at_end ? ph.v_end_mps : ph.v_start_mps;
+        ev.t[j] = at_end ? ph.t_end_s : ph.t_start_s;
+        ev.log_gap[j] = at_end ? lg1 : lg0;
+        return;
+      }
       double v;
-      if (dx <= 0.0) {
-        v = ph.v_start_mps;
-      } else if (dx >= full) {
-        v = ph.v_end_mps;
-      } else {
+      {
         const double lo = std::min(ph.v_start_mps, ph.v_end_mps);
         const double hi = std::max(ph.v_start_mps, ph.v_end_mps);
         v = toms748([&](double v_) { return arc(v_).distance_m - dx; }, lo, hi);
