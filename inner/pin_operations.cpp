@@ -206,6 +206,8 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
   // is: it gets a short budget first, the pairs come next, then it resumes.
   PinnedChain good = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t_nat);
   double theta_ok = 0.0, step = 0.5;
+  PinnedChain prev;  // the state before `good` on the path (at theta_prev; < 0: none)
+  double theta_prev = -1.0;
   int attempt = 0;
   auto continuation = [&](int budget) {
     const int stop_at = ctx_.newton_iterations + budget;
@@ -215,11 +217,29 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
       const double theta = std::min(1.0, theta_ok + step);
       PinnedChain trial = good;
       trial.pins[pos].time_s = t_nat + theta * (pin.time_s - t_nat);
-      const bool conv = ctx_.newton(trial);
+      // The secant through the last two states (same shapes) predicts the next: where the
+      // unknowns run away (a line steepening without bound as a window nears the fastest
+      // run's time) steps from the last state alone stay too short to get there.
+      bool conv = false;
+      if (theta_prev >= 0.0 && theta_prev < theta_ok && prev.shapes == good.shapes) {
+        PinnedChain predicted = trial;
+        std::vector<double> z = good.z.values();
+        const std::vector<double>& z_prev = prev.z.values();
+        const double r = (theta - theta_ok) / (theta_ok - theta_prev);
+        for (size_t i = 0; i < z.size(); ++i) z[i] += r * (z[i] - z_prev[i]);
+        predicted.z = Unknowns(z);
+        if (ctx_.newton(predicted)) {
+          trial = predicted;
+          conv = true;
+        }
+      }
+      if (!conv) conv = ctx_.newton(trial);
       Evaluated ev_trial;
       bool ok = conv && (ctx_.valid(trial) || settle(trial, ev_trial));
       if (!ok && step < tol.shape_switch_below_step) ok = switch_shape(trial, good, {pos, pos + 1});
       if (ok) {
+        prev = good;
+        theta_prev = theta_ok;
         good = trial;
         theta_ok = theta;
         step *= 2.0;
@@ -274,6 +294,7 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
         good.pins[pos].time_s = t0;
         // The continuation measures theta from t_nat: the pair's state is theta0's.
         theta_ok = theta0;
+        theta_prev = -1.0;
         step = std::min(0.5, theta0);
         attempt = 0;
         if (continuation(std::numeric_limits<int>::max() / 2)) {
