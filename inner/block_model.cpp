@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ttsep::detail {
 
@@ -104,8 +105,8 @@ double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const Block
     }
     return z.sigma(b) - 1.0;
   }
-  // After the fastest arcs (an unbounded price of time) no continuity holds: the row fixes
-  // the unused w.
+  // Next to the fastest arcs (an unbounded price of time) no continuity holds: the row fixes
+  // their unused w.
   if (unbounded_price(shape)) {
     if (d_cur) {
       d_cur->setZero();
@@ -113,6 +114,14 @@ double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const Block
       d_next->setZero();
     }
     return z.w(b);
+  }
+  if (next.mu.value() == std::numeric_limits<double>::infinity()) {
+    if (d_cur) {
+      d_cur->setZero();
+      d_next->setZero();
+      (*d_next)[kJetW] = 1.0;
+    }
+    return z.w(b + 1);
   }
   const double u = u_out(z, b);
   const double du = v_top_ * std::exp(-z.u(b));

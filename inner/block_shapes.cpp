@@ -160,6 +160,19 @@ void fastest(TrajectoryBuilder& tb) {
   tb.add_power(constant(0.0), tb.u_out, kUnknownGap, tb.out_gap);
 }
 
+// The fastest run's final brake from the entry speed to rest at x_n, then the wait that takes
+// up the rounding of the earliest time before it (bounded by ChainContext::check).
+void fastest_tail(TrajectoryBuilder& tb) {
+  auto& t = tb.t;
+  if (tb.spec.first || !tb.spec.final) return tb.fail();
+  t.lambda = constant(0.0);
+  t.mu = constant(std::numeric_limits<double>::infinity());
+  t.entry = t.exit = PhaseKind::kBrake;
+  t.brake_speed_mps = tb.u_in.value();
+  tb.add_brake(tb.u_in, constant(0.0));
+  tb.add_wait(tb.sigma * tb.spec.time_s);
+}
+
 // --- guesses --------------------------------------------------------------------------
 
 double xi(const GuessInput& in, double v) { return coord_of(v, in.v_top_mps); }
@@ -257,6 +270,8 @@ constexpr ShapeRow kRows[kShapeCount] = {
    wait_end_late, wait_end_late_guess, wait_end_late_guess},
   {BlockShape::kFastest,    "fastest",         kFirstOfSeveral, false, false, false, false,  false, true, Wait::kNone,
    fastest,       fastest_guess,       fastest_guess},
+  {BlockShape::kFastestTail, "fastest_tail",   kLastOfSeveral,  false, false, false, false,  false, true, Wait::kNone,
+   fastest_tail,  fastest_guess,       fastest_guess},
 };
 // clang-format on
 

@@ -51,6 +51,11 @@ enum class BlockShape : int {
              // tolerance of zero), the only run that meets it. Its price of time is unbounded
              // (mu = +inf), so no costate continuity holds at its end: that row fixes the
              // unused z_w instead.
+  kFastestTail,  // final block (not first) after an earliest time at the latest run's time at
+                 // its signal, past the fastest run's switch to its brake: the fastest run's
+                 // brake to rest (then a wait of z_sigma * time, within the window tolerance
+                 // of zero), the only run that reaches x_n in time. Unbounded price of time, as
+                 // kFastest: the continuity row before it fixes its unused z_w.
   kCount
 };
 constexpr int kShapeCount = static_cast<int>(BlockShape::kCount);

@@ -87,6 +87,8 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
   // A latest time on the fastest run's leaves only full power from rest before it.
   const bool fastest = b == 0 && ctx_.on_fastest_bound(pin);
   if (fastest) s0 = BlockShape::kFastest;
+  // An earliest time on the latest run's leaves only the fastest run's rest after it.
+  if (b == n_pins && ctx_.on_latest_run_bound(pin)) s1 = BlockShape::kFastestTail;
   if (force) {
     s0 = force0;
     s1 = force1;
@@ -94,7 +96,7 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
   const auto [xi_line, sigma_line] = ctx_.pure_params(bt.lambda.value(), bt.mu.value());
   auto params = [&](BlockShape shape, double scale) -> std::pair<double, double> {
     if (shape == BlockShape::kIdle) return {0.8, 0.6};
-    if (shape == BlockShape::kFastest) return {0.0, 0.0};
+    if (shape == BlockShape::kFastest || shape == BlockShape::kFastestTail) return {0.0, 0.0};
     if (shape == BlockShape::kIdleLate) return {late_wait ? 1.0 - tol.zero_price_entry_offset : 0.9, 1.0};
     if (shape == BlockShape::kWaitEndLate) {
       // Same brake speed (relative to the new entry speed v_nat), the wait as before.
@@ -186,6 +188,15 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
     for (const Pin& p : st.pins) {
       if (p.signal > pin.signal) pins.push_back(p);
     }
+    return build(st, pins);
+  }
+  // Likewise the fastest run's rest after an earliest time on the latest run's.
+  if (ctx_.on_latest_run_bound(pin) && !st.pins.empty() && st.pins.back().signal > pin.signal) {
+    std::vector<Pin> pins;
+    for (const Pin& p : st.pins) {
+      if (p.signal < pin.signal) pins.push_back(p);
+    }
+    pins.push_back(pin);
     return build(st, pins);
   }
   Evaluated ev = ctx_.evaluate(st, false);

@@ -205,14 +205,26 @@ bool ChainContext::on_fastest_bound(const Pin& pin) const {
          pin.time_s - (windows.depart_s + fastest_times_s[pin.signal]) <= options.window_tolerance_s;
 }
 
+bool ChainContext::on_latest_run_bound(const Pin& pin) const {
+  const int n = track.n_sections();
+  return pin.bound == BoundKind::kEarliest && fastest_times_s.size() == static_cast<size_t>(n + 1) &&
+         pin.signal < n &&
+         (windows.arrive_s - (fastest_times_s[n] - fastest_times_s[pin.signal])) - pin.time_s <=
+             options.window_tolerance_s;
+}
+
 Check ChainContext::check(const PinnedChain& st, const Evaluated& ev) const {
     for (int b = 0; b < static_cast<int>(ev.blocks.size()); ++b) {
       const auto& bt = ev.blocks[b];
       // The fastest arcs end at a latest time that only they meet: the time they leave
       // (their wait) is within the window tolerance of zero.
       if (unbounded_price(st.shapes[b])) {
-        if (b != 0 || st.pins.empty() || st.pins[0].bound != BoundKind::kLatest || bt.n_pieces < 2 ||
-            std::abs(bt.pieces[0].integrals.time_s) > options.window_tolerance_s)
+        const bool first = st.shapes[b] == BlockShape::kFastest;
+        const int pin = first ? 0 : b - 1;
+        const BoundKind bound = first ? BoundKind::kLatest : BoundKind::kEarliest;
+        if (st.pins.empty() || b != (first ? 0 : st.n_blocks() - 1) || st.pins[pin].bound != bound ||
+            bt.n_pieces < 2 ||
+            std::abs(bt.pieces[first ? 0 : bt.n_pieces - 1].integrals.time_s) > options.window_tolerance_s)
           return {Check::kWrongShape, b};
         continue;
       }

@@ -91,6 +91,9 @@ class ChainContext {
   // A latest time at the fastest run's time at its signal (within the window tolerance):
   // only full power from rest meets it, and the block before it is the fastest arcs.
   bool on_fastest_bound(const Pin& pin) const;
+  // An earliest time at the latest run's time at its signal (a wait at x_0, then the fastest
+  // run), within the window tolerance: only the fastest run's rest reaches x_n in time.
+  bool on_latest_run_bound(const Pin& pin) const;
 
   // Work done, and allowed (a warm start has the smaller budget).
   int newton_iterations = 0;

@@ -1120,7 +1120,8 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
         case BlockShape::kWaitEndLate: w = 0.3 + 0.65 * u(rng); sg = 0.3 + 0.65 * u(rng); break;
         case BlockShape::kWaitStart: w = tr.r0_mps2 / scale.lambda_ref * u(rng); sg = 0.5 * u(rng); break;
         case BlockShape::kWaitEnd: w = -0.5 + 2.5 * u(rng); sg = 0.5 * u(rng); break;
-        case BlockShape::kFastest: w = u(rng); sg = 0.01 * u(rng); break;
+        case BlockShape::kFastest:
+        case BlockShape::kFastestTail: w = u(rng); sg = 0.01 * u(rng); break;
         case BlockShape::kCount: break;
       }
       // A quarter of the end speeds lie within e^-5 to e^-20 of the top speed, where the
