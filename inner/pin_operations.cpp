@@ -179,7 +179,7 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
 }
 
 
-bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
+bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
   const SolverTolerances& tol = ctx_.tol;
   // The fastest arcs before this pin meet every window before it (the input is feasible):
   // the pins there go, and the chain is rebuilt with this one first.
@@ -293,6 +293,7 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
   // as the start of its final brake) nor any pair at the pinned time converges, a pair of
   // shapes may still hold part of the way: each pair is tried at fractions of the move, and
   // the continuation resumes from the first that converges.
+  if (!pair_starts) return false;
   for (const double theta0 : tol.pair_start_fractions) {
     for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
       for (const ShapeRow* r1 = shape_rows_begin(); r1 != shape_rows_end(); ++r1) {

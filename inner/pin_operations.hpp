@@ -18,7 +18,10 @@ class PinOperations {
 
   // Splits the block holding signal `pin.signal`, moving its time from the current
   // trajectory's to the pinned one by continuation when one step is too far.
-  bool add_pin(PinnedChain& st, const Pin& pin);
+  // pair_starts: where all else fails, also try every pair of shapes at fractions of the
+  // move as the continuation's start (the active-set loop's last resort, after a rebuild:
+  // tried earlier, the chain it reaches can lead the loop into a state it cannot leave).
+  bool add_pin(PinnedChain& st, const Pin& pin, bool pair_starts = false);
   // Pins in different blocks split from the evaluated trajectory `ev` of st and solved in
   // one Newton solve, as add_pin's first guess does for one.
   bool add_pins_at_once(PinnedChain& st, const Evaluated& ev, std::vector<Pin> pins);
