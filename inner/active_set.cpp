@@ -220,6 +220,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     fr = fastest_run(ctx.integrals, track);
   }
   if (!check_feasible(fr, track, windows, options.window_tolerance_s, tol, out)) return out;
+  ctx.fastest_times_s = fr.signal_times_s;
   if (forced_run(ctx.integrals, track, windows, fr, options.window_tolerance_s, tol.wait_time_rel,
                  out))
     return out;
@@ -321,7 +322,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
       std::vector<Pin> pins = st.pins;
       pins.push_back(add);
       sort_by_signal(pins);
-      if (!ops.build(st, pins))
+      if (!ops.build(st, pins) && !ops.add_pin(st, add, true))
         return failed(SolveStatus::kNotConverged, "could not impose the window at signal " +
                                                     std::to_string(add.signal));
     }

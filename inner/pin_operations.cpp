@@ -84,6 +84,11 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
     s0 = BlockShape::kIdleLate;
     s1 = BlockShape::kWaitEndLate;
   }
+  // A latest time on the fastest run's leaves only full power from rest before it.
+  const bool fastest = b == 0 && ctx_.on_fastest_bound(pin);
+  if (fastest) s0 = BlockShape::kFastest;
+  // An earliest time on the latest run's leaves only the fastest run's rest after it.
+  if (b == n_pins && ctx_.on_latest_run_bound(pin)) s1 = BlockShape::kFastestTail;
   if (force) {
     s0 = force0;
     s1 = force1;
@@ -91,6 +96,7 @@ PinnedChain PinOperations::split_guess(const PinnedChain& st, int pos, const Pin
   const auto [xi_line, sigma_line] = ctx_.pure_params(bt.lambda.value(), bt.mu.value());
   auto params = [&](BlockShape shape, double scale) -> std::pair<double, double> {
     if (shape == BlockShape::kIdle) return {0.8, 0.6};
+    if (shape == BlockShape::kFastest || shape == BlockShape::kFastestTail) return {0.0, 0.0};
     if (shape == BlockShape::kIdleLate) return {late_wait ? 1.0 - tol.zero_price_entry_offset : 0.9, 1.0};
     if (shape == BlockShape::kWaitEndLate) {
       // Same brake speed (relative to the new entry speed v_nat), the wait as before.
@@ -203,8 +209,26 @@ bool PinOperations::tail_without_traction(const PinnedChain& st, int pos, const 
   return motion_s <= time_s;
 }
 
-bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
+bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
   const SolverTolerances& tol = ctx_.tol;
+  // The fastest arcs before this pin meet every window before it (the input is feasible):
+  // the pins there go, and the chain is rebuilt with this one first.
+  if (ctx_.on_fastest_bound(pin) && !st.pins.empty() && st.pins[0].signal < pin.signal) {
+    std::vector<Pin> pins{pin};
+    for (const Pin& p : st.pins) {
+      if (p.signal > pin.signal) pins.push_back(p);
+    }
+    return build(st, pins);
+  }
+  // Likewise the fastest run's rest after an earliest time on the latest run's.
+  if (ctx_.on_latest_run_bound(pin) && !st.pins.empty() && st.pins.back().signal > pin.signal) {
+    std::vector<Pin> pins;
+    for (const Pin& p : st.pins) {
+      if (p.signal < pin.signal) pins.push_back(p);
+    }
+    pins.push_back(pin);
+    return build(st, pins);
+  }
   Evaluated ev = ctx_.evaluate(st, false);
   ctx_.locate(ev, pin.signal);
   const double t_nat = ev.t[pin.signal];
@@ -245,6 +269,8 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
   // is: it gets a short budget first, the pairs come next, then it resumes.
   PinnedChain good = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t_nat);
   double theta_ok = 0.0, step = 0.5;
+  PinnedChain prev;  // the state before `good` on the path (at theta_prev; < 0: none)
+  double theta_prev = -1.0;
   int attempt = 0;
   auto continuation = [&](int budget) {
     const int stop_at = ctx_.newton_iterations + budget;
@@ -254,11 +280,29 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
       const double theta = std::min(1.0, theta_ok + step);
       PinnedChain trial = good;
       trial.pins[pos].time_s = t_nat + theta * (pin.time_s - t_nat);
-      const bool conv = ctx_.newton(trial);
+      // The secant through the last two states (same shapes) predicts the next: where the
+      // unknowns run away (a line steepening without bound as a window nears the fastest
+      // run's time) steps from the last state alone stay too short to get there.
+      bool conv = false;
+      if (theta_prev >= 0.0 && theta_prev < theta_ok && prev.shapes == good.shapes) {
+        PinnedChain predicted = trial;
+        std::vector<double> z = good.z.values();
+        const std::vector<double>& z_prev = prev.z.values();
+        const double r = (theta - theta_ok) / (theta_ok - theta_prev);
+        for (size_t i = 0; i < z.size(); ++i) z[i] += r * (z[i] - z_prev[i]);
+        predicted.z = Unknowns(z);
+        if (ctx_.newton(predicted)) {
+          trial = predicted;
+          conv = true;
+        }
+      }
+      if (!conv) conv = ctx_.newton(trial);
       Evaluated ev_trial;
       bool ok = conv && (ctx_.valid(trial) || settle(trial, ev_trial));
       if (!ok && step < tol.shape_switch_below_step) ok = switch_shape(trial, good, {pos, pos + 1});
       if (ok) {
+        prev = good;
+        theta_prev = theta_ok;
         good = trial;
         theta_ok = theta;
         step *= 2.0;
@@ -296,6 +340,33 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin) {
   if (from_natural && continuation(std::numeric_limits<int>::max() / 2)) {
     st = good;
     return true;
+  }
+  // Where neither the split at the natural time (the signal at a kink of the old block, such
+  // as the start of its final brake) nor any pair at the pinned time converges, a pair of
+  // shapes may still hold part of the way: each pair is tried at fractions of the move, and
+  // the continuation resumes from the first that converges.
+  if (!pair_starts) return false;
+  for (const double theta0 : tol.pair_start_fractions) {
+    for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
+      for (const ShapeRow* r1 = shape_rows_begin(); r1 != shape_rows_end(); ++r1) {
+        const BlockShape s0 = r0->shape, s1 = r1->shape;
+        if (!shape_fits(s0, pos, n_after, s1) || !shape_fits(s1, pos + 1, n_after, after)) continue;
+        const double t0 = t_nat + theta0 * (pin.time_s - t_nat);
+        PinnedChain trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t0, s0, s1, true);
+        if (!ctx_.newton(trial) || !ctx_.valid(trial)) continue;
+        good = trial;
+        good.pins[pos].time_s = t0;
+        // The continuation measures theta from t_nat: the pair's state is theta0's.
+        theta_ok = theta0;
+        theta_prev = -1.0;
+        step = std::min(0.5, theta0);
+        attempt = 0;
+        if (continuation(std::numeric_limits<int>::max() / 2)) {
+          st = good;
+          return true;
+        }
+      }
+    }
   }
   return false;
 }

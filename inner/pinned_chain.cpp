@@ -202,12 +202,17 @@ void ChainContext::locate(Evaluated& ev, int j) const {
           return;
         }
       }
+      // At a phase's end its time is known (a pin's, or the sum of the arcs'): from the end
+      // speed it is not where that speed rounds to the top speed (a power arc's time diverges).
+      if (dx <= 0.0 || dx >= full) {
+        const bool at_end = dx >= full;
+        ev.v[j] = at_end ? ph.v_end_mps : ph.v_start_mps;
+        ev.t[j] = at_end ? ph.t_end_s : ph.t_start_s;
+        ev.log_gap[j] = at_end ? lg1 : lg0;
+        return;
+      }
       double v;
-      if (dx <= 0.0) {
-        v = ph.v_start_mps;
-      } else if (dx >= full) {
-        v = ph.v_end_mps;
-      } else {
+      {
         const double lo = std::min(ph.v_start_mps, ph.v_end_mps);
         const double hi = std::max(ph.v_start_mps, ph.v_end_mps);
         v = toms748([&](double v_) { return arc(v_).distance_m - dx; }, lo, hi);
@@ -218,9 +223,35 @@ void ChainContext::locate(Evaluated& ev, int j) const {
     }
   }
 
+bool ChainContext::on_fastest_bound(const Pin& pin) const {
+  return pin.bound == BoundKind::kLatest &&
+         static_cast<size_t>(pin.signal) < fastest_times_s.size() &&
+         pin.time_s - (windows.depart_s + fastest_times_s[pin.signal]) <= options.window_tolerance_s;
+}
+
+bool ChainContext::on_latest_run_bound(const Pin& pin) const {
+  const int n = track.n_sections();
+  return pin.bound == BoundKind::kEarliest && fastest_times_s.size() == static_cast<size_t>(n + 1) &&
+         pin.signal < n &&
+         (windows.arrive_s - (fastest_times_s[n] - fastest_times_s[pin.signal])) - pin.time_s <=
+             options.window_tolerance_s;
+}
+
 Check ChainContext::check(const PinnedChain& st, const Evaluated& ev) const {
     for (int b = 0; b < static_cast<int>(ev.blocks.size()); ++b) {
       const auto& bt = ev.blocks[b];
+      // The fastest arcs end at a latest time that only they meet: the time they leave
+      // (their wait) is within the window tolerance of zero.
+      if (unbounded_price(st.shapes[b])) {
+        const bool first = st.shapes[b] == BlockShape::kFastest;
+        const int pin = first ? 0 : b - 1;
+        const BoundKind bound = first ? BoundKind::kLatest : BoundKind::kEarliest;
+        if (st.pins.empty() || b != (first ? 0 : st.n_blocks() - 1) || st.pins[pin].bound != bound ||
+            bt.n_pieces < 2 ||
+            std::abs(bt.pieces[first ? 0 : bt.n_pieces - 1].integrals.time_s) > options.window_tolerance_s)
+          return {Check::kWrongShape, b};
+        continue;
+      }
       for (int p = 0; p < bt.n_pieces; ++p) {
         if (bt.pieces[p].integrals.distance_m < -tol.negative_piece_m) return {Check::kWrongShape, b};
       }
