@@ -202,7 +202,12 @@ void require_in(const Reader& r, const std::string& field, double value, const R
 // refused up front otherwise, so that a valid-looking file never ends in a bare not_converged.
 void require_journey_margin(const Reader& r, const std::string& field, double journey_s,
                             const Train& train, const Track& track) {
-  const double fastest_s = fastest_run(PhaseIntegrals(train), track).journey_time_s();
+  const FastestRun fastest = fastest_run(PhaseIntegrals(train), track);
+  // A train that cannot drive the line (it stalls, cannot start or cannot brake) has no fastest
+  // time to be close to: its solve is `infeasible` with the reason and optimize names the train
+  // (docs/real-lines.md), so there is no margin to check here, rather than comparisons with NaN.
+  if (!fastest.ok()) return;
+  const double fastest_s = fastest.journey_time_s();
   const double need_s = fastest_s * (1.0 + kJourneyMargin);
   if (journey_s >= fastest_s && journey_s < need_s &&
       !SingleTrainSolver().solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, journey_s))

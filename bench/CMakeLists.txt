@@ -20,3 +20,10 @@ if(TARGET ttsep_reference)
   add_executable(reference_fleet reference_fleet.cpp)
   target_link_libraries(reference_fleet PRIVATE ttsep_app ttsep_reference nlohmann_json::nlohmann_json)
 endif()
+
+# The single-train acceptance cases of issue 14 on real lines, exact solver against the
+# reference at two meshes (scripts/bench-real-lines.sh, results/bench/real-lines.md).
+if(TARGET ttsep_reference)
+  add_executable(bench_real_lines bench_real_lines.cpp)
+  target_link_libraries(bench_real_lines PRIVATE ttsep_app ttsep_reference nlohmann_json::nlohmann_json)
+endif()

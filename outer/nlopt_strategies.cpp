@@ -333,6 +333,11 @@ struct Context {
       hit_limit = true;
       if (in_optimize && opt) opt->force_stop();  // outside a run, opt may be a past round's
     }
+    if (!last.unsupported.empty() && !error) {
+      // Refused, not infeasible: stop here (run_outer_search reports it as invalid input).
+      error = std::make_exception_ptr(std::runtime_error("the inner solver refuses " + last.unsupported));
+      if (in_optimize && opt) opt->force_stop();
+    }
     if (last.feasible) {
       // The next trial point is usually close: restart every inner solve from this one.
       warm = SeparationProblem::WarmStarts::of(last);
@@ -665,7 +670,7 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
       double f = 0.0;
       nlopt::result r = nlopt::FAILURE;
       std::string code;
-      if (c.guide_stop == GuideStop::kNone && !c.hit_limit) {
+      if (c.guide_stop == GuideStop::kNone && !c.hit_limit && !c.error) {
         c.in_optimize = true;
         try {
           r = opt.optimize(v0, f);

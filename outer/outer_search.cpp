@@ -297,8 +297,28 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
   };
   // Start 0 is needed by the floor check below and by its search: placed once (placing it
   // may take evaluations of its own).
+  // An inner problem the exact solver refuses (kInvalidInput: e.g. a window that binds on graded
+  // track) is not an infeasible point: the search stops and says so, instead of spending its
+  // evaluations around it. A train refused alone is refused on the whole line.
+  auto refuse = [&](const std::string& why) {
+    summary.status = SearchStatus::kInvalidInput;
+    summary.message = "the inner solver refuses " + why;
+    publish_result();
+    return summary;
+  };
+  for (int i = 0; i < problem.n_trains(); ++i) {
+    if (problem.alone(i).status == SolveStatus::kInvalidInput) {
+      return refuse(problem.fleet().trains[static_cast<std::size_t>(i)].name + " alone: " + problem.alone(i).message);
+    }
+  }
   SeparationEvaluation start0_evaluation;
   const std::vector<double> start0 = start_point(problem, options, 0, &start0_evaluation);
+  if (!start0_evaluation.feasible && !start0.empty()) {
+    start0_evaluation = problem.evaluate(start0);
+    if (!start0_evaluation.unsupported.empty()) return refuse("the start: " + start0_evaluation.unsupported);
+  }
+  // Per start: the first refused evaluation (NLopt strategies stop there, local_search.hpp).
+  std::vector<std::string> refused(static_cast<std::size_t>(options.starts));
   auto run_start = [&](int k) {
     detail::LocalSearchInput in;
     in.problem = &problem;
@@ -308,7 +328,12 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
     in.seed = mix_seed(options.seed ^ 0x5EEDull, static_cast<std::uint64_t>(k));
     in.active_subset = options.active_subset && k == 0;
     std::int64_t start_evaluations = 0;
-    in.on_evaluation = progress_for(k, start_evaluations);
+    in.on_evaluation = [&, k, progress = progress_for(k, start_evaluations)](const SeparationEvaluation& e) {
+      if (!e.unsupported.empty() && refused[static_cast<std::size_t>(k)].empty()) {
+        refused[static_cast<std::size_t>(k)] = e.unsupported;
+      }
+      progress(e);
+    };
     outputs[static_cast<std::size_t>(k)] = detail::run_local_search(in);
     outputs[static_cast<std::size_t>(k)].result.start_index = k;
   };
@@ -348,6 +373,15 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
   }
 
   summary.threads_used = parallel_for(options.starts, options.threads, run_start);
+  for (int k = 0; k < options.starts; ++k) {
+    const std::string& why = refused[static_cast<std::size_t>(k)];
+    if (why.empty()) continue;
+    for (int q = 0; q < options.starts; ++q) {
+      summary.starts.push_back(outputs[static_cast<std::size_t>(q)].result);
+      summary.evaluations += outputs[static_cast<std::size_t>(q)].result.evaluations;
+    }
+    return refuse("a timetable of start " + std::to_string(k) + ": " + why);
+  }
 
   // The best start by energy, ties to the lowest index: independent of the thread count.
   bool any_limit = false;

@@ -117,6 +117,15 @@ void SeparationProblem::build() {
     fastest_[static_cast<std::size_t>(i)] =
         fastest_run(PhaseIntegrals(fleet_.trains[static_cast<std::size_t>(i)].train), fleet_.track);
   }
+  // A train that cannot drive the line at all has no fastest run (NaN times): no bound, no
+  // timetable, and a message that says which train and why instead of NaN comparisons.
+  for (int i = 0; i < k; ++i) {
+    const FastestRun& f = fastest_[static_cast<std::size_t>(i)];
+    if (!f.ok()) {
+      fail(fleet_.trains[static_cast<std::size_t>(i)].name + ": cannot drive the line: " + f.message);
+      return;
+    }
+  }
   check_pairs();
   if (feasibility_.ok && coupled()) build_coupling();
 
@@ -500,7 +509,9 @@ SeparationEvaluation SeparationProblem::assemble(SeparationEvaluation e, double 
     for (int i = 0; i < k; ++i) {
       const Strategy& st = e.trains[static_cast<std::size_t>(i)];
       if (st.ok()) continue;
-      message += (message.empty() ? "" : "; ") + describe(fleet_.trains[static_cast<std::size_t>(i)].name, st, violation);
+      const std::string& name = fleet_.trains[static_cast<std::size_t>(i)].name;
+      if (st.status == SolveStatus::kInvalidInput && e.unsupported.empty()) e.unsupported = name + ": " + st.message;
+      message += (message.empty() ? "" : "; ") + describe(name, st, violation);
     }
     e.violation_s = violation > 0.0 ? violation : 1.0;
     e.violation_measured = measured || box > 0.0;

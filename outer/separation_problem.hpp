@@ -69,6 +69,10 @@ struct SeparationEvaluation {
   // when an inner solve did not converge and 1 s merely stands for "unknown".
   bool violation_measured = true;
   std::string message;  // why infeasible: which train, which signal, by how many seconds
+  // Non-empty when an inner solve refused its problem (kInvalidInput, e.g. a window that binds on
+  // graded track, not yet solved exactly): that train's name and the inner message. Not a point
+  // of the search: the search stops and reports it (outer_search.cpp).
+  std::string unsupported;
   std::vector<Strategy> trains;  // per train, running order
   Strategy leader, follower;     // two trains only: copies of trains[0], trains[1]
 };

@@ -72,6 +72,12 @@ ttsep_cli_test(cli_usage_hint_no_command "--bogus" 2 "-DSTDERR_REGEX=Run 'ttsep 
 # The embedded default runs end to end (exit 1 only while a train is not solved).
 ttsep_cli_test(cli_default_json "solve|--json" "0|1" "-DSTDOUT_REGEX=\"total_energy\"")
 # `ttsep import ttobench` writes a scenario that `ttsep solve` reads; bad flags are exit 2, named.
+# A line a train cannot drive: solve and optimize name the train and the reason (exit 1).
+ttsep_cli_test(cli_solve_stall_line "solve|${CMAKE_CURRENT_SOURCE_DIR}/stall_line.toml" 1
+               "-DSTDERR_REGEX=leader not solved \\(infeasible\\): the train stalls")
+ttsep_cli_test(cli_optimize_stall_line "optimize|${CMAKE_CURRENT_SOURCE_DIR}/stall_line.toml|--no-lcm|--quiet" 1
+               "-DSTDERR_REGEX=infeasible: leader: cannot drive the line: the train stalls")
+
 set(TTSEP_DATA ${PROJECT_SOURCE_DIR}/data/ttobench)
 ttsep_cli_test(cli_import_ttobench
                "import|ttobench|--track|${TTSEP_DATA}/tracks/CH_StGallen_Wil.json|--train|${TTSEP_DATA}/trains/CH_Stadler_KISS_SBB.json|--block-length|2000|--journey-time|1500|--out|${CMAKE_CURRENT_BINARY_DIR}/cli_import.toml" 0
@@ -89,7 +95,8 @@ ttsep_cli_test(cli_import_missing_out_exit2
 # --- outer search (outer/) ---
 ttsep_add_test(test_outer_search LABELS threaded)
 target_link_libraries(test_outer_search PRIVATE ttsep_outer ttsep_app)
-target_compile_definitions(test_outer_search PRIVATE TTSEP_BENCH_SCENARIOS="${PROJECT_SOURCE_DIR}/bench/scenarios")
+target_compile_definitions(test_outer_search PRIVATE TTSEP_BENCH_SCENARIOS="${PROJECT_SOURCE_DIR}/bench/scenarios"
+                                                     TTSEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ttsep_add_test(test_fleet LABELS threaded)
 target_link_libraries(test_fleet PRIVATE ttsep_outer ttsep_app)
 
@@ -170,7 +177,8 @@ if(TTSEP_HAVE_IPOPT)
   ttsep_add_test(test_reference)
   target_link_libraries(test_reference PRIVATE ttsep_reference ttsep_outer ttsep_app)
   target_compile_definitions(test_reference PRIVATE
-    TTSEP_REFERENCE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/reference_scenarios")
+    TTSEP_REFERENCE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/reference_scenarios"
+    TTSEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   ttsep_cli_test(cli_reference_json "reference|--json|--points-per-km|2" 0
                  "-DSTDOUT_REGEX=\"status\": \"optimal\"")
   # A real line end to end: profiles, force limit, maximum speed and masses from the scenario.

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/import_command.hpp"
 #include "app/optimize_command.hpp"
 #include "app/scenario.hpp"
 #include "expect_close.hpp"
@@ -862,3 +863,77 @@ TEST(GuidedSearch, SubsetSearchReachesTheOptimumOnRandomLines) {
 }
 
 }  // namespace
+
+namespace {
+const char* kStallLine = R"toml(
+[track]
+signals = [0.0, 2000.0, 4000.0, 6000.0]
+gradient = [[0, 0], [3000, 40]]
+[leader]
+power = 3.0
+brake = 0.3
+resistance = [6.75e-3, 0.0, 5e-5]
+max_force = 0.3
+journey_time = 900.0
+[follower]
+power = 3.0
+brake = 0.3
+resistance = [6.75e-3, 0.0, 5e-5]
+depart = 300.0
+journey_time = 900.0
+)toml";
+}  // namespace
+
+// A train that cannot drive the line (here the leader's force limit, 0.3 m/s^2, is below the
+// 40 per mille climb's 0.39 m/s^2): the fastest run has no times, and the problem says which
+// train and why instead of comparing NaN bounds; the search makes no evaluation.
+TEST(OuterSearchRealLine, UndrivableLineNamesTheTrainAndTheReason) {
+  const app::Scenario sc = app::parse_scenario(kStallLine, "stall");  // read without error
+  ASSERT_FALSE(fastest_run(PhaseIntegrals(sc.leader), sc.track).ok());
+  const SeparationProblem p(app::line_of(sc));
+  EXPECT_FALSE(p.feasibility().ok);
+  EXPECT_NE(p.feasibility().message.find("leader: cannot drive the line: the train stalls"), std::string::npos)
+      << p.feasibility().message;
+  OuterSearchOptions o;
+  const SearchSummary r = run_outer_search(p, o);
+  EXPECT_EQ(r.status, SearchStatus::kInfeasible);
+  EXPECT_EQ(r.evaluations, 0);
+  EXPECT_EQ(r.message, p.feasibility().message);
+}
+
+// An inner problem the exact solver refuses (kInvalidInput) is not an infeasible point: the
+// search stops and reports the inner message. Here the follower (1.1 x its fastest run, 360 s
+// behind a leader at 1.3 x) catches up on TTOBench's reference line +5 per mille, so windows bind
+// on graded track at the start (refused while they are not solved exactly; before this, cobyla
+// spent all 200 evaluations and ended `failed: stopped at max_evals`).
+TEST(OuterSearchRealLine, RefusedInnerProblemStopsTheSearchWithItsMessage) {
+  app::ImportArgs args;
+  const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
+  args.track_path = data + "tracks/00_var_gradient_plus_5.json";
+  args.train_path = data + "trains/NL_Intercity_VIRM6.json";
+  args.block_length_m = 1750.0;
+  args.journey_factor = 1.3;
+  args.follower_journey_factor = 1.1;
+  args.follower_depart_s = 360.0;
+  const app::Scenario sc = app::parse_scenario(app::import_ttobench(args), "plus5");
+  const SeparationProblem p(app::line_of(sc));
+  ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
+  ASSERT_TRUE(p.alone_ok());
+  const SeparationEvaluation start = p.evaluate(p.default_start(1e-3));
+  if (start.unsupported.empty()) {
+    GTEST_SKIP() << "the start is no longer refused (" << (start.feasible ? "feasible" : start.message)
+                 << "): binding windows on graded track are solved; choose another refused input";
+  }
+  EXPECT_FALSE(start.feasible);
+  EXPECT_NE(start.unsupported.find("binds on graded track"), std::string::npos) << start.unsupported;
+  for (const char* strategy : {"cobyla", "coordinate"}) {
+    SCOPED_TRACE(strategy);
+    OuterSearchOptions o;
+    o.strategy = strategy;
+    o.max_evals = 200;
+    const SearchSummary r = run_outer_search(p, o);
+    EXPECT_EQ(r.status, SearchStatus::kInvalidInput) << r.message;
+    EXPECT_NE(r.message.find(start.unsupported), std::string::npos) << r.message;
+    EXPECT_LT(r.evaluations, 20);
+  }
+}

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/import_command.hpp"
 #include "app/optimize_command.hpp"
 #include "app/reference_command.hpp"
 #include "app/scenario.hpp"
@@ -1152,3 +1153,53 @@ TEST(ReferenceRealLine, TwoTrainsKeepTheSeparationAndConverge) {
 }
 
 }  // namespace
+
+// Issue 14's acceptance on imported TTOBench cases the exact solver solves (the train alone, rest
+// to rest; scripts/bench-real-lines.sh runs the whole matrix): ttsep's energy is at or below the
+// reference's and within its mesh error. The error bound is measured, not chosen: the
+// transcription converges from above at about second order (ReferenceRealLine.
+// SingleTrainConvergesWithTheMesh), so at K2 = 2 K1 its error is below J(K1) - J(K2), and
+// 0 <= J_ref(K2) - J_exact <= J_ref(K1) - J_ref(K2) must hold.
+TEST(ReferenceRealLine, ImportedTtobenchCasesAtOrBelowTheReferenceWithinItsMeshError) {
+  struct Case {
+    const char* track;
+    const char* train;
+    double factor;
+  };
+  for (const Case& c : {Case{"00_var_gradient_plus_5", "NL_Intercity_VIRM6", 1.2},
+                        Case{"00_var_gradient_minus_10", "CH_Stadler_FLIRT_TPF", 1.2},
+                        Case{"00_var_gradient_minusplus_6", "CH_Stadler_KISS_SBB", 1.4}}) {
+    SCOPED_TRACE(std::string(c.track) + " " + c.train + " " + std::to_string(c.factor));
+    app::ImportArgs args;
+    const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
+    args.track_path = data + "tracks/" + c.track + ".json";
+    args.train_path = data + "trains/" + c.train + ".json";
+    args.block_length_m = 2000.0;
+    args.journey_factor = c.factor;
+    const app::Scenario sc = app::parse_scenario(app::import_ttobench(args), c.track);
+    const app::ScenarioTrain& t = sc.trains.front();
+    ASSERT_FALSE(sc.track.is_level());
+    const Strategy exact = SingleTrainSolver().solve(
+        t.train, sc.track, TimeWindows::unconstrained(sc.n_sections(), 0.0, t.journey_s));
+    ASSERT_TRUE(exact.ok()) << exact.message;
+
+    ReferenceProblem one = app::reference_problem_of(sc);
+    one.trains.resize(1);
+    one.separation.clear();
+    std::vector<double> j_ref;
+    for (double k : {5.0, 10.0}) {
+      ReferenceOptions o;
+      o.points_per_km = k;
+      const ReferenceSummary r = solve_reference(one, o);
+      ASSERT_TRUE(r.ok()) << "K = " << k << ": " << r.short_report();
+      j_ref.push_back(r.total_energy);
+    }
+    const double mesh_error = j_ref[0] - j_ref[1];
+    const double gap = j_ref[1] - exact.energy;
+    std::cout << c.track << " " << c.train << " x" << c.factor << ": J = " << exact.energy
+              << ", J_ref(5) = " << j_ref[0] << ", J_ref(10) = " << j_ref[1] << "\n";
+    EXPECT_GT(mesh_error, 0.0);  // converging from above, as the bound assumes
+    EXPECT_GE(gap, 0.0);
+    EXPECT_LE(gap, mesh_error);
+  }
+}
