@@ -7,7 +7,7 @@
 # (the train alone, rest to rest) and `ttsep optimize` on two-train scenarios, and writes
 # results/bench/real-lines.md with the raw records in results/bench/real-lines.jsonl and
 # results/bench/real-lines-optimize.json. About 5 min on the shared 2-core machine.
-#   usage: scripts/bench-real-lines.sh [BUILD_DIR [OUT_DIR]]
+#   usage: scripts/bench-real-lines.sh [BUILD_DIR [OUT_DIR]]   (RENDER_ONLY=1: only rewrite the .md)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
@@ -18,6 +18,7 @@ data="$root/data/ttobench"
 work="$build/real-lines-bench"
 k1=5
 k2=10
+if [ "${RENDER_ONLY:-0}" != 1 ]; then  # RENDER_ONLY=1: rewrite the .md from the raw records
 rm -rf "$work"
 mkdir -p "$work" "$out"
 
@@ -50,13 +51,19 @@ for train in $trains; do
 done
 
 start=$(date +%s)
-"$driver" --k1 "$k1" --k2 "$k2" --min-time 0.05 "${files[@]}" > "$out/real-lines.jsonl"
+"$driver" --k1 "$k1" --k2 "$k2" --min-time 0.2 "${files[@]}" > "$out/real-lines.jsonl"
 driver_s=$(( $(date +%s) - start ))
 
 # Two-train optimize (search plus certificate): the reference line +5 per mille (solved alone)
-# and CH_StGallen_Wil (refused alone), each VIRM6 at 1.2 with the import's default headway.
+# and CH_StGallen_Wil (refused alone), each VIRM6 at 1.2 with the import's default headway, and
+# on +5 per mille a follower that catches up (1.1 x its fastest run, 360 s behind a leader at
+# 1.3 x): there the windows bind.
+"$ttsep" import ttobench --track "$data/tracks/00_var_gradient_plus_5.json" --train "$data/trains/NL_Intercity_VIRM6.json" \
+  --block-length 1750 --journey-factor 1.3 --follower-journey-factor 1.1 --follower-depart 360 \
+  --out "$work/binding-00_var_gradient_plus_5-NL_Intercity_VIRM6-1.3-1.1.toml" >/dev/null
 : > "$out/real-lines-optimize.json"
-for case in "00_var_gradient_plus_5-NL_Intercity_VIRM6-1.2" "CH_StGallen_Wil-NL_Intercity_VIRM6-1.2"; do
+for case in "00_var_gradient_plus_5-NL_Intercity_VIRM6-1.2" "CH_StGallen_Wil-NL_Intercity_VIRM6-1.2" \
+            "binding-00_var_gradient_plus_5-NL_Intercity_VIRM6-1.3-1.1"; do
   t0=$(date +%s.%N)
   set +e
   "$ttsep" optimize "$work/$case.toml" --json --no-lcm --quiet --threads 1 > "$work/$case.opt.json" 2> "$work/$case.opt.err"
@@ -77,6 +84,10 @@ print(json.dumps({"case": case, "exit": int(rc), "process_wall_s": float(t1) - f
                   "message": j.get("message") or err.splitlines()[-1] if (j.get("message") or err) else ""}))
 EOF
 done
+
+else
+  driver_s=$(grep -o 'the driver took [0-9]* s' "$out/real-lines.md" | grep -o '[0-9]*' || echo "?")
+fi
 
 python3 - "$out/real-lines.jsonl" "$out/real-lines-optimize.json" "$k1" "$k2" "$driver_s" "$(date -u +%Y-%m-%d)" \
   > "$out/real-lines.md" <<'EOF'
@@ -108,7 +119,7 @@ print("Cases: `ttsep import ttobench` of the five gradient and three speed-limit
       "48.5 km reference line, CH_StGallen_Wil, CH_Fribourg_Bern and SE_Vasteras_Kolback, with VIRM6, "
       "FLIRT and KISS, signals every 1.75 km (`--block-length 1750`), journey factors 1.05, 1.1, 1.2, "
       "1.3, 1.4 of the fastest run: the leader alone from rest to rest (no windows). "
-      f"The exact solver (`SingleTrainSolver`) is timed as the fastest of repeated solves (≥ 50 ms in all); "
+      f"The exact solver (`SingleTrainSolver`) is timed as the fastest of repeated solves (≥ 200 ms in all); "
       f"the reference (one train, exact Hessian, mesh-sequenced) at K = {k1} and {k2} intervals per km. "
       f"Mesh error bound: the reference converges from above at about second order "
       "(reference-convergence.md), so its error at K2 = 2 K1 is below J(K1) − J(K2) (about a third of it); "
@@ -186,9 +197,25 @@ if solved:
           f"{'yes' if max(fast) <= 5e-3 else 'no'} ({sum(x <= 5e-3 for x in fast)} of {len(fast)} ≤ 5 ms) |")
 for o in opts:
     met = "yes" if o["exit"] == 0 and o["process_wall_s"] <= 1.0 else "no"
+    if met == "yes" and o["evaluations"] == 1:
+        met = "yes, trivially: the separation does not bind (one evaluation)"
+    elif o["status"] == "invalid_input":
+        met = "no — refused (not yet solved exactly)"
     print(f"| two-train optimize ≤ 1 s (search + certificate) | {o['case']} | exit {o['exit']}, "
           f"{o['status']}, {f(o['process_wall_s'], 2)} s (process), {o['evaluations']} evaluations; "
           f"{(o['message'] or '')[:200]} | {met} |")
+fast = [r["exact"]["solve_s"] for r in solved] or [0.0]
+refw = [ref(r, 1)["wall_s"] for r in solved if ref(r, 1)] or [0.0]
+print("\nWhy: the 30 km target line is refused by the exact solver today (its steep downhills and "
+      "binding limits are not yet solved shapes), so no solve time exists for it; on the 48.5 km line "
+      "the graded path (inner/graded_journey.*) is new and untuned: its time varies "
+      f"{min(fast)*1e3:.1f}–{max(fast)*1e3:.0f} ms between cases of one shape (power, hold, coast, brake; "
+      "the slow ones on −10 ‰ and at long journeys), while the reference at K = 10 takes "
+      f"{min(refw):.2f}–{max(refw):.2f} s, so the ratio is below 100× wherever the exact solve takes "
+      "more than a few ms. Two trains "
+      "whose windows bind on graded track are refused (`invalid_input`, exit 1) until binding "
+      "windows are solved there.\n")
+print("| target | case | measured | met |\n|---|---|---|---|")
 if ratios:
     print(f"| ≥ 100× faster than the reference at no higher energy | the {len(ratios)} solved cases | "
           f"median {statistics.median(ratios):.0f}×, min {min(ratios):.0f}× | "
