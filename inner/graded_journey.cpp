@@ -52,6 +52,7 @@ struct Arc {
   double time_s = 0.0, energy = 0.0;
   double lambda = 0.0;  // the costate line's slope on the arc (mu is psi(V))
   bool force = false;   // full traction at the force limit, p = F v (below P / F)
+  double mu = kNoValue;  // a pinned run's block mu (NaN: the run's one mu, psi(V))
 };
 
 // The line cut at every gradient change and every signal, with the closed forms per gradient.
@@ -317,6 +318,19 @@ class Run {
     x_free_ = interruptions_.empty() ? x_power_end_ : interruptions_.back().x_b_m;
   }
   bool interrupted() const { return !interruptions_.empty(); }
+  double x_power_end_m() const { return x_power_end_; }
+  const std::vector<Arc>& power_arcs() const { return power_; }
+  // The second block of a pinned run: the arcs before its hold (the first block and the
+  // junction through the pin) are `head`, the hold at V begins at x_hold and nothing is steep
+  // after it (the caller checked), so finish() holds from x_hold.
+  void start_hold_at(std::vector<Arc> head, double x_hold) {
+    power_ = std::move(head);
+    interruptions_.clear();
+    uncut_power_.clear();
+    x_power_end_ = x_free_ = x_hold;
+    coast_limit_ = line_->segments.back().x1_m;
+    power_end_segment_ = segment_from(x_hold);
+  }
   const std::string& message() const { return message_; }
 
   // Hold (with its interruptions) from the end of the power to x_c >= x_free_m(), coast until
@@ -502,8 +516,10 @@ class Run {
   // The speed after a distance len of a power or coast arc from v on one segment; the arc tends
   // to its limit (the segment's top speed, or the coast's equilibrium speed or rest) and never
   // passes it. nullopt when a coast stops first.
-  std::optional<double> arc_end_speed(const PhaseIntegrals& I, PhaseKind kind, double v,
-                                      double len) const {
+  // Public: the junction of a pinned run (below) walks its arcs with it.
+ public:
+  static std::optional<double> arc_end_speed(const PhaseIntegrals& I, PhaseKind kind, double v,
+                                             double len) {
     auto dist = [&](double z) {
       return kind == PhaseKind::kPower ? I.power(v, z).distance_m : I.coast(v, z).distance_m;
     };
@@ -523,6 +539,7 @@ class Run {
     return root(g, far, v, g_far, -len);
   }
 
+ private:
   // alpha at speed w on an arc of `kind` with line lambda v - mu on a segment.
   double alpha_at(PhaseKind kind, const PhaseIntegrals& I, double lambda, double w) const {
     const double L = lambda * w - mu_;
@@ -725,13 +742,483 @@ std::pair<double, double> gap_range(const Train& shifted, double lambda, double 
   return {mn, mx};
 }
 
+// The arcs of a run with one or two blocks and what the certificate and the strategy need of
+// them. pin_signal > 0: the second block begins at that signal, its window active.
+struct RunBlocks {
+  std::vector<Arc> arcs;
+  double mu_first = kNoValue, mu_last = kNoValue;
+  double hold_speed_first = kNoValue, hold_speed_last = kNoValue;
+  double lambda_first = kNoValue, lambda_last = kNoValue;
+  double brake_speed = kNoValue;
+  int pin_signal = 0;
+  BoundKind pin_bound = BoundKind::kLatest;
+};
+
+// Pontryagin's conditions on every arc, the limits kept, every window met (but a pinned one),
+// then the strategy. A violated window is returned as kInvalidInput with its violation.
+Strategy certify_and_build(const SingleTrainSolver::Options& options, const Train& train,
+                           const Track& track, const TimeWindows& windows, const Line& line,
+                           const RunBlocks& rb) {
+  // Pontryagin's conditions on every arc (docs/theory.md §2.2 with phi_a, §6).
+  const int n = track.n_sections();
+  const double P = train.power_w_per_kg;
+  const std::vector<Arc>& arcs = rb.arcs;
+  const double V = rb.hold_speed_first;
+  const bool pinned = rb.pin_signal > 0;
+  const std::string hold_label =
+      pinned ? "hold speeds " + fmt(rb.hold_speed_first) + " and " + fmt(rb.hold_speed_last)
+             : "hold speed " + fmt(V);
+  const double tol = kSignMargin * P;
+  auto broken = [&](const std::string& what, const Arc& a) {
+    return failed(SolveStatus::kNotConverged,
+                  "graded track: " + what + " on the " + to_string(a.kind) + " arc from x = " +
+                      fmt(a.x0_m) + " m (" + hold_label + " m/s)");
+  };
+  // Power on its recorded lines (carried back from the tangent at V, or forward through an
+  // interruption), and every hold non-steep.
+  for (const Arc& a : arcs) {
+    const Train& sh = line.of(line.segments[a.segment]).train();
+    const double mu = std::isnan(a.mu) ? rb.mu_first : a.mu;
+    const double Vh = a.v0_mps;
+    if (a.kind == PhaseKind::kHold &&
+        !(sh.resistance(Vh) >= 0.0 && sh.phi(Vh) <= std::min(P, train.force_limit_mps2 * Vh)))
+      return broken("a hold where the hold speed is steep", a);
+    if (a.kind == PhaseKind::kPower) {
+      // eta = (phi_a - L) / (P - phi_a) >= 0; above a steep uphill's top speed P - phi_a < 0.
+      const auto [gmin, gmax] = gap_range(sh, a.lambda, mu, a.v0_mps, a.v1_mps);
+      const double mid = 0.5 * (a.v0_mps + a.v1_mps);
+      const bool below_top = sh.phi(mid) < std::min(P, train.force_limit_mps2 * mid);
+      if (below_top ? gmin < -tol : gmax > tol) return broken("eta < 0 on full power", a);
+    }
+  }
+  // Coast and brake on the lines the run carried across the gradient changes.
+  for (const Arc& a : arcs) {
+    if (a.kind != PhaseKind::kCoast && a.kind != PhaseKind::kBrake) continue;
+    const Train& sh = line.of(line.segments[a.segment]).train();
+    const double lambda = a.lambda;
+    const double mu = std::isnan(a.mu) ? rb.mu_first : a.mu;
+    const double L0 = lambda * a.v0_mps - mu, L1 = lambda * a.v1_mps - mu;
+    if (a.kind == PhaseKind::kCoast) {
+      const auto [gmin, gmax] = gap_range(sh, lambda, mu, a.v0_mps, a.v1_mps);
+      const bool resisting = sh.resistance(0.5 * (a.v0_mps + a.v1_mps)) > 0.0;
+      // alpha = L / r_a in [0, v]: L >= 0 and L <= phi_a where r_a > 0, both reversed where not.
+      const bool ok = resisting ? (std::min(L0, L1) >= -tol && gmin >= -tol)
+                                : (std::max(L0, L1) <= tol && gmax <= tol);
+      if (!ok) return broken("eta outside [-1, 0]", a);
+    } else if (std::max(L0, L1) > tol) {
+      return broken("eta > -1 (brake where the line is above zero)", a);
+    }
+  }
+
+  // Speed limits and the maximum speed: the run is optimal for the limited problem where it
+  // keeps them (the limits are then inactive); a binding limit is refused. Every arc's speed is
+  // monotone (one segment, one control), so its highest speed is at an end.
+  for (const Arc& a : arcs) {
+    const double v_top = std::max(a.v0_mps, a.v1_mps);
+    double limit = train.max_speed_mps, limit_at = a.x0_m;
+    bool from_track = false;
+    for (size_t i = 0; i < track.speed_limits.size(); ++i) {
+      const double x0 = track.speed_limits[i].start_m;
+      const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
+                                                           : track.signals_m.back();
+      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
+      if (track.speed_limits[i].limit_mps < limit) {
+        limit = track.speed_limits[i].limit_mps;
+        limit_at = x0;
+        from_track = true;
+      }
+    }
+    if (v_top > limit * (1.0 + 1e-12)) {
+      return failed(SolveStatus::kInvalidInput,
+                    std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
+                        fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
+                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
+                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) +
+                        " m); binding speed limits are not yet solved exactly (`ttsep reference` "
+                        "solves them)");
+    }
+  }
+
+  // The strategy.
+  Strategy st;
+  st.signal_times_s.assign(n + 1, kNoValue);
+  st.signal_speeds_mps.assign(n + 1, kNoValue);
+  st.signal_times_s[0] = windows.depart_s;
+  st.signal_speeds_mps[0] = 0.0;
+  double t = windows.depart_s, energy = 0.0, hold_length = 0.0;
+  int next = 1;
+  for (const Arc& a : arcs) {
+    Phase ph;
+    ph.kind = a.kind;
+    ph.x_start_m = a.x0_m;
+    ph.x_end_m = a.x1_m;
+    ph.v_start_mps = a.v0_mps;
+    ph.v_end_mps = a.v1_mps;
+    ph.t_start_s = t;
+    t += a.time_s;
+    ph.t_end_s = t;
+    ph.energy = a.energy;
+    energy += a.energy;
+    if (a.kind == PhaseKind::kHold) hold_length += a.x1_m - a.x0_m;
+    st.phases.push_back(ph);
+    while (next < n && a.x1_m >= track.signals_m[next]) {
+      if (a.x1_m == track.signals_m[next] || a.kind == PhaseKind::kHold) {
+        // Phases end at every segment end, so a signal is the end of one.
+        const double frac = a.kind == PhaseKind::kHold
+                                ? (track.signals_m[next] - a.x0_m) / (a.x1_m - a.x0_m)
+                                : 1.0;
+        st.signal_times_s[next] = ph.t_start_s + frac * a.time_s;
+        st.signal_speeds_mps[next] = a.kind == PhaseKind::kHold ? a.v0_mps : a.v1_mps;
+      }
+      ++next;
+    }
+  }
+  st.phases.back().x_end_m = track.signals_m.back();
+  st.signal_times_s[n] = windows.arrive_s;
+  st.signal_speeds_mps[n] = 0.0;
+  Strategy worst;  // the most violated window
+  for (int j = 1; j < n; ++j) {
+    if (std::isnan(st.signal_times_s[j]))
+      return failed(SolveStatus::kNotConverged, "graded track: signal " + std::to_string(j) + " not passed");
+    const double tj = st.signal_times_s[j];
+    if (j == rb.pin_signal) continue;  // met by construction (checked by the caller)
+    const bool late = windows.has_latest(j) && tj > windows.latest_s[j] + options.window_tolerance_s;
+    const bool early = windows.has_earliest(j) && tj < windows.earliest_s[j] - options.window_tolerance_s;
+    if (late || early) {
+      const double bound = late ? windows.latest_s[j] : windows.earliest_s[j];
+      Strategy out = failed(
+          SolveStatus::kInvalidInput,
+          std::string("windows.") + (late ? "latest_s[" : "earliest_s[") + std::to_string(j) +
+              "] = " + fmt(bound, 10) + ": binds on graded track (the train " +
+              (pinned ? "pinned at signal " + std::to_string(rb.pin_signal) : std::string("alone")) +
+              " passes at " + fmt(tj, 10) + " s); " +
+              (pinned ? "more than one binding window on graded track is"
+                      : "this binding window on graded track is") +
+              " not yet solved exactly (`ttsep reference` solves it)");
+      out.violation = Violation{j, late ? BoundKind::kLatest : BoundKind::kEarliest, std::abs(tj - bound)};
+      if (out.violation.seconds > worst.violation.seconds) worst = out;
+    }
+  }
+  if (worst.violation.signal > 0) return worst;
+  st.status = SolveStatus::kOptimal;
+  st.energy = energy;
+  st.hold_speeds_mps.assign(n, V);
+  st.brake_speed_mps = rb.brake_speed;
+  st.d_energy_d_earliest.assign(n + 1, 0.0);
+  st.d_energy_d_latest.assign(n + 1, 0.0);
+  st.d_energy_d_depart = rb.mu_first;
+  st.d_energy_d_arrive = -rb.mu_last;
+  Block b;
+  b.first_section = 0;
+  b.last_section = n - 1;
+  b.lambda = rb.lambda_first;
+  b.mu = rb.mu_first;
+  b.has_hold = true;
+  b.shape = "tangent";
+  b.hold_speed_mps = V;
+  b.hold_length_m = hold_length;
+  if (!pinned) {
+    st.blocks.push_back(b);
+    st.message = "graded track: power, hold, coast, brake with one hold speed on " +
+                 std::to_string(line.segments.size()) + " segments";
+    return st;
+  }
+  // Two blocks split at the pin (docs/theory.md §3: dJ/d(bound) = mu+ - mu-).
+  const int p = rb.pin_signal;
+  const double x_pin = track.signals_m[p];
+  for (int j = p; j < n; ++j) st.hold_speeds_mps[j] = rb.hold_speed_last;
+  (rb.pin_bound == BoundKind::kLatest ? st.d_energy_d_latest : st.d_energy_d_earliest)[p] =
+      rb.mu_last - rb.mu_first;
+  double hold_before = 0.0;
+  for (const Arc& a : arcs)
+    if (a.kind == PhaseKind::kHold && a.x1_m <= x_pin) hold_before += a.x1_m - a.x0_m;
+  b.last_section = p - 1;
+  b.hold_length_m = hold_before;
+  st.blocks.push_back(b);
+  b.first_section = p;
+  b.last_section = n - 1;
+  b.lambda = rb.lambda_last;
+  b.mu = rb.mu_last;
+  b.hold_speed_mps = rb.hold_speed_last;
+  b.hold_length_m = hold_length - hold_before;
+  st.blocks.push_back(b);
+  st.message = std::string("graded track: two blocks pinned at signal ") + std::to_string(p) +
+               " (" + to_string(rb.pin_bound) + "), hold speeds " + fmt(rb.hold_speed_first) +
+               " and " + fmt(rb.hold_speed_last) + " m/s, on " +
+               std::to_string(line.segments.size()) + " segments";
+  return st;
+}
+
+
+// ---- One binding window (docs/inner-solver.md "Binding windows on graded track") ----
+
+int segment_at(const Line& line, double x) {
+  int k = 0;
+  const int n_seg = static_cast<int>(line.segments.size());
+  while (k + 1 < n_seg && line.segments[k].x1_m <= x) ++k;
+  return k;
+}
+
+// The junction of two tangent blocks through an active signal at x_pin: from x_s on the hold
+// at V1, a coast (an active latest time, V2 < V1) or full power (an active earliest time,
+// V2 > V1) through the pin to V2, where the hold at V2 begins. alpha and lambda are carried
+// across gradient changes; at the pin v and alpha are continuous, so on the same kind of arc
+// L is too, and lambda jumps by (mu2 - mu1) / u (docs/theory.md §2.4). The residual is
+// alpha - V2 where the speed reaches V2 (the hold at V2 needs alpha = V2); nullopt where the
+// arc reaches V2 before the pin or not at all.
+struct Junction {
+  std::vector<Arc> arcs;
+  double x_hold_m = kNoValue;
+};
+
+std::optional<double> junction_residual(const Line& line, const Train& train, PhaseKind kind,
+                                        double V1, double V2, double x_s, double x_pin,
+                                        Junction& J) {
+  J.arcs.clear();
+  const int n_seg = static_cast<int>(line.segments.size());
+  const double mu1 = train.psi(V1), mu2 = train.psi(V2);
+  const bool coast = kind == PhaseKind::kCoast;
+  int k = segment_at(line, x_s);
+  double x = x_s, v = V1, alpha = V1, mu = mu1;
+  double lambda = train.phi_slope(V1) - line.segments[k].accel_mps2;
+  if (x >= x_pin) {
+    lambda += (mu2 - mu1) / v;
+    mu = mu2;
+  }
+  auto traction = [&](double w) {
+    return std::min(train.power_w_per_kg, train.force_limit_mps2 * w);
+  };
+  auto alpha_at = [&](const PhaseIntegrals& I, double w) {
+    const double L = lambda * w - mu;
+    if (coast) return L / I.train().resistance(w);
+    return w * (traction(w) - L) / (traction(w) - I.train().phi(w));
+  };
+  for (; k < n_seg; ++k) {
+    const Segment& s = line.segments[k];
+    const PhaseIntegrals& I = line.of(s);
+    const double len = s.x1_m - x;
+    if (x >= x_pin && (coast ? v > V2 : v < V2)) {
+      const ArcIntegrals a = coast ? I.coast(v, V2) : I.power(v, V2);
+      if (a.distance_m <= len) {
+        J.arcs.push_back({kind, k, x, x + a.distance_m, v, V2, a.time_s, a.energy, lambda, false, mu});
+        J.x_hold_m = x + a.distance_m;
+        return alpha_at(I, V2) - V2;
+      }
+    }
+    const auto w = Run::arc_end_speed(I, kind, v, len);
+    if (!w) return std::nullopt;
+    if (x < x_pin && (coast ? *w <= V2 : *w >= V2)) return std::nullopt;
+    const ArcIntegrals a = coast ? I.coast(v, *w) : I.power(v, *w);
+    J.arcs.push_back({kind, k, x, s.x1_m, v, *w, a.time_s, a.energy, lambda, false, mu});
+    if (*w != v) alpha = alpha_at(I, *w);
+    x = s.x1_m;
+    v = *w;
+    if (k + 1 < n_seg) {
+      lambda -= alpha / v * (line.segments[k + 1].accel_mps2 - s.accel_mps2);
+      if (x == x_pin) {
+        lambda += (mu2 - mu) / v;
+        mu = mu2;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// The run with hold speeds V1 before the pin and V2 after it, for the residuals of the two
+// times: the pin's (t(x_pin) - t_pin) and the journey's. Shapes not solved yet (a steep
+// segment, no hold in a block, the force limit in a power junction) are kUnsupported.
+struct PinnedRun {
+  RunStatus status = RunStatus::kFailed;
+  double e_pin_s = kNoValue, e_total_s = kNoValue;
+  RunBlocks rb;
+  std::string message;
+};
+
+PinnedRun pinned_run(const Line& line, const Train& train, PhaseKind kind, int pin, double x_pin,
+                     double V1, double V2, double t_pin_s, double T) {
+  PinnedRun out;
+  auto unsupported = [&](const std::string& m) {
+    out.status = RunStatus::kUnsupported;
+    out.message = m;
+    return out;
+  };
+  if (!(V1 > 0.0 && V2 > 0.0) || (kind == PhaseKind::kCoast ? !(V1 > V2) : !(V1 < V2)))
+    return out;
+  Run r1(line, train, V1), r2(line, train, V2);
+  const RunStatus s1 = r1.prepare();
+  if (s1 == RunStatus::kUnsupported) return unsupported(r1.message());
+  if (s1 != RunStatus::kOk) return unsupported("no hold before the pin (power would meet the coast)");
+  for (const Segment& s : line.segments)
+    if (s.x1_m <= x_pin ? r1.steep(s) : r2.steep(s))
+      return unsupported("a segment steep at the hold speed (x = " + fmt(s.x0_m) + " m) in a pinned run");
+  if (kind == PhaseKind::kPower && std::min(V1, V2) < r1.force_speed())
+    return unsupported("the force limit in the power through the pin");
+  const double x_lo = r1.x_power_end_m();
+  if (!(x_lo < x_pin)) return unsupported("no hold before the pin (power would meet the coast)");
+  Junction J;
+  auto F = [&](double x_s) { return junction_residual(line, train, kind, V1, V2, x_s, x_pin, J); };
+  // Back from the pin by doubling steps to a change of sign; where the junction no longer
+  // reaches V2 after the pin, bisect towards the last point where it does.
+  const auto f0 = F(x_pin);
+  if (!f0) return out;
+  double x_in = x_pin, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
+  for (double d = 1.0; std::isnan(x_out); d *= 2.0) {
+    const double x_a = std::max(x_pin - d, x_lo);
+    const auto f = F(x_a);
+    if (f && (*f < 0.0) != (f_in < 0.0)) {
+      x_out = x_a;
+      f_out = *f;
+      break;
+    }
+    if (!f) {
+      double good = x_in, bad = x_a;
+      for (int i = 0; i < 80 && std::isnan(x_out); ++i) {
+        const double mid = 0.5 * (good + bad);
+        const auto fm = F(mid);
+        if (!fm) {
+          bad = mid;
+        } else if ((*fm < 0.0) != (f_in < 0.0)) {
+          x_out = mid;
+          f_out = *fm;
+        } else {
+          good = x_in = mid;
+          f_in = *fm;
+        }
+      }
+      break;
+    }
+    x_in = x_a;
+    f_in = *f;
+    if (x_a <= x_lo) break;
+  }
+  if (std::isnan(x_out)) return unsupported("no switch point before the pin leads to the hold after it");
+  auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
+  const auto x_s = root(Fv, x_out, x_in, f_out, f_in);
+  if (!x_s || !F(*x_s)) return out;
+  const double mu1 = train.psi(V1), mu2 = train.psi(V2);
+  std::vector<Arc> head = r1.power_arcs();
+  for (int k = segment_at(line, x_lo); k < static_cast<int>(line.segments.size()) &&
+                                       line.segments[k].x0_m < *x_s; ++k) {
+    const Segment& s = line.segments[k];
+    const double a0 = std::max(s.x0_m, x_lo), a1 = std::min(s.x1_m, *x_s);
+    if (a1 > a0) {
+      const ArcIntegrals h = line.of(s).hold(V1, a1 - a0);
+      head.push_back({PhaseKind::kHold, k, a0, a1, V1, V1, h.time_s, h.energy,
+                      train.phi_slope(V1) - s.accel_mps2});
+    }
+  }
+  for (Arc& a : head) a.mu = mu1;
+  head.insert(head.end(), J.arcs.begin(), J.arcs.end());
+  const double x_hold = J.x_hold_m, x_end = line.segments.back().x1_m;
+  r2.start_hold_at(head, x_hold);
+  auto g = [&](double xc) { return r2.finish(xc); };
+  const double g_lo = g(x_hold);
+  if (!(g_lo < 0.0)) return unsupported("no hold after the pin (coast through the pin into the brake)");
+  const double g_hi = g(x_end);
+  if (!(g_hi >= 0.0)) return out;
+  const auto xc = root(g, x_hold, x_end, g_lo, g_hi);
+  if (!xc) return out;
+  if (!(std::abs(r2.finish(*xc)) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
+  out.rb.arcs = r2.arcs();
+  double t_pin = 0.0;
+  for (Arc& a : out.rb.arcs) {
+    if (std::isnan(a.mu)) a.mu = a.x1_m <= x_pin ? mu1 : mu2;
+    if (a.x1_m <= x_pin) t_pin += a.time_s;
+  }
+  out.rb.mu_first = mu1;
+  out.rb.mu_last = mu2;
+  out.rb.hold_speed_first = V1;
+  out.rb.hold_speed_last = V2;
+  out.rb.lambda_first = train.phi_slope(V1) - line.segments[segment_at(line, *x_s)].accel_mps2;
+  out.rb.lambda_last = r2.lambda_coast_start();
+  out.rb.brake_speed = r2.brake_speed_mps();
+  out.rb.pin_signal = pin;
+  out.rb.pin_bound = kind == PhaseKind::kCoast ? BoundKind::kLatest : BoundKind::kEarliest;
+  out.e_pin_s = t_pin - t_pin_s;
+  out.e_total_s = r2.time_s() - T;
+  out.status = RunStatus::kOk;
+  return out;
+}
+
+// The window the run alone violates most, pinned: two tangent blocks (V1, V2) with the
+// junction through the pin, the two times solved by Newton's method on (V1, V2) with a
+// finite-difference Jacobian (each evaluation a nest of bracketed 1-D roots). Refused by name
+// when the shape is not one of these, when a second window binds, or when the multiplier has
+// the wrong sign.
+Strategy solve_one_pin(const SingleTrainSolver::Options& options, const Train& train,
+                       const Track& track, const TimeWindows& windows, const Line& line,
+                       double V_alone, const Strategy& refused) {
+  const int p = refused.violation.signal;
+  const bool latest = refused.violation.bound == BoundKind::kLatest;
+  const double t_pin = latest ? windows.latest_s[p] : windows.earliest_s[p];
+  const PhaseKind kind = latest ? PhaseKind::kCoast : PhaseKind::kPower;
+  const double x_pin = track.signals_m[p];
+  const double T = windows.arrive_s - windows.depart_s, tp = t_pin - windows.depart_s;
+  auto refuse = [&](const std::string& why) {
+    Strategy out = failed(SolveStatus::kInvalidInput,
+                          std::string("windows.") + (latest ? "latest_s[" : "earliest_s[") +
+                              std::to_string(p) + "] = " + fmt(t_pin, 10) +
+                              ": binds on graded track; " + why +
+                              ": not yet solved exactly (`ttsep reference` solves it)");
+    out.violation = refused.violation;
+    return out;
+  };
+  auto eval = [&](double V1, double V2) { return pinned_run(line, train, kind, p, x_pin, V1, V2, tp, T); };
+  const double tol = options.residual_tolerance * T + 1e-9;
+  double z[2] = {V_alone * (latest ? 1.02 : 0.98), V_alone * (latest ? 0.98 : 1.02)};
+  PinnedRun cur = eval(z[0], z[1]);
+  if (cur.status == RunStatus::kUnsupported) return refuse(cur.message);
+  if (cur.status != RunStatus::kOk) return refuse("the two blocks' run does not close at the first guess");
+  auto norm = [](const PinnedRun& r) { return std::max(std::abs(r.e_pin_s), std::abs(r.e_total_s)); };
+  for (int it = 0; it < 60 && norm(cur) > tol; ++it) {
+    double Jm[2][2];
+    for (int i = 0; i < 2; ++i) {
+      double h = 1e-7 * z[i], zz[2] = {z[0], z[1]};
+      zz[i] += h;
+      PinnedRun d = eval(zz[0], zz[1]);
+      if (d.status != RunStatus::kOk) {
+        zz[i] = z[i] - h;
+        h = -h;
+        d = eval(zz[0], zz[1]);
+      }
+      if (d.status != RunStatus::kOk) return refuse("the run does not close near hold speeds " + fmt(z[0]) + " and " + fmt(z[1]) + " m/s");
+      Jm[0][i] = (d.e_pin_s - cur.e_pin_s) / h;
+      Jm[1][i] = (d.e_total_s - cur.e_total_s) / h;
+    }
+    const double det = Jm[0][0] * Jm[1][1] - Jm[0][1] * Jm[1][0];
+    if (!(std::abs(det) > 0.0)) return refuse("a singular Jacobian of the two times");
+    const double d0 = -(Jm[1][1] * cur.e_pin_s - Jm[0][1] * cur.e_total_s) / det;
+    const double d1 = -(-Jm[1][0] * cur.e_pin_s + Jm[0][0] * cur.e_total_s) / det;
+    bool moved = false;
+    for (double s = 1.0; s > 1e-6; s *= 0.5) {
+      const double y0 = z[0] + s * d0, y1 = z[1] + s * d1;
+      PinnedRun t = eval(y0, y1);
+      if (t.status == RunStatus::kOk && norm(t) < norm(cur)) {
+        z[0] = y0;
+        z[1] = y1;
+        cur = std::move(t);
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+  }
+  if (!(norm(cur) <= tol))
+    return failed(SolveStatus::kNotConverged,
+                  "graded track: the run pinned at signal " + std::to_string(p) +
+                      " misses its times by " + fmt(norm(cur)) + " s");
+  // The multiplier mu2 - mu1 (= dJ/d(bound)): <= 0 for a latest time, >= 0 for an earliest one.
+  const double m = cur.rb.mu_last - cur.rb.mu_first;
+  if (latest ? m > 0.0 : m < 0.0) return refuse("its multiplier has the wrong sign");
+  return certify_and_build(options, train, track, windows, line, cur.rb);
+}
+
 }  // namespace
 
 Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const Train& train,
                               const Track& track, const TimeWindows& windows) {
   const int n = track.n_sections();
   const Line line(train, track);
-  const double P = train.power_w_per_kg;
   const double T = windows.arrive_s - windows.depart_s;
   const std::string refuse_tail = "; the exact solver does not yet solve it (`ttsep reference` does)";
 
@@ -872,149 +1359,15 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
                   "graded track: the hold speed's run misses the journey time by " +
                       fmt(r.time_s - T) + " s");
 
-  // Pontryagin's conditions on every arc (docs/theory.md §2.2 with phi_a, §6).
-  const std::vector<Arc> arcs = run.arcs();
-  const double mu = train.psi(V);
-  const double tol = kSignMargin * P;
-  auto broken = [&](const std::string& what, const Arc& a) {
-    return failed(SolveStatus::kNotConverged,
-                  "graded track: " + what + " on the " + to_string(a.kind) + " arc from x = " +
-                      fmt(a.x0_m) + " m (hold speed " + fmt(V) + " m/s)");
-  };
-  // Power on its recorded lines (carried back from the tangent at V, or forward through an
-  // interruption), and every hold non-steep.
-  for (const Arc& a : arcs) {
-    const Train& sh = line.of(line.segments[a.segment]).train();
-    if (a.kind == PhaseKind::kHold &&
-        !(sh.resistance(V) >= 0.0 && sh.phi(V) <= std::min(P, train.force_limit_mps2 * V)))
-      return broken("a hold where the hold speed is steep", a);
-    if (a.kind == PhaseKind::kPower) {
-      // eta = (phi_a - L) / (P - phi_a) >= 0; above a steep uphill's top speed P - phi_a < 0.
-      const auto [gmin, gmax] = gap_range(sh, a.lambda, mu, a.v0_mps, a.v1_mps);
-      const double mid = 0.5 * (a.v0_mps + a.v1_mps);
-      const bool below_top = sh.phi(mid) < std::min(P, train.force_limit_mps2 * mid);
-      if (below_top ? gmin < -tol : gmax > tol) return broken("eta < 0 on full power", a);
-    }
-  }
-  // Coast and brake on the lines the run carried across the gradient changes.
-  for (const Arc& a : arcs) {
-    if (a.kind != PhaseKind::kCoast && a.kind != PhaseKind::kBrake) continue;
-    const Train& sh = line.of(line.segments[a.segment]).train();
-    const double lambda = a.lambda;
-    const double L0 = lambda * a.v0_mps - mu, L1 = lambda * a.v1_mps - mu;
-    if (a.kind == PhaseKind::kCoast) {
-      const auto [gmin, gmax] = gap_range(sh, lambda, mu, a.v0_mps, a.v1_mps);
-      const bool resisting = sh.resistance(0.5 * (a.v0_mps + a.v1_mps)) > 0.0;
-      // alpha = L / r_a in [0, v]: L >= 0 and L <= phi_a where r_a > 0, both reversed where not.
-      const bool ok = resisting ? (std::min(L0, L1) >= -tol && gmin >= -tol)
-                                : (std::max(L0, L1) <= tol && gmax <= tol);
-      if (!ok) return broken("eta outside [-1, 0]", a);
-    } else if (std::max(L0, L1) > tol) {
-      return broken("eta > -1 (brake where the line is above zero)", a);
-    }
-  }
-
-  // Speed limits and the maximum speed: the run is optimal for the limited problem where it
-  // keeps them (the limits are then inactive); a binding limit is refused. Every arc's speed is
-  // monotone (one segment, one control), so its highest speed is at an end.
-  for (const Arc& a : arcs) {
-    const double v_top = std::max(a.v0_mps, a.v1_mps);
-    double limit = train.max_speed_mps, limit_at = a.x0_m;
-    bool from_track = false;
-    for (size_t i = 0; i < track.speed_limits.size(); ++i) {
-      const double x0 = track.speed_limits[i].start_m;
-      const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
-                                                           : track.signals_m.back();
-      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
-      if (track.speed_limits[i].limit_mps < limit) {
-        limit = track.speed_limits[i].limit_mps;
-        limit_at = x0;
-        from_track = true;
-      }
-    }
-    if (v_top > limit * (1.0 + 1e-12)) {
-      return failed(SolveStatus::kInvalidInput,
-                    std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
-                        fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
-                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
-                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) +
-                        " m); binding speed limits are not yet solved exactly (`ttsep reference` "
-                        "solves them)");
-    }
-  }
-
-  // The strategy.
-  Strategy st;
-  st.signal_times_s.assign(n + 1, kNoValue);
-  st.signal_speeds_mps.assign(n + 1, kNoValue);
-  st.signal_times_s[0] = windows.depart_s;
-  st.signal_speeds_mps[0] = 0.0;
-  double t = windows.depart_s, energy = 0.0, hold_length = 0.0;
-  int next = 1;
-  for (const Arc& a : arcs) {
-    Phase ph;
-    ph.kind = a.kind;
-    ph.x_start_m = a.x0_m;
-    ph.x_end_m = a.x1_m;
-    ph.v_start_mps = a.v0_mps;
-    ph.v_end_mps = a.v1_mps;
-    ph.t_start_s = t;
-    t += a.time_s;
-    ph.t_end_s = t;
-    ph.energy = a.energy;
-    energy += a.energy;
-    if (a.kind == PhaseKind::kHold) hold_length += a.x1_m - a.x0_m;
-    st.phases.push_back(ph);
-    while (next < n && a.x1_m >= track.signals_m[next]) {
-      if (a.x1_m == track.signals_m[next] || a.kind == PhaseKind::kHold) {
-        // Phases end at every segment end, so a signal is the end of one.
-        const double frac = a.kind == PhaseKind::kHold
-                                ? (track.signals_m[next] - a.x0_m) / (a.x1_m - a.x0_m)
-                                : 1.0;
-        st.signal_times_s[next] = ph.t_start_s + frac * a.time_s;
-        st.signal_speeds_mps[next] = a.kind == PhaseKind::kHold ? V : a.v1_mps;
-      }
-      ++next;
-    }
-  }
-  st.phases.back().x_end_m = track.signals_m.back();
-  st.signal_times_s[n] = windows.arrive_s;
-  st.signal_speeds_mps[n] = 0.0;
-  for (int j = 1; j < n; ++j) {
-    if (std::isnan(st.signal_times_s[j]))
-      return failed(SolveStatus::kNotConverged, "graded track: signal " + std::to_string(j) + " not passed");
-    const double tj = st.signal_times_s[j];
-    const bool late = windows.has_latest(j) && tj > windows.latest_s[j] + options.window_tolerance_s;
-    const bool early = windows.has_earliest(j) && tj < windows.earliest_s[j] - options.window_tolerance_s;
-    if (late || early)
-      return failed(SolveStatus::kInvalidInput,
-                    std::string("windows.") + (late ? "latest_s[" : "earliest_s[") +
-                        std::to_string(j) + "] = " + fmt(late ? windows.latest_s[j] : windows.earliest_s[j], 10) +
-                        ": binds on graded track (the train alone passes at " + fmt(tj, 10) +
-                        " s); binding windows on graded track are not yet solved exactly "
-                        "(`ttsep reference` solves them)");
-  }
-  st.status = SolveStatus::kOptimal;
-  st.energy = energy;
-  st.hold_speeds_mps.assign(n, V);
-  st.brake_speed_mps = run.brake_speed_mps();
-  st.d_energy_d_earliest.assign(n + 1, 0.0);
-  st.d_energy_d_latest.assign(n + 1, 0.0);
-  st.d_energy_d_depart = mu;
-  st.d_energy_d_arrive = -mu;
-  Block b;
-  b.first_section = 0;
-  b.last_section = n - 1;
-  b.lambda = run.lambda_coast_start();
-  b.mu = mu;
-  b.has_hold = true;
-  b.shape = "tangent";
-  b.hold_speed_mps = V;
-  b.hold_length_m = hold_length;
-  st.blocks.push_back(b);
-  st.message = "graded track: power, hold, coast, brake with one hold speed on " +
-               std::to_string(line.segments.size()) + " segments";
-  return st;
+  RunBlocks rb;
+  rb.arcs = run.arcs();
+  rb.mu_first = rb.mu_last = train.psi(V);
+  rb.hold_speed_first = rb.hold_speed_last = V;
+  rb.brake_speed = run.brake_speed_mps();
+  rb.lambda_first = rb.lambda_last = run.lambda_coast_start();
+  Strategy st = certify_and_build(options, train, track, windows, line, rb);
+  if (st.status != SolveStatus::kInvalidInput || st.violation.signal <= 0) return st;
+  return solve_one_pin(options, train, track, windows, line, V, st);
 }
 
 }  // namespace ttsep::detail

@@ -485,6 +485,102 @@ TEST(GradedTrack, TtobenchReferenceLineWithVirm6) {
 }
 
 // What is not solved exactly is refused by name; level track never reaches the graded path.
+// A window that binds on a constant gradient: the graded path's two blocks against the level
+// engine's pinned chain with r0 - a (latest and earliest times, uphill and downhill).
+TEST(GradedTrack, BindingWindowOnConstantGradientIsLevelTrackWithShiftedResistance) {
+  const SingleTrainSolver solver;
+  int compared = 0;
+  for (double permille : {3.0, -0.5}) {
+    Track graded{{0.0, 8000.0, 20000.0, 30000.0}};
+    graded.gradients = {{0.0, permille}};
+    const Train train = seed_train();
+    Train shifted = train;
+    shifted.r0_mps2 -= train.gradient_accel_mps2(permille);
+    const Track level{graded.signals_m};
+    const TimeWindows free = TimeWindows::unconstrained(3, 0.0, 1800.0);
+    const Strategy alone = solver.solve(train, graded, free);
+    ASSERT_TRUE(alone.ok()) << alone.message;
+    for (int j : {1, 2}) {
+      for (bool latest : {true, false}) {
+        TimeWindows w = free;
+        if (latest) w.latest_s[j] = alone.signal_times_s[j] - 15.0;
+        else w.earliest_s[j] = alone.signal_times_s[j] + 15.0;
+        const Strategy g = solver.solve(train, graded, w);
+        const Strategy l = solver.solve(shifted, level, w);
+        ASSERT_TRUE(l.ok()) << l.message;
+        ASSERT_TRUE(g.ok()) << permille << " j " << j << " latest " << latest << ": " << g.message;
+        ++compared;
+        ASSERT_EQ(g.blocks.size(), 2u);
+        ASSERT_EQ(l.blocks.size(), 2u);
+        EXPECT_CLOSE(g.energy, l.energy, 1e-10) << permille << " j " << j << " latest " << latest;
+        for (int b = 0; b < 2; ++b)
+          EXPECT_CLOSE(g.blocks[b].hold_speed_mps, l.blocks[b].hold_speed_mps, 1e-9);
+        const auto& gm = latest ? g.d_energy_d_latest : g.d_energy_d_earliest;
+        const auto& lm = latest ? l.d_energy_d_latest : l.d_energy_d_earliest;
+        EXPECT_CLOSE(gm[j], lm[j], 1e-8);
+        EXPECT_CLOSE(g.d_energy_d_arrive, l.d_energy_d_arrive, 1e-8);
+        EXPECT_CLOSE(g.d_energy_d_depart, l.d_energy_d_depart, 1e-8);
+        for (int k = 1; k < 3; ++k) EXPECT_CLOSE(g.signal_times_s[k], l.signal_times_s[k], 1e-10);
+      }
+    }
+  }
+  EXPECT_EQ(compared, 8);
+}
+
+// Binding windows on a rolling line: the controls forward-integrated, the pinned signal at its
+// bound, and the multiplier against a central difference of J in the bound.
+TEST(GradedTrack, BindingWindowsOnRollingLineMatchForwardIntegrationAndDifferences) {
+  const SingleTrainSolver solver;
+  const Track track = rolling_line();
+  const Train train = seed_train();
+  const TimeWindows free = TimeWindows::unconstrained(track.n_sections(), 0.0, 1800.0);
+  const Strategy alone = solver.solve(train, track, free);
+  ASSERT_TRUE(alone.ok()) << alone.message;
+  int solved = 0, refused = 0;
+  for (int j = 1; j < track.n_sections(); ++j) {
+    for (bool latest : {true, false}) {
+      for (double shift : {5.0, 30.0}) {
+        TimeWindows w = free;
+        double& bound = latest ? w.latest_s[j] : w.earliest_s[j];
+        bound = alone.signal_times_s[j] + (latest ? -shift : shift);
+        const Strategy st = solver.solve(train, track, w);
+        if (st.status == SolveStatus::kInvalidInput &&
+            st.message.find("no hold after the pin") != std::string::npos) {
+          ++refused;  // a final block too short for a hold: not yet solved, refused by name
+          continue;
+        }
+        ASSERT_TRUE(st.ok()) << "j " << j << " latest " << latest << " shift " << shift << ": " << st.message;
+        ++solved;
+        EXPECT_GT(st.energy, alone.energy);
+        expect_matches_forward(train, track, w, st);
+        EXPECT_CLOSE(st.signal_times_s[j], bound, 0.0, 1e-7);
+        const double m = (latest ? st.d_energy_d_latest : st.d_energy_d_earliest)[j];
+        EXPECT_TRUE(latest ? m < 0.0 : m > 0.0) << m;
+        // Central difference with h = 0.01 s: truncation ~ J''' h^2, and the nested roots'
+        // noise in J (~1e-12 J) over 2h; 1e-6 relative is above both and far below a wrong
+        // multiplier (mu2 - mu1 changes by percent over the shifts tested).
+        const double h = 0.01;
+        TimeWindows wp = w, wm = w;
+        (latest ? wp.latest_s[j] : wp.earliest_s[j]) += h;
+        (latest ? wm.latest_s[j] : wm.earliest_s[j]) -= h;
+        const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
+        ASSERT_TRUE(sp.ok() && sm.ok()) << sp.message << " / " << sm.message;
+        EXPECT_CLOSE((sp.energy - sm.energy) / (2.0 * h), m, 1e-6) << "j " << j << " latest " << latest;
+        // dJ/dt_n against a difference too: the second block's price of time.
+        TimeWindows ap = w, am = w;
+        ap.arrive_s += h;
+        am.arrive_s -= h;
+        const Strategy tp = solver.solve(train, track, ap), tm = solver.solve(train, track, am);
+        ASSERT_TRUE(tp.ok() && tm.ok());
+        EXPECT_CLOSE((tp.energy - tm.energy) / (2.0 * h), st.d_energy_d_arrive, 1e-6);
+      }
+    }
+  }
+  ::testing::Test::RecordProperty("refused", refused);
+  EXPECT_EQ(solved, 12);  // j = 4 (6 km before x_n) leaves the final block no hold
+  EXPECT_EQ(refused, 4);
+}
+
 TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   const SingleTrainSolver solver;
   const Train train = seed_train();
@@ -507,10 +603,10 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   const Strategy alone = solver.solve(train, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
   ASSERT_TRUE(alone.ok()) << alone.message;
   TimeWindows w = TimeWindows::unconstrained(2, 0.0, 1200.0);
-  w.latest_s[1] = alone.signal_times_s[1] - 10.0;  // binds
+  w.latest_s[1] = alone.signal_times_s[1] - 10.0;  // binds: solved (BindingWindow* above)
   st = solver.solve(train, graded, w);
-  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(st.message.find("windows.latest_s[1]"), std::string::npos) << st.message;
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_EQ(st.blocks.size(), 2u);
   w.latest_s[1] = alone.signal_times_s[1] + 10.0;  // does not bind: the same optimum
   st = solver.solve(train, graded, w);
   ASSERT_TRUE(st.ok()) << st.message;
