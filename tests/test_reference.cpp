@@ -1152,3 +1152,61 @@ TEST(ReferenceRealLine, TwoTrainsKeepTheSeparationAndConverge) {
 }
 
 }  // namespace
+
+namespace {
+
+// A binding window on graded track: the exact solver's two blocks (inner/graded_journey.cpp)
+// against the transcription with the same window, which approaches it as the mesh doubles.
+TEST(ReferenceRealLine, BindingWindowOnGradedTrackMatchesTheExactSolver) {
+  Track track;
+  track.signals_m = {0.0, 6000.0, 12000.0, 18000.0, 24000.0, 30000.0};
+  track.gradients = {{0.0, 2.0},     {2500.0, -0.5}, {7000.0, -1.5}, {9000.0, 4.0},
+                     {13000.0, 0.0}, {15500.0, -1.2}, {21000.0, 1.5}, {26000.0, -1.0},
+                     {28500.0, -1.5}};
+  const Train train{3.0, 0.3, 6.75e-3, 0.0, 5e-5};
+  const int n = track.n_sections();
+  const SingleTrainSolver solver;
+  const Strategy alone = solver.solve(train, track, TimeWindows::unconstrained(n, 0.0, 1800.0));
+  ASSERT_TRUE(alone.ok()) << alone.message;
+  for (bool latest : {true, false}) {
+    SCOPED_TRACE(latest ? "latest" : "earliest");
+    TimeWindows w = TimeWindows::unconstrained(n, 0.0, 1800.0);
+    const int j = 2;
+    const double bound = alone.signal_times_s[j] + (latest ? -30.0 : 30.0);
+    (latest ? w.latest_s : w.earliest_s)[j] = bound;
+    const Strategy exact = solver.solve(train, track, w);
+    ASSERT_TRUE(exact.ok()) << exact.message;
+    ASSERT_EQ(exact.blocks.size(), 2u);
+    ReferenceProblem p;
+    p.signals_m = track.signals_m;
+    for (const GradientChange& g : track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
+    ReferenceTrain rt;
+    rt.arrive_s = 1800.0;
+    rt.earliest_s.assign(n + 1, -std::numeric_limits<double>::infinity());
+    rt.latest_s.assign(n + 1, std::numeric_limits<double>::infinity());
+    (latest ? rt.latest_s : rt.earliest_s)[j] = bound;
+    p.trains = {rt};
+    ASSERT_EQ(p.validate(), "");
+    std::vector<double> energies;
+    for (double k : {5.0, 10.0, 20.0}) {
+      ReferenceOptions o;
+      o.points_per_km = k;
+      const ReferenceSummary r = solve_reference(p, o);
+      ASSERT_TRUE(r.ok()) << r.short_report();
+      energies.push_back(r.total_energy);
+    }
+    const double e0 = std::abs(energies[0] - exact.energy), e1 = std::abs(energies[1] - exact.energy),
+                 e2 = std::abs(energies[2] - exact.energy);
+    EXPECT_LT(e1, e0);
+    EXPECT_LT(e2, e1);
+    // The finest mesh's error is at most its last step (the error halves or better per doubling).
+    EXPECT_LE(e2, std::abs(energies[2] - energies[1])) << exact.energy << " " << energies[2];
+    std::cout << (latest ? "latest" : "earliest") << " window at x_2 on graded track: exact "
+              << exact.energy << ", reference K = 5, 10, 20: " << energies[0] << ", " << energies[1]
+              << ", " << energies[2] << "\n";
+    // Without the window the optimum is lower: the window binds in the reference too.
+    EXPECT_GT(energies[2], alone.energy);
+  }
+}
+
+}  // namespace
