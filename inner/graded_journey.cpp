@@ -15,6 +15,7 @@
 // H at a state-independent discontinuity of the dynamics in x).
 
 #include <algorithm>
+#include <Eigen/Dense>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
@@ -742,16 +743,24 @@ std::pair<double, double> gap_range(const Train& shifted, double lambda, double 
   return {mn, mx};
 }
 
-// The arcs of a run with one or two blocks and what the certificate and the strategy need of
-// them. pin_signal > 0: the second block begins at that signal, its window active.
+// An active window: block i + 1 begins at this signal.
+struct GradedPin {
+  int signal = 0;
+  BoundKind bound = BoundKind::kLatest;
+};
+
+// The arcs of a run of tangent blocks and what the certificate and the strategy need of them:
+// per block its mu, hold speed and lambda (at its hold), the pins between them.
 struct RunBlocks {
   std::vector<Arc> arcs;
-  double mu_first = kNoValue, mu_last = kNoValue;
-  double hold_speed_first = kNoValue, hold_speed_last = kNoValue;
-  double lambda_first = kNoValue, lambda_last = kNoValue;
+  std::vector<double> mu, hold_speed, lambda;  // one per block
+  std::vector<GradedPin> pins;                 // blocks - 1, by signal
   double brake_speed = kNoValue;
-  int pin_signal = 0;
-  BoundKind pin_bound = BoundKind::kLatest;
+  bool pinned(int j) const {
+    for (const GradedPin& p : pins)
+      if (p.signal == j) return true;
+    return false;
+  }
 };
 
 // Pontryagin's conditions on every arc, the limits kept, every window met (but a pinned one),
@@ -763,11 +772,11 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
   const int n = track.n_sections();
   const double P = train.power_w_per_kg;
   const std::vector<Arc>& arcs = rb.arcs;
-  const double V = rb.hold_speed_first;
-  const bool pinned = rb.pin_signal > 0;
-  const std::string hold_label =
-      pinned ? "hold speeds " + fmt(rb.hold_speed_first) + " and " + fmt(rb.hold_speed_last)
-             : "hold speed " + fmt(V);
+  const double V = rb.hold_speed.front();
+  const bool pinned = !rb.pins.empty();
+  std::string speeds;
+  for (double h : rb.hold_speed) speeds += (speeds.empty() ? "" : ", ") + fmt(h);
+  const std::string hold_label = (pinned ? "hold speeds " : "hold speed ") + speeds;
   const double tol = kSignMargin * P;
   auto broken = [&](const std::string& what, const Arc& a) {
     return failed(SolveStatus::kNotConverged,
@@ -778,7 +787,7 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
   // interruption), and every hold non-steep.
   for (const Arc& a : arcs) {
     const Train& sh = line.of(line.segments[a.segment]).train();
-    const double mu = std::isnan(a.mu) ? rb.mu_first : a.mu;
+    const double mu = std::isnan(a.mu) ? rb.mu.front() : a.mu;
     const double Vh = a.v0_mps;
     if (a.kind == PhaseKind::kHold &&
         !(sh.resistance(Vh) >= 0.0 && sh.phi(Vh) <= std::min(P, train.force_limit_mps2 * Vh)))
@@ -796,7 +805,7 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
     if (a.kind != PhaseKind::kCoast && a.kind != PhaseKind::kBrake) continue;
     const Train& sh = line.of(line.segments[a.segment]).train();
     const double lambda = a.lambda;
-    const double mu = std::isnan(a.mu) ? rb.mu_first : a.mu;
+    const double mu = std::isnan(a.mu) ? rb.mu.front() : a.mu;
     const double L0 = lambda * a.v0_mps - mu, L1 = lambda * a.v1_mps - mu;
     if (a.kind == PhaseKind::kCoast) {
       const auto [gmin, gmax] = gap_range(sh, lambda, mu, a.v0_mps, a.v1_mps);
@@ -881,7 +890,7 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
     if (std::isnan(st.signal_times_s[j]))
       return failed(SolveStatus::kNotConverged, "graded track: signal " + std::to_string(j) + " not passed");
     const double tj = st.signal_times_s[j];
-    if (j == rb.pin_signal) continue;  // met by construction (checked by the caller)
+    if (rb.pinned(j)) continue;  // met by construction (checked by the caller)
     const bool late = windows.has_latest(j) && tj > windows.latest_s[j] + options.window_tolerance_s;
     const bool early = windows.has_earliest(j) && tj < windows.earliest_s[j] - options.window_tolerance_s;
     if (late || early) {
@@ -890,9 +899,9 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
           SolveStatus::kInvalidInput,
           std::string("windows.") + (late ? "latest_s[" : "earliest_s[") + std::to_string(j) +
               "] = " + fmt(bound, 10) + ": binds on graded track (the train " +
-              (pinned ? "pinned at signal " + std::to_string(rb.pin_signal) : std::string("alone")) +
+              (pinned ? std::string("with ") + std::to_string(rb.pins.size()) + " pinned windows" : std::string("alone")) +
               " passes at " + fmt(tj, 10) + " s); " +
-              (pinned ? "more than one binding window on graded track is"
+              (pinned ? "this combination of binding windows on graded track is"
                       : "this binding window on graded track is") +
               " not yet solved exactly (`ttsep reference` solves it)");
       out.violation = Violation{j, late ? BoundKind::kLatest : BoundKind::kEarliest, std::abs(tj - bound)};
@@ -906,13 +915,13 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
   st.brake_speed_mps = rb.brake_speed;
   st.d_energy_d_earliest.assign(n + 1, 0.0);
   st.d_energy_d_latest.assign(n + 1, 0.0);
-  st.d_energy_d_depart = rb.mu_first;
-  st.d_energy_d_arrive = -rb.mu_last;
+  st.d_energy_d_depart = rb.mu.front();
+  st.d_energy_d_arrive = -rb.mu.back();
   Block b;
   b.first_section = 0;
   b.last_section = n - 1;
-  b.lambda = rb.lambda_first;
-  b.mu = rb.mu_first;
+  b.lambda = rb.lambda.front();
+  b.mu = rb.mu.front();
   b.has_hold = true;
   b.shape = "tangent";
   b.hold_speed_mps = V;
@@ -923,29 +932,34 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
                  std::to_string(line.segments.size()) + " segments";
     return st;
   }
-  // Two blocks split at the pin (docs/theory.md §3: dJ/d(bound) = mu+ - mu-).
-  const int p = rb.pin_signal;
-  const double x_pin = track.signals_m[p];
-  for (int j = p; j < n; ++j) st.hold_speeds_mps[j] = rb.hold_speed_last;
-  (rb.pin_bound == BoundKind::kLatest ? st.d_energy_d_latest : st.d_energy_d_earliest)[p] =
-      rb.mu_last - rb.mu_first;
-  double hold_before = 0.0;
-  for (const Arc& a : arcs)
-    if (a.kind == PhaseKind::kHold && a.x1_m <= x_pin) hold_before += a.x1_m - a.x0_m;
-  b.last_section = p - 1;
-  b.hold_length_m = hold_before;
-  st.blocks.push_back(b);
-  b.first_section = p;
-  b.last_section = n - 1;
-  b.lambda = rb.lambda_last;
-  b.mu = rb.mu_last;
-  b.hold_speed_mps = rb.hold_speed_last;
-  b.hold_length_m = hold_length - hold_before;
-  st.blocks.push_back(b);
-  st.message = std::string("graded track: two blocks pinned at signal ") + std::to_string(p) +
-               " (" + to_string(rb.pin_bound) + "), hold speeds " + fmt(rb.hold_speed_first) +
-               " and " + fmt(rb.hold_speed_last) + " m/s, on " +
-               std::to_string(line.segments.size()) + " segments";
+  // Blocks split at the pins (docs/theory.md §3: dJ/d(bound) = mu+ - mu-).
+  const int m = static_cast<int>(rb.pins.size());
+  auto first_section = [&](int blk) { return blk == 0 ? 0 : rb.pins[blk - 1].signal; };
+  auto end_section = [&](int blk) { return blk == m ? n : rb.pins[blk].signal; };
+  for (int blk = 0; blk <= m; ++blk) {
+    const double x0 = track.signals_m[first_section(blk)], x1 = track.signals_m[end_section(blk)];
+    for (int j = first_section(blk); j < end_section(blk); ++j) st.hold_speeds_mps[j] = rb.hold_speed[blk];
+    if (blk > 0) {
+      const GradedPin& p = rb.pins[blk - 1];
+      (p.bound == BoundKind::kLatest ? st.d_energy_d_latest : st.d_energy_d_earliest)[p.signal] =
+          rb.mu[blk] - rb.mu[blk - 1];
+    }
+    b.first_section = first_section(blk);
+    b.last_section = end_section(blk) - 1;
+    b.lambda = rb.lambda[blk];
+    b.mu = rb.mu[blk];
+    b.hold_speed_mps = rb.hold_speed[blk];
+    b.hold_length_m = 0.0;
+    for (const Arc& a : arcs)
+      if (a.kind == PhaseKind::kHold && a.x0_m >= x0 && a.x1_m <= x1) b.hold_length_m += a.x1_m - a.x0_m;
+    st.blocks.push_back(b);
+  }
+  std::string pins;
+  for (const GradedPin& p : rb.pins)
+    pins += (pins.empty() ? "" : ", ") + std::to_string(p.signal) + " (" + to_string(p.bound) + ")";
+  st.message = "graded track: " + std::to_string(m + 1) + " blocks pinned at signals " + pins +
+               ", hold speeds " + speeds + " m/s, on " + std::to_string(line.segments.size()) +
+               " segments";
   return st;
 }
 
@@ -1024,193 +1038,256 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
   return std::nullopt;
 }
 
-// The run with hold speeds V1 before the pin and V2 after it, for the residuals of the two
-// times: the pin's (t(x_pin) - t_pin) and the journey's. Shapes not solved yet (a steep
-// segment, no hold in a block, the force limit in a power junction) are kUnsupported.
+// The run of tangent blocks with hold speeds V[b] between the pins, for the residuals of the
+// times: each pin's (t(x_pin) - bound) and the journey's. Shapes not solved yet (a steep
+// segment, a block without a hold, the force limit in a power junction) are kUnsupported.
 struct PinnedRun {
   RunStatus status = RunStatus::kFailed;
-  double e_pin_s = kNoValue, e_total_s = kNoValue;
+  std::vector<double> residual_s;  // pins, then the journey
   RunBlocks rb;
   std::string message;
 };
 
-PinnedRun pinned_run(const Line& line, const Train& train, PhaseKind kind, int pin, double x_pin,
-                     double V1, double V2, double t_pin_s, double T) {
+PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
+                     const std::vector<GradedPin>& pins, const std::vector<double>& pin_times_s,
+                     const std::vector<double>& V, double T) {
   PinnedRun out;
   auto unsupported = [&](const std::string& m) {
     out.status = RunStatus::kUnsupported;
     out.message = m;
     return out;
   };
-  if (!(V1 > 0.0 && V2 > 0.0) || (kind == PhaseKind::kCoast ? !(V1 > V2) : !(V1 < V2)))
-    return out;
-  Run r1(line, train, V1), r2(line, train, V2);
-  const RunStatus s1 = r1.prepare();
-  if (s1 == RunStatus::kUnsupported) return unsupported(r1.message());
-  if (s1 != RunStatus::kOk) return unsupported("no hold before the pin (power would meet the coast)");
-  for (const Segment& s : line.segments)
-    if (s.x1_m <= x_pin ? r1.steep(s) : r2.steep(s))
+  const int m = static_cast<int>(pins.size());
+  const double x_end = line.segments.back().x1_m;
+  auto x_pin = [&](int i) { return i < m ? track.signals_m[pins[i].signal] : x_end; };
+  for (int i = 0; i < m; ++i) {
+    const bool latest = pins[i].bound == BoundKind::kLatest;
+    if (!(V[i] > 0.0 && V[i + 1] > 0.0) || (latest ? !(V[i] > V[i + 1]) : !(V[i] < V[i + 1])))
+      return out;
+  }
+  std::vector<Run> runs;
+  for (double v : V) runs.emplace_back(line, train, v);
+  const RunStatus s1 = runs[0].prepare();
+  if (s1 == RunStatus::kUnsupported) return unsupported(runs[0].message());
+  if (s1 != RunStatus::kOk) return unsupported("no hold before the first pin (power would meet the coast)");
+  for (const Segment& s : line.segments) {
+    int blk = 0;
+    while (blk < m && s.x0_m >= x_pin(blk)) ++blk;
+    if (runs[blk].steep(s))
       return unsupported("a segment steep at the hold speed (x = " + fmt(s.x0_m) + " m) in a pinned run");
-  if (kind == PhaseKind::kPower && std::min(V1, V2) < r1.force_speed())
-    return unsupported("the force limit in the power through the pin");
-  const double x_lo = r1.x_power_end_m();
-  if (!(x_lo < x_pin)) return unsupported("no hold before the pin (power would meet the coast)");
-  Junction J;
-  auto F = [&](double x_s) { return junction_residual(line, train, kind, V1, V2, x_s, x_pin, J); };
-  // Back from the pin by doubling steps to a change of sign; where the junction no longer
-  // reaches V2 after the pin, bisect towards the last point where it does.
-  const auto f0 = F(x_pin);
-  if (!f0) return out;
-  double x_in = x_pin, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
-  for (double d = 1.0; std::isnan(x_out); d *= 2.0) {
-    const double x_a = std::max(x_pin - d, x_lo);
-    const auto f = F(x_a);
-    if (f && (*f < 0.0) != (f_in < 0.0)) {
-      x_out = x_a;
-      f_out = *f;
-      break;
-    }
-    if (!f) {
-      double good = x_in, bad = x_a;
-      for (int i = 0; i < 80 && std::isnan(x_out); ++i) {
-        const double mid = 0.5 * (good + bad);
-        const auto fm = F(mid);
-        if (!fm) {
-          bad = mid;
-        } else if ((*fm < 0.0) != (f_in < 0.0)) {
-          x_out = mid;
-          f_out = *fm;
-        } else {
-          good = x_in = mid;
-          f_in = *fm;
-        }
+  }
+  std::vector<Arc> head = runs[0].power_arcs();
+  for (Arc& a : head) a.mu = train.psi(V[0]);
+  double x_lo = runs[0].x_power_end_m();
+  std::vector<double> lambda_at_hold = {train.phi_slope(V[0]) - line.segments[segment_at(line, x_lo)].accel_mps2};
+  for (int i = 0; i < m; ++i) {
+    const PhaseKind kind = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
+    const double xp = x_pin(i);
+    if (kind == PhaseKind::kPower && std::min(V[i], V[i + 1]) < runs[0].force_speed())
+      return unsupported("the force limit in the power through a pin");
+    if (!(x_lo < xp)) return unsupported("no hold before the pin at signal " + std::to_string(pins[i].signal));
+    Junction J;
+    auto F = [&](double x_s) {
+      auto r = junction_residual(line, train, kind, V[i], V[i + 1], x_s, xp, J);
+      if (r && !(J.x_hold_m < x_pin(i + 1))) return std::optional<double>();
+      return r;
+    };
+    // Back from the pin by doubling steps to a change of sign; where the junction no longer
+    // reaches V2 after the pin, bisect towards the last point where it does.
+    const auto f0 = F(xp);
+    if (!f0) return unsupported("no hold after the pin at signal " + std::to_string(pins[i].signal));
+    double x_in = xp, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
+    for (double d = 1.0; std::isnan(x_out); d *= 2.0) {
+      const double x_a = std::max(xp - d, x_lo);
+      const auto f = F(x_a);
+      if (f && (*f < 0.0) != (f_in < 0.0)) {
+        x_out = x_a;
+        f_out = *f;
+        break;
       }
-      break;
+      if (!f) {
+        double good = x_in, bad = x_a;
+        for (int it = 0; it < 80 && std::isnan(x_out); ++it) {
+          const double mid = 0.5 * (good + bad);
+          const auto fm = F(mid);
+          if (!fm) {
+            bad = mid;
+          } else if ((*fm < 0.0) != (f_in < 0.0)) {
+            x_out = mid;
+            f_out = *fm;
+          } else {
+            good = x_in = mid;
+            f_in = *fm;
+          }
+        }
+        break;
+      }
+      x_in = x_a;
+      f_in = *f;
+      if (x_a <= x_lo) break;
     }
-    x_in = x_a;
-    f_in = *f;
-    if (x_a <= x_lo) break;
-  }
-  if (std::isnan(x_out)) return unsupported("no switch point before the pin leads to the hold after it");
-  auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
-  const auto x_s = root(Fv, x_out, x_in, f_out, f_in);
-  if (!x_s || !F(*x_s)) return out;
-  const double mu1 = train.psi(V1), mu2 = train.psi(V2);
-  std::vector<Arc> head = r1.power_arcs();
-  for (int k = segment_at(line, x_lo); k < static_cast<int>(line.segments.size()) &&
-                                       line.segments[k].x0_m < *x_s; ++k) {
-    const Segment& s = line.segments[k];
-    const double a0 = std::max(s.x0_m, x_lo), a1 = std::min(s.x1_m, *x_s);
-    if (a1 > a0) {
-      const ArcIntegrals h = line.of(s).hold(V1, a1 - a0);
-      head.push_back({PhaseKind::kHold, k, a0, a1, V1, V1, h.time_s, h.energy,
-                      train.phi_slope(V1) - s.accel_mps2});
+    if (std::isnan(x_out))
+      return unsupported("no switch point before the pin at signal " + std::to_string(pins[i].signal) +
+                         " leads to the hold after it");
+    auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
+    const auto x_s = root(Fv, x_out, x_in, f_out, f_in);
+    if (!x_s || !F(*x_s)) return out;
+    for (int k = segment_at(line, x_lo); k < static_cast<int>(line.segments.size()) &&
+                                         line.segments[k].x0_m < *x_s; ++k) {
+      const Segment& s = line.segments[k];
+      const double a0 = std::max(s.x0_m, x_lo), a1 = std::min(s.x1_m, *x_s);
+      if (a1 > a0) {
+        const ArcIntegrals h = line.of(s).hold(V[i], a1 - a0);
+        head.push_back({PhaseKind::kHold, k, a0, a1, V[i], V[i], h.time_s, h.energy,
+                        train.phi_slope(V[i]) - s.accel_mps2, false, train.psi(V[i])});
+      }
     }
+    head.insert(head.end(), J.arcs.begin(), J.arcs.end());
+    x_lo = J.x_hold_m;
+    lambda_at_hold.push_back(train.phi_slope(V[i + 1]) - line.segments[segment_at(line, x_lo)].accel_mps2);
   }
-  for (Arc& a : head) a.mu = mu1;
-  head.insert(head.end(), J.arcs.begin(), J.arcs.end());
-  const double x_hold = J.x_hold_m, x_end = line.segments.back().x1_m;
-  r2.start_hold_at(head, x_hold);
-  auto g = [&](double xc) { return r2.finish(xc); };
-  const double g_lo = g(x_hold);
-  if (!(g_lo < 0.0)) return unsupported("no hold after the pin (coast through the pin into the brake)");
+  Run& last = runs[m];
+  last.start_hold_at(head, x_lo);
+  auto g = [&](double xc) { return last.finish(xc); };
+  const double g_lo = g(x_lo);
+  if (!(g_lo < 0.0)) return unsupported("no hold after the pin at signal " + std::to_string(pins[m - 1].signal) +
+                                        " (a coast into the final brake)");
   const double g_hi = g(x_end);
   if (!(g_hi >= 0.0)) return out;
-  const auto xc = root(g, x_hold, x_end, g_lo, g_hi);
+  const auto xc = root(g, x_lo, x_end, g_lo, g_hi);
   if (!xc) return out;
-  if (!(std::abs(r2.finish(*xc)) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
-  out.rb.arcs = r2.arcs();
-  double t_pin = 0.0;
+  if (!(std::abs(last.finish(*xc)) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
+  out.rb.arcs = last.arcs();
+  out.residual_s.assign(m + 1, 0.0);
+  double t = 0.0;
   for (Arc& a : out.rb.arcs) {
-    if (std::isnan(a.mu)) a.mu = a.x1_m <= x_pin ? mu1 : mu2;
-    if (a.x1_m <= x_pin) t_pin += a.time_s;
+    if (std::isnan(a.mu)) a.mu = train.psi(V[m]);  // the final block's hold, coast and brake
+    t += a.time_s;
+    for (int i = 0; i < m; ++i)
+      if (a.x1_m == x_pin(i)) out.residual_s[i] = t - pin_times_s[i];
   }
-  out.rb.mu_first = mu1;
-  out.rb.mu_last = mu2;
-  out.rb.hold_speed_first = V1;
-  out.rb.hold_speed_last = V2;
-  out.rb.lambda_first = train.phi_slope(V1) - line.segments[segment_at(line, *x_s)].accel_mps2;
-  out.rb.lambda_last = r2.lambda_coast_start();
-  out.rb.brake_speed = r2.brake_speed_mps();
-  out.rb.pin_signal = pin;
-  out.rb.pin_bound = kind == PhaseKind::kCoast ? BoundKind::kLatest : BoundKind::kEarliest;
-  out.e_pin_s = t_pin - t_pin_s;
-  out.e_total_s = r2.time_s() - T;
+  out.residual_s[m] = t - T;
+  for (double v : V) out.rb.mu.push_back(train.psi(v));
+  out.rb.hold_speed = V;
+  out.rb.lambda = lambda_at_hold;
+  out.rb.brake_speed = last.brake_speed_mps();
+  out.rb.pins = pins;
   out.status = RunStatus::kOk;
   return out;
 }
 
-// The window the run alone violates most, pinned: two tangent blocks (V1, V2) with the
-// junction through the pin, the two times solved by Newton's method on (V1, V2) with a
-// finite-difference Jacobian (each evaluation a nest of bracketed 1-D roots). Refused by name
-// when the shape is not one of these, when a second window binds, or when the multiplier has
-// the wrong sign.
-Strategy solve_one_pin(const SingleTrainSolver::Options& options, const Train& train,
-                       const Track& track, const TimeWindows& windows, const Line& line,
-                       double V_alone, const Strategy& refused) {
-  const int p = refused.violation.signal;
-  const bool latest = refused.violation.bound == BoundKind::kLatest;
-  const double t_pin = latest ? windows.latest_s[p] : windows.earliest_s[p];
-  const PhaseKind kind = latest ? PhaseKind::kCoast : PhaseKind::kPower;
-  const double x_pin = track.signals_m[p];
-  const double T = windows.arrive_s - windows.depart_s, tp = t_pin - windows.depart_s;
-  auto refuse = [&](const std::string& why) {
+// Binding windows by the usual active-set rule (docs/theory.md §2.6): pin the window the run
+// violates most, release a pin whose multiplier mu+ - mu- has the wrong sign, until every
+// window is met and every multiplier signed. For each active set, tangent blocks whose hold
+// speeds solve the pins' and the journey's times by Newton's method with a finite-difference
+// Jacobian (each evaluation a nest of bracketed 1-D roots). Refused by name where a block's
+// shape is not one of these.
+Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const Train& train,
+                              const Track& track, const TimeWindows& windows, const Line& line,
+                              double V_alone, const Strategy& refused) {
+  const double T = windows.arrive_s - windows.depart_s;
+  const double X = track.length_m();
+  std::vector<GradedPin> pins;
+  Strategy last = refused;
+  auto bound_of = [&](const GradedPin& p) {
+    return (p.bound == BoundKind::kLatest ? windows.latest_s[p.signal] : windows.earliest_s[p.signal]) -
+           windows.depart_s;
+  };
+  auto refuse = [&](const GradedPin& p, const std::string& why) {
     Strategy out = failed(SolveStatus::kInvalidInput,
-                          std::string("windows.") + (latest ? "latest_s[" : "earliest_s[") +
-                              std::to_string(p) + "] = " + fmt(t_pin, 10) +
+                          std::string("windows.") + (p.bound == BoundKind::kLatest ? "latest_s[" : "earliest_s[") +
+                              std::to_string(p.signal) + "] = " + fmt(bound_of(p) + windows.depart_s, 10) +
                               ": binds on graded track; " + why +
                               ": not yet solved exactly (`ttsep reference` solves it)");
     out.violation = refused.violation;
     return out;
   };
-  auto eval = [&](double V1, double V2) { return pinned_run(line, train, kind, p, x_pin, V1, V2, tp, T); };
   const double tol = options.residual_tolerance * T + 1e-9;
-  double z[2] = {V_alone * (latest ? 1.02 : 0.98), V_alone * (latest ? 0.98 : 1.02)};
-  PinnedRun cur = eval(z[0], z[1]);
-  if (cur.status == RunStatus::kUnsupported) return refuse(cur.message);
-  if (cur.status != RunStatus::kOk) return refuse("the two blocks' run does not close at the first guess");
-  auto norm = [](const PinnedRun& r) { return std::max(std::abs(r.e_pin_s), std::abs(r.e_total_s)); };
-  for (int it = 0; it < 60 && norm(cur) > tol; ++it) {
-    double Jm[2][2];
-    for (int i = 0; i < 2; ++i) {
-      double h = 1e-7 * z[i], zz[2] = {z[0], z[1]};
-      zz[i] += h;
-      PinnedRun d = eval(zz[0], zz[1]);
-      if (d.status != RunStatus::kOk) {
-        zz[i] = z[i] - h;
-        h = -h;
-        d = eval(zz[0], zz[1]);
+  for (int round = 0; round < 4 * track.n_sections(); ++round) {
+    const GradedPin added{last.violation.signal, last.violation.bound};
+    pins.push_back(added);
+    std::sort(pins.begin(), pins.end(), [](const GradedPin& a, const GradedPin& b) { return a.signal < b.signal; });
+    const int m = static_cast<int>(pins.size());
+    std::vector<double> times(m);
+    for (int i = 0; i < m; ++i) times[i] = bound_of(pins[i]);
+    // First guesses: V_alone stepped down 2 % across each latest time and up across each
+    // earliest one (the signs of the multipliers); else each block's hold speed in proportion
+    // to its mean speed, scaled so that the unpinned run's would be V_alone.
+    auto eval = [&](const std::vector<double>& v) { return pinned_run(line, train, track, pins, times, v, T); };
+    std::vector<double> z(m + 1, V_alone);
+    for (int b = 1; b <= m; ++b) z[b] = z[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
+    PinnedRun cur = eval(z);
+    if (cur.status != RunStatus::kOk) {
+      std::vector<double> y(m + 1);
+      for (int b = 0; b <= m; ++b) {
+        const double x0 = b == 0 ? 0.0 : track.signals_m[pins[b - 1].signal] - track.signals_m.front();
+        const double x1 = b == m ? X : track.signals_m[pins[b].signal] - track.signals_m.front();
+        const double t0 = b == 0 ? 0.0 : times[b - 1], t1 = b == m ? T : times[b];
+        y[b] = V_alone * ((x1 - x0) / (t1 - t0)) / (X / T);
       }
-      if (d.status != RunStatus::kOk) return refuse("the run does not close near hold speeds " + fmt(z[0]) + " and " + fmt(z[1]) + " m/s");
-      Jm[0][i] = (d.e_pin_s - cur.e_pin_s) / h;
-      Jm[1][i] = (d.e_total_s - cur.e_total_s) / h;
-    }
-    const double det = Jm[0][0] * Jm[1][1] - Jm[0][1] * Jm[1][0];
-    if (!(std::abs(det) > 0.0)) return refuse("a singular Jacobian of the two times");
-    const double d0 = -(Jm[1][1] * cur.e_pin_s - Jm[0][1] * cur.e_total_s) / det;
-    const double d1 = -(-Jm[1][0] * cur.e_pin_s + Jm[0][0] * cur.e_total_s) / det;
-    bool moved = false;
-    for (double s = 1.0; s > 1e-6; s *= 0.5) {
-      const double y0 = z[0] + s * d0, y1 = z[1] + s * d1;
-      PinnedRun t = eval(y0, y1);
-      if (t.status == RunStatus::kOk && norm(t) < norm(cur)) {
-        z[0] = y0;
-        z[1] = y1;
-        cur = std::move(t);
-        moved = true;
-        break;
+      PinnedRun other = eval(y);
+      if (other.status == RunStatus::kOk || cur.status != RunStatus::kUnsupported) {
+        z = y;
+        cur = std::move(other);
       }
     }
-    if (!moved) break;
+    if (cur.status == RunStatus::kUnsupported) return refuse(added, cur.message);
+    if (cur.status != RunStatus::kOk) return refuse(added, "the blocks' run does not close at the first guess");
+    auto norm = [](const PinnedRun& r) {
+      double e = 0.0;
+      for (double x : r.residual_s) e = std::max(e, std::abs(x));
+      return e;
+    };
+    for (int it = 0; it < 60 && norm(cur) > tol; ++it) {
+      Eigen::MatrixXd J(m + 1, m + 1);
+      Eigen::VectorXd r(m + 1);
+      for (int i = 0; i <= m; ++i) r[i] = cur.residual_s[i];
+      for (int c = 0; c <= m; ++c) {
+        double h = 1e-7 * z[c];
+        std::vector<double> zz = z;
+        zz[c] += h;
+        PinnedRun d = eval(zz);
+        if (d.status != RunStatus::kOk) {
+          zz[c] = z[c] - h;
+          h = -h;
+          d = eval(zz);
+        }
+        if (d.status != RunStatus::kOk) return refuse(added, "the run does not close near hold speeds " + fmt(z[0]) + ", ...");
+        for (int i = 0; i <= m; ++i) J(i, c) = (d.residual_s[i] - cur.residual_s[i]) / h;
+      }
+      const Eigen::VectorXd step = J.fullPivLu().solve(-r);
+      if (!step.allFinite()) return refuse(added, "a singular Jacobian of the times");
+      bool moved = false;
+      for (double s = 1.0; s > 1e-6 && !moved; s *= 0.5) {
+        std::vector<double> y = z;
+        for (int c = 0; c <= m; ++c) y[c] += s * step[c];
+        PinnedRun t = eval(y);
+        if (t.status == RunStatus::kOk && norm(t) < norm(cur)) {
+          z = y;
+          cur = std::move(t);
+          moved = true;
+        }
+      }
+      if (!moved) break;
+    }
+    if (!(norm(cur) <= tol))
+      return failed(SolveStatus::kNotConverged,
+                    "graded track: the run with " + std::to_string(m) + " pinned windows misses its times by " +
+                        fmt(norm(cur)) + " s");
+    // A multiplier mu+ - mu- (= dJ/d(bound)) of the wrong sign: the pin is released (then the
+    // run without it must meet the window: otherwise refused).
+    for (int i = 0; i < m; ++i) {
+      const double mult = cur.rb.mu[i + 1] - cur.rb.mu[i];
+      const bool latest = pins[i].bound == BoundKind::kLatest;
+      if (latest ? mult > 0.0 : mult < 0.0)
+        return refuse(pins[i], "its multiplier has the wrong sign (releasing pins is not yet solved)");
+    }
+    last = certify_and_build(options, train, track, windows, line, cur.rb);
+    if (last.status != SolveStatus::kInvalidInput || last.violation.signal <= 0) return last;
+    for (const GradedPin& p : pins)
+      if (p.signal == last.violation.signal) return last;  // the same signal's other bound
   }
-  if (!(norm(cur) <= tol))
-    return failed(SolveStatus::kNotConverged,
-                  "graded track: the run pinned at signal " + std::to_string(p) +
-                      " misses its times by " + fmt(norm(cur)) + " s");
-  // The multiplier mu2 - mu1 (= dJ/d(bound)): <= 0 for a latest time, >= 0 for an earliest one.
-  const double m = cur.rb.mu_last - cur.rb.mu_first;
-  if (latest ? m > 0.0 : m < 0.0) return refuse("its multiplier has the wrong sign");
-  return certify_and_build(options, train, track, windows, line, cur.rb);
+  return last;
 }
 
 }  // namespace
@@ -1361,13 +1438,13 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
 
   RunBlocks rb;
   rb.arcs = run.arcs();
-  rb.mu_first = rb.mu_last = train.psi(V);
-  rb.hold_speed_first = rb.hold_speed_last = V;
+  rb.mu = {train.psi(V)};
+  rb.hold_speed = {V};
   rb.brake_speed = run.brake_speed_mps();
-  rb.lambda_first = rb.lambda_last = run.lambda_coast_start();
+  rb.lambda = {run.lambda_coast_start()};
   Strategy st = certify_and_build(options, train, track, windows, line, rb);
   if (st.status != SolveStatus::kInvalidInput || st.violation.signal <= 0) return st;
-  return solve_one_pin(options, train, track, windows, line, V, st);
+  return solve_pinned_windows(options, train, track, windows, line, V, st);
 }
 
 }  // namespace ttsep::detail

@@ -581,6 +581,78 @@ TEST(GradedTrack, BindingWindowsOnRollingLineMatchForwardIntegrationAndDifferenc
   EXPECT_EQ(refused, 4);
 }
 
+// Several binding windows (the active set grows by the most violated window): on a constant
+// gradient against the level engine, on the rolling line forward-integrated with every
+// multiplier against a central difference.
+TEST(GradedTrack, SeveralBindingWindows) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  struct Case {
+    int j1;
+    bool latest1;
+    double shift1;
+    int j2;
+    bool latest2;
+    double shift2;
+  };
+  // shift: seconds towards binding from the run alone's time at the signal.
+  // Both bind: pinning the one missed most leaves the other missed (the second case pins x_2
+  // first, then x_1; the third x_3, then x_2).
+  const std::vector<Case> cases = {{1, true, 20.0, 3, false, 20.0},
+                                   {1, true, 40.0, 2, true, 50.0},
+                                   {2, false, 40.0, 3, false, 50.0}};
+  auto windows_of = [](const Strategy& alone, const Case& c, double T) {
+    TimeWindows w = TimeWindows::unconstrained(static_cast<int>(alone.signal_times_s.size()) - 1, 0.0, T);
+    (c.latest1 ? w.latest_s : w.earliest_s)[c.j1] = alone.signal_times_s[c.j1] + (c.latest1 ? -c.shift1 : c.shift1);
+    (c.latest2 ? w.latest_s : w.earliest_s)[c.j2] = alone.signal_times_s[c.j2] + (c.latest2 ? -c.shift2 : c.shift2);
+    return w;
+  };
+  {
+    Track graded{{0.0, 6000.0, 12000.0, 18000.0, 24000.0}};
+    graded.gradients = {{0.0, 2.0}};
+    Train shifted = train;
+    shifted.r0_mps2 -= train.gradient_accel_mps2(2.0);
+    const Track level{graded.signals_m};
+    const Strategy alone = solver.solve(train, graded, TimeWindows::unconstrained(4, 0.0, 1500.0));
+    ASSERT_TRUE(alone.ok()) << alone.message;
+    for (const Case& c : cases) {
+      const TimeWindows w = windows_of(alone, c, 1500.0);
+      const Strategy g = solver.solve(train, graded, w), l = solver.solve(shifted, level, w);
+      ASSERT_TRUE(l.ok()) << l.message;
+      ASSERT_TRUE(g.ok()) << g.message;
+      ASSERT_EQ(g.blocks.size(), l.blocks.size());
+      EXPECT_EQ(g.blocks.size(), 3u) << c.j1 << " " << c.j2 << ": " << g.message;
+      EXPECT_CLOSE(g.energy, l.energy, 1e-10);
+      for (int j = 1; j < 4; ++j) {
+        EXPECT_CLOSE(g.d_energy_d_latest[j], l.d_energy_d_latest[j], 1e-8, 1e-10) << j;
+        EXPECT_CLOSE(g.d_energy_d_earliest[j], l.d_energy_d_earliest[j], 1e-8, 1e-10) << j;
+        EXPECT_CLOSE(g.signal_times_s[j], l.signal_times_s[j], 1e-10);
+      }
+    }
+  }
+  const Track track = rolling_line();
+  const Strategy alone = solver.solve(train, track, TimeWindows::unconstrained(5, 0.0, 1800.0));
+  ASSERT_TRUE(alone.ok()) << alone.message;
+  for (const Case& c : cases) {
+    const TimeWindows w = windows_of(alone, c, 1800.0);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    EXPECT_EQ(st.blocks.size(), 3u) << c.j1 << " " << c.j2 << ": " << st.message;
+    expect_matches_forward(train, track, w, st);
+    for (const auto& [j, latest] : {std::pair{c.j1, c.latest1}, std::pair{c.j2, c.latest2}}) {
+      const double m = (latest ? st.d_energy_d_latest : st.d_energy_d_earliest)[j];
+      EXPECT_TRUE(latest ? m < 0.0 : m > 0.0) << m;
+      const double h = 0.01;  // as in BindingWindowsOnRollingLine...
+      TimeWindows wp = w, wm = w;
+      (latest ? wp.latest_s : wp.earliest_s)[j] += h;
+      (latest ? wm.latest_s : wm.earliest_s)[j] -= h;
+      const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
+      ASSERT_TRUE(sp.ok() && sm.ok()) << sp.message << " / " << sm.message;
+      EXPECT_CLOSE((sp.energy - sm.energy) / (2.0 * h), m, 1e-6) << "j " << j;
+    }
+  }
+}
+
 TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   const SingleTrainSolver solver;
   const Train train = seed_train();
