@@ -941,6 +941,8 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
     for (int j = first_section(blk); j < end_section(blk); ++j) st.hold_speeds_mps[j] = rb.hold_speed[blk];
     if (blk > 0) {
       const GradedPin& p = rb.pins[blk - 1];
+      st.active.push_back(p.signal);
+      st.active_bound.push_back(p.bound);
       (p.bound == BoundKind::kLatest ? st.d_energy_d_latest : st.d_energy_d_earliest)[p.signal] =
           rb.mu[blk] - rb.mu[blk - 1];
     }

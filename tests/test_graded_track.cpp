@@ -623,6 +623,8 @@ TEST(GradedTrack, SeveralBindingWindows) {
       ASSERT_EQ(g.blocks.size(), l.blocks.size());
       EXPECT_EQ(g.blocks.size(), 3u) << c.j1 << " " << c.j2 << ": " << g.message;
       EXPECT_CLOSE(g.energy, l.energy, 1e-10);
+      EXPECT_EQ(g.active, l.active);
+      EXPECT_EQ(g.active_bound, l.active_bound);
       for (int j = 1; j < 4; ++j) {
         EXPECT_CLOSE(g.d_energy_d_latest[j], l.d_energy_d_latest[j], 1e-8, 1e-10) << j;
         EXPECT_CLOSE(g.d_energy_d_earliest[j], l.d_energy_d_earliest[j], 1e-8, 1e-10) << j;
@@ -638,6 +640,11 @@ TEST(GradedTrack, SeveralBindingWindows) {
     const Strategy st = solver.solve(train, track, w);
     ASSERT_TRUE(st.ok()) << st.message;
     EXPECT_EQ(st.blocks.size(), 3u) << c.j1 << " " << c.j2 << ": " << st.message;
+    // The active set as the level engine reports it (app/output.cpp, the outer certificate).
+    ASSERT_EQ(st.active.size(), 2u);
+    EXPECT_EQ(st.active[0], std::min(c.j1, c.j2));
+    EXPECT_EQ(st.active[1], std::max(c.j1, c.j2));
+    EXPECT_EQ(st.active_bound[0], c.latest1 ? BoundKind::kLatest : BoundKind::kEarliest);
     expect_matches_forward(train, track, w, st);
     for (const auto& [j, latest] : {std::pair{c.j1, c.latest1}, std::pair{c.j2, c.latest2}}) {
       const double m = (latest ? st.d_energy_d_latest : st.d_energy_d_earliest)[j];
