@@ -212,9 +212,9 @@ print("\nWhy: the 30 km target line is refused by the exact solver today (its st
       f"{min(fast)*1e3:.1f}–{max(fast)*1e3:.0f} ms between cases of one shape (power, hold, coast, brake; "
       "the slow ones on −10 ‰ and at long journeys), while the reference at K = 10 takes "
       f"{min(refw):.2f}–{max(refw):.2f} s, so the ratio is below 100× wherever the exact solve takes "
-      "more than a few ms. Two trains "
-      "whose windows bind on graded track are refused (`invalid_input`, exit 1) until binding "
-      "windows are solved there.\n")
+      "more than a few ms. Binding windows on graded track are solved where every block between "
+      "pins has a hold (inner/graded_journey.cpp); a pin too close to the end for a hold after it, "
+      "as in the binding case above, is refused (`invalid_input`, exit 1).\n")
 print("| target | case | measured | met |\n|---|---|---|---|")
 if ratios:
     print(f"| ≥ 100× faster than the reference at no higher energy | the {len(ratios)} solved cases | "

@@ -149,52 +149,52 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655866379 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655866379 to 7.4,7.637230838449318 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838449318 to 10.1,10.05648154349549 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.05648154349549 to 12.6,12.534133145478714 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145478714 to 15,15.225107468053855 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468053855 to 17.8,18.888706921370872 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921370872 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.45 to 2.5,6.674623991995847 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.674623991995847 to 5.2,9.387928000267465 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.387928000267465 to 7.4,11.598768303303597 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.598768303303597 to 10.1,14.312072311575214 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.312072311575214 to 12.6,16.824390837752638 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.824390837752638 to 15,19.24200272548864 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.24200272548864 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865484 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865484 to 7.4,7.63723083844763 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.63723083844763 to 10.1,10.056481543492932 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492932 to 12.6,12.53413314547532 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.53413314547532 to 15,15.225107468049423 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049423 to 17.8,18.888706921364733 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364733 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.45 to 2.5,6.674623991995886 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.674623991995886 to 5.2,9.387928000267607 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.387928000267607 to 7.4,11.598768303303824 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.598768303303824 to 10.1,14.312072311575546 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.312072311575546 to 12.6,16.824390837753064 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.824390837753064 to 15,19.242002725489147 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.242002725489147 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,25.95 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 17 rectangle from 0,6.9 to 2.5,10.338867843824683 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.338867843824683 to 5.2,12.907694132547201 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.907694132547201 to 7.4,15.00081184928407 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.00081184928407 to 10.1,17.56963813800659 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.56963813800659 to 12.6,19.963973952090484 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.963973952090484 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083786 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,25.960089628083786 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.35 to 2.5,13.618874515459934 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.618874515459934 to 5.2,16.28534618128823 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.28534618128823 to 7.4,18.458026797889058 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.458026797889058 to 10.1,21.124498463717355 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.124498463717355 to 12.6,23.593453709854664 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.593453709854664 to 15,26.02923311491297 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.02923311491297 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 17 rectangle from 0,6.9 to 2.5,10.338867843824687 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.338867843824687 to 5.2,12.907694132547313 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.907694132547313 to 7.4,15.000811849284268 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.000811849284268 to 10.1,17.569638138006894 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.569638138006894 to 12.6,19.963973952090853 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.963973952090853 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083782 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,25.960089628083782 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,10.35 to 2.5,13.618874515460297 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.618874515460297 to 5.2,16.285346181289924 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.285346181289924 to 7.4,18.45802679789184 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.45802679789184 to 10.1,21.12449846372147 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.12449846372147 to 12.6,23.593453709860015 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.593453709860015 to 15,26.029233114918885 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.029233114918885 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.4 to 20,32.85 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,13.8 to 2.5,17.11405420899273 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.11405420899273 to 5.2,19.69991172158398 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.69991172158398 to 7.4,21.80690673184352 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.80690673184352 to 10.1,24.39276424443477 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.39276424443477 to 12.6,26.818417304253177 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.818417304253177 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.400016666666666 to 17.8,32.88612269400518 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,32.88612269400518 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.25 to 2.5,20.474623991995223 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.474623991995223 to 5.2,23.18792800026507 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.18792800026507 to 7.4,25.398768303299764 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.398768303299764 to 10.1,28.112072311569612 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.112072311569612 to 12.6,30.624390837745395 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.624390837745395 to 15,33.04200272548006 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.04200272548006 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 33 rectangle from 0,13.8 to 2.5,17.114054208992933 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.114054208992933 to 5.2,19.69991172158549 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.69991172158549 to 7.4,21.80690673184609 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.80690673184609 to 10.1,24.39276424443865 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.39276424443865 to 12.6,26.818417304257444 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.818417304257444 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.400016666666666 to 17.8,32.8861226940039 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,32.8861226940039 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.25 to 2.5,20.474623991995998 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.474623991995998 to 5.2,23.18792800026803 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.18792800026803 to 7.4,25.398768303304504 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.398768303304504 to 10.1,28.11207231157654 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.11207231157654 to 12.6,30.62439083775435 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.62439083775435 to 15,33.04200272549067 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.04200272549067 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.3 to 20,39.75 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
@@ -218,60 +218,60 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655866379 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655866379 to 7.4,7.637230838449318 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838449318 to 10.1,10.05648154349549 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.05648154349549 to 12.6,12.534133145478714 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145478714 to 15,15.225107468053855 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468053855 to 17.8,18.888706921370872 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921370872 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.45 to 2.5,6.674623991995847 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.674623991995847 to 5.2,9.387928000267465 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.387928000267465 to 7.4,11.598768303303597 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.598768303303597 to 10.1,14.312072311575214 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.312072311575214 to 12.6,16.824390837752638 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.824390837752638 to 15,19.24200272548864 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.24200272548864 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865484 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865484 to 7.4,7.63723083844763 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.63723083844763 to 10.1,10.056481543492932 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492932 to 12.6,12.53413314547532 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.53413314547532 to 15,15.225107468049423 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049423 to 17.8,18.888706921364733 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364733 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.45 to 2.5,6.674623991995886 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.674623991995886 to 5.2,9.387928000267607 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.387928000267607 to 7.4,11.598768303303824 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.598768303303824 to 10.1,14.312072311575546 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.312072311575546 to 12.6,16.824390837753064 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.824390837753064 to 15,19.242002725489147 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.242002725489147 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,25.95 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 17 rectangle from 0,6.9 to 2.5,10.338867843824683 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.338867843824683 to 5.2,12.907694132547201 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.907694132547201 to 7.4,15.00081184928407 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.00081184928407 to 10.1,17.56963813800659 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.56963813800659 to 12.6,19.963973952090484 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.963973952090484 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083786 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,25.960089628083786 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.35 to 2.5,13.618874515459934 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.618874515459934 to 5.2,16.28534618128823 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.28534618128823 to 7.4,18.458026797889058 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.458026797889058 to 10.1,21.124498463717355 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.124498463717355 to 12.6,23.593453709854664 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.593453709854664 to 15,26.02923311491297 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.02923311491297 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 17 rectangle from 0,6.9 to 2.5,10.338867843824687 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.338867843824687 to 5.2,12.907694132547313 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.907694132547313 to 7.4,15.000811849284268 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.000811849284268 to 10.1,17.569638138006894 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.569638138006894 to 12.6,19.963973952090853 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.963973952090853 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083782 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,25.960089628083782 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,10.35 to 2.5,13.618874515460297 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.618874515460297 to 5.2,16.285346181289924 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.285346181289924 to 7.4,18.45802679789184 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.45802679789184 to 10.1,21.12449846372147 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.12449846372147 to 12.6,23.593453709860015 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.593453709860015 to 15,26.029233114918885 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.029233114918885 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.4 to 20,32.85 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,13.8 to 2.5,17.11405420899273 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.11405420899273 to 5.2,19.69991172158398 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.69991172158398 to 7.4,21.80690673184352 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.80690673184352 to 10.1,24.39276424443477 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.39276424443477 to 12.6,26.818417304253177 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.818417304253177 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.400016666666666 to 17.8,32.88612269400518 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,32.88612269400518 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.25 to 2.5,20.474623991995223 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.474623991995223 to 5.2,23.18792800026507 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.18792800026507 to 7.4,25.398768303299764 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.398768303299764 to 10.1,28.112072311569612 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.112072311569612 to 12.6,30.624390837745395 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.624390837745395 to 15,33.04200272548006 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.04200272548006 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 33 rectangle from 0,13.8 to 2.5,17.114054208992933 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.114054208992933 to 5.2,19.69991172158549 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.69991172158549 to 7.4,21.80690673184609 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.80690673184609 to 10.1,24.39276424443865 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.39276424443865 to 12.6,26.818417304257444 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.818417304257444 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.400016666666666 to 17.8,32.8861226940039 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,32.8861226940039 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.25 to 2.5,20.474623991995998 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.474623991995998 to 5.2,23.18792800026803 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.18792800026803 to 7.4,25.398768303304504 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.398768303304504 to 10.1,28.11207231157654 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.11207231157654 to 12.6,30.62439083775435 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.62439083775435 to 15,33.04200272549067 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.04200272549067 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.3 to 20,39.75 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "fleet6-cobyla-afbdff8eb6bca84b-speed.png"
+set output "fleet6-slsqp-8c95ab27aa2d8e8a-speed.png"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 210, cobyla, J = 2141.711 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 210, slsqp, J = 2141.711 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -287,12 +287,12 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "fleet6-cobyla-afbdff8eb6bca84b-speed.svg"
+set output "fleet6-slsqp-8c95ab27aa2d8e8a-speed.svg"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 210, cobyla, J = 2141.711 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 210, slsqp, J = 2141.711 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -308,13 +308,13 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "fleet6-cobyla-afbdff8eb6bca84b-time-distance.png"
+set output "fleet6-slsqp-8c95ab27aa2d8e8a-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 210, cobyla, J = 2141.711 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 210, slsqp, J = 2141.711 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -331,59 +331,59 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655867732 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655867732 to 7.4,7.637230838451873 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838451873 to 10.1,10.056481543499364 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543499364 to 12.6,12.534133145483834 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145483834 to 15,15.225107468060521 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468060521 to 17.8,18.888706921380102 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921380102 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5 to 2.5,6.7180812629563755 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.7180812629563755 to 5.2,9.412450700873451 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.412450700873451 to 7.4,11.60786283547255 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.60786283547255 to 10.1,14.302232273389624 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.302232273389624 to 12.6,16.79701878997951 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.79701878997951 to 15,19.206080539506267 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.206080539506267 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5 to 2.5,6.71808126295637 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.71808126295637 to 5.2,9.41245070087344 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.41245070087344 to 7.4,11.607862835472533 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.607862835472533 to 10.1,14.302232273389603 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.302232273389603 to 12.6,16.797018789979482 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.797018789979482 to 15,19.20608053950623 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.20608053950623 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7 to 2.5,10.438740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476754287 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.966498476754287 to 7.4,15.02577267804575 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.02577267804575 to 10.1,17.55306374326709 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.55306374326709 to 12.6,19.93599952825618 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.93599952825618 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476757398 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.966498476757398 to 7.4,15.025772678051485 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.025772678051485 to 10.1,17.553063743276045 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.553063743276045 to 12.6,19.935999528266684 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.935999528266684 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 23 rectangle from 15,22.500016666666667 to 17.8,26.00655412140517 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.00655412140517 to 20,29.5 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.5 to 2.5,13.762551372354059 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.762551372354059 to 5.2,16.4048561496018 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.4048561496018 to 7.4,18.557845227359223 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.557845227359223 to 10.1,21.200150004606964 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.200150004606964 to 12.6,23.64672850205858 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.64672850205858 to 15,26.09036276160401 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.09036276160401 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.5 to 2.5,13.762551372354013 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.762551372354013 to 5.2,16.40485614960158 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.40485614960158 to 7.4,18.55784522735886 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.55784522735886 to 10.1,21.200150004606424 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.200150004606424 to 12.6,23.64672850205788 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.64672850205788 to 15,26.090362761603252 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.090362761603252 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.5 to 20,33 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,14 to 2.5,17.30816901819818 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.30816901819818 to 5.2,19.850608586963467 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.850608586963467 to 7.4,21.922226013364817 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.922226013364817 to 10.1,24.46466558213011 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.46466558213011 to 12.6,26.8887339656168 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.8887339656168 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 33 rectangle from 0,14 to 2.5,17.308169018198175 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.308169018198175 to 5.2,19.85060858696344 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.85060858696344 to 7.4,21.92222601336476 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.92222601336476 to 10.1,24.46466558213002 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.46466558213002 to 12.6,26.88873396561671 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.88873396561671 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,29.500016666666667 to 17.8,33.03387371831971 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,33.03387371831971 to 20,36.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.5 to 2.5,20.718081262956204 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.718081262956204 to 5.2,23.41245070087278 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.41245070087278 to 7.4,25.60786283547147 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.60786283547147 to 10.1,28.302232273388043 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.302232273388043 to 12.6,30.797018789977464 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.797018789977464 to 15,33.20608053950387 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.20608053950387 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,17.5 to 2.5,20.71808126295642 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.71808126295642 to 5.2,23.41245070087363 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.41245070087363 to 7.4,25.607862835472833 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.607862835472833 to 10.1,28.30223227339004 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.30223227339004 to 12.6,30.79701878998005 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.79701878998005 to 15,33.20608053950689 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.20608053950689 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.5 to 20,40 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "fleet6-cobyla-afbdff8eb6bca84b-time-distance.svg"
+set output "fleet6-slsqp-8c95ab27aa2d8e8a-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 210, cobyla, J = 2141.711 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 210, slsqp, J = 2141.711 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -400,60 +400,60 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655867732 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655867732 to 7.4,7.637230838451873 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838451873 to 10.1,10.056481543499364 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543499364 to 12.6,12.534133145483834 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145483834 to 15,15.225107468060521 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468060521 to 17.8,18.888706921380102 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921380102 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5 to 2.5,6.7180812629563755 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.7180812629563755 to 5.2,9.412450700873451 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.412450700873451 to 7.4,11.60786283547255 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.60786283547255 to 10.1,14.302232273389624 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.302232273389624 to 12.6,16.79701878997951 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.79701878997951 to 15,19.206080539506267 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.206080539506267 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5 to 2.5,6.71808126295637 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.71808126295637 to 5.2,9.41245070087344 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.41245070087344 to 7.4,11.607862835472533 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.607862835472533 to 10.1,14.302232273389603 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.302232273389603 to 12.6,16.797018789979482 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.797018789979482 to 15,19.20608053950623 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.20608053950623 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7 to 2.5,10.438740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476754287 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.966498476754287 to 7.4,15.02577267804575 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.02577267804575 to 10.1,17.55306374326709 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.55306374326709 to 12.6,19.93599952825618 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.93599952825618 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476757398 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.966498476757398 to 7.4,15.025772678051485 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.025772678051485 to 10.1,17.553063743276045 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.553063743276045 to 12.6,19.935999528266684 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.935999528266684 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 23 rectangle from 15,22.500016666666667 to 17.8,26.00655412140517 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.00655412140517 to 20,29.5 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.5 to 2.5,13.762551372354059 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.762551372354059 to 5.2,16.4048561496018 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.4048561496018 to 7.4,18.557845227359223 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.557845227359223 to 10.1,21.200150004606964 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.200150004606964 to 12.6,23.64672850205858 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.64672850205858 to 15,26.09036276160401 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.09036276160401 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.5 to 2.5,13.762551372354013 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.762551372354013 to 5.2,16.40485614960158 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.40485614960158 to 7.4,18.55784522735886 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.55784522735886 to 10.1,21.200150004606424 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.200150004606424 to 12.6,23.64672850205788 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.64672850205788 to 15,26.090362761603252 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.090362761603252 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.5 to 20,33 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,14 to 2.5,17.30816901819818 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.30816901819818 to 5.2,19.850608586963467 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.850608586963467 to 7.4,21.922226013364817 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.922226013364817 to 10.1,24.46466558213011 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.46466558213011 to 12.6,26.8887339656168 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.8887339656168 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 33 rectangle from 0,14 to 2.5,17.308169018198175 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.308169018198175 to 5.2,19.85060858696344 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.85060858696344 to 7.4,21.92222601336476 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.92222601336476 to 10.1,24.46466558213002 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.46466558213002 to 12.6,26.88873396561671 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.88873396561671 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,29.500016666666667 to 17.8,33.03387371831971 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,33.03387371831971 to 20,36.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.5 to 2.5,20.718081262956204 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.718081262956204 to 5.2,23.41245070087278 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.41245070087278 to 7.4,25.60786283547147 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.60786283547147 to 10.1,28.302232273388043 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.302232273388043 to 12.6,30.797018789977464 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.797018789977464 to 15,33.20608053950387 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.20608053950387 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,17.5 to 2.5,20.71808126295642 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.71808126295642 to 5.2,23.41245070087363 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.41245070087363 to 7.4,25.607862835472833 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.607862835472833 to 10.1,28.30223227339004 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.30223227339004 to 12.6,30.79701878998005 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.79701878998005 to 15,33.20608053950689 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.20608053950689 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.5 to 20,40 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "fleet6-cobyla-d5720c094b557271-speed.png"
+set output "fleet6-slsqp-356071892b9985e0-speed.png"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 215, cobyla, J = 2135.998 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 215, slsqp, J = 2135.998 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -469,12 +469,12 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-cobyla-d5720c094b557271-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-d5720c094b557271-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "fleet6-cobyla-d5720c094b557271-speed.svg"
+set output "fleet6-slsqp-356071892b9985e0-speed.svg"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 215, cobyla, J = 2135.998 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 215, slsqp, J = 2135.998 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -490,13 +490,13 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-cobyla-d5720c094b557271-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-d5720c094b557271-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "fleet6-cobyla-d5720c094b557271-time-distance.png"
+set output "fleet6-slsqp-356071892b9985e0-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 215, cobyla, J = 2135.998 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 215, slsqp, J = 2135.998 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -513,59 +513,59 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865731 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865731 to 7.4,7.637230838448096 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838448096 to 10.1,10.056481543493645 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543493645 to 12.6,12.534133145476254 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145476254 to 15,15.225107468050634 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468050634 to 17.8,18.888706921366413 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921366413 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649283293263 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.790649283293263 to 5.2,9.452014983692287 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.452014983692287 to 7.4,11.620535184017417 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.620535184017417 to 10.1,14.281900884416439 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.281900884416439 to 12.6,16.746128384785905 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.746128384785905 to 15,19.147508298572024 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.147508298572024 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649283293346 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.790649283293346 to 5.2,9.45201498369263 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.45201498369263 to 7.4,11.620535184017971 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.620535184017971 to 10.1,14.281900884417256 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.281900884417256 to 12.6,16.74612838478696 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.74612838478696 to 15,19.147508298573232 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.147508298573232 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.083333333333332 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.166666666666667 to 2.5,10.605406851241803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.05949505683975 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.05949505683975 to 7.4,15.052751498353324 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.052751498353324 to 10.1,17.499020767483614 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.499020767483614 to 12.6,19.890447985178813 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.890447985178813 to 15,22.50016959947009 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.50016959947009 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839749 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.059495056839749 to 7.4,15.05275149835332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.05275149835332 to 10.1,17.49902076748361 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.49902076748361 to 12.6,19.890447985178803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.890447985178803 to 15,22.500169599470077 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500169599470077 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.083333333333332 to 20,29.666666666666668 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.75 to 2.5,14.002594664417051 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.002594664417051 to 5.2,16.602038819036757 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.602038819036757 to 7.4,18.720104426504665 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.720104426504665 to 10.1,21.31954858112437 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.31954858112437 to 12.6,23.726441316883356 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.726441316883356 to 15,26.193461500848702 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.193461500848702 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.75 to 2.5,14.002594664417037 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.002594664417037 to 5.2,16.602038819036668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.602038819036668 to 7.4,18.720104426504516 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.720104426504516 to 10.1,21.319548581124142 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.319548581124142 to 12.6,23.726441316883058 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.726441316883058 to 15,26.193461500848404 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.193461500848404 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.666666666666668 to 20,33.25 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340472 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.635997067340472 to 5.2,20.092625185219294 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.092625185219294 to 7.4,22.0943221701576 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.0943221701576 to 10.1,24.55415953898699 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.55415953898699 to 12.6,27.006754202805208 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.006754202805208 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.66668333333333 to 17.8,33.27946665218674 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.27946665218674 to 20,36.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.916666666666668 to 2.5,21.12398261662657 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.12398261662657 to 5.2,23.78534831702552 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.78534831702552 to 7.4,25.95386851735059 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.95386851735059 to 10.1,28.615234217749535 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.615234217749535 to 12.6,31.079461718118928 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.079461718118928 to 15,33.48084163190501 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.48084163190501 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340465 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.635997067340465 to 5.2,20.09262518521899 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.09262518521899 to 7.4,22.094322170157042 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.094322170157042 to 10.1,24.55415953898616 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.55415953898616 to 12.6,27.006754202804352 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.006754202804352 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.66668333333333 to 17.8,33.27946665218675 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.27946665218675 to 20,36.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.916666666666668 to 2.5,21.123982616626666 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.123982616626666 to 5.2,23.78534831702591 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.78534831702591 to 7.4,25.95386851735122 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.95386851735122 to 10.1,28.61523421775047 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.61523421775047 to 12.6,31.079461718120136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.079461718120136 to 15,33.48084163190639 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.48084163190639 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.833333333333336 to 20,40.416666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-cobyla-d5720c094b557271-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "fleet6-cobyla-d5720c094b557271-time-distance.svg"
+set output "fleet6-slsqp-356071892b9985e0-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 215, cobyla, J = 2135.998 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 215, slsqp, J = 2135.998 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -582,54 +582,54 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865731 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865731 to 7.4,7.637230838448096 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838448096 to 10.1,10.056481543493645 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543493645 to 12.6,12.534133145476254 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145476254 to 15,15.225107468050634 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468050634 to 17.8,18.888706921366413 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921366413 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649283293263 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.790649283293263 to 5.2,9.452014983692287 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.452014983692287 to 7.4,11.620535184017417 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.620535184017417 to 10.1,14.281900884416439 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.281900884416439 to 12.6,16.746128384785905 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.746128384785905 to 15,19.147508298572024 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.147508298572024 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649283293346 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.790649283293346 to 5.2,9.45201498369263 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.45201498369263 to 7.4,11.620535184017971 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.620535184017971 to 10.1,14.281900884417256 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.281900884417256 to 12.6,16.74612838478696 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.74612838478696 to 15,19.147508298573232 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.147508298573232 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.083333333333332 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.166666666666667 to 2.5,10.605406851241803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.05949505683975 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.05949505683975 to 7.4,15.052751498353324 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.052751498353324 to 10.1,17.499020767483614 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.499020767483614 to 12.6,19.890447985178813 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.890447985178813 to 15,22.50016959947009 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.50016959947009 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839749 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.059495056839749 to 7.4,15.05275149835332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.05275149835332 to 10.1,17.49902076748361 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.49902076748361 to 12.6,19.890447985178803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.890447985178803 to 15,22.500169599470077 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500169599470077 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.083333333333332 to 20,29.666666666666668 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.75 to 2.5,14.002594664417051 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.002594664417051 to 5.2,16.602038819036757 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.602038819036757 to 7.4,18.720104426504665 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.720104426504665 to 10.1,21.31954858112437 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.31954858112437 to 12.6,23.726441316883356 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.726441316883356 to 15,26.193461500848702 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.193461500848702 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.75 to 2.5,14.002594664417037 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.002594664417037 to 5.2,16.602038819036668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.602038819036668 to 7.4,18.720104426504516 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.720104426504516 to 10.1,21.319548581124142 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.319548581124142 to 12.6,23.726441316883058 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.726441316883058 to 15,26.193461500848404 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.193461500848404 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.666666666666668 to 20,33.25 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340472 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.635997067340472 to 5.2,20.092625185219294 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.092625185219294 to 7.4,22.0943221701576 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.0943221701576 to 10.1,24.55415953898699 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.55415953898699 to 12.6,27.006754202805208 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.006754202805208 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.66668333333333 to 17.8,33.27946665218674 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.27946665218674 to 20,36.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.916666666666668 to 2.5,21.12398261662657 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.12398261662657 to 5.2,23.78534831702552 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.78534831702552 to 7.4,25.95386851735059 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.95386851735059 to 10.1,28.615234217749535 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.615234217749535 to 12.6,31.079461718118928 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.079461718118928 to 15,33.48084163190501 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.48084163190501 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340465 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.635997067340465 to 5.2,20.09262518521899 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.09262518521899 to 7.4,22.094322170157042 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.094322170157042 to 10.1,24.55415953898616 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.55415953898616 to 12.6,27.006754202804352 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.006754202804352 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.66668333333333 to 17.8,33.27946665218675 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.27946665218675 to 20,36.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.916666666666668 to 2.5,21.123982616626666 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.123982616626666 to 5.2,23.78534831702591 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.78534831702591 to 7.4,25.95386851735122 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.95386851735122 to 10.1,28.61523421775047 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.61523421775047 to 12.6,31.079461718120136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.079461718120136 to 15,33.48084163190639 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.48084163190639 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.833333333333336 to 20,40.416666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-cobyla-d5720c094b557271-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -695,45 +695,45 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447625 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447625 to 10.1,10.05648154349293 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.05648154349293 to 12.6,12.534133145475312 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475312 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.2251074680494 to 17.8,18.88870692136471 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.88870692136471 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.863549489340641 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.863549489340641 to 5.2,9.490088436042745 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.490088436042745 to 7.4,11.630231281503718 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.630231281503718 to 10.1,14.256770228205824 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.256770228205824 to 12.6,16.688750734411474 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.688750734411474 to 15,19.090524150815376 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.090524150815376 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865878 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865878 to 7.4,7.637230838448373 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838448373 to 10.1,10.056481543494064 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543494064 to 12.6,12.53413314547681 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.53413314547681 to 15,15.225107468051359 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468051359 to 17.8,18.88870692136743 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.88870692136743 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.86354948934051 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.86354948934051 to 5.2,9.490088436042152 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.490088436042152 to 7.4,11.630231281502748 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.630231281502748 to 10.1,14.256770228204392 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.256770228204392 to 12.6,16.688750734409613 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.688750734409613 to 15,19.090524150813305 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.090524150813305 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.166666666666668 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.333333333333333 to 2.5,10.772073517908469 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355864 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.168822698355864 to 7.4,15.103062290693101 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.103062290693101 to 10.1,17.488014824160164 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.488014824160164 to 12.6,19.904629598234884 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.904629598234884 to 15,22.54666235119959 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.54666235119959 to 17.8,26.184547229526576 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.184547229526576 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11 to 2.5,14.24376023851818 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.24376023851818 to 5.2,16.796819566505427 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.796819566505427 to 7.4,18.877090130050593 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.877090130050593 to 10.1,21.430149458037842 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.430149458037842 to 12.6,23.79733619922545 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.79733619922545 to 15,26.298053061750533 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.298053061750533 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355276 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.168822698355276 to 7.4,15.10306229069185 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.10306229069185 to 10.1,17.488014824158174 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.488014824158174 to 12.6,19.904629598232265 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.904629598232265 to 15,22.54666235119619 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.54666235119619 to 17.8,26.18454722952183 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.18454722952183 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11 to 2.5,14.243760238518265 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.243760238518265 to 5.2,16.796819566506016 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.796819566506016 to 7.4,18.877090130051595 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.877090130051595 to 10.1,21.43014945803935 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.43014945803935 to 12.6,23.79733619922731 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.79733619922731 to 15,26.298053061752018 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.298053061752018 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.833333333333332 to 20,33.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14.666666666666666 to 2.5,17.969265979359815 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.358798322532966 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.358798322532966 to 7.4,22.303897505115835 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.303897505115835 to 10.1,24.72314821016193 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.72314821016193 to 12.6,27.20079981214507 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.20079981214507 to 15,29.891774134720105 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.891774134720105 to 17.8,33.55537358803697 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.55537358803697 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253355 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.35879832253355 to 7.4,22.303897505116932 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.303897505116932 to 10.1,24.72314821016351 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.72314821016351 to 12.6,27.200799812146986 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.200799812146986 to 15,29.89177413472244 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.89177413472244 to 17.8,33.555373588039984 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.555373588039984 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 41 rectangle from 0,18.333333333333332 to 2.5,21.530216156007278 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 42 rectangle from 2.5,21.530216156007278 to 5.2,24.156755102709287 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.156755102709287 to 7.4,26.296897948170184 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
@@ -764,45 +764,45 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447625 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447625 to 10.1,10.05648154349293 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.05648154349293 to 12.6,12.534133145475312 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475312 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.2251074680494 to 17.8,18.88870692136471 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.88870692136471 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.863549489340641 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.863549489340641 to 5.2,9.490088436042745 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.490088436042745 to 7.4,11.630231281503718 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.630231281503718 to 10.1,14.256770228205824 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.256770228205824 to 12.6,16.688750734411474 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.688750734411474 to 15,19.090524150815376 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.090524150815376 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865878 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865878 to 7.4,7.637230838448373 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838448373 to 10.1,10.056481543494064 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543494064 to 12.6,12.53413314547681 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.53413314547681 to 15,15.225107468051359 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468051359 to 17.8,18.88870692136743 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.88870692136743 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.86354948934051 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.86354948934051 to 5.2,9.490088436042152 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.490088436042152 to 7.4,11.630231281502748 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.630231281502748 to 10.1,14.256770228204392 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.256770228204392 to 12.6,16.688750734409613 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.688750734409613 to 15,19.090524150813305 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.090524150813305 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.166666666666668 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.333333333333333 to 2.5,10.772073517908469 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355864 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.168822698355864 to 7.4,15.103062290693101 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.103062290693101 to 10.1,17.488014824160164 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.488014824160164 to 12.6,19.904629598234884 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.904629598234884 to 15,22.54666235119959 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.54666235119959 to 17.8,26.184547229526576 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.184547229526576 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11 to 2.5,14.24376023851818 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.24376023851818 to 5.2,16.796819566505427 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.796819566505427 to 7.4,18.877090130050593 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.877090130050593 to 10.1,21.430149458037842 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.430149458037842 to 12.6,23.79733619922545 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.79733619922545 to 15,26.298053061750533 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.298053061750533 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355276 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.168822698355276 to 7.4,15.10306229069185 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.10306229069185 to 10.1,17.488014824158174 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.488014824158174 to 12.6,19.904629598232265 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.904629598232265 to 15,22.54666235119619 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.54666235119619 to 17.8,26.18454722952183 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.18454722952183 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11 to 2.5,14.243760238518265 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.243760238518265 to 5.2,16.796819566506016 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.796819566506016 to 7.4,18.877090130051595 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.877090130051595 to 10.1,21.43014945803935 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.43014945803935 to 12.6,23.79733619922731 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.79733619922731 to 15,26.298053061752018 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.298053061752018 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.833333333333332 to 20,33.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14.666666666666666 to 2.5,17.969265979359815 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.358798322532966 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.358798322532966 to 7.4,22.303897505115835 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.303897505115835 to 10.1,24.72314821016193 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.72314821016193 to 12.6,27.20079981214507 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.20079981214507 to 15,29.891774134720105 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.891774134720105 to 17.8,33.55537358803697 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.55537358803697 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253355 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.35879832253355 to 7.4,22.303897505116932 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.303897505116932 to 10.1,24.72314821016351 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.72314821016351 to 12.6,27.200799812146986 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.200799812146986 to 15,29.89177413472244 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.89177413472244 to 17.8,33.555373588039984 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.555373588039984 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 41 rectangle from 0,18.333333333333332 to 2.5,21.530216156007278 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 42 rectangle from 2.5,21.530216156007278 to 5.2,24.156755102709287 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.156755102709287 to 7.4,26.296897948170184 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
@@ -877,45 +877,45 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865448 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865448 to 7.4,7.637230838447562 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447562 to 10.1,10.056481543492831 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492831 to 12.6,12.534133145475181 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475181 to 15,15.225107468049233 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049233 to 17.8,18.888706921364484 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364484 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.75 to 2.5,6.9369848877906275 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.9369848877906275 to 5.2,9.526823128493245 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.526823128493245 to 7.4,11.637061694991674 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.637061694991674 to 10.1,14.226899935694293 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.226899935694293 to 12.6,16.624898306715234 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.624898306715234 to 15,19.03508986372825 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.03508986372825 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865923 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865923 to 7.4,7.637230838448459 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838448459 to 10.1,10.056481543494188 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543494188 to 12.6,12.534133145476988 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145476988 to 15,15.225107468051597 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468051597 to 17.8,18.888706921367756 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921367756 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.75 to 2.5,6.936984887791226 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.936984887791226 to 5.2,9.526823128496199 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.526823128496199 to 7.4,11.637061694996548 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.637061694996548 to 10.1,14.226899935701521 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.226899935701521 to 12.6,16.624898306724646 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.624898306724646 to 15,19.035089863738445 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.035089863738445 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.25 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.5 to 2.5,10.938740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365021989 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.335489365021989 to 7.4,15.269728957358616 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.269728957358616 to 10.1,17.654681490825 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.654681490825 to 12.6,20.07129626489914 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,20.07129626489914 to 15,22.713329017863124 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.713329017863124 to 17.8,26.351213896188863 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.351213896188863 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11.25 to 2.5,14.486652369878737 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.486652369878737 to 5.2,16.98929039780857 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.98929039780857 to 7.4,19.02847693908473 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,19.02847693908473 to 10.1,21.53111496701456 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.53111496701456 to 12.6,23.86997030701315 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.86997030701315 to 15,26.404107291542775 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.404107291542775 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365021964 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.335489365021964 to 7.4,15.269728957358563 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.269728957358563 to 10.1,17.654681490824906 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.654681490824906 to 12.6,20.071296264899026 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,20.071296264899026 to 15,22.71332901786297 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.71332901786297 to 17.8,26.351213896188664 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.351213896188664 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11.25 to 2.5,14.486652369878527 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.486652369878527 to 5.2,16.9892903978065 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.9892903978065 to 7.4,19.028476939081145 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,19.028476939081145 to 10.1,21.531114967009117 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.531114967009117 to 12.6,23.869970307006515 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.869970307006515 to 15,26.404107291535883 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.404107291535883 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,30 to 20,33.75 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,15 to 2.5,18.302599312693147 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.69213165586617 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.69213165586617 to 7.4,22.63723083844893 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.63723083844893 to 10.1,25.0564815434949 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,25.0564815434949 to 12.6,27.53413314547792 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.53413314547792 to 15,30.22510746805281 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,30.22510746805281 to 17.8,33.888706921369426 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.888706921369426 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.692131655865737 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.692131655865737 to 7.4,22.637230838448104 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.637230838448104 to 10.1,25.056481543493657 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,25.056481543493657 to 12.6,27.534133145476275 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.534133145476275 to 15,30.225107468050663 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,30.225107468050663 to 17.8,33.88870692136645 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.88870692136645 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 41 rectangle from 0,18.75 to 2.5,21.936984887790654 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 42 rectangle from 2.5,21.936984887790654 to 5.2,24.526823128493387 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.526823128493387 to 7.4,26.63706169499191 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
@@ -946,45 +946,45 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865448 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865448 to 7.4,7.637230838447562 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447562 to 10.1,10.056481543492831 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492831 to 12.6,12.534133145475181 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475181 to 15,15.225107468049233 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049233 to 17.8,18.888706921364484 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364484 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.75 to 2.5,6.9369848877906275 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.9369848877906275 to 5.2,9.526823128493245 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.526823128493245 to 7.4,11.637061694991674 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.637061694991674 to 10.1,14.226899935694293 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.226899935694293 to 12.6,16.624898306715234 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.624898306715234 to 15,19.03508986372825 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.03508986372825 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865923 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865923 to 7.4,7.637230838448459 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838448459 to 10.1,10.056481543494188 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543494188 to 12.6,12.534133145476988 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145476988 to 15,15.225107468051597 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468051597 to 17.8,18.888706921367756 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921367756 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.75 to 2.5,6.936984887791226 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.936984887791226 to 5.2,9.526823128496199 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.526823128496199 to 7.4,11.637061694996548 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.637061694996548 to 10.1,14.226899935701521 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.226899935701521 to 12.6,16.624898306724646 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.624898306724646 to 15,19.035089863738445 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.035089863738445 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.25 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.5 to 2.5,10.938740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365021989 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.335489365021989 to 7.4,15.269728957358616 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.269728957358616 to 10.1,17.654681490825 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.654681490825 to 12.6,20.07129626489914 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,20.07129626489914 to 15,22.713329017863124 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.713329017863124 to 17.8,26.351213896188863 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.351213896188863 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11.25 to 2.5,14.486652369878737 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.486652369878737 to 5.2,16.98929039780857 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.98929039780857 to 7.4,19.02847693908473 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,19.02847693908473 to 10.1,21.53111496701456 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.53111496701456 to 12.6,23.86997030701315 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.86997030701315 to 15,26.404107291542775 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.404107291542775 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365021964 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.335489365021964 to 7.4,15.269728957358563 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.269728957358563 to 10.1,17.654681490824906 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.654681490824906 to 12.6,20.071296264899026 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,20.071296264899026 to 15,22.71332901786297 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.71332901786297 to 17.8,26.351213896188664 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.351213896188664 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11.25 to 2.5,14.486652369878527 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.486652369878527 to 5.2,16.9892903978065 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.9892903978065 to 7.4,19.028476939081145 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,19.028476939081145 to 10.1,21.531114967009117 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.531114967009117 to 12.6,23.869970307006515 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.869970307006515 to 15,26.404107291535883 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.404107291535883 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,30 to 20,33.75 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,15 to 2.5,18.302599312693147 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.69213165586617 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.69213165586617 to 7.4,22.63723083844893 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.63723083844893 to 10.1,25.0564815434949 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,25.0564815434949 to 12.6,27.53413314547792 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.53413314547792 to 15,30.22510746805281 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,30.22510746805281 to 17.8,33.888706921369426 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.888706921369426 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.692131655865737 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.692131655865737 to 7.4,22.637230838448104 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.637230838448104 to 10.1,25.056481543493657 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,25.056481543493657 to 12.6,27.534133145476275 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.534133145476275 to 15,30.225107468050663 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,30.225107468050663 to 17.8,33.88870692136645 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.88870692136645 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 41 rectangle from 0,18.75 to 2.5,21.936984887790654 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 42 rectangle from 2.5,21.936984887790654 to 5.2,24.526823128493387 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.526823128493387 to 7.4,26.63706169499191 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
