@@ -134,6 +134,51 @@ std::optional<double> root(const F& f, double lo, double hi, double f_lo, double
   }
 }
 
+// A sign change of F below x_start, where F(x_start) = f_start is defined but F may be undefined
+// (nullopt) further back: back from x_start by doubling steps down to x_floor; where F turns
+// undefined, bisect (at most max_bisections times) towards the last point where it is defined.
+// found is false when no sign change lies in what was searched.
+struct BackBracket {
+  double x_in, f_in;                        // the side of x_start
+  double x_out = kNoValue, f_out = kNoValue;  // the other sign
+  bool found() const { return !std::isnan(x_out); }
+};
+
+template <class F>
+BackBracket bracket_backwards(const F& f_at, double x_start, double f_start, double x_floor,
+                              int max_bisections) {
+  BackBracket b{x_start, f_start};
+  for (double d = 1.0;; d *= 2.0) {
+    const double x_a = std::max(x_start - d, x_floor);
+    const auto f = f_at(x_a);
+    if (f && (*f < 0.0) != (b.f_in < 0.0)) {
+      b.x_out = x_a;
+      b.f_out = *f;
+      return b;
+    }
+    if (!f) {
+      double bad = x_a;
+      for (int i = 0; i < max_bisections && !b.found(); ++i) {
+        const double mid = 0.5 * (b.x_in + bad);
+        const auto fm = f_at(mid);
+        if (!fm) {
+          bad = mid;
+        } else if ((*fm < 0.0) != (b.f_in < 0.0)) {
+          b.x_out = mid;
+          b.f_out = *fm;
+        } else {
+          b.x_in = mid;
+          b.f_in = *fm;
+        }
+      }
+      return b;
+    }
+    b.x_in = x_a;
+    b.f_in = *f;
+    if (x_a <= x_floor) return b;
+  }
+}
+
 // The positive speed where r(v) = a on a segment (the coast's equilibrium), 0 where none.
 double equilibrium_speed(const PhaseIntegrals& I) {
   const Train& t = I.train();  // shifted: resistance is r - a
@@ -610,46 +655,16 @@ class Run {
       message_ = where + ": the hold does not resume after it";
       return RunStatus::kUnsupported;
     }
-    // Back from the stretch's start by doubling steps to a change of sign; where the hold no
-    // longer resumes, bisect towards the last point where it does.
-    double x_in = x_start, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
-    for (double d = 1.0;; d *= 2.0) {
-      const double x_a = std::max(x_start - d, x_free);
-      const auto f = F(x_a);
-      if (f && (*f < 0.0) != (f_in < 0.0)) {
-        x_out = x_a;
-        f_out = *f;
-        break;
-      }
-      if (!f) {
-        double good = x_in, bad = x_a;
-        for (int i = 0; i < 60 && std::isnan(x_out); ++i) {
-          const double mid = 0.5 * (good + bad);
-          const auto fm = F(mid);
-          if (!fm) {
-            bad = mid;
-          } else if ((*fm < 0.0) != (f_in < 0.0)) {
-            x_out = mid;
-            f_out = *fm;
-          } else {
-            good = mid;
-            x_in = mid;
-            f_in = *fm;
-          }
-        }
-        break;
-      }
-      x_in = x_a;
-      f_in = *f;
-      if (x_a <= x_free) break;
-    }
-    if (std::isnan(x_out)) {
+    // Back from the stretch's start to a change of sign; where the hold no longer resumes,
+    // towards the last point where it does.
+    const BackBracket br = bracket_backwards(F, x_start, *f0, x_free, 60);
+    if (!br.found()) {
       message_ = where + ": no coast or power point before it lets the hold resume" +
                  (x_free > line_->segments.front().x0_m ? " after the previous one" : "");
       return RunStatus::kUnsupported;
     }
     auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
-    const auto x_a = root(Fv, x_out, x_in, f_out, f_in);
+    const auto x_a = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
     if (!x_a || !F(*x_a)) return RunStatus::kFailed;
     in.x_a_m = *x_a;
     return RunStatus::kOk;
@@ -1098,41 +1113,12 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
     // reaches V2 after the pin, bisect towards the last point where it does.
     const auto f0 = F(xp);
     if (!f0) return unsupported("no hold after the pin at signal " + std::to_string(pins[i].signal));
-    double x_in = xp, f_in = *f0, x_out = kNoValue, f_out = kNoValue;
-    for (double d = 1.0; std::isnan(x_out); d *= 2.0) {
-      const double x_a = std::max(xp - d, x_lo);
-      const auto f = F(x_a);
-      if (f && (*f < 0.0) != (f_in < 0.0)) {
-        x_out = x_a;
-        f_out = *f;
-        break;
-      }
-      if (!f) {
-        double good = x_in, bad = x_a;
-        for (int it = 0; it < 80 && std::isnan(x_out); ++it) {
-          const double mid = 0.5 * (good + bad);
-          const auto fm = F(mid);
-          if (!fm) {
-            bad = mid;
-          } else if ((*fm < 0.0) != (f_in < 0.0)) {
-            x_out = mid;
-            f_out = *fm;
-          } else {
-            good = x_in = mid;
-            f_in = *fm;
-          }
-        }
-        break;
-      }
-      x_in = x_a;
-      f_in = *f;
-      if (x_a <= x_lo) break;
-    }
-    if (std::isnan(x_out))
+    const BackBracket br = bracket_backwards(F, xp, *f0, x_lo, 80);
+    if (!br.found())
       return unsupported("no switch point before the pin at signal " + std::to_string(pins[i].signal) +
                          " leads to the hold after it");
     auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
-    const auto x_s = root(Fv, x_out, x_in, f_out, f_in);
+    const auto x_s = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
     if (!x_s || !F(*x_s)) return out;
     for (int k = segment_at(line, x_lo); k < static_cast<int>(line.segments.size()) &&
                                          line.segments[k].x0_m < *x_s; ++k) {
