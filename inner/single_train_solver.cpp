@@ -39,10 +39,9 @@ std::string validate_all(const SingleTrainSolver::Options& options, const Train&
   if (e.empty()) e = train.validate();
   if (e.empty()) e = track.validate();
   if (e.empty()) e = windows.validate(track.n_sections());
-  if (!e.empty()) return e;
   // Real-line input goes to detail::solve_graded_journey, which refuses by name what it does
   // not solve (binding speed limits, the force limit, ...): never solved as if it were absent.
-  return {};
+  return e;
 }
 
 // Level track with no limit binding by construction takes the engine of docs/inner-solver.md;
@@ -51,7 +50,10 @@ std::string validate_all(const SingleTrainSolver::Options& options, const Train&
 bool real_line(const Train& train, const Track& track) {
   return !track.is_level() || track.has_speed_limits() ||
          train.force_limit_mps2 != std::numeric_limits<double>::infinity() ||
-         train.max_speed_mps < train.top_speed_mps();
+         // The top speed is a root solve: only a finite maximum speed needs it, and this runs
+         // on every solve of the hot path.
+         (train.max_speed_mps != std::numeric_limits<double>::infinity() &&
+          train.max_speed_mps < train.top_speed_mps());
 }
 
 }  // namespace
