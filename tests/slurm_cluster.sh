@@ -195,11 +195,19 @@ field() {  # field JOB NAME: a field of `scontrol show job`, e.g. JobState
   timeout 5 scontrol -o show job "$1" 2> /dev/null | tr ' ' '\n' | sed -n "s/^$2=//p" | head -n 1
 }
 victim=2 victim_dir="$out.shards/2"
+in_shard=$(python3 -c "print(len([k for k in range($(($(wc -l < "$work/single/runs.csv") - 1))) if k % $shards + 1 == $victim]))")
 records() { find "$victim_dir/jobs" -name '*.json' 2> /dev/null | wc -l; }
 # Two records: the shard's infeasible job (at once) and a first real one; four remain to run.
 victim_mid_run() { [ "$(records)" -ge 2 ] && [ "$(field "${array}_$victim" JobState)" = RUNNING ]; }
 wait_for 60 "task $victim to finish two jobs" victim_mid_run
+# Freeze the task's ttsep (SIGSTOP) before asking Slurm to requeue it: a fast shard would
+# otherwise finish its remaining jobs while scontrol and slurmd act, and the requeue would no
+# longer land mid-run. The requeue kills the stopped process as it would a running one.
+victim_pid=$(pgrep -f -- "campaign .* --out $victim_dir( |\$)" | head -n 1) ||
+  fail "no ttsep process of task $victim found"
+kill -STOP "$victim_pid" || fail "could not stop task $victim's ttsep (pid $victim_pid)"
 before=$(records)
+((before < in_shard)) || fail "task $victim finished its shard before it could be stopped"
 timeout 10 scontrol requeue "${array}_$victim" || fail "scontrol requeue ${array}_$victim failed"
 echo "requeued task $victim after $before finished jobs"
 # A requeued job waits two minutes before it may start again: once it is pending (after its
@@ -242,7 +250,6 @@ done
 log="$logs/task-${array}_$victim.out"
 [ "$(grep -c '^ttsep-campaign: task' "$log")" -eq 2 ] || fail "$log does not show two runs of task $victim"
 resumed=$(grep -o '[0-9]* resumed' "$log" | tail -n 1 | cut -d' ' -f1)
-in_shard=$(python3 -c "print(len([k for k in range($(($(wc -l < "$work/single/runs.csv") - 1))) if k % $shards + 1 == $victim]))")
 [ -n "$resumed" ] && ((resumed >= before && resumed < in_shard)) ||
   fail "the requeued task resumed ${resumed:-no} jobs; expected $before..$((in_shard - 1)) of its $in_shard"
 echo "task $victim: requeued after $before jobs, its second run resumed $resumed of $in_shard"
