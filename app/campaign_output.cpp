@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -88,6 +89,20 @@ void describe_job(JobRecord& r, const CampaignJob& job, const CampaignLimits& li
   r.scenario_toml = job.scenario_toml;
 }
 
+namespace {
+// The whole fleet's energy in kWh, only where every train has a mass (and the job an answer).
+std::optional<double> total_energy_kwh(const JobRecord& r) {
+  if (r.train_names.empty()) return std::nullopt;
+  double total = 0.0;
+  for (std::size_t i = 0; i < r.train_names.size(); ++i) {
+    const double m_eff = i < r.train_effective_mass_kg.size() ? r.train_effective_mass_kg[i] : 0.0;
+    if (!(m_eff > 0.0) || i >= r.train_energy.size()) return std::nullopt;
+    total += r.train_energy[i] * m_eff / 3.6e6;
+  }
+  return total;
+}
+}  // namespace
+
 json record_to_json(const JobRecord& r) {
   json conv = json::array();
   for (const auto& [e, best] : r.convergence) conv.push_back({e, best});
@@ -95,8 +110,6 @@ json record_to_json(const JobRecord& r) {
   for (const JobParameter& p : r.parameters) params[p.name] = p.value;
   // Every train (a fleet's too): name, energy, times at the signals, sampled profile.
   json trains = json::array();
-  double total_kwh = 0.0;
-  bool all_mass = !r.train_names.empty();
   for (std::size_t i = 0; i < r.train_names.size(); ++i) {
     json t = {{"name", r.train_names[i]},
               {"energy", number_or_null(i < r.train_energy.size(), i < r.train_energy.size() ? r.train_energy[i] : 0.0)},
@@ -107,9 +120,6 @@ json record_to_json(const JobRecord& r) {
     if (m_eff > 0.0 && i < r.train_energy.size()) {
       t["effective_mass_kg"] = m_eff;
       t["energy_kwh"] = number_or_null(true, r.train_energy[i] * m_eff / 3.6e6);
-      total_kwh += r.train_energy[i] * m_eff / 3.6e6;
-    } else {
-      all_mass = false;
     }
     trains.push_back(std::move(t));
   }
@@ -141,7 +151,7 @@ json record_to_json(const JobRecord& r) {
           {"follower_profile", profile_to_json(r.follower_profile)},
           {"trains", trains},
           {"convergence", conv}};
-  if (all_mass) record["total_energy_kwh"] = number_or_null(true, total_kwh);
+  if (const auto kwh = total_energy_kwh(r)) record["total_energy_kwh"] = number_or_null(true, *kwh);
   // The line's profiles only where it has them: records of level lines stay as they were.
   if (!r.gradients.empty()) {
     json rows = json::array();
@@ -360,7 +370,7 @@ std::string runs_csv(const CampaignManifest& m, const std::map<std::string, JobR
   out << "job_index,id,scenario,strategy,starts";
   for (const std::string& name : m.sweep_names) out << "," << name;
   out << ",status,total_energy,leader_energy,follower_energy,unconstrained_energy,separation_cost,"
-         "evaluations,wall_s,kkt_residual_rel,probe_ok,message\n";
+         "total_energy_kwh,evaluations,wall_s,kkt_residual_rel,probe_ok,message\n";
   for (const CampaignJob& job : m.jobs) {
     const auto it = records.find(job.id);
     if (it == records.end()) continue;
@@ -369,9 +379,11 @@ std::string runs_csv(const CampaignManifest& m, const std::map<std::string, JobR
         << job.starts;
     for (const JobParameter& p : job.parameters) out << "," << format_number(p.value);
     const bool cost = r.ok && r.has_unconstrained;
+    const std::optional<double> kwh = total_energy_kwh(r);
     out << "," << r.status << "," << csv_number(r.ok, r.total_energy) << "," << csv_number(r.ok, r.leader_energy)
         << "," << csv_number(r.ok, r.follower_energy) << "," << csv_number(r.has_unconstrained, r.unconstrained_energy)
-        << "," << csv_number(cost, r.total_energy - r.unconstrained_energy) << "," << r.evaluations << ","
+        << "," << csv_number(cost, r.total_energy - r.unconstrained_energy) << ","
+        << csv_number(r.ok && kwh.has_value(), kwh.value_or(0.0)) << "," << r.evaluations << ","
         << csv_number(true, r.wall_s) << "," << csv_number(r.certificate_computed, r.kkt_residual_rel) << ","
         // Every row true or false, so that a reader (pandas) gets a boolean column: false also
         // when no certificate was computed, which the empty kkt_residual_rel tells apart.

@@ -513,7 +513,7 @@ power = [-1, 3]
   EXPECT_EQ(s.status, CampaignRunStatus::kSomeFailed);
   EXPECT_EQ(s.failed, 3);
   const std::string csv = read(d / "runs.csv");
-  EXPECT_NE(csv.find("bad_input,,,,,,0,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("bad_input,,,,,,,0,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("follower.power = -1: must be finite and > 0"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",infeasible,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("cannot pass x_1 by s_1 = 100 s"), std::string::npos) << csv;
@@ -1009,6 +1009,17 @@ TEST(CampaignRecords, EnergyKwhWhereTheTrainsHaveMasses) {
   JobRecord level = r;
   level.train_effective_mass_kg.assign(2, 0.0);
   EXPECT_EQ(record_to_json(level).dump().find("energy_kwh"), std::string::npos);
+
+  // runs.csv carries the same total, and an empty cell for a job without masses.
+  CampaignManifest m;
+  m.jobs = {job};
+  const std::map<std::string, JobRecord> with_mass = {{job.id, r}}, without = {{job.id, level}};
+  const auto rows = csv_rows(runs_csv(m, with_mass));
+  ASSERT_EQ(rows.size(), 2u);
+  const std::size_t kwh = column(rows[0], "total_energy_kwh");
+  ASSERT_LT(kwh, rows[0].size());
+  EXPECT_CLOSE(std::stod(rows[1][kwh]), j.at("total_energy_kwh").get<double>(), 1e-15);
+  EXPECT_EQ(csv_rows(runs_csv(m, without))[1][kwh], "");
 }
 
 TEST(CampaignRecords, LineProfilesRoundTripAndStayOutOfLevelRecords) {
