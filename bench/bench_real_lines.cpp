@@ -53,7 +53,7 @@ nlohmann::json reference_json(const reference::ReferenceProblem& problem, double
 
 int main(int argc, char** argv) {
   double k1 = 5.0, k2 = 10.0, min_time_s = 0.05;
-  bool reference_if_refused = true;
+  bool reference_if_refused = true, reference = true;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -62,8 +62,10 @@ int main(int argc, char** argv) {
       (a == "--k1" ? k1 : a == "--k2" ? k2 : min_time_s) = v;
     } else if (a == "--no-reference-if-refused") {
       reference_if_refused = false;
+    } else if (a == "--no-reference") {  // the exact solver only (quick checks of coverage)
+      reference = false;
     } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "usage: bench_real_lines [--k1 K] [--k2 K] [--min-time S] [--no-reference-if-refused] "
+      std::cerr << "usage: bench_real_lines [--k1 K] [--k2 K] [--min-time S] [--no-reference-if-refused] [--no-reference] "
                    "SCENARIO.toml...\n";
       return 2;
     } else {
@@ -113,7 +115,7 @@ int main(int argc, char** argv) {
       e["repeats"] = repeats;
       j["exact"] = e;
 
-      if (st.ok() || reference_if_refused) {
+      if (reference && (st.ok() || reference_if_refused)) {
         reference::ReferenceProblem one = app::reference_problem_of(sc);
         one.trains.resize(1);
         one.separation.clear();

@@ -200,11 +200,15 @@ enum class RunStatus { kOk, kNoHold, kUnsupported, kFailed };
 
 // An interruption of the hold at a steep stretch: a coast (steep downhill) or full power (steep
 // uphill) from x_a, where the speed is V, to x_b beyond the stretch, where it is V again and
-// alpha = V (the hold resumes with its tangent line).
+// alpha = V (the hold resumes with its tangent line). A coast still above V where the next steep
+// stretch begins crosses that one too (one coast across several stretches, alpha and lambda
+// carried across every change), until the speed is V again on a segment that is not steep.
 struct Interruption {
   PhaseKind kind = PhaseKind::kCoast;
   double x_a_m = 0.0, x_b_m = 0.0;
-  int stretch_first = 0, stretch_last = 0;  // its steep segments
+  int stretch_first = 0, stretch_last = 0;  // its (first) steep stretch
+  int crossed_last = 0;  // the last steep segment the arc crosses before x_b (>= stretch_last)
+  double x_free_m = 0.0;  // where the hold before it resumed (the earliest x_a)
   std::vector<Arc> arcs;
 };
 
@@ -305,42 +309,90 @@ class Run {
     }
     // The steep stretches after the power, each interrupted.
     double x_free = x_power_end_;  // the hold resumes here
-    // A steep downhill where the power ends is interrupted from a point of the power arc.
-    for (int k = power_end_segment_ + (steep_down(line_->segments[power_end_segment_]) ? 0 : 1);
-         k < n_seg;) {
-      if (!steep(line_->segments[k])) {
-        ++k;
-        continue;
-      }
-      const bool down = steep_down(line_->segments[k]);
-      int last = k;
-      while (last + 1 < n_seg && steep(line_->segments[last + 1])) {
-        if (steep_down(line_->segments[last + 1]) != down) {
-          message_ = "a steep downhill next to a steep uphill at x = " +
-                     fmt(line_->segments[last + 1].x0_m) + " m";
-          return RunStatus::kUnsupported;
+    auto seg = [&](int k) -> const Segment& { return line_->segments[k]; };
+    // The stretch of adjacent steep segments from k0 (all downhill or all uphill at V).
+    auto group = [&](int k0, int& last) {
+      const bool down = steep_down(seg(k0));
+      for (last = k0; last + 1 < n_seg && steep(seg(last + 1)); ++last) {
+        if (steep_down(seg(last + 1)) != down) {
+          message_ = "a steep downhill next to a steep uphill at x = " + fmt(seg(last + 1).x0_m) + " m";
+          return false;
         }
-        ++last;
       }
-      if (last + 1 >= n_seg) {
-        // The hold cannot resume before x_n: the final coast must begin before the stretch.
-        coast_limit_ = line_->segments[k].x0_m;
-        break;
-      }
-      Interruption in;
-      in.kind = down ? PhaseKind::kCoast : PhaseKind::kPower;
-      in.stretch_first = k;
-      in.stretch_last = last;
-      const RunStatus st = interrupt(in, x_free);
-      if (st != RunStatus::kOk) return st;
+      return true;
+    };
+    auto commit = [&](Interruption& in) {
       if (in.x_a_m < x_power_end_) {
         uncut_power_ = power_;
         uncut_power_end_ = {x_power_end_, static_cast<double>(power_end_segment_)};
         cut_power(in.x_a_m);
       }
       x_free = in.x_b_m;
-      interruptions_.push_back(std::move(in));
-      k = last + 1;
+      interruptions_.push_back(in);
+    };
+    // A steep downhill where the power ends is interrupted from a point of the power arc.
+    for (int k = power_end_segment_ + (steep_down(seg(power_end_segment_)) ? 0 : 1); k < n_seg;) {
+      if (!steep(seg(k))) {
+        ++k;
+        continue;
+      }
+      int last = k;
+      if (!group(k, last)) return RunStatus::kUnsupported;
+      if (last + 1 >= n_seg) {
+        // The hold cannot resume before x_n: the final coast must begin before the stretch.
+        coast_limit_ = seg(k).x0_m;
+        break;
+      }
+      Interruption in;
+      in.kind = steep_down(seg(k)) ? PhaseKind::kCoast : PhaseKind::kPower;
+      in.stretch_first = k;
+      in.stretch_last = last;
+      in.x_free_m = x_free;
+      RunStatus st = interrupt(in, x_free);
+      const std::string first_message = message_;
+      // Where the hold cannot resume between two steep downhills, one coast crosses both: the
+      // coast before this one crosses this stretch too where this one would have to begin
+      // before the previous one resumes; otherwise this one crosses the next stretch. The
+      // coast then returns to V (alpha = V) only after the last stretch it crosses.
+      bool final_coast = false;
+      for (int tries = 0; st == RunStatus::kUnsupported && in.kind == PhaseKind::kCoast && tries < n_seg; ++tries) {
+        if (blocked_by_previous_ && !interruptions_.empty() &&
+            interruptions_.back().kind == PhaseKind::kCoast) {
+          Interruption prev = interruptions_.back();
+          interruptions_.pop_back();
+          if (interruptions_.empty() && !uncut_power_.empty()) {
+            power_ = uncut_power_;
+            x_power_end_ = uncut_power_end_.first;
+            power_end_segment_ = static_cast<int>(uncut_power_end_.second);
+            uncut_power_.clear();
+            set_power_lines(train_->phi_slope(V_) - seg(power_end_segment_).accel_mps2);
+          }
+          prev.stretch_last = in.stretch_last;
+          in = prev;
+        } else {
+          int k2 = in.stretch_last + 1;
+          while (k2 < n_seg && !steep(seg(k2))) ++k2;
+          int last2 = k2;
+          if (k2 >= n_seg || !steep_down(seg(k2)) || !group(k2, last2)) break;
+          if (last2 + 1 >= n_seg) {
+            final_coast = true;  // the final coast crosses them all
+            break;
+          }
+          in.stretch_last = last2;
+        }
+        x_free = in.x_free_m;
+        st = interrupt(in, x_free);
+      }
+      if (final_coast) {
+        coast_limit_ = seg(in.stretch_first).x0_m;
+        break;
+      }
+      if (st != RunStatus::kOk) {
+        message_ = first_message;
+        return st;
+      }
+      commit(in);
+      k = in.crossed_last + 1;
     }
     x_free_ = x_free;
     return RunStatus::kOk;
@@ -594,9 +646,13 @@ class Run {
   }
 
   // The arc of in.kind from (x_a, V) until the speed is V again beyond the stretch; alpha there
-  // minus V, nullopt where the speed does not return to V before the next steep segment.
+  // minus V. A coast still above V at the next steep segment crosses it (and the stretches after
+  // it) until the speed is V again on a segment that is not steep. nullopt where the speed does
+  // not return to V (full power: before the next steep segment; a coast: before x_n, or it
+  // reaches V on a steep segment).
   std::optional<double> interruption_residual(Interruption& in, double x_a) const {
     in.arcs.clear();
+    in.crossed_last = in.stretch_last;
     const int n_seg = static_cast<int>(line_->segments.size());
     const double x_resume = line_->segments[in.stretch_last].x1_m;
     int k = segment_from(x_a);
@@ -613,8 +669,13 @@ class Run {
       const Segment& s = line_->segments[k];
       const PhaseIntegrals& I = line_->of(s);
       const double len = s.x1_m - x;
-      if (s.x0_m >= x_resume) {
-        if (steep(s)) return std::nullopt;
+      if (s.x0_m >= x_resume && steep(s)) {
+        // A coast above V crosses a later steep stretch; one that would reach V on it (a steep
+        // uphill) is not solved.
+        if (in.kind != PhaseKind::kCoast || !(v > V_)) return std::nullopt;
+        if (steep_up(s) && I.coast(v, V_).distance_m <= len) return std::nullopt;
+        in.crossed_last = k;
+      } else if (s.x0_m >= x_resume) {
         const bool back = in.kind == PhaseKind::kCoast ? v > V_ : v < V_;
         if (back) {
           const ArcIntegrals a = in.kind == PhaseKind::kCoast ? I.coast(v, V_) : I.power(v, V_);
@@ -646,6 +707,7 @@ class Run {
                               (in.kind == PhaseKind::kCoast ? "downhill" : "uphill") +
                               " from x = " + fmt(g_s) + " m";
     auto F = [&](double x_a) { return interruption_residual(in, x_a); };
+    blocked_by_previous_ = false;
     // The first interruption may start on the power from rest (a power - coast switch).
     const bool first = interruptions_.empty() && in.kind == PhaseKind::kCoast;
     const double x_start = first && g_s <= x_power_end_ ? x_power_end_ : g_s;
@@ -658,6 +720,7 @@ class Run {
     // Back from the stretch's start to a change of sign; where the hold no longer resumes,
     // towards the last point where it does.
     const BackBracket br = bracket_backwards(F, x_start, *f0, x_free, 60);
+    blocked_by_previous_ = !br.found() && x_free > line_->segments.front().x0_m;
     if (!br.found()) {
       message_ = where + ": no coast or power point before it lets the hold resume" +
                  (x_free > line_->segments.front().x0_m ? " after the previous one" : "");
@@ -665,7 +728,16 @@ class Run {
     }
     auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
     const auto x_a = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
-    if (!x_a || !F(*x_a)) return RunStatus::kFailed;
+    if (!x_a) return RunStatus::kFailed;
+    const auto f_root = F(*x_a);
+    // The residual jumps where the point the hold resumes moves to a later segment (the coast
+    // crosses one more stretch), and it is undefined where the coast does not return to V: a
+    // sign change across either is no root.
+    if (!f_root || !(std::abs(*f_root) <= 1e-6 * V_)) {
+      message_ = where + ": the point where the hold resumes jumps at x = " + fmt(*x_a) +
+                 " m (no coast or power point lets it resume with alpha = V)";
+      return RunStatus::kUnsupported;
+    }
     in.x_a_m = *x_a;
     return RunStatus::kOk;
   }
@@ -675,6 +747,7 @@ class Run {
   double V_, mu_;
   std::vector<Arc> power_, tail_;
   std::vector<Interruption> interruptions_;
+  bool blocked_by_previous_ = false;  // the last interrupt() found no point after the previous one
   double x_power_end_ = 0.0, x_free_ = 0.0, coast_limit_ = 0.0;
   std::vector<Arc> uncut_power_;                  // the power before a power - coast switch
   std::pair<double, double> uncut_power_end_{};  // its end and its segment

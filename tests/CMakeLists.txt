@@ -17,6 +17,10 @@ endfunction()
 ttsep_add_test(test_phase_integrals)
 ttsep_add_test(test_single_train_solver)
 ttsep_add_test(test_graded_track)
+if(TTSEP_HAVE_IPOPT)  # the graded shapes against the IPOPT transcription too
+  target_link_libraries(test_graded_track PRIVATE ttsep_reference)
+  target_compile_definitions(test_graded_track PRIVATE TTSEP_GRADED_WITH_REFERENCE=1)
+endif()
 
 # --- app layer (app/): unit tests and tests of the real ttsep binary ---
 ttsep_add_test(test_app)

@@ -17,6 +17,11 @@
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
 #include "inner/single_train_solver.hpp"
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+#include <iostream>
+
+#include "reference/reference_problem.hpp"
+#endif
 
 namespace ttsep {
 namespace {
@@ -388,6 +393,118 @@ TEST(GradedTrack, FinalCoastAcrossASteepDownhill) {
     EXPECT_LT(std::abs(a - b), 0.2 * (a + b)) << T << ": " << a << " vs " << b;
   }
 }
+
+// Two steep downhills (-6 per mille, 1500 m each) with a short gap between them where the
+// coast from the first is still above V when the second begins: one coast from before the
+// first crosses both (alpha and lambda carried across the four changes, the speed above V on
+// the gap) and the hold resumes after the second with alpha = V. With a longer gap the speed
+// returns to V between them, but the second stretch's coast would have to begin before that:
+// again one coast across both, which dips below V on the gap.
+Track two_steep_downhills(double gap_m) {
+  Track t{{0.0, 10000.0, 20000.0}};
+  t.gradients = {{0.0, 0.0}, {4000.0, -6.0}, {5500.0, 0.0}, {5500.0 + gap_m, -6.0},
+                 {7000.0 + gap_m, 0.0}};
+  return t;
+}
+
+TEST(GradedTrack, OneCoastAcrossTwoSteepDownhills) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  struct Case {
+    double gap_m, T;
+  };
+  // Gap 1500 m at T = 1000 s: the hold resumes between the two (two interruptions, as in
+  // SteepSectionsInterruptTheHold); every other case is one coast across both.
+  for (const Case& c : {Case{100.0, 1000.0}, Case{100.0, 1300.0}, Case{300.0, 1000.0},
+                        Case{300.0, 1300.0}, Case{800.0, 1000.0}, Case{800.0, 1300.0},
+                        Case{1500.0, 1300.0}}) {
+    SCOPED_TRACE("gap " + std::to_string(c.gap_m) + " m, T = " + std::to_string(c.T) + " s");
+    const Track track = two_steep_downhills(c.gap_m);
+    const double end_m = 7000.0 + c.gap_m;
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, c.T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    const double V = st.hold_speeds_mps[0];
+    // hold, one coast from before x = 4000 to beyond the second stretch, hold again at V.
+    int start = -1, resume = -1;
+    for (int i = 1; i + 1 < static_cast<int>(st.phases.size()); ++i) {
+      if (start < 0 && st.phases[i - 1].kind == PhaseKind::kHold && st.phases[i].kind == PhaseKind::kCoast)
+        start = i;
+      if (start >= 0 && resume < 0 && st.phases[i].kind == PhaseKind::kHold) resume = i;
+    }
+    ASSERT_GE(start, 0);
+    ASSERT_GT(resume, start);
+    EXPECT_LT(st.phases[start].x_start_m, 4000.0);
+    EXPECT_GT(st.phases[resume].x_start_m, end_m);
+    for (int i = start; i < resume; ++i) EXPECT_EQ(st.phases[i].kind, PhaseKind::kCoast) << i;
+    EXPECT_CLOSE(st.phases[resume].v_start_mps, V, 1e-12);
+
+    // dJ/dT against a central difference.
+    const double h = 0.5;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+
+    // Brute force: the coast started earlier or later (the hold after it relaxing back to V)
+    // costs more, symmetrically to first order: its start is where alpha = V after the second
+    // stretch, not after the first.
+    auto shift_start = [start](std::vector<Phase>& phases, double dx) {
+      phases[start - 1].x_end_m += dx;
+      phases[start].x_start_m += dx;
+    };
+    const double room = std::min(st.phases[start - 1].x_end_m - st.phases[start - 1].x_start_m,
+                                 st.phases[start].x_end_m - st.phases[start].x_start_m);
+    // d is 0.5 V here (~12 m), so the excess at d / 4 (~2e-5 J/kg) is within a few times the
+    // ODE's noise (1e-8 relative, ~5e-6 J/kg); the symmetry is checked at d / 2 (~9e-5 J/kg).
+    const double d = std::min({20.0, 0.5 * room, 0.5 * V});
+    auto excess = excess_of_perturbed_runs(train, track, w, st, shift_start, {-d, -0.5 * d, 0.5 * d, d});
+    EXPECT_GT(excess[-d], 1e-7 * st.energy);
+    EXPECT_GT(excess[d], 1e-7 * st.energy);
+    const double a = excess[-0.5 * d], b = excess[0.5 * d];
+    EXPECT_LT(std::abs(a - b), 0.2 * (a + b)) << a << " vs " << b;
+  }
+}
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+// The same shape against the IPOPT transcription (reference/): its energy approaches the exact
+// one as the mesh doubles, from above, within its last mesh step.
+TEST(GradedTrack, OneCoastAcrossTwoSteepDownhillsMatchesTheReference) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  const Track track = two_steep_downhills(300.0);
+  const double T = 1000.0;
+  const Strategy exact = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T));
+  ASSERT_TRUE(exact.ok()) << exact.message;
+  reference::ReferenceProblem p;
+  p.signals_m = track.signals_m;
+  for (const GradientChange& g : track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
+  reference::ReferenceTrain rt;  // the seed train
+  rt.power_w_per_kg = train.power_w_per_kg;
+  rt.brake_mps2 = train.brake_mps2;
+  rt.r0_mps2 = train.r0_mps2;
+  rt.r1_per_s = train.r1_per_s;
+  rt.r2_per_m = train.r2_per_m;
+  rt.arrive_s = T;
+  p.trains = {rt};
+  ASSERT_EQ(p.validate(), "");
+  std::vector<double> e;
+  for (double k : {5.0, 10.0, 20.0}) {
+    reference::ReferenceOptions o;
+    o.points_per_km = k;
+    const reference::ReferenceSummary r = reference::solve_reference(p, o);
+    ASSERT_TRUE(r.ok()) << r.short_report();
+    e.push_back(r.total_energy);
+  }
+  EXPECT_LT(std::abs(e[1] - exact.energy), std::abs(e[0] - exact.energy));
+  EXPECT_LT(std::abs(e[2] - exact.energy), std::abs(e[1] - exact.energy));
+  EXPECT_LE(exact.energy, e[2] * (1.0 + 1e-9));  // at or below the transcription
+  EXPECT_LE(std::abs(e[2] - exact.energy), std::abs(e[2] - e[1])) << exact.energy << " " << e[2];
+  std::cout << "one coast across two steep downhills: exact " << exact.energy
+            << ", reference K = 5, 10, 20: " << e[0] << ", " << e[1] << ", " << e[2] << "\n";
+}
+#endif
 
 // A force limit (p <= min(P, F v)): the power from rest runs at the force limit up to P / F,
 // then at full power; checked on rolling lines, with steep sections, against forward
