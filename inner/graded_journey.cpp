@@ -373,9 +373,15 @@ class Run {
           int k2 = in.stretch_last + 1;
           while (k2 < n_seg && !steep(seg(k2))) ++k2;
           int last2 = k2;
-          if (k2 >= n_seg || !steep_down(seg(k2)) || !group(k2, last2)) break;
+          // No steep stretch after it (or only one that ends at x_n): the hold does not resume
+          // before x_n, and the final coast begins before this stretch and crosses the rest.
+          if (k2 >= n_seg) {
+            final_coast = true;
+            break;
+          }
+          if (!steep_down(seg(k2)) || !group(k2, last2)) break;
           if (last2 + 1 >= n_seg) {
-            final_coast = true;  // the final coast crosses them all
+            final_coast = true;
             break;
           }
           in.stretch_last = last2;

@@ -357,13 +357,17 @@ TEST(GradedTrack, SteepSectionsInterruptTheHold) {
 }
 
 // A steep downhill to the end of the line: the final coast begins before it, crosses it
-// (faster, then slower) and brakes where its line reaches zero; the hold never resumes.
+// (faster, then slower) and brakes where its line reaches zero; the hold never resumes. The
+// same where the downhill ends 1 km before x_n: the coast after it is still above V at x_n.
 TEST(GradedTrack, FinalCoastAcrossASteepDownhill) {
   const SingleTrainSolver solver;
   const Train train = seed_train();
-  Track track{{0.0, 10000.0, 20000.0}};
-  track.gradients = {{0.0, 0.0}, {16000.0, -6.0}};
+  for (double downhill_end_m : {20000.0, 19000.0})
   for (double T : {1000.0, 1400.0}) {
+    SCOPED_TRACE("downhill to " + std::to_string(downhill_end_m) + " m");
+    Track track{{0.0, 10000.0, 20000.0}};
+    track.gradients = {{0.0, 0.0}, {16000.0, -6.0}};
+    if (downhill_end_m < 20000.0) track.gradients.push_back({downhill_end_m, 0.0});
     const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
     const Strategy st = solver.solve(train, track, w);
     ASSERT_TRUE(st.ok()) << "T = " << T << ": " << st.message;
