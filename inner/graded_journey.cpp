@@ -936,8 +936,10 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
                     std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
                         fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
                         " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
-                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) +
-                        " m); binding speed limits are not yet solved exactly (`ttsep reference` "
+                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) + " m on " +
+                        (limit < V ? std::string("a hold speed above the limit, ") + hold_label + " m/s"
+                                   : std::string("a ") + to_string(a.kind) + " arc above the " + hold_label + " m/s") +
+                        "); binding speed limits are not yet solved exactly (`ttsep reference` "
                         "solves them)");
     }
   }
