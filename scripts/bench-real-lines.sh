@@ -53,6 +53,22 @@ done
 start=$(date +%s)
 "$driver" --k1 "$k1" --k2 "$k2" --min-time 0.2 "${files[@]}" > "$out/real-lines.jsonl"
 driver_s=$(( $(date +%s) - start ))
+# A solved case outside the coarse meshes' error bound is checked again at K = 80 and 160 (the
+# reference can converge slowly at coarse meshes; the fine pair decides).
+python3 - "$out/real-lines.jsonl" > "$work/fine.txt" <<'EOF'
+import json, sys
+for l in open(sys.argv[1]):
+    r = json.loads(l)
+    rr = r.get("reference") or []
+    if r["exact"]["status"] == "optimal" and len(rr) == 2 and all(x["status"] == "optimal" for x in rr):
+        gap, mesh = rr[1]["energy"] - r["exact"]["energy"], rr[0]["energy"] - rr[1]["energy"]
+        if not (0 <= gap <= mesh):
+            print(r["file"])
+EOF
+: > "$out/real-lines-fine.jsonl"
+if [ -s "$work/fine.txt" ]; then
+  "$driver" --k1 80 --k2 160 --min-time 0 $(cat "$work/fine.txt") > "$out/real-lines-fine.jsonl"
+fi
 
 # Two-train optimize (search plus certificate): the reference line +5 per mille (solved alone)
 # and CH_StGallen_Wil (refused alone), each VIRM6 at 1.2 with the import's default headway, and
@@ -90,11 +106,16 @@ else
 fi
 
 python3 - "$out/real-lines.jsonl" "$out/real-lines-optimize.json" "$k1" "$k2" "$driver_s" "$(date -u +%Y-%m-%d)" \
-  > "$out/real-lines.md" <<'EOF'
-import json, re, statistics, sys
+  "$out/real-lines-fine.jsonl" > "$out/real-lines.md" <<'EOF'
+import json, os, re, statistics, sys
 from collections import Counter
-jsonl, optf, k1, k2, driver_s, day = sys.argv[1:]
+jsonl, optf, k1, k2, driver_s, day, finef = sys.argv[1:]
 recs = [json.loads(l) for l in open(jsonl)]
+fine = {}
+if os.path.exists(finef):
+    for l in open(finef):
+        r = json.loads(l)
+        fine[r["file"]] = r
 opts = [json.loads(l) for l in open(optf)]
 perf = [r for r in recs if r["file"].split("/")[-1].startswith("perf-")]
 cases = [r for r in recs if r not in perf]
@@ -132,6 +153,7 @@ print(f"**{len(cases)} cases: {len(solved)} solved exactly, {len(refused)} refus
       f"{len(other)} other.**\n")
 
 ok = bad = 0
+nfine = []
 ratios = []
 rows = []
 for r in solved:
@@ -142,12 +164,23 @@ for r in solved:
     gap = b["energy"] - e
     mesh = a["energy"] - b["energy"]
     passed = gap >= 0 and gap <= mesh
+    verdict = "yes" if passed else "**no**"
+    fr = fine.get(r["file"])
+    if not passed and fr and all(x["status"] == "optimal" for x in fr.get("reference") or []):
+        fa, fb = fr["reference"]
+        fgap, fmesh = fb["energy"] - e, fa["energy"] - fb["energy"]
+        passed = 0 <= fgap <= fmesh
+        verdict = (f"yes at K = 80, 160 ({fa['energy']:.6f}, {fb['energy']:.6f}: "
+                   f"J_ref − J = {fgap:.6f} ≤ {fmesh:.6f})" if passed else "**no** (also at K = 80, 160)")
+        nfine.append(r)
     ok += passed; bad += not passed
     ratio = b["wall_s"] / r["exact"]["solve_s"]
     ratios.append(ratio)
-    rows.append((r, gap, mesh, ratio, "yes" if passed else "**no**"))
+    rows.append((r, gap, mesh, ratio, verdict))
 print(f"Acceptance (at or below the reference, within its mesh error): **{ok} of {len(solved)} solved cases pass**"
-      + (f", {bad} fail" if bad else "") + ".")
+      + (f", {bad} fail" if bad else "")
+      + (f" ({len(nfine)} outside the K = {k1}, {k2} bound, checked again at K = 80 and 160, where the "
+         "reference's coarse meshes converge slowly: `real-lines-fine.jsonl`)" if nfine else "") + ".")
 if ratios:
     print(f"Speed ratio (reference wall at K = {k2} / exact solve): median {statistics.median(ratios):.0f}×, "
           f"min {min(ratios):.0f}×, max {max(ratios):.0f}×; "
@@ -192,7 +225,7 @@ for r in perf:
           f"{f(b and b['wall_s'], 2)} s | {met}{why} |")
 if solved:
     fast = [r["exact"]["solve_s"] for r in solved]
-    print(f"| single-train solve ≤ 5 ms (the solved cases above, 48.5 km, 28 sections) | {len(solved)} cases | "
+    print(f"| single-train solve ≤ 5 ms (the solved cases above) | {len(solved)} cases | "
           f"median {statistics.median(fast)*1e3:.2f} ms, max {max(fast)*1e3:.2f} ms | "
           f"{'yes' if max(fast) <= 5e-3 else 'no'} ({sum(x <= 5e-3 for x in fast)} of {len(fast)} ≤ 5 ms) |")
 for o in opts:
@@ -206,11 +239,15 @@ for o in opts:
           f"{(o['message'] or '')[:200]} | {met} |")
 fast = [r["exact"]["solve_s"] for r in solved] or [0.0]
 refw = [ref(r, 1)["wall_s"] for r in solved if ref(r, 1)] or [0.0]
-print("\nWhy: the 30 km target line is refused by the exact solver today (its steep downhills and "
-      "binding limits are not yet solved shapes), so no solve time exists for it; on the 48.5 km line "
-      "the graded path (inner/graded_journey.*) is new and untuned: its time varies "
-      f"{min(fast)*1e3:.1f}–{max(fast)*1e3:.0f} ms between cases of one shape (power, hold, coast, brake; "
-      "the slow ones on −10 ‰ and at long journeys), while the reference at K = 10 takes "
+print("\nWhy: the 30 km target line is refused by the exact solver today: its steep downhills are "
+      "solved shapes now (one coast across several stretches), but a speed limit binds on every case "
+      "of it (a hold at a limit below V, or a limit that the coast on a steep downhill exceeds), which "
+      "is not yet a solved shape, so no solve time exists for it; its refusal takes 0.5–2.2 s (the hold "
+      "speed's bisection runs to the end, every run searching the interruptions' roots and their "
+      "widenings, before the certificate finds the limit). The graded path (inner/graded_journey.*) is "
+      "untuned: its time varies "
+      f"{min(fast)*1e3:.1f}–{max(fast)*1e3:.0f} ms between the solved cases (the slow ones on −10 ‰, at "
+      "long journeys and on SE_Vasteras_Kolback's many steep downhills), while the reference at K = 10 takes "
       f"{min(refw):.2f}–{max(refw):.2f} s, so the ratio is below 100× wherever the exact solve takes "
       "more than a few ms. Binding windows on graded track are solved where every block between "
       "pins has a hold (inner/graded_journey.cpp); a pin too close to the end for a hold after it, "

@@ -837,6 +837,18 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   EXPECT_NE(st.message.find("track.speed_limit: the limit of 15 m/s from x = 5000 m binds"),
             std::string::npos)
       << st.message;
+  EXPECT_NE(st.message.find("on a hold speed above the limit"), std::string::npos) << st.message;
+  // A limit above the hold speed that the coast on a steep downhill exceeds: the other kind.
+  Track downhill_limited = steep_line(-6.0);
+  const Strategy down_alone = solver.solve(train, downhill_limited, TimeWindows::unconstrained(2, 0.0, 1000.0));
+  ASSERT_TRUE(down_alone.ok()) << down_alone.message;
+  double v_top = 0.0;
+  for (const Phase& ph : down_alone.phases) v_top = std::max({v_top, ph.v_start_mps, ph.v_end_mps});
+  ASSERT_GT(v_top, down_alone.hold_speeds_mps[0] + 0.2);
+  downhill_limited.speed_limits = {{0.0, kInf}, {3000.0, v_top - 0.1}, {8000.0, kInf}};
+  st = solver.solve(train, downhill_limited, TimeWindows::unconstrained(2, 0.0, 1000.0));
+  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(st.message.find("on a coast arc above the hold speed"), std::string::npos) << st.message;
   limited.speed_limits = {{0.0, kInf}, {5000.0, alone.hold_speeds_mps[0] + 0.01}};
   st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
   ASSERT_TRUE(st.ok()) << st.message;
