@@ -6,6 +6,7 @@
 // and mixed) it converges, keeps every pair's separation, and bounds ttsep's fleet optimum.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -1258,6 +1259,138 @@ TEST(ReferenceRealLine, BindingWindowOnGradedTrackMatchesTheExactSolver) {
     // Without the window the optimum is lower: the window binds in the reference too.
     EXPECT_GT(energies[2], alone.energy);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// ---- `ttsep optimize` on a real line against the joint transcription (issue 14) ---------------
+
+// Two trains on TTOBench's reference line +5 per mille (data/ttobench/), imported as
+// campaigns/scenarios/ttobench-plus5-virm6-flirt.toml is (its header has the command): the VIRM6
+// leads at 1.2 x its fastest run, the FLIRT follows `depart_s` later at 1.25 x its own; signals
+// every 2 km except one 6 km block from 24 to 30 km (the start of the uphill). That block is
+// the longest section by far, so a follower close behind waits for the leader to clear it: the
+// separation binds there (the leader's latest time at x_13, the follower's earliest at x_12),
+// between two holds, and nowhere else.
+std::string imported_two_train_toml(double depart_s) {
+  app::ImportArgs args;
+  const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
+  args.track_path = data + "tracks/00_var_gradient_plus_5.json";
+  args.train_path = data + "trains/NL_Intercity_VIRM6.json";
+  args.follower_train_path = data + "trains/CH_Stadler_FLIRT_TPF.json";
+  args.signals = "2000,4000,6000,8000,10000,12000,14000,16000,18000,20000,22000,24000,"
+                 "30000,32000,34000,36000,38000,40000,42000,44000,46000,48000";
+  args.journey_factor = 1.2;
+  args.follower_journey_factor = 1.25;
+  args.follower_depart_s = depart_s;
+  return app::import_ttobench(args);
+}
+
+// The optimum of `ttsep optimize` (search plus certificate) where the separation binds, against
+// the reference's joint transcription of both trains with the separation: at or below it and
+// within its mesh error, measured from two meshes (0 <= J_ref(K2) - J <= J_ref(K1) - J_ref(K2),
+// K2 = 2 K1, as for the single-train cases above), and the reference's passing times (the
+// appointed times where the separation binds) close to ttsep's.
+TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferencesMeshError) {
+  const double depart_s = 120.0;
+  const std::string toml = imported_two_train_toml(depart_s);
+  const app::Scenario sc = app::parse_scenario(toml, "plus5-virm6-flirt");
+  ASSERT_EQ(sc.n_sections(), 23);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("ttsep_test_reference_" + std::to_string(::getpid()) + ".toml"))
+                               .string();
+  std::ofstream(path) << toml;
+  app::OptimizeArgs args;
+  args.scenario_path = path;
+  args.json = true;
+  args.no_lcm = true;
+  args.quiet = true;
+  args.threads = 1;
+  std::ostringstream out, err;
+  const int rc = app::run_optimize(args, out, err);
+  std::filesystem::remove(path);
+  ASSERT_EQ(rc, 0) << err.str() << out.str();
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  ASSERT_EQ(j["status"], "converged") << j["message"];
+  // Certified: the KKT residual at the optimum and the probe (outer/certificate.*).
+  ASSERT_TRUE(j["certificate"].is_object()) << j["message"];
+  EXPECT_LE(j["certificate"]["kkt_residual_rel"].get<double>(), 1e-6);
+  EXPECT_TRUE(j["certificate"]["probe_ok"].get<bool>());
+  // The separation binds at the 6 km block: the leader's latest time at x_13 and the follower's
+  // earliest at x_12, one appointed time s_13.
+  const int n = sc.n_sections();
+  EXPECT_EQ(j["leader"]["active"].get<std::vector<int>>(), std::vector<int>{13});
+  EXPECT_EQ(j["follower"]["active"].get<std::vector<int>>(), std::vector<int>{12});
+  const double ttsep_j = j["total_energy"].get<double>();
+  const double unconstrained = j["unconstrained_energy"].get<double>();
+  const std::vector<double> s = j["s"];
+  const std::vector<std::vector<double>> times = {j["leader"]["times"], j["follower"]["times"]};
+  ASSERT_EQ(s.size(), static_cast<std::size_t>(n + 2));
+
+  const ReferenceProblem p = app::reference_problem_of(sc);
+  ASSERT_EQ(p.n_trains(), 2);
+  std::vector<ReferenceSummary> ref;
+  for (double k : {10.0, 20.0}) {
+    ReferenceOptions o;
+    o.points_per_km = k;
+    ref.push_back(solve_reference(p, o));
+    ASSERT_TRUE(ref.back().ok()) << "K = " << k << ": " << ref.back().short_report();
+  }
+  expect_satisfies_the_model(p, ref[1]);
+  expect_within_the_limits(p, ref[1]);
+  const double mesh_error = ref[0].total_energy - ref[1].total_energy;
+  const double gap = ref[1].total_energy - ttsep_j;
+  std::cout.precision(10);
+  std::cout << "two trains on +5 per mille (VIRM6, FLIRT " << depart_s << " s behind): ttsep "
+            << ttsep_j << " (unconstrained " << unconstrained << ", " << j["evaluations"]
+            << " evaluations), J_ref(10) = " << ref[0].total_energy << ", J_ref(20) = "
+            << ref[1].total_energy << "\n";
+  EXPECT_GT(mesh_error, 0.0);  // converging from above, as the bound assumes
+  EXPECT_GE(gap, 0.0) << "ttsep above the reference";
+  EXPECT_LE(gap, mesh_error);
+  // The separation costs more than the mesh error: the check is of a binding optimum.
+  EXPECT_GT(ttsep_j - unconstrained, 10.0 * mesh_error);
+  EXPECT_GT(ref[1].total_energy - unconstrained, 10.0 * mesh_error);
+
+  // Passing times: ttsep's within the reference's own change between the two meshes (the
+  // largest over all signals and both trains) of the finer mesh's.
+  double time_mesh = 0.0, time_gap = 0.0;
+  for (int i = 0; i < 2; ++i)
+    for (int jj = 0; jj <= n; ++jj) {
+      time_mesh = std::max(time_mesh, std::abs(ref[0].trains[i].clearance_s[jj] -
+                                               ref[1].trains[i].clearance_s[jj]));
+      time_gap = std::max(time_gap, std::abs(ref[1].trains[i].clearance_s[jj] - times[i][jj]));
+    }
+  std::cout << "  passing times: largest |t_ttsep - t_ref(20)| = " << time_gap
+            << " s, largest |t_ref(10) - t_ref(20)| = " << time_mesh << " s\n";
+  EXPECT_LE(time_gap, time_mesh);
+  EXPECT_LT(time_mesh, 1.0);  // of journeys of about 1,600 s
+  // The appointed time where the separation binds: the reference's leader clears x_13 when its
+  // follower passes x_12 (the pair binds there too), at ttsep's s_13.
+  const double margin = ref[1].trains[1].clearance_s[12] - ref[1].trains[0].clearance_s[13];
+  EXPECT_LT(std::abs(margin), 1e-3);
+  EXPECT_LE(std::abs(ref[1].trains[0].clearance_s[13] - s[13]), time_mesh);
+  // ttsep's trains pass there at s_13 (the pins; to the journey's relative 1e-9, the inner
+  // solver's time tolerance).
+  EXPECT_NEAR(times[0][13], s[13], 1e-9 * s[n]);
+  EXPECT_NEAR(times[1][12], s[13], 1e-9 * s[n]);
+
+  // The reference's binding appointed time is one ttsep's search could have chosen: its exact
+  // energy there is at least ttsep's optimum and at most the reference's plus its mesh error.
+  // (Only s_13: at all of the reference's clearance times the leader would have to pass x_18 to
+  // x_22 some 0.1 s earlier than it does, pins before its final coast that the exact solver
+  // refuses, "no hold after the pin", inner/graded_journey.cpp.)
+  std::vector<double> at = s;
+  at[13] = ref[1].trains[0].clearance_s[13];
+  const outer::SeparationProblem problem(app::line_of(sc));
+  const outer::SeparationEvaluation e = problem.evaluate_full(at);
+  ASSERT_TRUE(e.feasible) << e.message;
+  std::cout << "  ttsep's exact energy at the reference's s_13 = " << at[13] << " s: " << e.total_energy
+            << "\n";
+  EXPECT_GE(e.total_energy, ttsep_j * (1.0 - 1e-9));  // the outer tolerance
+  EXPECT_LE(e.total_energy, ref[1].total_energy + mesh_error);
 }
 
 }  // namespace
