@@ -1292,7 +1292,10 @@ std::string imported_two_train_toml(double depart_s) {
 // the reference's joint transcription of both trains with the separation: at or below it and
 // within its mesh error, measured from two meshes (0 <= J_ref(K2) - J <= J_ref(K1) - J_ref(K2),
 // K2 = 2 K1, as for the single-train cases above), and the reference's passing times (the
-// appointed times where the separation binds) close to ttsep's.
+// appointed times where the separation binds) close to ttsep's. K1 = 20 per km: from 5 to 20 the
+// joint transcription of this line converges more slowly than second order, and on the same
+// scenario with the follower 150 s behind J_ref(10) < J_ref(20) (results/bench/
+// real-lines-optimize.md), so the coarser pair would not bound its error.
 TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferencesMeshError) {
   const double depart_s = 120.0;
   const std::string toml = imported_two_train_toml(depart_s);
@@ -1332,7 +1335,7 @@ TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferences
   const ReferenceProblem p = app::reference_problem_of(sc);
   ASSERT_EQ(p.n_trains(), 2);
   std::vector<ReferenceSummary> ref;
-  for (double k : {10.0, 20.0}) {
+  for (double k : {20.0, 40.0}) {
     ReferenceOptions o;
     o.points_per_km = k;
     ref.push_back(solve_reference(p, o));
@@ -1345,7 +1348,7 @@ TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferences
   std::cout.precision(10);
   std::cout << "two trains on +5 per mille (VIRM6, FLIRT " << depart_s << " s behind): ttsep "
             << ttsep_j << " (unconstrained " << unconstrained << ", " << j["evaluations"]
-            << " evaluations), J_ref(10) = " << ref[0].total_energy << ", J_ref(20) = "
+            << " evaluations), J_ref(20) = " << ref[0].total_energy << ", J_ref(40) = "
             << ref[1].total_energy << "\n";
   EXPECT_GT(mesh_error, 0.0);  // converging from above, as the bound assumes
   EXPECT_GE(gap, 0.0) << "ttsep above the reference";
@@ -1363,8 +1366,8 @@ TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferences
                                                ref[1].trains[i].clearance_s[jj]));
       time_gap = std::max(time_gap, std::abs(ref[1].trains[i].clearance_s[jj] - times[i][jj]));
     }
-  std::cout << "  passing times: largest |t_ttsep - t_ref(20)| = " << time_gap
-            << " s, largest |t_ref(10) - t_ref(20)| = " << time_mesh << " s\n";
+  std::cout << "  passing times: largest |t_ttsep - t_ref(40)| = " << time_gap
+            << " s, largest |t_ref(20) - t_ref(40)| = " << time_mesh << " s\n";
   EXPECT_LE(time_gap, time_mesh);
   EXPECT_LT(time_mesh, 1.0);  // of journeys of about 1,600 s
   // The appointed time where the separation binds: the reference's leader clears x_13 when its
