@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "inner/fastest_run.hpp"
@@ -88,9 +89,68 @@ std::string fmt(double v) {
   return o.str();
 }
 
-// Necessary conditions from the fastest run; each is also sufficient for one-sided windows.
-bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows& w,
-                    double tolerance_s, const SolverTolerances& tol, Strategy& out) {
+// The least time from x_j at speed v_mps to rest at x_n (level track): full power, then full
+// brake (or a brake at once where even that only just stops in time). Infinity where the
+// train cannot stop by x_n.
+double quickest_to_rest_s(const PhaseIntegrals& pi, double v_mps, double length_m) {
+  const ArcIntegrals stop = pi.brake(v_mps, 0.0);
+  if (stop.distance_m > length_m) return std::numeric_limits<double>::infinity();
+  auto short_of = [&](double u) {
+    return pi.power(v_mps, u).distance_m + pi.brake(u, 0.0).distance_m - length_m;
+  };
+  // The power arc's distance grows without bound towards the top speed: a root exists.
+  const double v_top = pi.top_speed_mps();
+  double hi = v_mps + 0.5 * (v_top - v_mps);
+  while (!(short_of(hi) > 0.0) && v_top - hi > 1e-12 * v_top) hi = v_top - 0.25 * (v_top - hi);
+  if (!(short_of(hi) > 0.0)) return std::numeric_limits<double>::infinity();
+  const double u = short_of(v_mps) >= 0.0 ? v_mps : toms748(short_of, v_mps, hi);
+  return pi.power(v_mps, u).time_s + pi.brake(u, 0.0).time_s;
+}
+
+// A latest time at i followed by an earliest time at j: to arrive at x_n in time after
+// passing x_j no earlier than its earliest time, the train must pass x_j at least at the speed
+// v_j whose quickest run to rest takes the time left; and to have v_j at x_j it must run at
+// least on the full-power curve that ends there (nothing accelerates faster), which takes the
+// stretch from x_i in a bounded time when that curve does not start from rest inside it.
+// Returns how much later than its latest time x_i would have to be passed (<= 0: no
+// conflict). The fastest run's checks do not see this: each window alone is met.
+double latest_then_earliest_violation_s(const PhaseIntegrals& pi, const Track& track,
+                                        const TimeWindows& w, int i, int j) {
+  const int n = track.n_sections();
+  const double rest_m = track.signals_m[n] - track.signals_m[j];
+  const double left_s = w.arrive_s - w.earliest_s[j];
+  if (!(quickest_to_rest_s(pi, 0.0, rest_m) > left_s)) return -1.0;  // from rest in time
+  // The slowest such speed: the quickest time falls as the speed rises, up to the speed from
+  // which a full brake stops exactly at x_n.
+  auto stop_short = [&](double v) { return pi.brake(v, 0.0).distance_m - rest_m; };
+  const double v_top = pi.top_speed_mps();
+  const double v_stop = stop_short(v_top * (1.0 - 1e-12)) > 0.0
+                            ? toms748(stop_short, 0.0, v_top * (1.0 - 1e-12))
+                            : v_top * (1.0 - 1e-12);
+  // (Just below the speed that stops exactly at x_n, where rounding could not stop.)
+  const double v_hi = v_stop * (1.0 - 1e-9);
+  if (!std::isfinite(v_hi) || !(quickest_to_rest_s(pi, v_hi, rest_m) <= left_s))
+    return -1.0;  // not even the fastest speed: the fastest run's checks refuse it
+  const double v_j = toms748(
+      [&](double v) { return quickest_to_rest_s(pi, v, rest_m) - left_s; }, 0.0, v_hi);
+  if (!(v_j > 0.0)) return -1.0;
+  const double stretch_m = track.signals_m[j] - track.signals_m[i];
+  if (!(pi.power(0.0, v_j).distance_m > stretch_m)) return -1.0;  // may stop and wait inside
+  const double v_i =
+      toms748([&](double v) { return pi.power(v, v_j).distance_m - stretch_m; }, 0.0, v_j);
+  if (!std::isfinite(v_i)) return -1.0;
+  const double longest_s = pi.power(v_i, v_j).time_s;
+  return w.earliest_s[j] - longest_s - w.latest_s[i];
+}
+
+// The infeasible answer for the worst violation found.
+Strategy infeasible(const FastestRun& fr, const TimeWindows& w, const Violation& worst);
+
+// Necessary conditions from the fastest run; each is also sufficient for one-sided windows
+// (two-sided ones, a middle train of a fleet, add check_latest_then_earliest).
+bool check_feasible(const FastestRun& fr, const Track& track,
+                    const TimeWindows& w, double tolerance_s, const SolverTolerances& tol,
+                    Strategy& out) {
   const int n = track.n_sections();
   const double slack = w.arrive_s - w.depart_s - fr.journey_time_s();
   Violation worst;
@@ -113,7 +173,36 @@ bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows&
   }
   // A window met by the fastest run to within rounding is met.
   if (worst.seconds <= tolerance_s) return true;
-  out = failed(SolveStatus::kInfeasible, "");
+  out = infeasible(fr, w, worst);
+  return false;
+}
+
+// The conditions of latest_then_earliest_violation_s, only where an earliest time follows a
+// latest one (never for one-sided windows: each such pair costs a few root solves). After
+// the fastest run's checks and the forced runs, which give the exact violation where they
+// apply (this one is a lower bound).
+bool check_latest_then_earliest(const FastestRun& fr, const PhaseIntegrals& pi,
+                                const Track& track, const TimeWindows& w, double tolerance_s,
+                                Strategy& out) {
+  Violation worst;
+  worst.seconds = 0.0;
+  int first_latest = -1;
+  for (int j = 1; j < track.n_sections(); ++j) {
+    if (first_latest < 0 && w.has_latest(j)) first_latest = j;
+    if (first_latest < 0 || first_latest >= j || !w.has_earliest(j)) continue;
+    for (int i = first_latest; i < j; ++i) {
+      if (!w.has_latest(i)) continue;
+      const double seconds = latest_then_earliest_violation_s(pi, track, w, i, j);
+      if (seconds > worst.seconds) worst = Violation{i, BoundKind::kLatest, seconds};
+    }
+  }
+  if (worst.seconds <= tolerance_s) return true;
+  out = infeasible(fr, w, worst);
+  return false;
+}
+
+Strategy infeasible(const FastestRun& fr, const TimeWindows& w, const Violation& worst) {
+  Strategy out = failed(SolveStatus::kInfeasible, "");
   out.violation = worst;
   std::ostringstream msg;
   if (worst.bound == BoundKind::kArrival) {
@@ -126,7 +215,7 @@ bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows&
         << " s cannot be met; missed by at least " << fmt(worst.seconds) << " s";
   }
   out.message = msg.str();
-  return false;
+  return out;
 }
 
 // ev: the evaluation of st (with the signals located) that the last check was made on.
@@ -223,6 +312,9 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
   ctx.fastest_times_s = fr.signal_times_s;
   if (forced_run(ctx.integrals, track, windows, fr, options.window_tolerance_s, tol.wait_time_rel,
                  out))
+    return out;
+  if (!check_latest_then_earliest(fr, ctx.integrals, track, windows, options.window_tolerance_s,
+                                  out))
     return out;
 
   const int max_iter = options.max_active_set_iterations > 0 ? options.max_active_set_iterations

@@ -343,7 +343,12 @@ set_tests_properties(random_windows_sample PROPERTIES LABELS random_campaign TIM
 file(GLOB TTSEP_RANDOM_WINDOWS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/random_windows/*.toml)
 foreach(file ${TTSEP_RANDOM_WINDOWS_FILES})
   get_filename_component(stem ${file} NAME_WE)
-  ttsep_cli_test(random_windows_${stem} "solve|${file}" 0)
+  if(stem MATCHES "^infeasible-")
+    # Infeasible ones (each window alone met by the fastest run) must be refused by name.
+    ttsep_cli_test(random_windows_${stem} "solve|${file}" 1 "-DSTDERR_REGEX=not solved \\(infeasible\\)")
+  else()
+    ttsep_cli_test(random_windows_${stem} "solve|${file}" 0)
+  endif()
   if(stem MATCHES "^known-")
     set_tests_properties(random_windows_${stem} PROPERTIES LABELS random_campaign DISABLED TRUE)
   endif()

@@ -975,6 +975,99 @@ TEST(SingleTrainSolver, InfeasibleWindowNamesSignalAndSeconds) {
   EXPECT_CLOSE(sf.violation.seconds, 40.0, 1e-6);
 }
 
+// A middle train of a fleet (tests/random_windows/infeasible-fleet-middle-latest-then-earliest.toml
+// is the case found): a latest time at x_1 and an earliest time at x_2 that leave the last
+// section so little time that x_2 must be passed fast, and the stretch before it so much that
+// the train must be slow there. Each window alone is met by the fastest run; together they are
+// infeasible by a margin computed here independently (RK4 in x of the full-power and
+// full-brake equations, bisection) rather than by the closed forms the solver uses.
+struct FullArcs {
+  Train tr;
+  // d(v)/dx and d(t)/dx on full power (sign +1) or full brake (-1).
+  double dv_dx(double v, int sign) const {
+    const double r = tr.r0_mps2 + tr.r1_per_s * v + tr.r2_per_m * v * v;
+    return sign > 0 ? (tr.power_w_per_kg / v - r) / v : -(tr.brake_mps2 + r) / v;
+  }
+  // Speed and time after `length_m` from speed v (RK4 in x, v > 0 throughout).
+  std::pair<double, double> run(double v, double length_m, int sign, int steps = 20000) const {
+    const double h = length_m / steps;
+    double t = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      const double k1 = dv_dx(v, sign), k2 = dv_dx(v + 0.5 * h * k1, sign);
+      const double k3 = dv_dx(v + 0.5 * h * k2, sign), k4 = dv_dx(v + h * k3, sign);
+      const double v1 = v + h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
+      t += h * (1.0 / v + 4.0 / (0.5 * (v + v1)) + 1.0 / v1) / 6.0;  // Simpson in x
+      v = v1;
+    }
+    return {v, t};
+  }
+  // Least time from speed v over length_m to rest: power to where the brake to rest starts.
+  double quickest_to_rest_s(double v, double length_m) const {
+    // The brake to rest from u by Simpson's rule in v: dx = v dv / (Q + r), dt = dv / (Q + r).
+    auto brake_to_rest = [&](double u) {
+      const int m = 2000;
+      double x = 0.0, t = 0.0;
+      for (int k = 0; k <= m; ++k) {
+        const double vk = u * k / m, c = (k == 0 || k == m) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+        const double q = tr.brake_mps2 + tr.r0_mps2 + tr.r1_per_s * vk + tr.r2_per_m * vk * vk;
+        x += c * vk / q;
+        t += c / q;
+      }
+      return std::make_pair(x * u / (3.0 * m), t * u / (3.0 * m));
+    };
+    double lo = 0.0, hi = length_m;  // where the brake starts
+    for (int k = 0; k < 50; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (mid + brake_to_rest(run(v, mid, +1, 2000).first).first < length_m ? lo : hi) = mid;
+    }
+    const auto [u, t_power] = run(v, lo, +1);
+    return t_power + brake_to_rest(u).second;
+  }
+};
+
+TEST(SingleTrainSolver, LatestThenEarliestTimesThatForceASlowFastRunAreInfeasible) {
+  const Train tr{1.1, 0.6, 0.009, 8e-5, 2.5e-5};
+  const Track track{{0.0, 30542.0, 32302.0, 35035.0}};
+  const FullArcs arcs{tr};
+  const double depart = 0.0, arrive = 1749.0, left_s = 132.4;
+  const double earliest2 = arrive - left_s;
+  // The slowest speed at x_2 from which x_3 is reached in left_s ...
+  double v_lo = 5.0, v_hi = 30.0;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (v_lo + v_hi);
+    (arcs.quickest_to_rest_s(mid, 2733.0) > left_s ? v_lo : v_hi) = mid;
+  }
+  const double v2 = 0.5 * (v_lo + v_hi);
+  // ... and the slowest run into it: the full-power curve through (x_2, v2), backwards.
+  double a_lo = 0.1, a_hi = v2;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (a_lo + a_hi);
+    (arcs.run(mid, 1760.0, +1, 4000).first < v2 ? a_lo : a_hi) = mid;
+  }
+  const double longest_s = arcs.run(0.5 * (a_lo + a_hi), 1760.0, +1).second;
+  TimeWindows w = TimeWindows::unconstrained(3, depart, arrive);
+  w.earliest_s[2] = earliest2;
+  // Just inside the bound the windows are met, by a run the forward integration agrees with.
+  // (Within ~1 us of it the solver still ends not_converged: README "Random campaign".)
+  for (const double ahead_s : {1e-3, 1.0, 10.0}) {
+    w.latest_s[1] = earliest2 - longest_s + ahead_s;
+    const Strategy st = SingleTrainSolver().solve(tr, track, w);
+    ASSERT_TRUE(st.ok()) << ahead_s << ": " << st.message;
+    EXPECT_LE(st.signal_times_s[1], w.latest_s[1] + 1e-9 * arrive);
+    EXPECT_GE(st.signal_times_s[2], w.earliest_s[2] - 1e-9 * arrive);
+    expect_forward_agrees(tr, track, w, st);
+  }
+  for (const double short_s : {52.87, 1.0}) {
+    w.latest_s[1] = earliest2 - longest_s - short_s;
+    const Strategy st = SingleTrainSolver().solve(tr, track, w);
+    ASSERT_EQ(st.status, SolveStatus::kInfeasible) << st.message;
+    EXPECT_EQ(st.violation.signal, 1);
+    EXPECT_EQ(st.violation.bound, BoundKind::kLatest);
+    EXPECT_CLOSE(st.violation.seconds, short_s, 0.0, 1e-3) << st.message;
+    EXPECT_NE(st.message.find("signal 1"), std::string::npos) << st.message;
+  }
+}
+
 // J(delta) of a window delta seconds off the train's bound behaves like J0 - c sqrt(delta):
 // J0 from two solves off the bound by the general (Newton) path, which the extreme run on
 // the bound does not use.

@@ -32,6 +32,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "app/scenario.hpp"
@@ -69,6 +70,7 @@ struct Options {
   std::string out_dir;  // reproducer TOMLs; empty: none written
   std::string json_path = "-";
   std::string csv_path;  // one row per failure; empty: none
+  std::string answers_path;  // one row per solve (status, energy); empty: none
 };
 
 struct Line {
@@ -337,6 +339,14 @@ struct Tally {
   std::map<std::string, std::map<std::string, long>> by_mode;  // mode -> class -> count
   std::map<std::string, long> failures_by_distance;           // distance bucket -> count
   std::vector<Failure> failures;
+  // Every solve's answer (with --answers): to compare two builds of the solver.
+  struct Answer {
+    int scenario, set;
+    const char* train;
+    std::string status;
+    double energy;
+  };
+  std::vector<Answer> answers;
   double seconds = 0.0;
   void add(const Tally& o) {
     sets += o.sets, solves += o.solves, redrawn += o.redrawn, skipped_sets += o.skipped_sets, skipped_lines += o.skipped_lines;
@@ -346,6 +356,7 @@ struct Tally {
       for (auto& [k, v] : c) by_mode[m][k] += v;
     for (auto& [k, v] : o.failures_by_distance) failures_by_distance[k] += v;
     failures.insert(failures.end(), o.failures.begin(), o.failures.end());
+    answers.insert(answers.end(), o.answers.begin(), o.answers.end());
   }
 };
 
@@ -407,6 +418,8 @@ void run_scenario(const Options& opt, int k, const SingleTrainSolver& solver, Ta
       }
       ++t.classes[cls];
       ++t.by_mode[to_string(mode)][cls];
+      if (!opt.answers_path.empty())
+        t.answers.push_back({k, i, r.name, to_string(r.st.status), r.st.ok() ? r.st.energy : std::nan("")});
       if (cls == "optimal" || cls == "infeasible_on_bound") continue;
       ++t.failures_by_distance[distance_bucket(dist, on_bound)];
       Failure f;
@@ -467,6 +480,8 @@ int main(int argc, char** argv) {
   app.add_option("--out-dir", opt.out_dir, "write a scenario TOML per failure here");
   app.add_option("--json", opt.json_path, "summary JSON file ('-': stdout)");
   app.add_option("--csv", opt.csv_path, "one CSV row per failure");
+  app.add_option("--answers", opt.answers_path,
+                 "one CSV row per solve: status and energy (to compare two builds)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -527,6 +542,23 @@ int main(int argc, char** argv) {
           << number(f.distance_s) << "," << csv_field(f.kind) << "," << csv_field(f.message) << "\n";
     if (!out) {
       std::cerr << "ttsep_random_windows: error: --csv: cannot write " << opt.csv_path << "\n";
+      return 2;
+    }
+  }
+  if (!opt.answers_path.empty()) {
+    std::sort(total.answers.begin(), total.answers.end(), [](const auto& a, const auto& b) {
+      return std::make_tuple(a.scenario, a.set, std::string(a.train)) <
+             std::make_tuple(b.scenario, b.set, std::string(b.train));
+    });
+    std::ofstream out(opt.answers_path);
+    out << "scenario,set,train,status,energy\n";
+    char energy[32];
+    for (const auto& a : total.answers) {
+      std::snprintf(energy, sizeof energy, "%.17g", a.energy);
+      out << a.scenario << "," << a.set << "," << a.train << "," << a.status << "," << energy << "\n";
+    }
+    if (!out) {
+      std::cerr << "ttsep_random_windows: error: --answers: cannot write " << opt.answers_path << "\n";
       return 2;
     }
   }
