@@ -1,5 +1,8 @@
 add_executable(bench_inner bench_inner.cpp)
 target_link_libraries(bench_inner PRIVATE ttsep_inner benchmark::benchmark)
+# Its cases as a plain loop, for instruction counts (valgrind --tool=callgrind).
+add_executable(inner_driver inner_driver.cpp)
+target_link_libraries(inner_driver PRIVATE ttsep_inner)
 
 # The outer benchmark (scripts/bench-outer.sh) and the generator of its scenarios.
 add_executable(make_scenarios make_scenarios.cpp)

@@ -9,6 +9,7 @@ add_library(ttsep_inner
   block_model.cpp
   newton.cpp
   banded_lu.cpp
+  dense_lu.cpp
   pinned_chain.cpp
   single_journey.cpp
   pin_operations.cpp

@@ -13,12 +13,16 @@ namespace ttsep::detail {
 
 WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
                                 bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
-                                const Track& track, std::vector<BlockTrajectory>&& trajectories) {
+                                const Track& track, std::vector<BlockTrajectory>&& trajectories,
+                                std::shared_ptr<SolveWorkspace> workspace) {
   WarmStart w;
+  w.workspace_ = std::move(workspace);
   if (trajectories.size() == st.shapes.size()) {
     w.trajectories_ = std::make_shared<const std::vector<BlockTrajectory>>(std::move(trajectories));
     w.track_ = track;
   }
+  w.signals_.reserve(st.pins.size());
+  w.bounds_.reserve(st.pins.size());
   for (const Pin& p : st.pins) {
     w.signals_.push_back(p.signal);
     w.bounds_.push_back(p.bound);
@@ -41,6 +45,7 @@ WarmStart WarmStartAccess::fastest_only(const WarmStart& start) {
   WarmStart w;
   w.fastest_times_s_ = start.fastest_times_s_;
   w.integrals_ = start.integrals_;
+  w.workspace_ = start.workspace_;
   return w;
 }
 
@@ -52,6 +57,7 @@ bool WarmStartAccess::chain(const WarmStart& start, const TimeWindows& windows, 
       start.shapes_.size() != n_pins + 1)
     return false;
   st.pins.clear();
+  st.pins.reserve(n_pins);
   for (size_t i = 0; i < n_pins; ++i) {
     const int j = start.signals_[i];
     const bool latest = start.bounds_[i] == BoundKind::kLatest;
@@ -129,8 +135,9 @@ bool check_feasible(const FastestRun& fr, const Track& track, const TimeWindows&
   return false;
 }
 
-// ev: the evaluation of st (with the signals located) that the last check was made on.
-Strategy finish(const ChainContext& ctx, const PinnedChain& st, const Evaluated& ev) {
+// ev: the evaluation of st (with the signals located) that the last check was made on; its
+// times, speeds and phases are moved into the result (its blocks stay).
+Strategy finish(const ChainContext& ctx, const PinnedChain& st, Evaluated& ev) {
   const Track& track = ctx.track;
   Strategy s;
   for (size_t j = 0; j < ev.t.size(); ++j) {
@@ -143,9 +150,12 @@ Strategy finish(const ChainContext& ctx, const PinnedChain& st, const Evaluated&
   s.status = SolveStatus::kOptimal;
   s.message = "optimal";
   s.energy = ev.energy;
-  s.signal_times_s = ev.t;
-  s.signal_speeds_mps = ev.v;
-  s.phases = ev.phases;
+  s.signal_times_s = std::move(ev.t);
+  s.signal_speeds_mps = std::move(ev.v);
+  s.phases = std::move(ev.phases);
+  s.blocks.reserve(ev.blocks.size());
+  s.active.reserve(st.pins.size());
+  s.active_bound.reserve(st.pins.size());
   s.d_energy_d_earliest.assign(n + 1, 0.0);
   s.d_energy_d_latest.assign(n + 1, 0.0);
   s.hold_speeds_mps.assign(n, kNaN);
@@ -202,7 +212,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
                           bool brake_exits) {
   const SolverTolerances tol;
   ChainContext ctx(options, tol, train, track, windows, brake_exits,
-                   WarmStartAccess::integrals(start, train));
+                   WarmStartAccess::integrals(start, train), WarmStartAccess::workspace(start));
   if (!start.empty()) {
     ctx.budget_per_section = tol.newton_budget_per_section_warm;
     ctx.quick_adds = true;
@@ -311,7 +321,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     if (add.signal < 0) {
       Strategy s = finish(ctx, st, ev);
       s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits, ctx.integrals_ptr,
-                                           track, std::move(ev.blocks));
+                                           track, std::move(ev.blocks), ctx.lease.shared());
       s.active_set_iterations = iter + 1;
       s.newton_iterations = ctx.newton_iterations;
       return s;

@@ -17,7 +17,10 @@ struct WarmStartAccess {
   // trajectories: those of st's blocks (moved from).
   static WarmStart make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
                         bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
-                        const Track& track, std::vector<BlockTrajectory>&& trajectories);
+                        const Track& track, std::vector<BlockTrajectory>&& trajectories,
+                        std::shared_ptr<SolveWorkspace> workspace);
+  // The storage of the solve that made it (null for an empty warm start).
+  static std::shared_ptr<SolveWorkspace> workspace(const WarmStart& start) { return start.workspace_; }
   // Whether the warm start was made for this train (its closed forms and fastest run are
   // this train's).
   static bool of_train(const WarmStart& start, const Train& train) {
@@ -25,7 +28,7 @@ struct WarmStartAccess {
   }
   // The closed forms of `train`: the warm start's where they are this train's.
   static std::shared_ptr<const PhaseIntegrals> integrals(const WarmStart& start, const Train& train);
-  // Only the fastest run (train and track), for a cold solve of the same train.
+  // Only the fastest run (train and track) and the storage, for a cold solve of the same train.
   static WarmStart fastest_only(const WarmStart& start);
   static bool brake_exits(const WarmStart& start) { return start.brake_exits_; }
   static const std::vector<double>& fastest_times_s(const WarmStart& start) {

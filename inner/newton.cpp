@@ -91,6 +91,7 @@ void NewtonWorkspace::reserve(int max_blocks) {
   traj.reserve(max_blocks);
   traj_try.reserve(max_blocks);
   shapes_try.reserve(max_blocks);
+  shapes_of_jacobian.reserve(max_blocks);
 }
 
 NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options, Unknowns& z,
@@ -116,8 +117,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   double norm = max_abs(f);
 
   const bool dense = n <= tol.dense_lu_max_unknowns;
-  Eigen::MatrixXd& jd = ws.dense;
-  Eigen::FullPivLU<Eigen::MatrixXd>& dense_lu = ws.dense_lu;
+  DenseLU& dense_lu = ws.dense_lu;
   // The Jacobian is banded (a block's rows reach one unknown back and five ahead): banded LU
   // with partial pivoting fills only the band.
   BandedLU& banded_lu = ws.banded_lu;
@@ -127,17 +127,11 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
 
   // The Jacobian at z (assembled with the residual), factorised; where it is singular, the
   // difference quotient's.
-  std::vector<BlockShape> shapes_of_jacobian;
+  std::vector<BlockShape>& shapes_of_jacobian = ws.shapes_of_jacobian;
   BandMatrix& differences = ws.differences;
   auto factorise_entries = [&](const BandMatrix& jac) -> bool {
     if (!jac.all_finite()) return false;
-    if (dense) {
-      jd.setZero(n, n);
-      jac.for_each([&](int r, int c, double v) { jd(r, c) += v; });
-      dense_lu.compute(jd);
-      return dense_lu.isInvertible();
-    }
-    return banded_lu.factorize(jac);
+    return dense ? dense_lu.factorize(jac) : banded_lu.factorize(jac);
   };
   bool exact = true;  // the factorised Jacobian is the exact one
   auto factorise_differences = [&]() -> bool {
@@ -159,7 +153,11 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   };
 
   // The Jacobian is kept while its steps contract the residual fast (chord steps); a slow
-  // or failed step, or a change of block shape, refreshes it.
+  // or failed step, or a change of block shape, refreshes it. So does a full step that
+  // assembled the exact Jacobian at its iterate where the next chord step, contracting as
+  // the last one did, would not reach the tolerance: Newton's quadratic steps take a warm
+  // start's residual of ~1e-3 below it in two or three trials where chord steps need four
+  // or five, and a factorisation costs less than one trial's trajectories.
   bool have_jacobian = false;
   double last_ratio = 1.0;
   // A failure in the first iteration with the difference quotient is what a run with it
@@ -179,17 +177,18 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
       return result;
     }
     bool fresh = false;
-    if (!have_jacobian || last_ratio > tol.chord_max_ratio || shapes != shapes_of_jacobian) {
+    if (!have_jacobian || last_ratio > tol.chord_max_ratio || shapes != shapes_of_jacobian ||
+        (exact && entries_current && last_ratio * norm > options.tolerance)) {
       if (!factorise()) return failed_at(it);
       have_jacobian = fresh = true;
     }
     bool accepted = false;
     while (!accepted) {
       for (int i = 0; i < n; ++i) rhs[i] = -f[i];
+      dz = rhs;
       if (dense) {
-        dz = dense_lu.solve(rhs);
+        dense_lu.solve(dz);
       } else {
-        dz = rhs;
         banded_lu.solve(dz);
       }
       if (!dz.allFinite()) return failed_at(it);

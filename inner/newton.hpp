@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "inner/banded_lu.hpp"
+#include "inner/dense_lu.hpp"
 #include "inner/block_model.hpp"
 
 namespace ttsep::detail {
@@ -43,9 +44,8 @@ struct NewtonWorkspace {
   // depends on their time. Cleared by the solve.
   bool trajectories_at_start = false;
   Unknowns z_try;
-  std::vector<BlockShape> shapes_try;
-  Eigen::MatrixXd dense;
-  Eigen::FullPivLU<Eigen::MatrixXd> dense_lu;
+  std::vector<BlockShape> shapes_try, shapes_of_jacobian;
+  DenseLU dense_lu;
   BandedLU banded_lu;
   Eigen::VectorXd rhs, dz;
   // Room for chains of up to max_blocks blocks, so that a solve allocates only here.

@@ -8,6 +8,7 @@ namespace ttsep::detail {
 
 std::vector<BlockSpec> ChainContext::specs_for(const std::vector<Pin>& pins) const {
     std::vector<BlockSpec> specs;
+    specs.reserve(pins.size() + 1);
     int k_prev = 0;
     double t_prev = windows.depart_s;
     const int n = track.n_sections();
@@ -92,6 +93,9 @@ Evaluated ChainContext::evaluate(const PinnedChain& st, bool locate_signals) con
                         same_pins(converged.pins, st.pins) &&
                         converged.trajectories.size() == static_cast<size_t>(model.n_blocks());
     ev.blocks.reserve(model.n_blocks());
+    // A block has at most four pieces.
+    ev.phases.reserve(4 * static_cast<size_t>(model.n_blocks()));
+    ev.log_gaps.reserve(4 * static_cast<size_t>(model.n_blocks()));
     for (int b = 0; b < model.n_blocks(); ++b) {
       ev.blocks.push_back(solved ? converged.trajectories[b] : model.trajectory(b, st.z, st.shapes[b]));
       const auto& bt = ev.blocks.back();
@@ -356,12 +360,27 @@ void sort_by_signal(std::vector<Pin>& pins) {
 
 ChainContext::ChainContext(const SingleTrainSolver::Options& options, const SolverTolerances& tol,
                            const Train& train, const Track& track, const TimeWindows& windows,
-                           bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals)
+                           bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
+                           std::shared_ptr<SolveWorkspace> workspace)
     : options(options), tol(tol), train(train), track(track), windows(windows),
       integrals_ptr(std::move(integrals)), integrals(*integrals_ptr), brake_exits(brake_exits),
       v_top(this->integrals.top_speed_mps()), scale(train, v_top),
-      budget_per_section(tol.newton_budget_per_section_cold) {
+      budget_per_section(tol.newton_budget_per_section_cold), lease(std::move(workspace)),
+      newton_workspace(lease.get().newton), converged(lease.get().converged) {
   newton_workspace.reserve(track.n_sections());
+}
+
+SolveLease::SolveLease(std::shared_ptr<SolveWorkspace> shared) {
+  if (shared && !shared->in_use.exchange(true, std::memory_order_acquire)) {
+    ws_ = std::move(shared);
+  } else {
+    ws_ = std::make_shared<SolveWorkspace>();
+    ws_->in_use.store(true, std::memory_order_relaxed);
+  }
+  // What an earlier solve left that this one could read before writing it: the chain it
+  // converged last (for other windows) and trajectories handed to a first Newton residual.
+  ws_->converged.set = false;
+  ws_->newton.trajectories_at_start = false;
 }
 
 }  // namespace ttsep::detail

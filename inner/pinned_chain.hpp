@@ -4,6 +4,7 @@
 // Newton solve of its unknowns, its evaluation (signal times and speeds) and the check of
 // Pontryagin's conditions block by block.
 
+#include <atomic>
 #include <boost/math/tools/roots.hpp>
 #include <limits>
 #include <memory>
@@ -62,6 +63,42 @@ struct Evaluated {
   double energy = 0.0;
 };
 
+// The chain of the last Newton solve that converged, with its blocks' trajectories:
+// evaluate() and valid() right after it reuse them (within one solve a trajectory is a
+// function of the pins, unknowns and shapes alone) instead of drawing every block again.
+struct ConvergedChain {
+  std::vector<Pin> pins;
+  Unknowns z;
+  std::vector<BlockShape> shapes;
+  std::vector<BlockTrajectory> trajectories;
+  bool set = false;
+};
+
+// Storage that outlives one solve: its warm start carries it to the next solve from it, so
+// that a chain of warm solves (an outer search) allocates only while its chains grow. Its
+// contents never outlive their solve (SolveLease clears what a solve could read before
+// writing it); one solve at a time uses it.
+struct SolveWorkspace {
+  NewtonWorkspace newton;
+  ConvergedChain converged;
+  std::atomic<bool> in_use{false};
+};
+
+// A solve's hold on a workspace: the given one where no other solve holds it (a solve from
+// a copy of the same warm start on another thread gets its own), otherwise a new one.
+class SolveLease {
+ public:
+  explicit SolveLease(std::shared_ptr<SolveWorkspace> shared);
+  ~SolveLease() { ws_->in_use.store(false, std::memory_order_release); }
+  SolveLease(const SolveLease&) = delete;
+  SolveLease& operator=(const SolveLease&) = delete;
+  SolveWorkspace& get() const { return *ws_; }
+  const std::shared_ptr<SolveWorkspace>& shared() const { return ws_; }
+
+ private:
+  std::shared_ptr<SolveWorkspace> ws_;
+};
+
 // Result of the Pontryagin check of a chain.
 struct Check {
   enum Kind { kValid, kWrongShape, kBroken } kind;  // broken: no shape change can mend it
@@ -73,7 +110,8 @@ class ChainContext {
  public:
   ChainContext(const SingleTrainSolver::Options& options, const SolverTolerances& tol,
                const Train& train, const Track& track, const TimeWindows& windows,
-               bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals);
+               bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
+               std::shared_ptr<SolveWorkspace> workspace = nullptr);
 
   const SingleTrainSolver::Options& options;
   const SolverTolerances& tol;
@@ -101,17 +139,10 @@ class ChainContext {
   // Set for a warm start: a pin that neither the direct split nor a short continuation
   // imposes sends the solve to the cold path instead of the long fallbacks.
   bool quick_adds = false;
-  NewtonWorkspace newton_workspace;
-  // The chain of the last Newton solve that converged, with its blocks' trajectories:
-  // evaluate() and valid() right after it reuse them (a trajectory is a function of the
-  // pins, unknowns and shapes alone) instead of drawing every block again.
-  struct Converged {
-    std::vector<Pin> pins;
-    Unknowns z;
-    std::vector<BlockShape> shapes;
-    std::vector<BlockTrajectory> trajectories;
-    bool set = false;
-  } converged;
+  // The storage this solve works in: its warm start's where that is free (SolveLease).
+  SolveLease lease;
+  NewtonWorkspace& newton_workspace;
+  ConvergedChain& converged;
 
   double speed(double xi) const { return speed_of(xi, v_top); }
   double coord(double v) const { return coord_of(v, v_top); }

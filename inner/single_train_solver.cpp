@@ -67,11 +67,11 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows, const WarmStart& start) const {
   auto unsolved = [](const Strategy& x) { return x.status == SolveStatus::kNotConverged; };
   Strategy s = solve_once(train, track, windows, start, WarmStartAccess::brake_exits(start));
-  if (real_line(train, track)) return s;  // one path, no warm start: nothing to retry
+  if (!unsolved(s) || real_line(train, track)) return s;  // real line: one path, nothing to retry
   const WarmStart cold = WarmStartAccess::fastest_only(start);
   // A warm start can lead Newton into the basin of a state the active-set loop cannot leave;
   // the answer must not depend on the start, so the cold path has the last word.
-  if (!start.empty() && unsolved(s)) s = solve_once(train, track, windows, cold, false);
+  if (!start.empty()) s = solve_once(train, track, windows, cold, false);
   // A latest time so early that the train must brake into its signal needs blocks that may
   // end in a brake. They are a second pass: the first one's path is the one tested most.
   if (!unsolved(s)) return s;

@@ -58,6 +58,7 @@ namespace detail {
 enum class BlockShape : int;  // inner/block_shapes.hpp
 struct BlockTrajectory;       // inner/block_trajectory.hpp
 struct WarmStartAccess;       // inner/active_set.hpp
+struct SolveWorkspace;        // inner/pinned_chain.hpp
 }  // namespace detail
 
 // What the solver needs to restart from a strategy when the windows move a little (as in
@@ -83,6 +84,9 @@ class WarmStart {
   // the windows (shared, as the closed forms).
   std::shared_ptr<const std::vector<detail::BlockTrajectory>> trajectories_;
   Track track_;
+  // The storage of the solve that made it, for the next solve from it (no allocation per
+  // warm solve; a solve from a copy in use by another solve gets its own).
+  std::shared_ptr<detail::SolveWorkspace> workspace_;
 };
 
 struct Strategy {

@@ -1,0 +1,104 @@
+#include "inner/dense_lu.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace ttsep::detail {
+
+bool DenseLU::factorize(const BandMatrix& a) {
+  const int n = a.size();
+  n_ = n;
+  lu_.assign(static_cast<size_t>(n) * n, 0.0);
+  row_swap_.resize(n);
+  col_swap_.resize(n);
+  double* lu = lu_.data();
+  auto col = [&](int c) { return lu + static_cast<size_t>(c) * n; };
+  // The band's rows into the dense columns.
+  bool finite = true;
+  for (int r = 0; r < n; ++r) {
+    const double* band = a.row(r);
+    const int c0 = std::max(0, r - BandMatrix::kLower), c1 = std::min(n - 1, r + BandMatrix::kUpper);
+    for (int c = c0; c <= c1; ++c) {
+      const double v = band[c - r + BandMatrix::kLower];
+      col(c)[r] = v;
+      finite = finite && std::isfinite(v);
+    }
+  }
+  if (!finite) return false;
+  double max_pivot = 0.0;
+  for (int k = 0; k < n; ++k) {
+    // The largest entry of the corner k.., k.., the first in column-major order on a tie:
+    // the first column holding the largest, and its first row holding it.
+    double biggest = -1.0;
+    int pc = k;
+    for (int c = k; c < n; ++c) {
+      const double* cc = col(c);
+      double m = -1.0;
+      for (int r = k; r < n; ++r) {
+        const double v = std::abs(cc[r]);
+        m = v > m ? v : m;
+      }
+      if (m > biggest) {
+        biggest = m;
+        pc = c;
+      }
+    }
+    // A zero corner: rank k < n.
+    if (!(biggest > 0.0)) return false;
+    int pr = k;
+    {
+      const double* cc = col(pc);
+      while (std::abs(cc[pr]) != biggest) ++pr;
+    }
+    if (biggest > max_pivot) max_pivot = biggest;
+    row_swap_[k] = pr;
+    col_swap_[k] = pc;
+    if (pr != k) {
+      for (int c = 0; c < n; ++c) std::swap(col(c)[k], col(c)[pr]);
+    }
+    if (pc != k) {
+      double* x = col(k);
+      double* y = col(pc);
+      for (int r = 0; r < n; ++r) std::swap(x[r], y[r]);
+    }
+    double* ck = col(k);
+    const double pivot = ck[k];
+    for (int r = k + 1; r < n; ++r) ck[r] /= pivot;
+    for (int c = k + 1; c < n; ++c) {
+      double* cc = col(c);
+      const double ukc = cc[k];
+      for (int r = k + 1; r < n; ++r) cc[r] -= ck[r] * ukc;
+    }
+  }
+  // Eigen's default threshold for the rank: n epsilon times the largest pivot.
+  const double threshold = max_pivot * static_cast<double>(n) * std::numeric_limits<double>::epsilon();
+  for (int k = 0; k < n; ++k) {
+    if (!(std::abs(at(k, k)) > threshold)) return false;
+  }
+  return true;
+}
+
+void DenseLU::solve(Eigen::VectorXd& b) const {
+  const int n = n_;
+  for (int k = 0; k < n; ++k) {
+    if (row_swap_[k] != k) std::swap(b[k], b[row_swap_[k]]);
+  }
+  // Unit lower, then upper triangle.
+  for (int c = 0; c < n; ++c) {
+    const double bc = b[c];
+    for (int r = c + 1; r < n; ++r) b[r] -= at(r, c) * bc;
+  }
+  for (int c = n - 1; c >= 0; --c) {
+    b[c] /= at(c, c);
+    const double bc = b[c];
+    for (int r = 0; r < c; ++r) b[r] -= at(r, c) * bc;
+  }
+  // Undo the column exchanges: x = Q y with Q = T_0 T_1 ... T_{n-1}.
+  for (int k = n - 1; k >= 0; --k) {
+    if (col_swap_[k] != k) std::swap(b[k], b[col_swap_[k]]);
+  }
+}
+
+}  // namespace ttsep::detail
