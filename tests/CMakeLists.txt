@@ -16,6 +16,7 @@ endfunction()
 
 ttsep_add_test(test_phase_integrals)
 ttsep_add_test(test_single_train_solver)
+ttsep_add_test(test_newton LABELS threaded)
 ttsep_add_test(test_graded_track)
 
 # --- app layer (app/): unit tests and tests of the real ttsep binary ---

@@ -1,0 +1,157 @@
+// The Newton solve's storage: the dense LU of short chains' Jacobians (against Eigen's
+// FullPivLU, whose pivots and rank test it keeps), and the workspace a warm start carries to
+// the next solve (its answers do not depend on what earlier solves left in it, also when
+// several solves start from copies of one warm start at once).
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "inner/dense_lu.hpp"
+#include "inner/single_train_solver.hpp"
+
+namespace ttsep {
+namespace {
+
+detail::BandMatrix random_band(int n, std::mt19937_64& rng, Eigen::MatrixXd& dense) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  detail::BandMatrix a;
+  a.reset(n);
+  dense = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = std::max(0, i - 3); j <= std::min(n - 1, i + 3); ++j) {
+      const double v = u(rng);
+      a.add(i, j, v);
+      dense(i, j) = v;
+    }
+  }
+  return a;
+}
+
+TEST(DenseLU, SolvesAsEigenFullPivLU) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 1; n <= 48; ++n) {
+    Eigen::MatrixXd dense;
+    const detail::BandMatrix a = random_band(n, rng, dense);
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&]() { return u(rng); });
+    detail::DenseLU lu;
+    const Eigen::FullPivLU<Eigen::MatrixXd> ref(dense);
+    ASSERT_EQ(lu.factorize(a), ref.isInvertible()) << n;
+    if (!ref.isInvertible()) continue;
+    Eigen::VectorXd x = b;
+    lu.solve(x);
+    const Eigen::VectorXd x_ref = ref.solve(b);
+    const double cond = dense.norm() * dense.inverse().norm();
+    EXPECT_LT((x - x_ref).norm(), 1e-14 * cond * x_ref.norm()) << n;
+    EXPECT_LT((dense * x - b).norm(), 1e-13 * cond * b.norm()) << n;
+  }
+}
+
+TEST(DenseLU, RefusesWhatFullPivLUFindsSingular) {
+  std::mt19937_64 rng(11);
+  for (int n = 2; n <= 20; ++n) {
+    Eigen::MatrixXd dense;
+    detail::BandMatrix a = random_band(n, rng, dense);
+    // Row 1 made a multiple of row 0 (within the band: both reach columns 0..3 at most), and
+    // a copy with the multiple off by 1e-17 relative (rounding: singular to the rank test)
+    // and by 1e-6 (regular).
+    for (const double off : {0.0, 1e-17, 1e-6}) {
+      detail::BandMatrix c = a;
+      Eigen::MatrixXd d = dense;
+      for (int j = 0; j <= std::min(n - 1, 3); ++j) {
+        const double v = 0.5 * dense(0, j) * (j == 0 ? 1.0 + off : 1.0);
+        c.add(1, j, v - dense(1, j));
+        d(1, j) = v;
+      }
+      if (n > 4) {
+        c.add(1, 4, -dense(1, 4));
+        d(1, 4) = 0.0;
+      }
+      detail::DenseLU lu;
+      EXPECT_EQ(lu.factorize(c), Eigen::FullPivLU<Eigen::MatrixXd>(d).isInvertible())
+          << n << " " << off;
+    }
+  }
+  // An entry that is not finite.
+  detail::BandMatrix bad;
+  bad.reset(2);
+  bad.add(0, 0, 1.0);
+  bad.add(1, 1, std::nan(""));
+  detail::DenseLU lu;
+  EXPECT_FALSE(lu.factorize(bad));
+}
+
+// The seed's two trains solved along a chain of moved windows, each from the last strategy
+// (whose workspace it reuses): solving the same windows again from the same start after the
+// workspace served other windows gives the same answer, bit for bit (nothing an earlier
+// solve left in the storage is read).
+TEST(SolveWorkspace, WarmAnswersDoNotDependOnTheStorageHistory) {
+  const Train tr{3.0, 0.3, 6.75e-3, 0.0, 5e-5};
+  const Track tk{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
+  const std::vector<double> s{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0};
+  const SingleTrainSolver solver;
+  Strategy lead = solver.solve(tr, tk, TimeWindows::leader({s.begin(), s.begin() + 5}));
+  Strategy follow = solver.solve(tr, tk, TimeWindows::follower(s));
+  ASSERT_TRUE(lead.ok() && follow.ok());
+  for (int k = 0; k < 30; ++k) {
+    std::vector<double> t = s, other = s;
+    t[2] += 5.0 * std::sin(0.7 * k);
+    t[3] += 5.0 * std::cos(0.3 * k);
+    other[2] -= 4.0;
+    other[3] += 4.0;
+    for (Strategy* st : {&lead, &follow}) {
+      const bool leader = st == &lead;
+      auto windows = [&](const std::vector<double>& v) {
+        return leader ? TimeWindows::leader({v.begin(), v.begin() + 5}) : TimeWindows::follower(v);
+      };
+      const WarmStart start = st->warm_start;  // shares the workspace
+      const Strategy first = solver.solve(tr, tk, windows(t), start);
+      const Strategy between = solver.solve(tr, tk, windows(other), start);
+      const Strategy again = solver.solve(tr, tk, windows(t), start);
+      ASSERT_TRUE(first.ok() && between.ok() && again.ok()) << k;
+      EXPECT_EQ(first.energy, again.energy) << k;
+      EXPECT_EQ(first.signal_times_s, again.signal_times_s) << k;
+      EXPECT_EQ(first.d_energy_d_latest, again.d_energy_d_latest) << k;
+      EXPECT_EQ(first.d_energy_d_earliest, again.d_energy_d_earliest) << k;
+      *st = solver.solve(tr, tk, windows(t), st->warm_start);
+      EXPECT_EQ(st->energy, first.energy) << k;
+    }
+  }
+}
+
+// Solves from copies of one warm start on several threads at once (one of them gets its
+// workspace, the others their own): every answer is the sequential one, bit for bit.
+TEST(SolveWorkspace, ConcurrentSolvesFromOneWarmStartAgree) {
+  const Train tr{3.0, 0.3, 6.75e-3, 0.0, 5e-5};
+  const Track tk{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
+  const std::vector<double> s{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0};
+  const SingleTrainSolver solver;
+  const Strategy base = solver.solve(tr, tk, TimeWindows::follower(s));
+  ASSERT_TRUE(base.ok());
+  constexpr int kThreads = 4, kSolves = 40;
+  auto windows = [&](int k) {
+    std::vector<double> t = s;
+    t[2] += 3.0 * std::sin(1.3 * k);
+    t[3] += 3.0 * std::cos(0.9 * k);
+    return TimeWindows::follower(t);
+  };
+  std::vector<double> sequential(kSolves);
+  for (int k = 0; k < kSolves; ++k) sequential[k] = solver.solve(tr, tk, windows(k), base.warm_start).energy;
+  std::vector<std::vector<double>> got(kThreads, std::vector<double>(kSolves));
+  std::vector<std::thread> pool;
+  for (int i = 0; i < kThreads; ++i) {
+    pool.emplace_back([&, i]() {
+      for (int k = 0; k < kSolves; ++k) got[i][k] = solver.solve(tr, tk, windows(k), base.warm_start).energy;
+    });
+  }
+  for (auto& th : pool) th.join();
+  for (int i = 0; i < kThreads; ++i) EXPECT_EQ(got[i], sequential) << i;
+}
+
+}  // namespace
+}  // namespace ttsep
