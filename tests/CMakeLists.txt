@@ -16,6 +16,7 @@ endfunction()
 
 ttsep_add_test(test_phase_integrals)
 ttsep_add_test(test_single_train_solver)
+ttsep_add_test(test_newton LABELS threaded)
 ttsep_add_test(test_graded_track)
 if(TTSEP_HAVE_IPOPT)  # the graded shapes against the IPOPT transcription too
   target_link_libraries(test_graded_track PRIVATE ttsep_reference)
