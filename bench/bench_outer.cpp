@@ -78,6 +78,9 @@ struct Run {
   int evaluations = 0, infeasible_evaluations = 0;
   int check_evaluations = 0;  // certificate checks during the search (guided strategies)
   int moved = 0, n_free = 0;  // free times the search moved, of n_free
+  double evaluation_s = 0.0;   // inside evaluations of J (StartResult::evaluation_s)
+  int unconverged = 0;         // evaluations whose inner solve did not converge
+  double unconverged_s = 0.0;
   double search_s = 0.0, certificate_s = 0.0;
   outer::Certificate certificate;
   std::vector<std::pair<std::int64_t, double>> trace;
@@ -260,6 +263,9 @@ int main(int argc, char** argv) {
           run.infeasible_evaluations = r.infeasible_evaluations;
           run.check_evaluations = r.check_evaluations;
           run.moved = r.moved_free_times;
+          run.evaluation_s = r.evaluation_s;
+          run.unconverged = r.unconverged_evaluations;
+          run.unconverged_s = r.unconverged_s;
           run.n_free = problem.n_free();
           run.search_s = r.wall_s;
           run.trace = sink.trace(r.start_index);
@@ -321,6 +327,9 @@ int main(int argc, char** argv) {
                              {"infeasible_evaluations", r.infeasible_evaluations},
                              {"check_evaluations", r.check_evaluations},
                              {"moved_free_times", r.moved},
+                             {"evaluation_seconds", r.evaluation_s},
+                             {"unconverged_evaluations", r.unconverged},
+                             {"unconverged_seconds", r.unconverged_s},
                              {"free_times", r.n_free},
                              {"search_seconds", r.search_s},
                              {"certificate_seconds", r.certificate_s},
@@ -556,6 +565,46 @@ int main(int argc, char** argv) {
         for (const std::string& m : misses) md << m << "\n";
         md << "\n";
       }
+
+      // Random starts of the guided strategies: where their time goes (issue 15).
+      md << "## Random starts of cobyla and sbplx: where the time goes\n\n"
+         << "The random starts (start >= 1) of the guided strategies, per scenario: how many end `converged`, at the "
+         << "optimum (1e-9) and at the limit; the median evaluations and time per evaluation; the share of the "
+         << "search's time spent outside the evaluations (NLopt's own work: COBYLA's linear algebra grows as "
+         << "n² per iteration and its first simplex alone takes n + 1 evaluations); the evaluations whose inner solve "
+         << "did not converge (`not_converged`, no violation measure) and their share of the search's time.\n\n"
+         << "| strategy | scenario | free times | runs | converged | at optimum (1e-9) | limit reached | median evaluations | "
+         << "median ms / evaluation | median share outside evaluations | inner not converged (runs with any) | "
+         << "share of time in them (all runs) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const outer::AlgorithmInfo* s : strategies) {
+        if (!s->guided) continue;
+        for (const app::Scenario& sc : scenarios) {
+          int runs_n = 0, conv = 0, opt = 0, lim = 0, with_unconverged = 0, unconverged = 0, n_free = 0;
+          double search = 0.0, in_unconverged = 0.0;
+          std::vector<double> evals, per_eval, outside;
+          for (const Run& r : runs) {
+            if (r.strategy != s->name || r.scenario != sc.name || r.start == 0) continue;
+            ++runs_n;
+            n_free = r.n_free;
+            conv += r.status == "converged";
+            opt += r.feasible && gap_rel(r) <= kGoalRel;
+            lim += r.status == "limit_reached";
+            evals.push_back(r.evaluations);
+            if (r.evaluations > 0) per_eval.push_back(1e3 * r.evaluation_s / r.evaluations);
+            if (r.search_s > 0.0) outside.push_back(std::max(0.0, 1.0 - r.evaluation_s / r.search_s));
+            with_unconverged += r.unconverged > 0;
+            unconverged += r.unconverged;
+            search += r.search_s;
+            in_unconverged += r.unconverged_s;
+          }
+          if (runs_n == 0) continue;
+          md << "| " << s->name << " | " << sc.name << " | " << n_free << " | " << runs_n << " | " << conv << " | "
+             << opt << " | " << lim << " | " << fmt("%.0f", median(evals)) << " | " << fmt("%.2f", median(per_eval))
+             << " | " << fmt("%.0f %%", 100.0 * median(outside)) << " | " << unconverged << " (" << with_unconverged
+             << ") | " << fmt("%.0f %%", search > 0.0 ? 100.0 * in_unconverged / search : 0.0) << " |\n";
+        }
+      }
+      md << "\n";
     }
 
     md << "## Per scenario\n\n";

@@ -40,9 +40,16 @@ LocalSearchOutput run_coordinate_search(const LocalSearchInput& input) {
   auto evaluate = [&](const std::vector<double>& y) {
     // Trials surround the current point and move one free time: re-solve only the two trains
     // it touches, restarting from the current point's strategies.
+    const auto started = clock::now();
     SeparationEvaluation e = has_best ? problem.evaluate_near(y, best) : problem.evaluate(y);
+    const double seconds = std::chrono::duration<double>(clock::now() - started).count();
+    out.result.evaluation_s += seconds;
     ++evaluations;
     if (!e.feasible) ++infeasible;
+    if (!e.feasible && !e.violation_measured) {
+      ++out.result.unconverged_evaluations;
+      out.result.unconverged_s += seconds;
+    }
     if (input.on_evaluation) input.on_evaluation(e);
     return e;
   };

@@ -254,6 +254,8 @@ struct Context {
   Certificate stop_certificate;  // the one that stopped the search
   double certified_energy = NAN; // the best energy a certificate was last run at
   int check_evaluations = 0;
+  double evaluation_s = 0.0, unconverged_s = 0.0;  // StartResult's diagnosis
+  int unconverged = 0;
 
   std::vector<double> times_of(const std::vector<double>& v) const {
     if (formulation == Formulation::kUnitBox) return subspace_unit_to_times(*sub, v, min_gap_s);
@@ -324,7 +326,14 @@ struct Context {
   const SeparationEvaluation& evaluate(const std::vector<double>& v) {
     if (has_last && v == last_v) return last;
     const std::vector<double> x = times_of(v);
+    const auto started = std::chrono::steady_clock::now();
     last = problem->evaluate(x, has_warm ? &warm : nullptr);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    evaluation_s += seconds;
+    if (!last.feasible && !last.violation_measured) {
+      ++unconverged;
+      unconverged_s += seconds;
+    }
     last_v = v;
     has_last = true;
     ++evaluations;
@@ -502,6 +511,9 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
     out.result.evaluations = c.evaluations;
     out.result.infeasible_evaluations = c.infeasible;
     out.result.check_evaluations = c.check_evaluations;
+    out.result.evaluation_s = c.evaluation_s;
+    out.result.unconverged_evaluations = c.unconverged;
+    out.result.unconverged_s = c.unconverged_s;
     out.result.moved_free_times = static_cast<int>(std::count(c.moved.begin(), c.moved.end(), 1));
     out.result.feasible = c.has_best;
     if (c.has_best) {

@@ -64,6 +64,13 @@ struct StartResult {
   // in `evaluations`, and not limited by max_evals).
   int check_evaluations = 0;
   int moved_free_times = 0;    // free times the search moved (all but for a guided subset)
+  // Where the search's time went (the benchmark's diagnosis of a run that misses its goal):
+  // seconds inside the evaluations of J (the inner solves; the rest of wall_s is the search's
+  // own work), and the evaluations whose inner solve did not converge (no violation measure)
+  // with their seconds.
+  double evaluation_s = 0.0;
+  int unconverged_evaluations = 0;
+  double unconverged_s = 0.0;
   std::string nlopt_result;    // NLopt's return code name, "certified", or "exception"
   std::string message;
   double wall_s = 0.0;

@@ -240,6 +240,35 @@ TEST(FleetProblem, ThreeMixedTrainsCertifiedBySbplxItselfAtCobylasOptimum) {
   EXPECT_CLOSE(sbplx.best.total_energy, cobyla.best.total_energy, 1e-9);
 }
 
+TEST(FleetProblem, ThreeMixedTrainsCertifiedBySbplxFromRandomStarts) {
+  // Issue 15: from random starts too (start 0 is the default start), sbplx stops by its own
+  // test on the 3-train case, at the gradient method's optimum. (cobyla does not yet from
+  // random starts: results/bench/outer-strategies.md says why.)
+  const SeparationProblem p(fleet_of(fleet_toml(kLine8, mixed(3, 215.0, 1350.0))));
+  OuterSearchOptions g;
+  g.strategy = "lbfgs";
+  const SearchSummary ref = run_outer_search(p, g);
+  ASSERT_EQ(ref.status, SearchStatus::kConverged) << ref.message;
+  ASSERT_TRUE(ref.certificate.probe_ok);
+  OuterSearchOptions o;
+  o.strategy = "sbplx";
+  o.starts = 3;
+  const SearchSummary r = run_outer_search(p, o);
+  ASSERT_TRUE(usable(r.status)) << r.message;
+  ASSERT_EQ(r.starts.size(), 3u);
+  for (const StartResult& s : r.starts) {
+    ASSERT_TRUE(s.feasible) << "start " << s.start_index << ": " << s.message;
+    EXPECT_EQ(s.nlopt_result, "certified") << "start " << s.start_index << ": " << s.message;
+    EXPECT_CLOSE(s.total_energy, ref.best.total_energy, 1e-9) << "start " << s.start_index;
+    // The diagnosis the benchmark reports: time inside evaluations is part of the start's time.
+    EXPECT_GT(s.evaluation_s, 0.0);
+    EXPECT_LE(s.evaluation_s, s.wall_s);
+    EXPECT_LE(s.unconverged_evaluations, s.infeasible_evaluations);
+    EXPECT_LE(s.unconverged_s, s.evaluation_s);
+  }
+  expect_separated(p, r.best);
+}
+
 TEST(FleetProblem, FourMixedTrainsCertified) { expect_certified_fleet(fleet_toml(kLine8, mixed(4, 215.0, 1350.0))); }
 
 TEST(FleetProblem, FourHomogeneousTrainsCertified) {
