@@ -1382,9 +1382,9 @@ TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferences
 
   // The reference's binding appointed time is one ttsep's search could have chosen: its exact
   // energy there is at least ttsep's optimum and at most the reference's plus its mesh error.
-  // (Only s_13: at all of the reference's clearance times the leader would have to pass x_18 to
-  // x_22 some 0.1 s earlier than it does, pins before its final coast that the exact solver
-  // refuses, "no hold after the pin", inner/graded_journey.cpp.)
+  // (Only s_13: at all of the reference's clearance times the leader would have to pass the
+  // signals before its final coast a little earlier than it does (by the reference's mesh error),
+  // pins with no hold after them that the exact solver refuses, inner/graded_journey.cpp.)
   std::vector<double> at = s;
   at[13] = ref[1].trains[0].clearance_s[13];
   const outer::SeparationProblem problem(app::line_of(sc));
