@@ -7,7 +7,9 @@
 #  - TTOBench's reference line +5 per mille (48.5 km, 3 gradient rows, 140 km/h), the scenario of
 #    campaigns/real-line-headway.toml (VIRM6 leading at 1.2, FLIRT following at 1.25, signals every
 #    2 km but one 6 km block), the follower's departure 108, 120, 150, 180 s (the separation
-#    binds) and 240 s (it does not); and the VIRM6 following itself 120 s behind (binds).
+#    binds) and 240 s (it does not); the VIRM6 following itself 120 s behind (binds); and the same
+#    layout and headway (120 s) on the -5, +10, -10, -6/+6 per mille and 120 km/h variants, the FLIRT
+#    (and on -5 and +10 the KISS) following.
 #  - The target's line (about 30 km, about 100 gradient changes, a dozen limits, 20 signals):
 #    CH_StGallen_Wil (29.6 km, 153 gradient rows, 13 limit rows) and CH_Fribourg_Bern (31.2 km, 116,
 #    17), 20 sections, FLIRT leading and following at 1.3 x its fastest run, the import's headway.
@@ -16,7 +18,7 @@
 #    separation does not bind) and with one 2956 m block and the follower 120 s behind (it binds).
 # Every optimize runs REPEAT times (default 5) one after another with --threads 1; the fastest and
 # the median process wall times are reported (the machine is shared: the fastest is the least
-# disturbed). About 3 min on the shared 2-core machine.
+# disturbed). About 6 min on the shared 2-core machine.
 #   usage: scripts/bench-real-optimize.sh [BUILD_DIR [OUT_DIR]]   (RENDER_ONLY=1: only rewrite the .md)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -51,6 +53,17 @@ def cases():
                 "--follower-journey-factor", "1.25", "--follower-depart", str(d)])
     yield ("plus5-virm6-virm6-120", "+5 per mille, VIRM6 then VIRM6", p5,
            ["--train", virm, "--signals", plus5, "--journey-factor", "1.2", "--follower-depart", "120"])
+    # The same layout on the other variants of the reference line, the FLIRT or the KISS following.
+    kiss = t("CH_Stadler_KISS_SBB")
+    for line, label, followers in (("00_var_gradient_minus_5", "-5 per mille", ("flirt", "kiss")),
+                                   ("00_var_gradient_plus_10", "+10 per mille", ("flirt", "kiss")),
+                                   ("00_var_gradient_minus_10", "-10 per mille", ("flirt",)),
+                                   ("00_var_gradient_minusplus_6", "-6/+6 per mille", ("flirt",)),
+                                   ("00_var_speed_limit_120", "120 km/h zone", ("flirt",))):
+        for fol in followers:
+            yield (f"{line[7:]}-virm6-{fol}-120", f"{label}, VIRM6 then {fol.upper()}", f"{data}/tracks/{line}.json",
+                   ["--train", virm, "--follower-train", flirt if fol == "flirt" else kiss, "--signals", plus5,
+                    "--journey-factor", "1.2", "--follower-journey-factor", "1.25", "--follower-depart", "120"])
     for line, bl in (("CH_StGallen_Wil", 1478), ("CH_Fribourg_Bern", 1563)):
         yield (f"{line}-flirt-1.3", f"{line}, FLIRT twice", f"{data}/tracks/{line}.json",
                ["--train", flirt, "--block-length", str(bl), "--journey-factor", "1.3"])
@@ -243,8 +256,8 @@ for strategy in STRATEGIES:
     rb = [r for r in binding if r["strategy"] == strategy]
     if rb:
         walls = [fastest(r) for r in rb]
-        p(f"| two-train optimize ≤ 1 s where the separation binds | {len(rb)} cases on +5 per mille "
-          f"(48.5 km, 23 sections), {strategy} | {min(walls):.2f}–{max(walls):.2f} s; "
+        p(f"| two-train optimize ≤ 1 s where the separation binds | {len(rb)} cases on the reference line's "
+          f"variants (48.5 km, 23 sections), {strategy} | {min(walls):.2f}–{max(walls):.2f} s; "
           f"{min(r['evaluations'] for r in rb)}–{max(r['evaluations'] for r in rb)} search evaluations "
           f"plus the certificate's 42 | {sum(w <= 1.0 for w in walls)} of {len(walls)} |")
 for strategy in STRATEGIES:

@@ -1267,19 +1267,25 @@ namespace {
 
 // ---- `ttsep optimize` on a real line against the joint transcription (issue 14) ---------------
 
-// Two trains on TTOBench's reference line +5 per mille (data/ttobench/), imported as
-// campaigns/scenarios/ttobench-plus5-virm6-flirt.toml is (its header has the command): the VIRM6
-// leads at 1.2 x its fastest run, the FLIRT follows `depart_s` later at 1.25 x its own; signals
-// every 2 km except one 6 km block from 24 to 30 km (the start of the uphill). That block is
-// the longest section by far, so a follower close behind waits for the leader to clear it: the
+// Two trains on a variant of TTOBench's reference line (data/ttobench/), imported as
+// campaigns/scenarios/ttobench-plus5-virm6-flirt.toml is for +5 per mille (its header has the
+// command): the VIRM6 leads at 1.2 x its fastest run, the FLIRT or the KISS follows 120 s later
+// at 1.25 x its own; signals every 2 km except one 6 km block from 24 to 30 km. That block is the
+// longest section by far, so the follower close behind waits for the leader to clear it: the
 // separation binds there (the leader's latest time at x_13, the follower's earliest at x_12),
 // between two holds, and nowhere else.
-std::string imported_two_train_toml(double depart_s) {
+struct ImportedPair {
+  const char* name;
+  const char* track;
+  const char* follower;
+};
+
+std::string imported_two_train_toml(const ImportedPair& c, double depart_s) {
   app::ImportArgs args;
   const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
-  args.track_path = data + "tracks/00_var_gradient_plus_5.json";
+  args.track_path = data + "tracks/" + c.track + ".json";
   args.train_path = data + "trains/NL_Intercity_VIRM6.json";
-  args.follower_train_path = data + "trains/CH_Stadler_FLIRT_TPF.json";
+  args.follower_train_path = data + "trains/" + c.follower + ".json";
   args.signals = "2000,4000,6000,8000,10000,12000,14000,16000,18000,20000,22000,24000,"
                  "30000,32000,34000,36000,38000,40000,42000,44000,46000,48000";
   args.journey_factor = 1.2;
@@ -1287,6 +1293,8 @@ std::string imported_two_train_toml(double depart_s) {
   args.follower_depart_s = depart_s;
   return app::import_ttobench(args);
 }
+
+class ReferenceRealLineTwoTrains : public ::testing::TestWithParam<ImportedPair> {};
 
 // The optimum of `ttsep optimize` (search plus certificate) where the separation binds, against
 // the reference's joint transcription of both trains with the separation: at or below it and
@@ -1296,13 +1304,15 @@ std::string imported_two_train_toml(double depart_s) {
 // joint transcription of this line converges more slowly than second order, and on the same
 // scenario with the follower 150 s behind J_ref(10) < J_ref(20) (results/bench/
 // real-lines-optimize.md), so the coarser pair would not bound its error.
-TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferencesMeshError) {
+TEST_P(ReferenceRealLineTwoTrains, OptimizeWithinTheJointReferencesMeshError) {
+  const ImportedPair& c = GetParam();
   const double depart_s = 120.0;
-  const std::string toml = imported_two_train_toml(depart_s);
-  const app::Scenario sc = app::parse_scenario(toml, "plus5-virm6-flirt");
+  const std::string toml = imported_two_train_toml(c, depart_s);
+  const app::Scenario sc = app::parse_scenario(toml, c.name);
   ASSERT_EQ(sc.n_sections(), 23);
   const std::string path = (std::filesystem::temp_directory_path() /
-                            ("ttsep_test_reference_" + std::to_string(::getpid()) + ".toml"))
+                            ("ttsep_test_reference_" + std::string(c.name) + "_" +
+                             std::to_string(::getpid()) + ".toml"))
                                .string();
   std::ofstream(path) << toml;
   app::OptimizeArgs args;
@@ -1346,7 +1356,7 @@ TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferences
   const double mesh_error = ref[0].total_energy - ref[1].total_energy;
   const double gap = ref[1].total_energy - ttsep_j;
   std::cout.precision(10);
-  std::cout << "two trains on +5 per mille (VIRM6, FLIRT " << depart_s << " s behind): ttsep "
+  std::cout << c.name << " (the follower " << depart_s << " s behind): ttsep "
             << ttsep_j << " (unconstrained " << unconstrained << ", " << j["evaluations"]
             << " evaluations), J_ref(20) = " << ref[0].total_energy << ", J_ref(40) = "
             << ref[1].total_energy << "\n";
@@ -1395,5 +1405,12 @@ TEST(ReferenceRealLine, TwoTrainOptimizeOnAnImportedLineWithinTheJointReferences
   EXPECT_GE(e.total_energy, ttsep_j * (1.0 - 1e-9));  // the outer tolerance
   EXPECT_LE(e.total_energy, ref[1].total_energy + mesh_error);
 }
+
+// An uphill with the FLIRT following (the campaign's scenario) and a downhill with the KISS.
+INSTANTIATE_TEST_SUITE_P(
+    Ttobench, ReferenceRealLineTwoTrains,
+    ::testing::Values(ImportedPair{"plus5_virm6_flirt", "00_var_gradient_plus_5", "CH_Stadler_FLIRT_TPF"},
+                      ImportedPair{"minus5_virm6_kiss", "00_var_gradient_minus_5", "CH_Stadler_KISS_SBB"}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
