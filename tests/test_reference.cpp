@@ -1280,6 +1280,9 @@ struct ImportedPair {
   const char* follower;
 };
 
+// gtest names the parameter by its name (not its bytes) in the test list.
+void PrintTo(const ImportedPair& c, std::ostream* os) { *os << c.name; }
+
 std::string imported_two_train_toml(const ImportedPair& c, double depart_s) {
   app::ImportArgs args;
   const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
