@@ -414,7 +414,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
       std::vector<Pin> pins = st.pins;
       pins.push_back(add);
       sort_by_signal(pins);
-      if (!ops.build(st, pins) && !ops.add_pin(st, add, true))
+      if (!ops.build(st, pins) && !ops.add_pin(st, add, true) && !ops.exchange_pin(st, add))
         return failed(SolveStatus::kNotConverged, "could not impose the window at signal " +
                                                     std::to_string(add.signal));
     }

@@ -464,6 +464,28 @@ bool PinOperations::build(PinnedChain& st, const std::vector<Pin>& pins) {
   return false;
 }
 
+bool PinOperations::exchange_pin(PinnedChain& st, const Pin& pin) {
+  std::vector<int> order(st.pins.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::abs(st.pins[a].signal - pin.signal) < std::abs(st.pins[b].signal - pin.signal);
+  });
+  // The last resort after the rebuilds, which have usually spent the work budget on the pin
+  // set that cannot hold: the exchanges get a budget of their own (the count stays the total).
+  const int spent = ctx_.newton_iterations;
+  ctx_.newton_iterations = 0;
+  bool done = false;
+  for (size_t k = 0; k < order.size() && !done; ++k) {
+    PinnedChain trial = st;
+    if (remove_pin(trial, order[k]) && add_pin(trial, pin)) {
+      st = trial;
+      done = true;
+    }
+  }
+  ctx_.newton_iterations += spent;
+  return done;
+}
+
 bool PinOperations::remove_pin(PinnedChain& st, int i, bool allow_rebuild) {
   PinnedChain merged = st;
   merged.pins.erase(merged.pins.begin() + i);

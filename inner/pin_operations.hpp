@@ -25,6 +25,12 @@ class PinOperations {
   // Pins in different blocks split from the evaluated trajectory `ev` of st and solved in
   // one Newton solve, as add_pin's first guess does for one.
   bool add_pins_at_once(PinnedChain& st, const Evaluated& ev, std::vector<Pin> pins);
+  // Where `pin` cannot be added to st's pins, another pin may have to go first: with the new
+  // pin the old one's equality problem can be infeasible although the windows are not (an
+  // earliest time at x_i held exactly, where the train must pass x_i later to meet the new
+  // pin and the arrival). Tries releasing each pin, the nearest first, then adding `pin`; the
+  // loop re-adds a released window that is violated.
+  bool exchange_pin(PinnedChain& st, const Pin& pin);
   // Merges the blocks on both sides of pin i; rebuilds from the single journey if that
   // does not converge and allow_rebuild.
   bool remove_pin(PinnedChain& st, int i, bool allow_rebuild = true);

@@ -1068,6 +1068,29 @@ TEST(SingleTrainSolver, LatestThenEarliestTimesThatForceASlowFastRunAreInfeasibl
   }
 }
 
+// Issue 13's second interior region (tests/random_windows/interior-follower-exchange-signal2.toml):
+// with the earliest time at x_1 pinned, the pin at x_2 has no solution (the train must pass x_1
+// later to meet x_2's window and the arrival); the pin is exchanged. The answer meets every
+// window, the forward integration agrees with it, and x_1 is passed after its earliest time.
+TEST(SingleTrainSolver, PinWithoutSolutionNextToAnotherIsExchanged) {
+  const Track track{{0.0, 7414.3, 14836.6, 22786.4, 25099.4}};
+  const Train tr{3.8053820952217023, 0.4200551132091009, 0.008575145473209467, 0.0,
+                 3.053735854326164e-05};
+  const std::vector<double> s{0.0, 368.383, 834.2714658599211, 1061.5820160328065, 1096.888,
+                              1346.007};
+  const TimeWindows w = TimeWindows::follower(s);
+  const Strategy st = SingleTrainSolver().solve(tr, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  for (int j = 1; j < 4; ++j) EXPECT_GE(st.signal_times_s[j], w.earliest_s[j] - 1e-9 * 1346.0) << j;
+  EXPECT_GT(st.signal_times_s[1], w.earliest_s[1] + 1.0);
+  expect_forward_agrees(tr, track, w, st);
+  // Every window released (pinned or not) costs energy: J is not below the train alone's.
+  const Strategy alone =
+      SingleTrainSolver().solve(tr, track, TimeWindows::unconstrained(4, w.depart_s, w.arrive_s));
+  ASSERT_TRUE(alone.ok());
+  EXPECT_GE(st.energy, alone.energy);
+}
+
 // J(delta) of a window delta seconds off the train's bound behaves like J0 - c sqrt(delta):
 // J0 from two solves off the bound by the general (Newton) path, which the extreme run on
 // the bound does not use.
