@@ -112,16 +112,18 @@ double quickest_to_rest_s(const PhaseIntegrals& pi, double v_mps, double length_
 // v_j whose quickest run to rest takes the time left; and to have v_j at x_j it must run at
 // least on the full-power curve that ends there (nothing accelerates faster), which takes the
 // stretch from x_i in a bounded time when that curve does not start from rest inside it.
-// Returns how much later than its latest time x_i would have to be passed (<= 0: no
-// conflict). The fastest run's checks do not see this: each window alone is met.
-double latest_then_earliest_violation_s(const PhaseIntegrals& pi, const Track& track,
-                                        const TimeWindows& w, int i, int j) {
+// The fastest run's checks do not see this: each window alone is met.
+//
+// v_j (0: none, the train may pass x_j at rest and still arrive in time; also 0 where not
+// even the fastest speed there would do, which the fastest run's checks refuse).
+double least_speed_after_earliest_mps(const PhaseIntegrals& pi, const Track& track,
+                                      const TimeWindows& w, int j) {
   const int n = track.n_sections();
   const double rest_m = track.signals_m[n] - track.signals_m[j];
   const double left_s = w.arrive_s - w.earliest_s[j];
-  if (!(quickest_to_rest_s(pi, 0.0, rest_m) > left_s)) return -1.0;  // from rest in time
-  // The slowest such speed: the quickest time falls as the speed rises, up to the speed from
-  // which a full brake stops exactly at x_n.
+  if (!(quickest_to_rest_s(pi, 0.0, rest_m) > left_s)) return 0.0;  // from rest in time
+  // The quickest time falls as the speed rises, up to the speed from which a full brake
+  // stops exactly at x_n.
   auto stop_short = [&](double v) { return pi.brake(v, 0.0).distance_m - rest_m; };
   const double v_top = pi.top_speed_mps();
   const double v_stop = stop_short(v_top * (1.0 - 1e-12)) > 0.0
@@ -129,17 +131,22 @@ double latest_then_earliest_violation_s(const PhaseIntegrals& pi, const Track& t
                             : v_top * (1.0 - 1e-12);
   // (Just below the speed that stops exactly at x_n, where rounding could not stop.)
   const double v_hi = v_stop * (1.0 - 1e-9);
-  if (!std::isfinite(v_hi) || !(quickest_to_rest_s(pi, v_hi, rest_m) <= left_s))
-    return -1.0;  // not even the fastest speed: the fastest run's checks refuse it
+  if (!std::isfinite(v_hi) || !(quickest_to_rest_s(pi, v_hi, rest_m) <= left_s)) return 0.0;
   const double v_j = toms748(
       [&](double v) { return quickest_to_rest_s(pi, v, rest_m) - left_s; }, 0.0, v_hi);
-  if (!(v_j > 0.0)) return -1.0;
+  return v_j > 0.0 ? v_j : 0.0;
+}
+
+// How much later than its latest time x_i would have to be passed to pass x_j at v_j_mps no
+// earlier than x_j's earliest time (<= 0: no conflict).
+double latest_then_earliest_violation_s(const PhaseIntegrals& pi, const Track& track,
+                                        const TimeWindows& w, int i, int j, double v_j_mps) {
   const double stretch_m = track.signals_m[j] - track.signals_m[i];
-  if (!(pi.power(0.0, v_j).distance_m > stretch_m)) return -1.0;  // may stop and wait inside
-  const double v_i =
-      toms748([&](double v) { return pi.power(v, v_j).distance_m - stretch_m; }, 0.0, v_j);
+  if (!(pi.power(0.0, v_j_mps).distance_m > stretch_m)) return -1.0;  // may stop and wait inside
+  const double v_i = toms748(
+      [&](double v) { return pi.power(v, v_j_mps).distance_m - stretch_m; }, 0.0, v_j_mps);
   if (!std::isfinite(v_i)) return -1.0;
-  const double longest_s = pi.power(v_i, v_j).time_s;
+  const double longest_s = pi.power(v_i, v_j_mps).time_s;
   return w.earliest_s[j] - longest_s - w.latest_s[i];
 }
 
@@ -190,9 +197,11 @@ bool check_latest_then_earliest(const FastestRun& fr, const PhaseIntegrals& pi,
   for (int j = 1; j < track.n_sections(); ++j) {
     if (first_latest < 0 && w.has_latest(j)) first_latest = j;
     if (first_latest < 0 || first_latest >= j || !w.has_earliest(j)) continue;
+    const double v_j = least_speed_after_earliest_mps(pi, track, w, j);
+    if (!(v_j > 0.0)) continue;
     for (int i = first_latest; i < j; ++i) {
       if (!w.has_latest(i)) continue;
-      const double seconds = latest_then_earliest_violation_s(pi, track, w, i, j);
+      const double seconds = latest_then_earliest_violation_s(pi, track, w, i, j, v_j);
       if (seconds > worst.seconds) worst = Violation{i, BoundKind::kLatest, seconds};
     }
   }
