@@ -1436,10 +1436,12 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     if (r.status == RunStatus::kNoHold) return failed(SolveStatus::kInvalidInput, too_short);
     if (r.time_s < T) {
       // Only on a line where the mean speed is below half the top speed and the journey longer
-      // than the run at that speed: search downwards.
+      // than the run at that speed, or where long coasts above the hold speed (steep downhills)
+      // make the run faster than its hold speed: search downwards, by 5 % steps as upwards (so
+      // that every run tried has a hold speed near the answer).
       hi = lo;
       for (int i = 0; i < 200 && r.time_s < T; ++i) {
-        lo *= 0.5;
+        lo *= 0.95;
         run = Run(line, train, lo);
         const RunResult q = run_at(line, run);
         if (q.status == RunStatus::kUnsupported) return refuse(q, lo);
