@@ -242,7 +242,7 @@ refw = [ref(r, 1)["wall_s"] for r in solved if ref(r, 1)] or [0.0]
 print("\nWhy: the 30 km target line is refused by the exact solver today: its steep downhills are "
       "solved shapes now (one coast across several stretches), but a speed limit binds on every case "
       "of it (a hold at a limit below V, or a limit that the coast on a steep downhill exceeds), which "
-      "is not yet a solved shape, so no solve time exists for it; its refusal takes 0.5–2.2 s (the hold "
+      "is not yet a solved shape, so no solve time exists for it; its refusal takes 0.4–2.3 s (the hold "
       "speed's bisection runs to the end, every run searching the interruptions' roots and their "
       "widenings, before the certificate finds the limit). The graded path (inner/graded_journey.*) is "
       "untuned: its time varies "
