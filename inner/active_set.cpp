@@ -14,9 +14,11 @@ namespace ttsep::detail {
 WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
                                 bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
                                 const Track& track, std::vector<BlockTrajectory>&& trajectories,
-                                std::shared_ptr<SolveWorkspace> workspace) {
+                                std::shared_ptr<SolveWorkspace> workspace,
+                                std::shared_ptr<const CarriedJacobian> jacobian) {
   WarmStart w;
   w.workspace_ = std::move(workspace);
+  w.jacobian_ = std::move(jacobian);
   if (trajectories.size() == st.shapes.size()) {
     w.trajectories_ = std::make_shared<const std::vector<BlockTrajectory>>(std::move(trajectories));
     w.track_ = track;
@@ -75,6 +77,8 @@ void WarmStartAccess::prime_newton(const WarmStart& start, ChainContext& ctx,
                                    const PinnedChain& st) {
   // The trajectories are those of this train's closed forms, brake exits and line only (a
   // warm start of another train or line restarts from its unknowns alone).
+  // The factorised Jacobian serves wherever its chain fits (CarriedJacobian::fits).
+  ctx.newton_workspace.carried_in = start.jacobian_;
   const Track& line = start.track_;
   if (!start.trajectories_ || start.trajectories_->size() != st.shapes.size() ||
       start.brake_exits_ != ctx.brake_exits || !of_train(start, ctx.train) ||
@@ -321,7 +325,8 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     if (add.signal < 0) {
       Strategy s = finish(ctx, st, ev);
       s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits, ctx.integrals_ptr,
-                                           track, std::move(ev.blocks), ctx.lease.shared());
+                                           track, std::move(ev.blocks), ctx.lease.shared(),
+                                           carry_jacobian(ctx.newton_workspace, ctx.specs_for(st.pins)));
       s.active_set_iterations = iter + 1;
       s.newton_iterations = ctx.newton_iterations;
       return s;

@@ -18,7 +18,8 @@ struct WarmStartAccess {
   static WarmStart make(const PinnedChain& st, const std::vector<double>& fastest_times_s,
                         bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
                         const Track& track, std::vector<BlockTrajectory>&& trajectories,
-                        std::shared_ptr<SolveWorkspace> workspace);
+                        std::shared_ptr<SolveWorkspace> workspace,
+                        std::shared_ptr<const CarriedJacobian> jacobian);
   // The storage of the solve that made it (null for an empty warm start).
   static std::shared_ptr<SolveWorkspace> workspace(const WarmStart& start) { return start.workspace_; }
   // Whether the warm start was made for this train (its closed forms and fastest run are

@@ -32,6 +32,8 @@ class BlockModel {
   int n_unknowns() const { return Unknowns::size_for(n_blocks()); }
   const BlockSpec& spec(int b) const { return specs_[b]; }
   const SolverTolerances& tolerances() const { return tol_; }
+  const PhaseIntegrals& integrals() const { return integrals_; }
+  bool brake_exits() const { return brake_exits_; }
 
   // Shapes evolve with the iterate: a tangent block whose sigma turns negative takes the
   // shape its arc directions imply; a peak or valley whose sigma turns positive is tangent

@@ -20,6 +20,7 @@ class DenseLU {
   bool factorize(const BandMatrix& a);
   // x = A^-1 b, in place (after a successful factorize).
   void solve(Eigen::VectorXd& b) const;
+  int size() const { return n_; }
 
  private:
   double& at(int r, int c) { return lu_[static_cast<size_t>(c) * n_ + r]; }

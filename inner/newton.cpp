@@ -83,6 +83,19 @@ bool difference_jacobian(const BlockModel& model, const Unknowns& z,
 
 }  // namespace
 
+bool CarriedJacobian::fits(const BlockModel& model, const std::vector<BlockShape>& now) const {
+  if (&model.integrals() != integrals || model.brake_exits() != brake_exits || now != shapes ||
+      static_cast<int>(specs.size()) != model.n_blocks())
+    return false;
+  for (int b = 0; b < model.n_blocks(); ++b) {
+    const BlockSpec& s = model.spec(b);
+    if (s.length_m != specs[b].length_m || s.first != specs[b].first || s.final != specs[b].final ||
+        shape_row(shapes[b]).wait != ShapeRow::Wait::kNone)
+      return false;
+  }
+  return true;
+}
+
 void NewtonWorkspace::reserve(int max_blocks) {
   const auto n = static_cast<size_t>(Unknowns::size_for(max_blocks));
   f.reserve(n);
@@ -99,6 +112,8 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   const SolverTolerances& tol = model.tolerances();
   NewtonSummary result;
   const int n = model.n_unknowns();
+  ws.converged_with_dense = false;
+  ws.carried_out.reset();
   std::vector<double>& f = ws.f;
   std::vector<double>& f_try = ws.f_try;
   // Trajectories known at the start serve where the shapes stay as they are.
@@ -133,8 +148,14 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
     if (!jac.all_finite()) return false;
     return dense ? dense_lu.factorize(jac) : banded_lu.factorize(jac);
   };
+  // The warm start's factorisation, with the time rows rescaled to this chain's times.
+  std::shared_ptr<const CarriedJacobian> carried = std::exchange(ws.carried_in, nullptr);
+  bool use_carried = dense && exact_wanted && carried && carried->lu.size() == n &&
+                     carried->fits(model, shapes);
+  if (!use_carried) carried.reset();
   bool exact = true;  // the factorised Jacobian is the exact one
   auto factorise_differences = [&]() -> bool {
+    use_carried = false;
     exact = false;
     return difference_jacobian(model, z, shapes, f, differences) && factorise_entries(differences);
   };
@@ -142,6 +163,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   // iteration accepts); a shorter accepted step leaves them to the next refresh.
   bool entries_current = exact_wanted;
   auto factorise = [&]() -> bool {
+    use_carried = false;
     shapes_of_jacobian = shapes;
     exact = true;
     if (exact_wanted) {
@@ -158,8 +180,14 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   // the last one did, would not reach the tolerance: Newton's quadratic steps take a warm
   // start's residual of ~1e-3 below it in two or three trials where chord steps need four
   // or five, and a factorisation costs less than one trial's trajectories.
-  bool have_jacobian = false;
-  double last_ratio = 1.0;
+  bool have_jacobian = use_carried;
+  double last_ratio = use_carried ? 0.0 : 1.0;
+  if (use_carried) {
+    shapes_of_jacobian = shapes;
+    ws.row_scale.assign(n, 1.0);
+    for (int b = 0; b < model.n_blocks(); ++b)
+      ws.row_scale[Unknowns::index(b, Unknowns::kSigma)] = model.spec(b).time_s / carried->specs[b].time_s;
+  }
   // A failure in the first iteration with the difference quotient is what a run with it
   // from the same start gives: its caller need not make that run.
   auto failed_at = [&](int it) {
@@ -174,6 +202,15 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
     result.residual_norm = norm;
     if (norm <= options.tolerance) {
       result.converged = true;
+      if (dense && exact && have_jacobian) {
+        ws.converged_with_dense = true;
+        if (use_carried) ws.carried_out = carried;
+        ws.converged_shapes = shapes_of_jacobian;
+        ws.converged_specs.assign(model.n_blocks(), BlockSpec{});
+        for (int b = 0; b < model.n_blocks(); ++b) ws.converged_specs[b] = model.spec(b);
+        ws.converged_integrals = &model.integrals();
+        ws.converged_brake_exits = model.brake_exits();
+      }
       return result;
     }
     bool fresh = false;
@@ -186,7 +223,10 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
     while (!accepted) {
       for (int i = 0; i < n; ++i) rhs[i] = -f[i];
       dz = rhs;
-      if (dense) {
+      if (use_carried) {
+        for (int i = 0; i < n; ++i) dz[i] *= ws.row_scale[i];
+        carried->lu.solve(dz);
+      } else if (dense) {
         dense_lu.solve(dz);
       } else {
         banded_lu.solve(dz);
@@ -246,6 +286,29 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   result.residual_norm = norm;
   result.converged = norm <= options.tolerance;
   return result;
+}
+
+}  // namespace ttsep::detail
+
+namespace ttsep::detail {
+
+std::shared_ptr<const CarriedJacobian> carry_jacobian(const NewtonWorkspace& ws,
+                                                      const std::vector<BlockSpec>& specs) {
+  if (!ws.converged_with_dense || ws.converged_specs.size() != specs.size()) return nullptr;
+  for (size_t b = 0; b < specs.size(); ++b) {
+    const BlockSpec& a = specs[b];
+    const BlockSpec& c = ws.converged_specs[b];
+    if (a.length_m != c.length_m || a.time_s != c.time_s || a.first != c.first || a.final != c.final)
+      return nullptr;
+  }
+  if (ws.carried_out) return ws.carried_out;
+  auto j = std::make_shared<CarriedJacobian>();
+  j->lu = ws.dense_lu;
+  j->integrals = ws.converged_integrals;
+  j->brake_exits = ws.converged_brake_exits;
+  j->shapes = ws.converged_shapes;
+  j->specs = ws.converged_specs;
+  return j;
 }
 
 }  // namespace ttsep::detail

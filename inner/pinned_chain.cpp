@@ -47,13 +47,16 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
   // kink of its trajectories (a brake into a signal appearing, a line only one row sees), and
   // the difference quotient, whose step bridges the branches, gets the same start.
   o.jacobian = NewtonOptions::Jacobian::kExact;
-  PinnedChain start = st;
+  // The start, for the second run (in the workspace: no allocation per solve).
+  newton_workspace.z_start = st.z;
+  newton_workspace.shapes_start = st.shapes;
   NewtonSummary res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
   newton_iterations += res.iterations;
   // (One that ran out of iterations was making progress, only slowly: no kink stopped it.)
   if (!(res.converged || res.iterations >= o.max_iterations || res.same_with_differences ||
         res.stalled)) {
-    st = start;
+    st.z = newton_workspace.z_start;
+    st.shapes = newton_workspace.shapes_start;
     o.jacobian = NewtonOptions::Jacobian::kDifferences;
     res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
     newton_iterations += res.iterations;
@@ -381,6 +384,7 @@ SolveLease::SolveLease(std::shared_ptr<SolveWorkspace> shared) {
   // converged last (for other windows) and trajectories handed to a first Newton residual.
   ws_->converged.set = false;
   ws_->newton.trajectories_at_start = false;
+  ws_->newton.carried_in.reset();
 }
 
 }  // namespace ttsep::detail

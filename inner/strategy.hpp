@@ -59,6 +59,7 @@ enum class BlockShape : int;  // inner/block_shapes.hpp
 struct BlockTrajectory;       // inner/block_trajectory.hpp
 struct WarmStartAccess;       // inner/active_set.hpp
 struct SolveWorkspace;        // inner/pinned_chain.hpp
+struct CarriedJacobian;       // inner/newton.hpp
 }  // namespace detail
 
 // What the solver needs to restart from a strategy when the windows move a little (as in
@@ -87,6 +88,9 @@ class WarmStart {
   // The storage of the solve that made it, for the next solve from it (no allocation per
   // warm solve; a solve from a copy in use by another solve gets its own).
   std::shared_ptr<detail::SolveWorkspace> workspace_;
+  // The factorised Jacobian its last Newton solve converged with, for the next solve's first
+  // steps (null where there is none to carry).
+  std::shared_ptr<const detail::CarriedJacobian> jacobian_;
 };
 
 struct Strategy {
