@@ -197,6 +197,10 @@ bool check_latest_then_earliest(const FastestRun& fr, const PhaseIntegrals& pi,
   for (int j = 1; j < track.n_sections(); ++j) {
     if (first_latest < 0 && w.has_latest(j)) first_latest = j;
     if (first_latest < 0 || first_latest >= j || !w.has_earliest(j)) continue;
+    // From rest at x_j the rest of the line takes less than the whole fastest run (a shorter
+    // line): where that much time is left no speed is forced, without a root solve (most
+    // signals of a long line).
+    if (w.arrive_s - w.earliest_s[j] >= fr.journey_time_s()) continue;
     const double v_j = least_speed_after_earliest_mps(pi, track, w, j);
     if (!(v_j > 0.0)) continue;
     for (int i = first_latest; i < j; ++i) {
