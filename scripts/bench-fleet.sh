@@ -70,6 +70,8 @@ PY
 fi
 
 runs="[]"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
 {
   echo "# Fleet benchmark"
   echo
@@ -83,7 +85,9 @@ runs="[]"
   echo "|---|---|---|---|---|---|---|---|---|---|---|"
   for file in "$root"/bench/fleet/fleet-k*-n*.toml; do
     json=$("$ttsep" optimize "$file" --no-lcm --quiet --json --max-time 30 || true)
-    runs=$(jq -c --argjson r "$json" --arg f "$(basename "$file" .toml)" '. + [{scenario: $f, result: ($r | del(.trains[].strategy))}]' <<< "$runs")
+    # Through files: a large fleet's JSON is longer than an argument may be.
+    printf '%s\n' "$json" > "$work/result.json"
+    runs=$(jq -c --slurpfile r "$work/result.json" --arg f "$(basename "$file" .toml)" '. + [{scenario: $f, result: ($r[0] | del(.trains[].strategy))}]' <<< "$runs")
     n=$(jq -r '.pairs[0].s // empty | length - 2' <<< "$json")
     [ -n "$n" ] || n=$(grep -o '^signals = \[.*\]' "$file" | tr -cd ',' | wc -c)
     jq -r --arg f "$(basename "$file" .toml)" --argjson n "$n" '
@@ -95,11 +99,23 @@ runs="[]"
   echo "- 2 and 4 trains: at 1 % above the smallest feasible headway only the first sections"
   echo "  constrain the fleet; the guided cobyla search certifies after a few evaluations (or finds"
   echo "  the trains alone keep the separation: \"not run\"), 16 and 64 sections alike."
-  echo "- 8 trains: missed. The inner solver reports not_converged (\"could not impose the window"
-  echo "  at signal j\") for middle trains at every start the search tries, although every point is"
-  echo "  inside the exact bounds (no train is infeasible): the searches find no feasible point"
-  echo "  and stop at the time limit. The target of 8 trains x 64 sections in <= 2 s waits for the"
-  echo "  inner solver's robustness on narrow two-sided windows (inner/ is being rebuilt)."
+  echo "- sbplx and lbfgs on the same 2- and 4-train cases (\`ttsep optimize FILE --strategy S --threads 1\`,"
+  echo "  2026-12-22, not rerun by this script): sbplx certifies as cobyla does, at lbfgs's energy to"
+  echo "  the last digit printed, in 1-2 evaluations; wall 0.6 s (sbplx) and 0.7 s (cobyla) against"
+  echo "  0.4 s (lbfgs) on k4-n64, 63 ms each on k4-n16 (lbfgs 51 ms). On the 2-train cases all"
+  echo "  take 1-41 ms; cobyla's 23 and 41 ms against 1-2 ms for sbplx and lbfgs (the same 1-2"
+  echo "  evaluations) miss 10x lbfgs's time there (not examined)."
+  echo "- 8 trains: missed. Measured with the inner solver of branch fleetmid merged (3e204d4:"
+  echo "  a middle train's latest time at x_i and earliest time at a later x_j that cannot both be"
+  echo "  met is now infeasible with its seconds, no longer not_converged). The default start is"
+  echo "  infeasible for the inner solver (k8-n16: T4 misses its latest time at x_13 by 104 s;"
+  echo "  k8-n64: T5 at x_56 by 238 s) although it is inside the outer search's exact bounds and"
+  echo "  couplings, which do not contain that constraint yet (docs/inner-solver.md); the middle of"
+  echo "  the coupled set still ends not_converged for middle trains (1 to 22 s per evaluation)."
+  echo "  k8-n16 finds no feasible point before its time limit; k8-n64 finds one late and stops at"
+  echo "  the limit far from the optimum (probe fails). The target of 8 trains x 64 sections in"
+  echo "  <= 2 s waits for that constraint in the outer bounds (outer/separation_problem.cpp) and"
+  echo "  for the inner solver's robustness near it."
 } > "$out/fleet.md"
 echo "$runs" | jq . > "$out/fleet-runs.json"
 cat "$out/fleet.md"
