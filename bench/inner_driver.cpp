@@ -10,6 +10,7 @@
 #include <random>
 #include <string>
 
+#include "bench/bench_lines.hpp"
 #include "inner/fastest_run.hpp"
 #include "inner/single_train_solver.hpp"
 
@@ -17,33 +18,8 @@ namespace {
 
 using namespace ttsep;
 
-struct Line {
-  Train train{3.0, 0.3, 6.75e-3, 1e-4, 5e-5};
-  Track track;
-  TimeWindows windows;
-  std::vector<double> fastest_s;
-};
-
-// As make_line() of bench/bench_inner.cpp.
-Line make_line(int n) {
-  std::mt19937_64 rng(n);
-  std::uniform_real_distribution<double> len(1500.0, 3000.0);
-  Line l;
-  l.track.signals_m = {0.0};
-  for (int j = 0; j < n; ++j) l.track.signals_m.push_back(l.track.signals_m.back() + len(rng));
-  const FastestRun fr = fastest_run(PhaseIntegrals(l.train), l.track);
-  l.fastest_s = fr.signal_times_s;
-  const double total = 1.3 * fr.journey_time_s();
-  const Strategy alone =
-      SingleTrainSolver().solve(l.train, l.track, TimeWindows::unconstrained(n, 0.0, total));
-  l.windows = TimeWindows::unconstrained(n, 0.0, total);
-  for (int j = 1; j < n; ++j) {
-    const double q = l.track.signals_m[j] / l.track.length_m();
-    l.windows.latest_s[j] = fr.signal_times_s[j] +
-                            (alone.signal_times_s[j] - fr.signal_times_s[j]) * (0.5 + 0.5 * q * q);
-  }
-  return l;
-}
+using bench::Line;
+using bench::make_line;
 
 }  // namespace
 
