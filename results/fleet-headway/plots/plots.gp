@@ -87,9 +87,9 @@ plot "convergence-cobyla.dat" using 1:2 with steps linewidth 1 linecolor 1 title
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "fleet6-cobyla-26d670a92051f0e3-speed.png"
+set output "fleet6-slsqp-fa554aa27db55b32-speed.png"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 207, cobyla, J = 2146.373 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 207, slsqp, J = 2146.373 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -105,12 +105,12 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "fleet6-cobyla-26d670a92051f0e3-speed.svg"
+set output "fleet6-slsqp-fa554aa27db55b32-speed.svg"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 207, cobyla, J = 2146.373 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 207, slsqp, J = 2146.373 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -126,13 +126,13 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "fleet6-cobyla-26d670a92051f0e3-time-distance.png"
+set output "fleet6-slsqp-fa554aa27db55b32-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 207, cobyla, J = 2146.373 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 207, slsqp, J = 2146.373 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -149,59 +149,59 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865484 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865484 to 7.4,7.63723083844763 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.63723083844763 to 10.1,10.056481543492932 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492932 to 12.6,12.53413314547532 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.53413314547532 to 15,15.225107468049423 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049423 to 17.8,18.888706921364733 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364733 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.45 to 2.5,6.674623991995886 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.674623991995886 to 5.2,9.387928000267607 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.387928000267607 to 7.4,11.598768303303824 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.598768303303824 to 10.1,14.312072311575546 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.312072311575546 to 12.6,16.824390837753064 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.824390837753064 to 15,19.242002725489147 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.242002725489147 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.45 to 2.5,6.674623991995897 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.674623991995897 to 5.2,9.387928000267657 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.387928000267657 to 7.4,11.598768303303903 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.598768303303903 to 10.1,14.312072311575662 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.312072311575662 to 12.6,16.824390837753217 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.824390837753217 to 15,19.242002725489325 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.242002725489325 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,25.95 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 17 rectangle from 0,6.9 to 2.5,10.338867843824687 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.338867843824687 to 5.2,12.907694132547313 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.907694132547313 to 7.4,15.000811849284268 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.000811849284268 to 10.1,17.569638138006894 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.569638138006894 to 12.6,19.963973952090853 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.963973952090853 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083782 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,25.960089628083782 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.35 to 2.5,13.618874515460297 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.618874515460297 to 5.2,16.285346181289924 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.285346181289924 to 7.4,18.45802679789184 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.45802679789184 to 10.1,21.12449846372147 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.12449846372147 to 12.6,23.593453709860015 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.593453709860015 to 15,26.029233114918885 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.029233114918885 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 17 rectangle from 0,6.9 to 2.5,10.338867843824685 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.338867843824685 to 5.2,12.9076941325473 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.9076941325473 to 7.4,15.000811849284245 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.000811849284245 to 10.1,17.56963813800686 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.56963813800686 to 12.6,19.96397395209082 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.96397395209082 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083786 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,25.960089628083786 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,10.35 to 2.5,13.61887451545998 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.61887451545998 to 5.2,16.285346181288443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.285346181288443 to 7.4,18.458026797889413 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.458026797889413 to 10.1,21.124498463717874 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.124498463717874 to 12.6,23.59345370985534 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.59345370985534 to 15,26.029233114913712 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.029233114913712 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.4 to 20,32.85 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,13.8 to 2.5,17.114054208992933 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.114054208992933 to 5.2,19.69991172158549 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.69991172158549 to 7.4,21.80690673184609 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.80690673184609 to 10.1,24.39276424443865 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.39276424443865 to 12.6,26.818417304257444 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.818417304257444 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.400016666666666 to 17.8,32.8861226940039 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,32.8861226940039 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.25 to 2.5,20.474623991995998 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.474623991995998 to 5.2,23.18792800026803 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.18792800026803 to 7.4,25.398768303304504 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.398768303304504 to 10.1,28.11207231157654 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.11207231157654 to 12.6,30.62439083775435 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.62439083775435 to 15,33.04200272549067 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.04200272549067 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 33 rectangle from 0,13.8 to 2.5,17.114054208992588 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.114054208992588 to 5.2,19.699911721582943 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.699911721582943 to 7.4,21.806906731841746 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.806906731841746 to 10.1,24.392764244432097 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.392764244432097 to 12.6,26.81841730425 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.81841730425 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.400016666666666 to 17.8,32.886122694005 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,32.886122694005 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.25 to 2.5,20.474623991996136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.474623991996136 to 5.2,23.187928000268585 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.187928000268585 to 7.4,25.398768303305392 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.398768303305392 to 10.1,28.112072311577837 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.112072311577837 to 12.6,30.624390837756028 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.624390837756028 to 15,33.04200272549266 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.04200272549266 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.3 to 20,39.75 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "fleet6-cobyla-26d670a92051f0e3-time-distance.svg"
+set output "fleet6-slsqp-fa554aa27db55b32-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 207, cobyla, J = 2146.373 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 207, slsqp, J = 2146.373 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -218,60 +218,60 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865484 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865484 to 7.4,7.63723083844763 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.63723083844763 to 10.1,10.056481543492932 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492932 to 12.6,12.53413314547532 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.53413314547532 to 15,15.225107468049423 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049423 to 17.8,18.888706921364733 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364733 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.45 to 2.5,6.674623991995886 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.674623991995886 to 5.2,9.387928000267607 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.387928000267607 to 7.4,11.598768303303824 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.598768303303824 to 10.1,14.312072311575546 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.312072311575546 to 12.6,16.824390837753064 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.824390837753064 to 15,19.242002725489147 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.242002725489147 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.45 to 2.5,6.674623991995897 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.674623991995897 to 5.2,9.387928000267657 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.387928000267657 to 7.4,11.598768303303903 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.598768303303903 to 10.1,14.312072311575662 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.312072311575662 to 12.6,16.824390837753217 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.824390837753217 to 15,19.242002725489325 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.242002725489325 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,25.95 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 17 rectangle from 0,6.9 to 2.5,10.338867843824687 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.338867843824687 to 5.2,12.907694132547313 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.907694132547313 to 7.4,15.000811849284268 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.000811849284268 to 10.1,17.569638138006894 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.569638138006894 to 12.6,19.963973952090853 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.963973952090853 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083782 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,25.960089628083782 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.35 to 2.5,13.618874515460297 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.618874515460297 to 5.2,16.285346181289924 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.285346181289924 to 7.4,18.45802679789184 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.45802679789184 to 10.1,21.12449846372147 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.12449846372147 to 12.6,23.593453709860015 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.593453709860015 to 15,26.029233114918885 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.029233114918885 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 17 rectangle from 0,6.9 to 2.5,10.338867843824685 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.338867843824685 to 5.2,12.9076941325473 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.9076941325473 to 7.4,15.000811849284245 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.000811849284245 to 10.1,17.56963813800686 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.56963813800686 to 12.6,19.96397395209082 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.96397395209082 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083786 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,25.960089628083786 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,10.35 to 2.5,13.61887451545998 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.61887451545998 to 5.2,16.285346181288443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.285346181288443 to 7.4,18.458026797889413 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.458026797889413 to 10.1,21.124498463717874 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.124498463717874 to 12.6,23.59345370985534 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.59345370985534 to 15,26.029233114913712 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.029233114913712 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.4 to 20,32.85 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,13.8 to 2.5,17.114054208992933 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.114054208992933 to 5.2,19.69991172158549 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.69991172158549 to 7.4,21.80690673184609 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.80690673184609 to 10.1,24.39276424443865 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.39276424443865 to 12.6,26.818417304257444 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.818417304257444 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.400016666666666 to 17.8,32.8861226940039 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,32.8861226940039 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.25 to 2.5,20.474623991995998 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.474623991995998 to 5.2,23.18792800026803 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.18792800026803 to 7.4,25.398768303304504 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.398768303304504 to 10.1,28.11207231157654 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.11207231157654 to 12.6,30.62439083775435 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.62439083775435 to 15,33.04200272549067 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.04200272549067 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 33 rectangle from 0,13.8 to 2.5,17.114054208992588 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.114054208992588 to 5.2,19.699911721582943 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.699911721582943 to 7.4,21.806906731841746 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.806906731841746 to 10.1,24.392764244432097 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.392764244432097 to 12.6,26.81841730425 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.81841730425 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.400016666666666 to 17.8,32.886122694005 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,32.886122694005 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.25 to 2.5,20.474623991996136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.474623991996136 to 5.2,23.187928000268585 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.187928000268585 to 7.4,25.398768303305392 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.398768303305392 to 10.1,28.112072311577837 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.112072311577837 to 12.6,30.624390837756028 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.624390837756028 to 15,33.04200272549266 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.04200272549266 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.3 to 20,39.75 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "fleet6-slsqp-8c95ab27aa2d8e8a-speed.png"
+set output "fleet6-cobyla-afbdff8eb6bca84b-speed.png"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 210, slsqp, J = 2141.711 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 210, cobyla, J = 2141.711 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -287,12 +287,12 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "fleet6-slsqp-8c95ab27aa2d8e8a-speed.svg"
+set output "fleet6-cobyla-afbdff8eb6bca84b-speed.svg"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 210, slsqp, J = 2141.711 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 210, cobyla, J = 2141.711 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -308,13 +308,13 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "fleet6-slsqp-8c95ab27aa2d8e8a-time-distance.png"
+set output "fleet6-cobyla-afbdff8eb6bca84b-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 210, slsqp, J = 2141.711 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 210, cobyla, J = 2141.711 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -331,59 +331,59 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5 to 2.5,6.71808126295637 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.71808126295637 to 5.2,9.41245070087344 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.41245070087344 to 7.4,11.607862835472533 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.607862835472533 to 10.1,14.302232273389603 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.302232273389603 to 12.6,16.797018789979482 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.797018789979482 to 15,19.20608053950623 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.20608053950623 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865542 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865542 to 7.4,7.637230838447738 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447738 to 10.1,10.056481543493097 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543493097 to 12.6,12.534133145475545 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475545 to 15,15.225107468049695 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049695 to 17.8,18.888706921365124 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921365124 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5 to 2.5,6.718081262956379 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.718081262956379 to 5.2,9.412450700873467 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.412450700873467 to 7.4,11.607862835472572 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.607862835472572 to 10.1,14.30223227338966 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.30223227338966 to 12.6,16.797018789979557 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.797018789979557 to 15,19.206080539506317 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.206080539506317 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7 to 2.5,10.438740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476757398 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.966498476757398 to 7.4,15.025772678051485 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.025772678051485 to 10.1,17.553063743276045 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.553063743276045 to 12.6,19.935999528266684 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.935999528266684 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476754285 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.966498476754285 to 7.4,15.025772678045746 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.025772678045746 to 10.1,17.553063743267085 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.553063743267085 to 12.6,19.935999528256172 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.935999528256172 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 23 rectangle from 15,22.500016666666667 to 17.8,26.00655412140517 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.00655412140517 to 20,29.5 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.5 to 2.5,13.762551372354013 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.762551372354013 to 5.2,16.40485614960158 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.40485614960158 to 7.4,18.55784522735886 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.55784522735886 to 10.1,21.200150004606424 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.200150004606424 to 12.6,23.64672850205788 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.64672850205788 to 15,26.090362761603252 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.090362761603252 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.5 to 2.5,13.762551372354107 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.762551372354107 to 5.2,16.40485614960205 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.40485614960205 to 7.4,18.557845227359632 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.557845227359632 to 10.1,21.200150004607575 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.200150004607575 to 12.6,23.646728502059375 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.646728502059375 to 15,26.09036276160487 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.09036276160487 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.5 to 20,33 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14 to 2.5,17.308169018198175 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 34 rectangle from 2.5,17.308169018198175 to 5.2,19.85060858696344 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.85060858696344 to 7.4,21.92222601336476 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.92222601336476 to 10.1,24.46466558213002 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.46466558213002 to 12.6,26.88873396561671 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.88873396561671 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.85060858696344 to 7.4,21.922226013364764 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.922226013364764 to 10.1,24.464665582130024 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.464665582130024 to 12.6,26.888733965616712 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.888733965616712 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,29.500016666666667 to 17.8,33.03387371831971 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,33.03387371831971 to 20,36.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.5 to 2.5,20.71808126295642 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.71808126295642 to 5.2,23.41245070087363 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.41245070087363 to 7.4,25.607862835472833 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.607862835472833 to 10.1,28.30223227339004 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.30223227339004 to 12.6,30.79701878998005 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.79701878998005 to 15,33.20608053950689 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.20608053950689 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,17.5 to 2.5,20.718081262956613 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.718081262956613 to 5.2,23.412450700874395 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.412450700874395 to 7.4,25.60786283547407 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.60786283547407 to 10.1,28.302232273391848 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.302232273391848 to 12.6,30.797018789982385 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.797018789982385 to 15,33.206080539509635 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.206080539509635 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.5 to 20,40 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "fleet6-slsqp-8c95ab27aa2d8e8a-time-distance.svg"
+set output "fleet6-cobyla-afbdff8eb6bca84b-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 210, slsqp, J = 2141.711 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 210, cobyla, J = 2141.711 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -400,54 +400,54 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5 to 2.5,6.71808126295637 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.71808126295637 to 5.2,9.41245070087344 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.41245070087344 to 7.4,11.607862835472533 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.607862835472533 to 10.1,14.302232273389603 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.302232273389603 to 12.6,16.797018789979482 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.797018789979482 to 15,19.20608053950623 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.20608053950623 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865542 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865542 to 7.4,7.637230838447738 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447738 to 10.1,10.056481543493097 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543493097 to 12.6,12.534133145475545 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475545 to 15,15.225107468049695 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049695 to 17.8,18.888706921365124 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921365124 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5 to 2.5,6.718081262956379 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.718081262956379 to 5.2,9.412450700873467 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.412450700873467 to 7.4,11.607862835472572 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.607862835472572 to 10.1,14.30223227338966 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.30223227338966 to 12.6,16.797018789979557 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.797018789979557 to 15,19.206080539506317 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.206080539506317 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7 to 2.5,10.438740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476757398 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.966498476757398 to 7.4,15.025772678051485 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.025772678051485 to 10.1,17.553063743276045 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.553063743276045 to 12.6,19.935999528266684 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.935999528266684 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476754285 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.966498476754285 to 7.4,15.025772678045746 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.025772678045746 to 10.1,17.553063743267085 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.553063743267085 to 12.6,19.935999528256172 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.935999528256172 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 23 rectangle from 15,22.500016666666667 to 17.8,26.00655412140517 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.00655412140517 to 20,29.5 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.5 to 2.5,13.762551372354013 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.762551372354013 to 5.2,16.40485614960158 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.40485614960158 to 7.4,18.55784522735886 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.55784522735886 to 10.1,21.200150004606424 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.200150004606424 to 12.6,23.64672850205788 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.64672850205788 to 15,26.090362761603252 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.090362761603252 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.5 to 2.5,13.762551372354107 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.762551372354107 to 5.2,16.40485614960205 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.40485614960205 to 7.4,18.557845227359632 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.557845227359632 to 10.1,21.200150004607575 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.200150004607575 to 12.6,23.646728502059375 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.646728502059375 to 15,26.09036276160487 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.09036276160487 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.5 to 20,33 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14 to 2.5,17.308169018198175 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 34 rectangle from 2.5,17.308169018198175 to 5.2,19.85060858696344 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.85060858696344 to 7.4,21.92222601336476 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.92222601336476 to 10.1,24.46466558213002 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.46466558213002 to 12.6,26.88873396561671 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.88873396561671 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.85060858696344 to 7.4,21.922226013364764 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.922226013364764 to 10.1,24.464665582130024 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.464665582130024 to 12.6,26.888733965616712 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.888733965616712 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,29.500016666666667 to 17.8,33.03387371831971 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,33.03387371831971 to 20,36.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.5 to 2.5,20.71808126295642 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.71808126295642 to 5.2,23.41245070087363 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.41245070087363 to 7.4,25.607862835472833 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.607862835472833 to 10.1,28.30223227339004 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.30223227339004 to 12.6,30.79701878998005 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.79701878998005 to 15,33.20608053950689 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.20608053950689 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,17.5 to 2.5,20.718081262956613 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.718081262956613 to 5.2,23.412450700874395 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.412450700874395 to 7.4,25.60786283547407 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.60786283547407 to 10.1,28.302232273391848 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.302232273391848 to 12.6,30.797018789982385 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.797018789982385 to 15,33.206080539509635 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.206080539509635 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.5 to 20,40 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-8c95ab27aa2d8e8a-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -520,45 +520,45 @@ set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 f
 set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649283293346 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.790649283293346 to 5.2,9.45201498369263 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.45201498369263 to 7.4,11.620535184017971 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.620535184017971 to 10.1,14.281900884417256 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.281900884417256 to 12.6,16.74612838478696 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.74612838478696 to 15,19.147508298573232 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.147508298573232 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649121657912 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.790649121657912 to 5.2,9.45201430647901 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.45201430647901 to 7.4,11.620534675859563 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.620534675859563 to 10.1,14.281900583735709 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.281900583735709 to 12.6,16.746128276213625 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.746128276213625 to 15,19.147508298571626 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.147508298571626 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.083333333333332 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.166666666666667 to 2.5,10.605406851241803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839749 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.059495056839749 to 7.4,15.05275149835332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.05275149835332 to 10.1,17.49902076748361 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.49902076748361 to 12.6,19.890447985178803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.890447985178803 to 15,22.500169599470077 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500169599470077 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839204 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.059495056839204 to 7.4,15.052751498352249 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.052751498352249 to 10.1,17.4990207674819 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.4990207674819 to 12.6,19.890447985177072 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.890447985177072 to 15,22.500169599468357 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500169599468357 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.083333333333332 to 20,29.666666666666668 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.75 to 2.5,14.002594664417037 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.002594664417037 to 5.2,16.602038819036668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.602038819036668 to 7.4,18.720104426504516 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.720104426504516 to 10.1,21.319548581124142 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.319548581124142 to 12.6,23.726441316883058 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.726441316883058 to 15,26.193461500848404 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.193461500848404 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.75 to 2.5,14.002594664417172 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.002594664417172 to 5.2,16.602038819037443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.602038819037443 to 7.4,18.72010442650581 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.72010442650581 to 10.1,21.319548581126078 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.319548581126078 to 12.6,23.726441316885584 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.726441316885584 to 15,26.193461500851033 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.193461500851033 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.666666666666668 to 20,33.25 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340465 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.635997067340465 to 5.2,20.09262518521899 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.09262518521899 to 7.4,22.094322170157042 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.094322170157042 to 10.1,24.55415953898616 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.55415953898616 to 12.6,27.006754202804352 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.006754202804352 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340462 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.635997067340462 to 5.2,20.092625185219124 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.092625185219124 to 7.4,22.09432217015729 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.09432217015729 to 10.1,24.554159538986532 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.554159538986532 to 12.6,27.006754202804743 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.006754202804743 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,29.66668333333333 to 17.8,33.27946665218675 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,33.27946665218675 to 20,36.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.916666666666668 to 2.5,21.123982616626666 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.123982616626666 to 5.2,23.78534831702591 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.78534831702591 to 7.4,25.95386851735122 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.95386851735122 to 10.1,28.61523421775047 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.61523421775047 to 12.6,31.079461718120136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.079461718120136 to 15,33.48084163190639 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.48084163190639 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,17.916666666666668 to 2.5,21.12398261662657 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.12398261662657 to 5.2,23.785348317025505 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.785348317025505 to 7.4,25.95386851735056 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.95386851735056 to 10.1,28.6152342177495 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.6152342177495 to 12.6,31.079461718118882 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.079461718118882 to 15,33.48084163190496 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.48084163190496 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.833333333333336 to 20,40.416666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
@@ -589,45 +589,45 @@ set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 f
 set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649283293346 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.790649283293346 to 5.2,9.45201498369263 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.45201498369263 to 7.4,11.620535184017971 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.620535184017971 to 10.1,14.281900884417256 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.281900884417256 to 12.6,16.74612838478696 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.74612838478696 to 15,19.147508298573232 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.147508298573232 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649121657912 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.790649121657912 to 5.2,9.45201430647901 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.45201430647901 to 7.4,11.620534675859563 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.620534675859563 to 10.1,14.281900583735709 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.281900583735709 to 12.6,16.746128276213625 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.746128276213625 to 15,19.147508298571626 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.147508298571626 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.083333333333332 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.166666666666667 to 2.5,10.605406851241803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839749 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.059495056839749 to 7.4,15.05275149835332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.05275149835332 to 10.1,17.49902076748361 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.49902076748361 to 12.6,19.890447985178803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.890447985178803 to 15,22.500169599470077 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500169599470077 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839204 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.059495056839204 to 7.4,15.052751498352249 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.052751498352249 to 10.1,17.4990207674819 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.4990207674819 to 12.6,19.890447985177072 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.890447985177072 to 15,22.500169599468357 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500169599468357 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.083333333333332 to 20,29.666666666666668 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.75 to 2.5,14.002594664417037 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.002594664417037 to 5.2,16.602038819036668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.602038819036668 to 7.4,18.720104426504516 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.720104426504516 to 10.1,21.319548581124142 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.319548581124142 to 12.6,23.726441316883058 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.726441316883058 to 15,26.193461500848404 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.193461500848404 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.75 to 2.5,14.002594664417172 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.002594664417172 to 5.2,16.602038819037443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.602038819037443 to 7.4,18.72010442650581 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.72010442650581 to 10.1,21.319548581126078 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.319548581126078 to 12.6,23.726441316885584 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.726441316885584 to 15,26.193461500851033 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.193461500851033 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.666666666666668 to 20,33.25 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340465 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.635997067340465 to 5.2,20.09262518521899 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.09262518521899 to 7.4,22.094322170157042 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.094322170157042 to 10.1,24.55415953898616 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.55415953898616 to 12.6,27.006754202804352 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.006754202804352 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340462 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.635997067340462 to 5.2,20.092625185219124 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.092625185219124 to 7.4,22.09432217015729 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.09432217015729 to 10.1,24.554159538986532 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.554159538986532 to 12.6,27.006754202804743 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.006754202804743 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,29.66668333333333 to 17.8,33.27946665218675 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,33.27946665218675 to 20,36.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.916666666666668 to 2.5,21.123982616626666 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.123982616626666 to 5.2,23.78534831702591 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.78534831702591 to 7.4,25.95386851735122 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.95386851735122 to 10.1,28.61523421775047 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.61523421775047 to 12.6,31.079461718120136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.079461718120136 to 15,33.48084163190639 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.48084163190639 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,17.916666666666668 to 2.5,21.12398261662657 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.12398261662657 to 5.2,23.785348317025505 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.785348317025505 to 7.4,25.95386851735056 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.95386851735056 to 10.1,28.6152342177495 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.6152342177495 to 12.6,31.079461718118882 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.079461718118882 to 15,33.48084163190496 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.48084163190496 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.833333333333336 to 20,40.416666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
@@ -695,50 +695,50 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865878 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865878 to 7.4,7.637230838448373 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838448373 to 10.1,10.056481543494064 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543494064 to 12.6,12.53413314547681 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.53413314547681 to 15,15.225107468051359 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468051359 to 17.8,18.88870692136743 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.88870692136743 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.86354948934051 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.86354948934051 to 5.2,9.490088436042152 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.490088436042152 to 7.4,11.630231281502748 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.630231281502748 to 10.1,14.256770228204392 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.256770228204392 to 12.6,16.688750734409613 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.688750734409613 to 15,19.090524150813305 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.090524150813305 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865517 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865517 to 7.4,7.637230838447692 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447692 to 10.1,10.05648154349303 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.05648154349303 to 12.6,12.534133145475444 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475444 to 15,15.225107468049579 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049579 to 17.8,18.88870692136496 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.88870692136496 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.863549489340747 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.863549489340747 to 5.2,9.490088436043226 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.490088436043226 to 7.4,11.630231281504503 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.630231281504503 to 10.1,14.25677022820698 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.25677022820698 to 12.6,16.688750734412977 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.688750734412977 to 15,19.090524150817043 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.090524150817043 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.166666666666668 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.333333333333333 to 2.5,10.772073517908469 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355276 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.168822698355276 to 7.4,15.10306229069185 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.10306229069185 to 10.1,17.488014824158174 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.488014824158174 to 12.6,19.904629598232265 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.904629598232265 to 15,22.54666235119619 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.54666235119619 to 17.8,26.18454722952183 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.18454722952183 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11 to 2.5,14.243760238518265 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.243760238518265 to 5.2,16.796819566506016 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.796819566506016 to 7.4,18.877090130051595 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.877090130051595 to 10.1,21.43014945803935 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.43014945803935 to 12.6,23.79733619922731 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.79733619922731 to 15,26.298053061752018 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.298053061752018 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355285 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.168822698355285 to 7.4,15.10306229069187 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.10306229069187 to 10.1,17.4880148241582 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.4880148241582 to 12.6,19.904629598232304 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.904629598232304 to 15,22.546662351196236 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.546662351196236 to 17.8,26.1845472295219 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.1845472295219 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11 to 2.5,14.243760238518242 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.243760238518242 to 5.2,16.796819566505867 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.796819566505867 to 7.4,18.877090130051343 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.877090130051343 to 10.1,21.43014945803897 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.43014945803897 to 12.6,23.79733619922683 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.79733619922683 to 15,26.29805306175152 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.29805306175152 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.833333333333332 to 20,33.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14.666666666666666 to 2.5,17.969265979359815 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253355 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.35879832253355 to 7.4,22.303897505116932 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.303897505116932 to 10.1,24.72314821016351 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.72314821016351 to 12.6,27.200799812146986 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.200799812146986 to 15,29.89177413472244 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.89177413472244 to 17.8,33.555373588039984 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.555373588039984 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,18.333333333333332 to 2.5,21.530216156007278 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.530216156007278 to 5.2,24.156755102709287 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253467 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.35879832253467 to 7.4,22.30389750511905 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.30389750511905 to 10.1,24.72314821016681 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.72314821016681 to 12.6,27.200799812151548 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.200799812151548 to 15,29.891774134728568 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.891774134728568 to 17.8,33.55537358804869 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.55537358804869 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,18.333333333333332 to 2.5,21.53021615600728 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.53021615600728 to 5.2,24.156755102709287 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.156755102709287 to 7.4,26.296897948170184 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,26.296897948170184 to 10.1,28.923436894872193 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.923436894872193 to 12.6,31.355417401077755 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,26.296897948170184 to 10.1,28.92343689487219 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.92343689487219 to 12.6,31.355417401077755 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 46 rectangle from 12.6,31.355417401077755 to 15,33.757190817481614 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 47 rectangle from 15,33.757190817481614 to 17.8,37.166666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,37.166666666666664 to 20,40.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
@@ -764,50 +764,50 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865878 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865878 to 7.4,7.637230838448373 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838448373 to 10.1,10.056481543494064 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543494064 to 12.6,12.53413314547681 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.53413314547681 to 15,15.225107468051359 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468051359 to 17.8,18.88870692136743 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.88870692136743 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.86354948934051 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.86354948934051 to 5.2,9.490088436042152 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.490088436042152 to 7.4,11.630231281502748 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.630231281502748 to 10.1,14.256770228204392 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.256770228204392 to 12.6,16.688750734409613 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.688750734409613 to 15,19.090524150813305 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.090524150813305 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865517 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865517 to 7.4,7.637230838447692 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447692 to 10.1,10.05648154349303 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.05648154349303 to 12.6,12.534133145475444 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475444 to 15,15.225107468049579 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049579 to 17.8,18.88870692136496 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.88870692136496 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.863549489340747 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.863549489340747 to 5.2,9.490088436043226 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.490088436043226 to 7.4,11.630231281504503 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.630231281504503 to 10.1,14.25677022820698 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.25677022820698 to 12.6,16.688750734412977 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.688750734412977 to 15,19.090524150817043 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.090524150817043 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.166666666666668 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.333333333333333 to 2.5,10.772073517908469 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355276 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.168822698355276 to 7.4,15.10306229069185 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.10306229069185 to 10.1,17.488014824158174 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.488014824158174 to 12.6,19.904629598232265 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.904629598232265 to 15,22.54666235119619 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.54666235119619 to 17.8,26.18454722952183 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.18454722952183 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11 to 2.5,14.243760238518265 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.243760238518265 to 5.2,16.796819566506016 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.796819566506016 to 7.4,18.877090130051595 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.877090130051595 to 10.1,21.43014945803935 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.43014945803935 to 12.6,23.79733619922731 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.79733619922731 to 15,26.298053061752018 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.298053061752018 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355285 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.168822698355285 to 7.4,15.10306229069187 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.10306229069187 to 10.1,17.4880148241582 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.4880148241582 to 12.6,19.904629598232304 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.904629598232304 to 15,22.546662351196236 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.546662351196236 to 17.8,26.1845472295219 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.1845472295219 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11 to 2.5,14.243760238518242 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.243760238518242 to 5.2,16.796819566505867 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.796819566505867 to 7.4,18.877090130051343 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.877090130051343 to 10.1,21.43014945803897 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.43014945803897 to 12.6,23.79733619922683 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.79733619922683 to 15,26.29805306175152 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.29805306175152 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.833333333333332 to 20,33.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14.666666666666666 to 2.5,17.969265979359815 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253355 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.35879832253355 to 7.4,22.303897505116932 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.303897505116932 to 10.1,24.72314821016351 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.72314821016351 to 12.6,27.200799812146986 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.200799812146986 to 15,29.89177413472244 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.89177413472244 to 17.8,33.555373588039984 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.555373588039984 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,18.333333333333332 to 2.5,21.530216156007278 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.530216156007278 to 5.2,24.156755102709287 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253467 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.35879832253467 to 7.4,22.30389750511905 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.30389750511905 to 10.1,24.72314821016681 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.72314821016681 to 12.6,27.200799812151548 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.200799812151548 to 15,29.891774134728568 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.891774134728568 to 17.8,33.55537358804869 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.55537358804869 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,18.333333333333332 to 2.5,21.53021615600728 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.53021615600728 to 5.2,24.156755102709287 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.156755102709287 to 7.4,26.296897948170184 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,26.296897948170184 to 10.1,28.923436894872193 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.923436894872193 to 12.6,31.355417401077755 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,26.296897948170184 to 10.1,28.92343689487219 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.92343689487219 to 12.6,31.355417401077755 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 46 rectangle from 12.6,31.355417401077755 to 15,33.757190817481614 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 47 rectangle from 15,33.757190817481614 to 17.8,37.166666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,37.166666666666664 to 20,40.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
@@ -877,52 +877,52 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865923 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865923 to 7.4,7.637230838448459 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838448459 to 10.1,10.056481543494188 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543494188 to 12.6,12.534133145476988 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145476988 to 15,15.225107468051597 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468051597 to 17.8,18.888706921367756 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921367756 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.75 to 2.5,6.936984887791226 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.936984887791226 to 5.2,9.526823128496199 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.526823128496199 to 7.4,11.637061694996548 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.637061694996548 to 10.1,14.226899935701521 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.226899935701521 to 12.6,16.624898306724646 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.624898306724646 to 15,19.035089863738445 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.035089863738445 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447625 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447625 to 10.1,10.05648154349293 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.05648154349293 to 12.6,12.534133145475307 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475307 to 15,15.225107468049405 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049405 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.75 to 2.5,6.936984887790663 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.936984887790663 to 5.2,9.526823128493422 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.526823128493422 to 7.4,11.637061694991965 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.637061694991965 to 10.1,14.226899935694727 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.226899935694727 to 12.6,16.6248983067158 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.6248983067158 to 15,19.035089863728864 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.035089863728864 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.25 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.5 to 2.5,10.938740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365021964 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.335489365021964 to 7.4,15.269728957358563 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.269728957358563 to 10.1,17.654681490824906 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.654681490824906 to 12.6,20.071296264899026 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,20.071296264899026 to 15,22.71332901786297 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.71332901786297 to 17.8,26.351213896188664 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.351213896188664 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11.25 to 2.5,14.486652369878527 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.486652369878527 to 5.2,16.9892903978065 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.9892903978065 to 7.4,19.028476939081145 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,19.028476939081145 to 10.1,21.531114967009117 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.531114967009117 to 12.6,23.869970307006515 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.869970307006515 to 15,26.404107291535883 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.404107291535883 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365022177 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.335489365022177 to 7.4,15.269728957359014 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.269728957359014 to 10.1,17.65468149082563 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.65468149082563 to 12.6,20.07129626489997 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,20.07129626489997 to 15,22.713329017864208 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.713329017864208 to 17.8,26.351213896190384 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.351213896190384 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11.25 to 2.5,14.486652369878735 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.486652369878735 to 5.2,16.98929039780854 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.98929039780854 to 7.4,19.028476939084673 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,19.028476939084673 to 10.1,21.531114967014478 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.531114967014478 to 12.6,23.869970307013045 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.869970307013045 to 15,26.404107291542672 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.404107291542672 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,30 to 20,33.75 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,15 to 2.5,18.302599312693147 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.692131655865737 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.692131655865737 to 7.4,22.637230838448104 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.637230838448104 to 10.1,25.056481543493657 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,25.056481543493657 to 12.6,27.534133145476275 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.534133145476275 to 15,30.225107468050663 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,30.225107468050663 to 17.8,33.88870692136645 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.88870692136645 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,18.75 to 2.5,21.936984887790654 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.936984887790654 to 5.2,24.526823128493387 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,24.526823128493387 to 7.4,26.63706169499191 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,26.63706169499191 to 10.1,29.22689993569464 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,29.22689993569464 to 12.6,31.62489830671569 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.62489830671569 to 15,34.03508986372877 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,34.03508986372877 to 17.8,37.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.6921316558659 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.6921316558659 to 7.4,22.63723083844841 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.63723083844841 to 10.1,25.05648154349412 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,25.05648154349412 to 12.6,27.53413314547689 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.53413314547689 to 15,30.22510746805146 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,30.22510746805146 to 17.8,33.88870692136756 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.88870692136756 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,18.75 to 2.5,21.936984887790665 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.936984887790665 to 5.2,24.526823128493422 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,24.526823128493422 to 7.4,26.637061694991964 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,26.637061694991964 to 10.1,29.226899935694714 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,29.226899935694714 to 12.6,31.62489830671579 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.62489830671579 to 15,34.03508986372886 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,34.03508986372886 to 17.8,37.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,37.5 to 20,41.25 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 plot "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
@@ -946,60 +946,60 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865923 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865923 to 7.4,7.637230838448459 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838448459 to 10.1,10.056481543494188 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543494188 to 12.6,12.534133145476988 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145476988 to 15,15.225107468051597 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468051597 to 17.8,18.888706921367756 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921367756 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.75 to 2.5,6.936984887791226 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.936984887791226 to 5.2,9.526823128496199 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.526823128496199 to 7.4,11.637061694996548 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.637061694996548 to 10.1,14.226899935701521 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.226899935701521 to 12.6,16.624898306724646 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.624898306724646 to 15,19.035089863738445 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.035089863738445 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447625 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447625 to 10.1,10.05648154349293 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.05648154349293 to 12.6,12.534133145475307 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475307 to 15,15.225107468049405 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049405 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.75 to 2.5,6.936984887790663 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.936984887790663 to 5.2,9.526823128493422 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.526823128493422 to 7.4,11.637061694991965 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.637061694991965 to 10.1,14.226899935694727 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.226899935694727 to 12.6,16.6248983067158 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.6248983067158 to 15,19.035089863728864 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.035089863728864 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.25 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.5 to 2.5,10.938740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365021964 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.335489365021964 to 7.4,15.269728957358563 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.269728957358563 to 10.1,17.654681490824906 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.654681490824906 to 12.6,20.071296264899026 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,20.071296264899026 to 15,22.71332901786297 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.71332901786297 to 17.8,26.351213896188664 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.351213896188664 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11.25 to 2.5,14.486652369878527 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.486652369878527 to 5.2,16.9892903978065 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.9892903978065 to 7.4,19.028476939081145 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,19.028476939081145 to 10.1,21.531114967009117 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.531114967009117 to 12.6,23.869970307006515 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.869970307006515 to 15,26.404107291535883 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.404107291535883 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365022177 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.335489365022177 to 7.4,15.269728957359014 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.269728957359014 to 10.1,17.65468149082563 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.65468149082563 to 12.6,20.07129626489997 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,20.07129626489997 to 15,22.713329017864208 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.713329017864208 to 17.8,26.351213896190384 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.351213896190384 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11.25 to 2.5,14.486652369878735 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.486652369878735 to 5.2,16.98929039780854 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.98929039780854 to 7.4,19.028476939084673 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,19.028476939084673 to 10.1,21.531114967014478 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.531114967014478 to 12.6,23.869970307013045 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.869970307013045 to 15,26.404107291542672 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.404107291542672 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,30 to 20,33.75 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,15 to 2.5,18.302599312693147 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.692131655865737 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.692131655865737 to 7.4,22.637230838448104 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.637230838448104 to 10.1,25.056481543493657 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,25.056481543493657 to 12.6,27.534133145476275 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.534133145476275 to 15,30.225107468050663 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,30.225107468050663 to 17.8,33.88870692136645 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.88870692136645 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,18.75 to 2.5,21.936984887790654 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.936984887790654 to 5.2,24.526823128493387 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,24.526823128493387 to 7.4,26.63706169499191 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,26.63706169499191 to 10.1,29.22689993569464 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,29.22689993569464 to 12.6,31.62489830671569 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.62489830671569 to 15,34.03508986372877 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,34.03508986372877 to 17.8,37.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.6921316558659 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.6921316558659 to 7.4,22.63723083844841 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.63723083844841 to 10.1,25.05648154349412 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,25.05648154349412 to 12.6,27.53413314547689 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.53413314547689 to 15,30.22510746805146 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,30.22510746805146 to 17.8,33.88870692136756 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.88870692136756 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,18.75 to 2.5,21.936984887790665 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.936984887790665 to 5.2,24.526823128493422 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,24.526823128493422 to 7.4,26.637061694991964 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,26.637061694991964 to 10.1,29.226899935694714 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,29.226899935694714 to 12.6,31.62489830671579 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.62489830671579 to 15,34.03508986372886 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,34.03508986372886 to 17.8,37.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,37.5 to 20,41.25 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 plot "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-8a852cc3bc92ed69-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "fleet6-slsqp-4cb981d281af1fda-speed.png"
+set output "fleet6-cobyla-330aad13ae43b7db-speed.png"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 230, slsqp, J = 2130.985 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 230, cobyla, J = 2130.985 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -1015,12 +1015,12 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "fleet6-slsqp-4cb981d281af1fda-speed.svg"
+set output "fleet6-cobyla-330aad13ae43b7db-speed.svg"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 230, slsqp, J = 2130.985 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 230, cobyla, J = 2130.985 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -1036,13 +1036,13 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "fleet6-slsqp-4cb981d281af1fda-time-distance.png"
+set output "fleet6-cobyla-330aad13ae43b7db-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 230, slsqp, J = 2130.985 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 230, cobyla, J = 2130.985 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -1066,13 +1066,13 @@ set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 f
 set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.8333333333333335 to 2.5,7.011191691658893 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,7.011191691658893 to 5.2,9.56236003707036 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.56236003707036 to 7.4,11.641089800031644 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.641089800031644 to 10.1,14.192258145484129 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.192258145484129 to 12.6,16.554451057940135 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.554451057940135 to 15,18.98116872553112 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,18.98116872553112 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 9 rectangle from 0,3.8333333333333335 to 2.5,7.011191691665153 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,7.011191691665153 to 5.2,9.56236003710535 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.56236003710535 to 7.4,11.64108980005662 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.64108980005662 to 10.1,14.192258145496814 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.192258145496814 to 12.6,16.554451057941442 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.554451057941442 to 15,18.981168725530956 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,18.981168725530956 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.333333333333332 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.666666666666667 to 2.5,11.105406851241803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 18 rectangle from 2.5,11.105406851241803 to 5.2,13.502156031688608 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
@@ -1098,20 +1098,20 @@ set object 37 rectangle from 10.1,25.38981487682626 to 12.6,27.867466478808637 f
 set object 38 rectangle from 12.6,27.867466478808637 to 15,30.558440801382734 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,30.558440801382734 to 17.8,34.222040254698044 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,34.222040254698044 to 20,37.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,19.166666666666668 to 2.5,22.34452502499847 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,22.34452502499847 to 5.2,24.895693370438593 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,24.895693370438593 to 7.4,26.9744231333898 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,26.9744231333898 to 10.1,29.52559147882992 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,29.52559147882992 to 12.6,31.887784391274476 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.887784391274476 to 15,34.314502058864065 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,34.314502058864065 to 17.8,37.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,19.166666666666668 to 2.5,22.344525024998486 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,22.344525024998486 to 5.2,24.895693370438682 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,24.895693370438682 to 7.4,26.97442313338995 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,26.97442313338995 to 10.1,29.525591478830147 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,29.525591478830147 to 12.6,31.88778439127477 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.88778439127477 to 15,34.31450205886429 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,34.31450205886429 to 17.8,37.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,37.833333333333336 to 20,41.666666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "fleet6-slsqp-4cb981d281af1fda-time-distance.svg"
+set output "fleet6-cobyla-330aad13ae43b7db-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 230, slsqp, J = 2130.985 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 230, cobyla, J = 2130.985 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -1135,13 +1135,13 @@ set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 f
 set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.8333333333333335 to 2.5,7.011191691658893 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,7.011191691658893 to 5.2,9.56236003707036 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.56236003707036 to 7.4,11.641089800031644 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.641089800031644 to 10.1,14.192258145484129 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.192258145484129 to 12.6,16.554451057940135 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.554451057940135 to 15,18.98116872553112 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,18.98116872553112 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 9 rectangle from 0,3.8333333333333335 to 2.5,7.011191691665153 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,7.011191691665153 to 5.2,9.56236003710535 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.56236003710535 to 7.4,11.64108980005662 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.64108980005662 to 10.1,14.192258145496814 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.192258145496814 to 12.6,16.554451057941442 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.554451057941442 to 15,18.981168725530956 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,18.981168725530956 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.333333333333332 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.666666666666667 to 2.5,11.105406851241803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 18 rectangle from 2.5,11.105406851241803 to 5.2,13.502156031688608 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
@@ -1167,15 +1167,15 @@ set object 37 rectangle from 10.1,25.38981487682626 to 12.6,27.867466478808637 f
 set object 38 rectangle from 12.6,27.867466478808637 to 15,30.558440801382734 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,30.558440801382734 to 17.8,34.222040254698044 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,34.222040254698044 to 20,37.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,19.166666666666668 to 2.5,22.34452502499847 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,22.34452502499847 to 5.2,24.895693370438593 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,24.895693370438593 to 7.4,26.9744231333898 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,26.9744231333898 to 10.1,29.52559147882992 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,29.52559147882992 to 12.6,31.887784391274476 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.887784391274476 to 15,34.314502058864065 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,34.314502058864065 to 17.8,37.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,19.166666666666668 to 2.5,22.344525024998486 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,22.344525024998486 to 5.2,24.895693370438682 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,24.895693370438682 to 7.4,26.97442313338995 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,26.97442313338995 to 10.1,29.525591478830147 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,29.525591478830147 to 12.6,31.88778439127477 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.88778439127477 to 15,34.31450205886429 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,34.31450205886429 to 17.8,37.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,37.833333333333336 to 20,41.666666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-4cb981d281af1fda-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-330aad13ae43b7db-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"

@@ -137,13 +137,13 @@ set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 20,10.8 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,10.8 to 84,49.40105032379124 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,49.40105032379124 to 132,92.76650264641715 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,92.76650264641715 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,10.8 to 20,49.40105032379124 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,49.40105032379124 to 84,92.76650264641715 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,92.76650264641715 to 132,121.77462517621827 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,121.77462517621827 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 2 rectangle from 20,10.8 to 84,49.40104341067484 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,49.40104341067484 to 132,92.76650630177032 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,92.76650630177032 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,10.8 to 20,49.40104341067484 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,49.40104341067484 to 84,92.76650630177032 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,92.76650630177032 to 132,121.77462595460719 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,121.77462595460719 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -162,20 +162,20 @@ set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 20,10.8 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,10.8 to 84,49.40105032379124 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,49.40105032379124 to 132,92.76650264641715 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,92.76650264641715 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,10.8 to 20,49.40105032379124 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,49.40105032379124 to 84,92.76650264641715 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,92.76650264641715 to 132,121.77462517621827 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,121.77462517621827 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 2 rectangle from 20,10.8 to 84,49.40104341067484 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,49.40104341067484 to 132,92.76650630177032 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,92.76650630177032 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,10.8 to 20,49.40104341067484 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,49.40104341067484 to 84,92.76650630177032 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,92.76650630177032 to 132,121.77462595460719 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,121.77462595460719 to 144,130.8 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-090c75342dcfe093-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-d1eefd1df714c4f1-speed.png"
+set output "seed-example-bobyqa-0b50ffb87b9139d9-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 700, bobyqa, J1 + J2 = 10506.413 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -187,12 +187,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-d1eefd1df714c4f1-speed.svg"
+set output "seed-example-bobyqa-0b50ffb87b9139d9-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 700, bobyqa, J1 + J2 = 10506.413 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -204,13 +204,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-d1eefd1df714c4f1-time-distance.png"
+set output "seed-example-bobyqa-0b50ffb87b9139d9-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, bobyqa, J1 + J2 = 10506.413 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -223,19 +223,19 @@ set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 20,11.666666666666666 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,11.666666666666666 to 84,50.47282850213362 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,50.47282850213362 to 132,93.70462150165217 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,93.70462150165217 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,11.666666666666666 to 20,50.47282850213362 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,50.47282850213362 to 84,93.70462150165217 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,93.70462150165217 to 132,122.65627040161561 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,122.65627040161561 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 2 rectangle from 20,11.666666666666666 to 84,50.47282236404685 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.47282236404685 to 132,93.70462479037288 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,93.70462479037288 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,11.666666666666666 to 20,50.47282236404685 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.47282236404685 to 84,93.70462479037288 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,93.70462479037288 to 132,122.65627110172663 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,122.65627110172663 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-d1eefd1df714c4f1-time-distance.svg"
+set output "seed-example-bobyqa-0b50ffb87b9139d9-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, cobyla, J1 + J2 = 10506.413 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 700, bobyqa, J1 + J2 = 10506.413 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -248,20 +248,20 @@ set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 20,11.666666666666666 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,11.666666666666666 to 84,50.47282850213362 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,50.47282850213362 to 132,93.70462150165217 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,93.70462150165217 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,11.666666666666666 to 20,50.47282850213362 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,50.47282850213362 to 84,93.70462150165217 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,93.70462150165217 to 132,122.65627040161561 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,122.65627040161561 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-d1eefd1df714c4f1-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 2 rectangle from 20,11.666666666666666 to 84,50.47282236404685 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.47282236404685 to 132,93.70462479037288 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,93.70462479037288 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,11.666666666666666 to 20,50.47282236404685 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.47282236404685 to 84,93.70462479037288 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,93.70462479037288 to 132,122.65627110172663 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,122.65627110172663 to 144,131.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-0b50ffb87b9139d9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-f5cf278ebdc40df3-speed.png"
+set output "seed-example-slsqp-bb06a4cbdb5feb42-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 800, cobyla, J1 + J2 = 10268.077 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 800, slsqp, J1 + J2 = 10268.077 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -273,12 +273,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-slsqp-bb06a4cbdb5feb42-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-bb06a4cbdb5feb42-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-f5cf278ebdc40df3-speed.svg"
+set output "seed-example-slsqp-bb06a4cbdb5feb42-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 800, cobyla, J1 + J2 = 10268.077 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 800, slsqp, J1 + J2 = 10268.077 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -290,13 +290,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-slsqp-bb06a4cbdb5feb42-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-bb06a4cbdb5feb42-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-f5cf278ebdc40df3-time-distance.png"
+set output "seed-example-slsqp-bb06a4cbdb5feb42-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 800, cobyla, J1 + J2 = 10268.077 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 800, slsqp, J1 + J2 = 10268.077 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -308,20 +308,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,12.912430442903165 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,12.912430442903165 to 84,51.86269663006363 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,51.86269663006363 to 132,95.19215252912741 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,95.19215252912741 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,13.333333333333334 to 20,51.86269663006363 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,51.86269663006363 to 84,95.19215252912741 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,95.19215252912741 to 132,124.28521692272513 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,124.28521692272513 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,12.91243310058049 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.91243310058049 to 84,51.862708934886086 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,51.862708934886086 to 132,95.19214936890924 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,95.19214936890924 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,13.333333333333334 to 20,51.862708934886086 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,51.862708934886086 to 84,95.19214936890924 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,95.19214936890924 to 132,124.28521624564652 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,124.28521624564652 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-slsqp-bb06a4cbdb5feb42-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-bb06a4cbdb5feb42-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-f5cf278ebdc40df3-time-distance.svg"
+set output "seed-example-slsqp-bb06a4cbdb5feb42-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 800, cobyla, J1 + J2 = 10268.077 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 800, slsqp, J1 + J2 = 10268.077 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -333,21 +333,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,12.912430442903165 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,12.912430442903165 to 84,51.86269663006363 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,51.86269663006363 to 132,95.19215252912741 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,95.19215252912741 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,13.333333333333334 to 20,51.86269663006363 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,51.86269663006363 to 84,95.19215252912741 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,95.19215252912741 to 132,124.28521692272513 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,124.28521692272513 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f5cf278ebdc40df3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,12.91243310058049 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.91243310058049 to 84,51.862708934886086 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,51.862708934886086 to 132,95.19214936890924 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,95.19214936890924 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,13.333333333333334 to 20,51.862708934886086 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,51.862708934886086 to 84,95.19214936890924 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,95.19214936890924 to 132,124.28521624564652 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,124.28521624564652 to 144,133.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-slsqp-bb06a4cbdb5feb42-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-bb06a4cbdb5feb42-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-306c15797a79890d-speed.png"
+set output "seed-example-bobyqa-0a5e6327afc6be2d-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 900, cobyla, J1 + J2 = 10070.939 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 900, bobyqa, J1 + J2 = 10070.939 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -359,12 +359,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-306c15797a79890d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-306c15797a79890d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-306c15797a79890d-speed.svg"
+set output "seed-example-bobyqa-0a5e6327afc6be2d-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 900, cobyla, J1 + J2 = 10070.939 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 900, bobyqa, J1 + J2 = 10070.939 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -376,13 +376,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-306c15797a79890d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-306c15797a79890d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-306c15797a79890d-time-distance.png"
+set output "seed-example-bobyqa-0a5e6327afc6be2d-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, cobyla, J1 + J2 = 10070.939 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, bobyqa, J1 + J2 = 10070.939 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -394,20 +394,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.048065024582714 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.048065024582714 to 84,52.50819452872101 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,52.50819452872101 to 132,96.32654006302401 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,96.32654006302401 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,15 to 20,52.50819452872101 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,52.50819452872101 to 84,96.32654006302401 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,96.32654006302401 to 132,125.83982895813413 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,125.83982895813413 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-306c15797a79890d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-306c15797a79890d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.048063073638096 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.048063073638096 to 84,52.50818542096757 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,52.50818542096757 to 132,96.32653344229035 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,96.32653344229035 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,15 to 20,52.50818542096757 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,52.50818542096757 to 84,96.32653344229035 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,96.32653344229035 to 132,125.839827561117 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,125.839827561117 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-306c15797a79890d-time-distance.svg"
+set output "seed-example-bobyqa-0a5e6327afc6be2d-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, cobyla, J1 + J2 = 10070.939 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 900, bobyqa, J1 + J2 = 10070.939 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -419,15 +419,15 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.048065024582714 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.048065024582714 to 84,52.50819452872101 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,52.50819452872101 to 132,96.32654006302401 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,96.32654006302401 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,15 to 20,52.50819452872101 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,52.50819452872101 to 84,96.32654006302401 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,96.32654006302401 to 132,125.83982895813413 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,125.83982895813413 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-306c15797a79890d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-306c15797a79890d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.048063073638096 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.048063073638096 to 84,52.50818542096757 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,52.50818542096757 to 132,96.32653344229035 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,96.32653344229035 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,15 to 20,52.50818542096757 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,52.50818542096757 to 84,96.32653344229035 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,96.32653344229035 to 132,125.839827561117 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,125.839827561117 to 144,135 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-0a5e6327afc6be2d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -480,14 +480,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.183858026740069 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.183858026740069 to 84,53.15010337237936 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,53.15010337237936 to 132,97.44395845187364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,97.44395845187364 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,16.666666666666668 to 20,53.15010337237936 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,53.15010337237936 to 84,97.44395845187364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,97.44395845187364 to 132,127.39068317959777 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,127.39068317959777 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,13.183859573948613 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.183859573948613 to 84,53.15011030427563 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,53.15011030427563 to 132,97.44394729627871 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,97.44394729627871 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,16.666666666666668 to 20,53.15011030427563 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,53.15011030427563 to 84,97.44394729627871 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,97.44394729627871 to 132,127.39068080992615 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,127.39068080992615 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -505,21 +505,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.183858026740069 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.183858026740069 to 84,53.15010337237936 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,53.15010337237936 to 132,97.44395845187364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,97.44395845187364 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,16.666666666666668 to 20,53.15010337237936 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,53.15010337237936 to 84,97.44395845187364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,97.44395845187364 to 132,127.39068317959777 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,127.39068317959777 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,13.183859573948613 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.183859573948613 to 84,53.15011030427563 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,53.15011030427563 to 132,97.44394729627871 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,97.44394729627871 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,16.666666666666668 to 20,53.15011030427563 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,53.15011030427563 to 84,97.44394729627871 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,97.44394729627871 to 132,127.39068080992615 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,127.39068080992615 to 144,136.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-7db8ec336155e83b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-fcd65f0ff0f87143-speed.png"
+set output "seed-example-slsqp-8c730a530735e512-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 1200, cobyla, J1 + J2 = 9534.493 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 1200, slsqp, J1 + J2 = 9534.493 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -531,12 +531,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-slsqp-8c730a530735e512-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-8c730a530735e512-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-fcd65f0ff0f87143-speed.svg"
+set output "seed-example-slsqp-8c730a530735e512-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 1200, cobyla, J1 + J2 = 9534.493 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 1200, slsqp, J1 + J2 = 9534.493 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -548,13 +548,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-slsqp-8c730a530735e512-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-8c730a530735e512-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-fcd65f0ff0f87143-time-distance.png"
+set output "seed-example-slsqp-8c730a530735e512-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1200, cobyla, J1 + J2 = 9534.493 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1200, slsqp, J1 + J2 = 9534.493 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -566,20 +566,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.453970688549559 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.453970688549559 to 84,54.41537608170862 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,54.41537608170862 to 132,99.6083607755573 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,99.6083607755573 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,54.41537608170862 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,54.41537608170862 to 84,99.6083607755573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,99.6083607755573 to 132,130.47695342550008 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,130.47695342550008 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.45397188821599 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.45397188821599 to 84,54.41538146827868 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,54.41538146827868 to 132,99.60835670875996 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.60835670875996 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,54.41538146827868 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,54.41538146827868 to 84,99.60835670875996 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.60835670875996 to 132,130.47695255885148 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,130.47695255885148 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-slsqp-8c730a530735e512-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-8c730a530735e512-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-fcd65f0ff0f87143-time-distance.svg"
+set output "seed-example-slsqp-8c730a530735e512-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1200, cobyla, J1 + J2 = 9534.493 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1200, slsqp, J1 + J2 = 9534.493 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -591,21 +591,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.453970688549559 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.453970688549559 to 84,54.41537608170862 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,54.41537608170862 to 132,99.6083607755573 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,99.6083607755573 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,54.41537608170862 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,54.41537608170862 to 84,99.6083607755573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,99.6083607755573 to 132,130.47695342550008 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,130.47695342550008 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-fcd65f0ff0f87143-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.45397188821599 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.45397188821599 to 84,54.41538146827868 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,54.41538146827868 to 132,99.60835670875996 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.60835670875996 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,54.41538146827868 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,54.41538146827868 to 84,99.60835670875996 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.60835670875996 to 132,130.47695255885148 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,130.47695255885148 to 144,140 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-slsqp-8c730a530735e512-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-8c730a530735e512-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-4747109c1739ded3-speed.png"
+set output "seed-example-slsqp-45c8ed8ed3a6c1a2-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 1500, cobyla, J1 + J2 = 9079.911 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 1500, slsqp, J1 + J2 = 9079.911 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -617,12 +617,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-slsqp-45c8ed8ed3a6c1a2-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-45c8ed8ed3a6c1a2-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-4747109c1739ded3-speed.svg"
+set output "seed-example-slsqp-45c8ed8ed3a6c1a2-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 1500, cobyla, J1 + J2 = 9079.911 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 1500, slsqp, J1 + J2 = 9079.911 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -634,13 +634,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-slsqp-45c8ed8ed3a6c1a2-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-45c8ed8ed3a6c1a2-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-4747109c1739ded3-time-distance.png"
+set output "seed-example-slsqp-45c8ed8ed3a6c1a2-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1500, cobyla, J1 + J2 = 9079.911 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1500, slsqp, J1 + J2 = 9079.911 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -652,20 +652,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.846118640875426 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.846118640875426 to 84,56.228145181447914 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,56.228145181447914 to 132,102.57898986011536 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,102.57898986011536 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,25 to 20,56.228145181447914 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,56.228145181447914 to 84,102.57898986011536 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,102.57898986011536 to 132,135.046366535205 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,135.046366535205 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.846117384475718 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.846117384475718 to 84,56.22813951464142 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.22813951464142 to 132,102.57898758392157 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,102.57898758392157 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,25 to 20,56.22813951464142 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.22813951464142 to 84,102.57898758392157 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,102.57898758392157 to 132,135.04636605193144 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,135.04636605193144 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-slsqp-45c8ed8ed3a6c1a2-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-45c8ed8ed3a6c1a2-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-4747109c1739ded3-time-distance.svg"
+set output "seed-example-slsqp-45c8ed8ed3a6c1a2-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1500, cobyla, J1 + J2 = 9079.911 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1500, slsqp, J1 + J2 = 9079.911 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -677,21 +677,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.846118640875426 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.846118640875426 to 84,56.228145181447914 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,56.228145181447914 to 132,102.57898986011536 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,102.57898986011536 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,25 to 20,56.228145181447914 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,56.228145181447914 to 84,102.57898986011536 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,102.57898986011536 to 132,135.046366535205 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,135.046366535205 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-4747109c1739ded3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-4747109c1739ded3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.846117384475718 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.846117384475718 to 84,56.22813951464142 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.22813951464142 to 132,102.57898758392157 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,102.57898758392157 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,25 to 20,56.22813951464142 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.22813951464142 to 84,102.57898758392157 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,102.57898758392157 to 132,135.04636605193144 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,135.04636605193144 to 144,145 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-slsqp-45c8ed8ed3a6c1a2-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-45c8ed8ed3a6c1a2-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-9698de80b840216b-speed.png"
+set output "seed-example-bobyqa-2221cde127b2496b-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 1800, cobyla, J1 + J2 = 8710.952 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 1800, bobyqa, J1 + J2 = 8710.952 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -703,12 +703,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-2221cde127b2496b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-2221cde127b2496b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-9698de80b840216b-speed.svg"
+set output "seed-example-bobyqa-2221cde127b2496b-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 1800, cobyla, J1 + J2 = 8710.952 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 1800, bobyqa, J1 + J2 = 8710.952 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -720,13 +720,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-2221cde127b2496b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-2221cde127b2496b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-9698de80b840216b-time-distance.png"
+set output "seed-example-bobyqa-2221cde127b2496b-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1800, cobyla, J1 + J2 = 8710.952 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1800, bobyqa, J1 + J2 = 8710.952 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -738,20 +738,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.209532358630263 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.209532358630263 to 84,57.88474087989277 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,57.88474087989277 to 132,105.0359976603744 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.0359976603744 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,30 to 20,57.88474087989277 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,57.88474087989277 to 84,105.0359976603744 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,105.0359976603744 to 132,139.50445635756938 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,139.50445635756938 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.209531520305012 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.209531520305012 to 84,57.88473718524825 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,57.88473718524825 to 132,105.03599982758102 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.03599982758102 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,30 to 20,57.88473718524825 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,57.88473718524825 to 84,105.03599982758102 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.03599982758102 to 132,139.50445682095992 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,139.50445682095992 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-2221cde127b2496b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-2221cde127b2496b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-9698de80b840216b-time-distance.svg"
+set output "seed-example-bobyqa-2221cde127b2496b-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1800, cobyla, J1 + J2 = 8710.952 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 1800, bobyqa, J1 + J2 = 8710.952 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -763,21 +763,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.209532358630263 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.209532358630263 to 84,57.88474087989277 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,57.88474087989277 to 132,105.0359976603744 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.0359976603744 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,30 to 20,57.88474087989277 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,57.88474087989277 to 84,105.0359976603744 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,105.0359976603744 to 132,139.50445635756938 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,139.50445635756938 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-9698de80b840216b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-9698de80b840216b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.209531520305012 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.209531520305012 to 84,57.88473718524825 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,57.88473718524825 to 132,105.03599982758102 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.03599982758102 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,30 to 20,57.88473718524825 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,57.88473718524825 to 84,105.03599982758102 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.03599982758102 to 132,139.50445682095992 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,139.50445682095992 to 144,150 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-2221cde127b2496b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-2221cde127b2496b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-6fa68e8a1c61783b-speed.png"
+set output "seed-example-slsqp-cf3f832e1975ebba-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 2100, cobyla, J1 + J2 = 8428.118 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 2100, slsqp, J1 + J2 = 8428.118 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -789,12 +789,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-slsqp-cf3f832e1975ebba-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-cf3f832e1975ebba-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-6fa68e8a1c61783b-speed.svg"
+set output "seed-example-slsqp-cf3f832e1975ebba-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 2100, cobyla, J1 + J2 = 8428.118 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 2100, slsqp, J1 + J2 = 8428.118 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -806,13 +806,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-slsqp-cf3f832e1975ebba-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-slsqp-cf3f832e1975ebba-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-6fa68e8a1c61783b-time-distance.png"
+set output "seed-example-slsqp-cf3f832e1975ebba-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2100, cobyla, J1 + J2 = 8428.118 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2100, slsqp, J1 + J2 = 8428.118 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -824,20 +824,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.60846659432256 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.60846659432256 to 84,59.66485510658489 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,59.66485510658489 to 132,106.14704251960426 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.14704251960426 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,35 to 20,59.66485510658489 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,59.66485510658489 to 84,107.90375331630503 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,107.90375331630503 to 132,144.04856853164378 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,144.04856853164378 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.60846584076337 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.60846584076337 to 84,59.66485177467769 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.66485177467769 to 132,106.14704175768247 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.14704175768247 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,35 to 20,59.66485177467769 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.66485177467769 to 84,107.90375167726013 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,107.90375167726013 to 132,144.0485681807022 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,144.0485681807022 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-slsqp-cf3f832e1975ebba-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-cf3f832e1975ebba-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-6fa68e8a1c61783b-time-distance.svg"
+set output "seed-example-slsqp-cf3f832e1975ebba-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2100, cobyla, J1 + J2 = 8428.118 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2100, slsqp, J1 + J2 = 8428.118 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -849,21 +849,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.60846659432256 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.60846659432256 to 84,59.66485510658489 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,59.66485510658489 to 132,106.14704251960426 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.14704251960426 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,35 to 20,59.66485510658489 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,59.66485510658489 to 84,107.90375331630503 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,107.90375331630503 to 132,144.04856853164378 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,144.04856853164378 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-6fa68e8a1c61783b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.60846584076337 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.60846584076337 to 84,59.66485177467769 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.66485177467769 to 132,106.14704175768247 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.14704175768247 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,35 to 20,59.66485177467769 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.66485177467769 to 84,107.90375167726013 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,107.90375167726013 to 132,144.0485681807022 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,144.0485681807022 to 144,155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-slsqp-cf3f832e1975ebba-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-slsqp-cf3f832e1975ebba-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-f3b4391255c509e3-speed.png"
+set output "seed-example-bobyqa-5b1c67b9277d3873-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 2400, cobyla, J1 + J2 = 8208.198 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 2400, bobyqa, J1 + J2 = 8208.198 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -875,12 +875,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-5b1c67b9277d3873-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-5b1c67b9277d3873-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-f3b4391255c509e3-speed.svg"
+set output "seed-example-bobyqa-5b1c67b9277d3873-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 2400, cobyla, J1 + J2 = 8208.198 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 2400, bobyqa, J1 + J2 = 8208.198 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -892,13 +892,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-5b1c67b9277d3873-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-5b1c67b9277d3873-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-f3b4391255c509e3-time-distance.png"
+set output "seed-example-bobyqa-5b1c67b9277d3873-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2400, cobyla, J1 + J2 = 8208.198 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2400, bobyqa, J1 + J2 = 8208.198 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -910,20 +910,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.105968054667708 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.105968054667708 to 84,61.85654455633214 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,61.85654455633214 to 132,106.64357030864625 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.64357030864625 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,40 to 20,61.85654455633214 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,61.85654455633214 to 84,111.5222374915155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,111.5222374915155 to 132,148.7524981577052 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,148.7524981577052 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.105968330952463 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.105968330952463 to 84,61.85654576962682 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.85654576962682 to 132,106.64357058109513 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64357058109513 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,40 to 20,61.85654576962682 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.85654576962682 to 84,111.52223808833205 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,111.52223808833205 to 132,148.75249828571853 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.75249828571853 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-5b1c67b9277d3873-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-5b1c67b9277d3873-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-f3b4391255c509e3-time-distance.svg"
+set output "seed-example-bobyqa-5b1c67b9277d3873-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2400, cobyla, J1 + J2 = 8208.198 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2400, bobyqa, J1 + J2 = 8208.198 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -935,21 +935,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.105968054667708 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.105968054667708 to 84,61.85654455633214 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,61.85654455633214 to 132,106.64357030864625 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.64357030864625 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,40 to 20,61.85654455633214 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,61.85654455633214 to 84,111.5222374915155 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,111.5222374915155 to 132,148.7524981577052 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,148.7524981577052 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-f3b4391255c509e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.105968330952463 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.105968330952463 to 84,61.85654576962682 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.85654576962682 to 132,106.64357058109513 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64357058109513 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,40 to 20,61.85654576962682 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.85654576962682 to 84,111.52223808833205 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,111.52223808833205 to 132,148.75249828571853 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.75249828571853 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-5b1c67b9277d3873-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-5b1c67b9277d3873-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "seed-example-cobyla-36be4f1407b0f137-speed.png"
+set output "seed-example-bobyqa-7dd53926fbf75a3f-speed.png"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 2700, cobyla, J1 + J2 = 8053.763 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 2700, bobyqa, J1 + J2 = 8053.763 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -961,12 +961,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-7dd53926fbf75a3f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-7dd53926fbf75a3f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-36be4f1407b0f137-speed.svg"
+set output "seed-example-bobyqa-7dd53926fbf75a3f-speed.svg"
 reset
-set title "Speed profiles v(x): seed-example, follower.depart = 2700, cobyla, J1 + J2 = 8053.763 J/kg"
+set title "Speed profiles v(x): seed-example, follower.depart = 2700, bobyqa, J1 + J2 = 8053.763 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -978,13 +978,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "seed-example-bobyqa-7dd53926fbf75a3f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "seed-example-bobyqa-7dd53926fbf75a3f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "seed-example-cobyla-36be4f1407b0f137-time-distance.png"
+set output "seed-example-bobyqa-7dd53926fbf75a3f-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2700, cobyla, J1 + J2 = 8053.763 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2700, bobyqa, J1 + J2 = 8053.763 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -996,20 +996,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.69966231618682 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.69966231618682 to 84,64.45720641401441 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,64.45720641401441 to 132,107.2220878819633 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.2220878819633 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,45 to 20,64.45720641401441 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,64.45720641401441 to 84,115.34250121387974 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,115.34250121387974 to 132,153.49927878562661 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,153.49927878562661 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.6996631012462 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.6996631012462 to 84,64.45720984650573 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,64.45720984650573 to 132,107.22208863880465 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.22208863880465 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,45 to 20,64.45720984650573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,64.45720984650573 to 84,115.34250290042455 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,115.34250290042455 to 132,153.49927914786477 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,153.49927914786477 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-7dd53926fbf75a3f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-7dd53926fbf75a3f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "seed-example-cobyla-36be4f1407b0f137-time-distance.svg"
+set output "seed-example-bobyqa-7dd53926fbf75a3f-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2700, cobyla, J1 + J2 = 8053.763 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): seed-example, follower.depart = 2700, bobyqa, J1 + J2 = 8053.763 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -1021,15 +1021,15 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.69966231618682 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.69966231618682 to 84,64.45720641401441 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,64.45720641401441 to 132,107.2220878819633 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.2220878819633 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,45 to 20,64.45720641401441 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,64.45720641401441 to 84,115.34250121387974 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,115.34250121387974 to 132,153.49927878562661 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,153.49927878562661 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-cobyla-36be4f1407b0f137-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.6996631012462 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.6996631012462 to 84,64.45720984650573 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,64.45720984650573 to 132,107.22208863880465 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.22208863880465 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,45 to 20,64.45720984650573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,64.45720984650573 to 84,115.34250290042455 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,115.34250290042455 to 132,153.49927914786477 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,153.49927914786477 to 144,165 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "seed-example-bobyqa-7dd53926fbf75a3f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-7dd53926fbf75a3f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -1082,14 +1082,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,16.395937504191338 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,16.395937504191338 to 84,67.4997469034831 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,67.4997469034831 to 132,107.88689713491613 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.88689713491613 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,50 to 20,67.4997469034831 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,67.4997469034831 to 84,119.38195955518098 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,119.38195955518098 to 132,158.2928702121753 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,158.2928702121753 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,16.395937028533826 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.395937028533826 to 84,67.49974482440297 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,67.49974482440297 to 132,107.88689668445025 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.88689668445025 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,50 to 20,67.49974482440297 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,67.49974482440297 to 84,119.38195853683888 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,119.38195853683888 to 132,158.29286999324125 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,158.29286999324125 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -1107,14 +1107,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,16.395937504191338 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,16.395937504191338 to 84,67.4997469034831 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,67.4997469034831 to 132,107.88689713491613 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.88689713491613 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,50 to 20,67.4997469034831 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,67.4997469034831 to 84,119.38195955518098 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,119.38195955518098 to 132,158.2928702121753 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,158.2928702121753 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,16.395937028533826 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,16.395937028533826 to 84,67.49974482440297 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,67.49974482440297 to 132,107.88689668445025 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.88689668445025 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,50 to 20,67.49974482440297 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,67.49974482440297 to 84,119.38195853683888 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,119.38195853683888 to 132,158.29286999324125 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,158.29286999324125 to 144,170 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "seed-example-bobyqa-bf2b172865187d27-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 

@@ -136,14 +136,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,12.62283224733381 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,12.62283224733381 to 84,50.572892516119516 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,50.572892516119516 to 132,99.6503968219615 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,99.6503968219615 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,50.572892516119516 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,50.572892516119516 to 84,99.6503968219615 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,99.6503968219615 to 132,136.03458816594807 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,136.03458816594807 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,12.622831848763905 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.622831848763905 to 84,50.57289061902872 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.57289061902872 to 132,99.65039599946105 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.65039599946105 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,50.57289061902872 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.57289061902872 to 84,99.65039599946105 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.65039599946105 to 132,136.03458734344775 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,136.03458734344775 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -161,21 +161,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,12.62283224733381 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,12.62283224733381 to 84,50.572892516119516 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,50.572892516119516 to 132,99.6503968219615 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,99.6503968219615 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,50.572892516119516 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,50.572892516119516 to 84,99.6503968219615 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,99.6503968219615 to 132,136.03458816594807 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,136.03458816594807 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,12.622831848763905 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,12.622831848763905 to 84,50.57289061902872 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,50.57289061902872 to 132,99.65039599946105 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,99.65039599946105 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,50.57289061902872 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,50.57289061902872 to 84,99.65039599946105 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,99.65039599946105 to 132,136.03458734344775 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,136.03458734344775 to 144,146.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-eef3c8ee7f45aa37-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-slsqp-63295da2e727622a-speed.png"
+set output "passenger-freight-bobyqa-8a3ef8ec7f566e6b-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8000, slsqp, J1 + J2 = 10292.283 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8000, bobyqa, J1 + J2 = 10292.283 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -187,12 +187,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-8a3ef8ec7f566e6b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-8a3ef8ec7f566e6b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-slsqp-63295da2e727622a-speed.svg"
+set output "passenger-freight-bobyqa-8a3ef8ec7f566e6b-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8000, slsqp, J1 + J2 = 10292.283 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8000, bobyqa, J1 + J2 = 10292.283 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -204,13 +204,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-8a3ef8ec7f566e6b-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-8a3ef8ec7f566e6b-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-slsqp-63295da2e727622a-time-distance.png"
+set output "passenger-freight-bobyqa-8a3ef8ec7f566e6b-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8000, slsqp, J1 + J2 = 10292.283 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8000, bobyqa, J1 + J2 = 10292.283 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -222,20 +222,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.568424792512992 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.568424792512992 to 84,55.013106217827364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,55.013106217827364 to 132,105.05760598202447 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.05760598202447 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,55.013106217827364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,55.013106217827364 to 84,105.05760598202447 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,105.05760598202447 to 132,142.13559324238636 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,142.13559324238636 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.568424796496073 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.568424796496073 to 84,55.013106236435334 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,55.013106236435334 to 132,105.05760602528085 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.05760602528085 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,55.013106236435334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,55.013106236435334 to 84,105.05760602528085 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.05760602528085 to 132,142.13559325099365 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,142.13559325099365 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-8a3ef8ec7f566e6b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-8a3ef8ec7f566e6b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-slsqp-63295da2e727622a-time-distance.svg"
+set output "passenger-freight-bobyqa-8a3ef8ec7f566e6b-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8000, slsqp, J1 + J2 = 10292.283 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8000, bobyqa, J1 + J2 = 10292.283 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -247,21 +247,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.568424792512992 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.568424792512992 to 84,55.013106217827364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,55.013106217827364 to 132,105.05760598202447 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.05760598202447 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,55.013106217827364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,55.013106217827364 to 84,105.05760598202447 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,105.05760598202447 to 132,142.13559324238636 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,142.13559324238636 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-63295da2e727622a-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.568424796496073 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.568424796496073 to 84,55.013106236435334 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,55.013106236435334 to 132,105.05760602528085 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.05760602528085 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,55.013106236435334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,55.013106236435334 to 84,105.05760602528085 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,105.05760602528085 to 132,142.13559325099365 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,142.13559325099365 to 144,153.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-8a3ef8ec7f566e6b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-8a3ef8ec7f566e6b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-1b5d947e084c4723-speed.png"
+set output "passenger-freight-bobyqa-7868edb7b0f29bb3-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, cobyla, J1 + J2 = 9751.01 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, bobyqa, J1 + J2 = 9751.01 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -273,12 +273,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-7868edb7b0f29bb3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-7868edb7b0f29bb3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-1b5d947e084c4723-speed.svg"
+set output "passenger-freight-bobyqa-7868edb7b0f29bb3-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, cobyla, J1 + J2 = 9751.01 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 8400, bobyqa, J1 + J2 = 9751.01 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -290,13 +290,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-7868edb7b0f29bb3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-7868edb7b0f29bb3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-1b5d947e084c4723-time-distance.png"
+set output "passenger-freight-bobyqa-7868edb7b0f29bb3-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, cobyla, J1 + J2 = 9751.01 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, bobyqa, J1 + J2 = 9751.01 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -308,20 +308,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.943571430118997 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.943571430118997 to 84,56.705329567024386 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,56.705329567024386 to 132,105.46054555152935 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.46054555152935 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,56.705329567024386 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,56.705329567024386 to 84,109.22600133047936 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,109.22600133047936 to 132,148.30343502453027 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,148.30343502453027 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.943571759740435 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.943571759740435 to 84,56.705331045687885 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.705331045687885 to 132,105.46054589977952 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.46054589977952 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,56.705331045687885 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.705331045687885 to 84,109.22600207351425 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,109.22600207351425 to 132,148.30343517341257 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.30343517341257 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-7868edb7b0f29bb3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-7868edb7b0f29bb3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-1b5d947e084c4723-time-distance.svg"
+set output "passenger-freight-bobyqa-7868edb7b0f29bb3-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, cobyla, J1 + J2 = 9751.01 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 8400, bobyqa, J1 + J2 = 9751.01 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -333,15 +333,15 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,13.943571430118997 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,13.943571430118997 to 84,56.705329567024386 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,56.705329567024386 to 132,105.46054555152935 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.46054555152935 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,56.705329567024386 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,56.705329567024386 to 84,109.22600133047936 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,109.22600133047936 to 132,148.30343502453027 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,148.30343502453027 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-1b5d947e084c4723-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,13.943571759740435 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,13.943571759740435 to 84,56.705331045687885 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,56.705331045687885 to 132,105.46054589977952 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.46054589977952 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,56.705331045687885 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,56.705331045687885 to 84,109.22600207351425 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,109.22600207351425 to 132,148.30343517341257 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,148.30343517341257 to 144,160 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-7868edb7b0f29bb3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-7868edb7b0f29bb3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -394,14 +394,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.284452055800086 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.284452055800086 to 84,58.22794170282565 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,58.22794170282565 to 132,105.81625956435167 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.81625956435167 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,58.22794170282565 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,58.22794170282565 to 84,113.35456079974216 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,113.35456079974216 to 132,154.46026491520257 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,154.46026491520257 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,14.284452071357096 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.284452071357096 to 84,58.22794177207414 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,58.22794177207414 to 132,105.81625958038663 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.81625958038663 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,58.22794177207414 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,58.22794177207414 to 84,113.35456083411364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,113.35456083411364 to 132,154.46026492210618 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,154.46026492210618 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -419,21 +419,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.284452055800086 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.284452055800086 to 84,58.22794170282565 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,58.22794170282565 to 132,105.81625956435167 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,105.81625956435167 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,58.22794170282565 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,58.22794170282565 to 84,113.35456079974216 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,113.35456079974216 to 132,154.46026491520257 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,154.46026491520257 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,14.284452071357096 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.284452071357096 to 84,58.22794177207414 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,58.22794177207414 to 132,105.81625958038663 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,105.81625958038663 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,58.22794177207414 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,58.22794177207414 to 84,113.35456083411364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,113.35456083411364 to 132,154.46026492210618 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,154.46026492210618 to 144,166.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-78336e956717064b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-affdef93e0d1a057-speed.png"
+set output "passenger-freight-bobyqa-0a2ba6bdcb507b5f-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9200, bobyqa, J1 + J2 = 8885.299 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -445,12 +445,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-0a2ba6bdcb507b5f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-0a2ba6bdcb507b5f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-affdef93e0d1a057-speed.svg"
+set output "passenger-freight-bobyqa-0a2ba6bdcb507b5f-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9200, bobyqa, J1 + J2 = 8885.299 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -462,13 +462,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-0a2ba6bdcb507b5f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-0a2ba6bdcb507b5f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-affdef93e0d1a057-time-distance.png"
+set output "passenger-freight-bobyqa-0a2ba6bdcb507b5f-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9200, bobyqa, J1 + J2 = 8885.299 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -480,20 +480,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.592215638605968 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.592215638605968 to 84,59.592990715181074 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,59.592990715181074 to 132,106.13060380676312 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.13060380676312 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,59.592990715181074 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,59.592990715181074 to 84,117.42154823209692 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,117.42154823209692 to 132,160.6020735466009 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,160.6020735466009 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.592214062109045 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.592214062109045 to 84,59.59298374268742 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.59298374268742 to 132,106.1306022113151 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.1306022113151 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,59.59298374268742 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.59298374268742 to 84,117.42154479089105 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,117.42154479089105 to 132,160.60207285028017 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,160.60207285028017 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-0a2ba6bdcb507b5f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-0a2ba6bdcb507b5f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-affdef93e0d1a057-time-distance.svg"
+set output "passenger-freight-bobyqa-0a2ba6bdcb507b5f-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9200, cobyla, J1 + J2 = 8885.299 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9200, bobyqa, J1 + J2 = 8885.299 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -505,21 +505,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.592215638605968 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.592215638605968 to 84,59.592990715181074 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,59.592990715181074 to 132,106.13060380676312 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.13060380676312 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,59.592990715181074 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,59.592990715181074 to 84,117.42154823209692 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,117.42154823209692 to 132,160.6020735466009 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,160.6020735466009 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-affdef93e0d1a057-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.592214062109045 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.592214062109045 to 84,59.59298374268742 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,59.59298374268742 to 132,106.1306022113151 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.1306022113151 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,59.59298374268742 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,59.59298374268742 to 84,117.42154479089105 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,117.42154479089105 to 132,160.60207285028017 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,160.60207285028017 to 144,173.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-0a2ba6bdcb507b5f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-0a2ba6bdcb507b5f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-38b742cd5e2df7a7-speed.png"
+set output "passenger-freight-bobyqa-d231f7c47a3cff8f-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, cobyla, J1 + J2 = 8538.049 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -531,12 +531,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-d231f7c47a3cff8f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-d231f7c47a3cff8f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-38b742cd5e2df7a7-speed.svg"
+set output "passenger-freight-bobyqa-d231f7c47a3cff8f-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, cobyla, J1 + J2 = 8538.049 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -548,13 +548,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-d231f7c47a3cff8f-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-d231f7c47a3cff8f-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-38b742cd5e2df7a7-time-distance.png"
+set output "passenger-freight-bobyqa-d231f7c47a3cff8f-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, cobyla, J1 + J2 = 8538.049 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -566,20 +566,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.867074905222374 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.867074905222374 to 84,60.80598370608298 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,60.80598370608298 to 132,106.40669158882596 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.40669158882596 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,60.80598370608298 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,60.80598370608298 to 84,121.42209285671997 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,121.42209285671997 to 132,166.72816507425588 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,166.72816507425588 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.867075861993605 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.867075861993605 to 84,60.80598791994772 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,60.80598791994772 to 132,106.40669254298304 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.40669254298304 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,60.80598791994772 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,60.80598791994772 to 84,121.42209492898515 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,121.42209492898515 to 132,166.72816549524137 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,166.72816549524137 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-d231f7c47a3cff8f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-d231f7c47a3cff8f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-38b742cd5e2df7a7-time-distance.svg"
+set output "passenger-freight-bobyqa-d231f7c47a3cff8f-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, cobyla, J1 + J2 = 8538.049 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 9600, bobyqa, J1 + J2 = 8538.049 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -591,15 +591,15 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,14.867074905222374 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,14.867074905222374 to 84,60.80598370608298 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,60.80598370608298 to 132,106.40669158882596 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.40669158882596 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,60.80598370608298 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,60.80598370608298 to 84,121.42209285671997 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,121.42209285671997 to 132,166.72816507425588 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,166.72816507425588 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-38b742cd5e2df7a7-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,14.867075861993605 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,14.867075861993605 to 84,60.80598791994772 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,60.80598791994772 to 132,106.40669254298304 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.40669254298304 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,60.80598791994772 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,60.80598791994772 to 84,121.42209492898515 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,121.42209492898515 to 132,166.72816549524137 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,166.72816549524137 to 144,180 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-d231f7c47a3cff8f-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-d231f7c47a3cff8f-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -652,14 +652,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.110063719676408 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.110063719676408 to 84,61.87453030148772 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,61.87453030148772 to 132,106.64760867994482 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.64760867994482 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,61.87453030148772 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,61.87453030148772 to 84,125.35670589058573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,125.35670589058573 to 132,172.83890843190645 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,172.83890843190645 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,15.110060082822057 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.110060082822057 to 84,61.87451433091535 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.87451433091535 to 132,106.64760509429208 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64760509429208 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,61.87451433091535 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.87451433091535 to 84,125.35669805516673 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,125.35669805516673 to 132,172.83890683503313 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,172.83890683503313 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
@@ -677,21 +677,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.110063719676408 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.110063719676408 to 84,61.87453030148772 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,61.87453030148772 to 132,106.64760867994482 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.64760867994482 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,61.87453030148772 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,61.87453030148772 to 84,125.35670589058573 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,125.35670589058573 to 132,172.83890843190645 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,172.83890843190645 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 1 rectangle from 0,0 to 20,15.110060082822057 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.110060082822057 to 84,61.87451433091535 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,61.87451433091535 to 132,106.64760509429208 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.64760509429208 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,61.87451433091535 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,61.87451433091535 to 84,125.35669805516673 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,125.35669805516673 to 132,172.83890683503313 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,172.83890683503313 to 144,186.66666666666666 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 plot "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-cd339d875ae59c19-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-824bc29c4f5a3f79-speed.png"
+set output "passenger-freight-bobyqa-24a303d61f40a491-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, bobyqa, J1 + J2 = 7973.047 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -703,12 +703,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-24a303d61f40a491-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-24a303d61f40a491-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-824bc29c4f5a3f79-speed.svg"
+set output "passenger-freight-bobyqa-24a303d61f40a491-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10400, bobyqa, J1 + J2 = 7973.047 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -720,13 +720,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-bobyqa-24a303d61f40a491-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-bobyqa-24a303d61f40a491-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-824bc29c4f5a3f79-time-distance.png"
+set output "passenger-freight-bobyqa-24a303d61f40a491-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, bobyqa, J1 + J2 = 7973.047 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -738,20 +738,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.323063787272309 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.323063787272309 to 84,62.80890028297189 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,62.80890028297189 to 132,106.85665648957134 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.85665648957134 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,62.80890028297189 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,62.80890028297189 to 84,129.22878323408196 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,129.22878323408196 to 132,178.93525003374128 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,178.93525003374128 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.323065164207568 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.323065164207568 to 84,62.80890631739711 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,62.80890631739711 to 132,106.85665783502942 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.85665783502942 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,62.80890631739711 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,62.80890631739711 to 84,129.22878618984285 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,129.22878618984285 to 132,178.9352506377517 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,178.9352506377517 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-24a303d61f40a491-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-24a303d61f40a491-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-824bc29c4f5a3f79-time-distance.svg"
+set output "passenger-freight-bobyqa-24a303d61f40a491-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, cobyla, J1 + J2 = 7973.047 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10400, bobyqa, J1 + J2 = 7973.047 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -763,21 +763,21 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.323063787272309 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.323063787272309 to 84,62.80890028297189 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,62.80890028297189 to 132,106.85665648957134 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,106.85665648957134 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,62.80890028297189 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,62.80890028297189 to 84,129.22878323408196 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,129.22878323408196 to 132,178.93525003374128 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,178.93525003374128 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-824bc29c4f5a3f79-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.323065164207568 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.323065164207568 to 84,62.80890631739711 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,62.80890631739711 to 132,106.85665783502942 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,106.85665783502942 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,62.80890631739711 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,62.80890631739711 to 84,129.22878618984285 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,129.22878618984285 to 132,178.9352506377517 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,178.9352506377517 to 144,193.33333333333334 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-bobyqa-24a303d61f40a491-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-bobyqa-24a303d61f40a491-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-ddee9f35e93941d9-speed.png"
+set output "passenger-freight-slsqp-7ed7aea049f452d8-speed.png"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10800, slsqp, J1 + J2 = 7742.708 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -789,12 +789,12 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-slsqp-7ed7aea049f452d8-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-7ed7aea049f452d8-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-ddee9f35e93941d9-speed.svg"
+set output "passenger-freight-slsqp-7ed7aea049f452d8-speed.svg"
 reset
-set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
+set title "Speed profiles v(x): passenger-freight, follower.journey_time = 10800, slsqp, J1 + J2 = 7742.708 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -806,13 +806,13 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
+plot "passenger-freight-slsqp-7ed7aea049f452d8-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "passenger-freight-slsqp-7ed7aea049f452d8-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "passenger-freight-cobyla-ddee9f35e93941d9-time-distance.png"
+set output "passenger-freight-slsqp-7ed7aea049f452d8-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10800, slsqp, J1 + J2 = 7742.708 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -824,20 +824,20 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.508598642296265 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.508598642296265 to 84,63.621434430364424 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,63.621434430364424 to 132,107.03730614280376 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.03730614280376 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,63.621434430364424 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,63.621434430364424 to 84,133.04344833955886 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,133.04344833955886 to 132,185.0184841142409 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,185.0184841142409 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.508600494278154 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.508600494278154 to 84,63.62144253581364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,63.62144253581364 to 132,107.03730793980573 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.03730793980573 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,63.62144253581364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,63.62144253581364 to 84,133.04345230495872 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,133.04345230495872 to 132,185.01848492625444 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,185.01848492625444 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-slsqp-7ed7aea049f452d8-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-7ed7aea049f452d8-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "passenger-freight-cobyla-ddee9f35e93941d9-time-distance.svg"
+set output "passenger-freight-slsqp-7ed7aea049f452d8-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10800, cobyla, J1 + J2 = 7742.708 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): passenger-freight, follower.journey_time = 10800, slsqp, J1 + J2 = 7742.708 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -849,14 +849,14 @@ set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 84, graph 0 to 84, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 132, graph 0 to 132, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 144, graph 0 to 144, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-set object 1 rectangle from 0,0 to 20,15.508598642296265 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 2 rectangle from 20,15.508598642296265 to 84,63.621434430364424 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 3 rectangle from 84,63.621434430364424 to 132,107.03730614280376 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 4 rectangle from 132,107.03730614280376 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 5 rectangle from 0,20 to 20,63.621434430364424 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 6 rectangle from 20,63.621434430364424 to 84,133.04344833955886 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 7 rectangle from 84,133.04344833955886 to 132,185.0184841142409 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-set object 8 rectangle from 132,185.0184841142409 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
-plot "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-cobyla-ddee9f35e93941d9-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+set object 1 rectangle from 0,0 to 20,15.508600494278154 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 20,15.508600494278154 to 84,63.62144253581364 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 84,63.62144253581364 to 132,107.03730793980573 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 132,107.03730793980573 to 144,120 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 0,20 to 20,63.62144253581364 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 6 rectangle from 20,63.62144253581364 to 84,133.04345230495872 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 7 rectangle from 84,133.04345230495872 to 132,185.01848492625444 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 8 rectangle from 132,185.01848492625444 to 144,200 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "passenger-freight-slsqp-7ed7aea049f452d8-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "passenger-freight-slsqp-7ed7aea049f452d8-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
 unset output
 
