@@ -857,6 +857,42 @@ struct RunBlocks {
   }
 };
 
+// The first speed limit (or the maximum speed) that the arcs exceed, as the refusal; nullopt
+// when they keep every limit. Every arc's speed is monotone (one segment, one control), so its
+// highest speed is at an end.
+std::optional<Strategy> binding_limit(const Train& train, const Track& track,
+                                      const std::vector<Arc>& arcs, double V,
+                                      const std::string& hold_label) {
+  for (const Arc& a : arcs) {
+    const double v_top = std::max(a.v0_mps, a.v1_mps);
+    double limit = train.max_speed_mps, limit_at = a.x0_m;
+    bool from_track = false;
+    for (size_t i = 0; i < track.speed_limits.size(); ++i) {
+      const double x0 = track.speed_limits[i].start_m;
+      const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
+                                                           : track.signals_m.back();
+      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
+      if (track.speed_limits[i].limit_mps < limit) {
+        limit = track.speed_limits[i].limit_mps;
+        limit_at = x0;
+        from_track = true;
+      }
+    }
+    if (v_top > limit * (1.0 + 1e-12)) {
+      return failed(SolveStatus::kInvalidInput,
+                    std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
+                        fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
+                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
+                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) + " m on " +
+                        (limit < V ? std::string("a hold speed above the limit, ") + hold_label + " m/s"
+                                   : std::string("a ") + to_string(a.kind) + " arc above the " + hold_label + " m/s") +
+                        "); binding speed limits are not yet solved exactly (`ttsep reference` "
+                        "solves them)");
+    }
+  }
+  return std::nullopt;
+}
+
 // Pontryagin's conditions on every arc, the limits kept, every window met (but a pinned one),
 // then the strategy. A violated window is returned as kInvalidInput with its violation.
 Strategy certify_and_build(const SingleTrainSolver::Options& options, const Train& train,
@@ -914,35 +950,8 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
   }
 
   // Speed limits and the maximum speed: the run is optimal for the limited problem where it
-  // keeps them (the limits are then inactive); a binding limit is refused. Every arc's speed is
-  // monotone (one segment, one control), so its highest speed is at an end.
-  for (const Arc& a : arcs) {
-    const double v_top = std::max(a.v0_mps, a.v1_mps);
-    double limit = train.max_speed_mps, limit_at = a.x0_m;
-    bool from_track = false;
-    for (size_t i = 0; i < track.speed_limits.size(); ++i) {
-      const double x0 = track.speed_limits[i].start_m;
-      const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
-                                                           : track.signals_m.back();
-      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
-      if (track.speed_limits[i].limit_mps < limit) {
-        limit = track.speed_limits[i].limit_mps;
-        limit_at = x0;
-        from_track = true;
-      }
-    }
-    if (v_top > limit * (1.0 + 1e-12)) {
-      return failed(SolveStatus::kInvalidInput,
-                    std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
-                        fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
-                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
-                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) + " m on " +
-                        (limit < V ? std::string("a hold speed above the limit, ") + hold_label + " m/s"
-                                   : std::string("a ") + to_string(a.kind) + " arc above the " + hold_label + " m/s") +
-                        "); binding speed limits are not yet solved exactly (`ttsep reference` "
-                        "solves them)");
-    }
-  }
+  // keeps them (the limits are then inactive); a binding limit is refused.
+  if (auto bound = binding_limit(train, track, arcs, V, hold_label)) return *bound;
 
   // The strategy.
   Strategy st;
@@ -1425,6 +1434,16 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   const std::string too_short =
       "windows.arrive_s: the journey time " + fmt(T) +
       " s is too short for a run with a hold on this line (power would meet coast)" + refuse_tail;
+  // A run that is too slow (T(V) >= T, so the answer's hold speed is at least V) and already
+  // exceeds a speed limit refuses the journey at once: the run's speeds rise with V (the power
+  // arcs from rest and the brake into x_n do not depend on V; the holds, and the coasts that start
+  // from them, are higher), so the answer's run exceeds the limit too, and the certificate would
+  // refuse it after the whole search (on CH_StGallen_Wil that search is most of a second).
+  auto binding_too_slow = [&](const Run& slow, double V) {
+    auto bound = binding_limit(train, track, slow.arcs(), V, "hold speed " + fmt(V));
+    if (bound) bound->message += " (a run too slow for the journey; the answer's hold speed is higher)";
+    return bound;
+  };
   double lo = std::min(track.length_m() / T, 0.5 * v_max), hi = kNoValue;
   double t_lo = kNoValue;
   bool no_hold_hi = false;
@@ -1447,6 +1466,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
         if (q.status == RunStatus::kUnsupported) return refuse(q, lo);
         if (q.status != RunStatus::kOk) return not_closed(lo);
         if (q.time_s >= T) {
+          if (auto bound = binding_too_slow(run, lo)) return *bound;
           t_lo = q.time_s;
           break;
         }
@@ -1454,6 +1474,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       }
       if (std::isnan(t_lo)) return failed(SolveStatus::kInvalidInput, too_short);
     } else {
+      if (auto bound = binding_too_slow(run, lo)) return *bound;
       t_lo = r.time_s;
       for (double V = lo * 1.05;; V *= 1.05) {
         if (!(V < v_max)) V = 0.5 * (lo + v_max);
@@ -1466,6 +1487,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
           no_hold_hi = q.status == RunStatus::kNoHold;
           break;
         }
+        if (auto bound = binding_too_slow(run, V)) return *bound;
         lo = V;
         t_lo = q.time_s;
         if (v_max - lo < 1e-9 * v_max) return failed(SolveStatus::kInvalidInput, too_short);
@@ -1483,6 +1505,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
     } else {
+      if (auto bound = binding_too_slow(run, V)) return *bound;
       lo = V;
       t_lo = r.time_s;
     }
