@@ -622,6 +622,37 @@ class Run {
   // passes it. nullopt when a coast stops first.
   // Public: the junction of a pinned run (below) walks its arcs with it.
  public:
+  // The coast's end speed z with g(z) = dist(v, z) - len = 0 between v (g = -len) and far
+  // (g > 0, or the arc's limit: the distance grows without bound towards it), by Newton steps
+  // kept inside the bracket (bisection where a step leaves it); nullopt where it does not settle
+  // (the caller then brackets and solves by TOMS748).
+  template <class G>
+  static std::optional<double> coast_end_newton(const PhaseIntegrals& I, double v, double len,
+                                                double far, const G& g) {
+    double a = v, b = far;  // g(a) < 0; g(b) > 0 or b is the limit
+    const double r_v = I.train().resistance(v);
+    double z = v - len * r_v / v;  // Euler: dv/dx = -r / v
+    if (!((z - a) * (b - z) > 0.0)) z = 0.5 * (a + b);
+    for (int it = 0; it < 40; ++it) {
+      const double gz = g(z);
+      if (!std::isfinite(gz)) return std::nullopt;
+      if (gz == 0.0) return z;
+      (gz < 0.0 ? a : b) = z;
+      const double r = I.train().resistance(z);
+      double next = z - gz * (-r / z);  // g' = -z / r
+      if (std::abs(next - z) <= 1e-13 * std::abs(z)) {
+        // Converging quadratically: next is at the root to the rounding of g (it may round to z
+        // itself, an end of the bracket). A tiny step also where r -> 0 (g' unbounded near the
+        // equilibrium speed): only a small residual is a root.
+        if (!(std::abs(gz) <= 1e-10 * len)) return std::nullopt;
+        return next;
+      }
+      if (!((next - a) * (b - next) > 0.0) || !std::isfinite(next)) next = 0.5 * (a + b);
+      z = next;
+    }
+    return std::nullopt;
+  }
+
   static std::optional<double> arc_end_speed(const PhaseIntegrals& I, PhaseKind kind, double v,
                                              double len) {
     auto dist = [&](double z) {
@@ -631,9 +662,15 @@ class Run {
     if (v == limit) return v;
     auto g = [&](double z) { return dist(z) - len; };
     double far = limit, g_far = kNoValue;
-    if (kind == PhaseKind::kCoast && limit == 0.0 && I.train().resistance(v) > 0.0) {
-      g_far = g(0.0);
-    } else {
+    const bool to_rest = kind == PhaseKind::kCoast && limit == 0.0 && I.train().resistance(v) > 0.0;
+    if (to_rest) g_far = g(0.0);
+    if (kind == PhaseKind::kCoast && !(to_rest && !(g_far >= 0.0))) {
+      // Newton on the distance, whose derivative is the coast's rate (-z / r(z)), safeguarded by
+      // the bracket [v, far]: a few coast integrals instead of the bracket's doublings and
+      // TOMS748's dozen (this inverse is most of a run's cost).
+      if (const auto z = coast_end_newton(I, v, len, to_rest ? 0.0 : limit, g)) return z;
+    }
+    if (!to_rest) {
       for (int i = 1; i <= 60; ++i) {
         far = limit + (v - limit) * std::ldexp(1.0, -i);
         g_far = g(far);
