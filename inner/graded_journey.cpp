@@ -71,9 +71,13 @@ struct ForceArcForms {
   }
 };
 
+double equilibrium_speed(const PhaseIntegrals& I);
+
 struct Line {
   std::vector<Segment> segments;
   std::vector<PhaseIntegrals> integrals;
+  std::vector<double> coast_equilibrium;  // parallel to integrals: equilibrium_speed (a root) once
+  double equilibrium_of(const Segment& s) const { return coast_equilibrium[s.integrals]; }
   std::vector<ForceArcForms> force;  // parallel to integrals; empty without a force limit
   const PhaseIntegrals& of(const Segment& s) const { return integrals[s.integrals]; }
   const ForceArcForms& force_of(const Segment& s) const { return force[s.integrals]; }
@@ -95,6 +99,7 @@ struct Line {
       auto [it, inserted] = by_accel.emplace(s.accel_mps2, static_cast<int>(integrals.size()));
       if (inserted) {
         integrals.push_back(PhaseIntegrals::on_gradient(train, s.accel_mps2));
+        coast_equilibrium.push_back(equilibrium_speed(integrals.back()));
         const double F = train.force_limit_mps2;
         if (std::isfinite(F)) {
           const Train& sh = integrals.back().train();
@@ -293,7 +298,7 @@ class Run {
           break;
         }
       }
-      const auto w = arc_end_speed(I, PhaseKind::kPower, v, len);
+      const auto w = arc_end_speed(I, PhaseKind::kPower, v, len, line_->equilibrium_of(s));
       if (!w) return RunStatus::kFailed;
       const ArcIntegrals a = I.power(v, *w);
       power_.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy});
@@ -474,7 +479,7 @@ class Run {
         switch_speed = v;
       } else if (lambda > 0.0 && r_in != 0.0) {
         const double u = mu / lambda;
-        const double v_eq = equilibrium_speed(I);
+        const double v_eq = line_->equilibrium_of(s);
         const bool reachable = r_in > 0.0 ? (u <= v && u > v_eq) : (u >= v && u < v_eq);
         if (reachable && I.coast(v, u).distance_m <= len) switch_speed = u;
       }
@@ -489,7 +494,7 @@ class Run {
       }
       double w = v;
       if (r_in != 0.0) {
-        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len);
+        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len, line_->equilibrium_of(s));
         if (!z) return kNoValue;
         w = *z;
       }
@@ -653,12 +658,13 @@ class Run {
     return std::nullopt;
   }
 
+  // v_eq: the segment's coast equilibrium speed (Line::equilibrium_of).
   static std::optional<double> arc_end_speed(const PhaseIntegrals& I, PhaseKind kind, double v,
-                                             double len) {
+                                             double len, double v_eq) {
     auto dist = [&](double z) {
       return kind == PhaseKind::kPower ? I.power(v, z).distance_m : I.coast(v, z).distance_m;
     };
-    const double limit = kind == PhaseKind::kPower ? I.top_speed_mps() : equilibrium_speed(I);
+    const double limit = kind == PhaseKind::kPower ? I.top_speed_mps() : v_eq;
     if (v == limit) return v;
     auto g = [&](double z) { return dist(z) - len; };
     double far = limit, g_far = kNoValue;
@@ -729,7 +735,7 @@ class Run {
           }
         }
       }
-      const auto w = arc_end_speed(I, in.kind, v, len);
+      const auto w = arc_end_speed(I, in.kind, v, len, line_->equilibrium_of(s));
       if (!w) return std::nullopt;
       // Full power below P / F would be at the force limit: not in an interruption yet.
       if (in.kind == PhaseKind::kPower && std::min(v, *w) < force_speed()) return std::nullopt;
@@ -1163,7 +1169,7 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
         return alpha_at(I, V2) - V2;
       }
     }
-    const auto w = Run::arc_end_speed(I, kind, v, len);
+    const auto w = Run::arc_end_speed(I, kind, v, len, line.equilibrium_of(s));
     if (!w) return std::nullopt;
     if (x < x_pin && (coast ? *w <= V2 : *w >= V2)) return std::nullopt;
     const ArcIntegrals a = coast ? I.coast(v, *w) : I.power(v, *w);
