@@ -71,9 +71,13 @@ struct ForceArcForms {
   }
 };
 
+double equilibrium_speed(const PhaseIntegrals& I);
+
 struct Line {
   std::vector<Segment> segments;
   std::vector<PhaseIntegrals> integrals;
+  std::vector<double> coast_equilibrium;  // parallel to integrals: equilibrium_speed (a root) once
+  double equilibrium_of(const Segment& s) const { return coast_equilibrium[s.integrals]; }
   std::vector<ForceArcForms> force;  // parallel to integrals; empty without a force limit
   const PhaseIntegrals& of(const Segment& s) const { return integrals[s.integrals]; }
   const ForceArcForms& force_of(const Segment& s) const { return force[s.integrals]; }
@@ -95,6 +99,7 @@ struct Line {
       auto [it, inserted] = by_accel.emplace(s.accel_mps2, static_cast<int>(integrals.size()));
       if (inserted) {
         integrals.push_back(PhaseIntegrals::on_gradient(train, s.accel_mps2));
+        coast_equilibrium.push_back(equilibrium_speed(integrals.back()));
         const double F = train.force_limit_mps2;
         if (std::isfinite(F)) {
           const Train& sh = integrals.back().train();
@@ -293,7 +298,7 @@ class Run {
           break;
         }
       }
-      const auto w = arc_end_speed(I, PhaseKind::kPower, v, len);
+      const auto w = arc_end_speed(I, PhaseKind::kPower, v, len, line_->equilibrium_of(s));
       if (!w) return RunStatus::kFailed;
       const ArcIntegrals a = I.power(v, *w);
       power_.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy});
@@ -474,7 +479,7 @@ class Run {
         switch_speed = v;
       } else if (lambda > 0.0 && r_in != 0.0) {
         const double u = mu / lambda;
-        const double v_eq = equilibrium_speed(I);
+        const double v_eq = line_->equilibrium_of(s);
         const bool reachable = r_in > 0.0 ? (u <= v && u > v_eq) : (u >= v && u < v_eq);
         if (reachable && I.coast(v, u).distance_m <= len) switch_speed = u;
       }
@@ -489,7 +494,7 @@ class Run {
       }
       double w = v;
       if (r_in != 0.0) {
-        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len);
+        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len, line_->equilibrium_of(s));
         if (!z) return kNoValue;
         w = *z;
       }
@@ -622,18 +627,56 @@ class Run {
   // passes it. nullopt when a coast stops first.
   // Public: the junction of a pinned run (below) walks its arcs with it.
  public:
+  // The coast's end speed z with g(z) = dist(v, z) - len = 0 between v (g = -len) and far
+  // (g > 0, or the arc's limit: the distance grows without bound towards it), by Newton steps
+  // kept inside the bracket (bisection where a step leaves it); nullopt where it does not settle
+  // (the caller then brackets and solves by TOMS748).
+  template <class G>
+  static std::optional<double> coast_end_newton(const PhaseIntegrals& I, double v, double len,
+                                                double far, const G& g) {
+    double a = v, b = far;  // g(a) < 0; g(b) > 0 or b is the limit
+    const double r_v = I.train().resistance(v);
+    double z = v - len * r_v / v;  // Euler: dv/dx = -r / v
+    if (!((z - a) * (b - z) > 0.0)) z = 0.5 * (a + b);
+    for (int it = 0; it < 40; ++it) {
+      const double gz = g(z);
+      if (!std::isfinite(gz)) return std::nullopt;
+      if (gz == 0.0) return z;
+      (gz < 0.0 ? a : b) = z;
+      const double r = I.train().resistance(z);
+      double next = z - gz * (-r / z);  // g' = -z / r
+      if (std::abs(next - z) <= 1e-13 * std::abs(z)) {
+        // Converging quadratically: next is at the root to the rounding of g (it may round to z
+        // itself, an end of the bracket). A tiny step also where r -> 0 (g' unbounded near the
+        // equilibrium speed): only a small residual is a root.
+        if (!(std::abs(gz) <= 1e-10 * len)) return std::nullopt;
+        return next;
+      }
+      if (!((next - a) * (b - next) > 0.0) || !std::isfinite(next)) next = 0.5 * (a + b);
+      z = next;
+    }
+    return std::nullopt;
+  }
+
+  // v_eq: the segment's coast equilibrium speed (Line::equilibrium_of).
   static std::optional<double> arc_end_speed(const PhaseIntegrals& I, PhaseKind kind, double v,
-                                             double len) {
+                                             double len, double v_eq) {
     auto dist = [&](double z) {
       return kind == PhaseKind::kPower ? I.power(v, z).distance_m : I.coast(v, z).distance_m;
     };
-    const double limit = kind == PhaseKind::kPower ? I.top_speed_mps() : equilibrium_speed(I);
+    const double limit = kind == PhaseKind::kPower ? I.top_speed_mps() : v_eq;
     if (v == limit) return v;
     auto g = [&](double z) { return dist(z) - len; };
     double far = limit, g_far = kNoValue;
-    if (kind == PhaseKind::kCoast && limit == 0.0 && I.train().resistance(v) > 0.0) {
-      g_far = g(0.0);
-    } else {
+    const bool to_rest = kind == PhaseKind::kCoast && limit == 0.0 && I.train().resistance(v) > 0.0;
+    if (to_rest) g_far = g(0.0);
+    if (kind == PhaseKind::kCoast && !(to_rest && !(g_far >= 0.0))) {
+      // Newton on the distance, whose derivative is the coast's rate (-z / r(z)), safeguarded by
+      // the bracket [v, far]: a few coast integrals instead of the bracket's doublings and
+      // TOMS748's dozen (this inverse is most of a run's cost).
+      if (const auto z = coast_end_newton(I, v, len, to_rest ? 0.0 : limit, g)) return z;
+    }
+    if (!to_rest) {
       for (int i = 1; i <= 60; ++i) {
         far = limit + (v - limit) * std::ldexp(1.0, -i);
         g_far = g(far);
@@ -692,7 +735,7 @@ class Run {
           }
         }
       }
-      const auto w = arc_end_speed(I, in.kind, v, len);
+      const auto w = arc_end_speed(I, in.kind, v, len, line_->equilibrium_of(s));
       if (!w) return std::nullopt;
       // Full power below P / F would be at the force limit: not in an interruption yet.
       if (in.kind == PhaseKind::kPower && std::min(v, *w) < force_speed()) return std::nullopt;
@@ -857,6 +900,42 @@ struct RunBlocks {
   }
 };
 
+// The first speed limit (or the maximum speed) that the arcs exceed, as the refusal; nullopt
+// when they keep every limit. Every arc's speed is monotone (one segment, one control), so its
+// highest speed is at an end.
+std::optional<Strategy> binding_limit(const Train& train, const Track& track,
+                                      const std::vector<Arc>& arcs, double V,
+                                      const std::string& hold_label) {
+  for (const Arc& a : arcs) {
+    const double v_top = std::max(a.v0_mps, a.v1_mps);
+    double limit = train.max_speed_mps, limit_at = a.x0_m;
+    bool from_track = false;
+    for (size_t i = 0; i < track.speed_limits.size(); ++i) {
+      const double x0 = track.speed_limits[i].start_m;
+      const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
+                                                           : track.signals_m.back();
+      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
+      if (track.speed_limits[i].limit_mps < limit) {
+        limit = track.speed_limits[i].limit_mps;
+        limit_at = x0;
+        from_track = true;
+      }
+    }
+    if (v_top > limit * (1.0 + 1e-12)) {
+      return failed(SolveStatus::kInvalidInput,
+                    std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
+                        fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
+                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
+                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) + " m on " +
+                        (limit < V ? std::string("a hold speed above the limit, ") + hold_label + " m/s"
+                                   : std::string("a ") + to_string(a.kind) + " arc above the " + hold_label + " m/s") +
+                        "); binding speed limits are not yet solved exactly (`ttsep reference` "
+                        "solves them)");
+    }
+  }
+  return std::nullopt;
+}
+
 // Pontryagin's conditions on every arc, the limits kept, every window met (but a pinned one),
 // then the strategy. A violated window is returned as kInvalidInput with its violation.
 Strategy certify_and_build(const SingleTrainSolver::Options& options, const Train& train,
@@ -914,35 +993,8 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
   }
 
   // Speed limits and the maximum speed: the run is optimal for the limited problem where it
-  // keeps them (the limits are then inactive); a binding limit is refused. Every arc's speed is
-  // monotone (one segment, one control), so its highest speed is at an end.
-  for (const Arc& a : arcs) {
-    const double v_top = std::max(a.v0_mps, a.v1_mps);
-    double limit = train.max_speed_mps, limit_at = a.x0_m;
-    bool from_track = false;
-    for (size_t i = 0; i < track.speed_limits.size(); ++i) {
-      const double x0 = track.speed_limits[i].start_m;
-      const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
-                                                           : track.signals_m.back();
-      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
-      if (track.speed_limits[i].limit_mps < limit) {
-        limit = track.speed_limits[i].limit_mps;
-        limit_at = x0;
-        from_track = true;
-      }
-    }
-    if (v_top > limit * (1.0 + 1e-12)) {
-      return failed(SolveStatus::kInvalidInput,
-                    std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
-                        fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
-                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
-                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) + " m on " +
-                        (limit < V ? std::string("a hold speed above the limit, ") + hold_label + " m/s"
-                                   : std::string("a ") + to_string(a.kind) + " arc above the " + hold_label + " m/s") +
-                        "); binding speed limits are not yet solved exactly (`ttsep reference` "
-                        "solves them)");
-    }
-  }
+  // keeps them (the limits are then inactive); a binding limit is refused.
+  if (auto bound = binding_limit(train, track, arcs, V, hold_label)) return *bound;
 
   // The strategy.
   Strategy st;
@@ -1117,7 +1169,7 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
         return alpha_at(I, V2) - V2;
       }
     }
-    const auto w = Run::arc_end_speed(I, kind, v, len);
+    const auto w = Run::arc_end_speed(I, kind, v, len, line.equilibrium_of(s));
     if (!w) return std::nullopt;
     if (x < x_pin && (coast ? *w <= V2 : *w >= V2)) return std::nullopt;
     const ArcIntegrals a = coast ? I.coast(v, *w) : I.power(v, *w);
@@ -1425,6 +1477,16 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   const std::string too_short =
       "windows.arrive_s: the journey time " + fmt(T) +
       " s is too short for a run with a hold on this line (power would meet coast)" + refuse_tail;
+  // A run that is too slow (T(V) >= T, so the answer's hold speed is at least V) and already
+  // exceeds a speed limit refuses the journey at once: the run's speeds rise with V (the power
+  // arcs from rest and the brake into x_n do not depend on V; the holds, and the coasts that start
+  // from them, are higher), so the answer's run exceeds the limit too, and the certificate would
+  // refuse it after the whole search (on CH_StGallen_Wil that search is most of a second).
+  auto binding_too_slow = [&](const Run& slow, double V) {
+    auto bound = binding_limit(train, track, slow.arcs(), V, "hold speed " + fmt(V));
+    if (bound) bound->message += " (a run too slow for the journey; the answer's hold speed is higher)";
+    return bound;
+  };
   double lo = std::min(track.length_m() / T, 0.5 * v_max), hi = kNoValue;
   double t_lo = kNoValue;
   bool no_hold_hi = false;
@@ -1447,6 +1509,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
         if (q.status == RunStatus::kUnsupported) return refuse(q, lo);
         if (q.status != RunStatus::kOk) return not_closed(lo);
         if (q.time_s >= T) {
+          if (auto bound = binding_too_slow(run, lo)) return *bound;
           t_lo = q.time_s;
           break;
         }
@@ -1454,6 +1517,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       }
       if (std::isnan(t_lo)) return failed(SolveStatus::kInvalidInput, too_short);
     } else {
+      if (auto bound = binding_too_slow(run, lo)) return *bound;
       t_lo = r.time_s;
       for (double V = lo * 1.05;; V *= 1.05) {
         if (!(V < v_max)) V = 0.5 * (lo + v_max);
@@ -1466,6 +1530,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
           no_hold_hi = q.status == RunStatus::kNoHold;
           break;
         }
+        if (auto bound = binding_too_slow(run, V)) return *bound;
         lo = V;
         t_lo = q.time_s;
         if (v_max - lo < 1e-9 * v_max) return failed(SolveStatus::kInvalidInput, too_short);
@@ -1483,6 +1548,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
     } else {
+      if (auto bound = binding_too_slow(run, V)) return *bound;
       lo = V;
       t_lo = r.time_s;
     }
