@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace ttsep::detail {
 
@@ -27,6 +28,45 @@ std::vector<BlockSpec> ChainContext::specs_for(const std::vector<Pin>& pins) con
     return specs;
   }
 
+namespace {
+
+// Bitwise: a run is a function of the bits of its start.
+std::uint64_t fnv(std::uint64_t h, const void* data, size_t bytes) {
+  const unsigned char* c = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < bytes; ++i) h = (h ^ c[i]) * 1099511628211ULL;
+  return h;
+}
+
+std::uint64_t start_hash(const PinnedChain& st, int max_iterations) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const std::vector<double>& z = st.z.values();
+  h = fnv(h, z.data(), z.size() * sizeof(double));
+  for (const BlockShape s : st.shapes) h = fnv(h, &s, sizeof s);
+  for (const Pin& p : st.pins) {
+    h = fnv(h, &p.signal, sizeof p.signal);
+    h = fnv(h, &p.bound, sizeof p.bound);
+    h = fnv(h, &p.time_s, sizeof p.time_s);
+  }
+  return fnv(h, &max_iterations, sizeof max_iterations);
+}
+
+bool same_start(const ChainContext::FailedRun& f, const PinnedChain& st) {
+  const std::vector<double>& z = st.z.values();
+  if (f.z_in.size() != z.size() || f.shapes_in != st.shapes || f.pins.size() != st.pins.size())
+    return false;
+  if (std::memcmp(f.z_in.data(), z.data(), z.size() * sizeof(double)) != 0) return false;
+  for (size_t i = 0; i < st.pins.size(); ++i) {
+    const Pin& a = f.pins[i];
+    const Pin& b = st.pins[i];
+    if (a.signal != b.signal || a.bound != b.bound ||
+        std::memcmp(&a.time_s, &b.time_s, sizeof a.time_s) != 0)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool ChainContext::newton(PinnedChain& st, int max_iterations) {
   // A work budget: a failing solve must not cost a search seconds (a failure is reported as
   // not converged).
@@ -38,6 +78,24 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
     if (!(s.time_s > 0.0)) return false;
   }
   if (!st.z.fits(static_cast<int>(specs.size())) || st.shapes.size() != specs.size()) return false;
+  // A repeat of a failed run (never the first run of a warm start, whose workspace carries
+  // trajectories and a Jacobian into it): the same end, the same count, the workspace as a
+  // failed run leaves it.
+  const bool memo = !newton_workspace.trajectories_at_start && !newton_workspace.carried_in;
+  const std::uint64_t key = memo ? start_hash(st, max_iterations) : 0;
+  if (memo) {
+    for (const FailedRun& f : failed_runs) {
+      if (f.hash == key && f.max_iterations == max_iterations && same_start(f, st)) {
+        st.z = Unknowns(f.z_out);
+        st.shapes = f.shapes_out;
+        newton_iterations += f.iterations;
+        newton_workspace.converged_with_dense = false;
+        newton_workspace.carried_out.reset();
+        return false;
+      }
+    }
+  }
+  const int iterations_before = newton_iterations;
   const BlockModel model(integrals, tol, std::move(specs), brake_exits);
   NewtonOptions o;
   o.tolerance = options.residual_tolerance;
@@ -60,6 +118,15 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
     o.jacobian = NewtonOptions::Jacobian::kDifferences;
     res = solve_newton(model, o, st.z, st.shapes, newton_workspace);
     newton_iterations += res.iterations;
+  }
+  if (!res.converged && memo) {
+    const size_t doubles = newton_workspace.z_start.values().size() + st.z.values().size();
+    if (failed_runs_doubles + doubles <= static_cast<size_t>(tol.failed_runs_max_doubles)) {
+      failed_runs_doubles += doubles;
+      failed_runs.push_back(FailedRun{key, st.pins, newton_workspace.z_start.values(),
+                                      st.z.values(), newton_workspace.shapes_start, st.shapes,
+                                      max_iterations, newton_iterations - iterations_before});
+    }
   }
   if (res.converged) {
     converged.pins = st.pins;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // Internal to the inner solver: one solve's chain of blocks under a set of pins (time
 // constraints imposed as equalities), and what the engine's parts share about it: the
 // Newton solve of its unknowns, its evaluation (signal times and speeds) and the check of
@@ -135,6 +136,21 @@ class ChainContext {
 
   // Work done, and allowed (a warm start has the smaller budget).
   int newton_iterations = 0;
+  // Newton runs that failed, by their start: the active-set loop's fallbacks (rebuilds,
+  // settles, continuations, exchanges) restart Newton from the very same state again and
+  // again on a failing solve (half its runs on the reproducers of issue 13), and a run is a
+  // pure function of its start. A repeat is answered from here: its end state, and its
+  // iterations counted again, so that the budget and every later step are unchanged.
+  struct FailedRun {
+    std::uint64_t hash;
+    std::vector<Pin> pins;
+    std::vector<double> z_in, z_out;
+    std::vector<BlockShape> shapes_in, shapes_out;
+    int max_iterations;
+    int iterations;
+  };
+  std::vector<FailedRun> failed_runs;
+  size_t failed_runs_doubles = 0;  // the memory they hold, capped by tol.failed_runs_max_doubles
   int budget_per_section;
   // Set for a warm start: a pin that neither the direct split nor a short continuation
   // imposes sends the solve to the cold path instead of the long fallbacks.

@@ -52,6 +52,10 @@ struct SolverTolerances {
   double min_continuation_step = 1e-7;    // fraction of the pin's move [-]
   double shape_switch_below_step = 1e-2;  // steps this small try a change of shape [-]
   int max_settle_attempts = 12;
+  // The failed Newton runs a solve remembers, to answer a repeat without running it
+  // (ChainContext::failed_runs): at most this many doubles of starts and ends (8 MB), enough
+  // for thousands of runs at 256 sections [doubles].
+  long failed_runs_max_doubles = 1L << 20;
   // Where a pin's continuation has no converged start, pairs of shapes are tried at these
   // fractions of the pin's move, and the continuation resumes from the first that holds [-].
   double pair_start_fractions[4] = {1e-3, 0.03, 0.2, 0.6};
