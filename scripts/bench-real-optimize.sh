@@ -293,9 +293,9 @@ if cb and sb:
       "spends 42, more than slsqp's search: with slsqp the search is "
       f"{min(r['search_wall_s'][r['process_wall_s'].index(fastest(r))] for r in sb):.2f}–"
       f"{max(r['search_wall_s'][r['process_wall_s'].index(fastest(r))] for r in sb):.2f} s, and the run "
-      f"{min(fastest(r) for r in sb):.2f}–{max(fastest(r) for r in sb):.2f} s. So ≤ 1 s is met only "
-      f"with slsqp ({sum(fastest(r) <= 1.0 for r in sb)} of {len(sb)} cases on this loaded machine) and "
-      "missed with cobyla, the default.")
+      f"{min(fastest(r) for r in sb):.2f}–{max(fastest(r) for r in sb):.2f} s. So ≤ 1 s is met by "
+      f"slsqp in {sum(fastest(r) <= 1.0 for r in sb)} of {len(sb)} cases and by cobyla, the default, in "
+      f"{sum(fastest(r) <= 1.0 for r in cb)} of {len(cb)}.")
     pairs = [(c, d) for c in cb for d in sb if c["case"] == d["case"]]
     if pairs:
         worst = max(abs(c["total_energy"] - d["total_energy"]) / c["total_energy"] for c, d in pairs)
@@ -308,10 +308,10 @@ if cb and sb:
       f"with cobyla and {min(ratio(sb)):.1f}–{max(ratio(sb)):.1f}× with slsqp. It is large only where "
       "the separation does not bind (one evaluation). The levers are cheaper pinned solves "
       "(inner/graded_journey.*), and a certificate that reuses the search's sensitivities instead "
-      "of probing each free time twice (outer/). Both are other helpers' files.")
+      "of probing each free time twice (outer/).")
 p("- **The target's line itself is refused.** CH_StGallen_Wil and CH_Fribourg_Bern (20 sections) are "
-  "refused by the exact solver for one train already (steep downhills after which the hold does not resume, "
-  "results/bench/real-lines.md), so no two-train time exists for them. The stand-in with halved "
+  "refused by the exact solver for one train already (a binding speed limit: a coast on a steep "
+  "downhill exceeds it, results/bench/real-lines.md), so no two-train time exists for them. The stand-in with halved "
   "gradients (153 gradient rows, 13 limits, 20 sections) is solved when the separation does not bind "
   "(the time above is two single-train solves and the check). Where it binds (one 2956 m block, 120 s "
   "headway), the search's start is refused: the pinned run meets a segment that is steep at its hold "
