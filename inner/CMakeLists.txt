@@ -15,6 +15,7 @@ add_library(ttsep_inner
   pin_operations.cpp
   active_set.cpp
   forced_run.cpp
+  two_sided_windows.cpp
   single_train_solver.cpp
   fastest_run.cpp
   graded_journey.cpp

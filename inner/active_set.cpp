@@ -9,6 +9,7 @@
 #include "inner/forced_run.hpp"
 #include "inner/pin_operations.hpp"
 #include "inner/single_journey.hpp"
+#include "inner/two_sided_windows.hpp"
 
 namespace ttsep::detail {
 
@@ -99,64 +100,29 @@ std::string fmt(double v) {
   return o.str();
 }
 
-// The least time from x_j at speed v_mps to rest at x_n (level track): full power, then full
-// brake (or a brake at once where even that only just stops in time). Infinity where the
-// train cannot stop by x_n.
-double quickest_to_rest_s(const PhaseIntegrals& pi, double v_mps, double length_m) {
-  const ArcIntegrals stop = pi.brake(v_mps, 0.0);
-  if (stop.distance_m > length_m) return std::numeric_limits<double>::infinity();
-  auto short_of = [&](double u) {
-    return pi.power(v_mps, u).distance_m + pi.brake(u, 0.0).distance_m - length_m;
-  };
-  // The power arc's distance grows without bound towards the top speed: a root exists.
-  const double v_top = pi.top_speed_mps();
-  double hi = v_mps + 0.5 * (v_top - v_mps);
-  while (!(short_of(hi) > 0.0) && v_top - hi > 1e-12 * v_top) hi = v_top - 0.25 * (v_top - hi);
-  if (!(short_of(hi) > 0.0)) return std::numeric_limits<double>::infinity();
-  const double u = short_of(v_mps) >= 0.0 ? v_mps : toms748(short_of, v_mps, hi);
-  return pi.power(v_mps, u).time_s + pi.brake(u, 0.0).time_s;
-}
-
 // A latest time at i followed by an earliest time at j: to arrive at x_n in time after
 // passing x_j no earlier than its earliest time, the train must pass x_j at least at the speed
 // v_j whose quickest run to rest takes the time left; and to have v_j at x_j it must run at
 // least on the full-power curve that ends there (nothing accelerates faster), which takes the
 // stretch from x_i in a bounded time when that curve does not start from rest inside it.
-// The fastest run's checks do not see this: each window alone is met.
+// The fastest run's checks do not see this: each window alone is met. (Level track; the
+// arcs are shared with the outer ranges, inner/two_sided_windows.hpp.)
 //
 // v_j (0: none, the train may pass x_j at rest and still arrive in time; also 0 where not
 // even the fastest speed there would do, which the fastest run's checks refuse).
 double least_speed_after_earliest_mps(const PhaseIntegrals& pi, const Track& track,
                                       const TimeWindows& w, int j) {
   const int n = track.n_sections();
-  const double rest_m = track.signals_m[n] - track.signals_m[j];
-  const double left_s = w.arrive_s - w.earliest_s[j];
-  if (!(quickest_to_rest_s(pi, 0.0, rest_m) > left_s)) return 0.0;  // from rest in time
-  // The quickest time falls as the speed rises, up to the speed from which a full brake
-  // stops exactly at x_n.
-  auto stop_short = [&](double v) { return pi.brake(v, 0.0).distance_m - rest_m; };
-  const double v_top = pi.top_speed_mps();
-  const double v_stop = stop_short(v_top * (1.0 - 1e-12)) > 0.0
-                            ? toms748(stop_short, 0.0, v_top * (1.0 - 1e-12))
-                            : v_top * (1.0 - 1e-12);
-  // (Just below the speed that stops exactly at x_n, where rounding could not stop.)
-  const double v_hi = v_stop * (1.0 - 1e-9);
-  if (!std::isfinite(v_hi) || !(quickest_to_rest_s(pi, v_hi, rest_m) <= left_s)) return 0.0;
-  const double v_j = toms748(
-      [&](double v) { return quickest_to_rest_s(pi, v, rest_m) - left_s; }, 0.0, v_hi);
-  return v_j > 0.0 ? v_j : 0.0;
+  return least_speed_to_rest_mps(pi, track.signals_m[n] - track.signals_m[j],
+                                 w.arrive_s - w.earliest_s[j]);
 }
 
 // How much later than its latest time x_i would have to be passed to pass x_j at v_j_mps no
-// earlier than x_j's earliest time (<= 0: no conflict).
+// earlier than x_j's earliest time (<= 0 or -infinity: no conflict).
 double latest_then_earliest_violation_s(const PhaseIntegrals& pi, const Track& track,
                                         const TimeWindows& w, int i, int j, double v_j_mps) {
-  const double stretch_m = track.signals_m[j] - track.signals_m[i];
-  if (!(pi.power(0.0, v_j_mps).distance_m > stretch_m)) return -1.0;  // may stop and wait inside
-  const double v_i = toms748(
-      [&](double v) { return pi.power(v, v_j_mps).distance_m - stretch_m; }, 0.0, v_j_mps);
-  if (!std::isfinite(v_i)) return -1.0;
-  const double longest_s = pi.power(v_i, v_j_mps).time_s;
+  const double longest_s =
+      longest_run_into_speed_s(pi, track.signals_m[j] - track.signals_m[i], v_j_mps);
   return w.earliest_s[j] - longest_s - w.latest_s[i];
 }
 
