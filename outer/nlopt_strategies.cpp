@@ -123,6 +123,7 @@ Subspace whole_problem(const SeparationProblem& problem, double gap) {
 struct UnitStep {
   double a = 0.0, b = 0.0;
   int a_from = -1, b_from = -1;  // the moved time a (b) follows, if any
+  double a_slope = 1.0, b_slope = 1.0;  // da/dx[a_from], db/dx[b_from] (FreeRange)
 };
 
 std::vector<double> subspace_unit_to_times(const Subspace& sp, const std::vector<double>& u, double gap,
@@ -134,6 +135,7 @@ std::vector<double> subspace_unit_to_times(const Subspace& sp, const std::vector
   for (std::size_t k = 0; k < sp.index.size(); ++k) {
     double a = sp.lo[k], b = sp.hi[k];
     int a_from = -1, b_from = -1;
+    double a_slope = 1.0, b_slope = 1.0;
     if (sp.chained[k]) {
       const double prev = x[sp.index[k - 1]] + gap;
       if (prev > a) {
@@ -146,19 +148,22 @@ std::vector<double> subspace_unit_to_times(const Subspace& sp, const std::vector
       if (r.lower_s > a) {
         a = r.lower_s;
         a_from = r.lower_from;
+        a_slope = r.lower_slope;
       }
       if (r.upper_s < b) {
         b = r.upper_s;
         b_from = r.upper_from;
+        b_slope = r.upper_slope;
       }
       assigned[static_cast<std::size_t>(sp.index[k])] = 1;
     }
     if (!(a < b)) {  // pinned at b
       a = b;
       a_from = b_from;
+      a_slope = b_slope;
     }
     x[sp.index[k]] = a + std::clamp(u[k], 0.0, 1.0) * (b - a);
-    if (steps) (*steps)[k] = {a, b, a_from, b_from};
+    if (steps) (*steps)[k] = {a, b, a_from, b_from, a_slope, b_slope};
   }
   return x;
 }
@@ -196,8 +201,8 @@ std::vector<double> subspace_unit_gradient(const Subspace& sp, const std::vector
     const double wk = w[static_cast<std::size_t>(sp.index[k])];
     const double uk = std::clamp(u[k], 0.0, 1.0);
     g[k] = (steps[k].b - steps[k].a) * wk;
-    if (steps[k].a_from >= 0) w[static_cast<std::size_t>(steps[k].a_from)] += (1.0 - uk) * wk;
-    if (steps[k].b_from >= 0) w[static_cast<std::size_t>(steps[k].b_from)] += uk * wk;
+    if (steps[k].a_from >= 0) w[static_cast<std::size_t>(steps[k].a_from)] += (1.0 - uk) * steps[k].a_slope * wk;
+    if (steps[k].b_from >= 0) w[static_cast<std::size_t>(steps[k].b_from)] += uk * steps[k].b_slope * wk;
   }
   return g;
 }

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "inner/phase_integrals.hpp"
+#include "inner/two_sided_windows.hpp"
 #include "outer/thread_pool.hpp"
 
 namespace ttsep::outer {
@@ -273,7 +274,20 @@ void SeparationProblem::build_coupling() {
     }
   }
   if (m == 0) return;
+  if (!close_coupling()) return;
+  build_speed_coupling();
+}
 
+// The shortest-path closure of the difference constraints (bounds, order, coupling) into
+// closure_ and the bounds; false (and the message) where a free time has no value.
+bool SeparationProblem::close_coupling() {
+  const int m = n_free();
+  std::vector<double>& lower = bounds_.lower_s;
+  std::vector<double>& upper = bounds_.upper_s;
+  auto fail = [this](std::string message) {
+    feasibility_.ok = false;
+    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
+  };
   // Floyd-Warshall on nodes 0..m-1 (free times) and m (time zero).
   const std::size_t N = static_cast<std::size_t>(m) + 1;
   std::vector<double>& d = closure_;
@@ -307,10 +321,123 @@ void SeparationProblem::build_coupling() {
            fleet_.trains[static_cast<std::size_t>(p)].name + "'/'" + fleet_.trains[static_cast<std::size_t>(p) + 1].name +
            "': the trains behind and ahead need it at least " + seconds_text(lo) + " s and at most " +
            seconds_text(hi) + " s (infeasible by " + seconds_text(lo - hi) + " s)");
-      return;
+      return false;
     }
     lower[v] = lo;
     upper[v] = hi;
+  }
+  return true;
+}
+
+double SeparationProblem::speed_cut_latest_lower_s(const SpeedCoupling& c, double earliest_s) const {
+  const FleetTrain& t = fleet_.trains[static_cast<std::size_t>(c.train)];
+  return least_latest_after_earliest_s(*integrals_[static_cast<std::size_t>(c.train)], fleet_.track, t.arrive_s(),
+                                       c.jp, c.j, earliest_s) +
+         bound_margin_s_;
+}
+
+double SeparationProblem::speed_cut_earliest_upper_s(const SpeedCoupling& c, double latest_s) const {
+  const FleetTrain& t = fleet_.trains[static_cast<std::size_t>(c.train)];
+  return greatest_earliest_before_latest_s(*integrals_[static_cast<std::size_t>(c.train)], fleet_.track,
+                                           t.arrive_s(), c.jp, c.j, latest_s - bound_margin_s_);
+}
+
+// The speed coupling (docs/fleet.md §3) of every middle train, where it can bind: an earliest
+// time e_j late enough to force a speed at x_j, and an earlier signal x_{j'} closer than the
+// full-power run from rest into the highest such speed. Level track only (the inner solver's
+// check, inner/active_set.cpp, is level-only too). Its unary parts (a fixed side, or the
+// other side at its bound) tighten the bounds, alternating with the closure until neither
+// moves; the rest is a cut of coupling_range.
+void SeparationProblem::build_speed_coupling() {
+  const int n = n_sections();
+  const Track& track = fleet_.track;
+  auto fail = [this](std::string message) {
+    feasibility_.ok = false;
+    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
+  };
+  integrals_.assign(static_cast<std::size_t>(n_trains()), nullptr);
+  if (!track.is_level() || track.has_speed_limits()) return;
+  std::vector<double>& lower = bounds_.lower_s;
+  std::vector<double>& upper = bounds_.upper_s;
+  for (int i = 1; i + 1 < n_trains(); ++i) {
+    const FleetTrain& t = fleet_.trains[static_cast<std::size_t>(i)];
+    // The inner solver's level engine only (anything else is the real-line path).
+    if (t.train.force_limit_mps2 != kInf ||
+        (t.train.max_speed_mps != kInf && t.train.max_speed_mps < t.train.top_speed_mps()))
+      continue;
+    auto pi = std::make_shared<const PhaseIntegrals>(t.train);
+    integrals_[static_cast<std::size_t>(i)] = pi;
+    for (int j = 2; j <= n - 1; ++j) {
+      // e_j = s^{i-1}_{j+1} (the arrival of train i - 1 for j = n - 1).
+      const int e_free = j + 1 <= n - 1 ? timetable_.free_index(i - 1, j + 1) : -1;
+      const double e_max = e_free >= 0 ? upper[static_cast<std::size_t>(e_free)]
+                                       : fleet_.trains[static_cast<std::size_t>(i) - 1].arrive_s();
+      const double rest_m = track.signals_m[n] - track.signals_m[j];
+      if (!(quickest_to_rest_s(*pi, 0.0, rest_m) > t.arrive_s() - e_max)) continue;  // no speed forced
+      const double v_max = least_speed_to_rest_mps(*pi, rest_m, t.arrive_s() - e_max);
+      const double v_top = pi->top_speed_mps();
+      const double reach_m = pi->power(0.0, std::min(v_top * (1.0 - 1e-9), std::max(v_max, 0.0) * 1.01 + 1.0)).distance_m;
+      for (int jp = j - 1; jp >= 1; --jp) {
+        if (!(track.signals_m[j] - track.signals_m[jp] < reach_m)) break;
+        SpeedCoupling c;
+        c.train = i;
+        c.jp = jp;
+        c.j = j;
+        c.earliest = e_free;
+        c.earliest_s = e_free >= 0 ? 0.0 : e_max;
+        // l_{j'} = s^i_{j'} (the departure of train i + 1 for j' = 1).
+        c.latest = jp >= 2 ? timetable_.free_index(i, jp) : -1;
+        c.latest_s = jp >= 2 ? 0.0 : fleet_.trains[static_cast<std::size_t>(i) + 1].depart_s;
+        speed_coupling_.push_back(c);
+      }
+    }
+  }
+  if (speed_coupling_.empty()) return;
+  for (int round = 0; round < 20; ++round) {
+    bool moved = false;
+    for (const SpeedCoupling& c : speed_coupling_) {
+      const double e_lo = c.earliest >= 0 ? lower[static_cast<std::size_t>(c.earliest)] : c.earliest_s;
+      const double l_hi = c.latest >= 0 ? upper[static_cast<std::size_t>(c.latest)] : c.latest_s;
+      if (c.latest >= 0) {
+        const double lo = speed_cut_latest_lower_s(c, e_lo);
+        double& b = lower[static_cast<std::size_t>(c.latest)];
+        if (lo > b + 1e-9) {
+          b = lo;
+          moved = true;
+        }
+      }
+      if (c.earliest >= 0) {
+        const double hi = speed_cut_earliest_upper_s(c, l_hi);
+        double& b = upper[static_cast<std::size_t>(c.earliest)];
+        if (hi < b - 1e-9) {
+          b = hi;
+          moved = true;
+        }
+      }
+      if (c.earliest < 0 && c.latest < 0 && speed_cut_latest_lower_s(c, e_lo) > l_hi) {
+        fail(train_label(c.train) + " cannot pass x_" + std::to_string(c.jp) + " by " + seconds_text(l_hi) +
+             " s and still pass x_" + std::to_string(c.j) + " no earlier than " + seconds_text(e_lo) +
+             " s and arrive in time: the speed this forces at x_" + std::to_string(c.j) +
+             " needs it to pass x_" + std::to_string(c.jp) + " no earlier than " +
+             seconds_text(speed_cut_latest_lower_s(c, e_lo)) + " s (with the margin)");
+        return;
+      }
+    }
+    if (!moved) return;
+    for (std::size_t v = 0; v < lower.size(); ++v) {
+      if (!(lower[v] <= upper[v])) {
+        const int iv = static_cast<int>(v);
+        const int p = timetable_.pair_of(iv);
+        fail("the coupled timetable has no feasible s_" + std::to_string(timetable_.signal_of(iv)) + " of pair '" +
+             fleet_.trains[static_cast<std::size_t>(p)].name + "'/'" +
+             fleet_.trains[static_cast<std::size_t>(p) + 1].name +
+             "' once a middle train's least speed after its earliest times is counted: it needs at least " +
+             seconds_text(lower[v]) + " s and at most " + seconds_text(upper[v]) + " s (infeasible by " +
+             seconds_text(lower[v] - upper[v]) + " s)");
+        return;
+      }
+    }
+    if (!close_coupling()) return;
   }
 }
 
@@ -345,6 +472,43 @@ FreeRange SeparationProblem::coupling_range(int i, const std::vector<double>& x,
     if (hi < r.upper_s) {
       r.upper_s = hi;
       r.upper_from = static_cast<int>(a);
+    }
+  }
+  // The speed coupling: not a difference constraint, so not in the closure; the other side
+  // counts at its value where assigned, else at its bound (the index order assigns the
+  // earliest times, pair i - 1, before the latest ones, pair i). The slope for the unit-box
+  // gradient is a central difference.
+  auto is_assigned = [&](int a) { return a >= 0 && static_cast<std::size_t>(a) < assigned.size() && assigned[a]; };
+  constexpr double kStep = 1e-4;
+  for (const SpeedCoupling& c : speed_coupling_) {
+    if (c.latest == i) {
+      const bool from = is_assigned(c.earliest);
+      const double e = c.earliest < 0 ? c.earliest_s
+                       : from         ? x[static_cast<std::size_t>(c.earliest)]
+                                      : bounds_.lower_s[static_cast<std::size_t>(c.earliest)];
+      const double lo = speed_cut_latest_lower_s(c, e);
+      if (lo > r.lower_s) {
+        r.lower_s = lo;
+        r.lower_from = from ? c.earliest : -1;
+        r.lower_slope = from ? (speed_cut_latest_lower_s(c, e + kStep) - speed_cut_latest_lower_s(c, e - kStep)) /
+                                   (2.0 * kStep)
+                             : 1.0;
+        if (!std::isfinite(r.lower_slope)) r.lower_slope = 1.0;
+      }
+    } else if (c.earliest == i) {
+      const bool from = is_assigned(c.latest);
+      const double l = c.latest < 0 ? c.latest_s
+                       : from       ? x[static_cast<std::size_t>(c.latest)]
+                                    : bounds_.upper_s[static_cast<std::size_t>(c.latest)];
+      const double hi = speed_cut_earliest_upper_s(c, l);
+      if (hi < r.upper_s) {
+        r.upper_s = hi;
+        r.upper_from = from ? c.latest : -1;
+        r.upper_slope = from ? (speed_cut_earliest_upper_s(c, l + kStep) - speed_cut_earliest_upper_s(c, l - kStep)) /
+                                   (2.0 * kStep)
+                             : 1.0;
+        if (!std::isfinite(r.upper_slope)) r.upper_slope = 1.0;
+      }
     }
   }
   return r;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "inner/fastest_run.hpp"
+#include "inner/phase_integrals.hpp"
 #include "inner/single_train_solver.hpp"
 #include "inner/strategy.hpp"
 #include "inner/time_windows.hpp"
@@ -97,6 +98,9 @@ struct FeasibilityCheck {
 struct FreeRange {
   double lower_s = -TimeWindows::kNone, upper_s = TimeWindows::kNone;
   int lower_from = -1, upper_from = -1;
+  // d(bound)/d(x[from]): 1 for a difference constraint, the slope of the cut for the speed
+  // coupling (SpeedCoupling).
+  double lower_slope = 1.0, upper_slope = 1.0;
 };
 
 // Fleets: a direct coupling between free times of adjacent pairs, x[later] - x[earlier] >=
@@ -107,6 +111,17 @@ struct Coupling {
   int earlier = 0, later = 0;
   double gap_s = 0.0;
   int span = 0;
+};
+
+// Fleets, level track: the speed coupling of a middle train (docs/fleet.md §3), not a difference
+// constraint: an earliest time e_j (x[earliest], or the fixed earliest_s when earliest < 0) forces
+// a least speed at x_j, and the full-power curve into it bounds the latest time l_{j'} at an
+// earlier signal from below: l_{j'} >= least_latest_after_earliest_s(e_j) + margin
+// (inner/two_sided_windows.hpp; x[latest], or the fixed latest_s when latest < 0).
+struct SpeedCoupling {
+  int train = 0, jp = 0, j = 0;
+  int earliest = -1, latest = -1;
+  double earliest_s = 0.0, latest_s = 0.0;
 };
 
 class SeparationProblem {
@@ -157,6 +172,13 @@ class SeparationProblem {
   bool ordered_after_previous(int i) const { return timetable_.ordered_after_previous(i); }
   bool coupled() const { return n_trains() > 2; }
   const std::vector<Coupling>& couplings() const { return coupling_; }
+  // Where the speed coupling can bind (level track only; empty for two trains).
+  const std::vector<SpeedCoupling>& speed_couplings() const { return speed_coupling_; }
+  // The cut of a speed coupling: the least latest time given the earliest time (-inf: none),
+  // and its inverse, the greatest earliest time given the latest time (+inf: none); both with
+  // the margin.
+  double speed_cut_latest_lower_s(const SpeedCoupling& c, double earliest_s) const;
+  double speed_cut_earliest_upper_s(const SpeedCoupling& c, double latest_s) const;
   // Runs task(i), i = 0..count-1, on the evaluation's pool (the caller works too; tasks may
   // evaluate). Each task's result must depend on its index only.
   void run_parallel(int count, const std::function<void(int)>& task) const;
@@ -194,6 +216,8 @@ class SeparationProblem {
   void build();
   void check_pairs();
   void build_coupling();
+  bool close_coupling();
+  void build_speed_coupling();
   SeparationEvaluation assemble(SeparationEvaluation e, double box) const;
   std::string train_label(int i) const;
 
@@ -208,6 +232,8 @@ class SeparationProblem {
   FeasibilityCheck feasibility_;
   std::vector<Strategy> alone_;
   std::vector<Coupling> coupling_;
+  std::vector<SpeedCoupling> speed_coupling_;
+  std::vector<std::shared_ptr<const PhaseIntegrals>> integrals_;  // per train (speed coupling)
   // The shortest-path closure of all constraints (node m: the zero time):
   // s_b - s_a <= closure_[a (m + 1) + b].
   std::vector<double> closure_;

@@ -359,16 +359,8 @@ TEST(FleetProblem, UnitBoxPointsAreFeasible) {
       const SeparationEvaluation e = p.evaluate(x);
       for (std::size_t t = 0; t < e.trains.size(); ++t) {
         const Strategy& st = e.trains[t];
-        // Except (fleetmid, 2026-12-22) a middle train refused by the minimum speed that an
-        // earliest time forces after a latest one (inner/active_set.cpp,
-        // check_latest_then_earliest; docs/inner-solver.md): the exact bounds are difference
-        // constraints on running times and do not contain it (trial 2: train C, x_2 missed by
-        // 97.34 s, confirmed by an independent quadrature); the box is to be tightened. Any
-        // other infeasible train fails the test as before.
-        const bool middle = t > 0 && t + 1 < e.trains.size();
-        if (middle && st.status == SolveStatus::kInfeasible &&
-            st.violation.bound == BoundKind::kLatest)
-          continue;
+        // The ranges contain the speed coupling of a middle train (an earliest time that
+        // forces a least speed after a latest time, SpeedCoupling) as well.
         EXPECT_NE(st.status, SolveStatus::kInfeasible) << "trial " << trial << ": " << e.message;
       }
     }
@@ -394,6 +386,53 @@ TEST(FleetProblem, UnitBoxPointsAreFeasible) {
     EXPECT_CLOSE(g[i], (a.total_energy - b.total_energy) / 2e-5, 1e-3, 1e-6) << "u_" << i;
   }
   EXPECT_GE(compared, 3);
+}
+
+TEST(FleetProblem, SpeedCouplingCutAgreesWithTheInnerSolver) {
+  // The cut of the speed coupling (docs/fleet.md §3) against the inner solver's own verdict on
+  // the middle train with just the two windows: a latest time 10 ms inside the cut is met
+  // (optimal), 10 ms outside it is refused (infeasible, at that latest time). And the inverse
+  // cut gives back the earliest time.
+  const SeparationProblem p(fleet_of(fleet_toml(kLine8, mixed(4, 215.0, 1350.0))));
+  ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
+  ASSERT_FALSE(p.speed_couplings().empty());
+  const SingleTrainSolver solver;
+  const int n = p.n_sections();
+  int checked = 0;
+  for (const SpeedCoupling& c : p.speed_couplings()) {
+    const FleetTrain& t = p.fleet().trains[static_cast<std::size_t>(c.train)];
+    const double e = c.earliest >= 0 ? p.bounds().upper_s[static_cast<std::size_t>(c.earliest)] : c.earliest_s;
+    const double cut = p.speed_cut_latest_lower_s(c, e) - 1e-3;  // without the margin
+    if (!std::isfinite(cut)) continue;
+    const double l_min = t.depart_s + p.fastest(c.train).signal_times_s[static_cast<std::size_t>(c.jp)];
+    if (!(cut > l_min + 1.0)) continue;  // the fastest run's bound, not this one, decides
+    EXPECT_CLOSE(p.speed_cut_earliest_upper_s(c, cut + 1e-3), e, 1e-9, 1e-6) << c.jp << " " << c.j;
+    for (const double delta : {+0.01, -0.01}) {
+      TimeWindows w = TimeWindows::unconstrained(n, t.depart_s, t.arrive_s());
+      w.latest_s[static_cast<std::size_t>(c.jp)] = cut + delta;
+      w.earliest_s[static_cast<std::size_t>(c.j)] = e;
+      const Strategy s = solver.solve(t.train, p.fleet().track, w);
+      if (delta > 0.0) {
+        EXPECT_NE(s.status, SolveStatus::kInfeasible) << "x_" << c.jp << " by " << w.latest_s[c.jp] << ": " << s.message;
+      } else {
+        ASSERT_EQ(s.status, SolveStatus::kInfeasible) << "x_" << c.jp << " by " << w.latest_s[c.jp];
+        EXPECT_EQ(s.violation.signal, c.jp);
+        EXPECT_EQ(s.violation.bound, BoundKind::kLatest);
+        EXPECT_NEAR(s.violation.seconds, 0.01, 1e-6);
+      }
+      if (delta > 0.0 && s.ok()) {
+        // And the solution meets both windows.
+        EXPECT_LE(s.signal_times_s[static_cast<std::size_t>(c.jp)], w.latest_s[c.jp] + 1e-6);
+        EXPECT_GE(s.signal_times_s[static_cast<std::size_t>(c.j)], e - 1e-6);
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);  // 19 of the 27 where it can bind
+  // Two trains: no middle train, no speed coupling (the two-train problem is unchanged).
+  const SeparationProblem two(fleet_of(fleet_toml(kLine8, mixed(2, 215.0, 1350.0))));
+  ASSERT_TRUE(two.feasibility().ok);
+  EXPECT_TRUE(two.speed_couplings().empty());
 }
 
 TEST(FleetProblem, BoundsAreTheCoupledRanges) {
