@@ -423,7 +423,10 @@ void SeparationProblem::build_speed_coupling() {
         return;
       }
     }
-    if (!moved) return;
+    if (!moved) {
+      speed_bounds_closed_ = true;
+      return;
+    }
     for (std::size_t v = 0; v < lower.size(); ++v) {
       if (!(lower[v] <= upper[v])) {
         const int iv = static_cast<int>(v);
@@ -481,6 +484,9 @@ FreeRange SeparationProblem::coupling_range(int i, const std::vector<double>& x,
   auto is_assigned = [&](int a) { return a >= 0 && static_cast<std::size_t>(a) < assigned.size() && assigned[a]; };
   constexpr double kStep = 1e-4;
   for (const SpeedCoupling& c : speed_coupling_) {
+    // With the other side at its bound the cut is in the bounds already (the alternation
+    // converged), and costs root solves: only where the other side is assigned.
+    if (speed_bounds_closed_ && !(c.latest == i ? is_assigned(c.earliest) : is_assigned(c.latest))) continue;
     if (c.latest == i) {
       const bool from = is_assigned(c.earliest);
       const double e = c.earliest < 0 ? c.earliest_s

@@ -233,6 +233,7 @@ class SeparationProblem {
   std::vector<Strategy> alone_;
   std::vector<Coupling> coupling_;
   std::vector<SpeedCoupling> speed_coupling_;
+  bool speed_bounds_closed_ = false;  // the bounds contain every speed cut at the other's bound
   std::vector<std::shared_ptr<const PhaseIntegrals>> integrals_;  // per train (speed coupling)
   // The shortest-path closure of all constraints (node m: the zero time):
   // s_b - s_a <= closure_[a (m + 1) + b].
