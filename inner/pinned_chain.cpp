@@ -37,12 +37,13 @@ std::uint64_t fnv(std::uint64_t h, const void* data, size_t bytes) {
   return h;
 }
 
-std::uint64_t start_hash(const PinnedChain& st, int max_iterations) {
+std::uint64_t start_hash(const Unknowns& z_start, const std::vector<BlockShape>& shapes,
+                         const std::vector<Pin>& pins, int max_iterations) {
   std::uint64_t h = 1469598103934665603ULL;
-  const std::vector<double>& z = st.z.values();
+  const std::vector<double>& z = z_start.values();
   h = fnv(h, z.data(), z.size() * sizeof(double));
-  for (const BlockShape s : st.shapes) h = fnv(h, &s, sizeof s);
-  for (const Pin& p : st.pins) {
+  for (const BlockShape s : shapes) h = fnv(h, &s, sizeof s);
+  for (const Pin& p : pins) {
     h = fnv(h, &p.signal, sizeof p.signal);
     h = fnv(h, &p.bound, sizeof p.bound);
     h = fnv(h, &p.time_s, sizeof p.time_s);
@@ -81,9 +82,11 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
   // A repeat of a failed run (never the first run of a warm start, whose workspace carries
   // trajectories and a Jacobian into it): the same end, the same count, the workspace as a
   // failed run leaves it.
+  // (The start is hashed only where a failed run is on record: a solve that converges at
+  // once, the common case, never pays for it.)
   const bool memo = !newton_workspace.trajectories_at_start && !newton_workspace.carried_in;
-  const std::uint64_t key = memo ? start_hash(st, max_iterations) : 0;
-  if (memo) {
+  if (memo && !failed_runs.empty()) {
+    const std::uint64_t key = start_hash(st.z, st.shapes, st.pins, max_iterations);
     for (const FailedRun& f : failed_runs) {
       if (f.hash == key && f.max_iterations == max_iterations && same_start(f, st)) {
         st.z = Unknowns(f.z_out);
@@ -123,6 +126,8 @@ bool ChainContext::newton(PinnedChain& st, int max_iterations) {
     const size_t doubles = newton_workspace.z_start.values().size() + st.z.values().size();
     if (failed_runs_doubles + doubles <= static_cast<size_t>(tol.failed_runs_max_doubles)) {
       failed_runs_doubles += doubles;
+      const std::uint64_t key = start_hash(newton_workspace.z_start, newton_workspace.shapes_start,
+                                           st.pins, max_iterations);
       failed_runs.push_back(FailedRun{key, st.pins, newton_workspace.z_start.values(),
                                       st.z.values(), newton_workspace.shapes_start, st.shapes,
                                       max_iterations, newton_iterations - iterations_before});
