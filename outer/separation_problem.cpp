@@ -81,10 +81,6 @@ void SeparationProblem::build() {
   const int n = n_sections();
   fastest_.assign(static_cast<std::size_t>(std::max(k, 1)), FastestRun{});
   alone_.assign(static_cast<std::size_t>(std::max(k, 1)), Strategy{});
-  auto fail = [this](std::string message) {
-    feasibility_.ok = false;
-    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
-  };
   if (k < 2) {
     fail("a fleet needs at least 2 trains, it has " + std::to_string(k));
     return;
@@ -141,10 +137,6 @@ void SeparationProblem::build() {
 void SeparationProblem::check_pairs() {
   const int n = n_sections();
   const bool two = n_trains() == 2;
-  auto fail = [this](std::string message) {
-    feasibility_.ok = false;
-    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
-  };
   bounds_.lower_s.assign(static_cast<std::size_t>(n_free()), 0.0);
   bounds_.upper_s.assign(static_cast<std::size_t>(n_free()), 0.0);
   for (int p = 0; p < timetable_.n_pairs(); ++p) {
@@ -212,10 +204,6 @@ void SeparationProblem::build_coupling() {
   const int n = n_sections();
   const int m = n_free();
   const double mu = bound_margin_s_;
-  auto fail = [this](std::string message) {
-    feasibility_.ok = false;
-    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
-  };
   std::vector<double>& lower = bounds_.lower_s;
   std::vector<double>& upper = bounds_.upper_s;
   // First the diagnosis that names the train: each middle train against its pairs' boxes.
@@ -278,16 +266,17 @@ void SeparationProblem::build_coupling() {
   build_speed_coupling();
 }
 
+void SeparationProblem::fail(std::string message) {
+  feasibility_.ok = false;
+  if (feasibility_.message.empty()) feasibility_.message = std::move(message);
+}
+
 // The shortest-path closure of the difference constraints (bounds, order, coupling) into
 // closure_ and the bounds; false (and the message) where a free time has no value.
 bool SeparationProblem::close_coupling() {
   const int m = n_free();
   std::vector<double>& lower = bounds_.lower_s;
   std::vector<double>& upper = bounds_.upper_s;
-  auto fail = [this](std::string message) {
-    feasibility_.ok = false;
-    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
-  };
   // Floyd-Warshall on nodes 0..m-1 (free times) and m (time zero).
   const std::size_t N = static_cast<std::size_t>(m) + 1;
   std::vector<double>& d = closure_;
@@ -351,10 +340,6 @@ double SeparationProblem::speed_cut_earliest_upper_s(const SpeedCoupling& c, dou
 void SeparationProblem::build_speed_coupling() {
   const int n = n_sections();
   const Track& track = fleet_.track;
-  auto fail = [this](std::string message) {
-    feasibility_.ok = false;
-    if (feasibility_.message.empty()) feasibility_.message = std::move(message);
-  };
   integrals_.assign(static_cast<std::size_t>(n_trains()), nullptr);
   if (!track.is_level() || track.has_speed_limits()) return;
   std::vector<double>& lower = bounds_.lower_s;

@@ -216,6 +216,8 @@ class SeparationProblem {
   void build();
   void check_pairs();
   void build_coupling();
+  // Records that no timetable exists; the first reason found is the one reported.
+  void fail(std::string message);
   bool close_coupling();
   void build_speed_coupling();
   SeparationEvaluation assemble(SeparationEvaluation e, double box) const;
