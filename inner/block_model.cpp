@@ -32,13 +32,13 @@ void BlockModel::update_shapes(Unknowns& z, std::vector<BlockShape>& shapes) con
   // Each block's new shape depends on its own previous one only: updated in place.
   for (int b = 0; b < n_blocks(); ++b) {
     if (!shape_row(shapes[b]).evolves) continue;
-    const double w = this->w(z, b);
     const double sigma = z.sigma(b);
     if (sigma >= 0.0) {
       shapes[b] = BlockShape::kTangent;
       continue;
     }
     if (shapes[b] != BlockShape::kTangent) continue;
+    const double w = this->w(z, b);  // (an expm1: only where the shape may change)
     const PhaseKind entry = direction(u_in(z, b), w);
     const PhaseKind exit = specs_[b].final ? PhaseKind::kCoast : direction(w, u_out(z, b));
     if (entry == exit) {
@@ -52,7 +52,8 @@ void BlockModel::update_shapes(Unknowns& z, std::vector<BlockShape>& shapes) con
   }
 }
 
-BlockTrajectory BlockModel::trajectory(int b, const Unknowns& z, BlockShape shape) const {
+BlockTrajectory BlockModel::trajectory(int b, const Unknowns& z, BlockShape shape,
+                                       const SpeedOfUnknown* u_in, const SpeedOfUnknown* u_out) const {
   const BlockSpec& spec = specs_[b];
   TrajectoryBuilder tb(integrals_, spec, scale_, tol_, brake_exits_);
   // A speed that is an unknown is in (0, v_top) when its xi is positive, even where it rounds
@@ -69,20 +70,19 @@ BlockTrajectory BlockModel::trajectory(int b, const Unknowns& z, BlockShape shap
   // A speed from its coordinate, with dv/dxi = v_top e^-xi; and the exact gap to the top
   // speed (v_top e^-xi) as a logarithm where it matters: in the upper range v_top - v
   // computed from v loses digits, and a long tight block powers to within e^-100 of it.
-  auto speed = [&](double xi, JetSlot slot, double& gap) {
-    const double v = speed_of(xi, v_top_);
-    gap = log_gap_of(xi, v);
-    return variable(v, slot, v_top_ * std::exp(-xi));
+  auto speed = [&](const SpeedOfUnknown& s, JetSlot slot, double& gap) {
+    gap = s.log_gap;
+    return variable(s.v_mps, slot, s.dv_dxi);
   };
   if (w_speed) {
-    tb.w = speed(tb.z_w, kJetW, tb.w_gap);
+    tb.w = speed(speed_of_unknown(tb.z_w), kJetW, tb.w_gap);
   } else {
     tb.w = variable(tb.z_w, kJetW, 1.0);
   }
   tb.sigma = variable(tb.z_sigma, kJetSigma, 1.0);
   tb.has_prev = b > 0;
-  if (b > 0) tb.u_in = speed(z.u(b - 1), kJetUIn, tb.in_gap);
-  if (!spec.final) tb.u_out = speed(z.u(b), kJetUOut, tb.out_gap);
+  if (b > 0) tb.u_in = speed(u_in ? *u_in : speed_of_unknown(z.u(b - 1)), kJetUIn, tb.in_gap);
+  if (!spec.final) tb.u_out = speed(u_out ? *u_out : speed_of_unknown(z.u(b)), kJetUOut, tb.out_gap);
   BlockTrajectory t = shape_trajectory(shape, tb);
   if (!std::isfinite(t.distance_m.value()) || !std::isfinite(t.time_s.value()) ||
       !std::isfinite(t.energy)) {
@@ -93,7 +93,7 @@ BlockTrajectory BlockModel::trajectory(int b, const Unknowns& z, BlockShape shap
 
 double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
                                   const Unknowns& z, BlockShape shape, Jet::DerType* d_cur,
-                                  Jet::DerType* d_next) const {
+                                  Jet::DerType* d_next, const SpeedOfUnknown* u_b) const {
   // After a zero-price block the line is zero on both sides (residual() rejects anything
   // else) and continuity holds whatever the speed: the row fixes the unused sigma instead
   // (the speed there follows from the block's distance and time).
@@ -123,13 +123,12 @@ double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const Block
     }
     return z.w(b + 1);
   }
-  const double u = u_out(z, b);
-  const double du = v_top_ * std::exp(-z.u(b));
   // Near the top speed P - phi(u) must come from the exact gap (as in trajectory()): from
   // the rounded u it loses digits as the gap shrinks (most of them at 1e-8 v_top), and a
   // power arc's costate ~ 1 / (P - phi) with it, so the continuity residual stalled
   // above the tolerance.
-  const double gap = log_gap_of(z.u(b), u);
+  const SpeedOfUnknown s = u_b ? *u_b : speed_of_unknown(z.u(b));
+  const double u = s.v_mps, du = s.dv_dxi, gap = s.log_gap;
   const Jet a_minus = alpha(cur.exit, cur.lambda, cur.mu, variable(u, kJetUOut, du), gap);
   const Jet a_plus = alpha(next.entry, next.lambda, next.mu, variable(u, kJetUIn, du), gap);
   // A power arc's costate u (P - L) / (P - phi(u)) carries the rounding error of its line
@@ -182,10 +181,13 @@ bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shap
   tr.resize(nb);
   if (jacobian) jacobian->reset(n_unknowns());
   int cols[kJetSlots] = {-1, -1, -1, -1}, next_cols[kJetSlots] = {-1, -1, -1, -1};
+  // u_{b-1} and u_b while block b's rows are made (u_b is converted before block b is drawn).
+  SpeedOfUnknown u_before, u_after;
   // Of the shapes only the waits draw with the block's time (z_sigma is a fraction of it).
   auto draw = [&](int b) {
+    if (!specs_[b].final) u_after = speed_of_unknown(z.u(b));
     if (!known || shape_row(shapes[b]).wait != ShapeRow::Wait::kNone)
-      tr[b] = trajectory(b, z, shapes[b]);
+      tr[b] = trajectory(b, z, shapes[b], &u_before, &u_after);
   };
   draw(0);
   for (int b = 0; b < nb; ++b) {
@@ -200,13 +202,15 @@ bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shap
       scatter(*jacobian, Unknowns::index(b, Unknowns::kSigma), cols, time.derivatives());
     }
     if (!specs_[b].final) {
+      const SpeedOfUnknown u_b = u_after;
+      u_before = u_b;
       draw(b + 1);
       const BlockTrajectory& next = tr[b + 1];
       if (!next.finite) return false;
       Jet::DerType d_cur, d_next;
       const int row = Unknowns::index(b, Unknowns::kU);
       f[row] = continuity_row(b, cur, next, z, shapes[b], jacobian ? &d_cur : nullptr,
-                              jacobian ? &d_next : nullptr);
+                              jacobian ? &d_next : nullptr, &u_b);
       if (jacobian) {
         local_columns(b + 1, specs_[b + 1].final, next_cols);
         scatter(*jacobian, row, cols, d_cur);

@@ -41,7 +41,25 @@ class BlockModel {
   // Entering the pure shape rewrites the block's unknowns to its (unchanged) line.
   void update_shapes(Unknowns& z, std::vector<BlockShape>& shapes) const;
 
-  BlockTrajectory trajectory(int b, const Unknowns& z, BlockShape shape) const;
+  // A speed unknown from its coordinate xi: the speed, dv/dxi = v_top e^-xi, and ln of its
+  // true gap to the top speed where it matters (log_gap_of). u_b enters the trajectories of
+  // blocks b and b + 1 and the continuity row between them: residual() converts it once for
+  // all three (the same functions of the same xi, so the same bits as three conversions).
+  struct SpeedOfUnknown {
+    double v_mps = 0.0, dv_dxi = 0.0, log_gap = kUnknownGap;
+  };
+  SpeedOfUnknown speed_of_unknown(double xi) const {
+    const double v = speed_of(xi, v_top_);
+    return {v, v_top_ * std::exp(-xi), log_gap_of(xi, v)};
+  }
+
+  BlockTrajectory trajectory(int b, const Unknowns& z, BlockShape shape) const {
+    return trajectory(b, z, shape, nullptr, nullptr);
+  }
+  // The same with u_{b-1} and u_b converted by the caller (null: converted here); they must be
+  // speed_of_unknown(z.u(b - 1)) and speed_of_unknown(z.u(b)).
+  BlockTrajectory trajectory(int b, const Unknowns& z, BlockShape shape,
+                             const SpeedOfUnknown* u_in, const SpeedOfUnknown* u_out) const;
   double w(const Unknowns& z, int b) const { return speed_of(z.w(b), v_top_); }
   // Speed at the start of block b (0 for the first block).
   double u_in(const Unknowns& z, int b) const { return b == 0 ? 0.0 : speed_of(z.u(b - 1), v_top_); }
@@ -82,9 +100,10 @@ class BlockModel {
     return (t.time_s - specs_[b].time_s) / specs_[b].time_s;
   }
   // Value, and derivatives by the unknowns of block b (slots of cur) and b + 1 (of next).
+  // u_b: speed_of_unknown(z.u(b)) where the caller has it (null: converted here).
   double continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
                         const Unknowns& z, BlockShape shape, Jet::DerType* d_cur,
-                        Jet::DerType* d_next) const;
+                        Jet::DerType* d_next, const SpeedOfUnknown* u_b = nullptr) const;
 
  private:
   // The speed costate of an arc on the line lambda v - mu at v; log_gap: ln(exact top speed

@@ -36,11 +36,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Signed int_{v0}^{v1} dv/q, exactly antisymmetric.
-double reciprocal(const detail::Quadratic& q, double v0, double v1) {
-  return v1 < v0 ? -q.reciprocal_integral(v1, v0) : q.reciprocal_integral(v0, v1);
-}
-
 // phi(v) - P by compensated Horner (error-free products and sums): accurate to a few ulps of
 // the result even when the result is tiny, as it is at the computed top speed.
 double phi_minus_power(const Train& train, double v) {
@@ -178,14 +173,16 @@ ArcIntegrals PhaseIntegrals::power_impl(double v0_mps, double v1_mps, double gap
   };
   auto closed = [&](double a, double b) {
     // int_a^b dv/(v_top - v) = ln((v_top - a)/(v_top - b)).
-    const double gap_b = (b == hi && gap_hi >= 0.0) ? gap_hi : vt - b;
-    double l = std::log1p((b - a) / (gap_b + v_top_lo_));
+    double l;
     if (b == hi && std::isfinite(log_gap_hi)) {
       // From the true gaps' logarithms: exact however close b is to the top speed.
       const double log_gap_a = (a == lo && std::isfinite(log_gap_lo))
                                    ? log_gap_lo
                                    : std::log((vt - a) + v_top_lo_);
       l = log_gap_a - log_gap_hi;
+    } else {
+      const double gap_b = (b == hi && gap_hi >= 0.0) ? gap_hi : vt - b;
+      l = std::log1p((b - a) / (gap_b + v_top_lo_));
     }
     t += a_time_ * l;
     x += a_dist_ * l;
@@ -202,11 +199,15 @@ ArcIntegrals PhaseIntegrals::power_impl(double v0_mps, double v1_mps, double gap
 
 ArcIntegrals PhaseIntegrals::coast(double v0_mps, double v1_mps) const {
   // Speed falls from v0 to v1: the integrals run from v1 up to v0.
-  return {coast_dist_(v1_mps, v0_mps), reciprocal(coast_dist_.q, v1_mps, v0_mps), 0.0};
+  ArcIntegrals a;
+  coast_dist_.with_reciprocal(v1_mps, v0_mps, a.distance_m, a.time_s);
+  return a;
 }
 
 ArcIntegrals PhaseIntegrals::brake(double v0_mps, double v1_mps) const {
-  return {brake_dist_(v1_mps, v0_mps), reciprocal(brake_dist_.q, v1_mps, v0_mps), 0.0};
+  ArcIntegrals a;
+  brake_dist_.with_reciprocal(v1_mps, v0_mps, a.distance_m, a.time_s);
+  return a;
 }
 
 ArcIntegrals PhaseIntegrals::hold(double v_mps, double distance_m) const {

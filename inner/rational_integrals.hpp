@@ -249,6 +249,24 @@ struct RationalIntegral {
         [&](double x0, double x1) { r += closed(x0, x1); });
     return swap ? -r : r;
   }
+
+  // (*this)(v0, v1) and the signed int_{v0}^{v1} dv/q together (a coast's or brake's distance
+  // and time). Where the whole interval takes the log/atan form, its basis already holds the
+  // reciprocal integral: computed once, with the same bits as the two computed apart.
+  void with_reciprocal(double v0, double v1, double& integral, double& reciprocal) const {
+    const bool swap = v1 < v0;
+    const double lo = swap ? v1 : v0, hi = swap ? v0 : v1;
+    if (!q.partial && (!(series.limit > 0.0) || lo > series.limit) && !std::isnan(lo) &&
+        !std::isnan(hi)) {
+      const Quadratic::Basis basis = q.basis(lo, hi);
+      const double r = 0.0 + num.combine(q, basis);  // as operator()'s sum from 0
+      integral = swap ? -r : r;
+      reciprocal = swap ? -basis.second : basis.second;
+      return;
+    }
+    integral = (*this)(v0, v1);
+    reciprocal = swap ? -q.reciprocal_integral(v1, v0) : q.reciprocal_integral(v0, v1);
+  }
 };
 
 }  // namespace ttsep::detail

@@ -1,16 +1,19 @@
 // The Newton solve's storage: the dense LU of short chains' Jacobians (against Eigen's
 // FullPivLU, whose pivots and rank test it keeps), and the workspace a warm start carries to
 // the next solve (its answers do not depend on what earlier solves left in it, also when
-// several solves start from copies of one warm start at once).
+// several solves start from copies of one warm start at once); the residual's shared speed
+// conversions against block-by-block trajectories.
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <thread>
 #include <vector>
 
+#include "inner/block_model.hpp"
 #include "inner/dense_lu.hpp"
 #include "inner/single_train_solver.hpp"
 
@@ -84,6 +87,80 @@ TEST(DenseLU, RefusesWhatFullPivLUFindsSingular) {
   bad.add(1, 1, std::nan(""));
   detail::DenseLU lu;
   EXPECT_FALSE(lu.factorize(bad));
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool same_jet(const detail::Jet& a, const detail::Jet& b) {
+  if (!same_bits(a.value(), b.value())) return false;
+  for (int s = 0; s < detail::kJetSlots; ++s)
+    if (!same_bits(a.derivatives()[s], b.derivatives()[s])) return false;
+  return true;
+}
+
+// The residual converts each end speed u_b once for the two trajectories and the
+// continuity row it enters (BlockModel::SpeedOfUnknown): on random chains of three blocks in
+// every shape each position allows, with both exit rules, its trajectories, rows and
+// Jacobian equal, bit for bit, those drawn block by block with their own conversions.
+TEST(BlockModel, SharedSpeedConversionsChangeNoBit) {
+  using namespace detail;
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const SolverTolerances tol;
+  const Train tr{3.0, 0.3, 6.75e-3, 0.0, 5e-5};
+  const PhaseIntegrals integrals(tr);
+  const double v_top = integrals.top_speed_mps();
+  int compared = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<BlockSpec> specs(3);
+    for (int b = 0; b < 3; ++b) {
+      specs[b].length_m = 500.0 + 5000.0 * u(rng);
+      specs[b].time_s = specs[b].length_m / (v_top * (0.2 + 0.6 * u(rng)));
+      specs[b].first = b == 0;
+      specs[b].final = b == 2;
+    }
+    std::vector<BlockShape> shapes(3);
+    for (;;) {
+      for (auto& sh : shapes) sh = static_cast<BlockShape>(rng() % kShapeCount);
+      bool fits = true;
+      for (int b = 0; b < 3; ++b)
+        fits = fits && shape_fits(shapes[b], b, 3, b < 2 ? shapes[b + 1] : BlockShape::kTangent);
+      if (fits) break;
+    }
+    std::vector<double> zv(Unknowns::size_for(3));
+    for (double& x : zv) x = 0.05 + 3.0 * u(rng);
+    for (int b = 0; b < 2; ++b)  // some end speeds within e^-5 to e^-20 of the top speed
+      if (u(rng) < 0.25) zv[Unknowns::index(b, Unknowns::kU)] = 5.0 + 15.0 * u(rng);
+    const Unknowns z(zv);
+    const BlockModel model(integrals, tol, specs, trial % 2 == 1);
+    std::vector<double> f;
+    std::vector<BlockTrajectory> traj;
+    BandMatrix jac;
+    if (!model.residual(z, shapes, f, traj, &jac)) continue;
+    ++compared;
+    for (int b = 0; b < 3; ++b) {
+      const BlockTrajectory t = model.trajectory(b, z, shapes[b]);
+      ASSERT_TRUE(t.finite);
+      EXPECT_TRUE(same_jet(t.distance_m, traj[b].distance_m)) << trial << " " << b;
+      EXPECT_TRUE(same_jet(t.time_s, traj[b].time_s)) << trial << " " << b;
+      EXPECT_TRUE(same_jet(t.lambda, traj[b].lambda)) << trial << " " << b;
+      EXPECT_TRUE(same_jet(t.mu, traj[b].mu)) << trial << " " << b;
+      EXPECT_TRUE(same_bits(t.energy, traj[b].energy)) << trial << " " << b;
+      ASSERT_EQ(t.n_pieces, traj[b].n_pieces);
+      for (int p = 0; p < t.n_pieces; ++p) {
+        EXPECT_TRUE(same_bits(t.pieces[p].v0_mps, traj[b].pieces[p].v0_mps));
+        EXPECT_TRUE(same_bits(t.pieces[p].integrals.distance_m, traj[b].pieces[p].integrals.distance_m));
+        EXPECT_TRUE(same_bits(t.pieces[p].integrals.time_s, traj[b].pieces[p].integrals.time_s));
+      }
+      if (b == 2) continue;
+      Jet::DerType d_cur, d_next;
+      const double row = model.continuity_row(b, traj[b], traj[b + 1], z, shapes[b], &d_cur, &d_next);
+      EXPECT_TRUE(same_bits(row, f[Unknowns::index(b, Unknowns::kU)])) << trial << " " << b;
+      const int r = Unknowns::index(b, Unknowns::kU), c_out = Unknowns::index(b, Unknowns::kU);
+      EXPECT_TRUE(same_bits(jac.at(r, c_out), (0.0 + d_cur[kJetUOut]) + d_next[kJetUIn])) << trial << " " << b;
+    }
+  }
+  EXPECT_GE(compared, 500);
 }
 
 // The seed's two trains solved along a chain of moved windows, each from the last strategy

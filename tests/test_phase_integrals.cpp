@@ -11,6 +11,7 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <string>
@@ -520,6 +521,30 @@ TEST(PhaseIntegrals, ShortIntervalsKeepRelativeAccuracy) {
       EXPECT_CLOSE(pi.coast(w, v).time_s, h / train.resistance(m), 1e-12);
       EXPECT_CLOSE(pi.brake(w, v).distance_m, h * m / (Q + train.resistance(m)), 1e-12);
       EXPECT_CLOSE(pi.brake(w, v).time_s, h / (Q + train.resistance(m)), 1e-12);
+    }
+  }
+}
+
+// A coast's or brake's distance and time share the log/atan form's reciprocal integral
+// (RationalIntegral::with_reciprocal): the same bits as the two integrals computed apart,
+// in every form and range, either direction.
+TEST(PhaseIntegrals, CoastAndBrakeShareTheirReciprocalIntegralBitForBit) {
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (a != a && b != b); };
+  for (const auto& [name, train] : trains()) {
+    SCOPED_TRACE(name);
+    const double Q = train.brake_mps2;
+    for (const double c0 : {train.r0_mps2, train.r0_mps2 + Q}) {
+      const auto ri = detail::RationalIntegral::make(
+          detail::Quadratic::make(train.r2_per_m, train.r1_per_s, c0), 1.0, 0.0);
+      for (const auto& [lo, hi] : speed_pairs(1.4 * train.top_speed_mps())) {
+        for (const auto& [a, b] : {std::pair{lo, hi}, std::pair{hi, lo}}) {
+          double x = 0.0, t = 0.0;
+          ri.with_reciprocal(a, b, x, t);
+          const double t_apart = b < a ? -ri.q.reciprocal_integral(b, a) : ri.q.reciprocal_integral(a, b);
+          EXPECT_TRUE(same(x, ri(a, b))) << a << " " << b;
+          EXPECT_TRUE(same(t, t_apart)) << a << " " << b;
+        }
+      }
     }
   }
 }
