@@ -85,15 +85,20 @@ void DenseLU::solve(Eigen::VectorXd& b) const {
   for (int k = 0; k < n; ++k) {
     if (row_swap_[k] != k) std::swap(b[k], b[row_swap_[k]]);
   }
-  // Unit lower, then upper triangle.
-  for (int c = 0; c < n; ++c) {
-    const double bc = b[c];
-    for (int r = c + 1; r < n; ++r) b[r] -= at(r, c) * bc;
+  // Unit lower, then upper triangle, row by row: each entry takes the products in the
+  // order a column sweep takes them, so the bits are the same, but it is
+  // accumulated in a register instead of being stored and reloaded after every product
+  // (the latency of that chain is most of a solve of 5-8 unknowns).
+  double* x = b.data();
+  for (int r = 1; r < n; ++r) {
+    double acc = x[r];
+    for (int c = 0; c < r; ++c) acc -= at(r, c) * x[c];
+    x[r] = acc;
   }
-  for (int c = n - 1; c >= 0; --c) {
-    b[c] /= at(c, c);
-    const double bc = b[c];
-    for (int r = 0; r < c; ++r) b[r] -= at(r, c) * bc;
+  for (int r = n - 1; r >= 0; --r) {
+    double acc = x[r];
+    for (int c = n - 1; c > r; --c) acc -= at(r, c) * x[c];
+    x[r] = acc / at(r, r);
   }
   // Undo the column exchanges: x = Q y with Q = T_0 T_1 ... T_{n-1}.
   for (int k = n - 1; k >= 0; --k) {

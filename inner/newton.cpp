@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <utility>
 
@@ -292,7 +293,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
 
 namespace ttsep::detail {
 
-std::shared_ptr<const CarriedJacobian> carry_jacobian(const NewtonWorkspace& ws,
+std::shared_ptr<const CarriedJacobian> carry_jacobian(NewtonWorkspace& ws,
                                                       const std::vector<BlockSpec>& specs) {
   if (!ws.converged_with_dense || ws.converged_specs.size() != specs.size()) return nullptr;
   for (size_t b = 0; b < specs.size(); ++b) {
@@ -302,7 +303,24 @@ std::shared_ptr<const CarriedJacobian> carry_jacobian(const NewtonWorkspace& ws,
       return nullptr;
   }
   if (ws.carried_out) return ws.carried_out;
-  auto j = std::make_shared<CarriedJacobian>();
+  // Storage that only the workspace holds (no warm start refers to it: nobody else can
+  // read it, and no solve but this one holds the workspace) is refilled. The acquire fence
+  // orders the refill after the last reads of whoever released it (their release of the
+  // count pairs with it).
+  std::shared_ptr<CarriedJacobian> j;
+  for (auto& slot : ws.carried_storage) {
+    if (slot && slot.use_count() == 1) {
+      std::atomic_thread_fence(std::memory_order_acquire);
+      j = slot;
+      break;
+    }
+  }
+  if (!j) {
+    // Both held by warm starts (or not made yet): the older one is left to its holders.
+    j = std::make_shared<CarriedJacobian>();
+    ws.carried_storage[0] = std::move(ws.carried_storage[1]);
+    ws.carried_storage[1] = j;
+  }
   j->lu = ws.dense_lu;
   j->integrals = ws.converged_integrals;
   j->brake_exits = ws.converged_brake_exits;

@@ -81,13 +81,17 @@ struct NewtonWorkspace {
   const PhaseIntegrals* converged_integrals = nullptr;
   bool converged_brake_exits = false;
   std::vector<double> row_scale;
+  // Storage of the factorisations handed to warm starts (carry_jacobian): one that no warm
+  // start holds any more is refilled instead of allocated again. Two, for the one the
+  // solve's own warm start still holds and the one it hands on.
+  std::shared_ptr<CarriedJacobian> carried_storage[2];
   // Room for chains of up to max_blocks blocks, so that a solve allocates only here.
   void reserve(int max_blocks);
 };
 
 // The factorisation the last solve in ws converged with, for a warm start of the chain with
 // these specs (null where it was not an exact dense one, or of another chain).
-std::shared_ptr<const CarriedJacobian> carry_jacobian(const NewtonWorkspace& ws,
+std::shared_ptr<const CarriedJacobian> carry_jacobian(NewtonWorkspace& ws,
                                                       const std::vector<BlockSpec>& specs);
 
 // Solves model(z) = 0 from z; the shapes evolve with the iterate (BlockModel::update_shapes).

@@ -1,7 +1,8 @@
 // The Newton solve's storage: the dense LU of short chains' Jacobians (against Eigen's
 // FullPivLU, whose pivots and rank test it keeps), and the workspace a warm start carries to
 // the next solve (its answers do not depend on what earlier solves left in it, also when
-// several solves start from copies of one warm start at once); the residual's shared speed
+// several solves start from copies of one warm start at once, nor on whether the storage of
+// a carried factorisation was refilled); the residual's shared speed
 // conversions against block-by-block trajectories.
 
 #include <gtest/gtest.h>
@@ -197,6 +198,40 @@ TEST(SolveWorkspace, WarmAnswersDoNotDependOnTheStorageHistory) {
       EXPECT_EQ(first.d_energy_d_earliest, again.d_energy_d_earliest) << k;
       *st = solver.solve(tr, tk, windows(t), st->warm_start);
       EXPECT_EQ(st->energy, first.energy) << k;
+    }
+  }
+}
+
+// A chain of warm solves that drops each strategy once the next one is solved lets the
+// workspace refill the storage of the factorisation it hands on (carry_jacobian); the same
+// chain keeping every strategy alive makes a new one each time. Both give the same answers,
+// bit for bit.
+TEST(SolveWorkspace, RefilledCarriedFactorisationsGiveTheSameAnswers) {
+  const Train tr{3.0, 0.3, 6.75e-3, 0.0, 5e-5};
+  const Track tk{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
+  const std::vector<double> s{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0};
+  const SingleTrainSolver solver;
+  auto windows = [&](bool leader, int k) {
+    std::vector<double> t = s;
+    t[2] += 5.0 * std::sin(0.7 * k);
+    t[3] += 5.0 * std::cos(0.3 * k);
+    return leader ? TimeWindows::leader({t.begin(), t.begin() + 5}) : TimeWindows::follower(t);
+  };
+  for (const bool leader : {true, false}) {
+    Strategy dropped = solver.solve(tr, tk, windows(leader, 0));
+    std::vector<Strategy> kept{solver.solve(tr, tk, windows(leader, 0))};
+    for (int k = 1; k < 40; ++k) {
+      dropped = solver.solve(tr, tk, windows(leader, k), dropped.warm_start);
+      kept.push_back(solver.solve(tr, tk, windows(leader, k), kept.back().warm_start));
+      const Strategy& a = dropped;
+      const Strategy& b = kept.back();
+      ASSERT_TRUE(a.ok() && b.ok()) << k;
+      EXPECT_EQ(a.energy, b.energy) << k;
+      EXPECT_EQ(a.signal_times_s, b.signal_times_s) << k;
+      EXPECT_EQ(a.signal_speeds_mps, b.signal_speeds_mps) << k;
+      EXPECT_EQ(a.d_energy_d_latest, b.d_energy_d_latest) << k;
+      EXPECT_EQ(a.d_energy_d_earliest, b.d_energy_d_earliest) << k;
+      EXPECT_EQ(a.newton_iterations, b.newton_iterations) << k;
     }
   }
 }
