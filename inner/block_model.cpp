@@ -52,10 +52,10 @@ void BlockModel::update_shapes(Unknowns& z, std::vector<BlockShape>& shapes) con
   }
 }
 
-BlockTrajectory BlockModel::trajectory(int b, const Unknowns& z, BlockShape shape,
-                                       const SpeedOfUnknown* u_in, const SpeedOfUnknown* u_out) const {
+void BlockModel::draw(int b, const Unknowns& z, BlockShape shape, const SpeedOfUnknown* u_in,
+                      const SpeedOfUnknown* u_out, BlockTrajectory& out) const {
   const BlockSpec& spec = specs_[b];
-  TrajectoryBuilder tb(integrals_, spec, scale_, tol_, brake_exits_);
+  TrajectoryBuilder tb(integrals_, spec, scale_, tol_, brake_exits_, out);
   // A speed that is an unknown is in (0, v_top) when its xi is positive, even where it rounds
   // to v_top (xi > 37): its arcs use the exact log of its gap, ln v_top - xi.
   auto xi_in_range = [](double xi) { return std::isfinite(xi) && xi > 0.0; };
@@ -65,7 +65,7 @@ BlockTrajectory BlockModel::trajectory(int b, const Unknowns& z, BlockShape shap
   if ((w_speed && !xi_in_range(tb.z_w)) || !std::isfinite(tb.z_sigma) ||
       (b > 0 && !xi_in_range(z.u(b - 1))) || (!spec.final && !xi_in_range(z.u(b)))) {
     tb.fail();
-    return tb.t;
+    return;
   }
   // A speed from its coordinate, with dv/dxi = v_top e^-xi; and the exact gap to the top
   // speed (v_top e^-xi) as a logarithm where it matters: in the upper range v_top - v
@@ -83,12 +83,12 @@ BlockTrajectory BlockModel::trajectory(int b, const Unknowns& z, BlockShape shap
   tb.has_prev = b > 0;
   if (b > 0) tb.u_in = speed(u_in ? *u_in : speed_of_unknown(z.u(b - 1)), kJetUIn, tb.in_gap);
   if (!spec.final) tb.u_out = speed(u_out ? *u_out : speed_of_unknown(z.u(b)), kJetUOut, tb.out_gap);
-  BlockTrajectory t = shape_trajectory(shape, tb);
+  shape_row(shape).trajectory(tb);
+  const BlockTrajectory& t = out;
   if (!std::isfinite(t.distance_m.value()) || !std::isfinite(t.time_s.value()) ||
       !std::isfinite(t.energy)) {
-    t.finite = false;
+    out.finite = false;
   }
-  return t;
 }
 
 double BlockModel::continuity_row(int b, const BlockTrajectory& cur, const BlockTrajectory& next,
@@ -184,12 +184,12 @@ bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shap
   // u_{b-1} and u_b while block b's rows are made (u_b is converted before block b is drawn).
   SpeedOfUnknown u_before, u_after;
   // Of the shapes only the waits draw with the block's time (z_sigma is a fraction of it).
-  auto draw = [&](int b) {
+  auto draw_block = [&](int b) {
     if (!specs_[b].final) u_after = speed_of_unknown(z.u(b));
     if (!known || shape_row(shapes[b]).wait != ShapeRow::Wait::kNone)
-      tr[b] = trajectory(b, z, shapes[b], &u_before, &u_after);
+      draw(b, z, shapes[b], &u_before, &u_after, tr[b]);
   };
-  draw(0);
+  draw_block(0);
   for (int b = 0; b < nb; ++b) {
     const BlockTrajectory& cur = tr[b];
     if (!cur.finite) return false;
@@ -204,7 +204,7 @@ bool BlockModel::residual(const Unknowns& z, const std::vector<BlockShape>& shap
     if (!specs_[b].final) {
       const SpeedOfUnknown u_b = u_after;
       u_before = u_b;
-      draw(b + 1);
+      draw_block(b + 1);
       const BlockTrajectory& next = tr[b + 1];
       if (!next.finite) return false;
       Jet::DerType d_cur, d_next;

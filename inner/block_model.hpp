@@ -59,7 +59,14 @@ class BlockModel {
   // The same with u_{b-1} and u_b converted by the caller (null: converted here); they must be
   // speed_of_unknown(z.u(b - 1)) and speed_of_unknown(z.u(b)).
   BlockTrajectory trajectory(int b, const Unknowns& z, BlockShape shape,
-                             const SpeedOfUnknown* u_in, const SpeedOfUnknown* u_out) const;
+                             const SpeedOfUnknown* u_in, const SpeedOfUnknown* u_out) const {
+    BlockTrajectory t;
+    draw(b, z, shape, u_in, u_out, t);
+    return t;
+  }
+  // The same into `out` (what it held is overwritten).
+  void draw(int b, const Unknowns& z, BlockShape shape, const SpeedOfUnknown* u_in,
+            const SpeedOfUnknown* u_out, BlockTrajectory& out) const;
   double w(const Unknowns& z, int b) const { return speed_of(z.w(b), v_top_); }
   // Speed at the start of block b (0 for the first block).
   double u_in(const Unknowns& z, int b) const { return b == 0 ? 0.0 : speed_of(z.u(b - 1), v_top_); }

@@ -66,13 +66,18 @@ struct BlockTrajectory {
   bool finite = true;  // false when a speed left (0, top speed) and integrals are meaningless
 };
 
-// The inputs of one block's trajectory and the operations its shapes draw it with.
+// The inputs of one block's trajectory and the operations its shapes draw it with, into
+// `out` (reset to an empty trajectory here): drawn in place, a residual's trajectories are
+// not copied twice more on their way into its vector.
 class TrajectoryBuilder {
  public:
   TrajectoryBuilder(const PhaseIntegrals& integrals, const BlockSpec& spec,
-                    const LineScale& scale, const SolverTolerances& tol, bool brake_exits)
+                    const LineScale& scale, const SolverTolerances& tol, bool brake_exits,
+                    BlockTrajectory& out)
       : integrals(integrals), train(integrals.train()), spec(spec), scale(scale), tol(tol),
-        brake_exits(brake_exits), v_top(integrals.top_speed_mps()) {}
+        brake_exits(brake_exits), v_top(integrals.top_speed_mps()), t(out) {
+    t = BlockTrajectory{};
+  }
 
   const PhaseIntegrals& integrals;
   const Train& train;
@@ -88,7 +93,7 @@ class TrajectoryBuilder {
   Jet w = constant(0.0), sigma = constant(0.0), u_in = constant(0.0), u_out = constant(0.0);
   double w_gap = kUnknownGap, in_gap = kUnknownGap, out_gap = kUnknownGap;
   bool has_prev = false;  // a block before this one (u_in is an unknown)
-  BlockTrajectory t;
+  BlockTrajectory& t;
 
   void fail() { t.finite = false; }
   // Line functions of a speed, with their derivatives.
