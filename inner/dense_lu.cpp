@@ -7,13 +7,15 @@
 
 namespace ttsep::detail {
 
-bool DenseLU::factorize(const BandMatrix& a) {
-  const int n = a.size();
-  n_ = n;
-  lu_.assign(static_cast<size_t>(n) * n, 0.0);
-  row_swap_.resize(n);
-  col_swap_.resize(n);
-  double* lu = lu_.data();
+namespace {
+
+// The factorisation and the solve for a size N known at compile time (N = 0: n at run
+// time). The sizes of chains of one to four blocks (2, 5, 8, 11 unknowns) are instantiated:
+// with the trip counts fixed the compiler unrolls the short loops that dominate there. The
+// operations and their order are the same for every N, so are the bits.
+template <int N>
+bool factorize_n(const BandMatrix& a, int n_run, double* lu, int* row_swap, int* col_swap) {
+  const int n = N > 0 ? N : n_run;
   auto col = [&](int c) { return lu + static_cast<size_t>(c) * n; };
   // The band's rows into the dense columns.
   bool finite = true;
@@ -53,8 +55,8 @@ bool DenseLU::factorize(const BandMatrix& a) {
       while (std::abs(cc[pr]) != biggest) ++pr;
     }
     if (biggest > max_pivot) max_pivot = biggest;
-    row_swap_[k] = pr;
-    col_swap_[k] = pc;
+    row_swap[k] = pr;
+    col_swap[k] = pc;
     if (pr != k) {
       for (int c = 0; c < n; ++c) std::swap(col(c)[k], col(c)[pr]);
     }
@@ -75,21 +77,22 @@ bool DenseLU::factorize(const BandMatrix& a) {
   // Eigen's default threshold for the rank: n epsilon times the largest pivot.
   const double threshold = max_pivot * static_cast<double>(n) * std::numeric_limits<double>::epsilon();
   for (int k = 0; k < n; ++k) {
-    if (!(std::abs(at(k, k)) > threshold)) return false;
+    if (!(std::abs(col(k)[k]) > threshold)) return false;
   }
   return true;
 }
 
-void DenseLU::solve(Eigen::VectorXd& b) const {
-  const int n = n_;
+template <int N>
+void solve_n(int n_run, const double* lu, const int* row_swap, const int* col_swap, double* x) {
+  const int n = N > 0 ? N : n_run;
+  auto at = [&](int r, int c) { return lu[static_cast<size_t>(c) * n + r]; };
   for (int k = 0; k < n; ++k) {
-    if (row_swap_[k] != k) std::swap(b[k], b[row_swap_[k]]);
+    if (row_swap[k] != k) std::swap(x[k], x[row_swap[k]]);
   }
   // Unit lower, then upper triangle, row by row: each entry takes the products in the
   // order a column sweep takes them, so the bits are the same, but it is
   // accumulated in a register instead of being stored and reloaded after every product
   // (the latency of that chain is most of a solve of 5-8 unknowns).
-  double* x = b.data();
   for (int r = 1; r < n; ++r) {
     double acc = x[r];
     for (int c = 0; c < r; ++c) acc -= at(r, c) * x[c];
@@ -102,7 +105,42 @@ void DenseLU::solve(Eigen::VectorXd& b) const {
   }
   // Undo the column exchanges: x = Q y with Q = T_0 T_1 ... T_{n-1}.
   for (int k = n - 1; k >= 0; --k) {
-    if (col_swap_[k] != k) std::swap(b[k], b[col_swap_[k]]);
+    if (col_swap[k] != k) std::swap(x[k], x[col_swap[k]]);
+  }
+}
+
+}  // namespace
+
+bool DenseLU::factorize(const BandMatrix& a) {
+  const int n = a.size();
+  n_ = n;
+  lu_.assign(static_cast<size_t>(n) * n, 0.0);
+  row_swap_.resize(n);
+  col_swap_.resize(n);
+  double* lu = lu_.data();
+  int* rs = row_swap_.data();
+  int* cs = col_swap_.data();
+  switch (n) {
+    case 2: return factorize_n<2>(a, n, lu, rs, cs);
+    case 5: return factorize_n<5>(a, n, lu, rs, cs);
+    case 8: return factorize_n<8>(a, n, lu, rs, cs);
+    case 11: return factorize_n<11>(a, n, lu, rs, cs);
+    default: return factorize_n<0>(a, n, lu, rs, cs);
+  }
+}
+
+void DenseLU::solve(Eigen::VectorXd& b) const {
+  const int n = n_;
+  const double* lu = lu_.data();
+  const int* rs = row_swap_.data();
+  const int* cs = col_swap_.data();
+  double* x = b.data();
+  switch (n) {
+    case 2: return solve_n<2>(n, lu, rs, cs, x);
+    case 5: return solve_n<5>(n, lu, rs, cs, x);
+    case 8: return solve_n<8>(n, lu, rs, cs, x);
+    case 11: return solve_n<11>(n, lu, rs, cs, x);
+    default: return solve_n<0>(n, lu, rs, cs, x);
   }
 }
 

@@ -56,6 +56,66 @@ TEST(DenseLU, SolvesAsEigenFullPivLU) {
   }
 }
 
+// The plain algorithm DenseLU implements (full pivoting, the first largest entry in
+// column-major order, column sweeps in the solve), written here once more for any n.
+bool reference_full_piv_solve(const Eigen::MatrixXd& a, Eigen::VectorXd& b) {
+  const int n = static_cast<int>(a.rows());
+  Eigen::MatrixXd lu = a;
+  std::vector<int> rs(n), cs(n);
+  for (int k = 0; k < n; ++k) {
+    double biggest = -1.0;
+    int pc = k, pr = k;
+    for (int c = k; c < n; ++c) {
+      double m = -1.0;
+      for (int r = k; r < n; ++r) m = std::abs(lu(r, c)) > m ? std::abs(lu(r, c)) : m;
+      if (m > biggest) {
+        biggest = m;
+        pc = c;
+      }
+    }
+    if (!(biggest > 0.0)) return false;
+    while (std::abs(lu(pr, pc)) != biggest) ++pr;
+    rs[k] = pr;
+    cs[k] = pc;
+    lu.row(k).swap(lu.row(pr));
+    lu.col(k).swap(lu.col(pc));
+    for (int r = k + 1; r < n; ++r) lu(r, k) /= lu(k, k);
+    for (int c = k + 1; c < n; ++c)
+      for (int r = k + 1; r < n; ++r) lu(r, c) -= lu(r, k) * lu(k, c);
+  }
+  for (int k = 0; k < n; ++k) std::swap(b[k], b[rs[k]]);
+  for (int c = 0; c < n; ++c)
+    for (int r = c + 1; r < n; ++r) b[r] -= lu(r, c) * b[c];
+  for (int c = n - 1; c >= 0; --c) {
+    b[c] /= lu(c, c);
+    for (int r = 0; r < c; ++r) b[r] -= lu(r, c) * b[c];
+  }
+  for (int k = n - 1; k >= 0; --k) std::swap(b[k], b[cs[k]]);
+  return true;
+}
+
+// DenseLU's sizes with their own instantiations (2, 5, 8, 11: chains of one to four blocks)
+// and the run-time ones around them give the bits of the plain algorithm.
+TEST(DenseLU, EverySizeGivesTheBitsOfThePlainAlgorithm) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 1; n <= 14; ++n) {
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::MatrixXd dense;
+      const detail::BandMatrix a = random_band(n, rng, dense);
+      const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&]() { return u(rng); });
+      detail::DenseLU lu;
+      Eigen::VectorXd x = b, x_ref = b;
+      const bool ok_ref = reference_full_piv_solve(dense, x_ref);
+      ASSERT_EQ(lu.factorize(a), ok_ref) << n;
+      if (!ok_ref) continue;
+      lu.solve(x);
+      for (int i = 0; i < n; ++i)
+        EXPECT_EQ(std::memcmp(&x[i], &x_ref[i], sizeof(double)), 0) << n << " " << i;
+    }
+  }
+}
+
 TEST(DenseLU, RefusesWhatFullPivLUFindsSingular) {
   std::mt19937_64 rng(11);
   for (int n = 2; n <= 20; ++n) {
