@@ -234,7 +234,11 @@ struct Context {
   bool hit_limit = false;  // force_stop came from max_evals, not from an error
   int infeasible = 0;
   std::exception_ptr error;
-  SeparationProblem::WarmStarts warm;
+  // The last feasible evaluation: every inner solve restarts from it, and a train whose
+  // windows a trial leaves unchanged is copied from it instead of solved again (a step of
+  // the subplex or a unit-box coordinate of COBYLA's first simplex moves a few free times,
+  // each in two trains).
+  SeparationEvaluation warm;
   bool has_warm = false;
   const Subspace* sub = nullptr;   // what the current NLopt run moves
   std::vector<int> ordered_pairs;  // k with chained[k]: v[k-1] + gap <= v[k] is a constraint
@@ -332,7 +336,7 @@ struct Context {
     if (has_last && v == last_v) return last;
     const std::vector<double> x = times_of(v);
     const auto started = std::chrono::steady_clock::now();
-    last = problem->evaluate(x, has_warm ? &warm : nullptr);
+    last = has_warm ? problem->evaluate_near(x, warm) : problem->evaluate(x);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     evaluation_s += seconds;
     if (!last.feasible && !last.violation_measured) {
@@ -354,7 +358,7 @@ struct Context {
     }
     if (last.feasible) {
       // The next trial point is usually close: restart every inner solve from this one.
-      warm = SeparationProblem::WarmStarts::of(last);
+      warm = last;
       has_warm = true;
       worst_feasible = has_feasible ? std::max(worst_feasible, last.total_energy) : last.total_energy;
       has_feasible = true;
