@@ -269,6 +269,31 @@ TEST(FleetProblem, ThreeMixedTrainsCertifiedBySbplxFromRandomStarts) {
   expect_separated(p, r.best);
 }
 
+TEST(FleetProblem, SearchesThatCopyUnchangedTrainsReportAFullEvaluation) {
+  // The NLopt searches re-solve only the trains a trial changes and copy the others from their
+  // last feasible evaluation (SeparationProblem::evaluate_near): their result must be what a
+  // full cold evaluation at the reported times gives, train by train and in the gradient.
+  const SeparationProblem p(fleet_of(fleet_toml(kLine8, mixed(3, 215.0, 1350.0))));
+  ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
+  for (const char* strategy : {"cobyla", "sbplx"}) {
+    OuterSearchOptions o;
+    o.strategy = strategy;
+    const SearchSummary r = run_outer_search(p, o);
+    ASSERT_TRUE(usable(r.status)) << strategy << ": " << r.message;
+    ASSERT_GT(r.evaluations, 2) << strategy;  // a search, not just the start
+    const SeparationEvaluation full = p.evaluate(p.free_times(r.s));
+    ASSERT_TRUE(full.feasible) << full.message;
+    ASSERT_EQ(full.train_energy.size(), r.best.train_energy.size());
+    for (std::size_t i = 0; i < full.train_energy.size(); ++i) {
+      EXPECT_CLOSE(r.best.train_energy[i], full.train_energy[i], 1e-10) << strategy << ", train " << i;
+    }
+    ASSERT_EQ(full.gradient.size(), r.best.gradient.size());
+    for (std::size_t i = 0; i < full.gradient.size(); ++i) {
+      EXPECT_NEAR(r.best.gradient[i], full.gradient[i], 1e-7) << strategy << ", free time " << i;
+    }
+  }
+}
+
 TEST(FleetProblem, FourMixedTrainsCertified) { expect_certified_fleet(fleet_toml(kLine8, mixed(4, 215.0, 1350.0))); }
 
 TEST(FleetProblem, FourHomogeneousTrainsCertified) {
