@@ -215,13 +215,51 @@ struct Interruption {
   int crossed_last = 0;  // the last steep segment the arc crosses before x_b (>= stretch_last)
   double x_free_m = 0.0;  // where the hold before it resumed (the earliest x_a)
   std::vector<Arc> arcs;
+  // A hold at a cap W < V on [cap_x0, cap_x1) instead of a steep stretch: coast (then brake) from
+  // x_a to W at cap_x0, hold W, full power from cap_x1 to V at x_b.
+  bool at_cap = false;
+  double cap_x0_m = 0.0, cap_x1_m = 0.0, cap_mps = 0.0;
 };
+
+// A stretch of constant speed cap: the lower of the track's limit and the train's maximum speed
+// on [x0, x1) (the cap is +inf where neither limits the speed).
+struct CapStretch {
+  double x0_m = 0.0, x1_m = 0.0, limit_mps = 0.0;
+};
+
+// The caps along the line, adjacent stretches of one value merged.
+std::vector<CapStretch> cap_stretches(const Train& train, const Track& track) {
+  std::vector<CapStretch> out;
+  const double x_begin = track.signals_m.front(), x_end = track.signals_m.back();
+  auto add = [&](double x0, double x1, double w) {
+    x0 = std::max(x0, x_begin);
+    x1 = std::min(x1, x_end);
+    if (!(x1 > x0)) return;
+    w = std::min(w, train.max_speed_mps);
+    if (!out.empty() && out.back().limit_mps == w && out.back().x1_m == x0)
+      out.back().x1_m = x1;
+    else
+      out.push_back({x0, x1, w});
+  };
+  const auto& L = track.speed_limits;
+  if (L.empty() || L.front().start_m > x_begin)
+    add(x_begin, L.empty() ? x_end : L.front().start_m, std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < L.size(); ++i)
+    add(L[i].start_m, i + 1 < L.size() ? L[i + 1].start_m : x_end, L[i].limit_mps);
+  return out;
+}
 
 // The run for one hold speed V.
 class Run {
  public:
   Run(const Line& line, const Train& train, double v_hold)
       : line_(&line), train_(&train), V_(v_hold), mu_(train.psi(v_hold)) {}
+  // With the line's caps: a stretch whose cap W is below V after the power from rest is held at
+  // W, entered by a coast (and brake) from the hold at V and left by full power back to V.
+  Run(const Line& line, const Train& train, double v_hold, const std::vector<CapStretch>* caps)
+      : Run(line, train, v_hold) {
+    caps_ = caps;
+  }
 
   // Where the hold at V cannot be kept: coasting accelerates (r(V) <= a) or full power cannot
   // hold it (phi_a(V) >= P).
@@ -406,6 +444,10 @@ class Run {
       k = in.crossed_last + 1;
     }
     x_free_ = x_free;
+    if (caps_) {
+      const RunStatus st = add_caps();
+      if (st != RunStatus::kOk) return st;
+    }
     return RunStatus::kOk;
   }
   // The earliest point of the final coast: after the power and every interruption.
@@ -416,6 +458,13 @@ class Run {
   // that stretch and never resumes the hold).
   void drop_last_interruption() {
     const Interruption& in = interruptions_.back();
+    if (in.at_cap) {
+      // The final coast begins before the cap (and passes it below W, or the certificate
+      // refuses the run as exceeding it).
+      interruptions_.pop_back();
+      x_free_ = interruptions_.empty() ? x_power_end_ : interruptions_.back().x_b_m;
+      return;
+    }
     coast_limit_ = line_->segments[in.stretch_first].x0_m;
     if (interruptions_.size() == 1 && !uncut_power_.empty()) {
       power_ = uncut_power_;
@@ -791,6 +840,240 @@ class Run {
     return RunStatus::kOk;
   }
 
+  // ---- Caps below the hold speed (docs/inner-solver.md "Graded track", "speed limits") ----
+  //
+  // On [x1, x2) the cap W < V binds: the run holds W there (the state constraint v <= W is
+  // active; the costate may jump at its entry). Holding a constant speed v costs
+  // (phi_a(v) + mu) / v per metre of J + mu T, whose derivative (psi(v) - mu) / v^2 is negative
+  // below V on every gradient (psi_a = psi), so on the cap the highest speed W is best, and
+  // leaving it later than x2 costs (phi_a(W) + mu) / W - lambda >= 0 per metre against the hold
+  // at V: full power from x2 to V. Before x1 the run coasts from x_a on the hold at V (alpha = V,
+  // lambda the tangent's) and brakes from where alpha reaches 0 (v = mu / lambda, the
+  // stationarity of J + mu T in the coast-brake switch) until v = W exactly at x1, or coasts
+  // all the way where W comes first; x_a is the root of "the speed is W at x1".
+
+  // The coast (then brake) from (x_a, V) until the speed is W: its arcs and where they end minus
+  // x1. nullopt where the train stops, passes x_n or the brake cannot slow it to W.
+  std::optional<double> approach_residual(std::vector<Arc>& arcs, double x_a, double x1,
+                                          double W) const {
+    arcs.clear();
+    const int n_seg = static_cast<int>(line_->segments.size());
+    int k = segment_from(x_a);
+    double x = x_a, v = V_, alpha = V_;
+    double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
+    bool braking = false;
+    while (k < n_seg) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      if (!braking) {
+        const double r_in = I.train().resistance(v);
+        // The coast ends where alpha reaches 0 (then the brake) or where v = W, whichever the
+        // coast meets first on this segment.
+        std::optional<double> end_speed;
+        if (!(alpha > 0.0)) {
+          braking = true;
+          continue;
+        }
+        if (r_in > 0.0) {
+          const double u = lambda > 0.0 ? mu_ / lambda : -1.0;
+          const double target = std::max(u, W);
+          if (target <= v && target > line_->equilibrium_of(s) && I.coast(v, target).distance_m <= len)
+            end_speed = target;
+        } else if (lambda > 0.0 && r_in != 0.0) {
+          const double u = mu_ / lambda;
+          if (u >= v && u < line_->equilibrium_of(s) && I.coast(v, u).distance_m <= len) end_speed = u;
+        }
+        if (end_speed) {
+          const ArcIntegrals c = I.coast(v, *end_speed);
+          if (c.distance_m > 0.0)
+            arcs.push_back({PhaseKind::kCoast, k, x, x + c.distance_m, v, *end_speed, c.time_s, 0.0, lambda});
+          x += c.distance_m;
+          v = *end_speed;
+          if (v == W) return x - x1;
+          braking = true;  // alpha = 0: the brake begins here, on this segment
+          continue;
+        }
+        double w = v;
+        if (r_in != 0.0) {
+          const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len, line_->equilibrium_of(s));
+          if (!z) return std::nullopt;
+          w = *z;
+        }
+        const ArcIntegrals c = I.coast(v, w);
+        arcs.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, w, r_in != 0.0 ? c.time_s : len / v, 0.0, lambda});
+        if (w != v) alpha = (lambda * w - mu_) / I.train().resistance(w);
+        x = s.x1_m;
+        v = w;
+        if (k + 1 >= n_seg) return std::nullopt;
+        lambda -= alpha / w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+        ++k;
+        continue;
+      }
+      // Brake: alpha = L / (Q + r_a).
+      const ArcIntegrals full = I.brake(v, W);
+      if (full.distance_m <= len) {
+        if (full.distance_m > 0.0)
+          arcs.push_back({PhaseKind::kBrake, k, x, x + full.distance_m, v, W, full.time_s, 0.0, lambda});
+        return x + full.distance_m - x1;
+      }
+      if (k + 1 >= n_seg) return std::nullopt;
+      auto g = [&](double z) { return I.brake(v, z).distance_m - len; };
+      const auto w = root(g, W, v, full.distance_m - len, -len);
+      if (!w) return std::nullopt;
+      const ArcIntegrals b = I.brake(v, *w);
+      arcs.push_back({PhaseKind::kBrake, k, x, s.x1_m, v, *w, b.time_s, 0.0, lambda});
+      const double alpha_b = (lambda * *w - mu_) / (train_->brake_mps2 + I.train().resistance(*w));
+      lambda -= alpha_b / *w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+      x = s.x1_m;
+      v = *w;
+      ++k;
+    }
+    return std::nullopt;
+  }
+
+  // Full power from (x2, W) until v = V, its lines carried back from the tangent at V where it
+  // ends (alpha = V there: the hold resumes); nullopt where the speed does not reach V on a
+  // segment the hold can resume on, before x_n, or where the force limit would bind.
+  std::optional<double> leave_cap(std::vector<Arc>& arcs, double x2, double W) const {
+    const int n_seg = static_cast<int>(line_->segments.size());
+    if (W < force_speed()) return std::nullopt;
+    double x = x2, v = W;
+    for (int k = segment_from(x2); k < n_seg; ++k) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      if (!(len > 0.0)) continue;
+      if (V_ < I.top_speed_mps() && v < V_) {
+        const ArcIntegrals full = I.power(v, V_);
+        if (full.distance_m <= len) {
+          if (steep(s)) return std::nullopt;
+          arcs.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, V_, full.time_s, full.energy});
+          // The lines backwards (as set_power_lines for the power from rest).
+          double lam = train_->phi_slope(V_) - s.accel_mps2;
+          for (int i = static_cast<int>(arcs.size()) - 1;; --i) {
+            Arc& a = arcs[i];
+            a.lambda = lam;
+            if (i == 0 || arcs[i - 1].kind != PhaseKind::kPower) break;
+            const Train& sh = line_->of(line_->segments[a.segment]).train();
+            const double u = a.v0_mps;
+            const double al = u * (traction(u) - (lam * u - mu_)) / (traction(u) - sh.phi(u));
+            lam += al / u * (line_->segments[a.segment].accel_mps2 -
+                             line_->segments[arcs[i - 1].segment].accel_mps2);
+          }
+          return x + full.distance_m;
+        }
+      }
+      const auto w = arc_end_speed(I, PhaseKind::kPower, v, len, line_->equilibrium_of(s));
+      if (!w) return std::nullopt;
+      const ArcIntegrals a = I.power(v, *w);
+      arcs.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy});
+      x = s.x1_m;
+      v = *w;
+    }
+    return std::nullopt;
+  }
+
+  // Hold arcs at W on [x0, x1], cut at the segments; false where the hold at W is steep.
+  bool hold_at(std::vector<Arc>& arcs, double x0, double x1, double W) const {
+    for (int k = segment_from(x0); x0 < x1; ++k) {
+      const Segment& s = line_->segments[k];
+      const double e = std::min(s.x1_m, x1);
+      const Train& sh = line_->of(s).train();
+      if (!(sh.resistance(W) >= 0.0 && sh.phi(W) <= traction(W))) return false;
+      if (e > x0) {
+        const ArcIntegrals h = line_->of(s).hold(W, e - x0);
+        arcs.push_back({PhaseKind::kHold, k, x0, e, W, W, h.time_s, h.energy,
+                        train_->phi_slope(W) - s.accel_mps2});
+      }
+      x0 = e;
+    }
+    return true;
+  }
+
+  // Every cap stretch below V after the power from rest (and ending before x_n) as an
+  // interruption of the hold; a cap the run does not reach at V (on the power from rest, in the
+  // final coast or brake) is left to the certificate, which refuses the run where it exceeds it.
+  RunStatus add_caps() {
+    const double x_end = line_->segments.back().x1_m;
+    bool added = false;
+    const std::string tail = " (a hold at the limit, not yet solved here)";
+    for (size_t i = 0; i < caps_->size(); ++i) {
+      const CapStretch& c = (*caps_)[i];
+      if (!(c.limit_mps < V_) || c.x0_m < x_power_end_ || !(c.x1_m < x_end)) continue;
+      if ((i > 0 && (*caps_)[i - 1].limit_mps < V_) ||
+          (i + 1 < caps_->size() && (*caps_)[i + 1].limit_mps < V_)) {
+        // Adjacent caps both below V: not yet a solved shape (the certificate refuses it).
+        continue;
+      }
+      const std::string where = "track.speed_limit: the limit of " + fmt(c.limit_mps) +
+                                " m/s from x = " + fmt(c.x0_m) + " m";
+      Interruption in;
+      in.at_cap = true;
+      in.kind = PhaseKind::kCoast;
+      in.cap_x0_m = c.x0_m;
+      in.cap_x1_m = c.x1_m;
+      in.cap_mps = c.limit_mps;
+      // The hold at V before it resumes after the previous interruption.
+      double x_lo = x_power_end_;
+      for (const Interruption& p : interruptions_)
+        if (p.x_a_m < c.x0_m) x_lo = std::max(x_lo, p.x_b_m);
+      if (!(x_lo < c.x0_m)) {
+        message_ = where + ": the hold at " + fmt(V_) + " m/s does not resume before it" + tail;
+        return RunStatus::kUnsupported;
+      }
+      std::vector<Arc> arcs;
+      auto F = [&](double x_a) { return approach_residual(arcs, x_a, c.x0_m, c.limit_mps); };
+      const auto f0 = F(c.x0_m);
+      if (!f0 || !(*f0 > 0.0)) return RunStatus::kFailed;
+      const BackBracket br = bracket_backwards(F, c.x0_m, *f0, x_lo, 60);
+      if (!br.found()) {
+        message_ = where + ": the coast from the hold at " + fmt(V_) +
+                   " m/s cannot reach it at the limit after the previous piece" + tail;
+        return RunStatus::kUnsupported;
+      }
+      auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+      const auto x_a = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
+      if (!x_a) return RunStatus::kFailed;
+      const auto f_root = F(*x_a);
+      if (!f_root || !(std::abs(*f_root) <= 1e-6) || arcs.empty()) return RunStatus::kFailed;
+      arcs.back().x1_m = c.x0_m;  // W exactly where the cap begins (the root's rounding)
+      in.x_a_m = *x_a;
+      in.arcs = arcs;
+      if (!hold_at(in.arcs, c.x0_m, c.x1_m, c.limit_mps)) {
+        message_ = where + ": the hold at the limit is on a segment steep at the limit" + tail;
+        return RunStatus::kUnsupported;
+      }
+      const auto x_b = leave_cap(in.arcs, c.x1_m, c.limit_mps);
+      if (!x_b || !(*x_b < coast_limit_)) {
+        message_ = where + ": full power after it does not reach the hold speed " + fmt(V_) +
+                   " m/s on a segment where the hold can resume" + tail;
+        return RunStatus::kUnsupported;
+      }
+      in.x_b_m = *x_b;
+      // No steep segment (at V) within the piece: its interruptions are not merged with it.
+      for (const Segment& s : line_->segments) {
+        if (s.x1_m > in.x_a_m && s.x0_m < in.x_b_m && steep(s)) {
+          message_ = where + ": a segment steep at the hold speed " + fmt(V_) +
+                     " m/s from x = " + fmt(s.x0_m) + " m lies between the coast before it and the power after it" +
+                     tail;
+          return RunStatus::kUnsupported;
+        }
+      }
+      auto pos = std::find_if(interruptions_.begin(), interruptions_.end(),
+                              [&](const Interruption& p) { return p.x_a_m > in.x_a_m; });
+      if ((pos != interruptions_.end() && pos->x_a_m < in.x_b_m) ||
+          (pos != interruptions_.begin() && std::prev(pos)->x_b_m > in.x_a_m)) {
+        message_ = where + ": the piece at the limit overlaps the one before or after it" + tail;
+        return RunStatus::kUnsupported;
+      }
+      interruptions_.insert(pos, std::move(in));
+      added = true;
+    }
+    if (added) x_free_ = std::max(x_free_, interruptions_.back().x_b_m);
+    return RunStatus::kOk;
+  }
+
   const Line* line_;
   const Train* train_;
   double V_, mu_;
@@ -804,6 +1087,7 @@ class Run {
   double brake_speed_ = kNoValue;
   double lambda_coast_start_ = kNoValue;
   std::string message_;
+  const std::vector<CapStretch>* caps_ = nullptr;
 };
 
 struct RunResult {
@@ -965,6 +1249,13 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
     if (a.kind == PhaseKind::kHold &&
         !(sh.resistance(Vh) >= 0.0 && sh.phi(Vh) <= std::min(P, train.force_limit_mps2 * Vh)))
       return broken("a hold where the hold speed is steep", a);
+    // A hold at another speed than a block's is a hold at the cap (the limit binds there), below
+    // the block's hold speed: psi(W) < mu, the constraint's multiplier positive.
+    if (a.kind == PhaseKind::kHold &&
+        std::find(rb.hold_speed.begin(), rb.hold_speed.end(), Vh) == rb.hold_speed.end()) {
+      const double cap = std::min(track.speed_limit_mps_at(a.x0_m), train.max_speed_mps);
+      if (!(Vh == cap && train.psi(Vh) < mu)) return broken("a hold below the hold speed off the speed limit", a);
+    }
     if (a.kind == PhaseKind::kPower) {
       // eta = (phi_a - L) / (P - phi_a) >= 0; above a steep uphill's top speed P - phi_a < 0.
       const auto [gmin, gmax] = gap_range(sh, a.lambda, mu, a.v0_mps, a.v1_mps);
@@ -1078,6 +1369,11 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
     st.blocks.push_back(b);
     st.message = "graded track: power, hold, coast, brake with one hold speed on " +
                  std::to_string(line.segments.size()) + " segments";
+    int at_limit = 0;  // holds at a cap below V (each cut at the segments: count their starts)
+    for (size_t i = 0; i < arcs.size(); ++i)
+      if (arcs[i].kind == PhaseKind::kHold && arcs[i].v0_mps != V && (i == 0 || arcs[i - 1].kind != PhaseKind::kHold))
+        ++at_limit;
+    if (at_limit > 0) st.message += " and " + std::to_string(at_limit) + " holds at a speed limit below it";
     return st;
   }
   // Blocks split at the pins (docs/theory.md §3: dJ/d(bound) = mu+ - mu-).
@@ -1465,9 +1761,11 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   double v_max = 0.0;
   for (const Segment& s : line.segments) v_max = std::max(v_max, line.of(s).top_speed_mps());
   Run run(line, train, 0.0);
+  const std::vector<CapStretch> caps = cap_stretches(train, track);
   auto refuse = [&](const RunResult& r, double V) {
+    const bool at_cap = r.message.rfind("track.speed_limit", 0) == 0;
     return failed(SolveStatus::kInvalidInput,
-                  "track.gradient: " + r.message + " (hold speed " + fmt(V) +
+                  (at_cap ? "" : "track.gradient: ") + r.message + " (hold speed " + fmt(V) +
                       " m/s): not yet solved exactly (`ttsep reference` solves it)");
   };
   auto not_closed = [&](double V) {
@@ -1491,7 +1789,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   double t_lo = kNoValue;
   bool no_hold_hi = false;
   {
-    run = Run(line, train, lo);
+    run = Run(line, train, lo, &caps);
     const RunResult r = run_at(line, run);
     if (r.status == RunStatus::kUnsupported) return refuse(r, lo);
     if (r.status == RunStatus::kFailed) return not_closed(lo);
@@ -1504,7 +1802,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       hi = lo;
       for (int i = 0; i < 200 && r.time_s < T; ++i) {
         lo *= 0.95;
-        run = Run(line, train, lo);
+        run = Run(line, train, lo, &caps);
         const RunResult q = run_at(line, run);
         if (q.status == RunStatus::kUnsupported) return refuse(q, lo);
         if (q.status != RunStatus::kOk) return not_closed(lo);
@@ -1521,7 +1819,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       t_lo = r.time_s;
       for (double V = lo * 1.05;; V *= 1.05) {
         if (!(V < v_max)) V = 0.5 * (lo + v_max);
-        run = Run(line, train, V);
+        run = Run(line, train, V, &caps);
         const RunResult q = run_at(line, run);
         if (q.status == RunStatus::kUnsupported) return refuse(q, V);
         if (q.status == RunStatus::kFailed) return not_closed(V);
@@ -1540,7 +1838,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   for (int it = 0; it < 200; ++it) {
     const double V = 0.5 * (lo + hi);
     if (!(V > lo && V < hi)) break;
-    run = Run(line, train, V);
+    run = Run(line, train, V, &caps);
     const RunResult r = run_at(line, run);
     if (r.status == RunStatus::kUnsupported) return refuse(r, V);
     if (r.status == RunStatus::kFailed) return not_closed(V);
@@ -1557,14 +1855,14 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     return failed(SolveStatus::kInvalidInput, too_short);
   // Of the two adjacent hold speeds, the one whose time is nearer T.
   double V = lo;
-  run = Run(line, train, V);
+  run = Run(line, train, V, &caps);
   RunResult r = run_at(line, run);
   {
-    Run other(line, train, hi);
+    Run other(line, train, hi, &caps);
     const RunResult rh = run_at(line, other);
     if (rh.status == RunStatus::kOk && std::abs(rh.time_s - T) < std::abs(r.time_s - T)) {
       V = hi;
-      run = Run(line, train, V);
+      run = Run(line, train, V, &caps);
       r = run_at(line, run);
     }
   }

@@ -828,13 +828,18 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   EXPECT_EQ(st.status, SolveStatus::kInfeasible);
   EXPECT_EQ(st.violation.signal, 1);
 
-  // A speed limit the run alone exceeds binds (refused); one it keeps is inactive (the same
-  // optimum), on graded and on level track.
+  // A speed limit the run alone exceeds binds: a zone below the hold speed is held at the limit
+  // (HoldAtASpeedLimitBelowTheHoldSpeed); two adjacent limits both below it are not yet solved
+  // (refused); one the run keeps is inactive (the same optimum), on graded and on level track.
   Track limited = graded;
   limited.speed_limits = {{0.0, kInf}, {5000.0, 15.0}, {8000.0, kInf}};
   st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_GT(st.energy, alone.energy);
+  limited.speed_limits = {{0.0, kInf}, {5000.0, 15.0}, {6000.0, 14.0}, {8000.0, kInf}};
+  st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(st.message.find("track.speed_limit: the limit of 15 m/s from x = 5000 m binds"),
+  EXPECT_NE(st.message.find("track.speed_limit: the limit of 14 m/s from x = 6000 m binds"),
             std::string::npos)
       << st.message;
   EXPECT_NE(st.message.find("on a hold speed above the limit"), std::string::npos) << st.message;
@@ -872,6 +877,192 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   EXPECT_EQ(st.status, SolveStatus::kInfeasible);
   EXPECT_NE(st.message.find("cannot start"), std::string::npos) << st.message;
 }
+
+// ---- Binding speed limits (issue 14): a hold at the cap W < V ----
+
+// TTOBench's VIRM6 (as in TtobenchReferenceLineWithVirm6).
+Train ttobench_virm6() {
+  const double m = 391000.0 * 1.06;
+  Train train{2157e3 / m, 0.66, 5854.0 / m, 20.6 * 3.6 / m, 1.0 * 3.6 * 3.6 / m};
+  train.force_limit_mps2 = 213.9e3 / m;
+  train.max_speed_mps = 140.0 / 3.6;
+  train.rotating_mass_factor = 0.06;
+  train.mass_kg = 391000.0;
+  return train;
+}
+
+// TTOBench's 00_var_speed_limit_W line (data/ttobench/tracks/00_var_speed_limit_100.json: level,
+// 48.5 km, 140 km/h with W km/h on [25, 35) km), signals every 2 km; gradients optional.
+Track ttobench_speed_limit_line(double w_kmh) {
+  Track line;
+  for (double x = 0.0; x < 48531.0; x += 2000.0) line.signals_m.push_back(x);
+  line.signals_m.push_back(48531.0);
+  line.speed_limits = {{0.0, 140.0 / 3.6}, {25000.0, w_kmh / 3.6}, {35000.0, 140.0 / 3.6}};
+  return line;
+}
+
+// The phases of the piece at a cap [x1, x2) at W: the index of the first hold at W and of the
+// first arc after the last one; -1 where the strategy has no hold at W from x1 to x2.
+std::pair<int, int> cap_hold(const Strategy& st, double x1, double x2, double W) {
+  int first = -1, last = -1;
+  for (int i = 0; i < static_cast<int>(st.phases.size()); ++i) {
+    const Phase& ph = st.phases[i];
+    if (ph.kind == PhaseKind::kHold && ph.v_start_mps == W) {
+      if (first < 0) first = i;
+      last = i;
+    }
+  }
+  if (first < 0 || st.phases[first].x_start_m != x1 || st.phases[last].x_end_m != x2) return {-1, -1};
+  return {first, last + 1};
+}
+
+// A zone W < V in the line: hold V, coast (and brake) to W exactly at x1, hold W to x2, full
+// power to V, hold V. Forward integration, the shape, the limits kept, dJ/dt_n and dJ/dt_0
+// against central differences, and J + mu T in the coast point (a family of runs of the same
+// time that coast earlier or later into the cap, forward-integrated, never cheaper).
+TEST(GradedTrack, HoldAtASpeedLimitBelowTheHoldSpeed) {
+  const SingleTrainSolver solver;
+  const Train train = ttobench_virm6();
+  int perturbed = 0;
+  struct Case {
+    double w_kmh, T;
+    std::vector<GradientChange> gradients;
+  };
+  // 1608.4 s: journey factor 1.1 of the fastest run on the 100 km/h line (results/bench/
+  // real-lines.md); the graded case puts gradient changes into the approach, the cap and the
+  // power after it (costate jumps on every piece).
+  for (const Case& c : {Case{100.0, 1608.4, {}}, Case{120.0, 1550.0, {}}, Case{110.0, 1700.0, {}},
+                        Case{100.0, 1650.0, {{0.0, 0.0}, {24000.0, 2.0}, {30000.0, -1.0}, {35500.0, 1.5}, {37000.0, 0.0}}}}) {
+    Track track = ttobench_speed_limit_line(c.w_kmh);
+    track.gradients = c.gradients;
+    const double W = c.w_kmh / 3.6;
+    const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, c.T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << c.w_kmh << " km/h, T = " << c.T << ": " << st.message;
+    expect_matches_forward(train, track, w, st);
+    const double V = st.hold_speeds_mps[0];
+    ASSERT_GT(V, W + 0.5);  // the limit binds
+    const auto [first, after] = cap_hold(st, 25000.0, 35000.0, W);
+    ASSERT_GE(first, 1) << "no hold at the limit on [25, 35) km";
+    // Before it a coast or a brake ending at W at x1; after it full power from W.
+    EXPECT_NE(st.phases[first - 1].kind, PhaseKind::kPower);
+    EXPECT_EQ(st.phases[first - 1].v_end_mps, W);
+    EXPECT_EQ(st.phases[after].kind, PhaseKind::kPower);
+    EXPECT_EQ(st.phases[after].v_start_mps, W);
+    for (const Phase& ph : st.phases)
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps),
+                std::min(train.max_speed_mps, track.speed_limit_mps_at(ph.x_start_m)) * (1.0 + 1e-12));
+    // h = 0.125 s: the difference quotient's error scales as h^2 (2.4e-7 J/kg/s at h = 0.125,
+    // 9.5e-7 at 0.25, 1.5e-5 at 1: truncation, the third derivative larger with the cap),
+    // rounding 1e-12 J / h.
+    const double h = 0.125;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, c.T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, c.T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    const Strategy late = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), h, c.T));
+    const Strategy early = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), -h, c.T));
+    ASSERT_TRUE(late.ok() && early.ok());
+    EXPECT_CLOSE(st.d_energy_d_depart, (late.energy - early.energy) / (2.0 * h), 1e-6);
+    if (!track.gradients.empty()) continue;
+    // The coast point x_a (level track: closed forms of the level train). Earlier: the coast
+    // reaches W before x1 and holds W to it; later: coast to u, brake from u to W at x1 (u the
+    // root of the distances). The approach phases from x_a to x1 are rewritten in place (the
+    // unused ones empty), then the final coast and brake keep the stop and the arrival.
+    int h_idx = first - 1;
+    while (h_idx >= 0 && st.phases[h_idx].kind != PhaseKind::kHold) --h_idx;
+    ASSERT_GE(h_idx, 0);
+    if (first - 1 - h_idx < 2) continue;  // room for two phases in the approach
+    ++perturbed;
+    const double x_a = st.phases[h_idx].x_end_m, x1 = 25000.0;
+    const PhaseIntegrals I(train);
+    const int first_hold = first;
+    auto approach = [&, h_idx, first_hold](std::vector<Phase>& phases, double p) {
+      const double xs = x_a + p;
+      phases[h_idx].x_end_m = xs;
+      for (int i = h_idx + 1; i < first_hold; ++i) phases[i].x_start_m = phases[i].x_end_m = x1;  // empty
+      Phase& c1 = phases[h_idx + 1];
+      Phase& c2 = phases[first_hold - 1];
+      c1.kind = PhaseKind::kCoast;
+      c1.x_start_m = xs;
+      c1.v_start_mps = V;
+      c2 = Phase{};
+      c2.x_end_m = x1;
+      if (p < 0.0) {
+        const double x_w = xs + I.coast(V, W).distance_m;
+        c1.x_end_m = x_w;
+        c1.v_end_mps = W;
+        c2.kind = PhaseKind::kHold;
+        c2.x_start_m = x_w;
+        c2.v_start_mps = c2.v_end_mps = W;
+      } else {
+        const double L = x1 - xs;
+        double lo = W, hi = V;  // coast + brake distance decreases in u
+        for (int it = 0; it < 200; ++it) {
+          const double u = 0.5 * (lo + hi);
+          (I.coast(V, u).distance_m + I.brake(u, W).distance_m > L ? lo : hi) = u;
+        }
+        const double u = 0.5 * (lo + hi);
+        c1.x_end_m = xs + I.coast(V, u).distance_m;
+        c1.v_end_mps = u;
+        c2.kind = PhaseKind::kBrake;
+        c2.x_start_m = c1.x_end_m;
+        c2.v_start_mps = u;
+        c2.v_end_mps = W;
+      }
+    };
+    auto excess = excess_of_perturbed_runs(train, track, w, st, approach, {-100.0, -20.0, 20.0, 100.0});
+    // The coast reaches W at x1 with alpha > 0 (u = mu / lambda < W: no brake): the optimum is
+    // at the end of the family's admissible range (a brake from u > W), so the excess is of
+    // first order on both sides, never below the ODE's error.
+    for (double p : {-100.0, -20.0, 20.0, 100.0}) EXPECT_GT(excess[p], 1e-8 * st.energy) << p;
+    EXPECT_GT(excess[-100.0], 2.0 * excess[-20.0]);
+    EXPECT_GT(excess[100.0], 2.0 * excess[20.0]);
+  }
+  EXPECT_GE(perturbed, 2);
+}
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+// The hold at the limit against the IPOPT transcription: VIRM6 on TTOBench's 100 km/h line at
+// journey factor 1.1. The transcription's energy approaches the exact one from above, within its
+// last mesh step.
+TEST(GradedTrack, HoldAtASpeedLimitMatchesTheReference) {
+  const SingleTrainSolver solver;
+  const Train train = ttobench_virm6();
+  const Track track = ttobench_speed_limit_line(100.0);
+  const double T = 1608.4;
+  const Strategy exact = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T));
+  ASSERT_TRUE(exact.ok()) << exact.message;
+  reference::ReferenceProblem p;
+  p.signals_m = track.signals_m;
+  for (const SpeedLimitChange& l : track.speed_limits) p.speed_limit_mps.push_back({l.start_m, l.limit_mps});
+  reference::ReferenceTrain rt;
+  rt.power_w_per_kg = train.power_w_per_kg;
+  rt.brake_mps2 = train.brake_mps2;
+  rt.r0_mps2 = train.r0_mps2;
+  rt.r1_per_s = train.r1_per_s;
+  rt.r2_per_m = train.r2_per_m;
+  rt.force_limit_mps2 = train.force_limit_mps2;
+  rt.max_speed_mps = train.max_speed_mps;
+  rt.rotating_mass_factor = train.rotating_mass_factor;
+  rt.arrive_s = T;
+  p.trains = {rt};
+  ASSERT_EQ(p.validate(), "");
+  std::vector<double> e;
+  for (double k : {5.0, 10.0}) {
+    reference::ReferenceOptions o;
+    o.points_per_km = k;
+    const reference::ReferenceSummary r = reference::solve_reference(p, o);
+    ASSERT_TRUE(r.ok()) << r.short_report();
+    e.push_back(r.total_energy);
+  }
+  EXPECT_LT(std::abs(e[1] - exact.energy), std::abs(e[0] - exact.energy));
+  EXPECT_LE(exact.energy, e[1] * (1.0 + 1e-9));  // at or below the transcription
+  EXPECT_LE(std::abs(e[1] - exact.energy), std::abs(e[1] - e[0])) << exact.energy << " " << e[1];
+  std::cout << "hold at a speed limit: exact " << exact.energy << ", reference K = 5, 10: " << e[0]
+            << ", " << e[1] << "\n";
+}
+#endif
 
 }  // namespace
 }  // namespace ttsep
