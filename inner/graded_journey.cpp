@@ -1866,6 +1866,16 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       r = run_at(line, run);
     }
   }
+  if (r.status != RunStatus::kOk || !(std::abs(r.time_s - T) <= options.residual_tolerance * T + 1e-9)) {
+    // T(V) jumps where V passes a cap the run does not hold at (a shape not yet solved: from
+    // there on the run exceeds it): the run just above the jump names that limit.
+    Run above(line, train, hi, &caps);
+    if (run_at(line, above).status == RunStatus::kOk)
+      if (auto bound = binding_limit(train, track, above.arcs(), hi, "hold speed " + fmt(hi))) {
+        bound->message += " (the journey time lies in the jump of the run's time where the hold speed passes it)";
+        return *bound;
+      }
+  }
   if (r.status != RunStatus::kOk || !(std::abs(r.time_s - T) <= options.residual_tolerance * T + 1e-9))
     return failed(SolveStatus::kNotConverged,
                   "graded track: the hold speed's run misses the journey time by " +
