@@ -260,6 +260,21 @@ class Run {
       : Run(line, train, v_hold) {
     caps_ = caps;
   }
+  // Held at the line's highest cap W = v_held below the speed whose psi is mu (the price of time
+  // is then free, mu > psi(W)): the hold's line is not the tangent of phi_a at W but the line
+  // through phi_a(W) with slope (phi_a(W) + mu) / W (alpha = W where a coast or power arc leaves
+  // or joins the hold: the Hamiltonian is continuous at such a junction inside a segment).
+  Run(const Line& line, const Train& train, double v_held, double mu,
+      const std::vector<CapStretch>* caps)
+      : Run(line, train, v_held, caps) {
+    mu_ = mu;
+    capped_ = true;
+  }
+  // The line's slope on the hold at V_ on segment k.
+  double hold_lambda(const Segment& s) const {
+    if (!capped_) return train_->phi_slope(V_) - s.accel_mps2;
+    return (line_->of(s).train().phi(V_) + mu_) / V_;
+  }
 
   // Where the hold at V cannot be kept: coasting accelerates (r(V) <= a) or full power cannot
   // hold it (phi_a(V) >= P).
@@ -344,7 +359,7 @@ class Run {
       v = *w;
     }
     if (!reached) return RunStatus::kNoHold;
-    set_power_lines(train_->phi_slope(V_) - line_->segments[power_end_segment_].accel_mps2);
+    set_power_lines(hold_lambda(line_->segments[power_end_segment_]));
     if (steep_up(line_->segments[power_end_segment_])) {
       message_ = "the power from rest ends on a segment steep at the hold speed (x = " +
                  fmt(line_->segments[power_end_segment_].x0_m) + " m)";
@@ -408,7 +423,7 @@ class Run {
             x_power_end_ = uncut_power_end_.first;
             power_end_segment_ = static_cast<int>(uncut_power_end_.second);
             uncut_power_.clear();
-            set_power_lines(train_->phi_slope(V_) - seg(power_end_segment_).accel_mps2);
+            set_power_lines(hold_lambda(seg(power_end_segment_)));
           }
           prev.stretch_last = in.stretch_last;
           in = prev;
@@ -510,7 +525,7 @@ class Run {
     if (x >= x_end) return x_end - line_->segments.front().x0_m + 1.0;
     int k = segment_from(x);
     const double mu = mu_;
-    double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
+    double lambda = hold_lambda(line_->segments[k]);
     lambda_coast_start_ = lambda;
     double v = V_;
     // Coast. alpha is carried across segments: where the speed has not moved (a coast that
@@ -664,8 +679,7 @@ class Run {
       const double e = std::min(s.x1_m, x1);
       if (e > x0) {
         const ArcIntegrals h = line_->of(s).hold(V_, e - x0);
-        tail_.push_back({PhaseKind::kHold, k, x0, e, V_, V_, h.time_s, h.energy,
-                         train_->phi_slope(V_) - s.accel_mps2});
+        tail_.push_back({PhaseKind::kHold, k, x0, e, V_, V_, h.time_s, h.energy, hold_lambda(s)});
       }
       x0 = e;
     }
@@ -755,7 +769,7 @@ class Run {
     const double x_resume = line_->segments[in.stretch_last].x1_m;
     int k = segment_from(x_a);
     double x = x_a, v = V_, alpha = V_;
-    double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
+    double lambda = hold_lambda(line_->segments[k]);
     if (x_a < x_power_end_) {
       // From the power arc at speed v < V: alpha = v, the line through phi_a(v).
       const auto va = power_speed_at(x_a);
@@ -860,7 +874,7 @@ class Run {
     const int n_seg = static_cast<int>(line_->segments.size());
     int k = segment_from(x_a);
     double x = x_a, v = V_, alpha = V_;
-    double lambda = train_->phi_slope(V_) - line_->segments[k].accel_mps2;
+    double lambda = hold_lambda(line_->segments[k]);
     bool braking = false;
     while (k < n_seg) {
       const Segment& s = line_->segments[k];
@@ -950,7 +964,7 @@ class Run {
           if (steep(s)) return std::nullopt;
           arcs.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, V_, full.time_s, full.energy});
           // The lines backwards (as set_power_lines for the power from rest).
-          double lam = train_->phi_slope(V_) - s.accel_mps2;
+          double lam = hold_lambda(s);
           for (int i = static_cast<int>(arcs.size()) - 1;; --i) {
             Arc& a = arcs[i];
             a.lambda = lam;
@@ -1088,6 +1102,7 @@ class Run {
   double lambda_coast_start_ = kNoValue;
   std::string message_;
   const std::vector<CapStretch>* caps_ = nullptr;
+  bool capped_ = false;  // V_ is the highest cap, below the speed whose psi is mu_
 };
 
 struct RunResult {
@@ -1373,7 +1388,7 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
     for (size_t i = 0; i < arcs.size(); ++i)
       if (arcs[i].kind == PhaseKind::kHold && arcs[i].v0_mps != V && (i == 0 || arcs[i - 1].kind != PhaseKind::kHold))
         ++at_limit;
-    if (at_limit > 0) st.message += " and " + std::to_string(at_limit) + " holds at a speed limit below it";
+    if (at_limit > 0) st.message += ", holding the speed limit where it is below it (" + std::to_string(at_limit) + " holds)";
     return st;
   }
   // Blocks split at the pins (docs/theory.md §3: dJ/d(bound) = mu+ - mu-).
@@ -1762,6 +1777,15 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   for (const Segment& s : line.segments) v_max = std::max(v_max, line.of(s).top_speed_mps());
   Run run(line, train, 0.0);
   const std::vector<CapStretch> caps = cap_stretches(train, track);
+  // Where the cap at x_0 is the highest on the line and below V, the run holds it (and every
+  // lower cap) and never V: V is then only the speed whose psi is mu (docs/inner-solver.md).
+  double top_cap = 0.0;
+  for (const CapStretch& c : caps) top_cap = std::max(top_cap, c.limit_mps);
+  const bool held_at_top_cap = std::isfinite(top_cap) && !caps.empty() && caps.front().limit_mps == top_cap;
+  auto make_run = [&](double V) {
+    return held_at_top_cap && top_cap < V ? Run(line, train, top_cap, train.psi(V), &caps)
+                                          : Run(line, train, V, &caps);
+  };
   auto refuse = [&](const RunResult& r, double V) {
     const bool at_cap = r.message.rfind("track.speed_limit", 0) == 0;
     return failed(SolveStatus::kInvalidInput,
@@ -1789,7 +1813,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   double t_lo = kNoValue;
   bool no_hold_hi = false;
   {
-    run = Run(line, train, lo, &caps);
+    run = make_run(lo);
     const RunResult r = run_at(line, run);
     if (r.status == RunStatus::kUnsupported) return refuse(r, lo);
     if (r.status == RunStatus::kFailed) return not_closed(lo);
@@ -1802,7 +1826,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       hi = lo;
       for (int i = 0; i < 200 && r.time_s < T; ++i) {
         lo *= 0.95;
-        run = Run(line, train, lo, &caps);
+        run = make_run(lo);
         const RunResult q = run_at(line, run);
         if (q.status == RunStatus::kUnsupported) return refuse(q, lo);
         if (q.status != RunStatus::kOk) return not_closed(lo);
@@ -1819,7 +1843,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       t_lo = r.time_s;
       for (double V = lo * 1.05;; V *= 1.05) {
         if (!(V < v_max)) V = 0.5 * (lo + v_max);
-        run = Run(line, train, V, &caps);
+        run = make_run(V);
         const RunResult q = run_at(line, run);
         if (q.status == RunStatus::kUnsupported) return refuse(q, V);
         if (q.status == RunStatus::kFailed) return not_closed(V);
@@ -1838,7 +1862,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   for (int it = 0; it < 200; ++it) {
     const double V = 0.5 * (lo + hi);
     if (!(V > lo && V < hi)) break;
-    run = Run(line, train, V, &caps);
+    run = make_run(V);
     const RunResult r = run_at(line, run);
     if (r.status == RunStatus::kUnsupported) return refuse(r, V);
     if (r.status == RunStatus::kFailed) return not_closed(V);
@@ -1855,21 +1879,21 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     return failed(SolveStatus::kInvalidInput, too_short);
   // Of the two adjacent hold speeds, the one whose time is nearer T.
   double V = lo;
-  run = Run(line, train, V, &caps);
+  run = make_run(V);
   RunResult r = run_at(line, run);
   {
-    Run other(line, train, hi, &caps);
+    Run other = make_run(hi);
     const RunResult rh = run_at(line, other);
     if (rh.status == RunStatus::kOk && std::abs(rh.time_s - T) < std::abs(r.time_s - T)) {
       V = hi;
-      run = Run(line, train, V, &caps);
+      run = make_run(V);
       r = run_at(line, run);
     }
   }
   if (r.status != RunStatus::kOk || !(std::abs(r.time_s - T) <= options.residual_tolerance * T + 1e-9)) {
     // T(V) jumps where V passes a cap the run does not hold at (a shape not yet solved: from
     // there on the run exceeds it): the run just above the jump names that limit.
-    Run above(line, train, hi, &caps);
+    Run above = make_run(hi);
     if (run_at(line, above).status == RunStatus::kOk)
       if (auto bound = binding_limit(train, track, above.arcs(), hi, "hold speed " + fmt(hi))) {
         bound->message += " (the journey time lies in the jump of the run's time where the hold speed passes it)";

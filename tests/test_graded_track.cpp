@@ -858,9 +858,15 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
   ASSERT_TRUE(st.ok()) << st.message;
   EXPECT_EQ(st.energy, alone.energy);
+  // The maximum speed below the hold speed: held at it (HoldAtTheLinesHighestSpeedLimit); one
+  // that the coast on a steep downhill exceeds is refused by name.
   Train slow = train;
   slow.max_speed_mps = alone.hold_speeds_mps[0] - 0.01;
   st = solver.solve(slow, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_GT(st.energy, alone.energy);
+  slow.max_speed_mps = v_top - 0.1;
+  st = solver.solve(slow, steep_line(-6.0), TimeWindows::unconstrained(2, 0.0, 1000.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
   Track level{graded.signals_m};
@@ -1063,6 +1069,98 @@ TEST(GradedTrack, HoldAtASpeedLimitMatchesTheReference) {
             << ", " << e[1] << "\n";
 }
 #endif
+
+// The line's highest cap below the speed the journey needs (TTOBench's VIRM6 at journey factor
+// 1.05 on the reference line +-5 per mille, and on the 110 km/h line: its maximum speed and the
+// line's limit, 140 km/h, from x_0): no hold at V is left; the run powers to the cap, holds it
+// (and the lower cap at its limit), coasts from the cap where alpha = W (the line through
+// phi_a(W) with slope (phi_a(W) + mu) / W), brakes where alpha = 0. mu is free: it is the root
+// of the journey time, and dJ/dt_n = -mu is checked against central differences. Forward
+// integration, the IPOPT reference, and runs of the same time that hold below the cap never
+// cheaper.
+TEST(GradedTrack, HoldAtTheLinesHighestSpeedLimit) {
+  const SingleTrainSolver solver;
+  const Train train = ttobench_virm6();
+  const double W = 140.0 / 3.6;
+  std::vector<Track> lines;
+  for (double permille : {5.0, -5.0}) {
+    Track t = ttobench_speed_limit_line(140.0);
+    t.speed_limits = {{0.0, W}};
+    t.gradients = {{0.0, 0.0}, {25000.0, permille}, {35000.0, 0.0}};
+    lines.push_back(t);
+  }
+  lines.push_back(ttobench_speed_limit_line(110.0));
+  for (const Track& track : lines) {
+    const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
+    ASSERT_TRUE(fr.ok());
+    const double T = 1.05 * fr.journey_time_s();
+    const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    // Every hold at a cap: W, or the lower limit on [25, 35) km.
+    int holds = 0;
+    for (const Phase& ph : st.phases) {
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps),
+                std::min(train.max_speed_mps, track.speed_limit_mps_at(ph.x_start_m)) * (1.0 + 1e-12));
+      if (ph.kind != PhaseKind::kHold) continue;
+      ++holds;
+      EXPECT_EQ(ph.v_start_mps, std::min(W, track.speed_limit_mps_at(ph.x_start_m)));
+    }
+    EXPECT_GT(holds, 0);
+    // mu above psi(W): the hold at W is a constrained one (the unconstrained would be faster).
+    EXPECT_GT(-st.d_energy_d_arrive, train.psi(W));
+    // h = 0.125 s as in HoldAtASpeedLimitBelowTheHoldSpeed.
+    const double h = 0.125;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    // Holding dv below the cap everywhere (the final coast and brake moved to keep the stop and
+    // the arrival): feasible, and dearer at first order.
+    auto below = [&track, W](std::vector<Phase>& phases, double dv) {
+      for (Phase& ph : phases)
+        if (ph.kind == PhaseKind::kHold && ph.v_start_mps == W) ph.v_start_mps = ph.v_end_mps = W - dv;
+    };
+    if (track.speed_limits.size() == 1) {
+      auto excess = excess_of_perturbed_runs(train, track, w, st, below, {0.01, 0.05});
+      EXPECT_GT(excess[0.01], 1e-8 * st.energy);
+      EXPECT_GT(excess[0.05], 2.0 * excess[0.01]);  // first order: ~5 times
+    }
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    reference::ReferenceProblem p;
+    p.signals_m = track.signals_m;
+    for (const GradientChange& g : track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
+    for (const SpeedLimitChange& l : track.speed_limits) p.speed_limit_mps.push_back({l.start_m, l.limit_mps});
+    reference::ReferenceTrain rt;
+    rt.power_w_per_kg = train.power_w_per_kg;
+    rt.brake_mps2 = train.brake_mps2;
+    rt.r0_mps2 = train.r0_mps2;
+    rt.r1_per_s = train.r1_per_s;
+    rt.r2_per_m = train.r2_per_m;
+    rt.force_limit_mps2 = train.force_limit_mps2;
+    rt.max_speed_mps = train.max_speed_mps;
+    rt.rotating_mass_factor = train.rotating_mass_factor;
+    rt.arrive_s = T;
+    p.trains = {rt};
+    ASSERT_EQ(p.validate(), "");
+    std::vector<double> e;
+    for (double k : {10.0, 20.0, 40.0}) {
+      reference::ReferenceOptions o;
+      o.points_per_km = k;
+      const reference::ReferenceSummary r = reference::solve_reference(p, o);
+      ASSERT_TRUE(r.ok()) << r.short_report();
+      e.push_back(r.total_energy);
+    }
+    EXPECT_LT(std::abs(e[1] - st.energy), std::abs(e[0] - st.energy));
+    EXPECT_LT(std::abs(e[2] - st.energy), std::abs(e[1] - st.energy));
+    EXPECT_LE(st.energy, e[2] * (1.0 + 1e-9));
+    EXPECT_LE(std::abs(e[2] - st.energy), std::abs(e[2] - e[1])) << st.energy << " " << e[2];
+    std::cout << "hold at the highest cap: exact " << st.energy << ", reference K = 10, 20, 40: " << e[0]
+              << ", " << e[1] << ", " << e[2] << "\n";
+#endif
+  }
+}
 
 }  // namespace
 }  // namespace ttsep

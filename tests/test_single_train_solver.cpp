@@ -1199,11 +1199,17 @@ TEST(SingleTrainSolver, RealLineInputItCannotSolveIsRefusedByName) {
   flat_rows.speed_limits = {{0.0, std::numeric_limits<double>::infinity()}};
   EXPECT_EQ(solver.solve(seed_train(), flat_rows, w).status, SolveStatus::kOptimal);
   Train limited = seed_train();
-  // Just below the run's hold speed: feasible, and binding.
+  // Just below the run's hold speed: feasible, binding, and held at the maximum speed (the
+  // graded path, tests/test_graded_track.cpp HoldAtTheLinesHighestSpeedLimit).
   limited.max_speed_mps = solver.solve(seed_train(), kSeedTrack, w).hold_speeds_mps[0] - 0.1;
   st = solver.solve(limited, kSeedTrack, w);
-  EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_GT(st.energy, solver.solve(seed_train(), kSeedTrack, w).energy);
+  for (const Phase& ph : st.phases) {
+    if (ph.kind == PhaseKind::kHold) {
+      EXPECT_EQ(ph.v_start_mps, limited.max_speed_mps);
+    }
+  }
   limited.max_speed_mps = 30.0;  // above it: inactive, the level optimum (another engine)
   st = solver.solve(limited, kSeedTrack, w);
   ASSERT_TRUE(st.ok()) << st.message;
