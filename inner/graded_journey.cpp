@@ -365,6 +365,10 @@ class Run {
                  fmt(line_->segments[power_end_segment_].x0_m) + " m)";
       return RunStatus::kUnsupported;
     }
+    if (caps_) {
+      const RunStatus st = cap_power_from_rest();
+      if (st != RunStatus::kOk) return st;
+    }
     // The steep stretches after the power, each interrupted.
     double x_free = x_power_end_;  // the hold resumes here
     auto seg = [&](int k) -> const Segment& { return line_->segments[k]; };
@@ -821,7 +825,7 @@ class Run {
     auto F = [&](double x_a) { return interruption_residual(in, x_a); };
     blocked_by_previous_ = false;
     // The first interruption may start on the power from rest (a power - coast switch).
-    const bool first = interruptions_.empty() && in.kind == PhaseKind::kCoast;
+    const bool first = !power_capped_ && interruptions_.empty() && in.kind == PhaseKind::kCoast;
     const double x_start = first && g_s <= x_power_end_ ? x_power_end_ : g_s;
     if (first) x_free = line_->segments.front().x0_m;
     const auto f0 = F(x_start);
@@ -1005,6 +1009,56 @@ class Run {
     return true;
   }
 
+  // The power from rest that passes a cap W < V (below W where the cap begins, above it where it
+  // ends or where the power reaches V) ends where the speed is W, on the line through phi_a(W)
+  // (alpha = W: the hold at W begins inside a segment), holds W to the cap's end and powers to V
+  // (leave_cap); the hold at V begins there. The first such cap only; another one the power
+  // passes is left to the certificate.
+  RunStatus cap_power_from_rest() {
+    const double x_end = line_->segments.back().x1_m;
+    for (const CapStretch& c : *caps_) {
+      if (!(c.x0_m < x_power_end_)) break;
+      if (!(c.limit_mps < V_)) continue;
+      const double W = c.limit_mps;
+      const auto v_in = c.x0_m <= power_.front().x0_m ? std::optional<double>(0.0) : power_speed_at(c.x0_m);
+      const auto v_out = power_speed_at(std::min(c.x1_m, x_power_end_));
+      if (!v_in || !v_out || !(*v_out > W)) continue;  // the power stays below this cap
+      if (!(*v_in < W) || !(c.x1_m < x_end)) break;
+      int i = 0;
+      while (i < static_cast<int>(power_.size()) && !(power_[i].v1_mps >= W)) ++i;
+      if (i == static_cast<int>(power_.size())) break;
+      const Arc a = power_[i];
+      const ArcIntegrals part = power_arc(a, a.v0_mps, W);
+      const double x_w = a.x0_m + part.distance_m;
+      if (!(x_w >= c.x0_m && x_w < c.x1_m)) break;
+      const std::string where = "track.speed_limit: the limit of " + fmt(W) + " m/s from x = " + fmt(c.x0_m) + " m";
+      power_.resize(i + 1);
+      power_.back().x1_m = x_w;
+      power_.back().v1_mps = W;
+      power_.back().time_s = part.time_s;
+      power_.back().energy = part.energy;
+      set_power_lines((line_->of(line_->segments[a.segment]).train().phi(W) + mu_) / W);
+      std::vector<Arc> rest;
+      if (!hold_at(rest, x_w, c.x1_m, W)) {
+        message_ = where + ": the hold at the limit after the power from rest is on a segment steep at the limit" +
+                   " (a hold at the limit, not yet solved here)";
+        return RunStatus::kUnsupported;
+      }
+      const auto x_b = leave_cap(rest, c.x1_m, W);
+      if (!x_b) {
+        message_ = where + ": full power after it does not reach the hold speed " + fmt(V_) +
+                   " m/s on a segment where the hold can resume (a hold at the limit, not yet solved here)";
+        return RunStatus::kUnsupported;
+      }
+      power_.insert(power_.end(), rest.begin(), rest.end());
+      x_power_end_ = *x_b;
+      power_end_segment_ = power_.back().segment;
+      power_capped_ = true;
+      break;
+    }
+    return RunStatus::kOk;
+  }
+
   // Every cap stretch below V after the power from rest (and ending before x_n) as an
   // interruption of the hold; a cap the run does not reach at V (on the power from rest, in the
   // final coast or brake) is left to the certificate, which refuses the run where it exceeds it.
@@ -1103,6 +1157,7 @@ class Run {
   std::string message_;
   const std::vector<CapStretch>* caps_ = nullptr;
   bool capped_ = false;  // V_ is the highest cap, below the speed whose psi is mu_
+  bool power_capped_ = false;  // power_ holds a cap it passes and powers to V after it
 };
 
 struct RunResult {

@@ -1162,5 +1162,85 @@ TEST(GradedTrack, HoldAtTheLinesHighestSpeedLimit) {
   }
 }
 
+// The power from rest passes a cap below the hold speed (TTOBench's SE_Vasteras_Kolback has
+// 130 km/h on [363, 1326) m, where the power from rest of FLIRT and KISS exceeds it): the power
+// ends where the speed is W inside the cap (alpha = W: its line through phi_a(W)), holds W to
+// the cap's end, powers to V. The seed train on a level line with 15 m/s on [300, 2500) m:
+// forward integration, the shape, central differences, runs that hold below the cap dearer at
+// first order, and the IPOPT reference.
+TEST(GradedTrack, PowerFromRestHoldsACapItPasses) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  Track track{{0.0, 5000.0, 10000.0, 20000.0}};
+  track.speed_limits = {{0.0, kInf}, {300.0, 15.0}, {2500.0, kInf}};
+  const double W = 15.0;
+  for (double T : {1000.0, 1200.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    const double V = st.hold_speeds_mps[0];
+    ASSERT_GT(V, W + 1.0);
+    ASSERT_GE(st.phases.size(), 4u);
+    EXPECT_EQ(st.phases[0].kind, PhaseKind::kPower);
+    EXPECT_EQ(st.phases[0].v_end_mps, W);
+    EXPECT_GT(st.phases[0].x_end_m, 300.0);
+    EXPECT_EQ(st.phases[1].kind, PhaseKind::kHold);
+    EXPECT_EQ(st.phases[1].v_start_mps, W);
+    EXPECT_EQ(st.phases[1].x_end_m, 2500.0);
+    EXPECT_EQ(st.phases[2].kind, PhaseKind::kPower);
+    EXPECT_EQ(st.phases[2].v_end_mps, V);
+    for (const Phase& ph : st.phases)
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    const double h = 0.125;  // as in HoldAtASpeedLimitBelowTheHoldSpeed
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok());
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    // Hold W - dv on the cap: the power from rest ends at W - dv, the power after the cap from it.
+    const PhaseIntegrals I(train);
+    auto below = [&](std::vector<Phase>& phases, double dv) {
+      const double x_w = I.power(0.0, W - dv).distance_m;
+      const double x_b = 2500.0 + I.power(W - dv, V).distance_m;
+      phases[0].x_end_m = phases[1].x_start_m = x_w;
+      phases[0].v_end_mps = W - dv;
+      phases[1].v_start_mps = phases[1].v_end_mps = W - dv;
+      phases[2].v_start_mps = W - dv;
+      phases[2].x_end_m = phases[3].x_start_m = x_b;
+    };
+    ASSERT_EQ(st.phases[3].kind, PhaseKind::kHold);
+    auto excess = excess_of_perturbed_runs(train, track, w, st, below, {0.01, 0.05});
+    EXPECT_GT(excess[0.01], 1e-8 * st.energy);
+    EXPECT_GT(excess[0.05], 2.0 * excess[0.01]);
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    reference::ReferenceProblem p;
+    p.signals_m = track.signals_m;
+    for (const SpeedLimitChange& l : track.speed_limits) p.speed_limit_mps.push_back({l.start_m, l.limit_mps});
+    reference::ReferenceTrain rt;  // the seed train
+    rt.power_w_per_kg = train.power_w_per_kg;
+    rt.brake_mps2 = train.brake_mps2;
+    rt.r0_mps2 = train.r0_mps2;
+    rt.r1_per_s = train.r1_per_s;
+    rt.r2_per_m = train.r2_per_m;
+    rt.arrive_s = T;
+    p.trains = {rt};
+    ASSERT_EQ(p.validate(), "");
+    std::vector<double> e;
+    for (double k : {10.0, 20.0, 40.0}) {
+      reference::ReferenceOptions o;
+      o.points_per_km = k;
+      const reference::ReferenceSummary r = reference::solve_reference(p, o);
+      ASSERT_TRUE(r.ok()) << r.short_report();
+      e.push_back(r.total_energy);
+    }
+    EXPECT_LT(std::abs(e[2] - st.energy), std::abs(e[1] - st.energy));
+    EXPECT_LE(st.energy, e[2] * (1.0 + 1e-9));
+    EXPECT_LE(std::abs(e[2] - st.energy), std::abs(e[2] - e[1])) << st.energy << " " << e[2];
+    std::cout << "power from rest holding a cap: exact " << st.energy << ", reference K = 10, 20, 40: "
+              << e[0] << ", " << e[1] << ", " << e[2] << "\n";
+#endif
+  }
+}
+
 }  // namespace
 }  // namespace ttsep
