@@ -240,9 +240,12 @@ for o in opts:
 fast = [r["exact"]["solve_s"] for r in solved] or [0.0]
 refw = [ref(r, 1)["wall_s"] for r in solved if ref(r, 1)] or [0.0]
 print("\nWhy: the 30 km target line is refused by the exact solver today: its steep downhills are "
-      "solved shapes now (one coast across several stretches), but a speed limit binds on every case "
-      "of it (a hold at a limit below V, or a limit that the coast on a steep downhill exceeds), which "
-      "is not yet a solved shape, so no solve time exists for it; its refusal is quick (the first run "
+      "solved shapes now (one coast across several stretches), and a limit below the hold speed is held "
+      "(a zone entered from the hold, the line's highest cap, the power from rest through one), but on "
+      "every case of it a limit binds on a coast across a steep downhill, or lies where the hold at V "
+      "does not resume between a steep stretch and the limit, which is not yet a solved shape (a braking "
+      "hold at the limit: its entry inside a segment needs alpha = 0, which no coast point meets on "
+      "these lines), so no solve time exists for it; its refusal is quick (the first run "
       "too slow for the journey that exceeds a limit refuses it: the run's speeds rise with the hold "
       "speed). The graded path (inner/graded_journey.*): "
       "its time varies "
