@@ -411,6 +411,16 @@ class Run {
       in.stretch_last = last;
       in.x_free_m = x_free;
       RunStatus st = interrupt(in, x_free);
+      if (st != RunStatus::kOk && power_capped_ && interruptions_.empty()) {
+        // The coast (or power) before it would have to begin on the power after the limit the
+        // power from rest holds: not yet a solved shape.
+        message_ = "track.speed_limit: the limit of " + fmt(capped_power_w_) + " m/s from x = " +
+                   fmt(capped_power_x0_) + " m: the steep " + (in.kind == PhaseKind::kCoast ? "downhill" : "uphill") +
+                   " from x = " + fmt(seg(k).x0_m) +
+                   " m needs an interruption that begins on the power after the hold at the limit (a hold at "
+                   "the limit, not yet solved here)";
+        return RunStatus::kUnsupported;
+      }
       const std::string first_message = message_;
       // Where the hold cannot resume between two steep downhills, one coast crosses both: the
       // coast before this one crosses this stretch too where this one would have to begin
@@ -1054,6 +1064,8 @@ class Run {
       x_power_end_ = *x_b;
       power_end_segment_ = power_.back().segment;
       power_capped_ = true;
+      capped_power_w_ = W;
+      capped_power_x0_ = c.x0_m;
       break;
     }
     return RunStatus::kOk;
@@ -1158,6 +1170,7 @@ class Run {
   const std::vector<CapStretch>* caps_ = nullptr;
   bool capped_ = false;  // V_ is the highest cap, below the speed whose psi is mu_
   bool power_capped_ = false;  // power_ holds a cap it passes and powers to V after it
+  double capped_power_w_ = kNoValue, capped_power_x0_ = kNoValue;  // that cap
 };
 
 struct RunResult {
