@@ -325,6 +325,18 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
   Evaluated ev;
   bool batching = true;
   bool late_final_left = true;
+  // Every (active set, window added to it) the loop has tried. Where a new pin's own multiplier
+  // comes out wrongly signed, its release restores the set it was added to, and the same window
+  // is the most violated again: the loop would repeat the pair until its limit (a middle
+  // train of an 8-train fleet: {10E, 11E} + 13E, 13E released, 68 times; tests/random_windows/
+  // active-set-cycle-fleet-middle.toml). The second time a pair comes up the window goes in
+  // against an old pin instead (the exchange releases the nearest one first).
+  std::vector<std::vector<Pin>> tried_adds;
+  const auto same_pins = [](const std::vector<Pin>& a, const std::vector<Pin>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Pin& p, const Pin& q) {
+      return p.signal == q.signal && p.bound == q.bound;
+    });
+  };
   for (int iter = 0; iter < max_iter; ++iter) {
     if (!ops.settle(st, ev))
       return failed(SolveStatus::kNotConverged, "no valid strategy for the active set");
@@ -402,6 +414,18 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
       s.newton_iterations = ctx.newton_iterations;
       return s;
     }
+    std::vector<Pin> attempt = st.pins;
+    attempt.push_back(add);
+    const bool repeated = std::any_of(tried_adds.begin(), tried_adds.end(),
+                                      [&](const std::vector<Pin>& t) { return same_pins(t, attempt); });
+    if (repeated) {
+      if (!ops.exchange_pin(st, add))
+        return failed(SolveStatus::kNotConverged,
+                      "the window at signal " + std::to_string(add.signal) +
+                          " is released each time it is imposed, and no exchange imposes it");
+      continue;
+    }
+    tried_adds.push_back(std::move(attempt));
     if (!ops.add_pin(st, add)) {
       // As for a release: from a warm start a rebuild is the cold path's job (solve()).
       if (warm) return failed(SolveStatus::kNotConverged, "warm start too far off");
