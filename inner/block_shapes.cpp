@@ -48,6 +48,21 @@ void cut(TrajectoryBuilder& tb, bool peak) {
 void peak(TrajectoryBuilder& tb) { cut(tb, true); }
 void valley(TrajectoryBuilder& tb) { cut(tb, false); }
 
+// The peak's arcs, the line through (w, phi(w)) and (u_out, L_out); the coast falls from w.
+void peak_exit_line(TrajectoryBuilder& tb) {
+  if (tb.spec.final) return tb.fail();
+  auto& t = tb.t;
+  const Jet drop = tb.w - tb.u_out;
+  if (!(drop.value() > 0.0)) return tb.fail();
+  const Jet phi_w = tb.phi(tb.w);
+  const Jet line_out = tb.sigma * tb.scale.mu_ref;
+  t.lambda = (phi_w - line_out) / drop;
+  t.mu = t.lambda * tb.w - phi_w;
+  t.entry = PhaseKind::kPower;
+  tb.add_arc(t.entry, tb.u_in, tb.w, tb.in_gap, tb.w_gap);
+  tb.add_exit(PhaseKind::kCoast, tb.w, tb.w_gap);
+}
+
 void pure(TrajectoryBuilder& tb) {
   auto& t = tb.t;
   t.lambda = tb.w * tb.scale.lambda_ref;
@@ -175,6 +190,8 @@ void fastest_tail(TrajectoryBuilder& tb) {
 
 // --- guesses --------------------------------------------------------------------------
 
+constexpr double kNaNGuess = std::numeric_limits<double>::quiet_NaN();
+
 double xi(const GuessInput& in, double v) { return coord_of(v, in.v_top_mps); }
 
 Guess pure_line(const GuessInput& in) {
@@ -240,38 +257,47 @@ Guess switch_idle(const GuessInput& in) {
 }
 Guess switch_idle_late(const GuessInput& in) { return {1.0 - in.tol.zero_price_entry_offset, 1.0}; }
 Guess fastest_guess(const GuessInput&) { return {0.0, 0.0}; }
+// From a peak, the same line: its value at the exit speed (NaN from any other shape, which
+// fails at once).
+Guess peak_exit_line_guess(const GuessInput& in) {
+  if (in.from != BlockShape::kPeak || in.final) return {kNaNGuess, kNaNGuess};
+  return {in.z_w, (in.traj.lambda.value() * in.u_out_mps - in.traj.mu.value()) / in.scale.mu_ref};
+}
 
 constexpr Placement kAnywhere{true, true, true, true, false};
 constexpr Placement kTailOrLast{false, true, true, false, true};
 constexpr Placement kTailInside{false, true, false, false, true};
 constexpr Placement kFirstOfSeveral{true, false, false, false, false};
 constexpr Placement kLastOfSeveral{false, false, true, false, false};
+constexpr Placement kNotFinal{true, true, false, false, false};
 
 // clang-format off
 constexpr ShapeRow kRows[kShapeCount] = {
-  // shape                  name               placement        speed  zero   after0 evolves hold   mu=inf wait
-  {BlockShape::kTangent,    "tangent",         kAnywhere,       true,  false, false, true,   true, false,  Wait::kNone,
+  // shape                  name               placement        speed  zero   after0 evolves hold   mu=inf switch wait
+  {BlockShape::kTangent,    "tangent",         kAnywhere,       true,  false, false, true,   true, false,  false, Wait::kNone,
    tangent,       restart_tangent,     switch_tangent},
-  {BlockShape::kPure,       "pure",            kAnywhere,       false, false, false, false,  false, false, Wait::kNone,
+  {BlockShape::kPure,       "pure",            kAnywhere,       false, false, false, false,  false, false, false, Wait::kNone,
    pure,          pure_line,           pure_line},
-  {BlockShape::kPeak,       "peak",            kAnywhere,       true,  false, false, true,   false, false, Wait::kNone,
+  {BlockShape::kPeak,       "peak",            kAnywhere,       true,  false, false, true,   false, false, false, Wait::kNone,
    peak,          restart_cut,         switch_peak},
-  {BlockShape::kValley,     "valley",          kAnywhere,       true,  false, false, true,   false, false, Wait::kNone,
+  {BlockShape::kValley,     "valley",          kAnywhere,       true,  false, false, true,   false, false, false, Wait::kNone,
    valley,        restart_cut,         switch_valley},
-  {BlockShape::kIdle,       "zero_price",      kTailOrLast,     false, true,  true,  false,  false, false, Wait::kNone,
+  {BlockShape::kIdle,       "zero_price",      kTailOrLast,     false, true,  true,  false,  false, false, false, Wait::kNone,
    idle,          restart_idle,        switch_idle},
-  {BlockShape::kWaitStart,  "wait_start",      kFirstOfSeveral, false, false, false, false,  false, false, Wait::kFirstPiece,
+  {BlockShape::kWaitStart,  "wait_start",      kFirstOfSeveral, false, false, false, false,  false, false, false, Wait::kFirstPiece,
    wait_start,    wait_start_guess,    wait_start_guess},
-  {BlockShape::kWaitEnd,    "wait_end",        kLastOfSeveral,  false, false, true,  false,  false, false, Wait::kLastPiece,
+  {BlockShape::kWaitEnd,    "wait_end",        kLastOfSeveral,  false, false, true,  false,  false, false, false, Wait::kLastPiece,
    wait_end,      wait_end_guess,      wait_end_guess},
-  {BlockShape::kIdleLate,   "zero_price_late", kTailInside,     false, true,  true,  false,  false, false, Wait::kNone,
+  {BlockShape::kIdleLate,   "zero_price_late", kTailInside,     false, true,  true,  false,  false, false, false, Wait::kNone,
    idle_late,     restart_idle_late,   switch_idle_late},
-  {BlockShape::kWaitEndLate, "wait_end_late",  kLastOfSeveral,  false, false, true,  false,  false, false, Wait::kLastPiece,
+  {BlockShape::kWaitEndLate, "wait_end_late",  kLastOfSeveral,  false, false, true,  false,  false, false, false, Wait::kLastPiece,
    wait_end_late, wait_end_late_guess, wait_end_late_guess},
-  {BlockShape::kFastest,    "fastest",         kFirstOfSeveral, false, false, false, false,  false, true, Wait::kNone,
+  {BlockShape::kFastest,    "fastest",         kFirstOfSeveral, false, false, false, false,  false, true, false, Wait::kNone,
    fastest,       fastest_guess,       fastest_guess},
-  {BlockShape::kFastestTail, "fastest_tail",   kLastOfSeveral,  false, false, false, false,  false, true, Wait::kNone,
+  {BlockShape::kFastestTail, "fastest_tail",   kLastOfSeveral,  false, false, false, false,  false, true, false, Wait::kNone,
    fastest_tail,  fastest_guess,       fastest_guess},
+  {BlockShape::kPeakExitLine, "peak_exit_line", kNotFinal,    true,  false, false, false,  false, false, true, Wait::kNone,
+   peak_exit_line, peak_exit_line_guess, peak_exit_line_guess},
 };
 // clang-format on
 

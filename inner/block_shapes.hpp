@@ -56,6 +56,14 @@ enum class BlockShape : int {
                  // brake to rest (then a wait of z_sigma * time, within the window tolerance
                  // of zero), the only run that reaches x_n in time. Unbounded price of time, as
                  // kFastest: the continuity row before it fixes its unused z_w.
+  // kPeak with its line fixed by the line's value at the exit instead of the cut depth:
+  // L(u_out) = z_sigma mu_ref, lambda = (phi(w) - L(u_out)) / (w - u_out) (not final). Near a
+  // latest time just above the fastest run's time at its signal the coast shrinks to nothing
+  // and the price of time grows as 1 / its length: kPeak's sigma runs off with it, and the
+  // product of sigma and the coast in the continuity row bends Newton's steps to nothing
+  // (the fold, docs/inner-solver.md "Robustness"), whereas the exit's line stays of order one
+  // and enters that row linearly. Only entered continuously from a kPeak (switch_only).
+  kPeakExitLine,
   kCount
 };
 constexpr int kShapeCount = static_cast<int>(BlockShape::kCount);
@@ -97,6 +105,9 @@ struct ShapeRow {
   bool evolves;                // update_shapes may move it within tangent/peak/valley
   bool has_hold;
   bool unbounded_price;        // mu = +inf (the fastest arcs): its continuity row fixes z_w
+  // Entered only by a continuous switch where a continuation stalls, after every other
+  // shape's switch failed: never restarted into, nor tried in the pairs of a split.
+  bool switch_only;
   enum class Wait { kNone, kFirstPiece, kLastPiece } wait;  // its terminal wait, if any
   // The block's trajectory from the builder's inputs (speeds and unknowns, with derivatives).
   void (*trajectory)(TrajectoryBuilder& tb);

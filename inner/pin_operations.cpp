@@ -247,7 +247,7 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
     const int n_after = st.n_blocks() + 1;
     const BlockShape after = final_after ? BlockShape::kTangent : st.shapes[pos + 1];
     for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
-      if (!shape_fits(r0->shape, pos, n_after, BlockShape::kIdle) ||
+      if (r0->switch_only || !shape_fits(r0->shape, pos, n_after, BlockShape::kIdle) ||
           !shape_fits(BlockShape::kIdle, pos + 1, n_after, after))
         continue;
       PinnedChain trial =
@@ -329,7 +329,9 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
   for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
     for (const ShapeRow* r1 = shape_rows_begin(); r1 != shape_rows_end(); ++r1) {
       const BlockShape s0 = r0->shape, s1 = r1->shape;
-      if (!shape_fits(s0, pos, n_after, s1) || !shape_fits(s1, pos + 1, n_after, after)) continue;
+      if (r0->switch_only || r1->switch_only || !shape_fits(s0, pos, n_after, s1) ||
+          !shape_fits(s1, pos + 1, n_after, after))
+        continue;
       PinnedChain trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s, s0, s1, true);
       if (ctx_.newton(trial) && ctx_.valid(trial)) {
         st = trial;
@@ -350,7 +352,9 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
     for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
       for (const ShapeRow* r1 = shape_rows_begin(); r1 != shape_rows_end(); ++r1) {
         const BlockShape s0 = r0->shape, s1 = r1->shape;
-        if (!shape_fits(s0, pos, n_after, s1) || !shape_fits(s1, pos + 1, n_after, after)) continue;
+        if (r0->switch_only || r1->switch_only || !shape_fits(s0, pos, n_after, s1) ||
+            !shape_fits(s1, pos + 1, n_after, after))
+          continue;
         const double t0 = t_nat + theta0 * (pin.time_s - t_nat);
         PinnedChain trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t0, s0, s1, true);
         if (!ctx_.newton(trial) || !ctx_.valid(trial)) continue;
@@ -416,21 +420,25 @@ bool PinOperations::switch_shape(PinnedChain& trial, const PinnedChain& good,
                                  std::initializer_list<int> blocks) {
   // One of the blocks usually has to change shape (a hold appearing or vanishing, a line
   // falling to zero): try each change, from `good`'s trajectory so the switch is continuous.
+  // The switch-only shapes (another parametrisation of a shape) come after every other
+  // change of every block.
   const Evaluated ev = ctx_.evaluate(good, false);
-  for (int k : blocks) {
-    if (k >= good.n_blocks()) continue;
-    const bool final_block = k + 1 == good.n_blocks();
-    const GuessInput in = ctx_.guess_input(good, ev.blocks[k], k);
-    for (const ShapeRow* row = shape_rows_begin(); row != shape_rows_end(); ++row) {
-      if (row->shape == good.shapes[k]) continue;
-      const BlockShape next = final_block ? BlockShape::kTangent : good.shapes[k + 1];
-      if (!shape_fits(row->shape, k, good.n_blocks(), next)) continue;
-      PinnedChain cand = trial;
-      cand.z = good.z;
-      ctx_.apply_guess(cand, k, row->shape, false, in);
-      if (ctx_.newton(cand) && ctx_.valid(cand)) {
-        trial = cand;
-        return true;
+  for (const bool switch_only : {false, true}) {
+    for (int k : blocks) {
+      if (k >= good.n_blocks()) continue;
+      const bool final_block = k + 1 == good.n_blocks();
+      const GuessInput in = ctx_.guess_input(good, ev.blocks[k], k);
+      for (const ShapeRow* row = shape_rows_begin(); row != shape_rows_end(); ++row) {
+        if (row->shape == good.shapes[k] || row->switch_only != switch_only) continue;
+        const BlockShape next = final_block ? BlockShape::kTangent : good.shapes[k + 1];
+        if (!shape_fits(row->shape, k, good.n_blocks(), next)) continue;
+        PinnedChain cand = trial;
+        cand.z = good.z;
+        ctx_.apply_guess(cand, k, row->shape, false, in);
+        if (ctx_.newton(cand) && ctx_.valid(cand)) {
+          trial = cand;
+          return true;
+        }
       }
     }
   }
@@ -520,7 +528,7 @@ bool PinOperations::settle(PinnedChain& st, Evaluated& ev) {
     for (const ShapeRow* row = shape_rows_begin(); row != shape_rows_end() && !moved; ++row) {
       const BlockShape shape = row->shape;
       const BlockShape next = final_block ? BlockShape::kTangent : st.shapes[bad + 1];
-      if (!shape_fits(shape, bad, st.n_blocks(), next)) continue;
+      if (row->switch_only || !shape_fits(shape, bad, st.n_blocks(), next)) continue;
       if (std::find(tried.begin(), tried.end(), std::make_pair(bad, shape)) != tried.end())
         continue;
       tried.emplace_back(bad, shape);

@@ -360,6 +360,11 @@ Check ChainContext::check(const PinnedChain& st, const Evaluated& ev) const {
         if (bt.lambda.value() > train.r0_mps2 * (1.0 + tol.wait_line_above_r0_rel))
           return {Check::kWrongShape, b};
       }
+      // The peak parametrised by its exit line is a peak while its line is steeper than phi
+      // at w (the cut depth below zero); otherwise a hold belongs there.
+      if (st.shapes[b] == BlockShape::kPeakExitLine &&
+          !(bt.lambda.value() > train.phi_slope(speed(st.z.w(b)))))
+        return {Check::kWrongShape, b};
       // Coasting below the line's zero would call for braking mid-journey.
       for (int p = 0; p < bt.n_pieces; ++p) {
         const auto& pc = bt.pieces[p];

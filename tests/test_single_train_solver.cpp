@@ -1133,6 +1133,81 @@ TEST(SingleTrainSolver, LatestTimeOnTheFastestRunGivesTheFastestRun) {
   EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
 }
 
+// A latest time 27 us above the fastest run's time at its signal (random campaign, seed 2,
+// scenario 4, set 1; tests/random_windows/within-1ms-leader-peak-exit-line.toml): the block
+// before it powers almost to the signal and coasts a few metres. Its time is stationary in
+// the coast's length there (the fastest run's time is the least), the price of time grows as
+// 1 / the coast's length, and kPeak's cut depth with it (past -1e4, where Newton stalled): the
+// block is solved as kPeakExitLine, the line fixed by its value at the exit speed. Checked
+// independently: the windows, the forward integration of the controls, Pontryagin's
+// conditions on the returned line (a peak: through (w, phi(w)), steeper than phi there, zero
+// at the pin where the zero-price block after it starts), and the pin's sensitivity by
+// central differences.
+TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsIsSolvedPastTheFold) {
+  const Train tr{4.6564976458466107, 0.33763620994993759, 0.005937853241269238,
+                 2.5720370139503846e-05, 0.0};
+  const Track tk{{0.0, 16233.700000000001, 62907.5, 95823.699999999997}};
+  const TimeWindows w = TimeWindows::leader({0.0, 652.673, 1010.986353594645, 1561.7619999999999});
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), tk);
+  const double delta_s = w.latest_s[2] - fr.signal_times_s[2];
+  ASSERT_GT(delta_s, 0.0);
+  ASSERT_LT(delta_s, 1e-4);
+  const Strategy st = SingleTrainSolver().solve(tr, tk, w);
+  ASSERT_TRUE(st.ok()) << st.short_report();
+  ASSERT_EQ(st.active, std::vector<int>{2});
+  ASSERT_EQ(st.blocks.size(), 2u);
+  EXPECT_EQ(st.blocks[0].shape, "peak_exit_line");
+  EXPECT_EQ(st.signal_times_s[2], w.latest_s[2]);
+  EXPECT_LE(st.signal_times_s[1], w.latest_s[1]);
+  expect_forward_agrees(tr, tk, w, st);
+  // Pontryagin on block 0: power to the switch speed w, then coast to the pin at v2 < w;
+  // the line lambda v - mu passes through (w, phi(w)) and is steeper than phi there (the
+  // switching function changes sign at w), and meets the zero line of the block after it at
+  // v2 (continuity of the costate into that block's brake).
+  const Block& b0 = st.blocks[0];
+  const double ws = b0.hold_speed_mps, v2 = st.signal_speeds_mps[2];
+  ASSERT_GT(ws, v2);
+  EXPECT_CLOSE(b0.lambda * ws - b0.mu, tr.phi(ws), 1e-9);
+  EXPECT_GT(b0.lambda, tr.phi_slope(ws));
+  EXPECT_NEAR(b0.lambda * v2 - b0.mu, 0.0, 1e-9 * b0.mu);
+  EXPECT_EQ(st.blocks[1].lambda, 0.0);
+  EXPECT_EQ(st.blocks[1].mu, 0.0);
+  // The price of time is far above that of the train alone (it grows as 1 / sqrt(delta)).
+  EXPECT_LT(st.d_energy_d_latest[2], -100.0);
+  // J(s) ~ J0 - c sqrt(s - s_fastest) here: a central difference with step h errs by
+  // |J'| (h / delta)^2 / 8 (2e-3 at h = delta / 8), and the rounding of each energy (below)
+  // adds 4 J/kg/s (1.5e-4 of |J'|) over 2 h = 7 us.
+  const double h = delta_s / 8.0;
+  auto central = [&](double TimeWindows::*field, double step) {
+    double e[2];
+    for (int k = 0; k < 2; ++k) {
+      TimeWindows v = w;
+      v.*field += k == 0 ? step : -step;
+      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
+      EXPECT_TRUE(s.ok()) << s.short_report();
+      e[k] = s.energy;
+    }
+    return (e[0] - e[1]) / (2.0 * step);
+  };
+  {
+    double e[2];
+    for (int k = 0; k < 2; ++k) {
+      TimeWindows v = w;
+      v.latest_s[2] += k == 0 ? h : -h;
+      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
+      EXPECT_TRUE(s.ok()) << s.short_report();
+      e[k] = s.energy;
+    }
+    EXPECT_CLOSE(st.d_energy_d_latest[2], (e[0] - e[1]) / (2.0 * h), 3e-3);
+  }
+  // The departure moves the fastest run's time with it (the same fold); the arrival only the
+  // zero-price tail's, which costs nothing.
+  EXPECT_CLOSE(st.d_energy_d_depart, central(&TimeWindows::depart_s, h), 3e-3);
+  // Each energy carries |dJ/ds_2| (2.7e4 J/kg/s) times the rounding of the pin's block time
+  // (the residual tolerance 1e-12 of its 1e3 s): 3e-5 J/kg, 1.5e-5 J/kg/s over 2 s.
+  EXPECT_NEAR(st.d_energy_d_arrive, central(&TimeWindows::arrive_s, 1.0), 1.5e-5);
+}
+
 // The mirror image: an earliest time at the latest possible time at a signal passed under
 // full power leaves the latest run, a wait at x_0 and then the fastest run.
 TEST(SingleTrainSolver, EarliestTimeAtTheLatestPossibleTimeGivesTheLatestRun) {
@@ -1268,6 +1343,7 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
         case BlockShape::kWaitEnd: w = -0.5 + 2.5 * u(rng); sg = 0.5 * u(rng); break;
         case BlockShape::kFastest:
         case BlockShape::kFastestTail: w = u(rng); sg = 0.01 * u(rng); break;
+        case BlockShape::kPeakExitLine: w = xi_of(0.3, 0.95); sg = u(rng) - 0.5; break;
         case BlockShape::kCount: break;
       }
       // A quarter of the end speeds lie within e^-5 to e^-20 of the top speed, where the
