@@ -1392,6 +1392,56 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
   std::printf("[ jacobian ] %d entries checked, %d skipped\n", checked, skipped);
 }
 
+// kPeakExitLine is kPeak with another unknown for the same line (its value at the exit speed
+// instead of the cut depth): on random peaks of a middle block, the block drawn in the new
+// shape from the line's value at its exit is the same trajectory (distance, time, energy,
+// line), so the continuation's switch into it (PinOperations::switch_shape) is continuous.
+TEST(SingleTrainSolver, PeakExitLineIsThePeaksTrajectory) {
+  using namespace detail;
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const SolverTolerances tol;
+  int compared = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Train tr = random_train(rng);
+    const PhaseIntegrals integrals(tr);
+    const double v_top = integrals.top_speed_mps();
+    const LineScale scale(tr, v_top);
+    std::vector<BlockSpec> specs(3);
+    for (int b = 0; b < 3; ++b) {
+      specs[b].length_m = 500.0 + 5000.0 * u(rng);
+      specs[b].time_s = specs[b].length_m / (v_top * (0.2 + 0.6 * u(rng)));
+      specs[b].first = b == 0;
+      specs[b].final = b == 2;
+    }
+    const BlockModel model(integrals, tol, specs, trial % 2 == 1);
+    std::vector<double> z(Unknowns::size_for(3));
+    const double w = v_top * (0.3 + 0.65 * u(rng));
+    z[Unknowns::index(1, Unknowns::kW)] = coord_of(w, v_top);
+    // Cut depths down to -1e4 (the fold's range), exit speeds below w.
+    z[Unknowns::index(1, Unknowns::kSigma)] = -std::pow(10.0, -3.0 + 7.0 * u(rng));
+    z[Unknowns::index(0, Unknowns::kU)] = coord_of(v_top * (0.1 + 0.85 * u(rng)), v_top);
+    z[Unknowns::index(1, Unknowns::kU)] = coord_of(w * (1.0 - std::pow(10.0, -6.0 + 5.0 * u(rng))), v_top);
+    const BlockTrajectory peak = model.trajectory(1, Unknowns(z), BlockShape::kPeak);
+    if (!peak.finite) continue;
+    const double u_out = model.u_out(Unknowns(z), 1);
+    std::vector<double> z2 = z;
+    z2[Unknowns::index(1, Unknowns::kSigma)] =
+        (peak.lambda.value() * u_out - peak.mu.value()) / scale.mu_ref;
+    const BlockTrajectory alt = model.trajectory(1, Unknowns(z2), BlockShape::kPeakExitLine);
+    ASSERT_TRUE(alt.finite);
+    EXPECT_CLOSE(alt.distance_m.value(), peak.distance_m.value(), 1e-12);
+    EXPECT_CLOSE(alt.time_s.value(), peak.time_s.value(), 1e-12);
+    EXPECT_CLOSE(alt.energy, peak.energy, 1e-12);
+    // The line from two of its points, one of them (u_out) within 1e-6 of w: its slope carries
+    // the rounding of w - u_out (eps w / (w - u_out), up to 2e-10).
+    EXPECT_CLOSE(alt.lambda.value(), peak.lambda.value(), 1e-9);
+    EXPECT_CLOSE(alt.lambda.value() * w - alt.mu.value(), tr.phi(w), 1e-9);
+    ++compared;
+  }
+  EXPECT_GE(compared, 1000);
+}
+
 // The Newton step of a long chain is solved by banded LU (inner/banded_lu.hpp): on random
 // matrices of the Jacobian's band (three sub- and three super-diagonals, zero diagonals
 // among them so that rows must be exchanged, repeated entries summed) it gives the dense
