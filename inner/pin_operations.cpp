@@ -372,7 +372,53 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
       }
     }
   }
+  // A signal on the final brake of the final block has no split at the natural time with
+  // the usual halves (the second would coast before braking on); with brake exits the first
+  // half brakes into the signal and the second brakes on to rest, and the continuation
+  // starts from there (after the pairs started part of the way, which it would
+  // otherwise pre-empt on the sets they solve).
+  if (!from_natural && ctx_.brake_exits &&
+      split_on_final_brake(st, pos, pin, t_nat, v_nat, xi_nat, good)) {
+    theta_ok = 0.0;
+    theta_prev = -1.0;
+    step = 0.5;
+    attempt = 0;
+    if (continuation(std::numeric_limits<int>::max() / 2)) {
+      st = good;
+      return true;
+    }
+  }
   return false;
+}
+
+bool PinOperations::split_on_final_brake(const PinnedChain& st, int pos, const Pin& pin,
+                                         double t_nat, double v_nat, double xi_nat,
+                                         PinnedChain& good) {
+  // Only a signal on the final brake of the final block: the first half then brakes into the
+  // signal (a brake exit) and the second half brakes on to rest, at the natural time without
+  // a wait: kWaitEnd on a line below zero, the line's value at the signal matched to the
+  // first half's (continuity of the costate through a brake).
+  if (pos != static_cast<int>(st.pins.size()) || !(ctx_.train.r0_mps2 > 0.0) || !(v_nat > 0.0))
+    return false;
+  const BlockTrajectory bt = ctx_.model_for(st.pins).trajectory(pos, st.z, st.shapes[pos]);
+  if (!bt.finite || bt.n_pieces < 2) return false;
+  const Piece& last = bt.pieces[bt.n_pieces - 1];
+  const int k_start = pos == 0 ? 0 : st.pins[pos - 1].signal;
+  const double offset = ctx_.track.signals_m[pin.signal] - ctx_.track.signals_m[k_start];
+  if (last.kind != PhaseKind::kBrake || last.v1_mps != 0.0 ||
+      !(offset > bt.distance_m.value() - last.integrals.distance_m))
+    return false;
+  const double line = bt.lambda.value() * v_nat - bt.mu.value();
+  if (!(line < 0.0)) return false;
+  PinnedChain g = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t_nat, st.shapes[pos],
+                              BlockShape::kWaitEnd, true);
+  g.z.w(pos) = st.z.w(pos);
+  g.z.sigma(pos) = st.z.sigma(pos);
+  g.z.w(pos + 1) = line / (ctx_.train.r0_mps2 * v_nat);
+  g.z.sigma(pos + 1) = 0.0;
+  if (!ctx_.newton(g) || !ctx_.valid(g)) return false;
+  good = g;
+  return true;
 }
 
 bool PinOperations::wait_late_at_end(PinnedChain& st) {

@@ -20,7 +20,8 @@ class PinOperations {
   // trajectory's to the pinned one by continuation when one step is too far.
   // pair_starts: where all else fails, also try every pair of shapes at fractions of the
   // move as the continuation's start (the active-set loop's last resort, after a rebuild:
-  // tried earlier, the chain it reaches can lead the loop into a state it cannot leave).
+  // tried earlier, the chain it reaches can lead the loop into a state it cannot leave), and
+  // last the continuation from split_on_final_brake.
   bool add_pin(PinnedChain& st, const Pin& pin, bool pair_starts = false);
   // Pins in different blocks split from the evaluated trajectory `ev` of st and solved in
   // one Newton solve, as add_pin's first guess does for one.
@@ -53,6 +54,11 @@ class PinOperations {
   // quickest run without traction from speed v_mps at the pin's signal (a predictor: where
   // that block is final or followed by a zero-price one, it is usually at zero price).
   bool tail_without_traction(const PinnedChain& st, int pos, const Pin& pin, double v_mps) const;
+  // The split at the natural time of a final block whose final brake holds the pin's signal
+  // (into `good`): the first half brakes into the signal, the second brakes on to rest
+  // (kWaitEnd below zero, no wait). Brake exits only; false where it does not converge.
+  bool split_on_final_brake(const PinnedChain& st, int pos, const Pin& pin, double t_nat,
+                            double v_nat, double xi_nat, PinnedChain& good);
   // Where a continuation stalls: one of the given blocks changed to another shape,
   // continuously from `good`.
   bool switch_shape(PinnedChain& trial, const PinnedChain& good, std::initializer_list<int> blocks);

@@ -1208,6 +1208,75 @@ TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsIsSolvedPastTheFold) {
   EXPECT_NEAR(st.d_energy_d_arrive, central(&TimeWindows::arrive_s, 1.0), 1.5e-5);
 }
 
+// A latest time 0.7 ms above the fastest run's time at a signal the fastest run passes on its
+// final brake (random campaign, seed 5, scenario 0, set 6;
+// tests/random_windows/within-1ms-leader-on-the-brake.toml). The single journey passes x_4 on
+// its final brake too, so its split at the natural time has no second half that goes on
+// braking; with brake exits the first half brakes into x_4 and the second brakes on to rest
+// (kWaitEnd below zero), and the continuation starts from there. The answer: power, coast 12 m,
+// brake into x_4, brake to rest, wait at x_n. Checked independently: the forward integration,
+// Pontryagin's conditions on the returned lines, and the sensitivities by central differences.
+TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsOnItsBrakeIsSolved) {
+  const Train tr{3.2844201765234402, 0.38961707301554649, 0.0011395257542037417, 0.0,
+                 9.1229937938062707e-06};
+  const Track tk{{0.0, 418.60000000000002, 556.60000000000002, 993.20000000000005, 1534.7, 1793.2}};
+  const TimeWindows w = TimeWindows::leader({0.0, 42.396999999999998, 47.440292627247423,
+                                             69.863596403054245, 98.024498178836353,
+                                             139.04300000000001});
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), tk);
+  ASSERT_LT(fr.switch_position_m, tk.signals_m[4]);  // x_4 lies on the fastest run's brake
+  const double delta_s = w.latest_s[4] - fr.signal_times_s[4];
+  ASSERT_GT(delta_s, 0.0);
+  ASSERT_LT(delta_s, 1e-3);
+  const Strategy st = SingleTrainSolver().solve(tr, tk, w);
+  ASSERT_TRUE(st.ok()) << st.short_report();
+  ASSERT_EQ(st.active, std::vector<int>{4});
+  ASSERT_EQ(st.blocks.size(), 2u);
+  EXPECT_EQ(st.signal_times_s[4], w.latest_s[4]);
+  for (int j = 1; j < 4; ++j) EXPECT_LE(st.signal_times_s[j], w.latest_s[j]) << j;
+  expect_forward_agrees(tr, tk, w, st);
+  // Pontryagin: block 0 powers to w, coasts to where its line lambda v - mu is zero and brakes
+  // below it (the line passes through (w, phi(w)), steeper than phi there); through x_4 the
+  // train brakes on, on the line lambda_1 v of the block after it, equal to block 0's there
+  // (continuity of the costate L / (Q + r) of a brake); then it waits at x_n.
+  ASSERT_EQ(st.phases.size(), 5u);
+  const PhaseKind kinds[5] = {PhaseKind::kPower, PhaseKind::kCoast, PhaseKind::kBrake,
+                              PhaseKind::kBrake, PhaseKind::kWait};
+  for (int p = 0; p < 5; ++p) EXPECT_EQ(st.phases[p].kind, kinds[p]) << p;
+  const Block& b0 = st.blocks[0];
+  const Block& b1 = st.blocks[1];
+  const double ws = st.phases[0].v_end_mps, vb = st.phases[1].v_end_mps, v4 = st.signal_speeds_mps[4];
+  EXPECT_CLOSE(b0.lambda * ws - b0.mu, tr.phi(ws), 1e-9);
+  EXPECT_GT(b0.lambda, tr.phi_slope(ws));
+  EXPECT_NEAR(b0.lambda * vb - b0.mu, 0.0, 1e-9 * b0.mu);
+  EXPECT_CLOSE(b1.lambda * v4 - b1.mu, b0.lambda * v4 - b0.mu, 1e-9, 1e-9 * b0.mu);
+  EXPECT_LT(b1.lambda, 0.0);
+  EXPECT_EQ(b1.mu, 0.0);
+  EXPECT_GT(st.phases[4].t_end_s - st.phases[4].t_start_s, 1.0);
+  EXPECT_LT(st.d_energy_d_latest[4], -100.0);
+  // J ~ J0 - c sqrt(s - s_fastest) here too: central differences with h = delta / 8 err by
+  // ~2e-3 of |J'| (see the test above); each energy carries |dJ/ds_4| (9e2 J/kg/s) times the
+  // time rounding of its block (1e-12 of 1e2 s), 1e-7 J/kg, 1e-3 J/kg/s over 2 h.
+  const double h = delta_s / 8.0;
+  auto central = [&](double TimeWindows::*field, int j, double step) {
+    double e[2];
+    for (int k = 0; k < 2; ++k) {
+      TimeWindows v = w;
+      double& t = j < 0 ? v.*field : v.latest_s[j];
+      t += k == 0 ? step : -step;
+      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
+      EXPECT_TRUE(s.ok()) << s.short_report();
+      e[k] = s.energy;
+    }
+    return (e[0] - e[1]) / (2.0 * step);
+  };
+  EXPECT_CLOSE(st.d_energy_d_latest[4], central(nullptr, 4, h), 3e-3);
+  EXPECT_CLOSE(st.d_energy_d_depart, central(&TimeWindows::depart_s, -1, h), 3e-3);
+  // The wait at x_n absorbs a later arrival: no cost.
+  EXPECT_EQ(st.d_energy_d_arrive, 0.0);
+  EXPECT_NEAR(central(&TimeWindows::arrive_s, -1, 1.0), 0.0, 1e-6);
+}
+
 // The mirror image: an earliest time at the latest possible time at a signal passed under
 // full power leaves the latest run, a wait at x_0 and then the fastest run.
 TEST(SingleTrainSolver, EarliestTimeAtTheLatestPossibleTimeGivesTheLatestRun) {
