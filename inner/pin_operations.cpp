@@ -412,8 +412,10 @@ bool PinOperations::split_on_final_brake(const PinnedChain& st, int pos, const P
   if (!(line < 0.0)) return false;
   PinnedChain g = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t_nat, st.shapes[pos],
                               BlockShape::kWaitEnd, true);
+  // The first half keeps the old line (a forced split starts cuts off their depth); a
+  // tangent's hold is the part of the old one before the signal, as split_guess set it.
   g.z.w(pos) = st.z.w(pos);
-  g.z.sigma(pos) = st.z.sigma(pos);
+  if (st.shapes[pos] != BlockShape::kTangent) g.z.sigma(pos) = st.z.sigma(pos);
   g.z.w(pos + 1) = line / (ctx_.train.r0_mps2 * v_nat);
   g.z.sigma(pos + 1) = 0.0;
   if (!ctx_.newton(g) || !ctx_.valid(g)) return false;
