@@ -247,7 +247,7 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
     const int n_after = st.n_blocks() + 1;
     const BlockShape after = final_after ? BlockShape::kTangent : st.shapes[pos + 1];
     for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
-      if (!shape_fits(r0->shape, pos, n_after, BlockShape::kIdle) ||
+      if (r0->switch_only || !shape_fits(r0->shape, pos, n_after, BlockShape::kIdle) ||
           !shape_fits(BlockShape::kIdle, pos + 1, n_after, after))
         continue;
       PinnedChain trial =
@@ -329,7 +329,9 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
   for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
     for (const ShapeRow* r1 = shape_rows_begin(); r1 != shape_rows_end(); ++r1) {
       const BlockShape s0 = r0->shape, s1 = r1->shape;
-      if (!shape_fits(s0, pos, n_after, s1) || !shape_fits(s1, pos + 1, n_after, after)) continue;
+      if (r0->switch_only || r1->switch_only || !shape_fits(s0, pos, n_after, s1) ||
+          !shape_fits(s1, pos + 1, n_after, after))
+        continue;
       PinnedChain trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, pin.time_s, s0, s1, true);
       if (ctx_.newton(trial) && ctx_.valid(trial)) {
         st = trial;
@@ -350,7 +352,9 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
     for (const ShapeRow* r0 = shape_rows_begin(); r0 != shape_rows_end(); ++r0) {
       for (const ShapeRow* r1 = shape_rows_begin(); r1 != shape_rows_end(); ++r1) {
         const BlockShape s0 = r0->shape, s1 = r1->shape;
-        if (!shape_fits(s0, pos, n_after, s1) || !shape_fits(s1, pos + 1, n_after, after)) continue;
+        if (r0->switch_only || r1->switch_only || !shape_fits(s0, pos, n_after, s1) ||
+            !shape_fits(s1, pos + 1, n_after, after))
+          continue;
         const double t0 = t_nat + theta0 * (pin.time_s - t_nat);
         PinnedChain trial = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t0, s0, s1, true);
         if (!ctx_.newton(trial) || !ctx_.valid(trial)) continue;
@@ -368,7 +372,55 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
       }
     }
   }
+  // A signal on the final brake of the final block has no split at the natural time with
+  // the usual halves (the second would coast before braking on); with brake exits the first
+  // half brakes into the signal and the second brakes on to rest, and the continuation
+  // starts from there (after the pairs started part of the way, which it would
+  // otherwise pre-empt on the sets they solve).
+  if (!from_natural && ctx_.brake_exits &&
+      split_on_final_brake(st, pos, pin, t_nat, v_nat, xi_nat, good)) {
+    theta_ok = 0.0;
+    theta_prev = -1.0;
+    step = 0.5;
+    attempt = 0;
+    if (continuation(std::numeric_limits<int>::max() / 2)) {
+      st = good;
+      return true;
+    }
+  }
   return false;
+}
+
+bool PinOperations::split_on_final_brake(const PinnedChain& st, int pos, const Pin& pin,
+                                         double t_nat, double v_nat, double xi_nat,
+                                         PinnedChain& good) {
+  // Only a signal on the final brake of the final block: the first half then brakes into the
+  // signal (a brake exit) and the second half brakes on to rest, at the natural time without
+  // a wait: kWaitEnd on a line below zero, the line's value at the signal matched to the
+  // first half's (continuity of the costate through a brake).
+  if (pos != static_cast<int>(st.pins.size()) || !(ctx_.train.r0_mps2 > 0.0) || !(v_nat > 0.0))
+    return false;
+  const BlockTrajectory bt = ctx_.model_for(st.pins).trajectory(pos, st.z, st.shapes[pos]);
+  if (!bt.finite || bt.n_pieces < 2) return false;
+  const Piece& last = bt.pieces[bt.n_pieces - 1];
+  const int k_start = pos == 0 ? 0 : st.pins[pos - 1].signal;
+  const double offset = ctx_.track.signals_m[pin.signal] - ctx_.track.signals_m[k_start];
+  if (last.kind != PhaseKind::kBrake || last.v1_mps != 0.0 ||
+      !(offset > bt.distance_m.value() - last.integrals.distance_m))
+    return false;
+  const double line = bt.lambda.value() * v_nat - bt.mu.value();
+  if (!(line < 0.0)) return false;
+  PinnedChain g = split_guess(st, pos, pin, t_nat, v_nat, xi_nat, t_nat, st.shapes[pos],
+                              BlockShape::kWaitEnd, true);
+  // The first half keeps the old line (a forced split starts cuts off their depth); a
+  // tangent's hold is the part of the old one before the signal, as split_guess set it.
+  g.z.w(pos) = st.z.w(pos);
+  if (st.shapes[pos] != BlockShape::kTangent) g.z.sigma(pos) = st.z.sigma(pos);
+  g.z.w(pos + 1) = line / (ctx_.train.r0_mps2 * v_nat);
+  g.z.sigma(pos + 1) = 0.0;
+  if (!ctx_.newton(g) || !ctx_.valid(g)) return false;
+  good = g;
+  return true;
 }
 
 bool PinOperations::wait_late_at_end(PinnedChain& st) {
@@ -416,21 +468,25 @@ bool PinOperations::switch_shape(PinnedChain& trial, const PinnedChain& good,
                                  std::initializer_list<int> blocks) {
   // One of the blocks usually has to change shape (a hold appearing or vanishing, a line
   // falling to zero): try each change, from `good`'s trajectory so the switch is continuous.
+  // The switch-only shapes (another parametrisation of a shape) come after every other
+  // change of every block.
   const Evaluated ev = ctx_.evaluate(good, false);
-  for (int k : blocks) {
-    if (k >= good.n_blocks()) continue;
-    const bool final_block = k + 1 == good.n_blocks();
-    const GuessInput in = ctx_.guess_input(good, ev.blocks[k], k);
-    for (const ShapeRow* row = shape_rows_begin(); row != shape_rows_end(); ++row) {
-      if (row->shape == good.shapes[k]) continue;
-      const BlockShape next = final_block ? BlockShape::kTangent : good.shapes[k + 1];
-      if (!shape_fits(row->shape, k, good.n_blocks(), next)) continue;
-      PinnedChain cand = trial;
-      cand.z = good.z;
-      ctx_.apply_guess(cand, k, row->shape, false, in);
-      if (ctx_.newton(cand) && ctx_.valid(cand)) {
-        trial = cand;
-        return true;
+  for (const bool switch_only : {false, true}) {
+    for (int k : blocks) {
+      if (k >= good.n_blocks()) continue;
+      const bool final_block = k + 1 == good.n_blocks();
+      const GuessInput in = ctx_.guess_input(good, ev.blocks[k], k);
+      for (const ShapeRow* row = shape_rows_begin(); row != shape_rows_end(); ++row) {
+        if (row->shape == good.shapes[k] || row->switch_only != switch_only) continue;
+        const BlockShape next = final_block ? BlockShape::kTangent : good.shapes[k + 1];
+        if (!shape_fits(row->shape, k, good.n_blocks(), next)) continue;
+        PinnedChain cand = trial;
+        cand.z = good.z;
+        ctx_.apply_guess(cand, k, row->shape, false, in);
+        if (ctx_.newton(cand) && ctx_.valid(cand)) {
+          trial = cand;
+          return true;
+        }
       }
     }
   }
@@ -520,7 +576,7 @@ bool PinOperations::settle(PinnedChain& st, Evaluated& ev) {
     for (const ShapeRow* row = shape_rows_begin(); row != shape_rows_end() && !moved; ++row) {
       const BlockShape shape = row->shape;
       const BlockShape next = final_block ? BlockShape::kTangent : st.shapes[bad + 1];
-      if (!shape_fits(shape, bad, st.n_blocks(), next)) continue;
+      if (row->switch_only || !shape_fits(shape, bad, st.n_blocks(), next)) continue;
       if (std::find(tried.begin(), tried.end(), std::make_pair(bad, shape)) != tried.end())
         continue;
       tried.emplace_back(bad, shape);

@@ -1133,6 +1133,150 @@ TEST(SingleTrainSolver, LatestTimeOnTheFastestRunGivesTheFastestRun) {
   EXPECT_EQ(st.phases.back().kind, PhaseKind::kWait);
 }
 
+// A latest time 27 us above the fastest run's time at its signal (random campaign, seed 2,
+// scenario 4, set 1; tests/random_windows/within-1ms-leader-peak-exit-line.toml): the block
+// before it powers almost to the signal and coasts a few metres. Its time is stationary in
+// the coast's length there (the fastest run's time is the least), the price of time grows as
+// 1 / the coast's length, and kPeak's cut depth with it (past -1e4, where Newton stalled): the
+// block is solved as kPeakExitLine, the line fixed by its value at the exit speed. Checked
+// independently: the windows, the forward integration of the controls, Pontryagin's
+// conditions on the returned line (a peak: through (w, phi(w)), steeper than phi there, zero
+// at the pin where the zero-price block after it starts), and the pin's sensitivity by
+// central differences.
+TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsIsSolvedPastTheFold) {
+  const Train tr{4.6564976458466107, 0.33763620994993759, 0.005937853241269238,
+                 2.5720370139503846e-05, 0.0};
+  const Track tk{{0.0, 16233.700000000001, 62907.5, 95823.699999999997}};
+  const TimeWindows w = TimeWindows::leader({0.0, 652.673, 1010.986353594645, 1561.7619999999999});
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), tk);
+  const double delta_s = w.latest_s[2] - fr.signal_times_s[2];
+  ASSERT_GT(delta_s, 0.0);
+  ASSERT_LT(delta_s, 1e-4);
+  const Strategy st = SingleTrainSolver().solve(tr, tk, w);
+  ASSERT_TRUE(st.ok()) << st.short_report();
+  ASSERT_EQ(st.active, std::vector<int>{2});
+  ASSERT_EQ(st.blocks.size(), 2u);
+  EXPECT_EQ(st.blocks[0].shape, "peak_exit_line");
+  EXPECT_EQ(st.signal_times_s[2], w.latest_s[2]);
+  EXPECT_LE(st.signal_times_s[1], w.latest_s[1]);
+  expect_forward_agrees(tr, tk, w, st);
+  // Pontryagin on block 0: power to the switch speed w, then coast to the pin at v2 < w;
+  // the line lambda v - mu passes through (w, phi(w)) and is steeper than phi there (the
+  // switching function changes sign at w), and meets the zero line of the block after it at
+  // v2 (continuity of the costate into that block's brake).
+  const Block& b0 = st.blocks[0];
+  const double ws = b0.hold_speed_mps, v2 = st.signal_speeds_mps[2];
+  ASSERT_GT(ws, v2);
+  EXPECT_CLOSE(b0.lambda * ws - b0.mu, tr.phi(ws), 1e-9);
+  EXPECT_GT(b0.lambda, tr.phi_slope(ws));
+  EXPECT_NEAR(b0.lambda * v2 - b0.mu, 0.0, 1e-9 * b0.mu);
+  EXPECT_EQ(st.blocks[1].lambda, 0.0);
+  EXPECT_EQ(st.blocks[1].mu, 0.0);
+  // The price of time is far above that of the train alone (it grows as 1 / sqrt(delta)).
+  EXPECT_LT(st.d_energy_d_latest[2], -100.0);
+  // J(s) ~ J0 - c sqrt(s - s_fastest) here: a central difference with step h errs by
+  // |J'| (h / delta)^2 / 8 (2e-3 at h = delta / 8), and the rounding of each energy (below)
+  // adds 4 J/kg/s (1.5e-4 of |J'|) over 2 h = 7 us.
+  const double h = delta_s / 8.0;
+  auto central = [&](double TimeWindows::*field, double step) {
+    double e[2];
+    for (int k = 0; k < 2; ++k) {
+      TimeWindows v = w;
+      v.*field += k == 0 ? step : -step;
+      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
+      EXPECT_TRUE(s.ok()) << s.short_report();
+      e[k] = s.energy;
+    }
+    return (e[0] - e[1]) / (2.0 * step);
+  };
+  {
+    double e[2];
+    for (int k = 0; k < 2; ++k) {
+      TimeWindows v = w;
+      v.latest_s[2] += k == 0 ? h : -h;
+      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
+      EXPECT_TRUE(s.ok()) << s.short_report();
+      e[k] = s.energy;
+    }
+    EXPECT_CLOSE(st.d_energy_d_latest[2], (e[0] - e[1]) / (2.0 * h), 3e-3);
+  }
+  // The departure moves the fastest run's time with it (the same fold); the arrival only the
+  // zero-price tail's, which costs nothing.
+  EXPECT_CLOSE(st.d_energy_d_depart, central(&TimeWindows::depart_s, h), 3e-3);
+  // Each energy carries |dJ/ds_2| (2.7e4 J/kg/s) times the rounding of the pin's block time
+  // (the residual tolerance 1e-12 of its 1e3 s): 3e-5 J/kg, 1.5e-5 J/kg/s over 2 s.
+  EXPECT_NEAR(st.d_energy_d_arrive, central(&TimeWindows::arrive_s, 1.0), 1.5e-5);
+}
+
+// A latest time 0.7 ms above the fastest run's time at a signal the fastest run passes on its
+// final brake (random campaign, seed 5, scenario 0, set 6;
+// tests/random_windows/within-1ms-leader-on-the-brake.toml). The single journey passes x_4 on
+// its final brake too, so its split at the natural time has no second half that goes on
+// braking; with brake exits the first half brakes into x_4 and the second brakes on to rest
+// (kWaitEnd below zero), and the continuation starts from there. The answer: power, coast 12 m,
+// brake into x_4, brake to rest, wait at x_n. Checked independently: the forward integration,
+// Pontryagin's conditions on the returned lines, and the sensitivities by central differences.
+TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsOnItsBrakeIsSolved) {
+  const Train tr{3.2844201765234402, 0.38961707301554649, 0.0011395257542037417, 0.0,
+                 9.1229937938062707e-06};
+  const Track tk{{0.0, 418.60000000000002, 556.60000000000002, 993.20000000000005, 1534.7, 1793.2}};
+  const TimeWindows w = TimeWindows::leader({0.0, 42.396999999999998, 47.440292627247423,
+                                             69.863596403054245, 98.024498178836353,
+                                             139.04300000000001});
+  const FastestRun fr = fastest_run(PhaseIntegrals(tr), tk);
+  ASSERT_LT(fr.switch_position_m, tk.signals_m[4]);  // x_4 lies on the fastest run's brake
+  const double delta_s = w.latest_s[4] - fr.signal_times_s[4];
+  ASSERT_GT(delta_s, 0.0);
+  ASSERT_LT(delta_s, 1e-3);
+  const Strategy st = SingleTrainSolver().solve(tr, tk, w);
+  ASSERT_TRUE(st.ok()) << st.short_report();
+  ASSERT_EQ(st.active, std::vector<int>{4});
+  ASSERT_EQ(st.blocks.size(), 2u);
+  EXPECT_EQ(st.signal_times_s[4], w.latest_s[4]);
+  for (int j = 1; j < 4; ++j) EXPECT_LE(st.signal_times_s[j], w.latest_s[j]) << j;
+  expect_forward_agrees(tr, tk, w, st);
+  // Pontryagin: block 0 powers to w, coasts to where its line lambda v - mu is zero and brakes
+  // below it (the line passes through (w, phi(w)), steeper than phi there); through x_4 the
+  // train brakes on, on the line lambda_1 v of the block after it, equal to block 0's there
+  // (continuity of the costate L / (Q + r) of a brake); then it waits at x_n.
+  ASSERT_EQ(st.phases.size(), 5u);
+  const PhaseKind kinds[5] = {PhaseKind::kPower, PhaseKind::kCoast, PhaseKind::kBrake,
+                              PhaseKind::kBrake, PhaseKind::kWait};
+  for (int p = 0; p < 5; ++p) EXPECT_EQ(st.phases[p].kind, kinds[p]) << p;
+  const Block& b0 = st.blocks[0];
+  const Block& b1 = st.blocks[1];
+  const double ws = st.phases[0].v_end_mps, vb = st.phases[1].v_end_mps, v4 = st.signal_speeds_mps[4];
+  EXPECT_CLOSE(b0.lambda * ws - b0.mu, tr.phi(ws), 1e-9);
+  EXPECT_GT(b0.lambda, tr.phi_slope(ws));
+  EXPECT_NEAR(b0.lambda * vb - b0.mu, 0.0, 1e-9 * b0.mu);
+  EXPECT_CLOSE(b1.lambda * v4 - b1.mu, b0.lambda * v4 - b0.mu, 1e-9, 1e-9 * b0.mu);
+  EXPECT_LT(b1.lambda, 0.0);
+  EXPECT_EQ(b1.mu, 0.0);
+  EXPECT_GT(st.phases[4].t_end_s - st.phases[4].t_start_s, 1.0);
+  EXPECT_LT(st.d_energy_d_latest[4], -100.0);
+  // J ~ J0 - c sqrt(s - s_fastest) here too: central differences with h = delta / 8 err by
+  // ~2e-3 of |J'| (see the test above); each energy carries |dJ/ds_4| (9e2 J/kg/s) times the
+  // time rounding of its block (1e-12 of 1e2 s), 1e-7 J/kg, 1e-3 J/kg/s over 2 h.
+  const double h = delta_s / 8.0;
+  auto central = [&](double TimeWindows::*field, int j, double step) {
+    double e[2];
+    for (int k = 0; k < 2; ++k) {
+      TimeWindows v = w;
+      double& t = j < 0 ? v.*field : v.latest_s[j];
+      t += k == 0 ? step : -step;
+      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
+      EXPECT_TRUE(s.ok()) << s.short_report();
+      e[k] = s.energy;
+    }
+    return (e[0] - e[1]) / (2.0 * step);
+  };
+  EXPECT_CLOSE(st.d_energy_d_latest[4], central(nullptr, 4, h), 3e-3);
+  EXPECT_CLOSE(st.d_energy_d_depart, central(&TimeWindows::depart_s, -1, h), 3e-3);
+  // The wait at x_n absorbs a later arrival: no cost.
+  EXPECT_EQ(st.d_energy_d_arrive, 0.0);
+  EXPECT_NEAR(central(&TimeWindows::arrive_s, -1, 1.0), 0.0, 1e-6);
+}
+
 // The mirror image: an earliest time at the latest possible time at a signal passed under
 // full power leaves the latest run, a wait at x_0 and then the fastest run.
 TEST(SingleTrainSolver, EarliestTimeAtTheLatestPossibleTimeGivesTheLatestRun) {
@@ -1274,6 +1418,7 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
         case BlockShape::kWaitEnd: w = -0.5 + 2.5 * u(rng); sg = 0.5 * u(rng); break;
         case BlockShape::kFastest:
         case BlockShape::kFastestTail: w = u(rng); sg = 0.01 * u(rng); break;
+        case BlockShape::kPeakExitLine: w = xi_of(0.3, 0.95); sg = u(rng) - 0.5; break;
         case BlockShape::kCount: break;
       }
       // A quarter of the end speeds lie within e^-5 to e^-20 of the top speed, where the
@@ -1320,6 +1465,56 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
   for (int s = 0; s < kShapeCount; ++s)
     EXPECT_GE(per_shape[s], 200) << to_string(static_cast<BlockShape>(s));
   std::printf("[ jacobian ] %d entries checked, %d skipped\n", checked, skipped);
+}
+
+// kPeakExitLine is kPeak with another unknown for the same line (its value at the exit speed
+// instead of the cut depth): on random peaks of a middle block, the block drawn in the new
+// shape from the line's value at its exit is the same trajectory (distance, time, energy,
+// line), so the continuation's switch into it (PinOperations::switch_shape) is continuous.
+TEST(SingleTrainSolver, PeakExitLineIsThePeaksTrajectory) {
+  using namespace detail;
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const SolverTolerances tol;
+  int compared = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Train tr = random_train(rng);
+    const PhaseIntegrals integrals(tr);
+    const double v_top = integrals.top_speed_mps();
+    const LineScale scale(tr, v_top);
+    std::vector<BlockSpec> specs(3);
+    for (int b = 0; b < 3; ++b) {
+      specs[b].length_m = 500.0 + 5000.0 * u(rng);
+      specs[b].time_s = specs[b].length_m / (v_top * (0.2 + 0.6 * u(rng)));
+      specs[b].first = b == 0;
+      specs[b].final = b == 2;
+    }
+    const BlockModel model(integrals, tol, specs, trial % 2 == 1);
+    std::vector<double> z(Unknowns::size_for(3));
+    const double w = v_top * (0.3 + 0.65 * u(rng));
+    z[Unknowns::index(1, Unknowns::kW)] = coord_of(w, v_top);
+    // Cut depths down to -1e4 (the fold's range), exit speeds below w.
+    z[Unknowns::index(1, Unknowns::kSigma)] = -std::pow(10.0, -3.0 + 7.0 * u(rng));
+    z[Unknowns::index(0, Unknowns::kU)] = coord_of(v_top * (0.1 + 0.85 * u(rng)), v_top);
+    z[Unknowns::index(1, Unknowns::kU)] = coord_of(w * (1.0 - std::pow(10.0, -6.0 + 5.0 * u(rng))), v_top);
+    const BlockTrajectory peak = model.trajectory(1, Unknowns(z), BlockShape::kPeak);
+    if (!peak.finite) continue;
+    const double u_out = model.u_out(Unknowns(z), 1);
+    std::vector<double> z2 = z;
+    z2[Unknowns::index(1, Unknowns::kSigma)] =
+        (peak.lambda.value() * u_out - peak.mu.value()) / scale.mu_ref;
+    const BlockTrajectory alt = model.trajectory(1, Unknowns(z2), BlockShape::kPeakExitLine);
+    ASSERT_TRUE(alt.finite);
+    EXPECT_CLOSE(alt.distance_m.value(), peak.distance_m.value(), 1e-12);
+    EXPECT_CLOSE(alt.time_s.value(), peak.time_s.value(), 1e-12);
+    EXPECT_CLOSE(alt.energy, peak.energy, 1e-12);
+    // The line from two of its points, one of them (u_out) within 1e-6 of w: its slope carries
+    // the rounding of w - u_out (eps w / (w - u_out), up to 2e-10).
+    EXPECT_CLOSE(alt.lambda.value(), peak.lambda.value(), 1e-9);
+    EXPECT_CLOSE(alt.lambda.value() * w - alt.mu.value(), tr.phi(w), 1e-9);
+    ++compared;
+  }
+  EXPECT_GE(compared, 1000);
 }
 
 // The Newton step of a long chain is solved by banded LU (inner/banded_lu.hpp): on random
