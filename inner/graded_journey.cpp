@@ -441,6 +441,60 @@ class Run {
     power_end_segment_ = segment_from(x_hold);
   }
   const std::string& message() const { return message_; }
+  const std::vector<Interruption>& interruptions() const { return interruptions_; }
+
+  // A pinned block's hold at V from x_hold (after start_hold_at, or on a Run without power from
+  // rest) to x_stop (its pin, or x_n), interrupted at every steep stretch in between as
+  // prepare() interrupts the unpinned hold: a coast or full power from the hold back to V with
+  // alpha = V, resuming before x_stop. A stretch that reaches x_stop, or that no interruption
+  // resumes from before x_stop, ends the block's holds: coast_limit_m() is its start (the
+  // junction through the pin, or the final coast, begins before it and crosses it). Additive
+  // (pinsteep): prepare() and interrupt() are unchanged.
+  RunStatus interrupt_block(double x_hold, double x_stop) {
+    interruptions_.clear();
+    coast_limit_ = x_stop;
+    x_free_ = x_hold;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    auto seg = [&](int k) -> const Segment& { return line_->segments[k]; };
+    int k = segment_from(x_hold);
+    if (steep(seg(k))) {
+      message_ = "the hold at " + fmt(V_) + " m/s after a pin begins on a segment steep at it (x = " +
+                 fmt(seg(k).x0_m) + " m)";
+      return RunStatus::kUnsupported;
+    }
+    double x_free = x_hold;
+    while (k < n_seg && seg(k).x0_m < x_stop) {
+      if (!steep(seg(k))) {
+        ++k;
+        continue;
+      }
+      const bool down = steep_down(seg(k));
+      int last = k;
+      while (last + 1 < n_seg && seg(last + 1).x0_m < x_stop && steep(seg(last + 1))) {
+        if (steep_down(seg(last + 1)) != down) {
+          message_ = "a steep downhill next to a steep uphill at x = " + fmt(seg(last + 1).x0_m) + " m";
+          return RunStatus::kUnsupported;
+        }
+        ++last;
+      }
+      if (!(seg(last).x1_m < x_stop)) {
+        coast_limit_ = seg(k).x0_m;
+        break;
+      }
+      Interruption in;
+      in.kind = down ? PhaseKind::kCoast : PhaseKind::kPower;
+      in.stretch_first = k;
+      in.stretch_last = last;
+      in.x_free_m = x_free;
+      const RunStatus st = interrupt_before(in, x_free, x_stop);
+      if (st != RunStatus::kOk) return st;
+      x_free = in.x_b_m;
+      interruptions_.push_back(in);
+      k = in.crossed_last + 1;
+    }
+    x_free_ = x_free;
+    return RunStatus::kOk;
+  }
 
   // Hold (with its interruptions) from the end of the power to x_c >= x_free_m(), coast until
   // alpha = 0, brake to rest. The result is the stop position minus x_n (> 0 also when the coast
@@ -785,6 +839,41 @@ class Run {
     if (!f_root || !(std::abs(*f_root) <= 1e-6 * V_)) {
       message_ = where + ": the point where the hold resumes jumps at x = " + fmt(*x_a) +
                  " m (no coast or power point lets it resume with alpha = V)";
+      return RunStatus::kUnsupported;
+    }
+    in.x_a_m = *x_a;
+    return RunStatus::kOk;
+  }
+
+  // interrupt() for a pinned block's hold (interrupt_block): x_a in [x_free, start of the
+  // stretch], never on a power from rest, and the hold resumes before x_stop (an interruption
+  // that would resume after the pin is no root). Additive (pinsteep).
+  RunStatus interrupt_before(Interruption& in, double x_free, double x_stop) {
+    const double g_s = line_->segments[in.stretch_first].x0_m;
+    const std::string where = std::string("the steep ") +
+                              (in.kind == PhaseKind::kCoast ? "downhill" : "uphill") +
+                              " from x = " + fmt(g_s) + " m in a pinned block (hold speed " + fmt(V_) + " m/s)";
+    auto F = [&](double x_a) -> std::optional<double> {
+      const auto r = interruption_residual(in, x_a);
+      if (r && !(in.x_b_m < x_stop)) return std::nullopt;
+      return r;
+    };
+    const auto f0 = F(g_s);
+    if (!f0) {
+      message_ = where + ": the hold does not resume after it before x = " + fmt(x_stop) + " m";
+      return RunStatus::kUnsupported;
+    }
+    const BackBracket br = bracket_backwards(F, g_s, *f0, x_free, 60);
+    if (!br.found()) {
+      message_ = where + ": no coast or power point after x = " + fmt(x_free) + " m lets the hold resume";
+      return RunStatus::kUnsupported;
+    }
+    auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+    const auto x_a = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
+    if (!x_a) return RunStatus::kFailed;
+    const auto f_root = F(*x_a);
+    if (!f_root || !(std::abs(*f_root) <= 1e-6 * V_)) {
+      message_ = where + ": the point where the hold resumes jumps at x = " + fmt(*x_a) + " m";
       return RunStatus::kUnsupported;
     }
     in.x_a_m = *x_a;
@@ -1161,7 +1250,10 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
     const Segment& s = line.segments[k];
     const PhaseIntegrals& I = line.of(s);
     const double len = s.x1_m - x;
-    if (x >= x_pin && (coast ? v > V2 : v < V2)) {
+    // The hold at V2 can begin only where V2 is not steep (a coast then slows towards V2, full
+    // power speeds up towards it); across a steep segment the arc goes on.
+    const bool holdable = I.train().resistance(V2) > 0.0 && I.train().phi(V2) < traction(V2);
+    if (x >= x_pin && holdable && (coast ? v > V2 : v < V2)) {
       const ArcIntegrals a = coast ? I.coast(v, V2) : I.power(v, V2);
       if (a.distance_m <= len) {
         J.arcs.push_back({kind, k, x, x + a.distance_m, v, V2, a.time_s, a.energy, lambda, false, mu});
@@ -1171,7 +1263,16 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
     }
     const auto w = Run::arc_end_speed(I, kind, v, len, line.equilibrium_of(s));
     if (!w) return std::nullopt;
-    if (x < x_pin && (coast ? *w <= V2 : *w >= V2)) return std::nullopt;
+    // Before the pin the arc stays on its side of V2, but where this or a later segment before the pin is
+    // steep at V2 (a coast speeds up there, full power slows down) and can bring it back.
+    if (x < x_pin && (coast ? *w <= V2 : *w >= V2)) {
+      bool back = false;
+      for (int k2 = k; k2 < n_seg && line.segments[k2].x0_m < x_pin && !back; ++k2) {
+        const Train& sh = line.of(line.segments[k2]).train();
+        back = coast ? !(sh.resistance(V2) > 0.0) : !(sh.phi(V2) < traction(V2));
+      }
+      if (!back) return std::nullopt;
+    }
     const ArcIntegrals a = coast ? I.coast(v, *w) : I.power(v, *w);
     J.arcs.push_back({kind, k, x, s.x1_m, v, *w, a.time_s, a.energy, lambda, false, mu});
     if (*w != v) alpha = alpha_at(I, *w);
@@ -1217,65 +1318,131 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
   }
   std::vector<Run> runs;
   for (double v : V) runs.emplace_back(line, train, v);
-  const RunStatus s1 = runs[0].prepare();
-  if (s1 == RunStatus::kUnsupported) return unsupported(runs[0].message());
-  if (s1 != RunStatus::kOk) return unsupported("no hold before the first pin (power would meet the coast)");
-  for (const Segment& s : line.segments) {
-    int blk = 0;
-    while (blk < m && s.x0_m >= x_pin(blk)) ++blk;
-    if (runs[blk].steep(s))
-      return unsupported("a segment steep at the hold speed (x = " + fmt(s.x0_m) + " m) in a pinned run");
+  // Block 0: the power from rest and the hold at V[0] with its interruptions, as the unpinned
+  // run builds them, on the line up to the first pin (there the block ends: a steep stretch
+  // that reaches it, or that no interruption resumes from before it, is crossed by the junction).
+  Line head_line = line;
+  {
+    size_t k_pin = 0;
+    while (k_pin < line.segments.size() && line.segments[k_pin].x0_m < x_pin(0)) ++k_pin;
+    head_line.segments.resize(k_pin);
   }
-  std::vector<Arc> head = runs[0].power_arcs();
+  Run first(head_line, train, V[0]);
+  const RunStatus s1 = first.prepare();
+  if (s1 == RunStatus::kUnsupported) return unsupported(first.message() + " before the pin at signal " +
+                                                        std::to_string(pins[0].signal));
+  if (s1 != RunStatus::kOk) return unsupported("no hold before the first pin (power would meet the coast)");
+  std::vector<Arc> head = first.power_arcs();
   for (Arc& a : head) a.mu = train.psi(V[0]);
-  double x_lo = runs[0].x_power_end_m();
+  double x_lo = first.x_power_end_m();
   std::vector<double> lambda_at_hold = {train.phi_slope(V[0]) - line.segments[segment_at(line, x_lo)].accel_mps2};
-  for (int i = 0; i < m; ++i) {
-    const PhaseKind kind = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
-    const double xp = x_pin(i);
-    if (kind == PhaseKind::kPower && std::min(V[i], V[i + 1]) < runs[0].force_speed())
-      return unsupported("the force limit in the power through a pin");
-    if (!(x_lo < xp)) return unsupported("no hold before the pin at signal " + std::to_string(pins[i].signal));
-    Junction J;
-    auto F = [&](double x_s) {
-      auto r = junction_residual(line, train, kind, V[i], V[i + 1], x_s, xp, J);
-      if (r && !(J.x_hold_m < x_pin(i + 1))) return std::optional<double>();
-      return r;
-    };
-    // Back from the pin by doubling steps to a change of sign; where the junction no longer
-    // reaches V2 after the pin, bisect towards the last point where it does.
-    const auto f0 = F(xp);
-    if (!f0) return unsupported("no hold after the pin at signal " + std::to_string(pins[i].signal));
-    const BackBracket br = bracket_backwards(F, xp, *f0, x_lo, 80);
-    if (!br.found())
-      return unsupported("no switch point before the pin at signal " + std::to_string(pins[i].signal) +
-                         " leads to the hold after it");
-    auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
-    const auto x_s = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
-    if (!x_s || !F(*x_s)) return out;
-    for (int k = segment_at(line, x_lo); k < static_cast<int>(line.segments.size()) &&
-                                         line.segments[k].x0_m < *x_s; ++k) {
-      const Segment& s = line.segments[k];
-      const double a0 = std::max(s.x0_m, x_lo), a1 = std::min(s.x1_m, *x_s);
-      if (a1 > a0) {
-        const ArcIntegrals h = line.of(s).hold(V[i], a1 - a0);
-        head.push_back({PhaseKind::kHold, k, a0, a1, V[i], V[i], h.time_s, h.energy,
-                        train.phi_slope(V[i]) - s.accel_mps2, false, train.psi(V[i])});
+  // The holds at V[i] from x_lo to x_to, with the block's interruptions on the way.
+  auto append_block = [&](const Run& r, int i, double x_to) {
+    const double mu = train.psi(V[i]);
+    auto hold = [&](double a0_m, double a1_m) {
+      for (int k = segment_at(line, a0_m); k < static_cast<int>(line.segments.size()) &&
+                                           line.segments[k].x0_m < a1_m; ++k) {
+        const Segment& s = line.segments[k];
+        const double a0 = std::max(s.x0_m, a0_m), a1 = std::min(s.x1_m, a1_m);
+        if (a1 > a0) {
+          const ArcIntegrals h = line.of(s).hold(V[i], a1 - a0);
+          head.push_back({PhaseKind::kHold, k, a0, a1, V[i], V[i], h.time_s, h.energy,
+                          train.phi_slope(V[i]) - s.accel_mps2, false, mu});
+        }
       }
+    };
+    double x = x_lo;
+    for (const Interruption& in : r.interruptions()) {
+      hold(x, in.x_a_m);
+      for (Arc a : in.arcs) {
+        a.mu = mu;
+        head.push_back(a);
+      }
+      x = in.x_b_m;
     }
+    hold(x, x_to);
+  };
+  Run* block = &first;
+  for (int i = 0; i < m; ++i) {
+    const double xp = x_pin(i);
+    const std::string at_pin = "the pin at signal " + std::to_string(pins[i].signal);
+    if (i > 0) {
+      block = &runs[i];
+      block->start_hold_at({}, x_lo);
+      const RunStatus st = block->interrupt_block(x_lo, xp);
+      if (st == RunStatus::kUnsupported) return unsupported(block->message() + " before " + at_pin);
+      if (st != RunStatus::kOk) return out;
+    }
+    // The junction begins on the block's last hold: after its last interruption, before the pin
+    // and before a steep stretch the hold does not resume after. Back from there by doubling
+    // steps to a change of sign; where the junction no longer reaches V2 after the pin, bisect
+    // towards the last point where it does. Its arc is a coast through an active latest time
+    // and full power through an earliest one; where a steep stretch reaches the pin it may be
+    // the stretch's interruption instead (a coast across a steep downhill, full power up a steep
+    // uphill) that resumes at the other block's hold; and where none begins after the block's
+    // last interruption, one may begin before it and cross that stretch too.
+    Junction J;
+    auto try_junction = [&](PhaseKind kind) -> std::string {
+      if (kind == PhaseKind::kPower && std::min(V[i], V[i + 1]) < runs[0].force_speed())
+        return "the force limit in the power through a pin";
+      auto F = [&](double x_s) {
+        auto r = junction_residual(line, train, kind, V[i], V[i + 1], x_s, xp, J);
+        if (r && !(J.x_hold_m < x_pin(i + 1))) return std::optional<double>();
+        return r;
+      };
+      const double x_free = block->x_free_m(), x_top = std::min(xp, block->coast_limit_m());
+      if (!(x_free < x_top)) return "no hold before " + at_pin;
+      const auto f0 = F(x_top);
+      if (!f0) return "no hold after " + at_pin;
+      const BackBracket br = bracket_backwards(F, x_top, *f0, x_free, 80);
+      if (!br.found()) return "no switch point before " + at_pin + " leads to the hold after it";
+      auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
+      const auto x_s = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
+      if (!x_s || !F(*x_s)) return "the switch point before " + at_pin + " does not settle";
+      append_block(*block, i, *x_s);
+      return {};
+    };
+    const PhaseKind natural = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
+    const PhaseKind other = natural == PhaseKind::kCoast ? PhaseKind::kPower : PhaseKind::kCoast;
+    std::string why = try_junction(natural);
+    const std::string first_why = why;
+    while (!why.empty()) {
+      if (block->coast_limit_m() < xp) why = try_junction(other);
+      if (why.empty() || !block->interrupted()) break;
+      block->drop_last_interruption();
+      why = try_junction(natural);
+    }
+    if (!why.empty()) return unsupported(first_why);
     head.insert(head.end(), J.arcs.begin(), J.arcs.end());
     x_lo = J.x_hold_m;
     lambda_at_hold.push_back(train.phi_slope(V[i + 1]) - line.segments[segment_at(line, x_lo)].accel_mps2);
   }
   Run& last = runs[m];
   last.start_hold_at(head, x_lo);
+  {
+    const RunStatus st = last.interrupt_block(x_lo, x_end);
+    if (st == RunStatus::kUnsupported)
+      return unsupported(last.message() + " after the pin at signal " + std::to_string(pins[m - 1].signal));
+    if (st != RunStatus::kOk) return out;
+  }
   auto g = [&](double xc) { return last.finish(xc); };
-  const double g_lo = g(x_lo);
+  double g_lo = g(last.x_free_m());
+  // Where the final coast must begin before an interruption, it replaces it (as in run_at).
+  while (!(g_lo < 0.0) && last.interrupted()) {
+    last.drop_last_interruption();
+    g_lo = g(last.x_free_m());
+  }
   if (!(g_lo < 0.0)) return unsupported("no hold after the pin at signal " + std::to_string(pins[m - 1].signal) +
                                         " (a coast into the final brake)");
-  const double g_hi = g(x_end);
-  if (!(g_hi >= 0.0)) return out;
-  const auto xc = root(g, x_lo, x_end, g_lo, g_hi);
+  const double x_hi = last.coast_limit_m();
+  const double g_hi = g(x_hi);
+  if (!(g_hi >= 0.0)) {
+    if (x_hi < x_end)
+      return unsupported("the final coast from the start of the steep section at x = " + fmt(x_hi) +
+                         " m stops before x_n");
+    return out;
+  }
+  const auto xc = root(g, last.x_free_m(), x_hi, g_lo, g_hi);
   if (!xc) return out;
   if (!(std::abs(last.finish(*xc)) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
   out.rb.arcs = last.arcs();
@@ -1348,6 +1515,19 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
       }
       PinnedRun other = eval(y);
       if (other.status == RunStatus::kOk || cur.status != RunStatus::kUnsupported) {
+        z = y;
+        cur = std::move(other);
+      }
+    }
+    // Steep stretches make a block's shape depend on its hold speed (an interruption that
+    // resumes before the pin, a final coast that overshoots x_n): where neither guess has one,
+    // smaller steps across the pins.
+    for (double step : {0.995, 0.999}) {
+      if (cur.status != RunStatus::kUnsupported) break;
+      std::vector<double> y(m + 1, V_alone);
+      for (int b = 1; b <= m; ++b) y[b] = y[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? step : 1.0 / step);
+      PinnedRun other = eval(y);
+      if (other.status == RunStatus::kOk) {
         z = y;
         cur = std::move(other);
       }

@@ -557,6 +557,156 @@ TEST(GradedTrack, ForceLimitedStart) {
   EXPECT_GT(level_forced.energy, level_unlimited.energy);
 }
 
+// A binding window on a line with a steep stretch (25 per mille up, -6 per mille down, 2 km)
+// in a pinned block: block 0 (the stretch at 4-6 km, the pin at 10 km), the stretch across the
+// pin (9-11 km: the junction's arc crosses it), and the final block (14-16 km). The block's
+// hold at its own V_b is interrupted as the unpinned hold is (a coast or full power from the
+// hold back to V_b with alpha = V_b). Checked: the controls forward-integrated, the pinned
+// signal at its bound, the multiplier and dJ/dt_n against central differences, each block's
+// mu = psi(V_b) and the multiplier mu+ - mu-, and the interruption in the block it belongs to.
+struct SteepPinCase {
+  double permille, start_m, shift_s, T;
+  bool latest;
+};
+
+std::vector<SteepPinCase> steep_pin_cases() {
+  std::vector<SteepPinCase> cases;
+  for (double permille : {25.0, -6.0})
+    for (double shift : {10.0, 30.0})
+      for (bool latest : {true, false})
+        for (double T : {1000.0, 1300.0}) {
+          if (permille == 25.0 && shift == 30.0 && latest && T == 1000.0) continue;  // infeasible
+          cases.push_back({permille, 4000.0, shift, T, latest});
+        }
+  // The stretch across the pin (the junction crosses it), and in the final block.
+  for (const SteepPinCase& c : {SteepPinCase{25.0, 9000.0, 10.0, 1000.0, true},
+                                SteepPinCase{25.0, 9000.0, 30.0, 1000.0, true},
+                                SteepPinCase{25.0, 9000.0, 10.0, 1300.0, false},
+                                SteepPinCase{25.0, 9000.0, 30.0, 1300.0, false},
+                                SteepPinCase{-6.0, 9000.0, 10.0, 1000.0, true},
+                                SteepPinCase{-6.0, 9000.0, 30.0, 1300.0, true},
+                                SteepPinCase{-6.0, 9000.0, 10.0, 1300.0, false},
+                                SteepPinCase{-6.0, 14000.0, 2.0, 1000.0, false}})
+    cases.push_back(c);
+  return cases;
+}
+
+TimeWindows steep_pin_windows(const Strategy& alone, const SteepPinCase& c) {
+  TimeWindows w = TimeWindows::unconstrained(2, 0.0, c.T);
+  (c.latest ? w.latest_s : w.earliest_s)[1] = alone.signal_times_s[1] + (c.latest ? -c.shift_s : c.shift_s);
+  return w;
+}
+
+TEST(GradedTrack, SteepStretchInAPinnedBlock) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  for (const SteepPinCase& c : steep_pin_cases()) {
+    SCOPED_TRACE(std::to_string(c.permille) + " per mille from " + std::to_string(c.start_m) + " m, " +
+                 (c.latest ? "latest" : "earliest") + " shifted " + std::to_string(c.shift_s) + " s, T = " +
+                 std::to_string(c.T) + " s");
+    const Track track = steep_line(c.permille, c.start_m);
+    const Strategy alone = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T));
+    ASSERT_TRUE(alone.ok()) << alone.message;
+    const TimeWindows w = steep_pin_windows(alone, c);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    ASSERT_EQ(st.blocks.size(), 2u);
+    EXPECT_GT(st.energy, alone.energy);
+    expect_matches_forward(train, track, w, st);
+    const double bound = c.latest ? w.latest_s[1] : w.earliest_s[1];
+    EXPECT_CLOSE(st.signal_times_s[1], bound, 0.0, 1e-7);
+    // Tangent blocks: mu_b = psi(V_b), the multiplier their difference, of the bound's sign.
+    for (const Block& b : st.blocks) EXPECT_CLOSE(b.mu, train.psi(b.hold_speed_mps), 1e-12);
+    const double mult = (c.latest ? st.d_energy_d_latest : st.d_energy_d_earliest)[1];
+    EXPECT_CLOSE(mult, st.blocks[1].mu - st.blocks[0].mu, 1e-12);
+    EXPECT_TRUE(c.latest ? mult < 0.0 : mult > 0.0) << mult;
+    EXPECT_CLOSE(st.d_energy_d_arrive, -st.blocks[1].mu, 1e-12);
+    // The steep stretch is not held: an interruption (or the junction) crosses it, and where it
+    // lies inside a block, the hold resumes after it at that block's V_b.
+    const double s0 = c.start_m, s1 = c.start_m + 2000.0;
+    for (const Phase& ph : st.phases)
+      if (ph.kind == PhaseKind::kHold) {
+        EXPECT_TRUE(ph.x_end_m <= s0 || ph.x_start_m >= s1) << ph.x_start_m;
+      }
+    if (s1 < 10000.0 || s0 > 10000.0) {
+      const int b = s1 < 10000.0 ? 0 : 1;
+      bool resumed = false;
+      for (size_t i = 1; i < st.phases.size(); ++i)
+        if (st.phases[i].kind == PhaseKind::kHold && st.phases[i - 1].kind != PhaseKind::kHold &&
+            st.phases[i].x_start_m >= s1 && st.phases[i].x_start_m < (b == 0 ? 10000.0 : 20000.0)) {
+          resumed = true;
+          EXPECT_CLOSE(st.phases[i].v_start_mps, st.blocks[b].hold_speed_mps, 1e-12);
+          EXPECT_EQ(st.phases[i - 1].kind, c.permille > 0.0 ? PhaseKind::kPower : PhaseKind::kCoast);
+        }
+      EXPECT_TRUE(resumed || b == 1);  // in the final block the final coast may cross it
+    }
+    // Central differences (h = 0.01 s, as in BindingWindowsOnRollingLine...).
+    const double h = 0.01;
+    TimeWindows wp = w, wm = w;
+    (c.latest ? wp.latest_s : wp.earliest_s)[1] += h;
+    (c.latest ? wm.latest_s : wm.earliest_s)[1] -= h;
+    const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
+    ASSERT_TRUE(sp.ok() && sm.ok()) << sp.message << " / " << sm.message;
+    EXPECT_CLOSE((sp.energy - sm.energy) / (2.0 * h), mult, 1e-6);
+    TimeWindows ap = w, am = w;
+    ap.arrive_s += h;
+    am.arrive_s -= h;
+    const Strategy tp = solver.solve(train, track, ap), tm = solver.solve(train, track, am);
+    ASSERT_TRUE(tp.ok() && tm.ok()) << tp.message << " / " << tm.message;
+    EXPECT_CLOSE((tp.energy - tm.energy) / (2.0 * h), st.d_energy_d_arrive, 1e-6);
+  }
+}
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+// The same runs against the IPOPT transcription with the same windows (reference/): ttsep's
+// energy at or below the reference's, within its mesh error (the difference of two meshes).
+TEST(GradedTrack, SteepStretchInAPinnedBlockMatchesTheReference) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  int compared = 0;
+  for (const SteepPinCase& c : steep_pin_cases()) {
+    if (c.T != 1000.0 || (c.shift_s != 10.0 && c.start_m != 14000.0)) continue;  // one of each shape
+    SCOPED_TRACE(std::to_string(c.permille) + " per mille from " + std::to_string(c.start_m) + " m, " +
+                 (c.latest ? "latest" : "earliest"));
+    const Track track = steep_line(c.permille, c.start_m);
+    const Strategy alone = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T));
+    ASSERT_TRUE(alone.ok()) << alone.message;
+    const TimeWindows w = steep_pin_windows(alone, c);
+    const Strategy exact = solver.solve(train, track, w);
+    ASSERT_TRUE(exact.ok()) << exact.message;
+    reference::ReferenceProblem p;
+    p.signals_m = track.signals_m;
+    for (const GradientChange& g : track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
+    reference::ReferenceTrain rt;  // the seed train
+    rt.power_w_per_kg = train.power_w_per_kg;
+    rt.brake_mps2 = train.brake_mps2;
+    rt.r0_mps2 = train.r0_mps2;
+    rt.r1_per_s = train.r1_per_s;
+    rt.r2_per_m = train.r2_per_m;
+    rt.arrive_s = c.T;
+    rt.earliest_s.assign(3, -kInf);
+    rt.latest_s.assign(3, kInf);
+    (c.latest ? rt.latest_s : rt.earliest_s)[1] = c.latest ? w.latest_s[1] : w.earliest_s[1];
+    p.trains = {rt};
+    ASSERT_EQ(p.validate(), "");
+    std::vector<double> e;
+    for (double k : {10.0, 20.0}) {
+      reference::ReferenceOptions o;
+      o.points_per_km = k;
+      const reference::ReferenceSummary r = reference::solve_reference(p, o);
+      ASSERT_TRUE(r.ok()) << r.short_report();
+      e.push_back(r.total_energy);
+    }
+    EXPECT_LE(exact.energy, e[1] * (1.0 + 1e-9)) << exact.energy << " " << e[1];
+    EXPECT_LE(e[1] - exact.energy, std::abs(e[0] - e[1])) << exact.energy << " " << e[0] << " " << e[1];
+    std::cout << c.permille << " per mille from " << c.start_m << " m, " << (c.latest ? "latest" : "earliest")
+              << ": exact " << exact.energy << ", reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 7);
+}
+#endif
+
 // TTOBench's reference line (48.5 km, a 10 km section of +-5 per mille from 25 km; signals every
 // 2 km) with its VIRM6 (391 t, rho 6 %, 2157 kW, 213.9 kN, 0.66 m/s^2, Davis 5.854 kN,
 // 0.0206 kN/(km/h), 0.001 kN/(km/h)^2, 140 km/h, the line's limit 140 km/h): a force-limited
