@@ -1409,11 +1409,14 @@ TEST_P(ReferenceRealLineTwoTrains, OptimizeWithinTheJointReferencesMeshError) {
   EXPECT_LE(e.total_energy, ref[1].total_energy + mesh_error);
 }
 
-// An uphill with the FLIRT following (the campaign's scenario) and a downhill with the KISS.
+// An uphill with the FLIRT following (the campaign's scenario) and a downhill with the KISS; and
+// -6/+6 per mille with the FLIRT, where the leader's pinned first block has a downhill steep at
+// its hold speed (interrupted by a coast, inner/graded_journey.cpp; refused before).
 INSTANTIATE_TEST_SUITE_P(
     Ttobench, ReferenceRealLineTwoTrains,
     ::testing::Values(ImportedPair{"plus5_virm6_flirt", "00_var_gradient_plus_5", "CH_Stadler_FLIRT_TPF"},
-                      ImportedPair{"minus5_virm6_kiss", "00_var_gradient_minus_5", "CH_Stadler_KISS_SBB"}),
+                      ImportedPair{"minus5_virm6_kiss", "00_var_gradient_minus_5", "CH_Stadler_KISS_SBB"},
+                      ImportedPair{"minusplus6_virm6_flirt", "00_var_gradient_minusplus_6", "CH_Stadler_FLIRT_TPF"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
