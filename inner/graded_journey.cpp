@@ -1226,7 +1226,7 @@ struct Junction {
 
 std::optional<double> junction_residual(const Line& line, const Train& train, PhaseKind kind,
                                         double V1, double V2, double x_s, double x_pin,
-                                        Junction& J) {
+                                        Junction& J, double x_limit = kNoValue) {
   J.arcs.clear();
   const int n_seg = static_cast<int>(line.segments.size());
   const double mu1 = train.psi(V1), mu2 = train.psi(V2);
@@ -1247,6 +1247,9 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
     return w * (traction(w) - L) / (traction(w) - I.train().phi(w));
   };
   for (; k < n_seg; ++k) {
+    // The hold at V2 must begin before x_limit (the next pin): an arc that passes it is no
+    // junction, and it is not followed further (on a long line that is most of its cost).
+    if (x >= x_limit) return std::nullopt;
     const Segment& s = line.segments[k];
     const PhaseIntegrals& I = line.of(s);
     const double len = s.x1_m - x;
@@ -1289,11 +1292,151 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
   return std::nullopt;
 }
 
+// The final block without a hold: from x_s on the hold at V1 the last junction's arc runs on
+// into the final coast and brake. Through an active latest time a coast that brakes where its
+// line reaches zero (the level engine's "pure" final block); through an earliest one full power
+// that switches to the coast after the pin where its line meets phi_a (alpha = v; "peak").
+// mu2 = psi(V2) is the block's price of time (V2 its tangent point, never held); at the pin
+// lambda jumps by (mu2 - mu1) / u, across gradient changes alpha is carried as in the
+// junction. The stop position minus x_n; nullopt where the arc's line reaches its switch before
+// the pin, or the coast stops first.
+std::optional<double> run_to_stop(const Line& line, const Train& train, PhaseKind kind, double V1,
+                                  double V2, double x_s, double x_pin, std::vector<Arc>& arcs,
+                                  double& brake_speed) {
+  arcs.clear();
+  const int n_seg = static_cast<int>(line.segments.size());
+  const double x_end = line.segments.back().x1_m;
+  const double mu1 = train.psi(V1), mu2 = train.psi(V2);
+  int k = segment_at(line, x_s);
+  double x = x_s, v = V1, alpha = V1, mu = mu1;
+  double lambda = train.phi_slope(V1) - line.segments[k].accel_mps2;
+  if (x >= x_pin) {
+    lambda += (mu2 - mu1) / v;
+    mu = mu2;
+  }
+  auto traction = [&](double w) { return std::min(train.power_w_per_kg, train.force_limit_mps2 * w); };
+  const double v_force = train.power_w_per_kg / train.force_limit_mps2;
+  // At the end of segment k (speed v): lambda's jump at the gradient change, and at the pin.
+  auto cross = [&]() {
+    if (k + 1 < n_seg) lambda -= alpha / v * (line.segments[k + 1].accel_mps2 - line.segments[k].accel_mps2);
+    if (x == x_pin) {
+      lambda += (mu2 - mu) / v;
+      mu = mu2;
+    }
+  };
+  if (kind == PhaseKind::kPower) {
+    bool switched = false;
+    for (; k < n_seg && !switched; ++k) {
+      const Segment& s = line.segments[k];
+      const PhaseIntegrals& I = line.of(s);
+      const double len = s.x1_m - x;
+      auto gap = [&](double w) { return I.train().phi(w) - (lambda * w - mu); };  // >= 0 on power
+      const auto w = Run::arc_end_speed(I, PhaseKind::kPower, v, len, line.equilibrium_of(s));
+      if (!w || std::min(v, *w) < v_force) return std::nullopt;
+      // The first zero of the gap on [v, w] (a convex cubic: its end, or its minimum, below 0).
+      double w_end = *w;
+      {
+        const Train& sh = I.train();
+        const double A = 3.0 * sh.r2_per_m, B = 2.0 * sh.r1_per_s, C = sh.r0_mps2 - lambda;
+        const double disc = B * B - 4.0 * A * C;
+        if (A > 0.0 && disc >= 0.0) {
+          const double c = (-B + std::sqrt(disc)) / (2.0 * A);
+          if (c > v && c < w_end && gap(c) < gap(w_end)) w_end = c;
+        }
+      }
+      if (x >= x_pin && !(gap(w_end) > 0.0)) {
+        double w_sw = v;
+        if (gap(v) > 0.0) {
+          const auto r = root(gap, v, w_end, gap(v), gap(w_end));
+          if (!r) return std::nullopt;
+          w_sw = *r;
+        }
+        const ArcIntegrals a = I.power(v, w_sw);
+        if (a.distance_m > 0.0)
+          arcs.push_back({PhaseKind::kPower, k, x, x + a.distance_m, v, w_sw, a.time_s, a.energy, lambda, false, mu});
+        x += a.distance_m;
+        v = alpha = w_sw;
+        switched = true;
+        break;
+      }
+      if (x < x_pin && gap(w_end) < 0.0) return std::nullopt;  // the switch would be before the pin
+      const ArcIntegrals a = I.power(v, *w);
+      arcs.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy, lambda, false, mu});
+      if (*w != v) alpha = *w * (traction(*w) - (lambda * *w - mu)) / (traction(*w) - I.train().phi(*w));
+      x = s.x1_m;
+      v = *w;
+      cross();
+    }
+    if (!switched) return std::nullopt;
+  }
+  // The coast until its line reaches zero (after the pin), as Run::finish's final coast.
+  for (;; ++k) {
+    if (k >= n_seg) return x_end - line.segments.front().x0_m + 1.0;  // passed x_n
+    const Segment& s = line.segments[k];
+    const PhaseIntegrals& I = line.of(s);
+    const double len = s.x1_m - x;
+    const double r_in = I.train().resistance(v);
+    std::optional<double> switch_speed;
+    if (!(alpha > 0.0)) {
+      switch_speed = v;
+    } else if (lambda > 0.0 && r_in != 0.0) {
+      const double u = mu / lambda;
+      const double v_eq = line.equilibrium_of(s);
+      const bool reachable = r_in > 0.0 ? (u <= v && u > v_eq) : (u >= v && u < v_eq);
+      if (reachable && I.coast(v, u).distance_m <= len) switch_speed = u;
+    }
+    if (switch_speed) {
+      if (x < x_pin) return std::nullopt;  // it would brake before the pin
+      const ArcIntegrals c = I.coast(v, *switch_speed);
+      if (c.distance_m > 0.0)
+        arcs.push_back({PhaseKind::kCoast, k, x, x + c.distance_m, v, *switch_speed, c.time_s, 0.0, lambda, false, mu});
+      x += c.distance_m;
+      v = *switch_speed;
+      break;
+    }
+    double w = v;
+    if (r_in != 0.0) {
+      const auto z = Run::arc_end_speed(I, PhaseKind::kCoast, v, len, line.equilibrium_of(s));
+      if (!z) return std::nullopt;
+      w = *z;
+    }
+    const ArcIntegrals c = I.coast(v, w);
+    arcs.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, w, r_in != 0.0 ? c.time_s : len / v, 0.0, lambda, false, mu});
+    if (w != v) alpha = (lambda * w - mu) / I.train().resistance(w);
+    x = s.x1_m;
+    v = w;
+    cross();
+  }
+  brake_speed = v;
+  for (;; ++k) {
+    const Segment& s = line.segments[k];
+    const PhaseIntegrals& I = line.of(s);
+    const double len = s.x1_m - x;
+    const ArcIntegrals full = I.brake(v, 0.0);
+    if (full.distance_m <= len || k + 1 == n_seg) {
+      arcs.push_back({PhaseKind::kBrake, k, x, std::min(x + full.distance_m, s.x1_m), v, 0.0, full.time_s, 0.0,
+                      lambda, false, mu});
+      return x + full.distance_m - x_end;
+    }
+    auto g = [&](double z) { return I.brake(v, z).distance_m - len; };
+    const auto w = root(g, 0.0, v, full.distance_m - len, -len);
+    if (!w) return std::nullopt;
+    const ArcIntegrals b = I.brake(v, *w);
+    arcs.push_back({PhaseKind::kBrake, k, x, s.x1_m, v, *w, b.time_s, 0.0, lambda, false, mu});
+    const double alpha_b = (lambda * *w - mu) / (train.brake_mps2 + I.train().resistance(*w));
+    lambda -= alpha_b / *w * (line.segments[k + 1].accel_mps2 - s.accel_mps2);
+    x = s.x1_m;
+    v = *w;
+  }
+}
+
 // The run of tangent blocks with hold speeds V[b] between the pins, for the residuals of the
 // times: each pin's (t(x_pin) - bound) and the journey's. Shapes not solved yet (a steep
 // segment, a block without a hold, the force limit in a power junction) are kUnsupported.
 struct PinnedRun {
   RunStatus status = RunStatus::kFailed;
+  const char* final_shape = nullptr;  // the final block's shape where it has no hold (else nullptr)
+  double final_tangent_mps = kNoValue;  // and its line's tangent point after the pin
   std::vector<double> residual_s;  // pins, then the journey
   RunBlocks rb;
   std::string message;
@@ -1363,6 +1506,11 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
     hold(x, x_to);
   };
   Run* block = &first;
+  // The last pin's block as the loop leaves it, for a final block without a hold (below).
+  size_t head_mark = 0;
+  double x_lo_mark = x_lo;
+  Run* last_block = block;
+  std::string final_refusal;  // why the final block has no hold
   for (int i = 0; i < m; ++i) {
     const double xp = x_pin(i);
     const std::string at_pin = "the pin at signal " + std::to_string(pins[i].signal);
@@ -1372,6 +1520,11 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
       const RunStatus st = block->interrupt_block(x_lo, xp);
       if (st == RunStatus::kUnsupported) return unsupported(block->message() + " before " + at_pin);
       if (st != RunStatus::kOk) return out;
+    }
+    if (i == m - 1) {
+      head_mark = head.size();
+      x_lo_mark = x_lo;
+      last_block = block;
     }
     // The junction begins on the block's last hold: after its last interruption, before the pin
     // and before a steep stretch the hold does not resume after. Back from there by doubling
@@ -1386,7 +1539,7 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
       if (kind == PhaseKind::kPower && std::min(V[i], V[i + 1]) < runs[0].force_speed())
         return "the force limit in the power through a pin";
       auto F = [&](double x_s) {
-        auto r = junction_residual(line, train, kind, V[i], V[i + 1], x_s, xp, J);
+        auto r = junction_residual(line, train, kind, V[i], V[i + 1], x_s, xp, J, x_pin(i + 1));
         if (r && !(J.x_hold_m < x_pin(i + 1))) return std::optional<double>();
         return r;
       };
@@ -1412,40 +1565,102 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
       block->drop_last_interruption();
       why = try_junction(natural);
     }
+    if (!why.empty() && i == m - 1) {
+      final_refusal = first_why;
+      break;
+    }
     if (!why.empty()) return unsupported(first_why);
     head.insert(head.end(), J.arcs.begin(), J.arcs.end());
     x_lo = J.x_hold_m;
     lambda_at_hold.push_back(train.phi_slope(V[i + 1]) - line.segments[segment_at(line, x_lo)].accel_mps2);
   }
   Run& last = runs[m];
-  last.start_hold_at(head, x_lo);
-  {
+  double brake_speed = kNoValue;
+  if (final_refusal.empty()) {
+    last.start_hold_at(head, x_lo);
     const RunStatus st = last.interrupt_block(x_lo, x_end);
     if (st == RunStatus::kUnsupported)
       return unsupported(last.message() + " after the pin at signal " + std::to_string(pins[m - 1].signal));
     if (st != RunStatus::kOk) return out;
   }
   auto g = [&](double xc) { return last.finish(xc); };
-  double g_lo = g(last.x_free_m());
+  double g_lo = final_refusal.empty() ? g(last.x_free_m()) : kNoValue;
   // Where the final coast must begin before an interruption, it replaces it (as in run_at).
-  while (!(g_lo < 0.0) && last.interrupted()) {
+  while (final_refusal.empty() && !(g_lo < 0.0) && last.interrupted()) {
     last.drop_last_interruption();
     g_lo = g(last.x_free_m());
   }
-  if (!(g_lo < 0.0)) return unsupported("no hold after the pin at signal " + std::to_string(pins[m - 1].signal) +
-                                        " (a coast into the final brake)");
-  const double x_hi = last.coast_limit_m();
-  const double g_hi = g(x_hi);
-  if (!(g_hi >= 0.0)) {
-    if (x_hi < x_end)
-      return unsupported("the final coast from the start of the steep section at x = " + fmt(x_hi) +
-                         " m stops before x_n");
-    return out;
+  if (final_refusal.empty() && !(g_lo < 0.0))
+    final_refusal = "no hold after the pin at signal " + std::to_string(pins[m - 1].signal) +
+                    " (a coast into the final brake)";
+  if (final_refusal.empty()) {
+    const double x_hi = last.coast_limit_m();
+    const double g_hi = g(x_hi);
+    if (!(g_hi >= 0.0)) {
+      if (x_hi < x_end)
+        return unsupported("the final coast from the start of the steep section at x = " + fmt(x_hi) +
+                           " m stops before x_n");
+      return out;
+    }
+    const auto xc = root(g, last.x_free_m(), x_hi, g_lo, g_hi);
+    if (!xc) return out;
+    if (!(std::abs(last.finish(*xc)) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
+    out.rb.arcs = last.arcs();
+    brake_speed = last.brake_speed_mps();
+  } else {
+    // The final block without a hold (run_to_stop): the last junction's start x_s is the root
+    // of the stop at x_n, on the last pin's block's hold. Its arc is the pin's (a coast through
+    // a latest time, full power through an earliest one), or a coast through an earliest time
+    // where even the coast from the pin itself stops beyond x_n (the level engine's "pure").
+    const int i = m - 1;
+    head.resize(head_mark);
+    x_lo = x_lo_mark;
+    std::vector<Arc> tail;
+    PhaseKind kind = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
+    std::optional<double> x_s;
+    for (int attempt = 0; attempt < 2 && !x_s; ++attempt) {
+      if (attempt == 1) {
+        if (kind == PhaseKind::kCoast) break;
+        kind = PhaseKind::kCoast;
+      }
+      if (kind == PhaseKind::kPower && std::min(V[i], V[m]) < runs[0].force_speed()) continue;
+      auto F = [&](double x) { return run_to_stop(line, train, kind, V[i], V[m], x, x_pin(i), tail, brake_speed); };
+      const double x_free = last_block->x_free_m(), x_top = std::min(x_pin(i), last_block->coast_limit_m());
+      if (!(x_free < x_top)) continue;
+      const auto f0 = F(x_top);
+      if (!f0) continue;
+      const BackBracket br = bracket_backwards(F, x_top, *f0, x_free, 80);
+      if (!br.found()) continue;
+      auto Fv = [&](double x) { return F(x).value_or(kNoValue); };
+      const auto r = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
+      if (!r) return out;
+      const auto miss = F(*r);
+      if (!miss || !(std::abs(*miss) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
+      x_s = r;
+    }
+    if (!x_s) return unsupported(final_refusal);
+    append_block(*last_block, i, *x_s);
+    head.insert(head.end(), tail.begin(), tail.end());
+    out.rb.arcs = head;
+    out.final_shape = kind == PhaseKind::kCoast ? "pure" : "peak";
+    lambda_at_hold.resize(m);
+    // The block's line just after the pin, and its tangent point there (phi_a'(v) = lambda, as
+    // the level engine reports a "pure" block).
+    double lambda_after = kNoValue;
+    for (const Arc& a : tail)
+      if (a.x0_m >= x_pin(i)) {
+        lambda_after = a.lambda;
+        const Train& sh = line.of(line.segments[a.segment]).train();
+        const double A = 3.0 * sh.r2_per_m, B = 2.0 * sh.r1_per_s, C = sh.r0_mps2 - lambda_after;
+        out.final_tangent_mps = A > 0.0 ? (-B + std::sqrt(B * B - 4.0 * A * C)) / (2.0 * A) : -C / B;
+        break;
+      }
+    // A "peak" block reports its peak instead (where full power switches to the coast), as the
+    // level engine's.
+    for (const Arc& a : tail)
+      if (kind == PhaseKind::kPower && a.kind == PhaseKind::kPower) out.final_tangent_mps = a.v1_mps;
+    lambda_at_hold.push_back(lambda_after);
   }
-  const auto xc = root(g, last.x_free_m(), x_hi, g_lo, g_hi);
-  if (!xc) return out;
-  if (!(std::abs(last.finish(*xc)) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
-  out.rb.arcs = last.arcs();
   out.residual_s.assign(m + 1, 0.0);
   double t = 0.0;
   for (Arc& a : out.rb.arcs) {
@@ -1458,7 +1673,7 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
   for (double v : V) out.rb.mu.push_back(train.psi(v));
   out.rb.hold_speed = V;
   out.rb.lambda = lambda_at_hold;
-  out.rb.brake_speed = last.brake_speed_mps();
+  out.rb.brake_speed = brake_speed;
   out.rb.pins = pins;
   out.status = RunStatus::kOk;
   return out;
@@ -1532,6 +1747,19 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
         cur = std::move(other);
       }
     }
+    // A final block without a hold exists only for some prices of its time: the last hold
+    // speed (its tangent point) stepped further across the last pin.
+    for (double step : {0.99, 0.97, 0.95, 0.9, 0.85, 0.8}) {
+      if (cur.status != RunStatus::kUnsupported) break;
+      std::vector<double> y(m + 1, V_alone);
+      for (int b = 1; b < m; ++b) y[b] = y[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
+      y[m] = y[m - 1] * (pins[m - 1].bound == BoundKind::kLatest ? step : 1.0 / step);
+      PinnedRun other = eval(y);
+      if (other.status == RunStatus::kOk) {
+        z = y;
+        cur = std::move(other);
+      }
+    }
     if (cur.status == RunStatus::kUnsupported) return refuse(added, cur.message);
     if (cur.status != RunStatus::kOk) return refuse(added, "the blocks' run does not close at the first guess");
     auto norm = [](const PinnedRun& r) {
@@ -1539,6 +1767,7 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
       for (double x : r.residual_s) e = std::max(e, std::abs(x));
       return e;
     };
+    int blocked = 0;
     for (int it = 0; it < 60 && norm(cur) > tol; ++it) {
       Eigen::MatrixXd J(m + 1, m + 1);
       Eigen::VectorXd r(m + 1);
@@ -1559,10 +1788,14 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
       const Eigen::VectorXd step = J.fullPivLu().solve(-r);
       if (!step.allFinite()) return refuse(added, "a singular Jacobian of the times");
       bool moved = false;
+      std::string blocked_by;  // the shape not yet solved that cut the step short
+      double accepted = 0.0;
       for (double s = 1.0; s > 1e-6 && !moved; s *= 0.5) {
         std::vector<double> y = z;
         for (int c = 0; c <= m; ++c) y[c] += s * step[c];
         PinnedRun t = eval(y);
+        if (t.status == RunStatus::kUnsupported && blocked_by.empty()) blocked_by = t.message;
+        accepted = s;
         if (t.status == RunStatus::kOk && norm(t) < norm(cur)) {
           z = y;
           cur = std::move(t);
@@ -1570,6 +1803,12 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
         }
       }
       if (!moved) break;
+      // Newton's steps cut to a sixteenth by a block shape not yet solved twice in a row: the
+      // times are met (if at all) by hold speeds whose run has that shape. Refused by name at
+      // once, as the first guess is, instead of after dozens of ever shorter steps.
+      blocked = !blocked_by.empty() && accepted < 1.0 / 16.0 ? blocked + 1 : 0;
+      if (blocked >= 2)
+        return refuse(added, "the hold speeds that meet the times have a shape not yet solved (" + blocked_by + ")");
     }
     if (!(norm(cur) <= tol))
       return failed(SolveStatus::kNotConverged,
@@ -1584,6 +1823,16 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
         return refuse(pins[i], "its multiplier has the wrong sign (releasing pins is not yet solved)");
     }
     last = certify_and_build(options, train, track, windows, line, cur.rb);
+    if (last.status == SolveStatus::kOptimal && cur.final_shape) {
+      // The final block without a hold: V_m is only its tangent point (mu = psi(V_m)).
+      Block& b = last.blocks.back();
+      b.has_hold = false;
+      b.shape = cur.final_shape;
+      b.hold_length_m = 0.0;
+      b.hold_speed_mps = cur.final_tangent_mps;
+      for (int j = b.first_section; j <= b.last_section; ++j) last.hold_speeds_mps[j] = b.hold_speed_mps;
+      last.message += "; the final block without a hold (" + std::string(cur.final_shape) + ")";
+    }
     if (last.status != SolveStatus::kInvalidInput || last.violation.signal <= 0) return last;
     for (const GradedPin& p : pins)
       if (p.signal == last.violation.signal) return last;  // the same signal's other bound

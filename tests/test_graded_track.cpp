@@ -586,7 +586,11 @@ std::vector<SteepPinCase> steep_pin_cases() {
                                 SteepPinCase{-6.0, 9000.0, 10.0, 1000.0, true},
                                 SteepPinCase{-6.0, 9000.0, 30.0, 1300.0, true},
                                 SteepPinCase{-6.0, 9000.0, 10.0, 1300.0, false},
-                                SteepPinCase{-6.0, 14000.0, 2.0, 1000.0, false}})
+                                SteepPinCase{-6.0, 14000.0, 2.0, 1000.0, false},
+                                // The final block without a hold: the coast from before the pin
+                                // crosses the downhill into the final brake.
+                                SteepPinCase{-6.0, 14000.0, 10.0, 1300.0, true},
+                                SteepPinCase{-6.0, 14000.0, 30.0, 1300.0, true}})
     cases.push_back(c);
   return cases;
 }
@@ -615,8 +619,14 @@ TEST(GradedTrack, SteepStretchInAPinnedBlock) {
     expect_matches_forward(train, track, w, st);
     const double bound = c.latest ? w.latest_s[1] : w.earliest_s[1];
     EXPECT_CLOSE(st.signal_times_s[1], bound, 0.0, 1e-7);
-    // Tangent blocks: mu_b = psi(V_b), the multiplier their difference, of the bound's sign.
-    for (const Block& b : st.blocks) EXPECT_CLOSE(b.mu, train.psi(b.hold_speed_mps), 1e-12);
+    // Tangent blocks: mu_b = psi(V_b) where the block holds, the multiplier their difference,
+    // of the bound's sign. The final block without a hold: only in the last two cases.
+    for (const Block& b : st.blocks) {
+      if (b.has_hold) {
+        EXPECT_CLOSE(b.mu, train.psi(b.hold_speed_mps), 1e-12);
+      }
+    }
+    EXPECT_EQ(st.blocks[1].has_hold, !(c.start_m == 14000.0 && c.T == 1300.0));
     const double mult = (c.latest ? st.d_energy_d_latest : st.d_energy_d_earliest)[1];
     EXPECT_CLOSE(mult, st.blocks[1].mu - st.blocks[0].mu, 1e-12);
     EXPECT_TRUE(c.latest ? mult < 0.0 : mult > 0.0) << mult;
@@ -665,7 +675,9 @@ TEST(GradedTrack, SteepStretchInAPinnedBlockMatchesTheReference) {
   const Train train = seed_train();
   int compared = 0;
   for (const SteepPinCase& c : steep_pin_cases()) {
-    if (c.T != 1000.0 || (c.shift_s != 10.0 && c.start_m != 14000.0)) continue;  // one of each shape
+    // One of each shape (the last: the final block without a hold).
+    const bool no_hold = c.start_m == 14000.0 && c.T == 1300.0 && c.shift_s == 10.0;
+    if (!no_hold && (c.T != 1000.0 || (c.shift_s != 10.0 && c.start_m != 14000.0))) continue;
     SCOPED_TRACE(std::to_string(c.permille) + " per mille from " + std::to_string(c.start_m) + " m, " +
                  (c.latest ? "latest" : "earliest"));
     const Track track = steep_line(c.permille, c.start_m);
@@ -703,9 +715,56 @@ TEST(GradedTrack, SteepStretchInAPinnedBlockMatchesTheReference) {
               << ": exact " << exact.energy << ", reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
     ++compared;
   }
-  EXPECT_EQ(compared, 7);
+  EXPECT_EQ(compared, 8);
 }
 #endif
+
+// A final block without a hold on a constant gradient (the pin 6 km before x_n, 30 s from the
+// run alone's time): the graded path's "pure" (latest) and "peak" (earliest) final blocks against
+// the level engine's with r0 - a, on an uphill and a downhill.
+TEST(GradedTrack, FinalBlockWithoutAHoldIsLevelTrackWithShiftedResistance) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  int compared = 0, without_hold = 0;
+  for (double permille : {3.0, -0.5}) {
+    Track graded{{0.0, 6000.0, 12000.0, 18000.0, 24000.0, 30000.0}};
+    graded.gradients = {{0.0, permille}};
+    Train shifted = train;
+    shifted.r0_mps2 -= train.gradient_accel_mps2(permille);
+    const Track level{graded.signals_m};
+    const TimeWindows free = TimeWindows::unconstrained(5, 0.0, 1800.0);
+    const Strategy alone = solver.solve(train, graded, free);
+    ASSERT_TRUE(alone.ok()) << alone.message;
+    for (bool latest : {true, false}) {
+      TimeWindows w = free;
+      if (latest) w.latest_s[4] = alone.signal_times_s[4] - 30.0;
+      else w.earliest_s[4] = alone.signal_times_s[4] + 30.0;
+      const Strategy g = solver.solve(train, graded, w), l = solver.solve(shifted, level, w);
+      ASSERT_TRUE(l.ok()) << l.message;
+      ASSERT_TRUE(g.ok()) << permille << " latest " << latest << ": " << g.message;
+      ASSERT_EQ(g.blocks.size(), 2u);
+      ASSERT_EQ(l.blocks.size(), 2u);
+      EXPECT_EQ(g.blocks[1].has_hold, l.blocks[1].has_hold);
+      EXPECT_STREQ(g.blocks[1].shape, l.blocks[1].shape);
+      without_hold += !l.blocks[1].has_hold;
+      EXPECT_CLOSE(g.energy, l.energy, 1e-10) << permille << " latest " << latest;
+      for (int b = 0; b < 2; ++b) {
+        EXPECT_CLOSE(g.blocks[b].mu, l.blocks[b].mu, 1e-8) << b;
+        EXPECT_CLOSE(g.blocks[b].lambda, l.blocks[b].lambda, 1e-8) << b;
+        EXPECT_CLOSE(g.blocks[b].hold_speed_mps, l.blocks[b].hold_speed_mps, 1e-9) << b;
+      }
+      const auto& gm = latest ? g.d_energy_d_latest : g.d_energy_d_earliest;
+      const auto& lm = latest ? l.d_energy_d_latest : l.d_energy_d_earliest;
+      EXPECT_CLOSE(gm[4], lm[4], 1e-8);
+      EXPECT_CLOSE(g.d_energy_d_arrive, l.d_energy_d_arrive, 1e-8);
+      for (int k = 1; k < 5; ++k) EXPECT_CLOSE(g.signal_times_s[k], l.signal_times_s[k], 1e-10);
+      expect_matches_forward(train, graded, w, g);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 4);
+  EXPECT_EQ(without_hold, 2);
+}
 
 // TTOBench's reference line (48.5 km, a 10 km section of +-5 per mille from 25 km; signals every
 // 2 km) with its VIRM6 (391 t, rho 6 %, 2157 kW, 213.9 kN, 0.66 m/s^2, Davis 5.854 kN,
@@ -817,11 +876,27 @@ TEST(GradedTrack, BindingWindowsOnRollingLineMatchForwardIntegrationAndDifferenc
         const Strategy st = solver.solve(train, track, w);
         if (st.status == SolveStatus::kInvalidInput &&
             st.message.find("no hold after the pin") != std::string::npos) {
-          ++refused;  // a final block too short for a hold: not yet solved, refused by name
+          ++refused;  // a final block too short for a hold: refused by name where not solved
           continue;
         }
         ASSERT_TRUE(st.ok()) << "j " << j << " latest " << latest << " shift " << shift << ": " << st.message;
         ++solved;
+        // j = 4 (6 km before x_n): the final block has no hold (a coast, or full power then a
+        // coast, from before the pin into the final brake), as the level engine's "pure" and
+        // "peak" final blocks; mu = psi(V) at its tangent point still.
+        ASSERT_EQ(st.blocks.size(), 2u);
+        EXPECT_EQ(st.blocks[1].has_hold, j != 4) << "j " << j << " latest " << latest << " shift " << shift;
+        if (j == 4) {
+          EXPECT_EQ(st.blocks[1].hold_length_m, 0.0);
+          for (const Phase& ph : st.phases) {
+            if (ph.x_start_m >= track.signals_m[4]) {
+              EXPECT_NE(ph.kind, PhaseKind::kHold);
+            }
+          }
+        }
+        if (st.blocks[1].has_hold) {
+          EXPECT_CLOSE(st.blocks[1].mu, train.psi(st.blocks[1].hold_speed_mps), 1e-12);
+        }
         EXPECT_GT(st.energy, alone.energy);
         expect_matches_forward(train, track, w, st);
         EXPECT_CLOSE(st.signal_times_s[j], bound, 0.0, 1e-7);
@@ -848,8 +923,8 @@ TEST(GradedTrack, BindingWindowsOnRollingLineMatchForwardIntegrationAndDifferenc
     }
   }
   ::testing::Test::RecordProperty("refused", refused);
-  EXPECT_EQ(solved, 12);  // j = 4 (6 km before x_n) leaves the final block no hold
-  EXPECT_EQ(refused, 4);
+  EXPECT_EQ(solved, 16);  // j = 4 (6 km before x_n) too: a final block without a hold
+  EXPECT_EQ(refused, 0);
 }
 
 // Several binding windows (the active set grows by the most violated window): on a constant
