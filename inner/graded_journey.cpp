@@ -1442,7 +1442,18 @@ struct PinnedRun {
   std::string message;
 };
 
-PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
+// The line up to x_pin (block 0's, for Run::prepare): a prefix of the segments, the same
+// closed forms.
+Line line_before(const Line& line, double x_pin) {
+  Line head = line;
+  size_t k_pin = 0;
+  while (k_pin < line.segments.size() && line.segments[k_pin].x0_m < x_pin) ++k_pin;
+  head.segments.resize(k_pin);
+  return head;
+}
+
+// head_line: line_before(line, the first pin).
+PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train, const Track& track,
                      const std::vector<GradedPin>& pins, const std::vector<double>& pin_times_s,
                      const std::vector<double>& V, double T) {
   PinnedRun out;
@@ -1464,12 +1475,6 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
   // Block 0: the power from rest and the hold at V[0] with its interruptions, as the unpinned
   // run builds them, on the line up to the first pin (there the block ends: a steep stretch
   // that reaches it, or that no interruption resumes from before it, is crossed by the junction).
-  Line head_line = line;
-  {
-    size_t k_pin = 0;
-    while (k_pin < line.segments.size() && line.segments[k_pin].x0_m < x_pin(0)) ++k_pin;
-    head_line.segments.resize(k_pin);
-  }
   Run first(head_line, train, V[0]);
   const RunStatus s1 = first.prepare();
   if (s1 == RunStatus::kUnsupported) return unsupported(first.message() + " before the pin at signal " +
@@ -1716,7 +1721,10 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
     // First guesses: V_alone stepped down 2 % across each latest time and up across each
     // earliest one (the signs of the multipliers); else each block's hold speed in proportion
     // to its mean speed, scaled so that the unpinned run's would be V_alone.
-    auto eval = [&](const std::vector<double>& v) { return pinned_run(line, train, track, pins, times, v, T); };
+    const Line head_line = line_before(line, track.signals_m[pins.front().signal]);
+    auto eval = [&](const std::vector<double>& v) {
+      return pinned_run(line, head_line, train, track, pins, times, v, T);
+    };
     std::vector<double> z(m + 1, V_alone);
     for (int b = 1; b <= m; ++b) z[b] = z[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
     PinnedRun cur = eval(z);
