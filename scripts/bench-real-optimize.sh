@@ -314,8 +314,18 @@ p("- **The target's line itself is refused.** CH_StGallen_Wil and CH_Fribourg_Be
   "downhill exceeds it, results/bench/real-lines.md), so no two-train time exists for them. The stand-in with halved "
   "gradients (153 gradient rows, 13 limits, 20 sections) is solved when the separation does not bind "
   "(the time above is two single-train solves and the check). Where it binds (one 2956 m block, 120 s "
-  "headway), the search's start is refused: the pinned run meets a segment that is steep at its hold "
-  "speed (docs/real-lines.md, the refused rows).")
+  "headway), the search's start is refused by name (the message above): the follower's earliest time "
+  "at x₉ falls on a short steep downhill that ends at the signal, where the junction through it would "
+  "need both a coast and full power, a shape not yet solved (docs/real-lines.md, the refused rows).")
+steep = [r for r in records if r["case"].startswith(("gradient_minus_10", "gradient_minusplus_6"))]
+if steep:
+    p("- **Steep segments in a pinned block** (inner/graded_journey.cpp, docs/inner-solver.md \"Graded "
+      "track\"; refused before by \"a segment steep at the hold speed … in a pinned run\"): "
+      + "; ".join(f"{r['case']} with {r['strategy']}: {r['status']}"
+                  + (f", J = {r['total_energy']:.3f} J/kg in {fastest(r):.2f} s" if r["status"] == "converged" else "")
+                  for r in steep)
+      + ". Where one is refused, the message above says why (on −10 ‰ the leader's coast across the "
+      "downhill reaches the 140 km/h maximum speed near the optimum: a binding limit, not yet solved).")
 p("- Every solved case is at or below the reference at K2, and all but the ones marked **no** are within "
   "its mesh error (see the table).")
 open(os.path.join(out, "real-lines-optimize.md"), "w").write("\n".join(lines) + "\n")

@@ -6,12 +6,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "app/import_command.hpp"
 #include "app/optimize_command.hpp"
@@ -902,20 +907,37 @@ TEST(OuterSearchRealLine, UndrivableLineNamesTheTrainAndTheReason) {
 }
 
 // An inner problem the exact solver refuses (kInvalidInput) is not an infeasible point: the
-// search stops and reports the inner message. Here the follower (1.1 x its fastest run, 360 s
-// behind a leader at 1.3 x) catches up on TTOBench's reference line +5 per mille, so windows bind
-// on graded track at the start (refused while they are not solved exactly; before this, cobyla
-// spent all 200 evaluations and ended `failed: stopped at max_evals`).
+// search stops and reports the inner message. Here CH_StGallen_Wil with its gradients halved and
+// one 2956 m block, the FLIRT twice 120 s apart (results/bench/real-lines-optimize.md's
+// stgallen-halved-flirt-1.3-block-120): the follower's earliest time at x_9 binds on a short
+// steep downhill that ends at the signal, a junction the exact solver does not yet solve, so the
+// start is refused (before this, cobyla spent all 200 evaluations and ended `failed: stopped at
+// max_evals`). (The scenario first used here, the follower catching up on +5 per mille, is solved
+// since the final block without a hold is.)
 TEST(OuterSearchRealLine, RefusedInnerProblemStopsTheSearchWithItsMessage) {
   app::ImportArgs args;
   const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
-  args.track_path = data + "tracks/00_var_gradient_plus_5.json";
-  args.train_path = data + "trains/NL_Intercity_VIRM6.json";
-  args.block_length_m = 1750.0;
+  nlohmann::json track = nlohmann::json::parse(std::ifstream(data + "tracks/CH_StGallen_Wil.json"));
+  for (nlohmann::json& g : track["gradients"]["values"]) g[1] = g[1].get<double>() / 2.0;
+  const std::string half = (std::filesystem::temp_directory_path() /
+                            ("ttsep_test_outer_stgallen_halved_" + std::to_string(::getpid()) + ".json"))
+                               .string();
+  std::ofstream(half) << track.dump();
+  args.track_path = half;
+  args.train_path = data + "trains/CH_Stadler_FLIRT_TPF.json";
+  std::string signals;
+  for (int i = 1; i < 20; ++i) {
+    if (i == 10) continue;
+    char x[32];
+    std::snprintf(x, sizeof x, "%.1f", 29556.1 * i / 20.0);
+    signals += (signals.empty() ? "" : ",") + std::string(x);
+  }
+  args.signals = signals;
   args.journey_factor = 1.3;
-  args.follower_journey_factor = 1.1;
-  args.follower_depart_s = 360.0;
-  const app::Scenario sc = app::parse_scenario(app::import_ttobench(args), "plus5");
+  args.follower_depart_s = 120.0;
+  const std::string toml = app::import_ttobench(args);
+  std::filesystem::remove(half);
+  const app::Scenario sc = app::parse_scenario(toml, "stgallen-halved");
   const SeparationProblem p(app::line_of(sc));
   ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
   ASSERT_TRUE(p.alone_ok());

@@ -1397,7 +1397,8 @@ TEST_P(ReferenceRealLineTwoTrains, OptimizeWithinTheJointReferencesMeshError) {
   // energy there is at least ttsep's optimum and at most the reference's plus its mesh error.
   // (Only s_13: at all of the reference's clearance times the leader would have to pass the
   // signals before its final coast a little earlier than it does (by the reference's mesh error),
-  // pins with no hold after them that the exact solver refuses, inner/graded_journey.cpp.)
+  // pins with no hold between them, blocks without a hold before the last one that the exact
+  // solver refuses, inner/graded_journey.cpp.)
   std::vector<double> at = s;
   at[13] = ref[1].trains[0].clearance_s[13];
   const outer::SeparationProblem problem(app::line_of(sc));
