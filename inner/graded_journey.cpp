@@ -1812,11 +1812,15 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
       }
       if (!moved) break;
       // Newton's steps cut to a sixteenth by a block shape not yet solved twice in a row: the
-      // times are met (if at all) by hold speeds whose run has that shape. Refused by name at
-      // once, as the first guess is, instead of after dozens of ever shorter steps.
+      // times are met (if at all) by hold speeds whose run has that shape. Given up at once,
+      // with the shape's name, instead of after dozens of ever shorter steps; not_converged as
+      // that end would be (an outer search moves on from such a timetable, as before).
       blocked = !blocked_by.empty() && accepted < 1.0 / 16.0 ? blocked + 1 : 0;
       if (blocked >= 2)
-        return refuse(added, "the hold speeds that meet the times have a shape not yet solved (" + blocked_by + ")");
+        return failed(SolveStatus::kNotConverged,
+                      "graded track: the run with " + std::to_string(m) + " pinned windows misses its times by " +
+                          fmt(norm(cur)) + " s; the hold speeds that meet them have a shape not yet solved (" +
+                          blocked_by + ")");
     }
     if (!(norm(cur) <= tol))
       return failed(SolveStatus::kNotConverged,

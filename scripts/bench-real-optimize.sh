@@ -230,7 +230,7 @@ for r in records:
           "so the issue's 5 ms target for one train is missed on this line (results/bench/real-lines.md has the "
           "single-train matrix).")
 
-p("\nRefusals (exit 1, `invalid_input`, with the exact solver's message; the reference solves every case):\n")
+p("\nRefusals and failures (exit 1; `invalid_input` with the exact solver's message, or the search's own; the reference solves every case):\n")
 seen = set()
 for r in records:
     if r["status"] != "converged" and (r["case"], r["message"]) not in seen:
@@ -251,7 +251,8 @@ for r in target:
             met += ", trivially: the separation does not bind (one evaluation)"
         p(f"| {t} | {r['case']}, {r['strategy']} | {r['status']}, {best:.3f} s | {met} |")
     else:
-        p(f"| {t} | {r['case']}, {r['strategy']} | {r['status']} after {best:.3f} s | no: refused |")
+        why = "refused" if r["status"] == "invalid_input" else f"{r['status']}: {(r['message'] or '')[:60]}"
+        p(f"| {t} | {r['case']}, {r['strategy']} | {r['status']} after {best:.3f} s | no: {why} |")
 for strategy in STRATEGIES:
     rb = [r for r in binding if r["strategy"] == strategy]
     if rb:
@@ -314,9 +315,12 @@ p("- **The target's line itself is refused.** CH_StGallen_Wil and CH_Fribourg_Be
   "downhill exceeds it, results/bench/real-lines.md), so no two-train time exists for them. The stand-in with halved "
   "gradients (153 gradient rows, 13 limits, 20 sections) is solved when the separation does not bind "
   "(the time above is two single-train solves and the check). Where it binds (one 2956 m block, 120 s "
-  "headway), the search's start is refused by name (the message above): the follower's earliest time "
-  "at x₉ falls on a short steep downhill that ends at the signal, where the junction through it would "
-  "need both a coast and full power, a shape not yet solved (docs/real-lines.md, the refused rows).")
+  "headway), the search finds no timetable the exact solver solves: at the start the follower's earliest "
+  "time at x₉ falls on a short steep downhill that ends at the signal, where the junction through it "
+  "would need both a coast and full power, a shape not yet solved, and the pinned solves end "
+  "`not_converged` naming it (docs/real-lines.md, the refused rows); the search treats those as "
+  "infeasible points and runs to its time limit (before steep segments in pinned blocks were solved, "
+  "the start was refused at once: a segment steep at the hold speed in a pinned run).")
 steep = [r for r in records if r["case"].startswith(("gradient_minus_10", "gradient_minusplus_6"))]
 if steep:
     p("- **Steep segments in a pinned block** (inner/graded_journey.cpp, docs/inner-solver.md \"Graded "

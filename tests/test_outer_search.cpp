@@ -6,17 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <random>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "app/import_command.hpp"
 #include "app/optimize_command.hpp"
@@ -907,37 +902,25 @@ TEST(OuterSearchRealLine, UndrivableLineNamesTheTrainAndTheReason) {
 }
 
 // An inner problem the exact solver refuses (kInvalidInput) is not an infeasible point: the
-// search stops and reports the inner message. Here CH_StGallen_Wil with its gradients halved and
-// one 2956 m block, the FLIRT twice 120 s apart (results/bench/real-lines-optimize.md's
-// stgallen-halved-flirt-1.3-block-120): the follower's earliest time at x_9 binds on a short
-// steep downhill that ends at the signal, a junction the exact solver does not yet solve, so the
-// start is refused (before this, cobyla spent all 200 evaluations and ended `failed: stopped at
-// max_evals`). (The scenario first used here, the follower catching up on +5 per mille, is solved
-// since the final block without a hold is.)
+// search stops and reports the inner message. Here TTOBench's reference line with its 120 km/h
+// zone, the VIRM6 leading at 1.2 x its fastest run and the FLIRT 120 s behind at 1.25 x (as in
+// results/bench/real-lines-optimize.md): at the start the follower's windows bind on graded track
+// and its run then exceeds the zone's limit, a binding limit the exact solver refuses (before
+// this, cobyla spent all 200 evaluations and ended `failed: stopped at max_evals`). (The scenario
+// first used here, the follower catching up on +5 per mille, is solved since the final block
+// without a hold is.)
 TEST(OuterSearchRealLine, RefusedInnerProblemStopsTheSearchWithItsMessage) {
   app::ImportArgs args;
   const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
-  nlohmann::json track = nlohmann::json::parse(std::ifstream(data + "tracks/CH_StGallen_Wil.json"));
-  for (nlohmann::json& g : track["gradients"]["values"]) g[1] = g[1].get<double>() / 2.0;
-  const std::string half = (std::filesystem::temp_directory_path() /
-                            ("ttsep_test_outer_stgallen_halved_" + std::to_string(::getpid()) + ".json"))
-                               .string();
-  std::ofstream(half) << track.dump();
-  args.track_path = half;
-  args.train_path = data + "trains/CH_Stadler_FLIRT_TPF.json";
-  std::string signals;
-  for (int i = 1; i < 20; ++i) {
-    if (i == 10) continue;
-    char x[32];
-    std::snprintf(x, sizeof x, "%.1f", 29556.1 * i / 20.0);
-    signals += (signals.empty() ? "" : ",") + std::string(x);
-  }
-  args.signals = signals;
-  args.journey_factor = 1.3;
+  args.track_path = data + "tracks/00_var_speed_limit_120.json";
+  args.train_path = data + "trains/NL_Intercity_VIRM6.json";
+  args.follower_train_path = data + "trains/CH_Stadler_FLIRT_TPF.json";
+  args.signals = "2000,4000,6000,8000,10000,12000,14000,16000,18000,20000,22000,24000,"
+                 "30000,32000,34000,36000,38000,40000,42000,44000,46000,48000";
+  args.journey_factor = 1.2;
+  args.follower_journey_factor = 1.25;
   args.follower_depart_s = 120.0;
-  const std::string toml = app::import_ttobench(args);
-  std::filesystem::remove(half);
-  const app::Scenario sc = app::parse_scenario(toml, "stgallen-halved");
+  const app::Scenario sc = app::parse_scenario(app::import_ttobench(args), "speed-limit-120");
   const SeparationProblem p(app::line_of(sc));
   ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
   ASSERT_TRUE(p.alone_ok());
@@ -947,7 +930,7 @@ TEST(OuterSearchRealLine, RefusedInnerProblemStopsTheSearchWithItsMessage) {
                  << "): binding windows on graded track are solved; choose another refused input";
   }
   EXPECT_FALSE(start.feasible);
-  EXPECT_NE(start.unsupported.find("binds on graded track"), std::string::npos) << start.unsupported;
+  EXPECT_NE(start.unsupported.find("track.speed_limit: the limit of"), std::string::npos) << start.unsupported;
   for (const char* strategy : {"cobyla", "coordinate"}) {
     SCOPED_TRACE(strategy);
     OuterSearchOptions o;
