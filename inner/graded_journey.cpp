@@ -519,6 +519,60 @@ class Run {
     power_end_segment_ = segment_from(x_hold);
   }
   const std::string& message() const { return message_; }
+  const std::vector<Interruption>& interruptions() const { return interruptions_; }
+
+  // A pinned block's hold at V from x_hold (after start_hold_at, or on a Run without power from
+  // rest) to x_stop (its pin, or x_n), interrupted at every steep stretch in between as
+  // prepare() interrupts the unpinned hold: a coast or full power from the hold back to V with
+  // alpha = V, resuming before x_stop. A stretch that reaches x_stop, or that no interruption
+  // resumes from before x_stop, ends the block's holds: coast_limit_m() is its start (the
+  // junction through the pin, or the final coast, begins before it and crosses it). Additive
+  // (pinsteep): prepare() and interrupt() are unchanged.
+  RunStatus interrupt_block(double x_hold, double x_stop) {
+    interruptions_.clear();
+    coast_limit_ = x_stop;
+    x_free_ = x_hold;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    auto seg = [&](int k) -> const Segment& { return line_->segments[k]; };
+    int k = segment_from(x_hold);
+    if (steep(seg(k))) {
+      message_ = "the hold at " + fmt(V_) + " m/s after a pin begins on a segment steep at it (x = " +
+                 fmt(seg(k).x0_m) + " m)";
+      return RunStatus::kUnsupported;
+    }
+    double x_free = x_hold;
+    while (k < n_seg && seg(k).x0_m < x_stop) {
+      if (!steep(seg(k))) {
+        ++k;
+        continue;
+      }
+      const bool down = steep_down(seg(k));
+      int last = k;
+      while (last + 1 < n_seg && seg(last + 1).x0_m < x_stop && steep(seg(last + 1))) {
+        if (steep_down(seg(last + 1)) != down) {
+          message_ = "a steep downhill next to a steep uphill at x = " + fmt(seg(last + 1).x0_m) + " m";
+          return RunStatus::kUnsupported;
+        }
+        ++last;
+      }
+      if (!(seg(last).x1_m < x_stop)) {
+        coast_limit_ = seg(k).x0_m;
+        break;
+      }
+      Interruption in;
+      in.kind = down ? PhaseKind::kCoast : PhaseKind::kPower;
+      in.stretch_first = k;
+      in.stretch_last = last;
+      in.x_free_m = x_free;
+      const RunStatus st = interrupt_before(in, x_free, x_stop);
+      if (st != RunStatus::kOk) return st;
+      x_free = in.x_b_m;
+      interruptions_.push_back(in);
+      k = in.crossed_last + 1;
+    }
+    x_free_ = x_free;
+    return RunStatus::kOk;
+  }
 
   // Hold (with its interruptions) from the end of the power to x_c >= x_free_m(), coast until
   // alpha = 0, brake to rest. The result is the stop position minus x_n (> 0 also when the coast
@@ -1154,6 +1208,41 @@ class Run {
     return RunStatus::kOk;
   }
 
+  // interrupt() for a pinned block's hold (interrupt_block): x_a in [x_free, start of the
+  // stretch], never on a power from rest, and the hold resumes before x_stop (an interruption
+  // that would resume after the pin is no root). Additive (pinsteep).
+  RunStatus interrupt_before(Interruption& in, double x_free, double x_stop) {
+    const double g_s = line_->segments[in.stretch_first].x0_m;
+    const std::string where = std::string("the steep ") +
+                              (in.kind == PhaseKind::kCoast ? "downhill" : "uphill") +
+                              " from x = " + fmt(g_s) + " m in a pinned block (hold speed " + fmt(V_) + " m/s)";
+    auto F = [&](double x_a) -> std::optional<double> {
+      const auto r = interruption_residual(in, x_a);
+      if (r && !(in.x_b_m < x_stop)) return std::nullopt;
+      return r;
+    };
+    const auto f0 = F(g_s);
+    if (!f0) {
+      message_ = where + ": the hold does not resume after it before x = " + fmt(x_stop) + " m";
+      return RunStatus::kUnsupported;
+    }
+    const BackBracket br = bracket_backwards(F, g_s, *f0, x_free, 60);
+    if (!br.found()) {
+      message_ = where + ": no coast or power point after x = " + fmt(x_free) + " m lets the hold resume";
+      return RunStatus::kUnsupported;
+    }
+    auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+    const auto x_a = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
+    if (!x_a) return RunStatus::kFailed;
+    const auto f_root = F(*x_a);
+    if (!f_root || !(std::abs(*f_root) <= 1e-6 * V_)) {
+      message_ = where + ": the point where the hold resumes jumps at x = " + fmt(*x_a) + " m";
+      return RunStatus::kUnsupported;
+    }
+    in.x_a_m = *x_a;
+    return RunStatus::kOk;
+  }
+
   const Line* line_;
   const Train* train_;
   double V_, mu_;
@@ -1516,7 +1605,7 @@ struct Junction {
 
 std::optional<double> junction_residual(const Line& line, const Train& train, PhaseKind kind,
                                         double V1, double V2, double x_s, double x_pin,
-                                        Junction& J) {
+                                        Junction& J, double x_limit = kNoValue) {
   J.arcs.clear();
   const int n_seg = static_cast<int>(line.segments.size());
   const double mu1 = train.psi(V1), mu2 = train.psi(V2);
@@ -1537,10 +1626,16 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
     return w * (traction(w) - L) / (traction(w) - I.train().phi(w));
   };
   for (; k < n_seg; ++k) {
+    // The hold at V2 must begin before x_limit (the next pin): an arc that passes it is no
+    // junction, and it is not followed further (on a long line that is most of its cost).
+    if (x >= x_limit) return std::nullopt;
     const Segment& s = line.segments[k];
     const PhaseIntegrals& I = line.of(s);
     const double len = s.x1_m - x;
-    if (x >= x_pin && (coast ? v > V2 : v < V2)) {
+    // The hold at V2 can begin only where V2 is not steep (a coast then slows towards V2, full
+    // power speeds up towards it); across a steep segment the arc goes on.
+    const bool holdable = I.train().resistance(V2) > 0.0 && I.train().phi(V2) < traction(V2);
+    if (x >= x_pin && holdable && (coast ? v > V2 : v < V2)) {
       const ArcIntegrals a = coast ? I.coast(v, V2) : I.power(v, V2);
       if (a.distance_m <= len) {
         J.arcs.push_back({kind, k, x, x + a.distance_m, v, V2, a.time_s, a.energy, lambda, false, mu});
@@ -1550,7 +1645,16 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
     }
     const auto w = Run::arc_end_speed(I, kind, v, len, line.equilibrium_of(s));
     if (!w) return std::nullopt;
-    if (x < x_pin && (coast ? *w <= V2 : *w >= V2)) return std::nullopt;
+    // Before the pin the arc stays on its side of V2, but where this or a later segment before the pin is
+    // steep at V2 (a coast speeds up there, full power slows down) and can bring it back.
+    if (x < x_pin && (coast ? *w <= V2 : *w >= V2)) {
+      bool back = false;
+      for (int k2 = k; k2 < n_seg && line.segments[k2].x0_m < x_pin && !back; ++k2) {
+        const Train& sh = line.of(line.segments[k2]).train();
+        back = coast ? !(sh.resistance(V2) > 0.0) : !(sh.phi(V2) < traction(V2));
+      }
+      if (!back) return std::nullopt;
+    }
     const ArcIntegrals a = coast ? I.coast(v, *w) : I.power(v, *w);
     J.arcs.push_back({kind, k, x, s.x1_m, v, *w, a.time_s, a.energy, lambda, false, mu});
     if (*w != v) alpha = alpha_at(I, *w);
@@ -1567,17 +1671,168 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
   return std::nullopt;
 }
 
+// The final block without a hold: from x_s on the hold at V1 the last junction's arc runs on
+// into the final coast and brake. Through an active latest time a coast that brakes where its
+// line reaches zero (the level engine's "pure" final block); through an earliest one full power
+// that switches to the coast after the pin where its line meets phi_a (alpha = v; "peak").
+// mu2 = psi(V2) is the block's price of time (V2 its tangent point, never held); at the pin
+// lambda jumps by (mu2 - mu1) / u, across gradient changes alpha is carried as in the
+// junction. The stop position minus x_n; nullopt where the arc's line reaches its switch before
+// the pin, or the coast stops first.
+std::optional<double> run_to_stop(const Line& line, const Train& train, PhaseKind kind, double V1,
+                                  double V2, double x_s, double x_pin, std::vector<Arc>& arcs,
+                                  double& brake_speed) {
+  arcs.clear();
+  const int n_seg = static_cast<int>(line.segments.size());
+  const double x_end = line.segments.back().x1_m;
+  const double mu1 = train.psi(V1), mu2 = train.psi(V2);
+  int k = segment_at(line, x_s);
+  double x = x_s, v = V1, alpha = V1, mu = mu1;
+  double lambda = train.phi_slope(V1) - line.segments[k].accel_mps2;
+  if (x >= x_pin) {
+    lambda += (mu2 - mu1) / v;
+    mu = mu2;
+  }
+  auto traction = [&](double w) { return std::min(train.power_w_per_kg, train.force_limit_mps2 * w); };
+  const double v_force = train.power_w_per_kg / train.force_limit_mps2;
+  // At the end of segment k (speed v): lambda's jump at the gradient change, and at the pin.
+  auto cross = [&]() {
+    if (k + 1 < n_seg) lambda -= alpha / v * (line.segments[k + 1].accel_mps2 - line.segments[k].accel_mps2);
+    if (x == x_pin) {
+      lambda += (mu2 - mu) / v;
+      mu = mu2;
+    }
+  };
+  if (kind == PhaseKind::kPower) {
+    bool switched = false;
+    for (; k < n_seg && !switched; ++k) {
+      const Segment& s = line.segments[k];
+      const PhaseIntegrals& I = line.of(s);
+      const double len = s.x1_m - x;
+      auto gap = [&](double w) { return I.train().phi(w) - (lambda * w - mu); };  // >= 0 on power
+      const auto w = Run::arc_end_speed(I, PhaseKind::kPower, v, len, line.equilibrium_of(s));
+      if (!w || std::min(v, *w) < v_force) return std::nullopt;
+      // The first zero of the gap on [v, w] (a convex cubic: its end, or its minimum, below 0).
+      double w_end = *w;
+      {
+        const Train& sh = I.train();
+        const double A = 3.0 * sh.r2_per_m, B = 2.0 * sh.r1_per_s, C = sh.r0_mps2 - lambda;
+        const double disc = B * B - 4.0 * A * C;
+        if (A > 0.0 && disc >= 0.0) {
+          const double c = (-B + std::sqrt(disc)) / (2.0 * A);
+          if (c > v && c < w_end && gap(c) < gap(w_end)) w_end = c;
+        }
+      }
+      if (x >= x_pin && !(gap(w_end) > 0.0)) {
+        double w_sw = v;
+        if (gap(v) > 0.0) {
+          const auto r = root(gap, v, w_end, gap(v), gap(w_end));
+          if (!r) return std::nullopt;
+          w_sw = *r;
+        }
+        const ArcIntegrals a = I.power(v, w_sw);
+        if (a.distance_m > 0.0)
+          arcs.push_back({PhaseKind::kPower, k, x, x + a.distance_m, v, w_sw, a.time_s, a.energy, lambda, false, mu});
+        x += a.distance_m;
+        v = alpha = w_sw;
+        switched = true;
+        break;
+      }
+      if (x < x_pin && gap(w_end) < 0.0) return std::nullopt;  // the switch would be before the pin
+      const ArcIntegrals a = I.power(v, *w);
+      arcs.push_back({PhaseKind::kPower, k, x, s.x1_m, v, *w, a.time_s, a.energy, lambda, false, mu});
+      if (*w != v) alpha = *w * (traction(*w) - (lambda * *w - mu)) / (traction(*w) - I.train().phi(*w));
+      x = s.x1_m;
+      v = *w;
+      cross();
+    }
+    if (!switched) return std::nullopt;
+  }
+  // The coast until its line reaches zero (after the pin), as Run::finish's final coast.
+  for (;; ++k) {
+    if (k >= n_seg) return x_end - line.segments.front().x0_m + 1.0;  // passed x_n
+    const Segment& s = line.segments[k];
+    const PhaseIntegrals& I = line.of(s);
+    const double len = s.x1_m - x;
+    const double r_in = I.train().resistance(v);
+    std::optional<double> switch_speed;
+    if (!(alpha > 0.0)) {
+      switch_speed = v;
+    } else if (lambda > 0.0 && r_in != 0.0) {
+      const double u = mu / lambda;
+      const double v_eq = line.equilibrium_of(s);
+      const bool reachable = r_in > 0.0 ? (u <= v && u > v_eq) : (u >= v && u < v_eq);
+      if (reachable && I.coast(v, u).distance_m <= len) switch_speed = u;
+    }
+    if (switch_speed) {
+      if (x < x_pin) return std::nullopt;  // it would brake before the pin
+      const ArcIntegrals c = I.coast(v, *switch_speed);
+      if (c.distance_m > 0.0)
+        arcs.push_back({PhaseKind::kCoast, k, x, x + c.distance_m, v, *switch_speed, c.time_s, 0.0, lambda, false, mu});
+      x += c.distance_m;
+      v = *switch_speed;
+      break;
+    }
+    double w = v;
+    if (r_in != 0.0) {
+      const auto z = Run::arc_end_speed(I, PhaseKind::kCoast, v, len, line.equilibrium_of(s));
+      if (!z) return std::nullopt;
+      w = *z;
+    }
+    const ArcIntegrals c = I.coast(v, w);
+    arcs.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, w, r_in != 0.0 ? c.time_s : len / v, 0.0, lambda, false, mu});
+    if (w != v) alpha = (lambda * w - mu) / I.train().resistance(w);
+    x = s.x1_m;
+    v = w;
+    cross();
+  }
+  brake_speed = v;
+  for (;; ++k) {
+    const Segment& s = line.segments[k];
+    const PhaseIntegrals& I = line.of(s);
+    const double len = s.x1_m - x;
+    const ArcIntegrals full = I.brake(v, 0.0);
+    if (full.distance_m <= len || k + 1 == n_seg) {
+      arcs.push_back({PhaseKind::kBrake, k, x, std::min(x + full.distance_m, s.x1_m), v, 0.0, full.time_s, 0.0,
+                      lambda, false, mu});
+      return x + full.distance_m - x_end;
+    }
+    auto g = [&](double z) { return I.brake(v, z).distance_m - len; };
+    const auto w = root(g, 0.0, v, full.distance_m - len, -len);
+    if (!w) return std::nullopt;
+    const ArcIntegrals b = I.brake(v, *w);
+    arcs.push_back({PhaseKind::kBrake, k, x, s.x1_m, v, *w, b.time_s, 0.0, lambda, false, mu});
+    const double alpha_b = (lambda * *w - mu) / (train.brake_mps2 + I.train().resistance(*w));
+    lambda -= alpha_b / *w * (line.segments[k + 1].accel_mps2 - s.accel_mps2);
+    x = s.x1_m;
+    v = *w;
+  }
+}
+
 // The run of tangent blocks with hold speeds V[b] between the pins, for the residuals of the
 // times: each pin's (t(x_pin) - bound) and the journey's. Shapes not solved yet (a steep
 // segment, a block without a hold, the force limit in a power junction) are kUnsupported.
 struct PinnedRun {
   RunStatus status = RunStatus::kFailed;
+  const char* final_shape = nullptr;  // the final block's shape where it has no hold (else nullptr)
+  double final_tangent_mps = kNoValue;  // and its line's tangent point after the pin
   std::vector<double> residual_s;  // pins, then the journey
   RunBlocks rb;
   std::string message;
 };
 
-PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
+// The line up to x_pin (block 0's, for Run::prepare): a prefix of the segments, the same
+// closed forms.
+Line line_before(const Line& line, double x_pin) {
+  Line head = line;
+  size_t k_pin = 0;
+  while (k_pin < line.segments.size() && line.segments[k_pin].x0_m < x_pin) ++k_pin;
+  head.segments.resize(k_pin);
+  return head;
+}
+
+// head_line: line_before(line, the first pin).
+PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train, const Track& track,
                      const std::vector<GradedPin>& pins, const std::vector<double>& pin_times_s,
                      const std::vector<double>& V, double T) {
   PinnedRun out;
@@ -1596,68 +1851,200 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
   }
   std::vector<Run> runs;
   for (double v : V) runs.emplace_back(line, train, v);
-  const RunStatus s1 = runs[0].prepare();
-  if (s1 == RunStatus::kUnsupported) return unsupported(runs[0].message());
+  // Block 0: the power from rest and the hold at V[0] with its interruptions, as the unpinned
+  // run builds them, on the line up to the first pin (there the block ends: a steep stretch
+  // that reaches it, or that no interruption resumes from before it, is crossed by the junction).
+  Run first(head_line, train, V[0]);
+  const RunStatus s1 = first.prepare();
+  if (s1 == RunStatus::kUnsupported) return unsupported(first.message() + " before the pin at signal " +
+                                                        std::to_string(pins[0].signal));
   if (s1 != RunStatus::kOk) return unsupported("no hold before the first pin (power would meet the coast)");
-  for (const Segment& s : line.segments) {
-    int blk = 0;
-    while (blk < m && s.x0_m >= x_pin(blk)) ++blk;
-    if (runs[blk].steep(s))
-      return unsupported("a segment steep at the hold speed (x = " + fmt(s.x0_m) + " m) in a pinned run");
-  }
-  std::vector<Arc> head = runs[0].power_arcs();
+  std::vector<Arc> head = first.power_arcs();
   for (Arc& a : head) a.mu = train.psi(V[0]);
-  double x_lo = runs[0].x_power_end_m();
+  double x_lo = first.x_power_end_m();
   std::vector<double> lambda_at_hold = {train.phi_slope(V[0]) - line.segments[segment_at(line, x_lo)].accel_mps2};
-  for (int i = 0; i < m; ++i) {
-    const PhaseKind kind = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
-    const double xp = x_pin(i);
-    if (kind == PhaseKind::kPower && std::min(V[i], V[i + 1]) < runs[0].force_speed())
-      return unsupported("the force limit in the power through a pin");
-    if (!(x_lo < xp)) return unsupported("no hold before the pin at signal " + std::to_string(pins[i].signal));
-    Junction J;
-    auto F = [&](double x_s) {
-      auto r = junction_residual(line, train, kind, V[i], V[i + 1], x_s, xp, J);
-      if (r && !(J.x_hold_m < x_pin(i + 1))) return std::optional<double>();
-      return r;
-    };
-    // Back from the pin by doubling steps to a change of sign; where the junction no longer
-    // reaches V2 after the pin, bisect towards the last point where it does.
-    const auto f0 = F(xp);
-    if (!f0) return unsupported("no hold after the pin at signal " + std::to_string(pins[i].signal));
-    const BackBracket br = bracket_backwards(F, xp, *f0, x_lo, 80);
-    if (!br.found())
-      return unsupported("no switch point before the pin at signal " + std::to_string(pins[i].signal) +
-                         " leads to the hold after it");
-    auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
-    const auto x_s = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
-    if (!x_s || !F(*x_s)) return out;
-    for (int k = segment_at(line, x_lo); k < static_cast<int>(line.segments.size()) &&
-                                         line.segments[k].x0_m < *x_s; ++k) {
-      const Segment& s = line.segments[k];
-      const double a0 = std::max(s.x0_m, x_lo), a1 = std::min(s.x1_m, *x_s);
-      if (a1 > a0) {
-        const ArcIntegrals h = line.of(s).hold(V[i], a1 - a0);
-        head.push_back({PhaseKind::kHold, k, a0, a1, V[i], V[i], h.time_s, h.energy,
-                        train.phi_slope(V[i]) - s.accel_mps2, false, train.psi(V[i])});
+  // The holds at V[i] from x_lo to x_to, with the block's interruptions on the way.
+  auto append_block = [&](const Run& r, int i, double x_to) {
+    const double mu = train.psi(V[i]);
+    auto hold = [&](double a0_m, double a1_m) {
+      for (int k = segment_at(line, a0_m); k < static_cast<int>(line.segments.size()) &&
+                                           line.segments[k].x0_m < a1_m; ++k) {
+        const Segment& s = line.segments[k];
+        const double a0 = std::max(s.x0_m, a0_m), a1 = std::min(s.x1_m, a1_m);
+        if (a1 > a0) {
+          const ArcIntegrals h = line.of(s).hold(V[i], a1 - a0);
+          head.push_back({PhaseKind::kHold, k, a0, a1, V[i], V[i], h.time_s, h.energy,
+                          train.phi_slope(V[i]) - s.accel_mps2, false, mu});
+        }
       }
+    };
+    double x = x_lo;
+    for (const Interruption& in : r.interruptions()) {
+      hold(x, in.x_a_m);
+      for (Arc a : in.arcs) {
+        a.mu = mu;
+        head.push_back(a);
+      }
+      x = in.x_b_m;
     }
+    hold(x, x_to);
+  };
+  Run* block = &first;
+  // The last pin's block as the loop leaves it, for a final block without a hold (below).
+  size_t head_mark = 0;
+  double x_lo_mark = x_lo;
+  Run* last_block = block;
+  std::string final_refusal;  // why the final block has no hold
+  for (int i = 0; i < m; ++i) {
+    const double xp = x_pin(i);
+    const std::string at_pin = "the pin at signal " + std::to_string(pins[i].signal);
+    if (i > 0) {
+      block = &runs[i];
+      block->start_hold_at({}, x_lo);
+      const RunStatus st = block->interrupt_block(x_lo, xp);
+      if (st == RunStatus::kUnsupported) return unsupported(block->message() + " before " + at_pin);
+      if (st != RunStatus::kOk) return out;
+    }
+    if (i == m - 1) {
+      head_mark = head.size();
+      x_lo_mark = x_lo;
+      last_block = block;
+    }
+    // The junction begins on the block's last hold: after its last interruption, before the pin
+    // and before a steep stretch the hold does not resume after. Back from there by doubling
+    // steps to a change of sign; where the junction no longer reaches V2 after the pin, bisect
+    // towards the last point where it does. Its arc is a coast through an active latest time
+    // and full power through an earliest one; where a steep stretch reaches the pin it may be
+    // the stretch's interruption instead (a coast across a steep downhill, full power up a steep
+    // uphill) that resumes at the other block's hold; and where none begins after the block's
+    // last interruption, one may begin before it and cross that stretch too.
+    Junction J;
+    auto try_junction = [&](PhaseKind kind) -> std::string {
+      if (kind == PhaseKind::kPower && std::min(V[i], V[i + 1]) < runs[0].force_speed())
+        return "the force limit in the power through a pin";
+      auto F = [&](double x_s) {
+        auto r = junction_residual(line, train, kind, V[i], V[i + 1], x_s, xp, J, x_pin(i + 1));
+        if (r && !(J.x_hold_m < x_pin(i + 1))) return std::optional<double>();
+        return r;
+      };
+      const double x_free = block->x_free_m(), x_top = std::min(xp, block->coast_limit_m());
+      if (!(x_free < x_top)) return "no hold before " + at_pin;
+      const auto f0 = F(x_top);
+      if (!f0) return "no hold after " + at_pin;
+      const BackBracket br = bracket_backwards(F, x_top, *f0, x_free, 80);
+      if (!br.found()) return "no switch point before " + at_pin + " leads to the hold after it";
+      auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
+      const auto x_s = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
+      if (!x_s || !F(*x_s)) return "the switch point before " + at_pin + " does not settle";
+      append_block(*block, i, *x_s);
+      return {};
+    };
+    const PhaseKind natural = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
+    const PhaseKind other = natural == PhaseKind::kCoast ? PhaseKind::kPower : PhaseKind::kCoast;
+    std::string why = try_junction(natural);
+    const std::string first_why = why;
+    while (!why.empty()) {
+      if (block->coast_limit_m() < xp) why = try_junction(other);
+      if (why.empty() || !block->interrupted()) break;
+      block->drop_last_interruption();
+      why = try_junction(natural);
+    }
+    if (!why.empty() && i == m - 1) {
+      final_refusal = first_why;
+      break;
+    }
+    if (!why.empty()) return unsupported(first_why);
     head.insert(head.end(), J.arcs.begin(), J.arcs.end());
     x_lo = J.x_hold_m;
     lambda_at_hold.push_back(train.phi_slope(V[i + 1]) - line.segments[segment_at(line, x_lo)].accel_mps2);
   }
   Run& last = runs[m];
-  last.start_hold_at(head, x_lo);
+  double brake_speed = kNoValue;
+  if (final_refusal.empty()) {
+    last.start_hold_at(head, x_lo);
+    const RunStatus st = last.interrupt_block(x_lo, x_end);
+    if (st == RunStatus::kUnsupported)
+      return unsupported(last.message() + " after the pin at signal " + std::to_string(pins[m - 1].signal));
+    if (st != RunStatus::kOk) return out;
+  }
   auto g = [&](double xc) { return last.finish(xc); };
-  const double g_lo = g(x_lo);
-  if (!(g_lo < 0.0)) return unsupported("no hold after the pin at signal " + std::to_string(pins[m - 1].signal) +
-                                        " (a coast into the final brake)");
-  const double g_hi = g(x_end);
-  if (!(g_hi >= 0.0)) return out;
-  const auto xc = root(g, x_lo, x_end, g_lo, g_hi);
-  if (!xc) return out;
-  if (!(std::abs(last.finish(*xc)) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
-  out.rb.arcs = last.arcs();
+  double g_lo = final_refusal.empty() ? g(last.x_free_m()) : kNoValue;
+  // Where the final coast must begin before an interruption, it replaces it (as in run_at).
+  while (final_refusal.empty() && !(g_lo < 0.0) && last.interrupted()) {
+    last.drop_last_interruption();
+    g_lo = g(last.x_free_m());
+  }
+  if (final_refusal.empty() && !(g_lo < 0.0))
+    final_refusal = "no hold after the pin at signal " + std::to_string(pins[m - 1].signal) +
+                    " (a coast into the final brake)";
+  if (final_refusal.empty()) {
+    const double x_hi = last.coast_limit_m();
+    const double g_hi = g(x_hi);
+    if (!(g_hi >= 0.0)) {
+      if (x_hi < x_end)
+        return unsupported("the final coast from the start of the steep section at x = " + fmt(x_hi) +
+                           " m stops before x_n");
+      return out;
+    }
+    const auto xc = root(g, last.x_free_m(), x_hi, g_lo, g_hi);
+    if (!xc) return out;
+    if (!(std::abs(last.finish(*xc)) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
+    out.rb.arcs = last.arcs();
+    brake_speed = last.brake_speed_mps();
+  } else {
+    // The final block without a hold (run_to_stop): the last junction's start x_s is the root
+    // of the stop at x_n, on the last pin's block's hold. Its arc is the pin's (a coast through
+    // a latest time, full power through an earliest one), or a coast through an earliest time
+    // where even the coast from the pin itself stops beyond x_n (the level engine's "pure").
+    const int i = m - 1;
+    head.resize(head_mark);
+    x_lo = x_lo_mark;
+    std::vector<Arc> tail;
+    PhaseKind kind = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
+    std::optional<double> x_s;
+    for (int attempt = 0; attempt < 2 && !x_s; ++attempt) {
+      if (attempt == 1) {
+        if (kind == PhaseKind::kCoast) break;
+        kind = PhaseKind::kCoast;
+      }
+      if (kind == PhaseKind::kPower && std::min(V[i], V[m]) < runs[0].force_speed()) continue;
+      auto F = [&](double x) { return run_to_stop(line, train, kind, V[i], V[m], x, x_pin(i), tail, brake_speed); };
+      const double x_free = last_block->x_free_m(), x_top = std::min(x_pin(i), last_block->coast_limit_m());
+      if (!(x_free < x_top)) continue;
+      const auto f0 = F(x_top);
+      if (!f0) continue;
+      const BackBracket br = bracket_backwards(F, x_top, *f0, x_free, 80);
+      if (!br.found()) continue;
+      auto Fv = [&](double x) { return F(x).value_or(kNoValue); };
+      const auto r = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
+      if (!r) return out;
+      const auto miss = F(*r);
+      if (!miss || !(std::abs(*miss) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
+      x_s = r;
+    }
+    if (!x_s) return unsupported(final_refusal);
+    append_block(*last_block, i, *x_s);
+    head.insert(head.end(), tail.begin(), tail.end());
+    out.rb.arcs = head;
+    out.final_shape = kind == PhaseKind::kCoast ? "pure" : "peak";
+    lambda_at_hold.resize(m);
+    // The block's line just after the pin, and its tangent point there (phi_a'(v) = lambda, as
+    // the level engine reports a "pure" block).
+    double lambda_after = kNoValue;
+    for (const Arc& a : tail)
+      if (a.x0_m >= x_pin(i)) {
+        lambda_after = a.lambda;
+        const Train& sh = line.of(line.segments[a.segment]).train();
+        const double A = 3.0 * sh.r2_per_m, B = 2.0 * sh.r1_per_s, C = sh.r0_mps2 - lambda_after;
+        out.final_tangent_mps = A > 0.0 ? (-B + std::sqrt(B * B - 4.0 * A * C)) / (2.0 * A) : -C / B;
+        break;
+      }
+    // A "peak" block reports its peak instead (where full power switches to the coast), as the
+    // level engine's.
+    for (const Arc& a : tail)
+      if (kind == PhaseKind::kPower && a.kind == PhaseKind::kPower) out.final_tangent_mps = a.v1_mps;
+    lambda_at_hold.push_back(lambda_after);
+  }
   out.residual_s.assign(m + 1, 0.0);
   double t = 0.0;
   for (Arc& a : out.rb.arcs) {
@@ -1670,7 +2057,7 @@ PinnedRun pinned_run(const Line& line, const Train& train, const Track& track,
   for (double v : V) out.rb.mu.push_back(train.psi(v));
   out.rb.hold_speed = V;
   out.rb.lambda = lambda_at_hold;
-  out.rb.brake_speed = last.brake_speed_mps();
+  out.rb.brake_speed = brake_speed;
   out.rb.pins = pins;
   out.status = RunStatus::kOk;
   return out;
@@ -1713,7 +2100,10 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
     // First guesses: V_alone stepped down 2 % across each latest time and up across each
     // earliest one (the signs of the multipliers); else each block's hold speed in proportion
     // to its mean speed, scaled so that the unpinned run's would be V_alone.
-    auto eval = [&](const std::vector<double>& v) { return pinned_run(line, train, track, pins, times, v, T); };
+    const Line head_line = line_before(line, track.signals_m[pins.front().signal]);
+    auto eval = [&](const std::vector<double>& v) {
+      return pinned_run(line, head_line, train, track, pins, times, v, T);
+    };
     std::vector<double> z(m + 1, V_alone);
     for (int b = 1; b <= m; ++b) z[b] = z[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
     PinnedRun cur = eval(z);
@@ -1731,6 +2121,32 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
         cur = std::move(other);
       }
     }
+    // Steep stretches make a block's shape depend on its hold speed (an interruption that
+    // resumes before the pin, a final coast that overshoots x_n): where neither guess has one,
+    // smaller steps across the pins.
+    for (double step : {0.995, 0.999}) {
+      if (cur.status != RunStatus::kUnsupported) break;
+      std::vector<double> y(m + 1, V_alone);
+      for (int b = 1; b <= m; ++b) y[b] = y[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? step : 1.0 / step);
+      PinnedRun other = eval(y);
+      if (other.status == RunStatus::kOk) {
+        z = y;
+        cur = std::move(other);
+      }
+    }
+    // A final block without a hold exists only for some prices of its time: the last hold
+    // speed (its tangent point) stepped further across the last pin.
+    for (double step : {0.99, 0.97, 0.95, 0.9, 0.85, 0.8}) {
+      if (cur.status != RunStatus::kUnsupported) break;
+      std::vector<double> y(m + 1, V_alone);
+      for (int b = 1; b < m; ++b) y[b] = y[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
+      y[m] = y[m - 1] * (pins[m - 1].bound == BoundKind::kLatest ? step : 1.0 / step);
+      PinnedRun other = eval(y);
+      if (other.status == RunStatus::kOk) {
+        z = y;
+        cur = std::move(other);
+      }
+    }
     if (cur.status == RunStatus::kUnsupported) return refuse(added, cur.message);
     if (cur.status != RunStatus::kOk) return refuse(added, "the blocks' run does not close at the first guess");
     auto norm = [](const PinnedRun& r) {
@@ -1738,6 +2154,7 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
       for (double x : r.residual_s) e = std::max(e, std::abs(x));
       return e;
     };
+    int blocked = 0;
     for (int it = 0; it < 60 && norm(cur) > tol; ++it) {
       Eigen::MatrixXd J(m + 1, m + 1);
       Eigen::VectorXd r(m + 1);
@@ -1758,10 +2175,14 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
       const Eigen::VectorXd step = J.fullPivLu().solve(-r);
       if (!step.allFinite()) return refuse(added, "a singular Jacobian of the times");
       bool moved = false;
+      std::string blocked_by;  // the shape not yet solved that cut the step short
+      double accepted = 0.0;
       for (double s = 1.0; s > 1e-6 && !moved; s *= 0.5) {
         std::vector<double> y = z;
         for (int c = 0; c <= m; ++c) y[c] += s * step[c];
         PinnedRun t = eval(y);
+        if (t.status == RunStatus::kUnsupported && blocked_by.empty()) blocked_by = t.message;
+        accepted = s;
         if (t.status == RunStatus::kOk && norm(t) < norm(cur)) {
           z = y;
           cur = std::move(t);
@@ -1769,6 +2190,16 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
         }
       }
       if (!moved) break;
+      // Newton's steps cut to a sixteenth by a block shape not yet solved twice in a row: the
+      // times are met (if at all) by hold speeds whose run has that shape. Given up at once,
+      // with the shape's name, instead of after dozens of ever shorter steps; not_converged as
+      // that end would be (an outer search moves on from such a timetable, as before).
+      blocked = !blocked_by.empty() && accepted < 1.0 / 16.0 ? blocked + 1 : 0;
+      if (blocked >= 2)
+        return failed(SolveStatus::kNotConverged,
+                      "graded track: the run with " + std::to_string(m) + " pinned windows misses its times by " +
+                          fmt(norm(cur)) + " s; the hold speeds that meet them have a shape not yet solved (" +
+                          blocked_by + ")");
     }
     if (!(norm(cur) <= tol))
       return failed(SolveStatus::kNotConverged,
@@ -1783,6 +2214,16 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
         return refuse(pins[i], "its multiplier has the wrong sign (releasing pins is not yet solved)");
     }
     last = certify_and_build(options, train, track, windows, line, cur.rb);
+    if (last.status == SolveStatus::kOptimal && cur.final_shape) {
+      // The final block without a hold: V_m is only its tangent point (mu = psi(V_m)).
+      Block& b = last.blocks.back();
+      b.has_hold = false;
+      b.shape = cur.final_shape;
+      b.hold_length_m = 0.0;
+      b.hold_speed_mps = cur.final_tangent_mps;
+      for (int j = b.first_section; j <= b.last_section; ++j) last.hold_speeds_mps[j] = b.hold_speed_mps;
+      last.message += "; the final block without a hold (" + std::string(cur.final_shape) + ")";
+    }
     if (last.status != SolveStatus::kInvalidInput || last.violation.signal <= 0) return last;
     for (const GradedPin& p : pins)
       if (p.signal == last.violation.signal) return last;  // the same signal's other bound

@@ -902,20 +902,25 @@ TEST(OuterSearchRealLine, UndrivableLineNamesTheTrainAndTheReason) {
 }
 
 // An inner problem the exact solver refuses (kInvalidInput) is not an infeasible point: the
-// search stops and reports the inner message. Here the follower (1.1 x its fastest run, 360 s
-// behind a leader at 1.3 x) catches up on TTOBench's reference line +5 per mille, so windows bind
-// on graded track at the start (refused while they are not solved exactly; before this, cobyla
-// spent all 200 evaluations and ended `failed: stopped at max_evals`).
+// search stops and reports the inner message. Here TTOBench's reference line with its 120 km/h
+// zone, the VIRM6 leading at 1.2 x its fastest run and the FLIRT 120 s behind at 1.25 x (as in
+// results/bench/real-lines-optimize.md): at the start the follower's windows bind on graded track
+// and its run then exceeds the zone's limit, a binding limit the exact solver refuses (before
+// this, cobyla spent all 200 evaluations and ended `failed: stopped at max_evals`). (The scenario
+// first used here, the follower catching up on +5 per mille, is solved since the final block
+// without a hold is.)
 TEST(OuterSearchRealLine, RefusedInnerProblemStopsTheSearchWithItsMessage) {
   app::ImportArgs args;
   const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
-  args.track_path = data + "tracks/00_var_gradient_plus_5.json";
+  args.track_path = data + "tracks/00_var_speed_limit_120.json";
   args.train_path = data + "trains/NL_Intercity_VIRM6.json";
-  args.block_length_m = 1750.0;
-  args.journey_factor = 1.3;
-  args.follower_journey_factor = 1.1;
-  args.follower_depart_s = 360.0;
-  const app::Scenario sc = app::parse_scenario(app::import_ttobench(args), "plus5");
+  args.follower_train_path = data + "trains/CH_Stadler_FLIRT_TPF.json";
+  args.signals = "2000,4000,6000,8000,10000,12000,14000,16000,18000,20000,22000,24000,"
+                 "30000,32000,34000,36000,38000,40000,42000,44000,46000,48000";
+  args.journey_factor = 1.2;
+  args.follower_journey_factor = 1.25;
+  args.follower_depart_s = 120.0;
+  const app::Scenario sc = app::parse_scenario(app::import_ttobench(args), "speed-limit-120");
   const SeparationProblem p(app::line_of(sc));
   ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
   ASSERT_TRUE(p.alone_ok());
@@ -925,7 +930,7 @@ TEST(OuterSearchRealLine, RefusedInnerProblemStopsTheSearchWithItsMessage) {
                  << "): binding windows on graded track are solved; choose another refused input";
   }
   EXPECT_FALSE(start.feasible);
-  EXPECT_NE(start.unsupported.find("binds on graded track"), std::string::npos) << start.unsupported;
+  EXPECT_NE(start.unsupported.find("track.speed_limit: the limit of"), std::string::npos) << start.unsupported;
   for (const char* strategy : {"cobyla", "coordinate"}) {
     SCOPED_TRACE(strategy);
     OuterSearchOptions o;

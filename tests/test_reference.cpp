@@ -1397,7 +1397,8 @@ TEST_P(ReferenceRealLineTwoTrains, OptimizeWithinTheJointReferencesMeshError) {
   // energy there is at least ttsep's optimum and at most the reference's plus its mesh error.
   // (Only s_13: at all of the reference's clearance times the leader would have to pass the
   // signals before its final coast a little earlier than it does (by the reference's mesh error),
-  // pins with no hold after them that the exact solver refuses, inner/graded_journey.cpp.)
+  // pins with no hold between them, blocks without a hold before the last one that the exact
+  // solver refuses, inner/graded_journey.cpp.)
   std::vector<double> at = s;
   at[13] = ref[1].trains[0].clearance_s[13];
   const outer::SeparationProblem problem(app::line_of(sc));
@@ -1409,11 +1410,14 @@ TEST_P(ReferenceRealLineTwoTrains, OptimizeWithinTheJointReferencesMeshError) {
   EXPECT_LE(e.total_energy, ref[1].total_energy + mesh_error);
 }
 
-// An uphill with the FLIRT following (the campaign's scenario) and a downhill with the KISS.
+// An uphill with the FLIRT following (the campaign's scenario) and a downhill with the KISS; and
+// -6/+6 per mille with the FLIRT, where the leader's pinned first block has a downhill steep at
+// its hold speed (interrupted by a coast, inner/graded_journey.cpp; refused before).
 INSTANTIATE_TEST_SUITE_P(
     Ttobench, ReferenceRealLineTwoTrains,
     ::testing::Values(ImportedPair{"plus5_virm6_flirt", "00_var_gradient_plus_5", "CH_Stadler_FLIRT_TPF"},
-                      ImportedPair{"minus5_virm6_kiss", "00_var_gradient_minus_5", "CH_Stadler_KISS_SBB"}),
+                      ImportedPair{"minus5_virm6_kiss", "00_var_gradient_minus_5", "CH_Stadler_KISS_SBB"},
+                      ImportedPair{"minusplus6_virm6_flirt", "00_var_gradient_minusplus_6", "CH_Stadler_FLIRT_TPF"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
