@@ -32,6 +32,47 @@ using testing::integrate_forward;
 
 Train seed_train() { return Train{3.0, 0.3, 6.75e-3, 0.0, 5e-5}; }
 
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+// One train alone for the IPOPT transcription (reference/): every gradient, limit and train
+// field the transcription knows, from x_0 at 0 s to x_n at arrive_s, no windows.
+reference::ReferenceProblem reference_problem(const Train& train, const Track& track, double arrive_s) {
+  reference::ReferenceProblem p;
+  p.signals_m = track.signals_m;
+  for (const GradientChange& g : track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
+  for (const SpeedLimitChange& l : track.speed_limits) p.speed_limit_mps.push_back({l.start_m, l.limit_mps});
+  reference::ReferenceTrain rt;
+  rt.power_w_per_kg = train.power_w_per_kg;
+  rt.brake_mps2 = train.brake_mps2;
+  rt.r0_mps2 = train.r0_mps2;
+  rt.r1_per_s = train.r1_per_s;
+  rt.r2_per_m = train.r2_per_m;
+  rt.force_limit_mps2 = train.force_limit_mps2;
+  rt.max_speed_mps = train.max_speed_mps;
+  rt.rotating_mass_factor = train.rotating_mass_factor;
+  rt.arrive_s = arrive_s;
+  p.trains = {rt};
+  return p;
+}
+
+// The transcription's energy at each mesh (points per km), in order; empty after a failed solve
+// (a test failure with the reference's report).
+std::vector<double> reference_energies(const reference::ReferenceProblem& p,
+                                       std::initializer_list<double> points_per_km) {
+  EXPECT_EQ(p.validate(), "");
+  if (!p.validate().empty()) return {};
+  std::vector<double> e;
+  for (double k : points_per_km) {
+    reference::ReferenceOptions o;
+    o.points_per_km = k;
+    const reference::ReferenceSummary r = reference::solve_reference(p, o);
+    EXPECT_TRUE(r.ok()) << r.short_report();
+    if (!r.ok()) return {};
+    e.push_back(r.total_energy);
+  }
+  return e;
+}
+#endif
+
 // A 30 km line with signals every 6 km and rolling gradients: uphills, a mild downhill
 // (a < r0) and downhills where r0 - a < 0 (a coast there has a positive equilibrium speed, up
 // to 12.6 m/s on -1.5 per mille; the journeys' hold speeds are above it: non-steep).
@@ -481,26 +522,9 @@ TEST(GradedTrack, OneCoastAcrossTwoSteepDownhillsMatchesTheReference) {
   const double T = 1000.0;
   const Strategy exact = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T));
   ASSERT_TRUE(exact.ok()) << exact.message;
-  reference::ReferenceProblem p;
-  p.signals_m = track.signals_m;
-  for (const GradientChange& g : track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
-  reference::ReferenceTrain rt;  // the seed train
-  rt.power_w_per_kg = train.power_w_per_kg;
-  rt.brake_mps2 = train.brake_mps2;
-  rt.r0_mps2 = train.r0_mps2;
-  rt.r1_per_s = train.r1_per_s;
-  rt.r2_per_m = train.r2_per_m;
-  rt.arrive_s = T;
-  p.trains = {rt};
-  ASSERT_EQ(p.validate(), "");
-  std::vector<double> e;
-  for (double k : {5.0, 10.0, 20.0}) {
-    reference::ReferenceOptions o;
-    o.points_per_km = k;
-    const reference::ReferenceSummary r = reference::solve_reference(p, o);
-    ASSERT_TRUE(r.ok()) << r.short_report();
-    e.push_back(r.total_energy);
-  }
+  const reference::ReferenceProblem p = reference_problem(train, track, T);
+  const std::vector<double> e = reference_energies(p, {5.0, 10.0, 20.0});
+  ASSERT_FALSE(e.empty());
   EXPECT_LT(std::abs(e[1] - exact.energy), std::abs(e[0] - exact.energy));
   EXPECT_LT(std::abs(e[2] - exact.energy), std::abs(e[1] - exact.energy));
   EXPECT_LE(exact.energy, e[2] * (1.0 + 1e-9));  // at or below the transcription
@@ -686,29 +710,13 @@ TEST(GradedTrack, SteepStretchInAPinnedBlockMatchesTheReference) {
     const TimeWindows w = steep_pin_windows(alone, c);
     const Strategy exact = solver.solve(train, track, w);
     ASSERT_TRUE(exact.ok()) << exact.message;
-    reference::ReferenceProblem p;
-    p.signals_m = track.signals_m;
-    for (const GradientChange& g : track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
-    reference::ReferenceTrain rt;  // the seed train
-    rt.power_w_per_kg = train.power_w_per_kg;
-    rt.brake_mps2 = train.brake_mps2;
-    rt.r0_mps2 = train.r0_mps2;
-    rt.r1_per_s = train.r1_per_s;
-    rt.r2_per_m = train.r2_per_m;
-    rt.arrive_s = c.T;
+    reference::ReferenceProblem p = reference_problem(train, track, c.T);
+    reference::ReferenceTrain& rt = p.trains[0];
     rt.earliest_s.assign(3, -kInf);
     rt.latest_s.assign(3, kInf);
     (c.latest ? rt.latest_s : rt.earliest_s)[1] = c.latest ? w.latest_s[1] : w.earliest_s[1];
-    p.trains = {rt};
-    ASSERT_EQ(p.validate(), "");
-    std::vector<double> e;
-    for (double k : {10.0, 20.0}) {
-      reference::ReferenceOptions o;
-      o.points_per_km = k;
-      const reference::ReferenceSummary r = reference::solve_reference(p, o);
-      ASSERT_TRUE(r.ok()) << r.short_report();
-      e.push_back(r.total_energy);
-    }
+    const std::vector<double> e = reference_energies(p, {10.0, 20.0});
+    ASSERT_FALSE(e.empty());
     EXPECT_LE(exact.energy, e[1] * (1.0 + 1e-9)) << exact.energy << " " << e[1];
     EXPECT_LE(e[1] - exact.energy, std::abs(e[0] - e[1])) << exact.energy << " " << e[0] << " " << e[1];
     std::cout << c.permille << " per mille from " << c.start_m << " m, " << (c.latest ? "latest" : "earliest")
@@ -1264,29 +1272,9 @@ TEST(GradedTrack, HoldAtASpeedLimitMatchesTheReference) {
   const double T = 1608.4;
   const Strategy exact = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T));
   ASSERT_TRUE(exact.ok()) << exact.message;
-  reference::ReferenceProblem p;
-  p.signals_m = track.signals_m;
-  for (const SpeedLimitChange& l : track.speed_limits) p.speed_limit_mps.push_back({l.start_m, l.limit_mps});
-  reference::ReferenceTrain rt;
-  rt.power_w_per_kg = train.power_w_per_kg;
-  rt.brake_mps2 = train.brake_mps2;
-  rt.r0_mps2 = train.r0_mps2;
-  rt.r1_per_s = train.r1_per_s;
-  rt.r2_per_m = train.r2_per_m;
-  rt.force_limit_mps2 = train.force_limit_mps2;
-  rt.max_speed_mps = train.max_speed_mps;
-  rt.rotating_mass_factor = train.rotating_mass_factor;
-  rt.arrive_s = T;
-  p.trains = {rt};
-  ASSERT_EQ(p.validate(), "");
-  std::vector<double> e;
-  for (double k : {5.0, 10.0}) {
-    reference::ReferenceOptions o;
-    o.points_per_km = k;
-    const reference::ReferenceSummary r = reference::solve_reference(p, o);
-    ASSERT_TRUE(r.ok()) << r.short_report();
-    e.push_back(r.total_energy);
-  }
+  const reference::ReferenceProblem p = reference_problem(train, track, T);
+  const std::vector<double> e = reference_energies(p, {5.0, 10.0});
+  ASSERT_FALSE(e.empty());
   EXPECT_LT(std::abs(e[1] - exact.energy), std::abs(e[0] - exact.energy));
   EXPECT_LE(exact.energy, e[1] * (1.0 + 1e-9));  // at or below the transcription
   EXPECT_LE(std::abs(e[1] - exact.energy), std::abs(e[1] - e[0])) << exact.energy << " " << e[1];
@@ -1353,30 +1341,9 @@ TEST(GradedTrack, HoldAtTheLinesHighestSpeedLimit) {
       EXPECT_GT(excess[0.05], 2.0 * excess[0.01]);  // first order: ~5 times
     }
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-    reference::ReferenceProblem p;
-    p.signals_m = track.signals_m;
-    for (const GradientChange& g : track.gradients) p.gradient_permille.push_back({g.start_m, g.permille});
-    for (const SpeedLimitChange& l : track.speed_limits) p.speed_limit_mps.push_back({l.start_m, l.limit_mps});
-    reference::ReferenceTrain rt;
-    rt.power_w_per_kg = train.power_w_per_kg;
-    rt.brake_mps2 = train.brake_mps2;
-    rt.r0_mps2 = train.r0_mps2;
-    rt.r1_per_s = train.r1_per_s;
-    rt.r2_per_m = train.r2_per_m;
-    rt.force_limit_mps2 = train.force_limit_mps2;
-    rt.max_speed_mps = train.max_speed_mps;
-    rt.rotating_mass_factor = train.rotating_mass_factor;
-    rt.arrive_s = T;
-    p.trains = {rt};
-    ASSERT_EQ(p.validate(), "");
-    std::vector<double> e;
-    for (double k : {10.0, 20.0, 40.0}) {
-      reference::ReferenceOptions o;
-      o.points_per_km = k;
-      const reference::ReferenceSummary r = reference::solve_reference(p, o);
-      ASSERT_TRUE(r.ok()) << r.short_report();
-      e.push_back(r.total_energy);
-    }
+    const reference::ReferenceProblem p = reference_problem(train, track, T);
+    const std::vector<double> e = reference_energies(p, {10.0, 20.0, 40.0});
+    ASSERT_FALSE(e.empty());
     EXPECT_LT(std::abs(e[1] - st.energy), std::abs(e[0] - st.energy));
     EXPECT_LT(std::abs(e[2] - st.energy), std::abs(e[1] - st.energy));
     EXPECT_LE(st.energy, e[2] * (1.0 + 1e-9));
@@ -1438,26 +1405,9 @@ TEST(GradedTrack, PowerFromRestHoldsACapItPasses) {
     EXPECT_GT(excess[0.01], 1e-8 * st.energy);
     EXPECT_GT(excess[0.05], 2.0 * excess[0.01]);
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-    reference::ReferenceProblem p;
-    p.signals_m = track.signals_m;
-    for (const SpeedLimitChange& l : track.speed_limits) p.speed_limit_mps.push_back({l.start_m, l.limit_mps});
-    reference::ReferenceTrain rt;  // the seed train
-    rt.power_w_per_kg = train.power_w_per_kg;
-    rt.brake_mps2 = train.brake_mps2;
-    rt.r0_mps2 = train.r0_mps2;
-    rt.r1_per_s = train.r1_per_s;
-    rt.r2_per_m = train.r2_per_m;
-    rt.arrive_s = T;
-    p.trains = {rt};
-    ASSERT_EQ(p.validate(), "");
-    std::vector<double> e;
-    for (double k : {10.0, 20.0, 40.0}) {
-      reference::ReferenceOptions o;
-      o.points_per_km = k;
-      const reference::ReferenceSummary r = reference::solve_reference(p, o);
-      ASSERT_TRUE(r.ok()) << r.short_report();
-      e.push_back(r.total_energy);
-    }
+    const reference::ReferenceProblem p = reference_problem(train, track, T);
+    const std::vector<double> e = reference_energies(p, {10.0, 20.0, 40.0});
+    ASSERT_FALSE(e.empty());
     EXPECT_LT(std::abs(e[2] - st.energy), std::abs(e[1] - st.energy));
     EXPECT_LE(st.energy, e[2] * (1.0 + 1e-9));
     EXPECT_LE(std::abs(e[2] - st.energy), std::abs(e[2] - e[1])) << st.energy << " " << e[2];
