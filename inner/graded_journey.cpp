@@ -906,13 +906,19 @@ class Run {
                  (x_free > line_->segments.front().x0_m ? " after the previous one" : "");
       return RunStatus::kUnsupported;
     }
-    auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+    return resume_root(F, br, in, where);
+  }
+
+  // The interruption point x_a: the root of F (alpha - V where the hold resumes) inside the
+  // bracket, checked at the root. The residual jumps where the point the hold resumes moves to
+  // a later segment (the coast crosses one more stretch), and it is undefined where the coast
+  // does not return to V: a sign change across either is no root.
+  template <class F>
+  RunStatus resume_root(const F& f, const BackBracket& br, Interruption& in, const std::string& where) {
+    auto Fv = [&](double x_a) { return f(x_a).value_or(kNoValue); };
     const auto x_a = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
     if (!x_a) return RunStatus::kFailed;
-    const auto f_root = F(*x_a);
-    // The residual jumps where the point the hold resumes moves to a later segment (the coast
-    // crosses one more stretch), and it is undefined where the coast does not return to V: a
-    // sign change across either is no root.
+    const auto f_root = f(*x_a);
     if (!f_root || !(std::abs(*f_root) <= 1e-6 * V_)) {
       message_ = where + ": the point where the hold resumes jumps at x = " + fmt(*x_a) +
                  " m (no coast or power point lets it resume with alpha = V)";
@@ -1231,16 +1237,7 @@ class Run {
       message_ = where + ": no coast or power point after x = " + fmt(x_free) + " m lets the hold resume";
       return RunStatus::kUnsupported;
     }
-    auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
-    const auto x_a = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
-    if (!x_a) return RunStatus::kFailed;
-    const auto f_root = F(*x_a);
-    if (!f_root || !(std::abs(*f_root) <= 1e-6 * V_)) {
-      message_ = where + ": the point where the hold resumes jumps at x = " + fmt(*x_a) + " m";
-      return RunStatus::kUnsupported;
-    }
-    in.x_a_m = *x_a;
-    return RunStatus::kOk;
+    return resume_root(F, br, in, where);
   }
 
   const Line* line_;
@@ -1361,28 +1358,56 @@ struct RunBlocks {
 // highest speed is at an end.
 std::optional<Strategy> binding_limit(const Train& train, const Track& track,
                                       const std::vector<Arc>& arcs, double V,
-                                      const std::string& hold_label) {
+                                      const std::string& hold_label, const Line* line = nullptr) {
   for (const Arc& a : arcs) {
     const double v_top = std::max(a.v0_mps, a.v1_mps);
-    double limit = train.max_speed_mps, limit_at = a.x0_m;
+    const double x_top = a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m;
+    // The highest speed on the part of the arc inside [x0, x1): at the arc's fastest end where
+    // that end lies inside, else at the limit's edge nearest it. The speed at an edge inside
+    // the arc is the end speed of the same arc cut there (power and coast, with the line's
+    // closed forms); elsewhere (brake, force traction, no line) the arc's top speed, which may
+    // refuse a run that keeps the limit but never accepts one that does not.
+    auto top_inside = [&](double x0, double x1, double& at) {
+      at = x_top;
+      if (x_top >= x0 && x_top <= x1) return v_top;
+      if (line == nullptr || a.force || a.v0_mps == a.v1_mps ||
+          (a.kind != PhaseKind::kPower && a.kind != PhaseKind::kCoast))
+        return v_top;
+      const double x_edge = x_top < x0 ? x0 : x1;
+      const Segment& s = line->segments[a.segment];
+      const auto v_edge =
+          Run::arc_end_speed(line->of(s), a.kind, a.v0_mps, x_edge - a.x0_m, line->equilibrium_of(s));
+      if (!v_edge) return v_top;
+      at = x_edge;
+      return std::max(*v_edge, std::min(a.v0_mps, a.v1_mps));
+    };
+    // The limit exceeded by the largest factor (the maximum speed everywhere).
+    double ratio = v_top / train.max_speed_mps, limit = train.max_speed_mps, v_seen = v_top;
+    double limit_at = a.x0_m, seen_at = x_top;
     bool from_track = false;
     for (size_t i = 0; i < track.speed_limits.size(); ++i) {
       const double x0 = track.speed_limits[i].start_m;
       const double x1 = i + 1 < track.speed_limits.size() ? track.speed_limits[i + 1].start_m
                                                            : track.signals_m.back();
-      if (x1 <= a.x0_m || x0 >= a.x1_m) continue;
-      if (track.speed_limits[i].limit_mps < limit) {
-        limit = track.speed_limits[i].limit_mps;
+      const double w = track.speed_limits[i].limit_mps;
+      if (x1 <= a.x0_m || x0 >= a.x1_m || !(v_top > w)) continue;
+      double at = x_top;
+      const double v_in = top_inside(std::max(x0, a.x0_m), std::min(x1, a.x1_m), at);
+      if (v_in / w > ratio) {
+        ratio = v_in / w;
+        limit = w;
         limit_at = x0;
+        v_seen = v_in;
+        seen_at = at;
         from_track = true;
       }
     }
-    if (v_top > limit * (1.0 + 1e-12)) {
+    if (ratio > 1.0 + 1e-12) {
       return failed(SolveStatus::kInvalidInput,
                     std::string(from_track ? "track.speed_limit: the limit of " : "train.max_speed: the maximum speed of ") +
                         fmt(limit) + " m/s" + (from_track ? " from x = " + fmt(limit_at) + " m" : std::string()) +
-                        " binds (the run without it reaches " + fmt(v_top) + " m/s at x = " +
-                        fmt(a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m) + " m on " +
+                        " binds (the run without it reaches " + fmt(v_seen) + " m/s at x = " +
+                        fmt(seen_at) + " m on " +
                         (limit < V ? std::string("a hold speed above the limit, ") + hold_label + " m/s"
                                    : std::string("a ") + to_string(a.kind) + " arc above the " + hold_label + " m/s") +
                         "); binding speed limits are not yet solved exactly (`ttsep reference` "
@@ -1457,7 +1482,7 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
 
   // Speed limits and the maximum speed: the run is optimal for the limited problem where it
   // keeps them (the limits are then inactive); a binding limit is refused.
-  if (auto bound = binding_limit(train, track, arcs, V, hold_label)) return *bound;
+  if (auto bound = binding_limit(train, track, arcs, V, hold_label, &line)) return *bound;
 
   // The strategy.
   Strategy st;
@@ -2314,13 +2339,19 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   // from them, are higher), so the answer's run exceeds the limit too, and the certificate would
   // refuse it after the whole search (on CH_StGallen_Wil that search is most of a second).
   auto binding_too_slow = [&](const Run& slow, double V) {
-    auto bound = binding_limit(train, track, slow.arcs(), V, "hold speed " + fmt(V));
+    auto bound = binding_limit(train, track, slow.arcs(), V, "hold speed " + fmt(V), &line);
     if (bound) bound->message += " (a run too slow for the journey; the answer's hold speed is higher)";
     return bound;
   };
   double lo = std::min(track.length_m() / T, 0.5 * v_max), hi = kNoValue;
   double t_lo = kNoValue;
   bool no_hold_hi = false;
+  // A hold speed above the last too slow one whose run has a shape not yet solved (e.g. a
+  // speed limit it would have to hold at): the answer may still lie below it (its run keeps
+  // the limit), so it bounds the bisection as a too fast run does; the journey is refused with
+  // its message only where no run between lo and it meets the time (CH_StGallen_Wil with its
+  // gradients halved: the 5 % step passes 25 m/s, the answer's hold speed is below).
+  std::optional<RunResult> unsupported_hi;
   {
     run = make_run(lo);
     const RunResult r = run_at(line, run);
@@ -2354,7 +2385,11 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
         if (!(V < v_max)) V = 0.5 * (lo + v_max);
         run = make_run(V);
         const RunResult q = run_at(line, run);
-        if (q.status == RunStatus::kUnsupported) return refuse(q, V);
+        if (q.status == RunStatus::kUnsupported) {
+          hi = V;
+          unsupported_hi = q;
+          break;
+        }
         if (q.status == RunStatus::kFailed) return not_closed(V);
         if (q.status == RunStatus::kNoHold || q.time_s < T) {
           hi = V;
@@ -2373,17 +2408,25 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     if (!(V > lo && V < hi)) break;
     run = make_run(V);
     const RunResult r = run_at(line, run);
+    if (r.status == RunStatus::kUnsupported && unsupported_hi) {
+      hi = V;
+      unsupported_hi = r;
+      continue;
+    }
     if (r.status == RunStatus::kUnsupported) return refuse(r, V);
     if (r.status == RunStatus::kFailed) return not_closed(V);
     if (r.status == RunStatus::kNoHold || r.time_s < T) {
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
+      unsupported_hi.reset();
     } else {
       if (auto bound = binding_too_slow(run, V)) return *bound;
       lo = V;
       t_lo = r.time_s;
     }
   }
+  if (unsupported_hi && !(std::abs(t_lo - T) <= options.residual_tolerance * T + 1e-9))
+    return refuse(*unsupported_hi, hi);
   if (no_hold_hi && t_lo - T > options.residual_tolerance * T + 1e-9)
     return failed(SolveStatus::kInvalidInput, too_short);
   // Of the two adjacent hold speeds, the one whose time is nearer T.
@@ -2404,7 +2447,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     // there on the run exceeds it): the run just above the jump names that limit.
     Run above = make_run(hi);
     if (run_at(line, above).status == RunStatus::kOk)
-      if (auto bound = binding_limit(train, track, above.arcs(), hi, "hold speed " + fmt(hi))) {
+      if (auto bound = binding_limit(train, track, above.arcs(), hi, "hold speed " + fmt(hi), &line)) {
         bound->message += " (the journey time lies in the jump of the run's time where the hold speed passes it)";
         return *bound;
       }

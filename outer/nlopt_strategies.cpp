@@ -265,6 +265,7 @@ struct Context {
   int check_evaluations = 0;
   double evaluation_s = 0.0, unconverged_s = 0.0;  // StartResult's diagnosis
   int unconverged = 0;
+  std::string first_unconverged;  // the first such evaluation's message, for a failed search
 
   std::vector<double> times_of(const std::vector<double>& v) const {
     if (formulation == Formulation::kUnitBox) return subspace_unit_to_times(*sub, v, min_gap_s);
@@ -342,6 +343,7 @@ struct Context {
     if (!last.feasible && !last.violation_measured) {
       ++unconverged;
       unconverged_s += seconds;
+      if (first_unconverged.empty()) first_unconverged = last.message;
     }
     last_v = v;
     has_last = true;
@@ -534,6 +536,13 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
       out.stop = LocalStop::kFailed;
       if (out.result.message.empty()) out.result.message = "no feasible point was evaluated";
     }
+    // Where inner solves did not converge, those points may be feasible: say so, with the first
+    // one's reason, rather than suggest the timetable has no feasible point.
+    if (!c.has_best && c.unconverged > 0)
+      out.result.message += " (" + std::to_string(c.unconverged) + " of " +
+                            std::to_string(c.evaluations) +
+                            " evaluations: an inner solve did not converge; the first: " +
+                            c.first_unconverged + ")";
     out.result.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
     return out;
   };

@@ -1418,4 +1418,43 @@ TEST(GradedTrack, PowerFromRestHoldsACapItPasses) {
 }
 
 }  // namespace
+// A limit just above the answer's hold speed V*, beginning 1 m before the hold resumes after the
+// coast across a steep downhill: the run at V* keeps it (the coast is below it there), so the
+// answer is the run of the line without it. The search for V brackets V* in 5 % steps from the
+// mean speed, and a step above the limit meets a shape not yet solved (the hold at V does not
+// resume before the limit): such a step only bounds the bisection (CH_StGallen_Wil with its
+// gradients halved was refused so before). Several margins, so that some step lands above.
+// The coast after the stretch is above the limit before the limit begins and below it inside:
+// the limit is kept (before, the arc's top speed was held against every limit it overlaps).
+TEST(GradedTrack, UnsolvedShapeAboveTheAnswersHoldSpeedBoundsTheSearch) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  const Track line = steep_line(-6.0);
+  for (double T : {1000.0, 1100.0, 1250.0}) {
+    const TimeWindows w = TimeWindows::unconstrained(line.n_sections(), 0.0, T);
+    const Strategy free_run = solver.solve(train, line, w);
+    ASSERT_TRUE(free_run.ok()) << free_run.message;
+    const double V = free_run.hold_speeds_mps[0];
+    ASSERT_TRUE(std::isfinite(V));
+    // Where the hold resumes after the steep stretch (from 4000 to 6000 m).
+    double x_b = std::numeric_limits<double>::quiet_NaN();
+    for (size_t k = 1; k < free_run.phases.size(); ++k)
+      if (free_run.phases[k].kind == PhaseKind::kHold && free_run.phases[k].x_start_m > 6000.0) {
+        x_b = free_run.phases[k].x_start_m;
+        break;
+      }
+    ASSERT_TRUE(std::isfinite(x_b));
+    for (double margin : {1e-3, 3e-3, 1e-2, 2e-2}) {
+      SCOPED_TRACE("T = " + std::to_string(T) + " s, the limit " + std::to_string(margin) + " above V");
+      Track limited = line;
+      limited.speed_limits = {{0.0, kInf}, {x_b - 1.0, V * (1.0 + margin)}, {x_b + 2000.0, kInf}};
+      const Strategy st = solver.solve(train, limited, w);
+      ASSERT_TRUE(st.ok()) << st.message;
+      EXPECT_CLOSE(st.energy, free_run.energy, 1e-12);
+      EXPECT_CLOSE(st.hold_speeds_mps[0], V, 1e-12);
+      expect_matches_forward(train, limited, w, st);
+    }
+  }
+}
+
 }  // namespace ttsep
