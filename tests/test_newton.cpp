@@ -17,6 +17,7 @@
 #include "inner/block_model.hpp"
 #include "inner/dense_lu.hpp"
 #include "inner/single_train_solver.hpp"
+#include "random_blocks.hpp"
 
 namespace ttsep {
 namespace {
@@ -173,21 +174,8 @@ TEST(BlockModel, SharedSpeedConversionsChangeNoBit) {
   const double v_top = integrals.top_speed_mps();
   int compared = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    std::vector<BlockSpec> specs(3);
-    for (int b = 0; b < 3; ++b) {
-      specs[b].length_m = 500.0 + 5000.0 * u(rng);
-      specs[b].time_s = specs[b].length_m / (v_top * (0.2 + 0.6 * u(rng)));
-      specs[b].first = b == 0;
-      specs[b].final = b == 2;
-    }
-    std::vector<BlockShape> shapes(3);
-    for (;;) {
-      for (auto& sh : shapes) sh = static_cast<BlockShape>(rng() % kShapeCount);
-      bool fits = true;
-      for (int b = 0; b < 3; ++b)
-        fits = fits && shape_fits(shapes[b], b, 3, b < 2 ? shapes[b + 1] : BlockShape::kTangent);
-      if (fits) break;
-    }
+    const std::vector<BlockSpec> specs = testing::random_specs(rng, v_top);
+    const std::vector<BlockShape> shapes = testing::random_shapes(rng);
     std::vector<double> zv(Unknowns::size_for(3));
     for (double& x : zv) x = 0.05 + 3.0 * u(rng);
     for (int b = 0; b < 2; ++b)  // some end speeds within e^-5 to e^-20 of the top speed

@@ -19,6 +19,7 @@
 #include "inner/block_model.hpp"
 #include "inner/fastest_run.hpp"
 #include "inner/phase_integrals.hpp"
+#include "random_blocks.hpp"
 
 namespace ttsep {
 namespace {
@@ -1384,21 +1385,8 @@ TEST(SingleTrainSolver, AnalyticJacobianMatchesCentralDifferences) {
     const PhaseIntegrals integrals(tr);
     const double v_top = integrals.top_speed_mps();
     const LineScale scale(tr, v_top);
-    std::vector<BlockSpec> specs(3);
-    for (int b = 0; b < 3; ++b) {
-      specs[b].length_m = 500.0 + 5000.0 * u(rng);
-      specs[b].time_s = specs[b].length_m / (v_top * (0.2 + 0.6 * u(rng)));
-      specs[b].first = b == 0;
-      specs[b].final = b == 2;
-    }
-    std::vector<BlockShape> shapes(3);
-    for (;;) {
-      for (auto& sh : shapes) sh = static_cast<BlockShape>(rng() % kShapeCount);
-      bool fits = true;
-      for (int b = 0; b < 3; ++b)
-        fits = fits && shape_fits(shapes[b], b, 3, b < 2 ? shapes[b + 1] : BlockShape::kTangent);
-      if (fits) break;
-    }
+    const std::vector<BlockSpec> specs = testing::random_specs(rng, v_top);
+    const std::vector<BlockShape> shapes = testing::random_shapes(rng);
     std::vector<double> z(Unknowns::size_for(3));
     auto xi_of = [&](double lo, double hi) {
       return coord_of(v_top * (lo + (hi - lo) * u(rng)), v_top);
@@ -1482,13 +1470,7 @@ TEST(SingleTrainSolver, PeakExitLineIsThePeaksTrajectory) {
     const PhaseIntegrals integrals(tr);
     const double v_top = integrals.top_speed_mps();
     const LineScale scale(tr, v_top);
-    std::vector<BlockSpec> specs(3);
-    for (int b = 0; b < 3; ++b) {
-      specs[b].length_m = 500.0 + 5000.0 * u(rng);
-      specs[b].time_s = specs[b].length_m / (v_top * (0.2 + 0.6 * u(rng)));
-      specs[b].first = b == 0;
-      specs[b].final = b == 2;
-    }
+    const std::vector<BlockSpec> specs = testing::random_specs(rng, v_top);
     const BlockModel model(integrals, tol, specs, trial % 2 == 1);
     std::vector<double> z(Unknowns::size_for(3));
     const double w = v_top * (0.3 + 0.65 * u(rng));
