@@ -87,9 +87,9 @@ plot "convergence-cobyla.dat" using 1:2 with steps linewidth 1 linecolor 1 title
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "fleet6-slsqp-fa554aa27db55b32-speed.png"
+set output "fleet6-cobyla-26d670a92051f0e3-speed.png"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 207, slsqp, J = 2146.373 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 207, cobyla, J = 2146.373 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -105,12 +105,12 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "fleet6-slsqp-fa554aa27db55b32-speed.svg"
+set output "fleet6-cobyla-26d670a92051f0e3-speed.svg"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 207, slsqp, J = 2146.373 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 207, cobyla, J = 2146.373 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -126,13 +126,13 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "fleet6-slsqp-fa554aa27db55b32-time-distance.png"
+set output "fleet6-cobyla-26d670a92051f0e3-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 207, slsqp, J = 2146.373 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 207, cobyla, J = 2146.373 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -150,58 +150,58 @@ set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.45 to 2.5,6.674623991995897 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.674623991995897 to 5.2,9.387928000267657 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.387928000267657 to 7.4,11.598768303303903 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.598768303303903 to 10.1,14.312072311575662 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.312072311575662 to 12.6,16.824390837753217 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.824390837753217 to 15,19.242002725489325 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.242002725489325 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447626 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447626 to 10.1,10.056481543492932 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492932 to 12.6,12.534133145475312 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475312 to 15,15.225107468049407 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049407 to 17.8,18.88870692136472 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.88870692136472 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.45 to 2.5,6.674623991995884 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.674623991995884 to 5.2,9.387928000267603 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.387928000267603 to 7.4,11.598768303303821 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.598768303303821 to 10.1,14.312072311575541 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.312072311575541 to 12.6,16.824390837753057 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.824390837753057 to 15,19.24200272548914 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.24200272548914 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,25.95 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 17 rectangle from 0,6.9 to 2.5,10.338867843824685 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.338867843824685 to 5.2,12.9076941325473 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.9076941325473 to 7.4,15.000811849284245 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.000811849284245 to 10.1,17.56963813800686 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.56963813800686 to 12.6,19.96397395209082 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.96397395209082 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083786 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,25.960089628083786 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.35 to 2.5,13.61887451545998 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.61887451545998 to 5.2,16.285346181288443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 17 rectangle from 0,6.9 to 2.5,10.338867843824696 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.338867843824696 to 5.2,12.907694132547778 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.907694132547778 to 7.4,15.000811849285105 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.000811849285105 to 10.1,17.569638138008187 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.569638138008187 to 12.6,19.963973952092452 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.963973952092452 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083782 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,25.960089628083782 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,10.35 to 2.5,13.618874515459982 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.618874515459982 to 5.2,16.285346181288443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 27 rectangle from 5.2,16.285346181288443 to 7.4,18.458026797889413 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 28 rectangle from 7.4,18.458026797889413 to 10.1,21.124498463717874 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 29 rectangle from 10.1,21.124498463717874 to 12.6,23.59345370985534 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.59345370985534 to 15,26.029233114913712 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.029233114913712 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.59345370985534 to 15,26.029233114913715 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.029233114913715 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.4 to 20,32.85 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,13.8 to 2.5,17.114054208992588 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.114054208992588 to 5.2,19.699911721582943 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.699911721582943 to 7.4,21.806906731841746 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.806906731841746 to 10.1,24.392764244432097 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.392764244432097 to 12.6,26.81841730425 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.81841730425 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.400016666666666 to 17.8,32.886122694005 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,32.886122694005 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.25 to 2.5,20.474623991996136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.474623991996136 to 5.2,23.187928000268585 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.187928000268585 to 7.4,25.398768303305392 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.398768303305392 to 10.1,28.112072311577837 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.112072311577837 to 12.6,30.624390837756028 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.624390837756028 to 15,33.04200272549266 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.04200272549266 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 33 rectangle from 0,13.8 to 2.5,17.114054208992556 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.114054208992556 to 5.2,19.699911721582694 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.699911721582694 to 7.4,21.806906731841323 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.806906731841323 to 10.1,24.392764244431465 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.392764244431465 to 12.6,26.818417304249248 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.818417304249248 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.400016666666666 to 17.8,32.88612269400499 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,32.88612269400499 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.25 to 2.5,20.47462399199653 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.47462399199653 to 5.2,23.187928000270094 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.187928000270094 to 7.4,25.398768303307804 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.398768303307804 to 10.1,28.11207231158136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.11207231158136 to 12.6,30.624390837760583 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.624390837760583 to 15,33.04200272549806 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.04200272549806 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.3 to 20,39.75 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "fleet6-slsqp-fa554aa27db55b32-time-distance.svg"
+set output "fleet6-cobyla-26d670a92051f0e3-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 207, slsqp, J = 2146.373 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 207, cobyla, J = 2146.373 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -219,53 +219,53 @@ set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
 set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.45 to 2.5,6.674623991995897 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.674623991995897 to 5.2,9.387928000267657 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.387928000267657 to 7.4,11.598768303303903 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.598768303303903 to 10.1,14.312072311575662 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.312072311575662 to 12.6,16.824390837753217 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.824390837753217 to 15,19.242002725489325 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.242002725489325 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447626 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447626 to 10.1,10.056481543492932 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492932 to 12.6,12.534133145475312 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475312 to 15,15.225107468049407 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049407 to 17.8,18.88870692136472 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.88870692136472 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.45 to 2.5,6.674623991995884 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.674623991995884 to 5.2,9.387928000267603 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.387928000267603 to 7.4,11.598768303303821 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.598768303303821 to 10.1,14.312072311575541 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.312072311575541 to 12.6,16.824390837753057 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.824390837753057 to 15,19.24200272548914 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.24200272548914 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,25.95 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 17 rectangle from 0,6.9 to 2.5,10.338867843824685 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.338867843824685 to 5.2,12.9076941325473 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.9076941325473 to 7.4,15.000811849284245 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.000811849284245 to 10.1,17.56963813800686 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.56963813800686 to 12.6,19.96397395209082 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.96397395209082 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083786 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,25.960089628083786 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.35 to 2.5,13.61887451545998 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.61887451545998 to 5.2,16.285346181288443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 17 rectangle from 0,6.9 to 2.5,10.338867843824696 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.338867843824696 to 5.2,12.907694132547778 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.907694132547778 to 7.4,15.000811849285105 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.000811849285105 to 10.1,17.569638138008187 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.569638138008187 to 12.6,19.963973952092452 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.963973952092452 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500016666666667 to 17.8,25.960089628083782 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,25.960089628083782 to 20,29.4 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,10.35 to 2.5,13.618874515459982 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.618874515459982 to 5.2,16.285346181288443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 27 rectangle from 5.2,16.285346181288443 to 7.4,18.458026797889413 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 28 rectangle from 7.4,18.458026797889413 to 10.1,21.124498463717874 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 29 rectangle from 10.1,21.124498463717874 to 12.6,23.59345370985534 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.59345370985534 to 15,26.029233114913712 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.029233114913712 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.59345370985534 to 15,26.029233114913715 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.029233114913715 to 17.8,29.4 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.4 to 20,32.85 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,13.8 to 2.5,17.114054208992588 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.114054208992588 to 5.2,19.699911721582943 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,19.699911721582943 to 7.4,21.806906731841746 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,21.806906731841746 to 10.1,24.392764244432097 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.392764244432097 to 12.6,26.81841730425 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.81841730425 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.400016666666666 to 17.8,32.886122694005 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,32.886122694005 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.25 to 2.5,20.474623991996136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.474623991996136 to 5.2,23.187928000268585 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.187928000268585 to 7.4,25.398768303305392 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.398768303305392 to 10.1,28.112072311577837 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.112072311577837 to 12.6,30.624390837756028 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.624390837756028 to 15,33.04200272549266 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.04200272549266 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 33 rectangle from 0,13.8 to 2.5,17.114054208992556 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.114054208992556 to 5.2,19.699911721582694 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,19.699911721582694 to 7.4,21.806906731841323 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,21.806906731841323 to 10.1,24.392764244431465 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.392764244431465 to 12.6,26.818417304249248 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.818417304249248 to 15,29.400016666666666 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.400016666666666 to 17.8,32.88612269400499 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,32.88612269400499 to 20,36.3 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.25 to 2.5,20.47462399199653 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.47462399199653 to 5.2,23.187928000270094 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.187928000270094 to 7.4,25.398768303307804 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.398768303307804 to 10.1,28.11207231158136 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.11207231158136 to 12.6,30.624390837760583 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.624390837760583 to 15,33.04200272549806 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.04200272549806 to 17.8,36.3 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.3 to 20,39.75 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-fa554aa27db55b32-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-26d670a92051f0e3-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -331,52 +331,52 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865542 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865542 to 7.4,7.637230838447738 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447738 to 10.1,10.056481543493097 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543493097 to 12.6,12.534133145475545 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475545 to 15,15.225107468049695 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049695 to 17.8,18.888706921365124 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921365124 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5 to 2.5,6.718081262956379 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.718081262956379 to 5.2,9.412450700873467 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.412450700873467 to 7.4,11.607862835472572 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.607862835472572 to 10.1,14.30223227338966 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.30223227338966 to 12.6,16.797018789979557 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.797018789979557 to 15,19.206080539506317 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.206080539506317 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.69213165586549 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.69213165586549 to 7.4,7.637230838447638 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447638 to 10.1,10.056481543492948 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492948 to 12.6,12.534133145475334 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475334 to 15,15.225107468049433 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049433 to 17.8,18.888706921364754 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364754 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5 to 2.5,6.7180812629563755 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.7180812629563755 to 5.2,9.412450700873451 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.412450700873451 to 7.4,11.60786283547255 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.60786283547255 to 10.1,14.302232273389624 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.302232273389624 to 12.6,16.79701878997951 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.79701878997951 to 15,19.206080539506267 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.206080539506267 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7 to 2.5,10.438740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476754285 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.966498476754285 to 7.4,15.025772678045746 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.025772678045746 to 10.1,17.553063743267085 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.553063743267085 to 12.6,19.935999528256172 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.935999528256172 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500016666666667 to 17.8,26.00655412140517 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.00655412140517 to 20,29.5 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.5 to 2.5,13.762551372354107 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.762551372354107 to 5.2,16.40485614960205 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.40485614960205 to 7.4,18.557845227359632 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.557845227359632 to 10.1,21.200150004607575 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.200150004607575 to 12.6,23.646728502059375 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.646728502059375 to 15,26.09036276160487 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.09036276160487 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476754287 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.966498476754287 to 7.4,15.025772678045747 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.025772678045747 to 10.1,17.55306374326709 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.55306374326709 to 12.6,19.93599952825618 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.93599952825618 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500016666666667 to 17.8,26.006554121405166 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.006554121405166 to 20,29.5 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,10.5 to 2.5,13.76255137235424 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.76255137235424 to 5.2,16.404856149602704 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.404856149602704 to 7.4,18.557845227360712 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.557845227360712 to 10.1,21.200150004609174 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.200150004609174 to 12.6,23.646728502061457 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.646728502061457 to 15,26.090362761607125 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.090362761607125 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.5 to 20,33 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14 to 2.5,17.308169018198175 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 34 rectangle from 2.5,17.308169018198175 to 5.2,19.85060858696344 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 35 rectangle from 5.2,19.85060858696344 to 7.4,21.922226013364764 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 36 rectangle from 7.4,21.922226013364764 to 10.1,24.464665582130024 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.464665582130024 to 12.6,26.888733965616712 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.888733965616712 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.500016666666667 to 17.8,33.03387371831971 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.03387371831971 to 20,36.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.5 to 2.5,20.718081262956613 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.718081262956613 to 5.2,23.412450700874395 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.412450700874395 to 7.4,25.60786283547407 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.60786283547407 to 10.1,28.302232273391848 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.302232273391848 to 12.6,30.797018789982385 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.797018789982385 to 15,33.206080539509635 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.206080539509635 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 37 rectangle from 10.1,24.464665582130024 to 12.6,26.888733965616723 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.888733965616723 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.500016666666667 to 17.8,33.03387371831972 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.03387371831972 to 20,36.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.5 to 2.5,20.718081262957078 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.718081262957078 to 5.2,23.412450700876228 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.412450700876228 to 7.4,25.60786283547702 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.60786283547702 to 10.1,28.302232273396175 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.302232273396175 to 12.6,30.797018789987987 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.797018789987987 to 15,33.20608053951616 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.20608053951616 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.5 to 20,40 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
@@ -400,60 +400,60 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865542 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865542 to 7.4,7.637230838447738 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447738 to 10.1,10.056481543493097 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543493097 to 12.6,12.534133145475545 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475545 to 15,15.225107468049695 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049695 to 17.8,18.888706921365124 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921365124 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5 to 2.5,6.718081262956379 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.718081262956379 to 5.2,9.412450700873467 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.412450700873467 to 7.4,11.607862835472572 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.607862835472572 to 10.1,14.30223227338966 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.30223227338966 to 12.6,16.797018789979557 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.797018789979557 to 15,19.206080539506317 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.206080539506317 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.69213165586549 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.69213165586549 to 7.4,7.637230838447638 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838447638 to 10.1,10.056481543492948 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543492948 to 12.6,12.534133145475334 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145475334 to 15,15.225107468049433 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468049433 to 17.8,18.888706921364754 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921364754 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5 to 2.5,6.7180812629563755 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.7180812629563755 to 5.2,9.412450700873451 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.412450700873451 to 7.4,11.60786283547255 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.60786283547255 to 10.1,14.302232273389624 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.302232273389624 to 12.6,16.79701878997951 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.79701878997951 to 15,19.206080539506267 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.206080539506267 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7 to 2.5,10.438740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476754285 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,12.966498476754285 to 7.4,15.025772678045746 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.025772678045746 to 10.1,17.553063743267085 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.553063743267085 to 12.6,19.935999528256172 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.935999528256172 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500016666666667 to 17.8,26.00655412140517 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.00655412140517 to 20,29.5 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.5 to 2.5,13.762551372354107 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,13.762551372354107 to 5.2,16.40485614960205 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.40485614960205 to 7.4,18.557845227359632 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.557845227359632 to 10.1,21.200150004607575 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.200150004607575 to 12.6,23.646728502059375 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.646728502059375 to 15,26.09036276160487 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.09036276160487 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.438740184575135 to 5.2,12.966498476754287 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,12.966498476754287 to 7.4,15.025772678045747 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.025772678045747 to 10.1,17.55306374326709 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.55306374326709 to 12.6,19.93599952825618 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.93599952825618 to 15,22.500016666666667 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.500016666666667 to 17.8,26.006554121405166 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.006554121405166 to 20,29.5 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,10.5 to 2.5,13.76255137235424 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,13.76255137235424 to 5.2,16.404856149602704 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.404856149602704 to 7.4,18.557845227360712 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.557845227360712 to 10.1,21.200150004609174 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.200150004609174 to 12.6,23.646728502061457 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.646728502061457 to 15,26.090362761607125 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.090362761607125 to 17.8,29.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.5 to 20,33 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14 to 2.5,17.308169018198175 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 34 rectangle from 2.5,17.308169018198175 to 5.2,19.85060858696344 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 35 rectangle from 5.2,19.85060858696344 to 7.4,21.922226013364764 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 36 rectangle from 7.4,21.922226013364764 to 10.1,24.464665582130024 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.464665582130024 to 12.6,26.888733965616712 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,26.888733965616712 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.500016666666667 to 17.8,33.03387371831971 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.03387371831971 to 20,36.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.5 to 2.5,20.718081262956613 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,20.718081262956613 to 5.2,23.412450700874395 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.412450700874395 to 7.4,25.60786283547407 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.60786283547407 to 10.1,28.302232273391848 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.302232273391848 to 12.6,30.797018789982385 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,30.797018789982385 to 15,33.206080539509635 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.206080539509635 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 37 rectangle from 10.1,24.464665582130024 to 12.6,26.888733965616723 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,26.888733965616723 to 15,29.500016666666667 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.500016666666667 to 17.8,33.03387371831972 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.03387371831972 to 20,36.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 41 rectangle from 0,17.5 to 2.5,20.718081262957078 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,20.718081262957078 to 5.2,23.412450700876228 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.412450700876228 to 7.4,25.60786283547702 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.60786283547702 to 10.1,28.302232273396175 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.302232273396175 to 12.6,30.797018789987987 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,30.797018789987987 to 15,33.20608053951616 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.20608053951616 to 17.8,36.5 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.5 to 20,40 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 plot "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-afbdff8eb6bca84b-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
-set output "fleet6-slsqp-356071892b9985e0-speed.png"
+set output "fleet6-cobyla-d5720c094b557271-speed.png"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 215, slsqp, J = 2135.998 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 215, cobyla, J = 2135.998 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -469,12 +469,12 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-cobyla-d5720c094b557271-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-d5720c094b557271-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 set terminal svg size 1000,620 noenhanced font "sans,10" background "white"
-set output "fleet6-slsqp-356071892b9985e0-speed.svg"
+set output "fleet6-cobyla-d5720c094b557271-speed.svg"
 reset
-set title "Speed profiles v(x): fleet6, fleet.headway = 215, slsqp, J = 2135.998 J/kg"
+set title "Speed profiles v(x): fleet6, fleet.headway = 215, cobyla, J = 2135.998 J/kg"
 set xlabel "distance [km]"
 set ylabel "speed [km/h]"
 set grid
@@ -490,13 +490,13 @@ set arrow from 12.6, graph 0 to 12.6, graph 1 nohead dashtype 3 linecolor rgb "#
 set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
-plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
+plot "fleet6-cobyla-d5720c094b557271-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d62728" title "train B1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 2 using 1:2 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 3 using 1:2 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1", "fleet6-cobyla-d5720c094b557271-profile.dat" index 4 using 1:2 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2", "fleet6-cobyla-d5720c094b557271-profile.dat" index 5 using 1:2 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2"
 unset output
 
 set terminal pngcairo size 1000,800 noenhanced font "sans,10"
-set output "fleet6-slsqp-356071892b9985e0-time-distance.png"
+set output "fleet6-cobyla-d5720c094b557271-time-distance.png"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 215, slsqp, J = 2135.998 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 215, cobyla, J = 2135.998 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -513,59 +513,59 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649121657912 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.790649121657912 to 5.2,9.45201430647901 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.45201430647901 to 7.4,11.620534675859563 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.620534675859563 to 10.1,14.281900583735709 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.281900583735709 to 12.6,16.746128276213625 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.746128276213625 to 15,19.147508298571626 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.147508298571626 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655867994 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655867994 to 7.4,7.637230838452365 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838452365 to 10.1,10.05648154350011 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.05648154350011 to 12.6,12.534133145484839 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145484839 to 15,15.225107468061845 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468061845 to 17.8,18.888706921381935 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921381935 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649283293233 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.790649283293233 to 5.2,9.452014983692154 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.452014983692154 to 7.4,11.620535184017202 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.620535184017202 to 10.1,14.281900884416123 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.281900884416123 to 12.6,16.746128384785496 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.746128384785496 to 15,19.147508298571562 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.147508298571562 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.083333333333332 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.166666666666667 to 2.5,10.605406851241803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839204 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.059495056839204 to 7.4,15.052751498352249 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.052751498352249 to 10.1,17.4990207674819 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.4990207674819 to 12.6,19.890447985177072 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.890447985177072 to 15,22.500169599468357 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500169599468357 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839172 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.059495056839172 to 7.4,15.052751498352187 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.052751498352187 to 10.1,17.499020767481795 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.499020767481795 to 12.6,19.89044798517696 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.89044798517696 to 15,22.50016959946824 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.50016959946824 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.083333333333332 to 20,29.666666666666668 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.75 to 2.5,14.002594664417172 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.002594664417172 to 5.2,16.602038819037443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.602038819037443 to 7.4,18.72010442650581 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.72010442650581 to 10.1,21.319548581126078 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.319548581126078 to 12.6,23.726441316885584 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.726441316885584 to 15,26.193461500851033 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.193461500851033 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.75 to 2.5,14.002594664416991 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.002594664416991 to 5.2,16.6020388190364 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.6020388190364 to 7.4,18.72010442650407 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.72010442650407 to 10.1,21.319548581123474 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.319548581123474 to 12.6,23.726441316882187 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.726441316882187 to 15,26.19346150084749 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.19346150084749 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.666666666666668 to 20,33.25 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340462 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.635997067340462 to 5.2,20.092625185219124 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.092625185219124 to 7.4,22.09432217015729 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.09432217015729 to 10.1,24.554159538986532 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.554159538986532 to 12.6,27.006754202804743 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.006754202804743 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340465 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.635997067340465 to 5.2,20.09262518521913 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.09262518521913 to 7.4,22.0943221701573 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.0943221701573 to 10.1,24.55415953898655 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.55415953898655 to 12.6,27.00675420280476 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.00675420280476 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,29.66668333333333 to 17.8,33.27946665218675 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,33.27946665218675 to 20,36.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.916666666666668 to 2.5,21.12398261662657 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.12398261662657 to 5.2,23.785348317025505 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.785348317025505 to 7.4,25.95386851735056 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.95386851735056 to 10.1,28.6152342177495 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.6152342177495 to 12.6,31.079461718118882 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.079461718118882 to 15,33.48084163190496 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.48084163190496 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,17.916666666666668 to 2.5,21.12398261662658 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.12398261662658 to 5.2,23.785348317025555 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.785348317025555 to 7.4,25.953868517350642 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.953868517350642 to 10.1,28.61523421774961 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.61523421774961 to 12.6,31.079461718119028 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.079461718119028 to 15,33.48084163190512 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.48084163190512 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.833333333333336 to 20,40.416666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-cobyla-d5720c094b557271-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
-set output "fleet6-slsqp-356071892b9985e0-time-distance.svg"
+set output "fleet6-cobyla-d5720c094b557271-time-distance.svg"
 reset
-set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 215, slsqp, J = 2135.998 J/kg"
+set title "Time-distance diagram (boxes: signal sections occupied): fleet6, fleet.headway = 215, cobyla, J = 2135.998 J/kg"
 set xlabel "distance [km]"
 set ylabel "time [min]"
 set grid
@@ -582,54 +582,54 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447624 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447624 to 10.1,10.056481543492929 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.056481543492929 to 12.6,12.534133145475305 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475305 to 15,15.2251074680494 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.2251074680494 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649121657912 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.790649121657912 to 5.2,9.45201430647901 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.45201430647901 to 7.4,11.620534675859563 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.620534675859563 to 10.1,14.281900583735709 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.281900583735709 to 12.6,16.746128276213625 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.746128276213625 to 15,19.147508298571626 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.147508298571626 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655867994 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655867994 to 7.4,7.637230838452365 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838452365 to 10.1,10.05648154350011 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.05648154350011 to 12.6,12.534133145484839 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145484839 to 15,15.225107468061845 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468061845 to 17.8,18.888706921381935 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921381935 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.5833333333333335 to 2.5,6.790649283293233 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.790649283293233 to 5.2,9.452014983692154 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.452014983692154 to 7.4,11.620535184017202 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.620535184017202 to 10.1,14.281900884416123 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.281900884416123 to 12.6,16.746128384785496 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.746128384785496 to 15,19.147508298571562 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.147508298571562 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.083333333333332 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.166666666666667 to 2.5,10.605406851241803 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839204 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.059495056839204 to 7.4,15.052751498352249 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.052751498352249 to 10.1,17.4990207674819 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.4990207674819 to 12.6,19.890447985177072 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.890447985177072 to 15,22.500169599468357 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.500169599468357 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 18 rectangle from 2.5,10.605406851241803 to 5.2,13.059495056839172 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.059495056839172 to 7.4,15.052751498352187 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.052751498352187 to 10.1,17.499020767481795 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.499020767481795 to 12.6,19.89044798517696 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.89044798517696 to 15,22.50016959946824 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.50016959946824 to 17.8,26.083333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
 set object 24 rectangle from 17.8,26.083333333333332 to 20,29.666666666666668 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,10.75 to 2.5,14.002594664417172 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.002594664417172 to 5.2,16.602038819037443 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.602038819037443 to 7.4,18.72010442650581 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.72010442650581 to 10.1,21.319548581126078 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.319548581126078 to 12.6,23.726441316885584 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.726441316885584 to 15,26.193461500851033 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.193461500851033 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 25 rectangle from 0,10.75 to 2.5,14.002594664416991 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.002594664416991 to 5.2,16.6020388190364 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.6020388190364 to 7.4,18.72010442650407 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.72010442650407 to 10.1,21.319548581123474 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.319548581123474 to 12.6,23.726441316882187 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.726441316882187 to 15,26.19346150084749 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.19346150084749 to 17.8,29.666666666666668 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.666666666666668 to 20,33.25 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340462 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.635997067340462 to 5.2,20.092625185219124 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.092625185219124 to 7.4,22.09432217015729 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.09432217015729 to 10.1,24.554159538986532 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.554159538986532 to 12.6,27.006754202804743 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.006754202804743 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 33 rectangle from 0,14.333333333333334 to 2.5,17.635997067340465 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.635997067340465 to 5.2,20.09262518521913 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.09262518521913 to 7.4,22.0943221701573 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.0943221701573 to 10.1,24.55415953898655 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.55415953898655 to 12.6,27.00675420280476 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.00675420280476 to 15,29.66668333333333 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 39 rectangle from 15,29.66668333333333 to 17.8,33.27946665218675 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 40 rectangle from 17.8,33.27946665218675 to 20,36.833333333333336 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 41 rectangle from 0,17.916666666666668 to 2.5,21.12398261662657 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 42 rectangle from 2.5,21.12398261662657 to 5.2,23.785348317025505 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 43 rectangle from 5.2,23.785348317025505 to 7.4,25.95386851735056 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 44 rectangle from 7.4,25.95386851735056 to 10.1,28.6152342177495 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 45 rectangle from 10.1,28.6152342177495 to 12.6,31.079461718118882 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 46 rectangle from 12.6,31.079461718118882 to 15,33.48084163190496 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-set object 47 rectangle from 15,33.48084163190496 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 41 rectangle from 0,17.916666666666668 to 2.5,21.12398261662658 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 42 rectangle from 2.5,21.12398261662658 to 5.2,23.785348317025555 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 43 rectangle from 5.2,23.785348317025555 to 7.4,25.953868517350642 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 44 rectangle from 7.4,25.953868517350642 to 10.1,28.61523421774961 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 45 rectangle from 10.1,28.61523421774961 to 12.6,31.079461718119028 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 46 rectangle from 12.6,31.079461718119028 to 15,33.48084163190512 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
+set object 47 rectangle from 15,33.48084163190512 to 17.8,36.833333333333336 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 48 rectangle from 17.8,36.833333333333336 to 20,40.416666666666664 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
-plot "fleet6-slsqp-356071892b9985e0-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-slsqp-356071892b9985e0-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
+plot "fleet6-cobyla-d5720c094b557271-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f77b4" title "train A1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d62728" title "train B1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 2 using 1:3 with lines linewidth 2 linecolor rgb "#2ca02c" title "train C1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 3 using 1:3 with lines linewidth 2 linecolor rgb "#ff7f0e" title "train D1 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 4 using 1:3 with lines linewidth 2 linecolor rgb "#9467bd" title "train A2 t(x)", "fleet6-cobyla-d5720c094b557271-profile.dat" index 5 using 1:3 with lines linewidth 2 linecolor rgb "#8c564b" title "train B2 t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f77b4" title "section occupied by the train A1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d62728" title "section occupied by the train B1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#2ca02c" title "section occupied by the train C1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#ff7f0e" title "section occupied by the train D1", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#9467bd" title "section occupied by the train A2", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#8c564b" title "section occupied by the train B2"
 unset output
 
 set terminal pngcairo size 1000,620 noenhanced font "sans,10"
@@ -695,45 +695,45 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865517 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865517 to 7.4,7.637230838447692 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447692 to 10.1,10.05648154349303 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.05648154349303 to 12.6,12.534133145475444 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475444 to 15,15.225107468049579 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049579 to 17.8,18.88870692136496 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.88870692136496 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.863549489340747 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.863549489340747 to 5.2,9.490088436043226 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.490088436043226 to 7.4,11.630231281504503 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.630231281504503 to 10.1,14.25677022820698 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.25677022820698 to 12.6,16.688750734412977 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.688750734412977 to 15,19.090524150817043 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.090524150817043 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655868546 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655868546 to 7.4,7.637230838453406 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838453406 to 10.1,10.056481543501695 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543501695 to 12.6,12.534133145486935 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145486935 to 15,15.225107468064584 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468064584 to 17.8,18.888706921385726 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921385726 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.863549489340617 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.863549489340617 to 5.2,9.490088436042637 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.490088436042637 to 7.4,11.63023128150354 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.63023128150354 to 10.1,14.25677022820556 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.25677022820556 to 12.6,16.688750734411133 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.688750734411133 to 15,19.090524150814993 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.090524150814993 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.166666666666668 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.333333333333333 to 2.5,10.772073517908469 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355285 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.168822698355285 to 7.4,15.10306229069187 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.10306229069187 to 10.1,17.4880148241582 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.4880148241582 to 12.6,19.904629598232304 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.904629598232304 to 15,22.546662351196236 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.546662351196236 to 17.8,26.1845472295219 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.1845472295219 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11 to 2.5,14.243760238518242 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.243760238518242 to 5.2,16.796819566505867 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.796819566505867 to 7.4,18.877090130051343 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.877090130051343 to 10.1,21.43014945803897 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.43014945803897 to 12.6,23.79733619922683 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.79733619922683 to 15,26.29805306175152 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.29805306175152 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355434 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.168822698355434 to 7.4,15.103062290692192 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.103062290692192 to 10.1,17.488014824158718 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.488014824158718 to 12.6,19.90462959823298 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.90462959823298 to 15,22.546662351197117 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.546662351197117 to 17.8,26.184547229523126 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.184547229523126 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11 to 2.5,14.243760238518226 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.243760238518226 to 5.2,16.796819566505732 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.796819566505732 to 7.4,18.87709013005111 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.87709013005111 to 10.1,21.430149458038613 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.430149458038613 to 12.6,23.797336199226397 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.797336199226397 to 15,26.298053061751258 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.298053061751258 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.833333333333332 to 20,33.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14.666666666666666 to 2.5,17.969265979359815 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253467 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.35879832253467 to 7.4,22.30389750511905 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.30389750511905 to 10.1,24.72314821016681 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.72314821016681 to 12.6,27.200799812151548 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.200799812151548 to 15,29.891774134728568 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.891774134728568 to 17.8,33.55537358804869 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.55537358804869 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253215 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.35879832253215 to 7.4,22.30389750511429 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.30389750511429 to 10.1,24.723148210159593 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.723148210159593 to 12.6,27.200799812141973 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.200799812141973 to 15,29.89177413471607 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.89177413471607 to 17.8,33.55537358803138 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.55537358803138 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 41 rectangle from 0,18.333333333333332 to 2.5,21.53021615600728 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 42 rectangle from 2.5,21.53021615600728 to 5.2,24.156755102709287 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.156755102709287 to 7.4,26.296897948170184 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
@@ -764,45 +764,45 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865517 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865517 to 7.4,7.637230838447692 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447692 to 10.1,10.05648154349303 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.05648154349303 to 12.6,12.534133145475444 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475444 to 15,15.225107468049579 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049579 to 17.8,18.88870692136496 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.88870692136496 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.863549489340747 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.863549489340747 to 5.2,9.490088436043226 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.490088436043226 to 7.4,11.630231281504503 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.630231281504503 to 10.1,14.25677022820698 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.25677022820698 to 12.6,16.688750734412977 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.688750734412977 to 15,19.090524150817043 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.090524150817043 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655868546 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.692131655868546 to 7.4,7.637230838453406 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838453406 to 10.1,10.056481543501695 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543501695 to 12.6,12.534133145486935 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145486935 to 15,15.225107468064584 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.225107468064584 to 17.8,18.888706921385726 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921385726 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.6666666666666665 to 2.5,6.863549489340617 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.863549489340617 to 5.2,9.490088436042637 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.490088436042637 to 7.4,11.63023128150354 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.63023128150354 to 10.1,14.25677022820556 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.25677022820556 to 12.6,16.688750734411133 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.688750734411133 to 15,19.090524150814993 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.090524150814993 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.166666666666668 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.333333333333333 to 2.5,10.772073517908469 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355285 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.168822698355285 to 7.4,15.10306229069187 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.10306229069187 to 10.1,17.4880148241582 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.4880148241582 to 12.6,19.904629598232304 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,19.904629598232304 to 15,22.546662351196236 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.546662351196236 to 17.8,26.1845472295219 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.1845472295219 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11 to 2.5,14.243760238518242 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.243760238518242 to 5.2,16.796819566505867 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.796819566505867 to 7.4,18.877090130051343 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,18.877090130051343 to 10.1,21.43014945803897 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.43014945803897 to 12.6,23.79733619922683 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.79733619922683 to 15,26.29805306175152 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.29805306175152 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.772073517908469 to 5.2,13.168822698355434 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.168822698355434 to 7.4,15.103062290692192 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.103062290692192 to 10.1,17.488014824158718 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.488014824158718 to 12.6,19.90462959823298 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,19.90462959823298 to 15,22.546662351197117 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.546662351197117 to 17.8,26.184547229523126 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.184547229523126 to 20,29.833333333333332 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11 to 2.5,14.243760238518226 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.243760238518226 to 5.2,16.796819566505732 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.796819566505732 to 7.4,18.87709013005111 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,18.87709013005111 to 10.1,21.430149458038613 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.430149458038613 to 12.6,23.797336199226397 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.797336199226397 to 15,26.298053061751258 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.298053061751258 to 17.8,29.833333333333332 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,29.833333333333332 to 20,33.5 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,14.666666666666666 to 2.5,17.969265979359815 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253467 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.35879832253467 to 7.4,22.30389750511905 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.30389750511905 to 10.1,24.72314821016681 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,24.72314821016681 to 12.6,27.200799812151548 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.200799812151548 to 15,29.891774134728568 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,29.891774134728568 to 17.8,33.55537358804869 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.55537358804869 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,17.969265979359815 to 5.2,20.35879832253215 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.35879832253215 to 7.4,22.30389750511429 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.30389750511429 to 10.1,24.723148210159593 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,24.723148210159593 to 12.6,27.200799812141973 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.200799812141973 to 15,29.89177413471607 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,29.89177413471607 to 17.8,33.55537358803138 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.55537358803138 to 20,37.166666666666664 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 41 rectangle from 0,18.333333333333332 to 2.5,21.53021615600728 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 42 rectangle from 2.5,21.53021615600728 to 5.2,24.156755102709287 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.156755102709287 to 7.4,26.296897948170184 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
@@ -877,45 +877,45 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447625 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447625 to 10.1,10.05648154349293 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.05648154349293 to 12.6,12.534133145475307 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475307 to 15,15.225107468049405 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049405 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.75 to 2.5,6.936984887790663 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.936984887790663 to 5.2,9.526823128493422 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.526823128493422 to 7.4,11.637061694991965 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.637061694991965 to 10.1,14.226899935694727 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.226899935694727 to 12.6,16.6248983067158 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.6248983067158 to 15,19.035089863728864 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.035089863728864 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.6921316558670565 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.6921316558670565 to 7.4,7.637230838450597 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838450597 to 10.1,10.056481543497428 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543497428 to 12.6,12.534133145481285 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145481285 to 15,15.2251074680572 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.2251074680572 to 17.8,18.888706921375512 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921375512 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.75 to 2.5,6.936984887790696 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.936984887790696 to 5.2,9.526823128493582 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.526823128493582 to 7.4,11.637061694992232 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.637061694992232 to 10.1,14.226899935695117 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.226899935695117 to 12.6,16.624898306716307 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.624898306716307 to 15,19.03508986372942 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.03508986372942 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.25 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.5 to 2.5,10.938740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365022177 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.335489365022177 to 7.4,15.269728957359014 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.269728957359014 to 10.1,17.65468149082563 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.65468149082563 to 12.6,20.07129626489997 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,20.07129626489997 to 15,22.713329017864208 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.713329017864208 to 17.8,26.351213896190384 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.351213896190384 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11.25 to 2.5,14.486652369878735 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.486652369878735 to 5.2,16.98929039780854 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.98929039780854 to 7.4,19.028476939084673 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,19.028476939084673 to 10.1,21.531114967014478 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.531114967014478 to 12.6,23.869970307013045 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.869970307013045 to 15,26.404107291542672 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.404107291542672 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365021942 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.335489365021942 to 7.4,15.269728957358518 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.269728957358518 to 10.1,17.65468149082484 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.65468149082484 to 12.6,20.071296264898933 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,20.071296264898933 to 15,22.713329017862854 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.713329017862854 to 17.8,26.35121389618849 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.35121389618849 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11.25 to 2.5,14.486652369878527 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.486652369878527 to 5.2,16.9892903978065 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.9892903978065 to 7.4,19.028476939081145 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,19.028476939081145 to 10.1,21.531114967009117 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.531114967009117 to 12.6,23.86997030700651 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.86997030700651 to 15,26.404107291535876 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.404107291535876 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,30 to 20,33.75 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,15 to 2.5,18.302599312693147 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.6921316558659 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.6921316558659 to 7.4,22.63723083844841 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.63723083844841 to 10.1,25.05648154349412 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,25.05648154349412 to 12.6,27.53413314547689 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.53413314547689 to 15,30.22510746805146 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,30.22510746805146 to 17.8,33.88870692136756 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.88870692136756 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.69213165586548 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.69213165586548 to 7.4,22.63723083844763 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.63723083844763 to 10.1,25.056481543492925 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,25.056481543492925 to 12.6,27.534133145475312 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.534133145475312 to 15,30.225107468049412 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,30.225107468049412 to 17.8,33.888706921364715 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.888706921364715 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 41 rectangle from 0,18.75 to 2.5,21.936984887790665 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 42 rectangle from 2.5,21.936984887790665 to 5.2,24.526823128493422 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.526823128493422 to 7.4,26.637061694991964 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
@@ -946,45 +946,45 @@ set arrow from 15, graph 0 to 15, graph 1 nohead dashtype 3 linecolor rgb "#8080
 set arrow from 17.8, graph 0 to 17.8, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set arrow from 20, graph 0 to 20, graph 1 nohead dashtype 3 linecolor rgb "#808080"
 set object 1 rectangle from 0,0 to 2.5,3.3025993126931485 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.692131655865482 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 3 rectangle from 5.2,5.692131655865482 to 7.4,7.637230838447625 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 4 rectangle from 7.4,7.637230838447625 to 10.1,10.05648154349293 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 5 rectangle from 10.1,10.05648154349293 to 12.6,12.534133145475307 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 6 rectangle from 12.6,12.534133145475307 to 15,15.225107468049405 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 7 rectangle from 15,15.225107468049405 to 17.8,18.888706921364708 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 8 rectangle from 17.8,18.888706921364708 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
-set object 9 rectangle from 0,3.75 to 2.5,6.936984887790663 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 10 rectangle from 2.5,6.936984887790663 to 5.2,9.526823128493422 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 11 rectangle from 5.2,9.526823128493422 to 7.4,11.637061694991965 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 12 rectangle from 7.4,11.637061694991965 to 10.1,14.226899935694727 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 13 rectangle from 10.1,14.226899935694727 to 12.6,16.6248983067158 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 14 rectangle from 12.6,16.6248983067158 to 15,19.035089863728864 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
-set object 15 rectangle from 15,19.035089863728864 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 2 rectangle from 2.5,3.3025993126931485 to 5.2,5.6921316558670565 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 3 rectangle from 5.2,5.6921316558670565 to 7.4,7.637230838450597 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 4 rectangle from 7.4,7.637230838450597 to 10.1,10.056481543497428 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 5 rectangle from 10.1,10.056481543497428 to 12.6,12.534133145481285 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 6 rectangle from 12.6,12.534133145481285 to 15,15.2251074680572 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 7 rectangle from 15,15.2251074680572 to 17.8,18.888706921375512 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 8 rectangle from 17.8,18.888706921375512 to 20,22.5 fillcolor rgb "#1f77b4" fillstyle transparent solid 0.25 border linecolor rgb "#1f77b4" behind
+set object 9 rectangle from 0,3.75 to 2.5,6.936984887790696 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 10 rectangle from 2.5,6.936984887790696 to 5.2,9.526823128493582 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 11 rectangle from 5.2,9.526823128493582 to 7.4,11.637061694992232 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 12 rectangle from 7.4,11.637061694992232 to 10.1,14.226899935695117 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 13 rectangle from 10.1,14.226899935695117 to 12.6,16.624898306716307 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 14 rectangle from 12.6,16.624898306716307 to 15,19.03508986372942 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
+set object 15 rectangle from 15,19.03508986372942 to 17.8,22.5 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 16 rectangle from 17.8,22.5 to 20,26.25 fillcolor rgb "#d62728" fillstyle transparent solid 0.25 border linecolor rgb "#d62728" behind
 set object 17 rectangle from 0,7.5 to 2.5,10.938740184575135 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365022177 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 19 rectangle from 5.2,13.335489365022177 to 7.4,15.269728957359014 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 20 rectangle from 7.4,15.269728957359014 to 10.1,17.65468149082563 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 21 rectangle from 10.1,17.65468149082563 to 12.6,20.07129626489997 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 22 rectangle from 12.6,20.07129626489997 to 15,22.713329017864208 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 23 rectangle from 15,22.713329017864208 to 17.8,26.351213896190384 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 24 rectangle from 17.8,26.351213896190384 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
-set object 25 rectangle from 0,11.25 to 2.5,14.486652369878735 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 26 rectangle from 2.5,14.486652369878735 to 5.2,16.98929039780854 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 27 rectangle from 5.2,16.98929039780854 to 7.4,19.028476939084673 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 28 rectangle from 7.4,19.028476939084673 to 10.1,21.531114967014478 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 29 rectangle from 10.1,21.531114967014478 to 12.6,23.869970307013045 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 30 rectangle from 12.6,23.869970307013045 to 15,26.404107291542672 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
-set object 31 rectangle from 15,26.404107291542672 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 18 rectangle from 2.5,10.938740184575135 to 5.2,13.335489365021942 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 19 rectangle from 5.2,13.335489365021942 to 7.4,15.269728957358518 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 20 rectangle from 7.4,15.269728957358518 to 10.1,17.65468149082484 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 21 rectangle from 10.1,17.65468149082484 to 12.6,20.071296264898933 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 22 rectangle from 12.6,20.071296264898933 to 15,22.713329017862854 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 23 rectangle from 15,22.713329017862854 to 17.8,26.35121389618849 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 24 rectangle from 17.8,26.35121389618849 to 20,30 fillcolor rgb "#2ca02c" fillstyle transparent solid 0.25 border linecolor rgb "#2ca02c" behind
+set object 25 rectangle from 0,11.25 to 2.5,14.486652369878527 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 26 rectangle from 2.5,14.486652369878527 to 5.2,16.9892903978065 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 27 rectangle from 5.2,16.9892903978065 to 7.4,19.028476939081145 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 28 rectangle from 7.4,19.028476939081145 to 10.1,21.531114967009117 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 29 rectangle from 10.1,21.531114967009117 to 12.6,23.86997030700651 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 30 rectangle from 12.6,23.86997030700651 to 15,26.404107291535876 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
+set object 31 rectangle from 15,26.404107291535876 to 17.8,30 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 32 rectangle from 17.8,30 to 20,33.75 fillcolor rgb "#ff7f0e" fillstyle transparent solid 0.25 border linecolor rgb "#ff7f0e" behind
 set object 33 rectangle from 0,15 to 2.5,18.302599312693147 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.6921316558659 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 35 rectangle from 5.2,20.6921316558659 to 7.4,22.63723083844841 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 36 rectangle from 7.4,22.63723083844841 to 10.1,25.05648154349412 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 37 rectangle from 10.1,25.05648154349412 to 12.6,27.53413314547689 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 38 rectangle from 12.6,27.53413314547689 to 15,30.22510746805146 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 39 rectangle from 15,30.22510746805146 to 17.8,33.88870692136756 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
-set object 40 rectangle from 17.8,33.88870692136756 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 34 rectangle from 2.5,18.302599312693147 to 5.2,20.69213165586548 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 35 rectangle from 5.2,20.69213165586548 to 7.4,22.63723083844763 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 36 rectangle from 7.4,22.63723083844763 to 10.1,25.056481543492925 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 37 rectangle from 10.1,25.056481543492925 to 12.6,27.534133145475312 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 38 rectangle from 12.6,27.534133145475312 to 15,30.225107468049412 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 39 rectangle from 15,30.225107468049412 to 17.8,33.888706921364715 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
+set object 40 rectangle from 17.8,33.888706921364715 to 20,37.5 fillcolor rgb "#9467bd" fillstyle transparent solid 0.25 border linecolor rgb "#9467bd" behind
 set object 41 rectangle from 0,18.75 to 2.5,21.936984887790665 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 42 rectangle from 2.5,21.936984887790665 to 5.2,24.526823128493422 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind
 set object 43 rectangle from 5.2,24.526823128493422 to 7.4,26.637061694991964 fillcolor rgb "#8c564b" fillstyle transparent solid 0.25 border linecolor rgb "#8c564b" behind

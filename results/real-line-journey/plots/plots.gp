@@ -87,6 +87,378 @@ plot "convergence-cobyla.dat" using 1:2 with steps linewidth 1 linecolor 1 title
 unset output
 
 set terminal pngcairo size 1000,820 noenhanced font "sans,10"
+set output "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-speed.png"
+reset
+set multiplot
+set lmargin 10
+set rmargin 3
+set origin 0,0.3
+set size 1,0.7
+set title "Speed profiles v(x): 00_var_gradient_plus_5-NL_Intercity_VIRM6, leader.journey_time = 1410.1, cobyla, J1 + J2 = 6336.871 J/kg"
+unset xlabel
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set offsets 0, 0, graph 0.06, 0
+set xrange [0:48.531]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 1.73325, graph 0 to 1.73325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 3.4665, graph 0 to 3.4665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 5.19975, graph 0 to 5.19975, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 6.933, graph 0 to 6.933, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 8.66625, graph 0 to 8.66625, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 10.3995, graph 0 to 10.3995, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 12.13275, graph 0 to 12.13275, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 13.866, graph 0 to 13.866, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 15.59925, graph 0 to 15.59925, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 17.3325, graph 0 to 17.3325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 19.06575, graph 0 to 19.06575, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20.799, graph 0 to 20.799, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 22.53225, graph 0 to 22.53225, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 24.2655, graph 0 to 24.2655, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 25.99875, graph 0 to 25.99875, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 27.732, graph 0 to 27.732, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 29.46525, graph 0 to 29.46525, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 31.1985, graph 0 to 31.1985, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 32.93175, graph 0 to 32.93175, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 34.665, graph 0 to 34.665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 36.39825, graph 0 to 36.39825, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 38.1315, graph 0 to 38.1315, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 39.86475, graph 0 to 39.86475, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 41.598, graph 0 to 41.598, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 43.33125, graph 0 to 43.33125, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 45.0645, graph 0 to 45.0645, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 46.79775, graph 0 to 46.79775, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 48.531, graph 0 to 48.531, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower", "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-line.dat" index 0 using 1:2 with steps linewidth 1.5 dashtype 2 linecolor rgb "#b00000" title "speed limit"
+unset title
+unset arrow
+set origin 0,0
+set size 1,0.3
+set xlabel "distance [km]"
+set ylabel "gradient [per mille]"
+set yrange [*:*]
+set offsets 0, 0, graph 0.12, graph 0.12
+set key top right
+set xrange [0:48.531]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 1.73325, graph 0 to 1.73325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 3.4665, graph 0 to 3.4665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 5.19975, graph 0 to 5.19975, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 6.933, graph 0 to 6.933, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 8.66625, graph 0 to 8.66625, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 10.3995, graph 0 to 10.3995, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 12.13275, graph 0 to 12.13275, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 13.866, graph 0 to 13.866, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 15.59925, graph 0 to 15.59925, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 17.3325, graph 0 to 17.3325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 19.06575, graph 0 to 19.06575, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20.799, graph 0 to 20.799, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 22.53225, graph 0 to 22.53225, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 24.2655, graph 0 to 24.2655, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 25.99875, graph 0 to 25.99875, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 27.732, graph 0 to 27.732, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 29.46525, graph 0 to 29.46525, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 31.1985, graph 0 to 31.1985, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 32.93175, graph 0 to 32.93175, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 34.665, graph 0 to 34.665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 36.39825, graph 0 to 36.39825, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 38.1315, graph 0 to 38.1315, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 39.86475, graph 0 to 39.86475, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 41.598, graph 0 to 41.598, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 43.33125, graph 0 to 43.33125, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 45.0645, graph 0 to 45.0645, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 46.79775, graph 0 to 46.79775, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 48.531, graph 0 to 48.531, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-line.dat" index 1 using 1:2 with steps linewidth 1.5 linecolor rgb "#4d4d4d" title "gradient (uphill > 0)", 0 with lines dashtype 3 linecolor rgb "#808080" notitle
+unset multiplot
+unset output
+set terminal svg size 1000,820 noenhanced font "sans,10" background "white"
+set output "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-speed.svg"
+reset
+set multiplot
+set lmargin 10
+set rmargin 3
+set origin 0,0.3
+set size 1,0.7
+set title "Speed profiles v(x): 00_var_gradient_plus_5-NL_Intercity_VIRM6, leader.journey_time = 1410.1, cobyla, J1 + J2 = 6336.871 J/kg"
+unset xlabel
+set ylabel "speed [km/h]"
+set grid
+set key top right
+set yrange [0:*]
+set offsets 0, 0, graph 0.06, 0
+set xrange [0:48.531]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 1.73325, graph 0 to 1.73325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 3.4665, graph 0 to 3.4665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 5.19975, graph 0 to 5.19975, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 6.933, graph 0 to 6.933, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 8.66625, graph 0 to 8.66625, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 10.3995, graph 0 to 10.3995, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 12.13275, graph 0 to 12.13275, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 13.866, graph 0 to 13.866, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 15.59925, graph 0 to 15.59925, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 17.3325, graph 0 to 17.3325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 19.06575, graph 0 to 19.06575, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20.799, graph 0 to 20.799, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 22.53225, graph 0 to 22.53225, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 24.2655, graph 0 to 24.2655, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 25.99875, graph 0 to 25.99875, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 27.732, graph 0 to 27.732, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 29.46525, graph 0 to 29.46525, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 31.1985, graph 0 to 31.1985, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 32.93175, graph 0 to 32.93175, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 34.665, graph 0 to 34.665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 36.39825, graph 0 to 36.39825, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 38.1315, graph 0 to 38.1315, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 39.86475, graph 0 to 39.86475, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 41.598, graph 0 to 41.598, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 43.33125, graph 0 to 43.33125, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 45.0645, graph 0 to 45.0645, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 46.79775, graph 0 to 46.79775, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 48.531, graph 0 to 48.531, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-profile.dat" index 0 using 1:2 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader", "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-profile.dat" index 1 using 1:2 with lines linewidth 2 linecolor rgb "#d9641e" title "follower", "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-line.dat" index 0 using 1:2 with steps linewidth 1.5 dashtype 2 linecolor rgb "#b00000" title "speed limit"
+unset title
+unset arrow
+set origin 0,0
+set size 1,0.3
+set xlabel "distance [km]"
+set ylabel "gradient [per mille]"
+set yrange [*:*]
+set offsets 0, 0, graph 0.12, graph 0.12
+set key top right
+set xrange [0:48.531]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 1.73325, graph 0 to 1.73325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 3.4665, graph 0 to 3.4665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 5.19975, graph 0 to 5.19975, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 6.933, graph 0 to 6.933, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 8.66625, graph 0 to 8.66625, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 10.3995, graph 0 to 10.3995, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 12.13275, graph 0 to 12.13275, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 13.866, graph 0 to 13.866, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 15.59925, graph 0 to 15.59925, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 17.3325, graph 0 to 17.3325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 19.06575, graph 0 to 19.06575, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20.799, graph 0 to 20.799, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 22.53225, graph 0 to 22.53225, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 24.2655, graph 0 to 24.2655, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 25.99875, graph 0 to 25.99875, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 27.732, graph 0 to 27.732, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 29.46525, graph 0 to 29.46525, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 31.1985, graph 0 to 31.1985, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 32.93175, graph 0 to 32.93175, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 34.665, graph 0 to 34.665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 36.39825, graph 0 to 36.39825, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 38.1315, graph 0 to 38.1315, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 39.86475, graph 0 to 39.86475, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 41.598, graph 0 to 41.598, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 43.33125, graph 0 to 43.33125, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 45.0645, graph 0 to 45.0645, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 46.79775, graph 0 to 46.79775, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 48.531, graph 0 to 48.531, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+plot "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-line.dat" index 1 using 1:2 with steps linewidth 1.5 linecolor rgb "#4d4d4d" title "gradient (uphill > 0)", 0 with lines dashtype 3 linecolor rgb "#808080" notitle
+unset multiplot
+unset output
+
+set terminal pngcairo size 1000,800 noenhanced font "sans,10"
+set output "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-time-distance.png"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): 00_var_gradient_plus_5-NL_Intercity_VIRM6, leader.journey_time = 1410.1, cobyla, J1 + J2 = 6336.871 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:48.531]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 1.73325, graph 0 to 1.73325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 3.4665, graph 0 to 3.4665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 5.19975, graph 0 to 5.19975, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 6.933, graph 0 to 6.933, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 8.66625, graph 0 to 8.66625, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 10.3995, graph 0 to 10.3995, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 12.13275, graph 0 to 12.13275, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 13.866, graph 0 to 13.866, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 15.59925, graph 0 to 15.59925, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 17.3325, graph 0 to 17.3325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 19.06575, graph 0 to 19.06575, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20.799, graph 0 to 20.799, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 22.53225, graph 0 to 22.53225, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 24.2655, graph 0 to 24.2655, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 25.99875, graph 0 to 25.99875, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 27.732, graph 0 to 27.732, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 29.46525, graph 0 to 29.46525, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 31.1985, graph 0 to 31.1985, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 32.93175, graph 0 to 32.93175, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 34.665, graph 0 to 34.665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 36.39825, graph 0 to 36.39825, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 38.1315, graph 0 to 38.1315, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 39.86475, graph 0 to 39.86475, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 41.598, graph 0 to 41.598, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 43.33125, graph 0 to 43.33125, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 45.0645, graph 0 to 45.0645, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 46.79775, graph 0 to 46.79775, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 48.531, graph 0 to 48.531, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 1.73325,1.6330810910279208 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 1.73325,1.6330810910279208 to 3.4665,2.5465640086870196 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 3.4665,2.5465640086870196 to 5.19975,3.337290928630361 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 5.19975,3.337290928630361 to 6.933,4.08107136868313 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 6.933,4.08107136868313 to 8.66625,4.823892797254559 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 6 rectangle from 8.66625,4.823892797254559 to 10.3995,5.566714225825988 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 7 rectangle from 10.3995,5.566714225825988 to 12.13275,6.3095356543974175 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 8 rectangle from 12.13275,6.3095356543974175 to 13.866,7.052357082968846 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 9 rectangle from 13.866,7.052357082968846 to 15.59925,7.795178511540275 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 10 rectangle from 15.59925,7.795178511540275 to 17.3325,8.537999940111705 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 11 rectangle from 17.3325,8.537999940111705 to 19.06575,9.280821368683132 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 12 rectangle from 19.06575,9.280821368683132 to 20.799,10.02364279725456 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 13 rectangle from 20.799,10.02364279725456 to 22.53225,10.766464225825988 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 14 rectangle from 22.53225,10.766464225825988 to 24.2655,11.509285654397416 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 15 rectangle from 24.2655,11.509285654397416 to 25.99875,12.252107082968845 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 16 rectangle from 25.99875,12.252107082968845 to 27.732,12.994928511540273 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 17 rectangle from 27.732,12.994928511540273 to 29.46525,13.737749940111701 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 18 rectangle from 29.46525,13.737749940111701 to 31.1985,14.480571368683128 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 19 rectangle from 31.1985,14.480571368683128 to 32.93175,15.223392797254556 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 20 rectangle from 32.93175,15.223392797254556 to 34.665,15.966214225825984 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 21 rectangle from 34.665,15.966214225825984 to 36.39825,16.709035654397415 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 22 rectangle from 36.39825,16.709035654397415 to 38.1315,17.451857082968843 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 23 rectangle from 38.1315,17.451857082968843 to 39.86475,18.21500324740193 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 24 rectangle from 39.86475,18.21500324740193 to 41.598,19.041750290715935 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 25 rectangle from 41.598,19.041750290715935 to 43.33125,19.942162918760044 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 26 rectangle from 43.33125,19.942162918760044 to 45.0645,20.927782179001454 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 27 rectangle from 45.0645,20.927782179001454 to 46.79775,22.013570181869195 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 28 rectangle from 46.79775,22.013570181869195 to 48.531,23.501666666666665 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 29 rectangle from 0,10 to 1.73325,11.633244743367023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 30 rectangle from 1.73325,11.633244743367023 to 3.4665,12.664503861201739 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 31 rectangle from 3.4665,12.664503861201739 to 5.19975,13.695762979036454 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 32 rectangle from 5.19975,13.695762979036454 to 6.933,14.727022096871169 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 33 rectangle from 6.933,14.727022096871169 to 8.66625,15.758281214705883 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 34 rectangle from 8.66625,15.758281214705883 to 10.3995,16.7895403325406 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 35 rectangle from 10.3995,16.7895403325406 to 12.13275,17.820799450375315 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 36 rectangle from 12.13275,17.820799450375315 to 13.866,18.85205856821003 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 37 rectangle from 13.866,18.85205856821003 to 15.59925,19.88331768604474 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 38 rectangle from 15.59925,19.88331768604474 to 17.3325,20.914576803879456 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 39 rectangle from 17.3325,20.914576803879456 to 19.06575,21.945835921714167 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 40 rectangle from 19.06575,21.945835921714167 to 20.799,22.97709503954888 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 41 rectangle from 20.799,22.97709503954888 to 22.53225,24.008354157383597 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 42 rectangle from 22.53225,24.008354157383597 to 24.2655,25.039613275218308 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 43 rectangle from 24.2655,25.039613275218308 to 25.99875,26.070872393053023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 44 rectangle from 25.99875,26.070872393053023 to 27.732,27.102131510887734 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 45 rectangle from 27.732,27.102131510887734 to 29.46525,28.13339062872245 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 46 rectangle from 29.46525,28.13339062872245 to 31.1985,29.164649746557163 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 47 rectangle from 31.1985,29.164649746557163 to 32.93175,30.195908864391875 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 48 rectangle from 32.93175,30.195908864391875 to 34.665,31.22716798222659 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 49 rectangle from 34.665,31.22716798222659 to 36.39825,32.258427100061304 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 50 rectangle from 36.39825,32.258427100061304 to 38.1315,33.28968621789601 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 51 rectangle from 38.1315,33.28968621789601 to 39.86475,34.32094533573073 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 52 rectangle from 39.86475,34.32094533573073 to 41.598,35.38817818262776 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 53 rectangle from 41.598,35.38817818262776 to 43.33125,36.569989786824394 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 54 rectangle from 43.33125,36.569989786824394 to 45.0645,37.894110265468704 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 55 rectangle from 45.0645,37.894110265468704 to 46.79775,39.39913538703869 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 56 rectangle from 46.79775,39.39913538703869 to 48.531,41.33545861540536 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+set terminal svg size 1000,800 noenhanced font "sans,10" background "white"
+set output "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-time-distance.svg"
+reset
+set title "Time-distance diagram (boxes: signal sections occupied): 00_var_gradient_plus_5-NL_Intercity_VIRM6, leader.journey_time = 1410.1, cobyla, J1 + J2 = 6336.871 J/kg"
+set xlabel "distance [km]"
+set ylabel "time [min]"
+set grid
+set key outside bottom center horizontal
+set yrange [*:*] reverse
+set xrange [0:48.531]
+set arrow from 0, graph 0 to 0, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 1.73325, graph 0 to 1.73325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 3.4665, graph 0 to 3.4665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 5.19975, graph 0 to 5.19975, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 6.933, graph 0 to 6.933, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 8.66625, graph 0 to 8.66625, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 10.3995, graph 0 to 10.3995, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 12.13275, graph 0 to 12.13275, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 13.866, graph 0 to 13.866, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 15.59925, graph 0 to 15.59925, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 17.3325, graph 0 to 17.3325, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 19.06575, graph 0 to 19.06575, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 20.799, graph 0 to 20.799, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 22.53225, graph 0 to 22.53225, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 24.2655, graph 0 to 24.2655, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 25.99875, graph 0 to 25.99875, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 27.732, graph 0 to 27.732, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 29.46525, graph 0 to 29.46525, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 31.1985, graph 0 to 31.1985, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 32.93175, graph 0 to 32.93175, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 34.665, graph 0 to 34.665, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 36.39825, graph 0 to 36.39825, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 38.1315, graph 0 to 38.1315, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 39.86475, graph 0 to 39.86475, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 41.598, graph 0 to 41.598, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 43.33125, graph 0 to 43.33125, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 45.0645, graph 0 to 45.0645, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 46.79775, graph 0 to 46.79775, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set arrow from 48.531, graph 0 to 48.531, graph 1 nohead dashtype 3 linecolor rgb "#808080"
+set object 1 rectangle from 0,0 to 1.73325,1.6330810910279208 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 2 rectangle from 1.73325,1.6330810910279208 to 3.4665,2.5465640086870196 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 3 rectangle from 3.4665,2.5465640086870196 to 5.19975,3.337290928630361 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 4 rectangle from 5.19975,3.337290928630361 to 6.933,4.08107136868313 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 5 rectangle from 6.933,4.08107136868313 to 8.66625,4.823892797254559 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 6 rectangle from 8.66625,4.823892797254559 to 10.3995,5.566714225825988 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 7 rectangle from 10.3995,5.566714225825988 to 12.13275,6.3095356543974175 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 8 rectangle from 12.13275,6.3095356543974175 to 13.866,7.052357082968846 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 9 rectangle from 13.866,7.052357082968846 to 15.59925,7.795178511540275 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 10 rectangle from 15.59925,7.795178511540275 to 17.3325,8.537999940111705 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 11 rectangle from 17.3325,8.537999940111705 to 19.06575,9.280821368683132 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 12 rectangle from 19.06575,9.280821368683132 to 20.799,10.02364279725456 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 13 rectangle from 20.799,10.02364279725456 to 22.53225,10.766464225825988 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 14 rectangle from 22.53225,10.766464225825988 to 24.2655,11.509285654397416 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 15 rectangle from 24.2655,11.509285654397416 to 25.99875,12.252107082968845 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 16 rectangle from 25.99875,12.252107082968845 to 27.732,12.994928511540273 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 17 rectangle from 27.732,12.994928511540273 to 29.46525,13.737749940111701 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 18 rectangle from 29.46525,13.737749940111701 to 31.1985,14.480571368683128 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 19 rectangle from 31.1985,14.480571368683128 to 32.93175,15.223392797254556 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 20 rectangle from 32.93175,15.223392797254556 to 34.665,15.966214225825984 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 21 rectangle from 34.665,15.966214225825984 to 36.39825,16.709035654397415 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 22 rectangle from 36.39825,16.709035654397415 to 38.1315,17.451857082968843 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 23 rectangle from 38.1315,17.451857082968843 to 39.86475,18.21500324740193 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 24 rectangle from 39.86475,18.21500324740193 to 41.598,19.041750290715935 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 25 rectangle from 41.598,19.041750290715935 to 43.33125,19.942162918760044 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 26 rectangle from 43.33125,19.942162918760044 to 45.0645,20.927782179001454 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 27 rectangle from 45.0645,20.927782179001454 to 46.79775,22.013570181869195 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 28 rectangle from 46.79775,22.013570181869195 to 48.531,23.501666666666665 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 29 rectangle from 0,10 to 1.73325,11.633244743367023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 30 rectangle from 1.73325,11.633244743367023 to 3.4665,12.664503861201739 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 31 rectangle from 3.4665,12.664503861201739 to 5.19975,13.695762979036454 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 32 rectangle from 5.19975,13.695762979036454 to 6.933,14.727022096871169 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 33 rectangle from 6.933,14.727022096871169 to 8.66625,15.758281214705883 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 34 rectangle from 8.66625,15.758281214705883 to 10.3995,16.7895403325406 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 35 rectangle from 10.3995,16.7895403325406 to 12.13275,17.820799450375315 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 36 rectangle from 12.13275,17.820799450375315 to 13.866,18.85205856821003 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 37 rectangle from 13.866,18.85205856821003 to 15.59925,19.88331768604474 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 38 rectangle from 15.59925,19.88331768604474 to 17.3325,20.914576803879456 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 39 rectangle from 17.3325,20.914576803879456 to 19.06575,21.945835921714167 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 40 rectangle from 19.06575,21.945835921714167 to 20.799,22.97709503954888 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 41 rectangle from 20.799,22.97709503954888 to 22.53225,24.008354157383597 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 42 rectangle from 22.53225,24.008354157383597 to 24.2655,25.039613275218308 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 43 rectangle from 24.2655,25.039613275218308 to 25.99875,26.070872393053023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 44 rectangle from 25.99875,26.070872393053023 to 27.732,27.102131510887734 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 45 rectangle from 27.732,27.102131510887734 to 29.46525,28.13339062872245 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 46 rectangle from 29.46525,28.13339062872245 to 31.1985,29.164649746557163 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 47 rectangle from 31.1985,29.164649746557163 to 32.93175,30.195908864391875 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 48 rectangle from 32.93175,30.195908864391875 to 34.665,31.22716798222659 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 49 rectangle from 34.665,31.22716798222659 to 36.39825,32.258427100061304 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 50 rectangle from 36.39825,32.258427100061304 to 38.1315,33.28968621789601 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 51 rectangle from 38.1315,33.28968621789601 to 39.86475,34.32094533573073 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 52 rectangle from 39.86475,34.32094533573073 to 41.598,35.38817818262776 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 53 rectangle from 41.598,35.38817818262776 to 43.33125,36.569989786824394 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 54 rectangle from 43.33125,36.569989786824394 to 45.0645,37.894110265468704 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 55 rectangle from 45.0645,37.894110265468704 to 46.79775,39.39913538703869 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+set object 56 rectangle from 46.79775,39.39913538703869 to 48.531,41.33545861540536 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
+plot "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-profile.dat" index 0 using 1:3 with lines linewidth 2 linecolor rgb "#1f5fa8" title "leader t(x)", "00_var_gradient_plus_5-N-cobyla-0831a55195ab426d-profile.dat" index 1 using 1:3 with lines linewidth 2 linecolor rgb "#d9641e" title "follower t(x)", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#1f5fa8" title "section occupied by the leader", NaN with boxes fillstyle transparent solid 0.25 linecolor rgb "#d9641e" title "section occupied by the follower"
+unset output
+
+set terminal pngcairo size 1000,820 noenhanced font "sans,10"
 set output "00_var_gradient_plus_5-N-cobyla-56c83574a67ceb28-speed.png"
 reset
 set multiplot
@@ -325,11 +697,11 @@ set object 20 rectangle from 32.93175,15.915409526422382 to 34.665,16.7010570046
 set object 21 rectangle from 34.665,16.701057004697784 to 36.39825,17.48670448297319 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 22 rectangle from 36.39825,17.48670448297319 to 38.1315,18.272351961248596 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 23 rectangle from 38.1315,18.272351961248596 to 39.86475,19.072573504683696 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 24 rectangle from 39.86475,19.072573504683696 to 41.598,19.93866265953309 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 25 rectangle from 41.598,19.93866265953309 to 43.33125,20.884428618514487 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 26 rectangle from 43.33125,20.884428618514487 to 45.0645,21.923138309066065 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 27 rectangle from 45.0645,21.923138309066065 to 46.79775,23.072299162222276 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 28 rectangle from 46.79775,23.072299162222276 to 48.531,24.62 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 24 rectangle from 39.86475,19.072573504683696 to 41.598,19.938662659533087 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 25 rectangle from 41.598,19.938662659533087 to 43.33125,20.884428618514484 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 26 rectangle from 43.33125,20.884428618514484 to 45.0645,21.92313830906606 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 27 rectangle from 45.0645,21.92313830906606 to 46.79775,23.07229916222227 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 28 rectangle from 46.79775,23.07229916222227 to 48.531,24.62 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 29 rectangle from 0,10 to 1.73325,11.633244743367023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 30 rectangle from 1.73325,11.633244743367023 to 3.4665,12.664503861201739 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 31 rectangle from 3.4665,12.664503861201739 to 5.19975,13.695762979036454 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
@@ -422,11 +794,11 @@ set object 20 rectangle from 32.93175,15.915409526422382 to 34.665,16.7010570046
 set object 21 rectangle from 34.665,16.701057004697784 to 36.39825,17.48670448297319 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 22 rectangle from 36.39825,17.48670448297319 to 38.1315,18.272351961248596 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 23 rectangle from 38.1315,18.272351961248596 to 39.86475,19.072573504683696 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 24 rectangle from 39.86475,19.072573504683696 to 41.598,19.93866265953309 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 25 rectangle from 41.598,19.93866265953309 to 43.33125,20.884428618514487 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 26 rectangle from 43.33125,20.884428618514487 to 45.0645,21.923138309066065 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 27 rectangle from 45.0645,21.923138309066065 to 46.79775,23.072299162222276 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 28 rectangle from 46.79775,23.072299162222276 to 48.531,24.62 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 24 rectangle from 39.86475,19.072573504683696 to 41.598,19.938662659533087 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 25 rectangle from 41.598,19.938662659533087 to 43.33125,20.884428618514484 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 26 rectangle from 43.33125,20.884428618514484 to 45.0645,21.92313830906606 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 27 rectangle from 45.0645,21.92313830906606 to 46.79775,23.07229916222227 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 28 rectangle from 46.79775,23.07229916222227 to 48.531,24.62 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 29 rectangle from 0,10 to 1.73325,11.633244743367023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 30 rectangle from 1.73325,11.633244743367023 to 3.4665,12.664503861201739 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 31 rectangle from 3.4665,12.664503861201739 to 5.19975,13.695762979036454 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
@@ -2186,10 +2558,10 @@ set object 21 rectangle from 34.665,20.46613998143535 to 36.39825,21.45727332327
 set object 22 rectangle from 36.39825,21.45727332327145 to 38.1315,22.448406665107548 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 23 rectangle from 38.1315,22.448406665107548 to 39.86475,23.43954000694365 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 24 rectangle from 39.86475,23.43954000694365 to 41.598,24.475642881098704 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 25 rectangle from 41.598,24.475642881098704 to 43.33125,25.621576407472336 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 26 rectangle from 43.33125,25.621576407472336 to 45.0645,26.90122469956726 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 27 rectangle from 45.0645,26.90122469956726 to 46.79775,28.34889904075562 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 28 rectangle from 46.79775,28.34889904075562 to 48.531,30.216666666666665 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 25 rectangle from 41.598,24.475642881098704 to 43.33125,25.62157640747234 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 26 rectangle from 43.33125,25.62157640747234 to 45.0645,26.901224699567262 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 27 rectangle from 45.0645,26.901224699567262 to 46.79775,28.348899040755622 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 28 rectangle from 46.79775,28.348899040755622 to 48.531,30.216666666666665 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 29 rectangle from 0,10 to 1.73325,11.633244743367023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 30 rectangle from 1.73325,11.633244743367023 to 3.4665,12.664503861201739 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 31 rectangle from 3.4665,12.664503861201739 to 5.19975,13.695762979036454 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
@@ -2283,10 +2655,10 @@ set object 21 rectangle from 34.665,20.46613998143535 to 36.39825,21.45727332327
 set object 22 rectangle from 36.39825,21.45727332327145 to 38.1315,22.448406665107548 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 23 rectangle from 38.1315,22.448406665107548 to 39.86475,23.43954000694365 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 24 rectangle from 39.86475,23.43954000694365 to 41.598,24.475642881098704 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 25 rectangle from 41.598,24.475642881098704 to 43.33125,25.621576407472336 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 26 rectangle from 43.33125,25.621576407472336 to 45.0645,26.90122469956726 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 27 rectangle from 45.0645,26.90122469956726 to 46.79775,28.34889904075562 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 28 rectangle from 46.79775,28.34889904075562 to 48.531,30.216666666666665 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 25 rectangle from 41.598,24.475642881098704 to 43.33125,25.62157640747234 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 26 rectangle from 43.33125,25.62157640747234 to 45.0645,26.901224699567262 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 27 rectangle from 45.0645,26.901224699567262 to 46.79775,28.348899040755622 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 28 rectangle from 46.79775,28.348899040755622 to 48.531,30.216666666666665 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 29 rectangle from 0,10 to 1.73325,11.633244743367023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 30 rectangle from 1.73325,11.633244743367023 to 3.4665,12.664503861201739 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 31 rectangle from 3.4665,12.664503861201739 to 5.19975,13.695762979036454 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
@@ -2558,10 +2930,10 @@ set object 21 rectangle from 34.665,21.2268556315698 to 36.39825,22.258098337553
 set object 22 rectangle from 36.39825,22.258098337553697 to 38.1315,23.289341043537597 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 23 rectangle from 38.1315,23.289341043537597 to 39.86475,24.320583749521496 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 24 rectangle from 39.86475,24.320583749521496 to 41.598,25.387803745069974 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 25 rectangle from 41.598,25.387803745069974 to 43.33125,26.569600906209025 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 26 rectangle from 43.33125,26.569600906209025 to 45.0645,27.893703395466297 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 27 rectangle from 45.0645,27.893703395466297 to 46.79775,29.398705158890962 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 28 rectangle from 46.79775,29.398705158890962 to 48.531,31.334999999999997 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 25 rectangle from 41.598,25.387803745069974 to 43.33125,26.569600906209022 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 26 rectangle from 43.33125,26.569600906209022 to 45.0645,27.893703395466293 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 27 rectangle from 45.0645,27.893703395466293 to 46.79775,29.39870515889096 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 28 rectangle from 46.79775,29.39870515889096 to 48.531,31.334999999999997 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 29 rectangle from 0,10 to 1.73325,11.633244743367023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 30 rectangle from 1.73325,11.633244743367023 to 3.4665,12.664503861201739 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 31 rectangle from 3.4665,12.664503861201739 to 5.19975,13.695762979036454 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
@@ -2655,10 +3027,10 @@ set object 21 rectangle from 34.665,21.2268556315698 to 36.39825,22.258098337553
 set object 22 rectangle from 36.39825,22.258098337553697 to 38.1315,23.289341043537597 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 23 rectangle from 38.1315,23.289341043537597 to 39.86475,24.320583749521496 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 24 rectangle from 39.86475,24.320583749521496 to 41.598,25.387803745069974 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 25 rectangle from 41.598,25.387803745069974 to 43.33125,26.569600906209025 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 26 rectangle from 43.33125,26.569600906209025 to 45.0645,27.893703395466297 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 27 rectangle from 45.0645,27.893703395466297 to 46.79775,29.398705158890962 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
-set object 28 rectangle from 46.79775,29.398705158890962 to 48.531,31.334999999999997 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 25 rectangle from 41.598,25.387803745069974 to 43.33125,26.569600906209022 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 26 rectangle from 43.33125,26.569600906209022 to 45.0645,27.893703395466293 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 27 rectangle from 45.0645,27.893703395466293 to 46.79775,29.39870515889096 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
+set object 28 rectangle from 46.79775,29.39870515889096 to 48.531,31.334999999999997 fillcolor rgb "#1f5fa8" fillstyle transparent solid 0.25 border linecolor rgb "#1f5fa8" behind
 set object 29 rectangle from 0,10 to 1.73325,11.633244743367023 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 30 rectangle from 1.73325,11.633244743367023 to 3.4665,12.664503861201739 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
 set object 31 rectangle from 3.4665,12.664503861201739 to 5.19975,13.695762979036454 fillcolor rgb "#d9641e" fillstyle transparent solid 0.25 border linecolor rgb "#d9641e" behind
