@@ -1157,7 +1157,7 @@ TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsIsSolvedPastTheFold) {
   ASSERT_TRUE(st.ok()) << st.short_report();
   ASSERT_EQ(st.active, std::vector<int>{2});
   ASSERT_EQ(st.blocks.size(), 2u);
-  EXPECT_EQ(st.blocks[0].shape, "peak_exit_line");
+  EXPECT_STREQ(st.blocks[0].shape, "peak_exit_line");
   EXPECT_EQ(st.signal_times_s[2], w.latest_s[2]);
   EXPECT_LE(st.signal_times_s[1], w.latest_s[1]);
   expect_forward_agrees(tr, tk, w, st);
