@@ -308,6 +308,7 @@ std::shared_ptr<const CarriedJacobian> carry_jacobian(NewtonWorkspace& ws,
   // orders the refill after the last reads of whoever released it (their release of the
   // count pairs with it).
   std::shared_ptr<CarriedJacobian> j;
+#if !defined(__SANITIZE_THREAD__)
   for (auto& slot : ws.carried_storage) {
     if (slot && slot.use_count() == 1) {
       std::atomic_thread_fence(std::memory_order_acquire);
@@ -315,6 +316,11 @@ std::shared_ptr<const CarriedJacobian> carry_jacobian(NewtonWorkspace& ws,
       break;
     }
   }
+#else
+  // ThreadSanitizer does not model fences (GCC refuses them under -fsanitize=thread), so under it
+  // the storage is never refilled: a new one each time, the same answers (only the allocation
+  // differs; tests/test_newton.cpp checks refilled and new storage give the same answers).
+#endif
   if (!j) {
     // Both held by warm starts (or not made yet): the older one is left to its holders.
     j = std::make_shared<CarriedJacobian>();
