@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <ios>
+#include <iterator>
 #include <sstream>
 
 #include "inner/phase_integrals.hpp"
@@ -172,6 +173,21 @@ std::string kwh_text(const std::vector<const Train*>& trains, const std::vector<
   return all_mass && std::isfinite(total) ? printf_string(" = %.3f kWh", total) : std::string();
 }
 
+namespace {
+// A run that ends by waiting at x_n reports no brake speed (its final block's shape has none)
+// even when it brakes into x_n before the wait: the phases say how it comes to rest.
+std::string final_brake_text(const Strategy& s) {
+  if (s.brake_speed_mps > 0.0) return printf_string("final brake from %.4f m/s\n", s.brake_speed_mps);
+  auto last = s.phases.rbegin();
+  while (last != s.phases.rend() && last->kind == PhaseKind::kWait) ++last;
+  if (last == s.phases.rend() || last->kind != PhaseKind::kBrake)
+    return "no final brake (coasts to rest)\n";
+  auto first = last;  // the final brake may be split at signals into several phases
+  while (std::next(first) != s.phases.rend() && std::next(first)->kind == PhaseKind::kBrake) ++first;
+  return printf_string("final brake from %.4f m/s\n", first->v_start_mps);
+}
+}  // namespace
+
 void print_strategy_table(std::ostream& out, const std::string& title, const Track& track,
                           const TimeWindows& windows, const Strategy& s, const Train* train) {
   const int n = track.n_sections();
@@ -180,8 +196,7 @@ void print_strategy_table(std::ostream& out, const std::string& title, const Tra
     out << title << ": " << to_string(s.status)
         << printf_string(", energy %.6f J/kg (m^2/s^2)", s.energy)
         << (train ? kwh_text({train}, {&s}) : std::string()) << ", "
-        << (s.brake_speed_mps > 0.0 ? printf_string("final brake from %.4f m/s\n", s.brake_speed_mps)
-                                    : std::string("no final brake (coasts to rest)\n"));
+        << final_brake_text(s);
     // A terminal wait is the limit of runs crawling at a vanishing speed (README, "Waiting
     // at a terminal"): the planner must see it, the table of signal times alone hides it.
     for (const Phase& ph : s.phases) {

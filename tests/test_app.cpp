@@ -848,6 +848,50 @@ TEST(AppRunSolve, TerminalWaitIsShownInTablesAndJson) {
   EXPECT_CLOSE(last["t_end"].get<double>() - last["t_start"].get<double>(), wait_s, 0.0, 0.006);
 }
 
+// A leader held to its latest time 400 m before x_4 cannot coast to rest in those 400 m: it
+// brakes into x_4 and waits there. Its table must name that final brake (the strategy's
+// brake_speed_mps is 0 for a run that ends waiting), with the speed whose braking distance,
+// integrated here independently (Simpson on dx = v dv / (Q + r(v))), is the distance it brakes.
+TEST(AppRunSolve, TerminalWaitAfterBrakingAllTheWayNamesTheFinalBrake) {
+  const std::string path = temp_path("brake-all-the-way.toml");
+  std::string text = replaced("132000.0", "143600.0");
+  const std::string times = "s = [0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0]";
+  text.replace(text.find(times), times.size(), "s = [0.0, 1200.0, 3600.0, 5200.0, 7200.0, 8400.0]");
+  write_file(path, text);
+  SolveArgs args;
+  args.scenario_path = path;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_solve(args, out, err), kExitOk) << err.str();
+  const std::string table = out.str();
+  ASSERT_NE(table.find("comes to rest at x_4"), std::string::npos) << table;
+  const auto at = table.find("leader: optimal");
+  ASSERT_NE(at, std::string::npos) << table;
+  const auto brake_at = table.find("final brake from ", at);
+  ASSERT_NE(brake_at, std::string::npos) << table.substr(at, 200);
+  ASSERT_LT(brake_at, table.find('\n', at));
+  double v_brake = 0.0;
+  ASSERT_EQ(std::sscanf(table.c_str() + brake_at, "final brake from %lf m/s", &v_brake), 1);
+
+  args.json = true;
+  std::ostringstream jout, jerr;
+  ASSERT_EQ(run_solve(args, jout, jerr), kExitOk) << jerr.str();
+  const auto j = nlohmann::json::parse(jout.str());
+  double x_brake = -1.0;
+  for (const auto& ph : j["leader"]["phases"]) {
+    if (ph["kind"] == "brake" && x_brake < 0.0) x_brake = ph["x_start"].get<double>();
+    if (ph["kind"] != "brake" && ph["kind"] != "wait") x_brake = -1.0;
+  }
+  ASSERT_GT(x_brake, 0.0);
+  EXPECT_LT(x_brake, 143600.0);  // it brakes through x_3 into x_4
+  const int n = 2000;
+  const auto dx_dv = [](double v) { return v / (0.3 + 6.75e-3 + 5e-5 * v * v); };
+  double distance_m = dx_dv(0.0) + dx_dv(v_brake);
+  for (int i = 1; i < n; ++i) distance_m += (i % 2 ? 4.0 : 2.0) * dx_dv(v_brake * i / n);
+  distance_m *= v_brake / n / 3.0;
+  EXPECT_CLOSE(distance_m, 144000.0 - x_brake, 0.0, 0.05);  // the speed is printed to 1e-4 m/s
+  std::filesystem::remove(path);
+}
+
 TEST(AppRunSolve, WithoutTimesSolvesUnconstrainedAndChecksSeparation) {
   const std::string path = temp_path("free.toml");
   write_file(path, kSeed.substr(0, kSeed.find("[times]")));
