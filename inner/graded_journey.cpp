@@ -574,6 +574,58 @@ class Run {
     return RunStatus::kOk;
   }
 
+  // After interrupt_block(x_hold, x_stop): the caps below V on the block's hold, each held as
+  // add_caps() holds one on the unpinned hold (coast, then brake, to W at the cap's start, hold
+  // W, full power back to V before x_stop), with the block's mu = psi(V). Only the caps that end
+  // before x_stop are seen: one that reaches a pin is the pinned run's (its junction may leave the
+  // hold at W, approach_cap), and a cap the block does not reach at V (on the junction's arc) is
+  // left to the certificate. Additive (junction14).
+  RunStatus interrupt_block_at_caps(const std::vector<CapStretch>& caps, double x_stop) {
+    block_caps_.clear();
+    for (const CapStretch& c : caps) {
+      if (!(c.x0_m < x_stop)) break;
+      if (c.x1_m <= x_stop) block_caps_.push_back(c);
+    }
+    const std::vector<CapStretch>* before = caps_;
+    caps_ = &block_caps_;
+    const RunStatus st = add_caps();
+    caps_ = before;
+    return st;
+  }
+
+  // The coast (then brake) from the hold at V to the cap W < V at x_cap, beginning at or after
+  // x_lo: its arcs (mu = psi(V)) and x_a, as add_caps() approaches a cap, but the hold at W after
+  // it is the caller's (a cap that reaches a pin: the junction leaves the hold at W). false with
+  // message() where no coast point after x_lo reaches W at x_cap. Additive (junction14).
+  bool approach_cap(double x_cap, double W, double x_lo, Interruption& in) {
+    const std::string where = "track.speed_limit: the limit of " + fmt(W) + " m/s from x = " + fmt(x_cap) + " m";
+    if (!(x_lo < x_cap) || !(W < V_)) {
+      message_ = where + ": the hold at " + fmt(V_) + " m/s does not reach it (a hold at the limit, not yet solved here)";
+      return false;
+    }
+    std::vector<Arc> arcs;
+    auto F = [&](double x_a) { return approach_residual(arcs, x_a, x_cap, W); };
+    const auto f0 = F(x_cap);
+    const BackBracket br = f0 && *f0 > 0.0 ? bracket_backwards(F, x_cap, *f0, x_lo, 60) : BackBracket{x_cap, kNoValue};
+    auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+    const auto x_a = br.found() ? root(Fv, br.x_out, br.x_in, br.f_out, br.f_in) : std::nullopt;
+    const auto f_root = x_a ? F(*x_a) : std::nullopt;
+    if (!f_root || !(std::abs(*f_root) <= 1e-6) || arcs.empty()) {
+      message_ = where + ": the coast from the hold at " + fmt(V_) +
+                 " m/s cannot reach it at the limit after x = " + fmt(x_lo) + " m (a hold at the limit, not yet solved here)";
+      return false;
+    }
+    arcs.back().x1_m = x_cap;  // W exactly where the cap begins (the root's rounding)
+    in = Interruption{};
+    in.at_cap = true;
+    in.kind = PhaseKind::kCoast;
+    in.x_a_m = *x_a;
+    in.x_b_m = in.cap_x0_m = x_cap;
+    in.cap_mps = W;
+    in.arcs = std::move(arcs);
+    return true;
+  }
+
   // Hold (with its interruptions) from the end of the power to x_c >= x_free_m(), coast until
   // alpha = 0, brake to rest. The result is the stop position minus x_n (> 0 also when the coast
   // passes x_n).
@@ -1257,6 +1309,7 @@ class Run {
   bool capped_ = false;  // V_ is the highest cap, below the speed whose psi is mu_
   bool power_capped_ = false;  // power_ holds a cap it passes and powers to V after it
   double capped_power_w_ = kNoValue, capped_power_x0_ = kNoValue;  // that cap
+  std::vector<CapStretch> block_caps_;  // interrupt_block_at_caps: the caps before its x_stop
 };
 
 struct RunResult {
@@ -1628,9 +1681,14 @@ struct Junction {
   double x_hold_m = kNoValue;
 };
 
+// W_start: where the block's hold before the pin is at a cap W < V1 (the limit binds there), the
+// arc leaves the hold at W: alpha = W, the line through phi_a(W) with slope (phi_a(W) + mu1) / W
+// (the Hamiltonian is continuous where the constraint ends inside a segment, as for the final
+// coast from a hold at a cap).
 std::optional<double> junction_residual(const Line& line, const Train& train, PhaseKind kind,
                                         double V1, double V2, double x_s, double x_pin,
-                                        Junction& J, double x_limit = kNoValue) {
+                                        Junction& J, double x_limit = kNoValue,
+                                        double W_start = kNoValue) {
   J.arcs.clear();
   const int n_seg = static_cast<int>(line.segments.size());
   const double mu1 = train.psi(V1), mu2 = train.psi(V2);
@@ -1638,6 +1696,10 @@ std::optional<double> junction_residual(const Line& line, const Train& train, Ph
   int k = segment_at(line, x_s);
   double x = x_s, v = V1, alpha = V1, mu = mu1;
   double lambda = train.phi_slope(V1) - line.segments[k].accel_mps2;
+  if (!std::isnan(W_start)) {
+    v = alpha = W_start;
+    lambda = (line.of(line.segments[k]).train().phi(W_start) + mu1) / W_start;
+  }
   if (x >= x_pin) {
     lambda += (mu2 - mu1) / v;
     mu = mu2;
@@ -1856,10 +1918,11 @@ Line line_before(const Line& line, double x_pin) {
   return head;
 }
 
-// head_line: line_before(line, the first pin).
+// head_line: line_before(line, the first pin). caps: the line's (cap_stretches); each block's
+// hold at V_b is held at every cap below V_b inside the block as the unpinned hold is.
 PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train, const Track& track,
-                     const std::vector<GradedPin>& pins, const std::vector<double>& pin_times_s,
-                     const std::vector<double>& V, double T) {
+                     const std::vector<CapStretch>& caps, const std::vector<GradedPin>& pins,
+                     const std::vector<double>& pin_times_s, const std::vector<double>& V, double T) {
   PinnedRun out;
   auto unsupported = [&](const std::string& m) {
     out.status = RunStatus::kUnsupported;
@@ -1879,7 +1942,7 @@ PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train
   // Block 0: the power from rest and the hold at V[0] with its interruptions, as the unpinned
   // run builds them, on the line up to the first pin (there the block ends: a steep stretch
   // that reaches it, or that no interruption resumes from before it, is crossed by the junction).
-  Run first(head_line, train, V[0]);
+  Run first(head_line, train, V[0], &caps);
   const RunStatus s1 = first.prepare();
   if (s1 == RunStatus::kUnsupported) return unsupported(first.message() + " before the pin at signal " +
                                                         std::to_string(pins[0].signal));
@@ -1926,7 +1989,8 @@ PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train
     if (i > 0) {
       block = &runs[i];
       block->start_hold_at({}, x_lo);
-      const RunStatus st = block->interrupt_block(x_lo, xp);
+      RunStatus st = block->interrupt_block(x_lo, xp);
+      if (st == RunStatus::kOk) st = block->interrupt_block_at_caps(caps, xp);
       if (st == RunStatus::kUnsupported) return unsupported(block->message() + " before " + at_pin);
       if (st != RunStatus::kOk) return out;
     }
@@ -1944,6 +2008,71 @@ PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train
     // uphill) that resumes at the other block's hold; and where none begins after the block's
     // last interruption, one may begin before it and cross that stretch too.
     Junction J;
+    // A cap W < V[i] that begins on the block's hold and reaches the pin (or beyond): the hold at
+    // V[i] ends there (a coast, then brake, to W at its start, Run::approach_cap), the block holds
+    // W, and the junction leaves the hold at W (junction_residual's W_start). Where no switch
+    // point on the hold at W leads to the hold after the pin, the junction must begin before the
+    // cap (on the hold at V[i]; the certificate checks that its arc keeps the limit).
+    const CapStretch* through = nullptr;
+    for (const CapStretch& c : caps)
+      if (c.limit_mps < V[i] && c.x0_m >= x_lo && c.x0_m < xp && c.x1_m >= xp) through = &c;
+    double x_cap_top = xp;  // the junction begins on the hold at V[i] before it
+    std::string cap_why;    // why the junction from the hold at the cap is not the block's end
+    if (through) {
+      const double W = through->limit_mps;
+      const std::string where = "track.speed_limit: the limit of " + fmt(W) + " m/s from x = " +
+                                fmt(through->x0_m) + " m through " + at_pin;
+      Interruption approach;
+      if (block->coast_limit_m() < xp) {
+        cap_why = where + ": a segment steep at the hold speed " + fmt(V[i]) + " m/s from x = " +
+                  fmt(block->coast_limit_m()) + " m lies before the pin (a hold at the limit, not yet solved here)";
+      } else if (!block->approach_cap(through->x0_m, W, block->x_free_m(), approach)) {
+        cap_why = block->message() + " before " + at_pin;
+      } else {
+        const PhaseKind kind = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
+        auto F = [&](double x_s) {
+          auto r = junction_residual(line, train, kind, V[i], V[i + 1], x_s, xp, J, x_pin(i + 1), W);
+          if (r && !(J.x_hold_m < x_pin(i + 1))) return std::optional<double>();
+          return r;
+        };
+        const auto f0 = F(xp);
+        const BackBracket br = f0 ? bracket_backwards(F, xp, *f0, through->x0_m, 80) : BackBracket{xp, kNoValue};
+        auto Fv = [&](double x_s) { return F(x_s).value_or(kNoValue); };
+        const auto x_s = br.found() ? root(Fv, br.x_out, br.x_in, br.f_out, br.f_in) : std::nullopt;
+        if (kind == PhaseKind::kPower && W < runs[0].force_speed()) {
+          cap_why = where + ": the force limit in the power through the pin";
+        } else if (!x_s || !F(*x_s)) {
+          cap_why = where + ": no " + to_string(kind) + " from the hold at the limit leads to the hold at " +
+                    fmt(V[i + 1]) + " m/s after the pin (a hold at the limit, not yet solved here)";
+        } else {
+          // The hold at W from the cap's start to x_s: on segments where W is not steep.
+          std::vector<Arc> at_w;
+          const double mu = train.psi(V[i]);
+          for (int k = segment_at(line, through->x0_m); k < static_cast<int>(line.segments.size()) &&
+                                                         line.segments[k].x0_m < *x_s && cap_why.empty(); ++k) {
+            const Segment& s = line.segments[k];
+            const Train& sh = line.of(s).train();
+            const double a0 = std::max(s.x0_m, through->x0_m), a1 = std::min(s.x1_m, *x_s);
+            if (!(sh.resistance(W) >= 0.0 && sh.phi(W) <= std::min(train.power_w_per_kg, train.force_limit_mps2 * W)))
+              cap_why = where + ": the hold at the limit is on a segment steep at the limit from x = " + fmt(s.x0_m) +
+                        " m (a hold at the limit, not yet solved here)";
+            else if (a1 > a0)
+              at_w.push_back({PhaseKind::kHold, k, a0, a1, W, W, line.of(s).hold(W, a1 - a0).time_s,
+                              line.of(s).hold(W, a1 - a0).energy, (sh.phi(W) + mu) / W, false, mu});
+          }
+          if (cap_why.empty()) {
+            F(*x_s);  // J holds the root's arcs
+            append_block(*block, i, approach.x_a_m);
+            for (Arc a : approach.arcs) {
+              a.mu = mu;
+              head.push_back(a);
+            }
+            head.insert(head.end(), at_w.begin(), at_w.end());
+          }
+        }
+      }
+      x_cap_top = through->x0_m;
+    }
     auto try_junction = [&](PhaseKind kind) -> std::string {
       if (kind == PhaseKind::kPower && std::min(V[i], V[i + 1]) < runs[0].force_speed())
         return "the force limit in the power through a pin";
@@ -1952,8 +2081,8 @@ PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train
         if (r && !(J.x_hold_m < x_pin(i + 1))) return std::optional<double>();
         return r;
       };
-      const double x_free = block->x_free_m(), x_top = std::min(xp, block->coast_limit_m());
-      if (!(x_free < x_top)) return "no hold before " + at_pin;
+      const double x_free = block->x_free_m(), x_top = std::min({xp, block->coast_limit_m(), x_cap_top});
+      if (!(x_free < x_top)) return through ? cap_why : "no hold before " + at_pin;
       const auto f0 = F(x_top);
       if (!f0) return "no hold after " + at_pin;
       const BackBracket br = bracket_backwards(F, x_top, *f0, x_free, 80);
@@ -1966,8 +2095,9 @@ PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train
     };
     const PhaseKind natural = pins[i].bound == BoundKind::kLatest ? PhaseKind::kCoast : PhaseKind::kPower;
     const PhaseKind other = natural == PhaseKind::kCoast ? PhaseKind::kPower : PhaseKind::kCoast;
-    std::string why = try_junction(natural);
-    const std::string first_why = why;
+    const bool from_cap = through && cap_why.empty();
+    std::string why = from_cap ? std::string() : try_junction(natural);
+    const std::string first_why = through && !why.empty() ? cap_why : why;
     while (!why.empty()) {
       if (block->coast_limit_m() < xp) why = try_junction(other);
       if (why.empty() || !block->interrupted()) break;
@@ -1987,7 +2117,8 @@ PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train
   double brake_speed = kNoValue;
   if (final_refusal.empty()) {
     last.start_hold_at(head, x_lo);
-    const RunStatus st = last.interrupt_block(x_lo, x_end);
+    RunStatus st = last.interrupt_block(x_lo, x_end);
+    if (st == RunStatus::kOk) st = last.interrupt_block_at_caps(caps, x_end);
     if (st == RunStatus::kUnsupported)
       return unsupported(last.message() + " after the pin at signal " + std::to_string(pins[m - 1].signal));
     if (st != RunStatus::kOk) return out;
@@ -2115,6 +2246,7 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
     return out;
   };
   const double tol = options.residual_tolerance * T + 1e-9;
+  const std::vector<CapStretch> caps = cap_stretches(train, track);
   for (int round = 0; round < 4 * track.n_sections(); ++round) {
     const GradedPin added{last.violation.signal, last.violation.bound};
     pins.push_back(added);
@@ -2127,7 +2259,7 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
     // to its mean speed, scaled so that the unpinned run's would be V_alone.
     const Line head_line = line_before(line, track.signals_m[pins.front().signal]);
     auto eval = [&](const std::vector<double>& v) {
-      return pinned_run(line, head_line, train, track, pins, times, v, T);
+      return pinned_run(line, head_line, train, track, caps, pins, times, v, T);
     };
     std::vector<double> z(m + 1, V_alone);
     for (int b = 1; b <= m; ++b) z[b] = z[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);

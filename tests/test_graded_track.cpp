@@ -774,6 +774,164 @@ TEST(GradedTrack, FinalBlockWithoutAHoldIsLevelTrackWithShiftedResistance) {
   EXPECT_EQ(without_hold, 2);
 }
 
+// ---- Binding windows on a line with a speed limit (issue 14, two trains on real lines) ----
+
+Train ttobench_virm6();                      // below, with the tests of binding speed limits
+Track ttobench_speed_limit_line(double w_kmh);
+
+// A window that binds on TTOBench's 120 km/h line (VIRM6; the zone [25, 35) km, signals every
+// 2 km), where a block's hold speed is above the limit (the two-train case of results/bench/
+// real-lines-optimize.md: the leader's latest time at 30 km inside the zone, the follower's hold
+// after its earliest time at 24 km above the limit at the search's start). Three shapes: the zone
+// wholly inside block 0 (before the pin) or block 1 (after it), held as the unpinned run holds it
+// (coast, brake, to W at 25 km, hold W, full power back to the block's V_b); and the zone through
+// the pin (a latest time inside it): block 0 approaches and holds W and the junction leaves the
+// hold at W by a coast (alpha = W) through the pin down to V_1 < W.
+struct CapPinCase {
+  double T;
+  int signal;
+  bool latest;
+  double shift_s;
+  int cap_block;  // the block whose hold is at W on the zone (-1: through the pin)
+};
+
+std::vector<CapPinCase> cap_pin_cases() {
+  return {{1600.0, 12, false, 5.0, 1},  {1600.0, 12, false, 10.0, 1}, {1600.0, 18, true, 5.0, 0},
+          {1600.0, 20, true, 20.0, 0},  {1600.0, 15, true, 20.0, -1}, {1669.0, 15, true, 60.0, -1},
+          {1600.0, 13, true, 20.0, -1}, {1669.0, 17, true, 60.0, -1}};
+}
+
+TimeWindows cap_pin_windows(const Track& track, const Strategy& alone, const CapPinCase& c) {
+  TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, c.T);
+  (c.latest ? w.latest_s : w.earliest_s)[c.signal] =
+      alone.signal_times_s[c.signal] + (c.latest ? -c.shift_s : c.shift_s);
+  return w;
+}
+
+TEST(GradedTrack, BindingWindowOnALineWithASpeedLimit) {
+  const SingleTrainSolver solver;
+  const Train train = ttobench_virm6();
+  const Track track = ttobench_speed_limit_line(120.0);
+  const double W = 120.0 / 3.6, x1 = 25000.0, x2 = 35000.0;
+  for (const CapPinCase& c : cap_pin_cases()) {
+    SCOPED_TRACE("T = " + std::to_string(c.T) + ", " + (c.latest ? "latest" : "earliest") + " at signal " +
+                 std::to_string(c.signal) + " shifted " + std::to_string(c.shift_s) + " s");
+    const Strategy alone = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, c.T));
+    ASSERT_TRUE(alone.ok()) << alone.message;
+    const TimeWindows w = cap_pin_windows(track, alone, c);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    ASSERT_EQ(st.blocks.size(), 2u);
+    EXPECT_GT(st.energy, alone.energy);
+    expect_matches_forward(train, track, w, st);
+    const double x_pin = track.signals_m[c.signal];
+    const double bound = c.latest ? w.latest_s[c.signal] : w.earliest_s[c.signal];
+    EXPECT_CLOSE(st.signal_times_s[c.signal], bound, 0.0, 1e-7);
+    const double V0 = st.blocks[0].hold_speed_mps, V1 = st.blocks[1].hold_speed_mps;
+    for (const Block& b : st.blocks) {
+      if (b.has_hold) {
+        EXPECT_CLOSE(b.mu, train.psi(b.hold_speed_mps), 1e-12);
+      }
+    }
+    // Every limit kept; the zone held at W from its start, where the block's V_b is above W.
+    for (const Phase& ph : st.phases)
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps),
+                std::min(train.max_speed_mps, track.speed_limit_mps_at(ph.x_start_m)) * (1.0 + 1e-12))
+          << ph.x_start_m;
+    int first = -1, last = -1;
+    for (int i = 0; i < static_cast<int>(st.phases.size()); ++i)
+      if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].v_start_mps == W) {
+        if (first < 0) first = i;
+        last = i;
+      }
+    ASSERT_GE(first, 1) << "no hold at the limit";
+    EXPECT_EQ(st.phases[first].x_start_m, x1);
+    EXPECT_NE(st.phases[first - 1].kind, PhaseKind::kPower);  // a coast or a brake into the zone
+    EXPECT_EQ(st.phases[first - 1].v_end_mps, W);
+    if (c.cap_block >= 0) {
+      // Held to the zone's end, then full power back to the block's hold speed above W.
+      EXPECT_EQ(st.phases[last].x_end_m, x2);
+      EXPECT_EQ(st.phases[last + 1].kind, PhaseKind::kPower);
+      EXPECT_GT(c.cap_block == 0 ? V0 : V1, W);
+      EXPECT_TRUE(c.cap_block == 0 ? x_pin > x2 : x_pin < x1);
+    } else {
+      // Through the pin: V_0 > W > V_1; the hold at W ends before the pin, a coast from it
+      // through the pin to the hold at V_1 inside the zone.
+      EXPECT_GT(V0, W);
+      EXPECT_LT(V1, W);
+      EXPECT_LT(st.phases[last].x_end_m, x_pin);
+      int i = last + 1;
+      EXPECT_EQ(st.phases[i].kind, PhaseKind::kCoast);
+      EXPECT_EQ(st.phases[i].v_start_mps, W);
+      while (i < static_cast<int>(st.phases.size()) && st.phases[i].kind == PhaseKind::kCoast) ++i;
+      ASSERT_LT(i, static_cast<int>(st.phases.size()));
+      EXPECT_EQ(st.phases[i].kind, PhaseKind::kHold);
+      EXPECT_EQ(st.phases[i].v_start_mps, V1);
+      EXPECT_GT(st.phases[i].x_start_m, x_pin);
+    }
+    const double mult = (c.latest ? st.d_energy_d_latest : st.d_energy_d_earliest)[c.signal];
+    EXPECT_CLOSE(mult, st.blocks[1].mu - st.blocks[0].mu, 1e-12);
+    EXPECT_TRUE(c.latest ? mult < 0.0 : mult > 0.0) << mult;
+    EXPECT_CLOSE(st.d_energy_d_arrive, -st.blocks[1].mu, 1e-12);
+    // Central differences (h = 0.01 s, as in BindingWindowsOnRollingLine...).
+    const double h = 0.01;
+    TimeWindows wp = w, wm = w;
+    (c.latest ? wp.latest_s : wp.earliest_s)[c.signal] += h;
+    (c.latest ? wm.latest_s : wm.earliest_s)[c.signal] -= h;
+    const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
+    ASSERT_TRUE(sp.ok() && sm.ok()) << sp.message << " / " << sm.message;
+    EXPECT_CLOSE((sp.energy - sm.energy) / (2.0 * h), mult, 1e-6);
+    TimeWindows ap = w, am = w;
+    ap.arrive_s += h;
+    am.arrive_s -= h;
+    const Strategy tp = solver.solve(train, track, ap), tm = solver.solve(train, track, am);
+    ASSERT_TRUE(tp.ok() && tm.ok()) << tp.message << " / " << tm.message;
+    EXPECT_CLOSE((tp.energy - tm.energy) / (2.0 * h), st.d_energy_d_arrive, 1e-6);
+    TimeWindows dp = w, dm = w;
+    dp.depart_s += h;
+    dm.depart_s -= h;
+    const Strategy up = solver.solve(train, track, dp), um = solver.solve(train, track, dm);
+    ASSERT_TRUE(up.ok() && um.ok()) << up.message << " / " << um.message;
+    EXPECT_CLOSE((up.energy - um.energy) / (2.0 * h), st.d_energy_d_depart, 1e-6);
+  }
+}
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+// The same runs against the IPOPT transcription with the same window: ttsep's energy at or
+// below the reference's at K = 20 and within its mesh error |J(10) - J(20)|, one case of each
+// shape (the zone in block 1, in block 0, through the pin).
+TEST(GradedTrack, BindingWindowOnALineWithASpeedLimitMatchesTheReference) {
+  const SingleTrainSolver solver;
+  const Train train = ttobench_virm6();
+  const Track track = ttobench_speed_limit_line(120.0);
+  int compared = 0;
+  for (const CapPinCase& c : cap_pin_cases()) {
+    if (c.shift_s != 5.0 && !(c.cap_block < 0 && c.T == 1669.0 && c.signal == 15)) continue;
+    SCOPED_TRACE("T = " + std::to_string(c.T) + ", " + (c.latest ? "latest" : "earliest") + " at signal " +
+                 std::to_string(c.signal));
+    const Strategy alone = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, c.T));
+    ASSERT_TRUE(alone.ok()) << alone.message;
+    const TimeWindows w = cap_pin_windows(track, alone, c);
+    const Strategy exact = solver.solve(train, track, w);
+    ASSERT_TRUE(exact.ok()) << exact.message;
+    reference::ReferenceProblem p = reference_problem(train, track, c.T);
+    reference::ReferenceTrain& rt = p.trains[0];
+    rt.earliest_s.assign(track.n_sections() + 1, -kInf);
+    rt.latest_s.assign(track.n_sections() + 1, kInf);
+    (c.latest ? rt.latest_s : rt.earliest_s)[c.signal] = c.latest ? w.latest_s[c.signal] : w.earliest_s[c.signal];
+    const std::vector<double> e = reference_energies(p, {10.0, 20.0});
+    ASSERT_FALSE(e.empty());
+    EXPECT_LE(exact.energy, e[1] * (1.0 + 1e-9)) << exact.energy << " " << e[1];
+    EXPECT_LE(e[1] - exact.energy, std::abs(e[0] - e[1])) << exact.energy << " " << e[0] << " " << e[1];
+    std::cout.precision(10);
+    std::cout << "T = " << c.T << ", " << (c.latest ? "latest" : "earliest") << " at signal " << c.signal
+              << ": exact " << exact.energy << ", reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 3);
+}
+#endif
+
 // TTOBench's reference line (48.5 km, a 10 km section of +-5 per mille from 25 km; signals every
 // 2 km) with its VIRM6 (391 t, rho 6 %, 2157 kW, 213.9 kN, 0.66 m/s^2, Davis 5.854 kN,
 // 0.0206 kN/(km/h), 0.001 kN/(km/h)^2, 140 km/h, the line's limit 140 km/h): a force-limited

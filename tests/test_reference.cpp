@@ -1412,12 +1412,16 @@ TEST_P(ReferenceRealLineTwoTrains, OptimizeWithinTheJointReferencesMeshError) {
 
 // An uphill with the FLIRT following (the campaign's scenario) and a downhill with the KISS; and
 // -6/+6 per mille with the FLIRT, where the leader's pinned first block has a downhill steep at
-// its hold speed (interrupted by a coast, inner/graded_journey.cpp; refused before).
+// its hold speed (interrupted by a coast, inner/graded_journey.cpp; refused before); and the
+// 120 km/h zone [25, 35) km with the FLIRT, where the leader's latest time at x_13 = 30 km lies
+// inside the zone: its first block holds the limit and leaves it by a coast through the pin
+// (refused before: a binding limit in a pinned run).
 INSTANTIATE_TEST_SUITE_P(
     Ttobench, ReferenceRealLineTwoTrains,
     ::testing::Values(ImportedPair{"plus5_virm6_flirt", "00_var_gradient_plus_5", "CH_Stadler_FLIRT_TPF"},
                       ImportedPair{"minus5_virm6_kiss", "00_var_gradient_minus_5", "CH_Stadler_KISS_SBB"},
-                      ImportedPair{"minusplus6_virm6_flirt", "00_var_gradient_minusplus_6", "CH_Stadler_FLIRT_TPF"}),
+                      ImportedPair{"minusplus6_virm6_flirt", "00_var_gradient_minusplus_6", "CH_Stadler_FLIRT_TPF"},
+                      ImportedPair{"speedlimit120_virm6_flirt", "00_var_speed_limit_120", "CH_Stadler_FLIRT_TPF"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
