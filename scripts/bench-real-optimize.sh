@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 14's two-train performance targets on real lines: `ttsep optimize` (search plus
 # certificate) against the reference's joint transcription of both trains with the separation
-# (`ttsep reference`, K = 10 and 20 intervals per km). Writes results/bench/real-lines-optimize.md
+# (`ttsep reference`, K = 20 and 40 intervals per km). Writes results/bench/real-lines-optimize.md
 # and the raw records results/bench/real-lines-optimize-runs.jsonl.
 # Cases (imported with `ttsep import ttobench` from data/ttobench/ into BUILD_DIR/real-optimize-bench/):
 #  - TTOBench's reference line +5 per mille (48.5 km, 3 gradient rows, 140 km/h), the scenario of
@@ -315,12 +315,25 @@ p("- **The target's line itself is refused.** CH_StGallen_Wil and CH_Fribourg_Be
   "downhill exceeds it, results/bench/real-lines.md), so no two-train time exists for them. The stand-in with halved "
   "gradients (153 gradient rows, 13 limits, 20 sections) is solved when the separation does not bind "
   "(the time above is two single-train solves and the check). Where it binds (one 2956 m block, 120 s "
-  "headway), the search finds no timetable the exact solver solves: at the start the follower's earliest "
-  "time at x₉ falls on a short steep downhill that ends at the signal, where the junction through it "
-  "would need both a coast and full power, a shape not yet solved, and the pinned solves end "
-  "`not_converged` naming it (docs/real-lines.md, the refused rows); the search treats those as "
-  "infeasible points and runs to its time limit (before steep segments in pinned blocks were solved, "
+  "headway), the search finds no timetable the exact solver solves: the follower's earliest time at "
+  "x₉ = 13300.2 m lies 108.6 m into a −7.7 ‰ segment steep at both hold speeds Newton's steps visit "
+  "(24.23–24.29 m/s before the pin, 24.33–24.36 after it); full power from the segment's start passes "
+  "the pin at 27.4 m/s and its line never meets φ_a after it, a coast across it passes at 24.29 m/s, "
+  "below the hold after the pin, and its line does not meet φ_a before 16.4 km, so no junction with "
+  "one switch point exists there, and the pinned solves end `not_converged` naming it "
+  "(docs/real-lines.md \"Two trains on the acceptance lines\"); the search treats those as "
+  "infeasible points and runs to its limits (before steep segments in pinned blocks were solved, "
   "the start was refused at once: a segment steep at the hold speed in a pinned run).")
+lim = [r for r in records if r["case"].startswith("speed_limit")]
+if lim:
+    p("- **Speed limits in a pinned block** (inner/graded_journey.cpp, docs/inner-solver.md \"Speed limits "
+      "in a pinned block\"; refused before: a binding limit in a pinned run): "
+      + "; ".join(f"{r['case']} with {r['strategy']}: {r['status']}"
+                  + (f", J = {r['total_energy']:.6f} J/kg in {fastest(r):.2f} s" if r["status"] == "converged" else "")
+                  for r in lim)
+      + ". The leader's latest time at x₁₃ = 30 km lies inside the 120 km/h zone [25, 35) km: its first "
+      "block holds above the limit, approaches and holds the limit from 25 km and leaves it by a coast "
+      "through the pin to its second block's hold below the limit.")
 steep = [r for r in records if r["case"].startswith(("gradient_minus_10", "gradient_minusplus_6"))]
 if steep:
     p("- **Steep segments in a pinned block** (inner/graded_journey.cpp, docs/inner-solver.md \"Graded "
@@ -328,8 +341,10 @@ if steep:
       + "; ".join(f"{r['case']} with {r['strategy']}: {r['status']}"
                   + (f", J = {r['total_energy']:.3f} J/kg in {fastest(r):.2f} s" if r["status"] == "converged" else "")
                   for r in steep)
-      + ". Where one is refused, the message above says why (on −10 ‰ the leader's coast across the "
-      "downhill reaches the 140 km/h maximum speed near the optimum: a binding limit, not yet solved).")
+      + ". Where one is refused, the message above says why (on −10 ‰ slsqp's third trial point, "
+      "s₁₃ = 958.07 s, gives the leader hold speeds 33.545 and 31.692 m/s, and the junction's coast across "
+      "the downhill through the pin reaches 38.908 m/s at 35 km, above the 140 km/h maximum speed: a "
+      "braking hold at the limit on a steep downhill, not yet solved; cobyla's path stays below it).")
 p("- Every solved case is at or below the reference at K2, and all but the ones marked **no** are within "
   "its mesh error (see the table).")
 open(os.path.join(out, "real-lines-optimize.md"), "w").write("\n".join(lines) + "\n")
