@@ -54,6 +54,9 @@ struct Arc {
   double lambda = 0.0;  // the costate line's slope on the arc (mu is psi(V))
   bool force = false;   // full traction at the force limit, p = F v (below P / F)
   double mu = kNoValue;  // a pinned run's block mu (NaN: the run's one mu, psi(V))
+  // A hold at a speed cap on a segment steep at it: the brake keeps the speed (q = a - r(W)),
+  // no traction energy (docs/inner-solver.md "Graded track", "a braking hold at a limit").
+  bool braking = false;
 };
 
 // The line cut at every gradient change and every signal, with the closed forms per gradient.
@@ -146,6 +149,7 @@ std::optional<double> root(const F& f, double lo, double hi, double f_lo, double
 struct BackBracket {
   double x_in, f_in;                        // the side of x_start
   double x_out = kNoValue, f_out = kNoValue;  // the other sign
+  double x_undefined = kNoValue;  // where no sign change was found: the nearest undefined point
   bool found() const { return !std::isnan(x_out); }
 };
 
@@ -163,11 +167,13 @@ BackBracket bracket_backwards(const F& f_at, double x_start, double f_start, dou
     }
     if (!f) {
       double bad = x_a;
+      b.x_undefined = bad;
       for (int i = 0; i < max_bisections && !b.found(); ++i) {
         const double mid = 0.5 * (b.x_in + bad);
         const auto fm = f_at(mid);
         if (!fm) {
           bad = mid;
+          b.x_undefined = bad;
         } else if ((*fm < 0.0) != (b.f_in < 0.0)) {
           b.x_out = mid;
           b.f_out = *fm;
@@ -219,6 +225,16 @@ struct Interruption {
   // x_a to W at cap_x0, hold W, full power from cap_x1 to V at x_b.
   bool at_cap = false;
   double cap_x0_m = 0.0, cap_x1_m = 0.0, cap_mps = 0.0;
+  // A coast that reaches a cap W >= V from below on a segment steep at W (a steep downhill under
+  // a speed limit): it ends at x = cap_entry_m (v = W) with alpha = cap_alpha_in there, the brake
+  // holds W to the end of the stretch steep at W, and a coast from there returns to V (or, held
+  // at the line's highest cap, the hold at W resumes there). `capped` marks it; the residual of
+  // such a coast is alpha at its end, which the hold at W needs to be 0 (its entry inside a
+  // segment); where alpha > 0 at every entry the coast just touches W (touch: the hold at W has
+  // zero length, and alpha jumps up there).
+  bool capped = false, touch = false;
+  double cap_entry_m = 0.0, cap_alpha_in = 0.0;
+  int cap_segment = 0;
 };
 
 // A stretch of constant speed cap: the lower of the track's limit and the train's maximum speed
@@ -677,6 +693,15 @@ class Run {
   double lambda_coast_start() const { return lambda_coast_start_; }
 
  private:
+  // The cap on [x0, x1) (the lower of the limit and the maximum speed; +inf without caps), NaN
+  // where it changes inside.
+  double cap_on(double x0, double x1) const {
+    if (!caps_) return std::numeric_limits<double>::infinity();
+    for (const CapStretch& c : *caps_)
+      if (c.x0_m <= x0 && x0 < c.x1_m) return x1 <= c.x1_m ? c.limit_mps : kNoValue;
+    return std::numeric_limits<double>::infinity();
+  }
+
   // The segment that starts at or contains x.
   int segment_from(double x) const {
     int k = 0;
@@ -833,6 +858,7 @@ class Run {
   std::optional<double> interruption_residual(Interruption& in, double x_a) const {
     in.arcs.clear();
     in.crossed_last = in.stretch_last;
+    in.capped = in.touch = false;
     const int n_seg = static_cast<int>(line_->segments.size());
     const double x_resume = line_->segments[in.stretch_last].x1_m;
     int k = segment_from(x_a);
@@ -868,6 +894,29 @@ class Run {
       }
       const auto w = arc_end_speed(I, in.kind, v, len, line_->equilibrium_of(s));
       if (!w) return std::nullopt;
+      if (cap_coasts_ && in.kind == PhaseKind::kCoast && *w > v) {
+        // The coast speeds up past the cap W on this segment (steep at W): it ends where the
+        // speed is W, and the residual is alpha there (a braking hold at W begins inside the
+        // segment, where H is continuous: alpha = 0). A cap that changes inside the segment, or
+        // a coast already above it, is left to the certificate.
+        const double W = cap_on(x, s.x1_m);
+        if (*w > W && !(v > W)) {
+          double alpha_in = alpha;
+          double p = x;
+          if (v < W) {
+            const ArcIntegrals c = I.coast(v, W);
+            p = std::min(x + c.distance_m, s.x1_m);
+            in.arcs.push_back({PhaseKind::kCoast, k, x, p, v, W, c.time_s, 0.0, lambda});
+            alpha_in = (lambda * W - mu_) / I.train().resistance(W);
+          }
+          in.capped = true;
+          in.cap_entry_m = p;
+          in.cap_mps = W;
+          in.cap_alpha_in = alpha_in;
+          in.cap_segment = k;
+          return alpha_in;
+        }
+      }
       // Full power below P / F would be at the force limit: not in an interruption yet.
       if (in.kind == PhaseKind::kPower && std::min(v, *w) < force_speed()) return std::nullopt;
       const ArcIntegrals a = in.kind == PhaseKind::kCoast ? I.coast(v, *w) : I.power(v, *w);
@@ -880,8 +929,22 @@ class Run {
     return std::nullopt;
   }
 
-  // x_a in [x_free, start of the stretch] where the hold resumes with alpha = V.
+  // x_a in [x_free, start of the stretch] where the hold resumes with alpha = V. With the
+  // line's caps, a coast that would pass one ends at it (a braking hold at the cap, or a touch).
+  // Where that shape does not close, the interruption is the one without it (as before: the
+  // certificate then refuses a run that passes the cap).
   RunStatus interrupt(Interruption& in, double x_free) {
+    if (caps_ != nullptr && in.kind == PhaseKind::kCoast) {
+      cap_coasts_ = true;
+      const Interruption given = in;
+      const RunStatus st = interrupt_at(in, x_free);
+      cap_coasts_ = false;
+      if (st == RunStatus::kOk) return st;
+      in = given;
+    }
+    return interrupt_at(in, x_free);
+  }
+  RunStatus interrupt_at(Interruption& in, double x_free) {
     const double g_s = line_->segments[in.stretch_first].x0_m;
     const std::string where = std::string("the steep ") +
                               (in.kind == PhaseKind::kCoast ? "downhill" : "uphill") +
@@ -900,6 +963,22 @@ class Run {
     // Back from the stretch's start to a change of sign; where the hold no longer resumes,
     // towards the last point where it does.
     const BackBracket br = bracket_backwards(F, x_start, *f0, x_free, 60);
+    if (!br.found() && cap_coasts_ && !std::isnan(br.x_undefined)) {
+      // Capped where the coast begins late, undefined where it begins earlier (it no longer
+      // reaches the cap, and does not return to the hold): at the boundary it touches the cap.
+      double good = br.x_in, bad = br.x_undefined;
+      for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (good + bad);
+        if (mid == good || mid == bad) break;
+        (F(mid) ? good : bad) = mid;
+      }
+      const auto f = F(good);
+      if (f && in.capped && *f > 0.0) {
+        in.touch = true;
+        in.x_a_m = good;
+        return finish_cap(in, where);
+      }
+    }
     blocked_by_previous_ = !br.found() && x_free > line_->segments.front().x0_m;
     if (!br.found()) {
       message_ = where + ": no coast or power point before it lets the hold resume" +
@@ -919,12 +998,125 @@ class Run {
     const auto x_a = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
     if (!x_a) return RunStatus::kFailed;
     const auto f_root = f(*x_a);
+    if (cap_coasts_ && (!f_root || !(std::abs(*f_root) <= 1e-6 * V_))) {
+      // A capped coast (alpha > 0 where it reaches the cap: begun too late) next to one that
+      // stays below the cap and resumes with alpha < V (begun too early): the optimum is the
+      // coast that just touches the cap, the first capped one.
+      double lo = br.x_out, hi = br.x_in;
+      if (lo > hi) std::swap(lo, hi);
+      auto capped_at = [&](double x) {
+        const auto r = f(x);
+        return r && in.capped;
+      };
+      if (capped_at(hi) && !capped_at(lo)) {
+        for (int i = 0; i < 200; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          if (mid == lo || mid == hi) break;
+          (capped_at(mid) ? hi : lo) = mid;
+        }
+        const auto f_lo = f(lo);
+        const bool below_early = !f_lo || (!in.capped && *f_lo < 0.0);
+        const auto f_hi = f(hi);
+        if (below_early && f_hi && in.capped && *f_hi > 0.0) {
+          in.touch = true;
+          in.x_a_m = hi;
+          return finish_cap(in, where);
+        }
+      }
+    }
     if (!f_root || !(std::abs(*f_root) <= 1e-6 * V_)) {
       message_ = where + ": the point where the hold resumes jumps at x = " + fmt(*x_a) +
                  " m (no coast or power point lets it resume with alpha = V)";
       return RunStatus::kUnsupported;
     }
     in.x_a_m = *x_a;
+    if (in.capped) return finish_cap(in, where);
+    return RunStatus::kOk;
+  }
+
+  // A coast that ended at a cap W (Interruption::capped, at x_a its root or the touch): the brake
+  // holds W to the end of the stretch steep at W, then a coast returns to V (its lines carried
+  // back from the tangent at V where the hold resumes; held at the line's highest cap, the hold
+  // at W resumes at once). The costate: alpha = 0 on the braking hold (H continuous at its entry
+  // inside a segment), and at its exit, a change of gradient, it may jump up (the multiplier of
+  // the state constraint, >= 0): alpha after it >= 0, checked by the coast's certificate; at a
+  // touch (a hold of zero length) alpha after it >= alpha before it, checked here.
+  RunStatus finish_cap(Interruption& in, const std::string& where) {
+    const int n_seg = static_cast<int>(line_->segments.size());
+    auto seg = [&](int k) -> const Segment& { return line_->segments[k]; };
+    const double W = in.cap_mps, Q = train_->brake_mps2;
+    const std::string at = where + ": the coast before it reaches the speed cap of " + fmt(W) +
+                           " m/s at x = " + fmt(in.cap_entry_m) + " m and ";
+    const std::string tail = " (a braking hold at the limit, not yet solved here)";
+    auto unsupported = [&](const std::string& why) {
+      message_ = "track.speed_limit: " + at + why + tail;
+      return RunStatus::kUnsupported;
+    };
+    int k = in.cap_segment;
+    double x = in.cap_entry_m;
+    for (; k < n_seg; ++k) {
+      const Segment& s = seg(k);
+      const Train& sh = line_->of(s).train();
+      if (!(sh.resistance(W) < 0.0)) break;
+      if (!(cap_on(x, s.x1_m) == W)) return unsupported("the cap changes on the braking hold at it");
+      if (!(Q + sh.resistance(W) >= 0.0)) return unsupported("the brake cannot hold it");
+      if (s.x1_m > x)
+        in.arcs.push_back({PhaseKind::kHold, k, x, s.x1_m, W, W, (s.x1_m - x) / W, 0.0, mu_ / W, false,
+                           kNoValue, true});
+      x = s.x1_m;
+    }
+    if (k >= n_seg) return unsupported("the braking hold at it reaches x_n");
+    in.crossed_last = std::max(in.crossed_last, k - 1);
+    if (in.touch && !(x - in.cap_entry_m <= 1e-6)) return unsupported("touches it before the end of the stretch steep at it");
+    double alpha_out = V_;
+    if (capped_) {
+      // The hold at the line's highest cap resumes where the stretch steep at it ends.
+      if (steep(seg(k))) return unsupported("the hold at it does not resume after the braking hold");
+      in.x_b_m = x;
+    } else {
+      std::vector<Arc> out;
+      double v = W;
+      bool back = false;
+      for (; k < n_seg && !back; ++k) {
+        const Segment& s = seg(k);
+        const PhaseIntegrals& I = line_->of(s);
+        const double len = s.x1_m - x;
+        if (!(len > 0.0)) continue;
+        if (!steep(s) && v > V_) {
+          const ArcIntegrals c = I.coast(v, V_);
+          if (c.distance_m <= len) {
+            out.push_back({PhaseKind::kCoast, k, x, x + c.distance_m, v, V_, c.time_s, 0.0, 0.0});
+            in.x_b_m = x + c.distance_m;
+            back = true;
+            break;
+          }
+        }
+        if (steep_up(s) || !(v > V_)) return unsupported("the coast after the braking hold does not return to the hold speed");
+        if (steep_down(s)) in.crossed_last = k;
+        const auto w = arc_end_speed(I, PhaseKind::kCoast, v, len, line_->equilibrium_of(s));
+        if (!w) return unsupported("the coast after the braking hold does not return to the hold speed");
+        if (*w > v && !(cap_on(x, s.x1_m) >= *w)) return unsupported("the coast after the braking hold passes a cap");
+        const ArcIntegrals c = I.coast(v, *w);
+        out.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, *w, c.time_s, 0.0, 0.0});
+        x = s.x1_m;
+        v = *w;
+      }
+      if (!back) return unsupported("the coast after the braking hold does not return to the hold speed");
+      // The lines back from the tangent at V (alpha = V where the hold resumes), alpha continuous.
+      double lam = hold_lambda(seg(out.back().segment));
+      for (int i = static_cast<int>(out.size()) - 1;; --i) {
+        out[i].lambda = lam;
+        if (i == 0) break;
+        const Segment& si = seg(out[i].segment);
+        const double u = out[i].v0_mps;
+        const double al = (lam * u - mu_) / line_->of(si).train().resistance(u);
+        lam += al / u * (si.accel_mps2 - seg(out[i - 1].segment).accel_mps2);
+      }
+      alpha_out = (out.front().lambda * W - mu_) / line_->of(seg(out.front().segment)).train().resistance(W);
+      in.arcs.insert(in.arcs.end(), out.begin(), out.end());
+    }
+    if (in.touch && !(alpha_out >= in.cap_alpha_in - 1e-9 * V_))
+      return unsupported("touches it where alpha would jump down (" + fmt(in.cap_alpha_in) + " to " + fmt(alpha_out) + ")");
     return RunStatus::kOk;
   }
 
@@ -1246,6 +1438,9 @@ class Run {
   std::vector<Arc> power_, tail_;
   std::vector<Interruption> interruptions_;
   bool blocked_by_previous_ = false;  // the last interrupt() found no point after the previous one
+  // interrupt() (the unpinned run with caps) ends a coast at a cap it would pass (Interruption::
+  // capped); elsewhere interruption_residual() is unchanged.
+  bool cap_coasts_ = false;
   double x_power_end_ = 0.0, x_free_ = 0.0, coast_limit_ = 0.0;
   std::vector<Arc> uncut_power_;                  // the power before a power - coast switch
   std::pair<double, double> uncut_power_end_{};  // its end and its segment
@@ -1443,6 +1638,16 @@ Strategy certify_and_build(const SingleTrainSolver::Options& options, const Trai
     const Train& sh = line.of(line.segments[a.segment]).train();
     const double mu = std::isnan(a.mu) ? rb.mu.front() : a.mu;
     const double Vh = a.v0_mps;
+    if (a.kind == PhaseKind::kHold && a.braking) {
+      // A braking hold at the cap on a segment steep at it: the brake suffices, and the
+      // constraint's multiplier mu / W^2 is positive (holding v by the brake costs mu / v per
+      // metre of J + mu T, so the highest speed, the cap, is best).
+      const double cap = std::min(track.speed_limit_mps_at(a.x0_m), train.max_speed_mps);
+      if (!(Vh == cap && a.v1_mps == Vh && sh.resistance(Vh) < 0.0 &&
+            train.brake_mps2 + sh.resistance(Vh) >= 0.0 && mu > 0.0 && a.energy == 0.0))
+        return broken("a braking hold off the speed limit", a);
+      continue;
+    }
     if (a.kind == PhaseKind::kHold &&
         !(sh.resistance(Vh) >= 0.0 && sh.phi(Vh) <= std::min(P, train.force_limit_mps2 * Vh)))
       return broken("a hold where the hold speed is steep", a);

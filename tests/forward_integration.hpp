@@ -64,7 +64,14 @@ inline ForwardResult integrate_forward(const Train& train, const Track& track,
           p = train.force_limit_mps2 * v < train.power_w_per_kg ? train.force_limit_mps2 * v
                                                                 : train.power_w_per_kg;
           break;
-        case PhaseKind::kHold: p = hold_power; break;
+        // A hold on a downhill steep at its speed (phi(V) - a V < 0) is held by the brake (a
+        // braking hold at a speed limit), with no traction.
+        case PhaseKind::kHold:
+          if (hold_power >= 0.0)
+            p = hold_power;
+          else
+            q = -hold_power / ph.v_start_mps;
+          break;
         case PhaseKind::kCoast: break;
         case PhaseKind::kBrake: q = train.brake_mps2; break;
         case PhaseKind::kWait: break;

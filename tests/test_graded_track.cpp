@@ -1083,8 +1083,16 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   double v_top = 0.0;
   for (const Phase& ph : down_alone.phases) v_top = std::max({v_top, ph.v_start_mps, ph.v_end_mps});
   ASSERT_GT(v_top, down_alone.hold_speeds_mps[0] + 0.2);
+  // A limit that the coast on the steep downhill would pass (W > V) is now solved, the coast
+  // touching it (BrakingHoldAtASpeedLimitOnASteepDownhill); one the run would have to hold
+  // below its hold speed across a steep downhill is still refused by name.
   downhill_limited.speed_limits = {{0.0, kInf}, {3000.0, v_top - 0.1}, {8000.0, kInf}};
   st = solver.solve(train, downhill_limited, TimeWindows::unconstrained(2, 0.0, 1000.0));
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(train, downhill_limited, TimeWindows::unconstrained(2, 0.0, 1000.0), st);
+  Track steeper_limited = steep_line(-10.0);
+  steeper_limited.speed_limits = {{0.0, kInf}, {3000.0, 24.0}, {8000.0, kInf}};
+  st = solver.solve(train, steeper_limited, TimeWindows::unconstrained(2, 0.0, 1000.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("on a coast arc above the hold speed"), std::string::npos) << st.message;
   limited.speed_limits = {{0.0, kInf}, {5000.0, alone.hold_speeds_mps[0] + 0.01}};
@@ -1098,8 +1106,15 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   st = solver.solve(slow, graded, TimeWindows::unconstrained(2, 0.0, 1200.0));
   ASSERT_TRUE(st.ok()) << st.message;
   EXPECT_GT(st.energy, alone.energy);
-  slow.max_speed_mps = v_top - 0.1;
+  slow.max_speed_mps = v_top - 0.1;  // the coast touches it (now solved)
   st = solver.solve(slow, steep_line(-6.0), TimeWindows::unconstrained(2, 0.0, 1000.0));
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(slow, steep_line(-6.0), TimeWindows::unconstrained(2, 0.0, 1000.0), st);
+  // The final coast across a steep downhill that passes the maximum speed: refused by name.
+  slow.max_speed_mps = 24.0;
+  Track final_steep{{0.0, 10000.0, 20000.0}};
+  final_steep.gradients = {{0.0, 0.0}, {7000.0, -10.0}, {10000.0, 0.0}};
+  st = solver.solve(slow, final_steep, TimeWindows::unconstrained(2, 0.0, 1100.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
   Track level{graded.signals_m};
@@ -1454,6 +1469,99 @@ TEST(GradedTrack, UnsolvedShapeAboveTheAnswersHoldSpeedBoundsTheSearch) {
       EXPECT_CLOSE(st.hold_speeds_mps[0], V, 1e-12);
       expect_matches_forward(train, limited, w, st);
     }
+  }
+}
+
+// ---- A braking hold at a speed limit on a steep downhill (issue 14) ----
+//
+// A 30 km line, level but for 2.5 km of -10 per mille from 10 km, with a limit of 24 m/s on the
+// whole line: the coast before the downhill would pass 24 m/s on it. The run coasts from the
+// hold, reaches W = 24 m/s on the downhill where alpha = 0 and brakes to hold W to the end of
+// the stretch (no traction energy), then coasts back to V (T = 1500 s, V < W) or, at T = 1450 s
+// (held at the line's cap, V > W), holds W again at once; at T = 1600 s the coast just touches
+// W where the downhill ends (a braking hold of zero length; alpha jumps up there). Checked
+// against a forward integration (the brake holding W), the limit kept, dJ/dT = -mu against
+// central differences, and the IPOPT transcription (where it is built).
+Track downhill_under_a_limit() {
+  Track t{{0.0, 15000.0, 30000.0}};
+  t.gradients = {{0.0, 0.0}, {10000.0, -10.0}, {12500.0, 0.0}};
+  t.speed_limits = {{0.0, 24.0}};
+  return t;
+}
+
+TEST(GradedTrack, BrakingHoldAtASpeedLimitOnASteepDownhill) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  const Track track = downhill_under_a_limit();
+  const double W = 24.0;
+  struct Case {
+    double T;
+    bool touch;       // the coast touches W at the stretch's end (no braking hold)
+    bool held_at_cap;  // the hold is at W (V > W, the line's cap)
+  };
+  for (const Case& c : {Case{1450.0, false, true}, Case{1500.0, false, false}, Case{1600.0, true, false}}) {
+    SCOPED_TRACE("T = " + std::to_string(c.T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, c.T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    const double V = st.hold_speeds_mps[0];
+    EXPECT_EQ(V > W, c.held_at_cap) << V;
+    // The limit is kept everywhere.
+    for (const Phase& ph : st.phases) EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), W * (1.0 + 1e-12));
+    // The braking hold: a hold at W on the downhill with no traction, ending at its end, after a
+    // coast that reaches W where it begins.
+    int brake_hold = -1;
+    for (int i = 1; i < static_cast<int>(st.phases.size()); ++i) {
+      const Phase& ph = st.phases[i];
+      if (ph.kind == PhaseKind::kHold && ph.x_start_m >= 10000.0 && ph.x_end_m <= 12500.0) {
+        brake_hold = i;
+        break;
+      }
+    }
+    ASSERT_GT(brake_hold, 0);
+    const Phase& hb = st.phases[brake_hold];
+    const Phase& before = st.phases[brake_hold - 1];
+    EXPECT_EQ(hb.v_start_mps, W);
+    EXPECT_EQ(hb.energy, 0.0);
+    EXPECT_EQ(hb.x_end_m, 12500.0);
+    EXPECT_EQ(before.kind, PhaseKind::kCoast);
+    EXPECT_EQ(before.x_end_m, hb.x_start_m);
+    EXPECT_CLOSE(before.v_end_mps, W, 1e-12);
+    if (c.touch) {
+      EXPECT_LT(hb.x_end_m - hb.x_start_m, 1e-6);
+    } else {
+      EXPECT_GT(hb.x_end_m - hb.x_start_m, 100.0);
+    }
+    // After it: the hold at W at once (held at the cap), or a coast back to V.
+    const Phase& after = st.phases[brake_hold + 1];
+    EXPECT_EQ(after.x_start_m, 12500.0);
+    EXPECT_EQ(after.kind, c.held_at_cap ? PhaseKind::kHold : PhaseKind::kCoast);
+    // The brake that holds W on the downhill is within the train's.
+    EXPECT_LT(train.gradient_accel_mps2(-10.0) - train.resistance(W), train.brake_mps2);
+
+    // dJ/dT against a central difference (the same shape on both sides). h = 0.1 s: held at
+    // the cap, mu moves fast with T (dmu/dT ~ 7e-3 /s), and the difference's h^2 error at 0.5 s
+    // is 2e-6 relative (at 0.1 s 1e-7; 0.25, 0.1, 0.02 s converge to mu as h^2).
+    const double h = 0.1;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    EXPECT_CLOSE(st.d_energy_d_depart, -st.d_energy_d_arrive, 1e-12);
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    // The transcription (v <= W at every node) approaches the exact energy from above, within its
+    // last mesh step.
+    const reference::ReferenceProblem p = reference_problem(train, track, c.T);
+    const std::vector<double> e = reference_energies(p, {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LT(e[1], e[0]);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+    std::cout << "braking hold at a limit, T = " << c.T << " s: exact " << st.energy
+              << ", reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
   }
 }
 
