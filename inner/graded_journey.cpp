@@ -234,6 +234,11 @@ struct Interruption {
   // zero length, and alpha jumps up there).
   bool capped = false, touch = false;
   double cap_entry_m = 0.0, cap_alpha_in = 0.0;
+  // How far the coast is from the first one that reaches a cap: capped, the length of the
+  // braking hold (the end of the stretch steep at W minus cap_entry_m, >= 0); else its highest
+  // speed minus the cap there (< 0; NaN where it does not speed up under a cap). Continuous in
+  // x_a across the first coast that touches the cap, where it is 0.
+  double cap_margin = kNoValue;
   int cap_segment = 0;
 };
 
@@ -859,6 +864,7 @@ class Run {
     in.arcs.clear();
     in.crossed_last = in.stretch_last;
     in.capped = in.touch = false;
+    in.cap_margin = kNoValue;
     const int n_seg = static_cast<int>(line_->segments.size());
     const double x_resume = line_->segments[in.stretch_last].x1_m;
     int k = segment_from(x_a);
@@ -900,6 +906,8 @@ class Run {
         // segment, where H is continuous: alpha = 0). A cap that changes inside the segment, or
         // a coast already above it, is left to the certificate.
         const double W = cap_on(x, s.x1_m);
+        if (std::isfinite(W) && !(*w > W))
+          in.cap_margin = std::isnan(in.cap_margin) ? *w - W : std::max(in.cap_margin, *w - W);
         if (*w > W && !(v > W)) {
           double alpha_in = alpha;
           double p = x;
@@ -914,6 +922,9 @@ class Run {
           in.cap_mps = W;
           in.cap_alpha_in = alpha_in;
           in.cap_segment = k;
+          int e = k;
+          while (e + 1 < n_seg && line_->of(line_->segments[e + 1]).train().resistance(W) < 0.0) ++e;
+          in.cap_margin = line_->segments[e].x1_m - p;
           return alpha_in;
         }
       }
@@ -977,6 +988,87 @@ class Run {
         in.touch = true;
         in.x_a_m = good;
         return finish_cap(in, where);
+      }
+    }
+    if (cap_coasts_ && br.found()) {
+      // A capped coast at one end of the bracket and one below the cap at the other: the residual
+      // jumps where the coast first touches the cap. That point first (a root of the margin, which
+      // is continuous there), then the residual on either side of it: a root on the capped side
+      // (the braking hold), on the other (the coast below the cap), or neither, the touch.
+      const auto f_in = F(br.x_in);
+      const bool c_in = f_in && in.capped;
+      const double m_in = in.cap_margin;
+      const auto f_out = F(br.x_out);
+      const bool c_out = f_out && in.capped;
+      const double m_out = in.cap_margin;
+      if (f_in && f_out && c_in != c_out && std::isfinite(m_in) && std::isfinite(m_out) &&
+          (m_in < 0.0) != (m_out < 0.0)) {
+        auto M = [&](double x) {
+          const auto r = F(x);
+          return r ? in.cap_margin : kNoValue;
+        };
+        std::uintmax_t max_iter = 200;
+        std::pair<double, double> b{kNoValue, kNoValue};
+        try {
+          const double lo = std::min(br.x_in, br.x_out), hi = std::max(br.x_in, br.x_out);
+          b = boost::math::tools::toms748_solve(
+              M, lo, hi, lo == br.x_in ? m_in : m_out, hi == br.x_in ? m_in : m_out,
+              boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits), max_iter);
+        } catch (const std::exception&) {
+        }
+        if (std::isfinite(b.first) && std::isfinite(b.second)) {
+          // The capped end and the other one (TOMS748 may end on a point where the margin is 0:
+          // then its neighbours towards the other side, in steps that double).
+          const double x_cap0 = c_in ? br.x_in : br.x_out;
+          double x_c = x_cap0 > b.first ? b.second : b.first;
+          double x_u = x_c == b.second ? b.first : b.second;
+          auto capped_at = [&](double x) {
+            const auto r = F(x);
+            return r && in.capped;
+          };
+          if (capped_at(x_u)) {
+            x_c = x_u;
+            const double toward = c_in ? br.x_out : br.x_in;
+            for (double step = std::abs(x_u) * std::numeric_limits<double>::epsilon(); step < 1.0; step *= 2.0) {
+              x_u = x_c + (toward > x_c ? step : -step);
+              if (!capped_at(x_u)) break;
+              x_c = x_u;
+            }
+          } else if (!capped_at(x_c)) {
+            x_u = x_c;
+            for (double step = std::abs(x_c) * std::numeric_limits<double>::epsilon(); step < 1.0; step *= 2.0) {
+              x_c = x_u + (x_cap0 > x_u ? step : -step);
+              if (capped_at(x_c)) break;
+              x_u = x_c;
+            }
+          }
+          const auto r_u = F(x_u);
+          const bool u_ok = r_u && !in.capped;
+          const auto r_c = F(x_c);
+          const bool c_ok = r_c && in.capped;
+          if (u_ok && c_ok) {
+            const double f_cap = c_in ? *f_in : *f_out, f_unc = c_in ? *f_out : *f_in;
+            const double x_cap = c_in ? br.x_in : br.x_out, x_unc = c_in ? br.x_out : br.x_in;
+            if ((*r_c < 0.0) != (f_cap < 0.0)) {
+              BackBracket b2{x_cap, f_cap};
+              b2.x_out = x_c;
+              b2.f_out = *r_c;
+              return resume_root(F, b2, in, where);
+            }
+            if ((*r_u < 0.0) != (f_unc < 0.0)) {
+              BackBracket b2{x_u, *r_u};
+              b2.x_out = x_unc;
+              b2.f_out = f_unc;
+              return resume_root(F, b2, in, where);
+            }
+            if (*r_c > 0.0 && *r_u < 0.0) {
+              F(x_c);
+              in.touch = true;
+              in.x_a_m = x_c;
+              return finish_cap(in, where);
+            }
+          }
+        }
       }
     }
     blocked_by_previous_ = !br.found() && x_free > line_->segments.front().x0_m;
