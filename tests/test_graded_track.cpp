@@ -1565,4 +1565,63 @@ TEST(GradedTrack, BrakingHoldAtASpeedLimitOnASteepDownhill) {
   }
 }
 
+// Random steep downhills (6-14 per mille, 1-4 km, at 6-14 km of a 30 km line) under a limit of
+// 80-100 km/h on the whole line or on a zone around the downhill, journeys of 1350-1700 s: every
+// run is solved or refused by name; a solved one matches its forward integration and keeps the
+// limit, and the first few with a hold at the limit on the downhill (a braking hold, or a touch)
+// are at or below the transcription within its mesh step (K = 10, 20).
+TEST(GradedTrack, BrakingHoldsOnRandomSteepDownhillsUnderLimits) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int solved = 0, braking = 0;
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+  int referenced = 0;
+#endif
+  for (int i = 0; i < 16; ++i) {
+    const double g = -(6.0 + 8.0 * u(rng)), x0 = 6000.0 + 8000.0 * u(rng), len = 1000.0 + 3000.0 * u(rng);
+    const double W = (80.0 + 20.0 * u(rng)) / 3.6, T = 1350.0 + 350.0 * u(rng);
+    const bool zone = u(rng) < 0.5;
+    Track track{{0.0, 15000.0, 30000.0}};
+    track.gradients = {{0.0, 0.0}, {x0, g}, {x0 + len, 0.0}};
+    track.speed_limits = zone ? std::vector<SpeedLimitChange>{{0.0, kInf}, {x0 - 3000.0, W}, {x0 + len + 3000.0, kInf}}
+                              : std::vector<SpeedLimitChange>{{0.0, W}};
+    SCOPED_TRACE("case " + std::to_string(i) + ": " + std::to_string(g) + " per mille from " + std::to_string(x0) +
+                 " m over " + std::to_string(len) + " m, W = " + std::to_string(W) + " m/s" + (zone ? " (zone)" : "") +
+                 ", T = " + std::to_string(T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    if (!st.ok()) {
+      EXPECT_EQ(st.status, SolveStatus::kInvalidInput) << st.message;
+      EXPECT_TRUE(st.message.rfind("track.", 0) == 0 || st.message.rfind("train.max_speed", 0) == 0) << st.message;
+      continue;
+    }
+    ++solved;
+    expect_matches_forward(train, track, w, st);
+    bool holds_on_the_downhill = false;
+    for (const Phase& ph : st.phases) {
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+      if (ph.kind == PhaseKind::kHold && ph.x_start_m >= x0 && ph.x_end_m <= x0 + len && ph.energy == 0.0)
+        holds_on_the_downhill = true;
+    }
+    if (!holds_on_the_downhill) continue;
+    ++braking;
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    if (referenced >= 3) continue;
+    ++referenced;
+    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+#endif
+  }
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+  std::cout << "random steep downhills under limits: " << solved << " of 16 solved, " << braking
+            << " holding the limit on the downhill, " << referenced << " against the reference\n";
+#endif
+  EXPECT_GE(solved, 12);
+  EXPECT_GE(braking, 4);
+}
+
 }  // namespace ttsep
