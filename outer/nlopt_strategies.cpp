@@ -261,6 +261,12 @@ struct Context {
   GuideStop guide_stop = GuideStop::kNone;
   std::vector<int> enlarge;      // free times to add (indices into x)
   Certificate stop_certificate;  // the one that stopped the search
+  Certificate last_certificate;  // the last full check's (at certified_energy)
+  // A focus round (see run_nlopt_search): NLopt moves only the free times the last failing
+  // certificate named; the others' sensitivities neither enlarge the set nor block a check.
+  bool focus_round = false;
+  std::vector<char> focus;  // per free time: moved in the focus round
+  int focus_rounds = 0, restarts = 0;  // StartResult's
   double certified_energy = NAN; // the best energy a certificate was last run at
   int check_evaluations = 0;
   double evaluation_s = 0.0, unconverged_s = 0.0;  // StartResult's diagnosis
@@ -292,7 +298,8 @@ struct Context {
       request_stop(GuideStop::kCertified);
       return;
     }
-    if (!subset) return;
+    last_certificate = c;
+    if (!subset || focus_round) return;
     for (int j : c.probe_lower) {
       if (!moved[static_cast<std::size_t>(j - 2)]) enlarge.push_back(j - 2);
     }
@@ -308,6 +315,7 @@ struct Context {
     bool small = true;
     for (std::size_t i = 0; i < k.components.size(); ++i) {
       if (!(k.components[i] > tol)) continue;
+      if (focus_round && !focus[i]) continue;  // held on purpose (kinks, the last check's)
       if (subset && !moved[i]) {
         outside.push_back(static_cast<int>(i));
       } else {
@@ -473,6 +481,44 @@ double inner_feasibility_constraint(unsigned n, const double* x, double* grad, v
   }
 }
 
+// Free times j in the same pair as i (consecutive entries of x, ordered within the pair).
+bool in_same_pair(const SeparationProblem& problem, int i, int j) {
+  if (j < 0 || j >= problem.n_free()) return false;
+  for (int k = std::min(i, j) + 1; k <= std::max(i, j); ++k) {
+    if (!problem.ordered_after_previous(k)) return false;
+  }
+  return true;
+}
+
+constexpr int kEnlargeReach = 2;
+
+// The free times a failing certificate names: a KKT component above the stopping tolerance
+// (kinks left out), a probe that lowered J, and the free times tied to either by an active
+// coupling (a probe of a group names its first member only).
+std::vector<int> focus_set(const SeparationProblem& problem, const std::vector<double>& x,
+                           const Certificate& cert, double stop_kkt_rel, double bound_tolerance_s) {
+  const std::size_t m = x.size();
+  if (!cert.computed || cert.kkt_components.size() != m) return {};
+  std::vector<char> in(m, 0);
+  const double scale = cert.kkt_residual_rel > 0.0 ? cert.kkt_residual / cert.kkt_residual_rel : 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (scale > 0.0 && cert.kkt_components[i] > stop_kkt_rel * scale) in[i] = 1;
+  }
+  for (int j : cert.probe_lower) in[static_cast<std::size_t>(j - 2)] = 1;
+  for (const std::vector<int>& group : coupled_groups(problem, x, bound_tolerance_s)) {
+    bool any = false;
+    for (int i : group) any = any || in[static_cast<std::size_t>(i)];
+    if (any) {
+      for (int i : group) in[static_cast<std::size_t>(i)] = 1;
+    }
+  }
+  std::vector<int> out;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (in[i]) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<double> unit_box_to_times(const SeparationProblem& problem, const std::vector<double>& u,
@@ -526,6 +572,11 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
     out.result.unconverged_evaluations = c.unconverged;
     out.result.unconverged_s = c.unconverged_s;
     out.result.moved_free_times = static_cast<int>(std::count(c.moved.begin(), c.moved.end(), 1));
+    if (out.result.nlopt_result == "certified" && c.has_best && c.certified_energy == c.best_energy) {
+      out.result.certificate = c.stop_certificate;
+    }
+    out.result.focus_rounds = c.focus_rounds;
+    out.result.restarts = c.restarts;
     out.result.feasible = c.has_best;
     if (c.has_best) {
       out.result.x = c.best_x;
@@ -548,9 +599,15 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
   };
   auto subset_text = [&]() {
     const auto moved = std::count(c.moved.begin(), c.moved.end(), 1);
-    if (!c.subset || moved == static_cast<std::ptrdiff_t>(m)) return std::string();
-    return "; moved " + std::to_string(std::count(c.moved.begin(), c.moved.end(), 1)) + " of " +
-           std::to_string(m) + " free times";
+    std::string text;
+    if (c.subset && moved != static_cast<std::ptrdiff_t>(m)) {
+      text = "; moved " + std::to_string(moved) + " of " + std::to_string(m) + " free times";
+    }
+    if (c.focus_rounds > 0) {
+      text += "; " + std::to_string(c.focus_rounds) + " focus rounds and " + std::to_string(c.restarts) +
+              " restarts after NLopt's own stop at a point the certificate rejected";
+    }
+    return text;
   };
   auto certified_message = [&]() {
     char line[200];
@@ -604,6 +661,9 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
         std::fill(c.moved.begin(), c.moved.end(), 1);
       }
     }
+    double focus_start_energy = 0.0;
+    bool restarted_from_stop = false;
+    double general_start_energy = std::numeric_limits<double>::infinity();
     for (int round = 0;; ++round) {
       if (std::count(c.moved.begin(), c.moved.end(), 1) == 0) {
         // Nothing to move: J depends on no free time here. One evaluation for the record and
@@ -625,7 +685,7 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
       }
       std::vector<int> index;
       for (unsigned i = 0; i < m; ++i) {
-        if (c.moved[i]) index.push_back(static_cast<int>(i));
+        if (c.focus_round ? c.focus[i] : c.moved[i]) index.push_back(static_cast<int>(i));
       }
       if (c.hit_limit) return finish(LocalStop::kLimit, "maxeval_reached", "stopped at max_evals" + subset_text());
       const Subspace sp = make_subspace(problem, x, index, options.min_gap_s);
@@ -650,18 +710,20 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
       nlopt::opt opt(algorithm_of(strategy.name), n);
       c.opt = &opt;
       std::vector<double> v0(n), step(n);
+      // After NLopt's own stop the point is close: a restart steps from it at a smaller scale.
+      const double step_rel = restarted_from_stop ? std::min(options.initial_step_rel, options.restart_step_rel) : options.initial_step_rel;
       if (c.formulation == Formulation::kUnitBox) {
         opt.set_lower_bounds(std::vector<double>(n, 0.0));
         opt.set_upper_bounds(std::vector<double>(n, 1.0));
         v0 = subspace_times_to_unit(sp, x, options.min_gap_s);
-        for (unsigned k = 0; k < n; ++k) step[k] = options.initial_step_rel;
+        for (unsigned k = 0; k < n; ++k) step[k] = step_rel;
       } else {
         opt.set_lower_bounds(sp.lo);
         opt.set_upper_bounds(sp.hi);
         for (unsigned k = 0; k < n; ++k) {
           v0[k] = std::clamp(x[index[k]], sp.lo[k], sp.hi[k]);
           // Each time's own feasible width (its box, narrowed by fixed neighbours).
-          step[k] = std::max(options.initial_step_rel * (sp.hi[k] - sp.lo[k]), 1e-6);
+          step[k] = std::max(step_rel * (sp.hi[k] - sp.lo[k]), 1e-6);
         }
       }
       opt.set_min_objective(objective, &c);
@@ -751,12 +813,54 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
           bool grew = false;
           for (int i : c.enlarge) {
             grew = grew || !c.moved[static_cast<std::size_t>(i)];
-            c.moved[static_cast<std::size_t>(i)] = 1;
+            // With it its neighbours in the same pair, kEnlargeReach on each side: a train
+            // pushed against one window is pushed against the next ones soon (on fleet-k8-n64
+            // the windows become active one signal group after another), and each
+            // enlargement costs a restart.
+            for (int d = -kEnlargeReach; d <= kEnlargeReach; ++d) {
+              if (in_same_pair(problem, i, i + d)) c.moved[static_cast<std::size_t>(i + d)] = 1;
+            }
           }
           c.enlarge.clear();
           c.guide_stop = GuideStop::kNone;
           x = c.best_x;
           if (grew) continue;
+        }
+      }
+      if (c.guided && c.stop_kkt_rel > 0.0 && options.refocus && own_stop && c.has_best) {
+        // NLopt stopped by its own test. Where the certificate at its best point fails (a kink
+        // of J that its models cannot cross, or a direction the unit-box map does not take
+        // alone), restart it from there on only the free times that certificate names
+        // (focus round), the others held; repeated while it lowers J.
+        if (c.certified_energy != c.best_energy) {
+          c.full_check(true);
+          if (c.guide_stop == GuideStop::kCertified) {
+            return finish(LocalStop::kConverged, "certified", certified_message());
+          }
+          c.guide_stop = GuideStop::kNone;
+          c.enlarge.clear();
+        }
+        const double tiny = 1e-12 * std::abs(c.best_energy);  // below this, not worth a round
+        restarted_from_stop = true;
+        const bool improved = !c.focus_round || c.best_energy < focus_start_energy - tiny;
+        std::vector<int> named = focus_set(problem, c.best_x, c.last_certificate, c.stop_kkt_rel,
+                                           options.certificate.bound_tolerance_s);
+        if (improved && !named.empty()) {
+          c.focus_round = true;
+          c.focus.assign(m, 0);
+          for (int i : named) c.focus[static_cast<std::size_t>(i)] = 1;
+          focus_start_energy = c.best_energy;
+          ++c.focus_rounds;
+          x = c.best_x;
+          continue;
+        }
+        if (c.focus_round && c.best_energy < general_start_energy - tiny) {
+          // The focus rounds moved the point: the whole subset again from there.
+          c.focus_round = false;
+          general_start_energy = c.best_energy;
+          ++c.restarts;
+          x = c.best_x;
+          continue;
         }
       }
       if (r == nlopt::FAILURE && c.has_best) {

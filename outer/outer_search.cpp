@@ -146,6 +146,9 @@ std::string OuterSearchOptions::validate() const {
   if (!(initial_step_rel > 0.0 && initial_step_rel <= 0.5)) {
     return "initial_step_rel = " + number(initial_step_rel) + ": must be in (0, 0.5]";
   }
+  if (!(restart_step_rel > 0.0 && restart_step_rel <= 0.5)) {
+    return "restart_step_rel = " + number(restart_step_rel) + ": must be in (0, 0.5]";
+  }
   if (!(certified_stop_kkt_rel >= 0.0) || !std::isfinite(certified_stop_kkt_rel)) {
     return "certified_stop_kkt_rel = " + number(certified_stop_kkt_rel) + ": must be finite and >= 0 (0: off)";
   }
@@ -417,7 +420,11 @@ SearchSummary run_outer_search(const SeparationProblem& problem, const OuterSear
   summary.status = best_converged ? SearchStatus::kConverged
                                   : (any_limit ? SearchStatus::kLimitReached : SearchStatus::kFailed);
   summary.message = best.message;
-  summary.certificate = certify(problem, summary.best, options.certificate);
+  // The certificate that stopped a guided search at this very evaluation is the one certify()
+  // would compute again (deterministic, same options): reused.
+  summary.certificate = best.certificate.computed && best.best.feasible
+                            ? best.certificate
+                            : certify(problem, summary.best, options.certificate);
 
   // J is only piecewise smooth: where an inner strategy changes family the multipliers jump
   // and J has a kink (see Certificate::kinks). A gradient method that lands next to one

@@ -32,6 +32,15 @@ struct OuterSearchOptions {
   // times J depends on there, enlarged where the sensitivities or the probe show that J
   // depends on another. false: all of them. Random starts always search all of them.
   bool active_subset = true;
+  // Where NLopt stops a guided strategy by its own test (xtol) at a point the certificate
+  // rejects (a kink of J its models cannot cross), the search goes on from there: first on
+  // only the free times that certificate names (a focus round: a KKT component above
+  // certified_stop_kkt_rel, a probe that lowered J, and the times tied to them by an active
+  // coupling), the others held, repeated while J decreases; then on the whole subset again,
+  // while that lowers J. Every restart steps at restart_step_rel (of the unit box, or of each
+  // time's range). false: the search ends at NLopt's stop.
+  bool refocus = true;
+  double restart_step_rel = 0.01;
   std::string run_id;             // names the run in progress messages; empty: generated
   std::string scenario;           // the scenario's name, for progress and result messages
   CertificateOptions certificate;
@@ -64,6 +73,8 @@ struct StartResult {
   // in `evaluations`, and not limited by max_evals).
   int check_evaluations = 0;
   int moved_free_times = 0;    // free times the search moved (all but for a guided subset)
+  int focus_rounds = 0;        // OuterSearchOptions::refocus: restarts on a certificate's free times
+  int restarts = 0;            // refocus: restarts on the whole subset after focus rounds
   // Where the search's time went (the benchmark's diagnosis of a run that misses its goal):
   // seconds inside the evaluations of J (the inner solves; the rest of wall_s is the search's
   // own work), and the evaluations whose inner solve did not converge (no violation measure)
@@ -74,6 +85,9 @@ struct StartResult {
   std::string nlopt_result;    // NLopt's return code name, "certified", or "exception"
   std::string message;
   double wall_s = 0.0;
+  // The certificate that stopped a guided search, when it was computed at `best` (otherwise
+  // computed = false); the result's certificate then is this one, not computed again.
+  Certificate certificate;
   // The evaluation at x exactly as the search saw it (so the result and the last progress
   // message agree to the last bit; a re-evaluation could differ in the last digits).
   SeparationEvaluation best;

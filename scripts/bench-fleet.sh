@@ -72,28 +72,43 @@ fi
 runs="[]"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+strategies=(lbfgs cobyla sbplx)
 {
   echo "# Fleet benchmark"
   echo
   echo "Regenerate: \`scripts/bench-fleet.sh\` (scenarios: \`scripts/bench-fleet.sh --generate\` writes"
   echo "\`bench/fleet/\`). Machine: 2 cores shared with other jobs, $(date -u +%Y-%m-%d); wall times are noisy"
-  echo "(load average at the start of this run: $(cut -d ' ' -f 1-3 /proc/loadavg); the 30 s limit is wall time, so under load a run"
+  echo "(load average at the start of this run: $(cut -d ' ' -f 1-3 /proc/loadavg); the limits are wall time, so under load a run"
   echo "may end \`limit_reached\` where it ends by its own stop on a quiet machine)."
   echo "Mixed trains (four types in turn), journey times 25 % above each train's fastest run,"
-  echo "headway 1 % above the smallest feasible one (the bisection's result in each file's departures). \`ttsep optimize --strategy cobyla\` (one start):"
-  echo "search plus certificate, at most 30 s of search per run; the target is 8 trains x 64 sections (434 free times) in <= 2 s."
+  echo "headway 1 % above the smallest feasible one (the bisection's result in each file's departures)."
+  echo "\`ttsep optimize FILE --strategy S --max-time L\` (one start, search plus certificate): lbfgs first with"
+  echo "L = 300 s, then cobyla and sbplx with L = 10 x lbfgs's wall time on the same case (at least 30 s),"
+  echo "issue 15's bound: a derivative-free run that ends \`limit_reached\` missed it. gap: J over the lowest J"
+  echo "of the three on the case, minus 1 (issue 15's goal: <= 1e-9, by the method's own stop, \`converged\`)."
   echo
-  echo "| scenario | trains | sections | free times | status | J [J/kg] | evaluations | wall [s] | KKT rel | probe | stop |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| scenario | trains | sections | free times | strategy | status | J [J/kg] | gap | evaluations | wall [s] | / lbfgs | KKT rel | probe | stop |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   for file in "$root"/bench/fleet/fleet-k*-n*.toml; do
-    json=$("$ttsep" optimize "$file" --no-lcm --quiet --json --max-time 30 || true)
-    # Through files: a large fleet's JSON is longer than an argument may be.
-    printf '%s\n' "$json" > "$work/result.json"
-    runs=$(jq -c --slurpfile r "$work/result.json" --arg f "$(basename "$file" .toml)" '. + [{scenario: $f, result: ($r[0] | del(.trains[].strategy))}]' <<< "$runs")
-    n=$(jq -r '.pairs[0].s // empty | length - 2' <<< "$json")
+    name="$(basename "$file" .toml)"
+    limit=300
+    for s in "${strategies[@]}"; do
+      json=$("$ttsep" optimize "$file" --strategy "$s" --no-lcm --quiet --json --max-time "$limit" || true)
+      # Through files: a large fleet's JSON is longer than an argument may be.
+      printf '%s\n' "$json" > "$work/$s.json"
+      runs=$(jq -c --slurpfile r "$work/$s.json" --arg f "$name" --arg s "$s" '. + [{scenario: $f, strategy: $s, max_time_s: '"$limit"', result: ($r[0] | del(.trains[].strategy))}]' <<< "$runs")
+      if [ "$s" = lbfgs ]; then
+        limit=$(jq -r '[30, (.wall_seconds * 10 | ceil)] | max' "$work/$s.json")
+      fi
+    done
+    n=$(jq -r '.pairs[0].s // empty | length - 2' "$work/lbfgs.json")
     [ -n "$n" ] || n=$(grep -o '^signals = \[.*\]' "$file" | tr -cd ',' | wc -c)
-    jq -r --arg f "$(basename "$file" .toml)" --argjson n "$n" '
-      "| \($f) | \(.trains | length) | \($n) | \(((.trains | length) - 1) * ($n - 2)) | \(.status) | \(.total_energy) | \(.evaluations) | \(.wall_seconds * 1000 | round / 1000) | \(.certificate.kkt_residual_rel) | \(.certificate.probe_ok) | \(.starts[0].nlopt_result) |"' <<< "$json"
+    best=$(jq -s '[.[] | .total_energy | numbers] | min' "$work"/{lbfgs,cobyla,sbplx}.json)
+    t_ref=$(jq '.wall_seconds' "$work/lbfgs.json")
+    for s in "${strategies[@]}"; do
+      jq -r --arg f "$name" --arg s "$s" --argjson n "$n" --argjson best "$best" --argjson tref "$t_ref" '
+        "| \($f) | \(.trains | length) | \($n) | \(((.trains | length) - 1) * ($n - 2)) | \($s) | \(.status) | \(.total_energy) | \(if .total_energy == $best then 0 else (.total_energy / $best - 1) end) | \(.evaluations) | \(.wall_seconds * 1000 | round / 1000) | \(.wall_seconds / $tref * 100 | round / 100) | \(.certificate.kkt_residual_rel) | \(.certificate.probe_ok) | \(.starts[0].nlopt_result) |"' "$work/$s.json"
+    done
   done
   echo
   echo "Notes (the run of $(date -u +%Y-%m-%d)):"

@@ -294,6 +294,54 @@ TEST(FleetProblem, SearchesThatCopyUnchangedTrainsReportAFullEvaluation) {
   }
 }
 
+// Three of fleet-k8-n16's trains (T3-T5: bench/fleet/fleet-k8-n16.toml) on its 16-section line.
+std::string three_of_fleet_k8_n16() {
+  const std::vector<double> signals = {0,     2414,  5100,  7973,  9486,  11219, 13752, 16532, 18038,
+                                       20026, 21664, 24446, 26770, 28354, 30542, 32302, 35035};
+  return fleet_toml(signals, {{"T3", 0.9, 0.5, 0.007, 1e-4, 2e-5, -1.0, 1820.0},
+                              {"T4", 1.1, 0.6, 0.009, 8e-5, 2.5e-5, 203.4, 1749.0},
+                              {"T5", 1.0, 0.5, 0.006, 1e-4, 2e-5, 406.8, 1737.0}});
+}
+
+TEST(FleetProblem, FocusRoundsTakeCobylaPastTheKinkWhereItsOwnStopIs) {
+  // Issue 15: on this case NLopt's COBYLA stops by xtol at a kink of J (two free times whose
+  // one-sided slopes bracket 0) where the certificate fails: a KKT component of 8 % of the
+  // prices and a probe that lowers J. The focus rounds (OuterSearchOptions::refocus) restart it
+  // on the free times that certificate names and then on the whole subset again, until that no
+  // longer lowers J: it must still stop by its own test, lower, and much closer to a gradient
+  // method's optimum (lbfgs with its polish; measured 2026-12-22: 8.4e-3 J/kg above it without
+  // the focus rounds, 2.0e-5 with them, the rest along the kink, where no coordinate move
+  // lowers J).
+  const SeparationProblem p(fleet_of(three_of_fleet_k8_n16()));
+  ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
+  OuterSearchOptions o;
+  o.refocus = false;
+  const SearchSummary own = run_outer_search(p, o);
+  ASSERT_EQ(own.status, SearchStatus::kConverged) << own.message;
+  ASSERT_EQ(own.starts[0].nlopt_result, "xtol_reached") << own.message;
+  EXPECT_EQ(own.starts[0].focus_rounds, 0);
+  EXPECT_FALSE(own.certificate.probe_ok && own.certificate.kkt_residual_rel <= 1e-6)
+      << own.certificate.short_report();
+
+  const SearchSummary r = run_outer_search(p, OuterSearchOptions{});
+  ASSERT_EQ(r.status, SearchStatus::kConverged) << r.message;
+  EXPECT_GE(r.starts[0].focus_rounds, 1) << r.message;
+  EXPECT_NE(r.message.find("focus rounds"), std::string::npos) << r.message;
+  EXPECT_NE(r.starts[0].nlopt_result, "maxeval_reached");
+  EXPECT_NE(r.starts[0].nlopt_result, "maxtime_reached");
+  EXPECT_LT(r.best.total_energy, own.best.total_energy);
+  EXPECT_LE(p.bound_violation_s(p.free_times(r.s)), 0.0);
+  expect_separated(p, r.best);
+  OuterSearchOptions g;
+  g.strategy = "lbfgs";
+  const SearchSummary ref = run_outer_search(p, g);
+  ASSERT_TRUE(usable(ref.status)) << ref.message;
+  const double gap_own = own.best.total_energy - ref.best.total_energy;
+  const double gap = r.best.total_energy - ref.best.total_energy;
+  EXPECT_GT(gap_own, 1e-6 * ref.best.total_energy);
+  EXPECT_LT(std::abs(gap), 0.1 * gap_own) << "own stop " << gap_own << " J/kg above lbfgs, focus rounds " << gap;
+}
+
 TEST(FleetProblem, FourMixedTrainsCertified) { expect_certified_fleet(fleet_toml(kLine8, mixed(4, 215.0, 1350.0))); }
 
 TEST(FleetProblem, FourHomogeneousTrainsCertified) {

@@ -200,6 +200,9 @@ TEST(OuterSearchOptions, ValidateNamesTheOption) {
   o = {};
   o.max_evals = 0;
   EXPECT_NE(o.validate().find("max_evals"), std::string::npos);
+  o = {};
+  o.restart_step_rel = 0.0;
+  EXPECT_NE(o.validate().find("restart_step_rel = 0"), std::string::npos) << o.validate();
   OuterSearchOptions bad;
   bad.strategy = "x";
   const SearchSummary r = run_outer_search(seed_problem(), bad);
@@ -809,6 +812,23 @@ TEST(GuidedSearch, CertificateStopsAnOptimalStartOnA256SectionLine) {
     EXPECT_TRUE(r.certificate.probe_ok) << name;
     EXPECT_LE(r.certificate.kkt_residual_rel, 1e-6) << name;
   }
+}
+
+// The certificate that stopped a guided search is reused as the result's: it must be exactly
+// what certify() computes again at the result.
+TEST(GuidedSearch, StopCertificateIsTheResultsCertificate) {
+  const SeparationProblem& p = bench_problem("line16-tight");
+  const SearchSummary r = search(p, "cobyla");
+  ASSERT_EQ(r.starts[0].nlopt_result, "certified") << r.short_report();
+  ASSERT_TRUE(r.starts[0].certificate.computed);
+  const Certificate again = certify(p, r.best);
+  EXPECT_TRUE(again.probe_ok);
+  EXPECT_EQ(r.certificate.kkt_residual, again.kkt_residual);
+  EXPECT_EQ(r.certificate.kkt_residual_rel, again.kkt_residual_rel);
+  EXPECT_EQ(r.certificate.probes, again.probes);
+  EXPECT_EQ(r.certificate.probe_worst_change, again.probe_worst_change);
+  EXPECT_EQ(r.certificate.kinks, again.kinks);
+  EXPECT_EQ(r.certificate.kkt_components, again.kkt_components);
 }
 
 // The guide can be switched off: then cobyla is NLopt's alone (all free times, its own stop).
