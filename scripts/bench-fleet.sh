@@ -72,60 +72,78 @@ fi
 runs="[]"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+strategies=(lbfgs cobyla sbplx)
 {
   echo "# Fleet benchmark"
   echo
   echo "Regenerate: \`scripts/bench-fleet.sh\` (scenarios: \`scripts/bench-fleet.sh --generate\` writes"
   echo "\`bench/fleet/\`). Machine: 2 cores shared with other jobs, $(date -u +%Y-%m-%d); wall times are noisy"
-  echo "(load average at the start of this run: $(cut -d ' ' -f 1-3 /proc/loadavg); the 30 s limit is wall time, so under load a run"
+  echo "(load average at the start of this run: $(cut -d ' ' -f 1-3 /proc/loadavg); the limits are wall time, so under load a run"
   echo "may end \`limit_reached\` where it ends by its own stop on a quiet machine)."
   echo "Mixed trains (four types in turn), journey times 25 % above each train's fastest run,"
-  echo "headway 1 % above the smallest feasible one (the bisection's result in each file's departures). \`ttsep optimize --strategy cobyla\` (one start):"
-  echo "search plus certificate, at most 30 s of search per run; the target is 8 trains x 64 sections (434 free times) in <= 2 s."
+  echo "headway 1 % above the smallest feasible one (the bisection's result in each file's departures)."
+  echo "\`ttsep optimize FILE --strategy S --max-time L\` (one start, search plus certificate): lbfgs first with"
+  echo "L = 300 s, then cobyla and sbplx with L = 10 x lbfgs's wall time on the same case (at least 30 s),"
+  echo "issue 15's bound: a derivative-free run that ends \`limit_reached\` missed it. gap: J over the lowest J"
+  echo "of the three on the case, minus 1 (issue 15's goal: <= 1e-9, by the method's own stop, \`converged\`)."
   echo
-  echo "| scenario | trains | sections | free times | status | J [J/kg] | evaluations | wall [s] | KKT rel | probe | stop |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| scenario | trains | sections | free times | strategy | status | J [J/kg] | gap | evaluations | wall [s] | / lbfgs | KKT rel | probe | stop |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   for file in "$root"/bench/fleet/fleet-k*-n*.toml; do
-    json=$("$ttsep" optimize "$file" --no-lcm --quiet --json --max-time 30 || true)
-    # Through files: a large fleet's JSON is longer than an argument may be.
-    printf '%s\n' "$json" > "$work/result.json"
-    runs=$(jq -c --slurpfile r "$work/result.json" --arg f "$(basename "$file" .toml)" '. + [{scenario: $f, result: ($r[0] | del(.trains[].strategy))}]' <<< "$runs")
-    n=$(jq -r '.pairs[0].s // empty | length - 2' <<< "$json")
+    name="$(basename "$file" .toml)"
+    limit=300
+    for s in "${strategies[@]}"; do
+      json=$("$ttsep" optimize "$file" --strategy "$s" --no-lcm --quiet --json --max-time "$limit" || true)
+      # Through files: a large fleet's JSON is longer than an argument may be.
+      printf '%s\n' "$json" > "$work/$s.json"
+      runs=$(jq -c --slurpfile r "$work/$s.json" --arg f "$name" --arg s "$s" '. + [{scenario: $f, strategy: $s, max_time_s: '"$limit"', result: ($r[0] | del(.trains[].strategy))}]' <<< "$runs")
+      if [ "$s" = lbfgs ]; then
+        limit=$(jq -r '[30, (.wall_seconds * 10 | ceil)] | max' "$work/$s.json")
+      fi
+    done
+    n=$(jq -r '.pairs[0].s // empty | length - 2' "$work/lbfgs.json")
     [ -n "$n" ] || n=$(grep -o '^signals = \[.*\]' "$file" | tr -cd ',' | wc -c)
-    jq -r --arg f "$(basename "$file" .toml)" --argjson n "$n" '
-      "| \($f) | \(.trains | length) | \($n) | \(((.trains | length) - 1) * ($n - 2)) | \(.status) | \(.total_energy) | \(.evaluations) | \(.wall_seconds * 1000 | round / 1000) | \(.certificate.kkt_residual_rel) | \(.certificate.probe_ok) | \(.starts[0].nlopt_result) |"' <<< "$json"
+    best=$(jq -s '[.[] | .total_energy | numbers] | min' "$work"/{lbfgs,cobyla,sbplx}.json)
+    t_ref=$(jq '.wall_seconds' "$work/lbfgs.json")
+    for s in "${strategies[@]}"; do
+      jq -r --arg f "$name" --arg s "$s" --argjson n "$n" --argjson best "$best" --argjson tref "$t_ref" '
+        "| \($f) | \(.trains | length) | \($n) | \(((.trains | length) - 1) * ($n - 2)) | \($s) | \(.status) | \(.total_energy) | \(if .total_energy == $best then 0 else (.total_energy / $best - 1) end) | \(.evaluations) | \(.wall_seconds * 1000 | round / 1000) | \(.wall_seconds / $tref * 100 | round / 100) | \(.certificate.kkt_residual_rel) | \(.certificate.probe_ok) | \(.starts[0].nlopt_result) |"' "$work/$s.json"
+    done
   done
   echo
-  echo "Notes (the run of $(date -u +%Y-%m-%d)):"
+  echo "Notes (the run of 2026-12-22; each figure is in the table above unless a command is named):"
   echo
   echo "- 2 and 4 trains: at 1 % above the smallest feasible headway only the first sections"
-  echo "  constrain the fleet; the guided cobyla search certifies after a few evaluations (or finds"
-  echo "  the trains alone keep the separation: \"not run\"), 16 and 64 sections alike."
-  echo "- sbplx and lbfgs on the same 2- and 4-train cases (\`ttsep optimize FILE --strategy S --threads 1\`,"
-  echo "  2026-12-22, not rerun by this script): all three certify at the same energy to the last digit"
-  echo "  printed, in 1-2 evaluations. The earlier note that cobyla took 23 and 41 ms on the 2-train"
-  echo "  cases against 1-2 ms for sbplx and lbfgs was the loaded machine, not cobyla: rerun three times"
-  echo "  each, cobyla 1.9-2.1 ms, sbplx 1.9-2.2 ms, lbfgs 2.3-2.7 ms on k2-n16 (0.8 ms each on k2-n64,"
-  echo "  \"not run\"), and whole-process instruction counts (valgrind --tool=callgrind) 26.0 M (cobyla),"
-  echo "  25.9 M (sbplx), 20.5 M (lbfgs, one evaluation fewer) on k2-n16 and 25.5 M each on k2-n64."
-  echo "- 8 trains: missed. Until session 8 a middle train's inner solve (T5) ended \`not_converged\`"
-  echo "  (\"active-set iteration limit reached\", 0.5-2 s each) at feasible points near the optimum: its"
-  echo "  active-set loop added the same window to the same pin set and released it again, 68 times"
-  echo "  (tests/random_windows/active-set-cycle-fleet-middle.toml); the derivative-free searches took"
-  echo "  those points for walls (cobyla 29 of 518 evaluations, 15.3 of its 17.8 s). The loop now"
-  echo "  exchanges such a window for an old pin (inner/active_set.cpp), and k8-n16's cobyla run above"
-  echo "  takes 4 s instead of 20.6 s, but stops by xtol at the same point, 0.018 J/kg above the optimum"
-  echo "  (KKT rel 0.079, the probe fails): J has kinks there (two free times whose one-sided slopes"
-  echo "  bracket 0), and COBYLA's linear models stop at them. Beside it (\`ttsep optimize FILE --strategy S"
-  echo "  --threads 1 --max-time 30\`, 2026-12-22, not rerun by this script): sbplx reaches 6767.871146"
-  echo "  (KKT rel 1.2e-5, probe passed) at its 2000-evaluation limit in 5.2 s (was 24.9 s); lbfgs ends at"
-  echo "  6767.871142 uncertified (KKT rel 1.5e-3 after its polish, 4.0 s). On k8-n64 (434 free times)"
-  echo "  lbfgs certifies J = 27727.724617 in 28 evaluations, 10.1 s (was 18 s); cobyla (above) and sbplx"
-  echo "  (156 evaluations, 27935.55) stop at the 30 s limit, each evaluation 8 inner solves of 64"
-  echo "  sections near their windows. The NLopt searches re-solve only the trains a trial changes"
-  echo "  (cobyla 5.3, sbplx 2.5 of 8 per evaluation on k8-n16). A restart of the guided search from its"
-  echo "  best point on the free times the certificate names was tried and not kept (before the cycle"
-  echo "  fix: 6767.8855 before the time limit)."
+  echo "  constrain the fleet; lbfgs, cobyla and sbplx certify the same optimum in 1-2 evaluations (or"
+  echo "  find the trains alone keep the separation: \"not run\"), 16 and 64 sections alike. Times of a"
+  echo "  few ms are machine load, not the method (rerun three times each on 2026-12-22: cobyla"
+  echo "  1.9-2.1 ms, sbplx 1.9-2.2 ms, lbfgs 2.3-2.7 ms on k2-n16; whole-process instruction counts,"
+  echo "  valgrind --tool=callgrind, 26.0 M, 25.9 M and 20.5 M)."
+  echo "- fleet-k8-n16 (98 free times): NLopt's COBYLA stops by xtol after 490 evaluations at"
+  echo "  6767.888894 (before the focus rounds, the issue-15 figure: 3.9 s), where the certificate fails"
+  echo "  (KKT rel 0.079 at two free times of the pair T4/T5, a probe lowers J by 0.0076 J/kg): J has a"
+  echo "  kink there (two other free times of that pair whose one-sided slopes bracket 0), and the"
+  echo "  unit-box map moves the free times after a moved one with it, so the descent of those two"
+  echo "  alone is no coordinate of COBYLA's. The focus rounds go on from that stop (docs/fleet.md"
+  echo "  section 6): 4 focus rounds on the 1-2 free times each failing certificate names and 2"
+  echo "  restarts on the 15 moved ones, 1520 evaluations, ending by xtol 1.8e-9 above the lowest J"
+  echo "  (KKT rel 3.9e-6, probe passed): missed, by a factor 1.8 on the 1e-9 gap, in the lbfgs run's"
+  echo "  time. What is left lies along the kink, where no single-time probe lowers J. sbplx ends at the"
+  echo "  same level at its 2000-evaluation limit. lbfgs itself ends uncertified and is polished by"
+  echo "  cobyla (which has the focus rounds now; 908 evaluations) and the compass search: 6767.871140,"
+  echo "  lower than before (6767.871142 in 4.0 s, KKT rel 1.5e-3)."
+  echo "- fleet-k8-n64 (434 free times): cobyla certifies lbfgs's optimum (2e-16 relative) by its own"
+  echo "  test in 427 evaluations and 868 for its checks, 3.8 x lbfgs's time (before: the 30 s limit at"
+  echo "  27738.23 after 508 evaluations). It moves 62 of the 434 free times: the windows become active"
+  echo "  one signal group after another, and each time the sensitivities or a probe add a free time"
+  echo "  to the moved ones, its two neighbours on each side in its pair come with it (with the free"
+  echo "  time alone: 946 evaluations, 57 restarts, 150 s on the same loaded machine, measured with"
+  echo "  \`ttsep optimize bench/fleet/fleet-k8-n64.toml --max-time 150\`). The certificate that stopped"
+  echo "  the search is the result's (before, a second one cost another 868 evaluations). sbplx"
+  echo "  misses: at 10 x lbfgs's time it has moved 37 free times and is 2.4e-3 above the optimum"
+  echo "  (700 evaluations, each up to 8 inner solves of 64 sections)."
+  echo "- The NLopt searches re-solve only the trains a trial changes (cobyla 5.3, sbplx 2.5 of 8 per"
+  echo "  evaluation on k8-n16, measured before the focus rounds)."
 } > "$out/fleet.md"
 echo "$runs" | jq . > "$out/fleet-runs.json"
 cat "$out/fleet.md"
