@@ -19,12 +19,27 @@ WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>
                                 std::shared_ptr<SolveWorkspace> workspace,
                                 std::shared_ptr<const CarriedJacobian> jacobian) {
   WarmStart w;
+  make_into(w, st, fastest_times_s, brake_exits, std::move(integrals), track,
+            std::move(trajectories), std::move(workspace), std::move(jacobian));
+  return w;
+}
+
+void WarmStartAccess::make_into(WarmStart& w, const PinnedChain& st,
+                                const std::vector<double>& fastest_times_s, bool brake_exits,
+                                std::shared_ptr<const PhaseIntegrals> integrals, const Track& track,
+                                std::vector<BlockTrajectory>&& trajectories,
+                                std::shared_ptr<SolveWorkspace> workspace,
+                                std::shared_ptr<const CarriedJacobian> jacobian) {
   w.workspace_ = std::move(workspace);
   w.jacobian_ = std::move(jacobian);
   if (trajectories.size() == st.shapes.size()) {
     w.trajectories_ = std::make_shared<const std::vector<BlockTrajectory>>(std::move(trajectories));
     w.track_ = track;
+  } else {
+    w.trajectories_.reset();  // (track_ is read only with them)
   }
+  w.signals_.clear();
+  w.bounds_.clear();
   w.signals_.reserve(st.pins.size());
   w.bounds_.reserve(st.pins.size());
   for (const Pin& p : st.pins) {
@@ -36,7 +51,6 @@ WarmStart WarmStartAccess::make(const PinnedChain& st, const std::vector<double>
   w.fastest_times_s_ = fastest_times_s;
   w.brake_exits_ = brake_exits;
   w.integrals_ = std::move(integrals);
-  return w;
 }
 
 std::shared_ptr<const PhaseIntegrals> WarmStartAccess::integrals(const WarmStart& start,
@@ -208,23 +222,25 @@ Strategy infeasible(const FastestRun& fr, const TimeWindows& w, const Violation&
 }
 
 // ev: the evaluation of st (with the signals located) that the last check was made on; its
-// times, speeds and phases are moved into the result (its blocks stay).
-Strategy finish(const ChainContext& ctx, const PinnedChain& st, Evaluated& ev) {
+// times, speeds and phases are swapped into the result (its blocks stay). storage: a strategy
+// whose storage the result takes over (null: none).
+Strategy finish(const ChainContext& ctx, const PinnedChain& st, Evaluated& ev, Strategy* storage) {
   const Track& track = ctx.track;
-  Strategy s;
   for (size_t j = 0; j < ev.t.size(); ++j) {
     // Every number below is printed: none may be NaN, and time must run forward.
     if (!std::isfinite(ev.t[j]) || !std::isfinite(ev.v[j]) || (j > 0 && !(ev.t[j] > ev.t[j - 1])))
       return failed(SolveStatus::kNotConverged, "the strategy could not be located at signal " +
                                                   std::to_string(j));
   }
+  Strategy s = storage ? cleared_keeping_storage(std::move(*storage)) : Strategy{};
   const int n = track.n_sections();
   s.status = SolveStatus::kOptimal;
   s.message = "optimal";
   s.energy = ev.energy;
-  s.signal_times_s = std::move(ev.t);
-  s.signal_speeds_mps = std::move(ev.v);
-  s.phases = std::move(ev.phases);
+  // Swapped: the evaluation's vectors keep the old result's storage for the next solve.
+  s.signal_times_s.swap(ev.t);
+  s.signal_speeds_mps.swap(ev.v);
+  s.phases.swap(ev.phases);
   s.blocks.reserve(ev.blocks.size());
   s.active.reserve(st.pins.size());
   s.active_bound.reserve(st.pins.size());
@@ -281,7 +297,7 @@ Strategy failed(SolveStatus status, std::string message) {
 
 Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train& train,
                           const Track& track, const TimeWindows& windows, const WarmStart& start,
-                          bool brake_exits) {
+                          bool brake_exits, Strategy* storage, WarmStart* recycle) {
   const SolverTolerances tol;
   ChainContext ctx(options, tol, train, track, windows, brake_exits,
                    WarmStartAccess::integrals(start, train), WarmStartAccess::workspace(start));
@@ -322,7 +338,8 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
   if (!start.empty() && !warm) return failed(SolveStatus::kNotConverged, "warm start too far off");
   if (!warm && !solve_single_journey(ctx, st))
     return failed(SolveStatus::kNotConverged, "single journey did not converge");
-  Evaluated ev;
+  // In the workspace: its vectors' storage serves the next solve from this one's warm start.
+  Evaluated& ev = ctx.lease.get().evaluated;
   bool batching = true;
   bool late_final_left = true;
   // Every (active set, window added to it) the loop has tried. Where a new pin's own multiplier
@@ -406,10 +423,20 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
       batching = false;
     }
     if (add.signal < 0) {
-      Strategy s = finish(ctx, st, ev);
-      s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits, ctx.integrals_ptr,
-                                           track, std::move(ev.blocks), ctx.lease.shared(),
-                                           carry_jacobian(ctx.newton_workspace, ctx.specs_for(st.pins)));
+      Strategy s = finish(ctx, st, ev, storage);
+      auto jacobian = carry_jacobian(ctx.newton_workspace, ctx.specs_for(st.pins));
+      if (recycle && s.ok()) {
+        // (start, which recycle may be, is not read from here on: solve() reads it again
+        // only after a result that is not optimal.)
+        WarmStartAccess::make_into(*recycle, st, fr.signal_times_s, brake_exits, ctx.integrals_ptr,
+                                   track, std::move(ev.blocks), ctx.lease.shared(),
+                                   std::move(jacobian));
+        s.warm_start = std::move(*recycle);
+      } else {
+        s.warm_start = WarmStartAccess::make(st, fr.signal_times_s, brake_exits, ctx.integrals_ptr,
+                                             track, std::move(ev.blocks), ctx.lease.shared(),
+                                             std::move(jacobian));
+      }
       s.active_set_iterations = iter + 1;
       s.newton_iterations = ctx.newton_iterations;
       return s;
@@ -458,7 +485,7 @@ Strategy solve_pinned(const SingleTrainSolver::Options& options, const Train& tr
   if (!ops.build(st, pins)) return failed(SolveStatus::kNotConverged, "equality problem did not converge");
   Evaluated ev;
   if (!ops.settle(st, ev)) return failed(SolveStatus::kNotConverged, "no valid strategy for the pins");
-  Strategy s = finish(ctx, st, ev);
+  Strategy s = finish(ctx, st, ev, nullptr);
   s.newton_iterations = ctx.newton_iterations;
   return s;
 }

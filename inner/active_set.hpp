@@ -20,6 +20,12 @@ struct WarmStartAccess {
                         const Track& track, std::vector<BlockTrajectory>&& trajectories,
                         std::shared_ptr<SolveWorkspace> workspace,
                         std::shared_ptr<const CarriedJacobian> jacobian);
+  // The same, written into `w` (its vectors' storage reused).
+  static void make_into(WarmStart& w, const PinnedChain& st, const std::vector<double>& fastest_times_s,
+                        bool brake_exits, std::shared_ptr<const PhaseIntegrals> integrals,
+                        const Track& track, std::vector<BlockTrajectory>&& trajectories,
+                        std::shared_ptr<SolveWorkspace> workspace,
+                        std::shared_ptr<const CarriedJacobian> jacobian);
   // The storage of the solve that made it (null for an empty warm start).
   static std::shared_ptr<SolveWorkspace> workspace(const WarmStart& start) { return start.workspace_; }
   // Whether the warm start was made for this train (its closed forms and fastest run are
@@ -47,10 +53,13 @@ struct WarmStartAccess {
 Strategy failed(SolveStatus status, std::string message);
 
 // One pass of the active-set iteration, blocks braking into a signal or not (brake_exits),
-// from `start` (an empty one: from the single journey). Its input is valid.
+// from `start` (an empty one: from the single journey). Its input is valid. An optimal
+// result takes over the storage of *storage where given, and its warm start is written
+// into *recycle where given (which may be `start`: it is not read after that).
 Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train& train,
                           const Track& track, const TimeWindows& windows, const WarmStart& start,
-                          bool brake_exits);
+                          bool brake_exits, Strategy* storage = nullptr,
+                          WarmStart* recycle = nullptr);
 
 // The equality problem: the pins imposed, all other windows ignored. Its input is valid.
 Strategy solve_pinned(const SingleTrainSolver::Options& options, const Train& train,

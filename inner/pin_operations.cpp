@@ -564,7 +564,7 @@ bool PinOperations::settle(PinnedChain& st, Evaluated& ev) {
   // (block, shape) pair is tried once, so this ends.
   std::vector<std::pair<int, BlockShape>> tried;
   for (int attempt = 0; attempt < ctx_.tol.max_settle_attempts; ++attempt) {
-    ev = ctx_.evaluate(st);
+    ctx_.evaluate(st, true, ev);
     const Check c = ctx_.check(st, ev);
     if (c.kind == Check::kValid) return true;
     if (c.kind == Check::kBroken) return false;

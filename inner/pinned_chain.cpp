@@ -157,12 +157,21 @@ bool same_pins(const std::vector<Pin>& a, const std::vector<Pin>& b) {
 }  // namespace
 
 Evaluated ChainContext::evaluate(const PinnedChain& st, bool locate_signals) const {
+  Evaluated ev;
+  evaluate(st, locate_signals, ev);
+  return ev;
+}
+
+void ChainContext::evaluate(const PinnedChain& st, bool locate_signals, Evaluated& ev) const {
     const BlockModel model = model_for(st.pins);
-    Evaluated ev;
     const int n = track.n_sections();
     ev.t.assign(n + 1, kNaN);
     ev.log_gap.assign(n + 1, kUnknownGap);
     ev.v.assign(n + 1, kNaN);
+    ev.blocks.clear();
+    ev.phases.clear();
+    ev.log_gaps.clear();
+    ev.energy = 0.0;
     double x = track.signals_m[0], t = windows.depart_s;
     const bool solved = converged.set && converged.z == st.z && converged.shapes == st.shapes &&
                         same_pins(converged.pins, st.pins) &&
@@ -221,7 +230,6 @@ Evaluated ChainContext::evaluate(const PinnedChain& st, bool locate_signals) con
     for (size_t i = 0; i < st.pins.size(); ++i) {
       ev.v[st.pins[i].signal] = speed(st.z.u(static_cast<int>(i)));
     }
-    return ev;
   }
 
 void ChainContext::locate(Evaluated& ev, int j) const {

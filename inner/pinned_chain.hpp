@@ -82,6 +82,8 @@ struct ConvergedChain {
 struct SolveWorkspace {
   NewtonWorkspace newton;
   ConvergedChain converged;
+  // The active-set loop's evaluation (written before it is read by every solve).
+  Evaluated evaluated;
   std::atomic<bool> in_use{false};
 };
 
@@ -173,6 +175,8 @@ class ChainContext {
   // The trajectory; locating the inactive signals (a root solve each) is skipped when only
   // the blocks are needed.
   Evaluated evaluate(const PinnedChain& st, bool locate_signals = true) const;
+  // The same into `ev` (every field written, its vectors' storage reused).
+  void evaluate(const PinnedChain& st, bool locate_signals, Evaluated& ev) const;
   // Time and speed where the trajectory passes signal j.
   void locate(Evaluated& ev, int j) const;
   Check check(const PinnedChain& st, const Evaluated& ev) const;

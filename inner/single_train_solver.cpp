@@ -65,8 +65,26 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
 
 Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
                                   const TimeWindows& windows, const WarmStart& start) const {
+  return solve_with_retries(train, track, windows, start, nullptr, nullptr);
+}
+
+void SingleTrainSolver::resolve(const Train& train, const Track& track, const TimeWindows& windows,
+                                Strategy& result) const {
+  // The start out of the result, whose other storage the new strategy takes over; its own
+  // storage becomes the new warm start's once the solve has read it (only where it succeeds
+  // the first time: the retries below read the start again).
+  WarmStart start = std::move(result.warm_start);
+  result.warm_start = WarmStart{};
+  Strategy s = solve_with_retries(train, track, windows, start, &result, &start);
+  result = std::move(s);
+}
+
+Strategy SingleTrainSolver::solve_with_retries(const Train& train, const Track& track,
+                                               const TimeWindows& windows, const WarmStart& start,
+                                               Strategy* storage, WarmStart* recycle) const {
   auto unsolved = [](const Strategy& x) { return x.status == SolveStatus::kNotConverged; };
-  Strategy s = solve_once(train, track, windows, start, WarmStartAccess::brake_exits(start));
+  Strategy s = solve_once(train, track, windows, start, WarmStartAccess::brake_exits(start),
+                          storage, recycle);
   if (!unsolved(s) || real_line(train, track)) return s;  // real line: one path, nothing to retry
   const WarmStart cold = WarmStartAccess::fastest_only(start);
   // A warm start can lead Newton into the basin of a state the active-set loop cannot leave;
@@ -86,12 +104,14 @@ Strategy SingleTrainSolver::solve(const Train& train, const Track& track,
 
 Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
                                        const TimeWindows& windows, const WarmStart& start,
-                                       bool brake_exits) const {
+                                       bool brake_exits, Strategy* storage,
+                                       WarmStart* recycle) const {
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return failed(SolveStatus::kInvalidInput, e);
   // Graded track has its own path (level track never reaches it, so its results are unchanged).
   if (real_line(train, track)) return detail::solve_graded_journey(options_, train, track, windows);
-  return detail::solve_active_set(options_, train, track, windows, start, brake_exits);
+  return detail::solve_active_set(options_, train, track, windows, start, brake_exits, storage,
+                                  recycle);
 }
 
 Strategy SingleTrainSolver::solve_equality(const Train& train, const Track& track,

@@ -31,6 +31,14 @@ class SingleTrainSolver {
   // `warm_start`); the answer does not depend on the start, only the work does.
   Strategy solve(const Train& train, const Track& track, const TimeWindows& windows,
                  const WarmStart& start) const;
+  // The same as solve(train, track, windows, result.warm_start), the answer written into
+  // `result`: the new strategy takes over the old one's storage (its vectors and its warm
+  // start's), so that a caller that keeps one strategy per train and re-solves it in place
+  // (an outer search's evaluation loop) does not allocate them again on every solve. The
+  // answer is the one solve() gives, bit for bit; a default-constructed `result` is a cold
+  // solve.
+  void resolve(const Train& train, const Track& track, const TimeWindows& windows,
+               Strategy& result) const;
 
   // The same problem with the given signals' bounds imposed as equalities (t = bound) and all
   // other windows ignored: one member of the active-set enumeration, used by tests and
@@ -42,8 +50,14 @@ class SingleTrainSolver {
   const Options& options() const { return options_; }
 
  private:
+  // storage: a strategy whose storage the result may take over (null: none); recycle: where
+  // the new warm start may be written when the solve succeeds (it may be `start` itself,
+  // which is not read after that; null: a new one).
+  Strategy solve_with_retries(const Train& train, const Track& track, const TimeWindows& windows,
+                              const WarmStart& start, Strategy* storage, WarmStart* recycle) const;
   Strategy solve_once(const Train& train, const Track& track, const TimeWindows& windows,
-                      const WarmStart& start, bool brake_exits) const;
+                      const WarmStart& start, bool brake_exits, Strategy* storage = nullptr,
+                      WarmStart* recycle = nullptr) const;
   Options options_;
 };
 

@@ -44,4 +44,26 @@ std::string Strategy::short_report() const {
   return o.str();
 }
 
+namespace detail {
+
+Strategy cleared_keeping_storage(Strategy&& old) {
+  Strategy s;
+  auto take = [](auto& to, auto& from) {
+    to.swap(from);
+    to.clear();
+  };
+  take(s.hold_speeds_mps, old.hold_speeds_mps);
+  take(s.signal_speeds_mps, old.signal_speeds_mps);
+  take(s.signal_times_s, old.signal_times_s);
+  take(s.active, old.active);
+  take(s.active_bound, old.active_bound);
+  take(s.d_energy_d_earliest, old.d_energy_d_earliest);
+  take(s.d_energy_d_latest, old.d_energy_d_latest);
+  take(s.blocks, old.blocks);
+  take(s.phases, old.phases);
+  return s;
+}
+
+}  // namespace detail
+
 }  // namespace ttsep

@@ -123,4 +123,11 @@ struct Strategy {
   std::string short_report() const;
 };
 
+namespace detail {
+// `old` emptied for a new result: every field its default, the vectors cleared but their
+// storage kept (SingleTrainSolver::resolve writes the new strategy into the old one's).
+// Its warm start is left to the caller (the solve reads it).
+Strategy cleared_keeping_storage(Strategy&& old);
+}  // namespace detail
+
 }  // namespace ttsep

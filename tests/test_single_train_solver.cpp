@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 
 #include <Eigen/Dense>
@@ -1533,6 +1534,98 @@ TEST(SingleTrainSolver, BandedLUSolvesAsDenseLU) {
   std::vector<Eigen::Triplet<double>> singular{{0, 0, 1.0}, {0, 1, 2.0}, {1, 0, 1.0}, {1, 1, 2.0}};
   detail::BandedLU lu;
   EXPECT_FALSE(lu.factorize(2, singular));
+}
+
+
+// Bit for bit: the same doubles (NaN where NaN), not within a tolerance.
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+void expect_same_strategy(const Strategy& a, const Strategy& b, int step) {
+  ASSERT_EQ(a.status, b.status) << step;
+  EXPECT_EQ(a.message, b.message) << step;
+  EXPECT_TRUE(same_bits(a.energy, b.energy)) << step << ": " << a.energy << " vs " << b.energy;
+  auto same = [&](const std::vector<double>& x, const std::vector<double>& y, const char* what) {
+    ASSERT_EQ(x.size(), y.size()) << what << " " << step;
+    for (size_t i = 0; i < x.size(); ++i) EXPECT_TRUE(same_bits(x[i], y[i])) << what << " " << step << " " << i;
+  };
+  same(a.hold_speeds_mps, b.hold_speeds_mps, "hold_speeds_mps");
+  same(a.signal_speeds_mps, b.signal_speeds_mps, "signal_speeds_mps");
+  same(a.signal_times_s, b.signal_times_s, "signal_times_s");
+  same(a.d_energy_d_earliest, b.d_energy_d_earliest, "d_energy_d_earliest");
+  same(a.d_energy_d_latest, b.d_energy_d_latest, "d_energy_d_latest");
+  EXPECT_TRUE(same_bits(a.brake_speed_mps, b.brake_speed_mps)) << step;
+  EXPECT_TRUE(same_bits(a.d_energy_d_depart, b.d_energy_d_depart)) << step;
+  EXPECT_TRUE(same_bits(a.d_energy_d_arrive, b.d_energy_d_arrive)) << step;
+  EXPECT_EQ(a.active, b.active) << step;
+  EXPECT_EQ(a.active_bound, b.active_bound) << step;
+  ASSERT_EQ(a.blocks.size(), b.blocks.size()) << step;
+  for (size_t i = 0; i < a.blocks.size(); ++i) {
+    const Block &x = a.blocks[i], &y = b.blocks[i];
+    EXPECT_EQ(x.first_section, y.first_section) << step;
+    EXPECT_EQ(x.last_section, y.last_section) << step;
+    EXPECT_STREQ(x.shape, y.shape) << step;
+    EXPECT_EQ(x.has_hold, y.has_hold) << step;
+    for (auto [p, q] : {std::pair{x.lambda, y.lambda}, {x.mu, y.mu}, {x.hold_speed_mps, y.hold_speed_mps},
+                        {x.hold_length_m, y.hold_length_m}})
+      EXPECT_TRUE(same_bits(p, q)) << step << " block " << i;
+  }
+  ASSERT_EQ(a.phases.size(), b.phases.size()) << step;
+  for (size_t i = 0; i < a.phases.size(); ++i) {
+    const Phase &x = a.phases[i], &y = b.phases[i];
+    EXPECT_EQ(x.kind, y.kind) << step;
+    for (auto [p, q] : {std::pair{x.x_start_m, y.x_start_m}, {x.x_end_m, y.x_end_m},
+                        {x.v_start_mps, y.v_start_mps}, {x.v_end_mps, y.v_end_mps},
+                        {x.t_start_s, y.t_start_s}, {x.t_end_s, y.t_end_s}, {x.energy, y.energy}})
+      EXPECT_TRUE(same_bits(p, q)) << step << " phase " << i;
+  }
+  EXPECT_EQ(a.violation.signal, b.violation.signal) << step;
+  EXPECT_EQ(a.violation.bound, b.violation.bound) << step;
+  EXPECT_TRUE(same_bits(a.violation.seconds, b.violation.seconds)) << step;
+  EXPECT_EQ(a.newton_iterations, b.newton_iterations) << step;
+  EXPECT_EQ(a.active_set_iterations, b.active_set_iterations) << step;
+  EXPECT_EQ(a.warm_start.empty(), b.warm_start.empty()) << step;
+}
+
+// Re-solving a strategy in place (resolve, which reuses its storage) gives what solve()
+// from its warm start gives, bit for bit, along a chain of solves as an outer search makes
+// them: small moves, moves that change the active set, an infeasible timetable (whose
+// result has no warm start: the next one is cold), another train, and a default strategy
+// (cold). Each answer is also checked against the forward integration of its controls.
+TEST(SingleTrainSolver, ResolveInPlaceGivesSolvesAnswerBitForBit) {
+  const Train tr = seed_train();
+  Train stronger = tr;
+  stronger.power_w_per_kg *= 1.1;
+  const SingleTrainSolver solver;
+  const std::vector<double> base(kSeedTimes.begin(), kSeedTimes.begin() + 5);
+  Strategy by_value = solver.solve(tr, kSeedTrack, TimeWindows::leader(base));
+  Strategy in_place = solver.solve(tr, kSeedTrack, TimeWindows::leader(base));
+  ASSERT_TRUE(in_place.ok());
+  Strategy fresh;  // a default strategy: resolve solves cold
+  int step = 0, changed_active = 0, infeasible = 0;
+  for (double shift : {0.5, -3.0, 7.0, -300.0, -30.0, 20.0, -5000.0, 400.0, 900.0, 2.0, -1.0}) {
+    for (int k = 0; k < 3; ++k, ++step) {
+      std::vector<double> s = base;
+      s[2] += shift + 0.7 * k;
+      s[1] += 0.3 * shift - 0.2 * k;
+      const Train& train = step % 7 == 6 ? stronger : tr;
+      const TimeWindows w = step % 2 == 0 ? TimeWindows::leader(s)
+                                          : TimeWindows::follower({0.0, s[1], s[2], s[3], s[4], s[4] + 1200.0});
+      const std::vector<int> before = in_place.active;
+      by_value = solver.solve(train, kSeedTrack, w, by_value.warm_start);
+      solver.resolve(train, kSeedTrack, w, in_place);
+      expect_same_strategy(in_place, by_value, step);
+      if (in_place.ok()) {
+        expect_forward_agrees(train, kSeedTrack, w, in_place);
+        changed_active += in_place.active != before ? 1 : 0;
+      } else {
+        infeasible += in_place.status == SolveStatus::kInfeasible ? 1 : 0;
+      }
+      solver.resolve(train, kSeedTrack, w, fresh);
+      expect_same_strategy(fresh, solver.solve(train, kSeedTrack, w), step);
+      fresh = Strategy{};
+    }
+  }
+  EXPECT_GT(changed_active, 0);
+  EXPECT_GT(infeasible, 0);
 }
 
 }  // namespace
