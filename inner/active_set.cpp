@@ -250,7 +250,7 @@ Strategy finish(const ChainContext& ctx, const PinnedChain& st, Evaluated& ev, S
   int first_section = 0;
   for (size_t b = 0; b < ev.blocks.size(); ++b) {
     const auto& bt = ev.blocks[b];
-    Block blk;
+    Block& blk = s.blocks.emplace_back();  // in place, as the phases (ChainContext::evaluate)
     blk.first_section = first_section;
     blk.last_section = b < st.pins.size() ? st.pins[b].signal - 1 : n - 1;
     blk.lambda = bt.lambda.value();
@@ -265,7 +265,6 @@ Strategy finish(const ChainContext& ctx, const PinnedChain& st, Evaluated& ev, S
       for (int k = blk.first_section; k <= blk.last_section; ++k) s.hold_speeds_mps[k] = blk.hold_speed_mps;
     }
     if (bt.brake_speed_mps > 0.0) s.brake_speed_mps = bt.brake_speed_mps;
-    s.blocks.push_back(blk);
     first_section = blk.last_section + 1;
   }
   for (size_t i = 0; i < st.pins.size(); ++i) {
@@ -381,8 +380,11 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     // Otherwise pin the most violated window. The most violated one of every block is a
     // candidate too: on a long line pinning them together in one Newton solve keeps the
     // work linear in the line's length instead of one full solve per window.
-    std::vector<Pin> per_block(st.pins.size() + 1, Pin{-1, BoundKind::kLatest, 0.0});
-    std::vector<double> block_worst(st.pins.size() + 1, options.window_tolerance_s);
+    // (In the workspace: no allocation per iteration.)
+    std::vector<Pin>& per_block = ctx.lease.get().per_block;
+    std::vector<double>& block_worst = ctx.lease.get().block_worst;
+    per_block.assign(st.pins.size() + 1, Pin{-1, BoundKind::kLatest, 0.0});
+    block_worst.assign(st.pins.size() + 1, options.window_tolerance_s);
     size_t block = 0;
     for (int j = 1; j < n; ++j) {
       if (block < st.pins.size() && st.pins[block].signal == j) {
@@ -424,7 +426,9 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     }
     if (add.signal < 0) {
       Strategy s = finish(ctx, st, ev, storage);
-      auto jacobian = carry_jacobian(ctx.newton_workspace, ctx.specs_for(st.pins));
+      std::vector<BlockSpec>& specs = ctx.lease.get().specs;
+      ctx.specs_for(st.pins, specs);
+      auto jacobian = carry_jacobian(ctx.newton_workspace, specs);
       if (recycle && s.ok()) {
         // (start, which recycle may be, is not read from here on: solve() reads it again
         // only after a result that is not optimal.)

@@ -53,6 +53,7 @@ struct Piece {
   double log_gap0 = kUnknownGap, log_gap1 = kUnknownGap;
 };
 
+// (A new field needs its default in TrajectoryBuilder::reset too.)
 struct BlockTrajectory {
   Jet lambda = constant(0.0), mu = constant(0.0);
   PhaseKind entry = PhaseKind::kPower;  // arc type at the block start (kPower or kCoast)
@@ -76,7 +77,32 @@ class TrajectoryBuilder {
                     BlockTrajectory& out)
       : integrals(integrals), train(integrals.train()), spec(spec), scale(scale), tol(tol),
         brake_exits(brake_exits), v_top(integrals.top_speed_mps()), t(out) {
-    t = BlockTrajectory{};
+    reset(t);
+  }
+  // `t` as BlockTrajectory{} leaves it, field by field: assigning a BlockTrajectory{} built
+  // on the stack stalls its copy on store-to-load forwarding (a few per cent of a warm solve).
+  static void reset(BlockTrajectory& t) {
+    t.lambda = constant(0.0);
+    t.mu = constant(0.0);
+    t.entry = PhaseKind::kPower;
+    t.exit = PhaseKind::kCoast;
+    t.hold_length_m = 0.0;
+    t.brake_speed_mps = 0.0;
+    for (Piece& p : t.pieces) {
+      p.kind = PhaseKind::kPower;
+      p.v0_mps = 0.0;
+      p.v1_mps = 0.0;
+      p.integrals.distance_m = 0.0;
+      p.integrals.time_s = 0.0;
+      p.integrals.energy = 0.0;
+      p.log_gap0 = kUnknownGap;
+      p.log_gap1 = kUnknownGap;
+    }
+    t.n_pieces = 0;
+    t.distance_m = constant(0.0);
+    t.time_s = constant(0.0);
+    t.energy = 0.0;
+    t.finite = true;
   }
 
   const PhaseIntegrals& integrals;

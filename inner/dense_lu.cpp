@@ -33,27 +33,27 @@ bool factorize_n(const BandMatrix& a, int n_run, double* lu, int* row_swap, int*
   for (int k = 0; k < n; ++k) {
     // The largest entry of the corner k.., k.., the first in column-major order on a tie:
     // the first column holding the largest, and its first row holding it.
+    // Its row is found in the same sweep (the first one holding the column's largest),
+    // not by a second search for the value.
     double biggest = -1.0;
-    int pc = k;
+    int pc = k, pr = k;
     for (int c = k; c < n; ++c) {
       const double* cc = col(c);
       double m = -1.0;
+      int rm = k;
       for (int r = k; r < n; ++r) {
         const double v = std::abs(cc[r]);
+        rm = v > m ? r : rm;
         m = v > m ? v : m;
       }
       if (m > biggest) {
         biggest = m;
         pc = c;
+        pr = rm;
       }
     }
     // A zero corner: rank k < n.
     if (!(biggest > 0.0)) return false;
-    int pr = k;
-    {
-      const double* cc = col(pc);
-      while (std::abs(cc[pr]) != biggest) ++pr;
-    }
     if (biggest > max_pivot) max_pivot = biggest;
     row_swap[k] = pr;
     col_swap[k] = pc;
@@ -86,9 +86,9 @@ template <int N>
 void solve_n(int n_run, const double* lu, const int* row_swap, const int* col_swap, double* x) {
   const int n = N > 0 ? N : n_run;
   auto at = [&](int r, int c) { return lu[static_cast<size_t>(c) * n + r]; };
-  for (int k = 0; k < n; ++k) {
-    if (row_swap[k] != k) std::swap(x[k], x[row_swap[k]]);
-  }
+  // The exchanges unconditionally (one of an entry with itself changes nothing): a branch
+  // on each costs more in mispredictions than the moves.
+  for (int k = 0; k < n; ++k) std::swap(x[k], x[row_swap[k]]);
   // Unit lower, then upper triangle, row by row: each entry takes the products in the
   // order a column sweep takes them, so the bits are the same, but it is
   // accumulated in a register instead of being stored and reloaded after every product
@@ -104,9 +104,7 @@ void solve_n(int n_run, const double* lu, const int* row_swap, const int* col_sw
     x[r] = acc / at(r, r);
   }
   // Undo the column exchanges: x = Q y with Q = T_0 T_1 ... T_{n-1}.
-  for (int k = n - 1; k >= 0; --k) {
-    if (col_swap[k] != k) std::swap(x[k], x[col_swap[k]]);
-  }
+  for (int k = n - 1; k >= 0; --k) std::swap(x[k], x[col_swap[k]]);
 }
 
 }  // namespace

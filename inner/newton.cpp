@@ -146,7 +146,7 @@ NewtonSummary solve_newton(const BlockModel& model, const NewtonOptions& options
   std::vector<BlockShape>& shapes_of_jacobian = ws.shapes_of_jacobian;
   BandMatrix& differences = ws.differences;
   auto factorise_entries = [&](const BandMatrix& jac) -> bool {
-    if (!jac.all_finite()) return false;
+    // (Both refuse a matrix with an entry that is not finite themselves.)
     return dense ? dense_lu.factorize(jac) : banded_lu.factorize(jac);
   };
   // The warm start's factorisation, with the time rows rescaled to this chain's times.

@@ -3,12 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace ttsep::detail {
 
 
 std::vector<BlockSpec> ChainContext::specs_for(const std::vector<Pin>& pins) const {
-    std::vector<BlockSpec> specs;
+  std::vector<BlockSpec> specs;
+  specs_for(pins, specs);
+  return specs;
+}
+
+void ChainContext::specs_for(const std::vector<Pin>& pins, std::vector<BlockSpec>& specs) const {
+    specs.clear();
     specs.reserve(pins.size() + 1);
     int k_prev = 0;
     double t_prev = windows.depart_s;
@@ -25,7 +32,6 @@ std::vector<BlockSpec> ChainContext::specs_for(const std::vector<Pin>& pins) con
       k_prev = k;
       t_prev = t;
     }
-    return specs;
   }
 
 namespace {
@@ -163,7 +169,10 @@ Evaluated ChainContext::evaluate(const PinnedChain& st, bool locate_signals) con
 }
 
 void ChainContext::evaluate(const PinnedChain& st, bool locate_signals, Evaluated& ev) const {
-    const BlockModel model = model_for(st.pins);
+    // The model only where a block is drawn: right after the Newton solve of this chain (the
+    // common case) its trajectories are known, and the model's specs would be built for nothing.
+    const int n_blocks = static_cast<int>(st.pins.size()) + 1;
+    std::optional<BlockModel> model;
     const int n = track.n_sections();
     ev.t.assign(n + 1, kNaN);
     ev.log_gap.assign(n + 1, kUnknownGap);
@@ -175,13 +184,14 @@ void ChainContext::evaluate(const PinnedChain& st, bool locate_signals, Evaluate
     double x = track.signals_m[0], t = windows.depart_s;
     const bool solved = converged.set && converged.z == st.z && converged.shapes == st.shapes &&
                         same_pins(converged.pins, st.pins) &&
-                        converged.trajectories.size() == static_cast<size_t>(model.n_blocks());
-    ev.blocks.reserve(model.n_blocks());
+                        converged.trajectories.size() == static_cast<size_t>(n_blocks);
+    if (!solved) model.emplace(model_for(st.pins));
+    ev.blocks.reserve(n_blocks);
     // A block has at most four pieces.
-    ev.phases.reserve(4 * static_cast<size_t>(model.n_blocks()));
-    ev.log_gaps.reserve(4 * static_cast<size_t>(model.n_blocks()));
-    for (int b = 0; b < model.n_blocks(); ++b) {
-      ev.blocks.push_back(solved ? converged.trajectories[b] : model.trajectory(b, st.z, st.shapes[b]));
+    ev.phases.reserve(4 * static_cast<size_t>(n_blocks));
+    ev.log_gaps.reserve(4 * static_cast<size_t>(n_blocks));
+    for (int b = 0; b < n_blocks; ++b) {
+      ev.blocks.push_back(solved ? converged.trajectories[b] : model->trajectory(b, st.z, st.shapes[b]));
       const auto& bt = ev.blocks.back();
       ev.energy += bt.energy;
       for (int p = 0; p < bt.n_pieces; ++p) {
@@ -190,7 +200,9 @@ void ChainContext::evaluate(const PinnedChain& st, bool locate_signals, Evaluate
         if (pc.kind == PhaseKind::kWait &&
             pc.integrals.time_s <= tol.wait_time_rel * std::max(1.0, journey_time_s()))
           continue;
-        Phase ph;
+        // Built in place: a copy of a phase put together on the stack stalls on its
+        // store-to-load forwarding (its scalar stores read back as vectors).
+        Phase& ph = ev.phases.emplace_back();
         ph.kind = pc.kind;
         ph.x_start_m = x;
         ph.t_start_s = t;
@@ -201,12 +213,11 @@ void ChainContext::evaluate(const PinnedChain& st, bool locate_signals, Evaluate
         ph.x_end_m = x;
         ph.t_end_s = t;
         ph.energy = pc.integrals.energy;
-        ev.phases.push_back(ph);
         ev.log_gaps.emplace_back(pc.log_gap0, pc.log_gap1);
       }
       // Each block ends exactly at its signal and pinned time: Newton leaves a residual
       // below its tolerance there, which must not show as 143999.99999997 m in the output.
-      const bool last_block = b + 1 == model.n_blocks();
+      const bool last_block = b + 1 == n_blocks;
       x = track.signals_m[last_block ? n : st.pins[b].signal];
       t = last_block ? windows.arrive_s : st.pins[b].time_s;
       if (bt.n_pieces > 0) {

@@ -82,8 +82,12 @@ struct ConvergedChain {
 struct SolveWorkspace {
   NewtonWorkspace newton;
   ConvergedChain converged;
-  // The active-set loop's evaluation (written before it is read by every solve).
+  // The active-set loop's evaluation, its candidates per block and the specs of its final
+  // chain (each written before it is read by every solve).
   Evaluated evaluated;
+  std::vector<Pin> per_block;
+  std::vector<double> block_worst;
+  std::vector<BlockSpec> specs;
   std::atomic<bool> in_use{false};
 };
 
@@ -166,6 +170,8 @@ class ChainContext {
   double coord(double v) const { return coord_of(v, v_top); }
   double journey_time_s() const { return windows.arrive_s - windows.depart_s; }
   std::vector<BlockSpec> specs_for(const std::vector<Pin>& pins) const;
+  // The same into `specs` (its storage reused).
+  void specs_for(const std::vector<Pin>& pins, std::vector<BlockSpec>& specs) const;
   BlockModel model_for(const std::vector<Pin>& pins) const {
     return BlockModel(integrals, tol, specs_for(pins), brake_exits);
   }

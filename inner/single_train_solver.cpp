@@ -97,9 +97,9 @@ Strategy SingleTrainSolver::solve_with_retries(const Train& train, const Track& 
   for (int j = 1; j < track.n_sections(); ++j) any_latest = any_latest || windows.has_latest(j);
   if (any_latest) {
     Strategy b = solve_once(train, track, windows, cold, true);
-    if (b.ok()) return b;
+    if (b.ok()) s = std::move(b);
   }
-  return s;
+  return s;  // (every return returns s: the result is built in place, not moved out)
 }
 
 Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
