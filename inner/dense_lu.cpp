@@ -30,26 +30,40 @@ bool factorize_n(const BandMatrix& a, int n_run, double* lu, int* row_swap, int*
   }
   if (!finite) return false;
   double max_pivot = 0.0;
+  // With the size known, each column's largest entry below the pivot row (and its first row
+  // holding it) is taken while the elimination writes the column, for the next step's
+  // search: the same pivots without a second sweep over the corner.
+  constexpr bool kFused = N > 0;
+  double col_max[N > 0 ? N : 1];
+  int col_row[N > 0 ? N : 1];
   for (int k = 0; k < n; ++k) {
     // The largest entry of the corner k.., k.., the first in column-major order on a tie:
     // the first column holding the largest, and its first row holding it.
-    // Its row is found in the same sweep (the first one holding the column's largest),
-    // not by a second search for the value.
     double biggest = -1.0;
     int pc = k, pr = k;
-    for (int c = k; c < n; ++c) {
-      const double* cc = col(c);
-      double m = -1.0;
-      int rm = k;
-      for (int r = k; r < n; ++r) {
-        const double v = std::abs(cc[r]);
-        rm = v > m ? r : rm;
-        m = v > m ? v : m;
+    if (kFused && k > 0) {
+      for (int c = k; c < n; ++c) {
+        if (col_max[c] > biggest) {
+          biggest = col_max[c];
+          pc = c;
+          pr = col_row[c];
+        }
       }
-      if (m > biggest) {
-        biggest = m;
-        pc = c;
-        pr = rm;
+    } else {
+      for (int c = k; c < n; ++c) {
+        const double* cc = col(c);
+        double m = -1.0;
+        int rm = k;
+        for (int r = k; r < n; ++r) {
+          const double v = std::abs(cc[r]);
+          rm = v > m ? r : rm;
+          m = v > m ? v : m;
+        }
+        if (m > biggest) {
+          biggest = m;
+          pc = c;
+          pr = rm;
+        }
       }
     }
     // A zero corner: rank k < n.
@@ -71,7 +85,20 @@ bool factorize_n(const BandMatrix& a, int n_run, double* lu, int* row_swap, int*
     for (int c = k + 1; c < n; ++c) {
       double* cc = col(c);
       const double ukc = cc[k];
-      for (int r = k + 1; r < n; ++r) cc[r] -= ck[r] * ukc;
+      if (kFused) {
+        double m = -1.0;
+        int rm = k + 1;
+        for (int r = k + 1; r < n; ++r) {
+          cc[r] -= ck[r] * ukc;
+          const double v = std::abs(cc[r]);
+          rm = v > m ? r : rm;
+          m = v > m ? v : m;
+        }
+        col_max[c] = m;
+        col_row[c] = rm;
+      } else {
+        for (int r = k + 1; r < n; ++r) cc[r] -= ck[r] * ukc;
+      }
     }
   }
   // Eigen's default threshold for the rank: n epsilon times the largest pivot.

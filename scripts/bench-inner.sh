@@ -44,6 +44,7 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
         scale = {"ms": 1000.0, "ns": 0.001}.get(b["time_unit"], 1.0)
         med[b["run_name"]] = b["cpu_time"] * scale
 rows = [("seed J1 + J2, warm", "BM_SeedTwoTrainEvaluationWarm", "13.5-18 us", 5.0),
+        ("seed J1 + J2, warm, re-solved in place (resolve)", "BM_SeedTwoTrainEvaluationWarmInPlace", "-", 5.0),
         ("seed J1 + J2, cold", "BM_SeedTwoTrainEvaluation", "88-115 us", None),
         ("4-section single train, cold", "BM_SingleTrainSections/4", "1.7 ms", 100.0),
         ("64-section single train, cold", "BM_SingleTrainSections/64", "2.1 ms", None),
@@ -53,7 +54,7 @@ print("|---|---|---|---|---|")
 for label, name, before, target in rows:
     t = med.get(name)
     now = f"{t:.1f}" if t is not None else "-"
-    met = "" if target is None or t is None else ("yes" if t <= target else f"no ({t / target:.1f}x)")
+    met = "" if target is None or t is None else ("yes" if t <= target else f"no ({t / target:.2f}x)")
     print(f"| {label} | {before} | {now} | {'-' if target is None else f'{target:g}'} | {met} |")
 c4, c64 = med.get("BM_SingleTrainSections/4"), med.get("BM_SingleTrainSections/64")
 if c4 and c64:
