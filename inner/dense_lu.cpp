@@ -30,30 +30,44 @@ bool factorize_n(const BandMatrix& a, int n_run, double* lu, int* row_swap, int*
   }
   if (!finite) return false;
   double max_pivot = 0.0;
+  // With the size known, each column's largest entry below the pivot row (and its first row
+  // holding it) is taken while the elimination writes the column, for the next step's
+  // search: the same pivots without a second sweep over the corner.
+  constexpr bool kFused = N > 0;
+  double col_max[N > 0 ? N : 1];
+  int col_row[N > 0 ? N : 1];
   for (int k = 0; k < n; ++k) {
     // The largest entry of the corner k.., k.., the first in column-major order on a tie:
     // the first column holding the largest, and its first row holding it.
     double biggest = -1.0;
-    int pc = k;
-    for (int c = k; c < n; ++c) {
-      const double* cc = col(c);
-      double m = -1.0;
-      for (int r = k; r < n; ++r) {
-        const double v = std::abs(cc[r]);
-        m = v > m ? v : m;
+    int pc = k, pr = k;
+    if (kFused && k > 0) {
+      for (int c = k; c < n; ++c) {
+        if (col_max[c] > biggest) {
+          biggest = col_max[c];
+          pc = c;
+          pr = col_row[c];
+        }
       }
-      if (m > biggest) {
-        biggest = m;
-        pc = c;
+    } else {
+      for (int c = k; c < n; ++c) {
+        const double* cc = col(c);
+        double m = -1.0;
+        int rm = k;
+        for (int r = k; r < n; ++r) {
+          const double v = std::abs(cc[r]);
+          rm = v > m ? r : rm;
+          m = v > m ? v : m;
+        }
+        if (m > biggest) {
+          biggest = m;
+          pc = c;
+          pr = rm;
+        }
       }
     }
     // A zero corner: rank k < n.
     if (!(biggest > 0.0)) return false;
-    int pr = k;
-    {
-      const double* cc = col(pc);
-      while (std::abs(cc[pr]) != biggest) ++pr;
-    }
     if (biggest > max_pivot) max_pivot = biggest;
     row_swap[k] = pr;
     col_swap[k] = pc;
@@ -71,7 +85,20 @@ bool factorize_n(const BandMatrix& a, int n_run, double* lu, int* row_swap, int*
     for (int c = k + 1; c < n; ++c) {
       double* cc = col(c);
       const double ukc = cc[k];
-      for (int r = k + 1; r < n; ++r) cc[r] -= ck[r] * ukc;
+      if (kFused) {
+        double m = -1.0;
+        int rm = k + 1;
+        for (int r = k + 1; r < n; ++r) {
+          cc[r] -= ck[r] * ukc;
+          const double v = std::abs(cc[r]);
+          rm = v > m ? r : rm;
+          m = v > m ? v : m;
+        }
+        col_max[c] = m;
+        col_row[c] = rm;
+      } else {
+        for (int r = k + 1; r < n; ++r) cc[r] -= ck[r] * ukc;
+      }
     }
   }
   // Eigen's default threshold for the rank: n epsilon times the largest pivot.
@@ -86,9 +113,9 @@ template <int N>
 void solve_n(int n_run, const double* lu, const int* row_swap, const int* col_swap, double* x) {
   const int n = N > 0 ? N : n_run;
   auto at = [&](int r, int c) { return lu[static_cast<size_t>(c) * n + r]; };
-  for (int k = 0; k < n; ++k) {
-    if (row_swap[k] != k) std::swap(x[k], x[row_swap[k]]);
-  }
+  // The exchanges unconditionally (one of an entry with itself changes nothing): a branch
+  // on each costs more in mispredictions than the moves.
+  for (int k = 0; k < n; ++k) std::swap(x[k], x[row_swap[k]]);
   // Unit lower, then upper triangle, row by row: each entry takes the products in the
   // order a column sweep takes them, so the bits are the same, but it is
   // accumulated in a register instead of being stored and reloaded after every product
@@ -104,9 +131,7 @@ void solve_n(int n_run, const double* lu, const int* row_swap, const int* col_sw
     x[r] = acc / at(r, r);
   }
   // Undo the column exchanges: x = Q y with Q = T_0 T_1 ... T_{n-1}.
-  for (int k = n - 1; k >= 0; --k) {
-    if (col_swap[k] != k) std::swap(x[k], x[col_swap[k]]);
-  }
+  for (int k = n - 1; k >= 0; --k) std::swap(x[k], x[col_swap[k]]);
 }
 
 }  // namespace
