@@ -332,6 +332,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
   // active-set-cycle-fleet-middle.toml). The second time a pair comes up the window goes in
   // against an old pin instead (the exchange releases the nearest one first).
   std::vector<std::vector<Pin>> tried_adds;
+  int repeated_exchanges = 0;  // adds of a window tried before, made by exchange
   const auto same_pins = [](const std::vector<Pin>& a, const std::vector<Pin>& b) {
     return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Pin& p, const Pin& q) {
       return p.signal == q.signal && p.bound == q.bound;
@@ -419,6 +420,7 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
     const bool repeated = std::any_of(tried_adds.begin(), tried_adds.end(),
                                       [&](const std::vector<Pin>& t) { return same_pins(t, attempt); });
     if (repeated) {
+      ++repeated_exchanges;
       if (!ops.exchange_pin(st, add))
         return failed(SolveStatus::kNotConverged,
                       "the window at signal " + std::to_string(add.signal) +
@@ -426,18 +428,35 @@ Strategy solve_active_set(const SingleTrainSolver::Options& options, const Train
       continue;
     }
     tried_adds.push_back(std::move(attempt));
+    ops.watch(add);
     if (!ops.add_pin(st, add)) {
       // As for a release: from a warm start a rebuild is the cold path's job (solve()).
       if (warm) return failed(SolveStatus::kNotConverged, "warm start too far off");
+      // Where the fallbacks fail too, the message names how far this first add got.
+      const AddStall first_add = ops.stall();
       std::vector<Pin> pins = st.pins;
       pins.push_back(add);
       sort_by_signal(pins);
       if (!ops.build(st, pins) && !ops.add_pin(st, add, true) && !ops.exchange_pin(st, add))
         return failed(SolveStatus::kNotConverged, "could not impose the window at signal " +
-                                                    std::to_string(add.signal));
+                                                    std::to_string(add.signal) + " (" + first_add.describe() +
+                                                    (first_add.theta < 0.0 && ops.stall().theta >= 0.0
+                                                         ? "; later adds: " + ops.stall().describe()
+                                                         : std::string()) +
+                                                    ")");
     }
   }
-  return failed(SolveStatus::kNotConverged, "active-set iteration limit reached");
+  // Named where the loop went round in exchanges: each window it adds cannot be held with
+  // the pins there, and the exchange swaps one for the other (a cycle of active sets).
+  std::ostringstream why;
+  why << "active-set iteration limit reached";
+  if (repeated_exchanges > 0) {
+    why << " (" << repeated_exchanges
+        << " adds of a window tried before went in by exchange; the last active set:";
+    for (const Pin& p : st.pins) why << " " << p.signal << (p.bound == BoundKind::kLatest ? "L" : "E");
+    why << ")";
+  }
+  return failed(SolveStatus::kNotConverged, why.str());
 }
 
 Strategy solve_pinned(const SingleTrainSolver::Options& options, const Train& train,

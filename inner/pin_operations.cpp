@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "inner/single_journey.hpp"
 
@@ -18,6 +19,25 @@ int position_of(const std::vector<Pin>& pins, int signal) {
 }
 
 }  // namespace
+
+std::string AddStall::describe() const {
+  std::ostringstream o;
+  auto letter = [](BoundKind b) { return b == BoundKind::kLatest ? 'L' : 'E'; };
+  if (theta < 0.0) {
+    o << "pin " << signal << letter(bound) << ": no continuation converged";
+    return o.str();
+  }
+  o.precision(6);
+  o << "pin " << signal << letter(bound) << ", furthest " << theta << " of the move:";
+  for (size_t b = 0; b < shapes.size(); ++b) {
+    if (b > 0 && b - 1 < pins.size())
+      o << " " << pins[b - 1].signal << letter(pins[b - 1].bound)
+        << (static_cast<int>(b) == pos + 1 ? "*" : "");
+    o << " " << to_string(shapes[b]);
+  }
+  o << ", sigma after " << sigma_after;
+  return o.str();
+}
 
 // The split block's two halves start from its line with their speeds scaled by how much
 // their time changes, which puts the guess on the side of the hold-through kink that the
@@ -306,6 +326,13 @@ bool PinOperations::add_pin(PinnedChain& st, const Pin& pin, bool pair_starts) {
         good = trial;
         theta_ok = theta;
         step *= 2.0;
+        if (pin.signal == stall_.signal && pin.bound == stall_.bound && theta > stall_.theta) {
+          stall_.theta = theta;
+          stall_.pos = pos;
+          stall_.pins = good.pins;
+          stall_.shapes = good.shapes;
+          stall_.sigma_after = good.z.sigma(pos + 1);
+        }
       } else {
         step *= 0.5;
       }

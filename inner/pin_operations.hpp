@@ -6,15 +6,39 @@
 // Pontryagin's conditions hold). Each leaves the chain unchanged when it fails.
 
 #include <initializer_list>
+#include <string>
 #include <vector>
 
 #include "inner/pinned_chain.hpp"
 
 namespace ttsep::detail {
 
+// How far the adds of one pin got before they gave up: the state the continuations in its
+// time reached furthest (a failure's mechanism, named in the solve's message; no answer
+// depends on it).
+struct AddStall {
+  int signal = -1;      // the pin being added (-1: none recorded)
+  BoundKind bound = BoundKind::kLatest;
+  double theta = -1.0;  // furthest fraction of the move from the natural time (-1: none)
+  int pos = 0;          // the block before the pin in `shapes`
+  std::vector<Pin> pins;  // the chain's pins there, the new one included
+  std::vector<BlockShape> shapes;
+  double sigma_after = 0.0;  // sigma of the block after the pin there
+  // "pin 3E, furthest 0.9993 of the move: tangent 2E tangent 3E* peak, sigma after -523"
+  std::string describe() const;
+};
+
 class PinOperations {
  public:
   explicit PinOperations(ChainContext& ctx) : ctx_(ctx) {}
+
+  // The adds of `pin` from here on record how far they got (stall()).
+  void watch(const Pin& pin) {
+    stall_ = AddStall{};
+    stall_.signal = pin.signal;
+    stall_.bound = pin.bound;
+  }
+  const AddStall& stall() const { return stall_; }
 
   // Splits the block holding signal `pin.signal`, moving its time from the current
   // trajectory's to the pinned one by continuation when one step is too far.
@@ -64,6 +88,7 @@ class PinOperations {
   bool switch_shape(PinnedChain& trial, const PinnedChain& good, std::initializer_list<int> blocks);
 
   ChainContext& ctx_;
+  AddStall stall_;
 };
 
 }  // namespace ttsep::detail

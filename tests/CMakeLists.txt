@@ -337,13 +337,21 @@ set_tests_properties(cli_campaign_kill_resume cli_output_faults PROPERTIES LABEL
 ttsep_cli_test_exe(random_windows_tool_runs $<TARGET_FILE:ttsep_random_windows>
                    "--seed|3|--scenarios|4|--sets|10|--threads|1|--out-dir|${CMAKE_CURRENT_BINARY_DIR}/random_windows_out"
                    "0|1" "-DSTDOUT_REGEX=\"window_sets\": 40")
-# Zero not_converged on feasible input, on a seeded sample of 2,000 window sets. Disabled
-# until the classes listed in README "Random campaign" are solved (it fails on them today);
-# run it with `ctest -R random_windows_sample` after removing DISABLED, or run the command.
-add_test(NAME random_windows_sample
-         COMMAND ttsep_random_windows --seed 2 --scenarios 40 --sets 50 --threads 1
-                 --out-dir ${CMAKE_CURRENT_BINARY_DIR}/random_windows_sample --json -)
-set_tests_properties(random_windows_sample PROPERTIES LABELS random_campaign TIMEOUT 900 DISABLED TRUE)
+# The seeded sample of 2,000 window sets (4,000 solves): every solve optimal and passing the
+# tool's checks, except failures of the one documented class (--allow-known: a follower
+# not_converged whose earliest time within 1 ms of its latest-run bound stalls with the final
+# block a peak; README "Known limitations" of the inner solver, with its rate). Any other
+# failure, or an optimal answer failing a check, fails the test (the tool exits 1).
+ttsep_cli_test_exe(random_windows_sample $<TARGET_FILE:ttsep_random_windows>
+                   "--seed|2|--scenarios|40|--sets|50|--threads|1|--allow-known|--json|-|--out-dir|${CMAKE_CURRENT_BINARY_DIR}/random_windows_sample"
+                   0 "-DSTDOUT_REGEX=\"window_sets\": 2000" "-DSTDOUT_NOT_REGEX=wrong_optimal|\"infeasible\"")
+set_tests_properties(random_windows_sample PROPERTIES LABELS random_campaign TIMEOUT 900)
+# The mechanism the documented class is recognised by: the failing follower's message names
+# the chain its continuation stalled in, the final block after the new pin a peak.
+ttsep_cli_test(random_windows_known_class_message
+               "solve|${CMAKE_CURRENT_SOURCE_DIR}/random_windows/known-within-1ms-follower-top-speed.toml" 1
+               "-DSTDERR_REGEX=could not impose the window at signal 7 \\(pin 7E, furthest 0\\.[0-9]+ of the move: [a-z_ 0-9EL]* 7E\\* peak, sigma after -[0-9]")
+set_tests_properties(random_windows_known_class_message PROPERTIES LABELS random_campaign)
 # Reproducers: fixed ones must stay solved; the known ones are disabled until their class is.
 file(GLOB TTSEP_RANDOM_WINDOWS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/random_windows/*.toml)
 foreach(file ${TTSEP_RANDOM_WINDOWS_FILES})

@@ -62,6 +62,7 @@ const char* to_string(Mode m) {
 
 struct Options {
   std::uint64_t seed = 1;
+  int first_scenario = 0;  // scenarios first_scenario .. first_scenario + scenarios - 1
   int scenarios = 500;
   int sets = 200;  // window sets per scenario
   int threads = 2;
@@ -71,6 +72,8 @@ struct Options {
   std::string json_path = "-";
   std::string csv_path;  // one row per failure; empty: none
   std::string answers_path;  // one row per solve (status, energy); empty: none
+  // Failures of the documented class (known_class()) do not fail the run: counted apart.
+  bool allow_known = false;
 };
 
 struct Line {
@@ -326,9 +329,56 @@ std::string check_answer(const Strategy& st, const Train& tr, const Track& tk,
   return "";
 }
 
+// The documented class of unsolved input (README "Inner solver: known limits",
+// docs/inner-solver.md "Robustness"), by what the failing solve says and where its windows
+// lie: a follower ends not_converged because the window at signal k could not be imposed;
+// the first add of that window got part of the way by continuation and stalled with the
+// final block after the new pin a peak (the message names the chain it reached,
+// "... kE* peak, sigma after ..."); and that earliest time s_{k+1} lies within 1 ms of (not
+// on) the follower's bound for it, the latest run's time at x_k. Empty: not in the class.
+constexpr const char* kKnownClass = "follower_final_peak_within_1ms";
+
+// The signal k of "could not impose the window at signal k" (-1: another message).
+int unimposed_signal(const std::string& message) {
+  const std::string head = "could not impose the window at signal ";
+  if (message.compare(0, head.size(), head) != 0) return -1;
+  try {
+    return std::stoi(message.substr(head.size()));
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+// How far the train's window at signal k lies inside its own bound: a leader's latest time
+// s_k above its fastest run's time at x_k, a follower's earliest time s_{k+1} below its latest
+// run's (a wait at x_0, then the fastest run). The follower's window at x_{n-1} is the
+// leader's arrival s_n, fixed by the scenario (not one of the free times the tool's
+// distance classes measure). NaN where k is not a window of the train.
+double window_bound_distance(const Line& l, const std::vector<double>& s, const std::string& train,
+                             int k) {
+  const int n = l.track.n_sections();
+  if (k < 1 || k > n - 1) return std::nan("");
+  if (train == "leader") return s[k] - l.fast1.signal_times_s[k];
+  return l.depart + l.t2 - l.fast2.signal_times_s[n] + l.fast2.signal_times_s[k] - s[k + 1];
+}
+std::string known_class(const Line& l, const std::vector<double>& s, const std::string& train,
+                        const std::string& cls, const std::string& message) {
+  if (train != "follower" || cls != "not_converged") return "";
+  const int k = unimposed_signal(message);
+  if (k < 0) return "";
+  const std::string stall = "pin " + std::to_string(k) + "E, furthest ";
+  const std::string peak = " " + std::to_string(k) + "E* peak, sigma after ";
+  if (message.find(stall) == std::string::npos || message.find(peak) == std::string::npos)
+    return "";
+  const double distance_s = window_bound_distance(l, s, train, k);
+  return distance_s > 0.0 && distance_s <= 1e-3 ? kKnownClass : "";
+}
+
 struct Failure {
   int scenario = 0, set = 0;
   std::string train, cls, mode, message, kind;
+  std::string known;  // the documented class it falls in (empty: none)
+  double window_distance_s = std::nan("");  // of the window that could not be imposed
   double distance_s = 0.0;
   std::string toml;
 };
@@ -338,6 +388,7 @@ struct Tally {
   std::map<std::string, long> classes;                        // per train solve
   std::map<std::string, std::map<std::string, long>> by_mode;  // mode -> class -> count
   std::map<std::string, long> failures_by_distance;           // distance bucket -> count
+  std::map<std::string, long> known;                          // documented class -> count
   std::vector<Failure> failures;
   // Every solve's answer (with --answers): to compare two builds of the solver.
   struct Answer {
@@ -355,6 +406,7 @@ struct Tally {
     for (auto& [m, c] : o.by_mode)
       for (auto& [k, v] : c) by_mode[m][k] += v;
     for (auto& [k, v] : o.failures_by_distance) failures_by_distance[k] += v;
+    for (auto& [k, v] : o.known) known[k] += v;
     failures.insert(failures.end(), o.failures.begin(), o.failures.end());
     answers.insert(answers.end(), o.answers.begin(), o.answers.end());
   }
@@ -425,6 +477,9 @@ void run_scenario(const Options& opt, int k, const SingleTrainSolver& solver, Ta
       Failure f;
       f.scenario = k, f.set = i, f.train = r.name, f.cls = cls, f.mode = to_string(mode);
       f.message = message, f.kind = l.kind, f.distance_s = dist;
+      f.known = known_class(l, *s, f.train, cls, message);
+      f.window_distance_s = window_bound_distance(l, *s, f.train, unimposed_signal(message));
+      if (!f.known.empty()) ++t.known[f.known];
       std::ostringstream c;
       c << "# " << f.train << " " << cls << ": \"" << message << "\"\n# ttsep_random_windows --seed "
         << opt.seed << ": scenario " << k << ", window set " << i << " (" << f.mode
@@ -439,6 +494,7 @@ void run_scenario(const Options& opt, int k, const SingleTrainSolver& solver, Ta
 nlohmann::json summary_json(const Options& opt, const Tally& t) {
   nlohmann::json j;
   j["seed"] = opt.seed;
+  j["first_scenario"] = opt.first_scenario;
   j["scenarios"] = opt.scenarios;
   j["sets_per_scenario"] = opt.sets;
   j["window_sets"] = t.sets;
@@ -448,6 +504,12 @@ nlohmann::json summary_json(const Options& opt, const Tally& t) {
   j["failures_by_bound_distance"] = t.failures_by_distance;
   j["failures"] = t.failures.size();
   j["failure_rate"] = t.solves ? static_cast<double>(t.failures.size()) / t.solves : 0.0;
+  // Of the failures, those in the documented class, and those outside it (any optimal
+  // answer that fails a check among them).
+  long known = 0;
+  for (const auto& [k, v] : t.known) known += v;
+  j["known_class_failures"] = t.known;
+  j["failures_outside_known_class"] = static_cast<long>(t.failures.size()) - known;
   j["forward_checks"] = t.forward_checks;
   j["redrawn_sets"] = t.redrawn;
   j["redrawn_lines"] = t.skipped_lines;
@@ -470,6 +532,10 @@ int main(int argc, char** argv) {
                "feasibility bounds must be solved"};
   app.add_option("--seed", opt.seed, "random seed");
   app.add_option("--scenarios", opt.scenarios, "random scenarios")->check(CLI::Range(1, 100000000));
+  app.add_option("--first-scenario", opt.first_scenario,
+                 "number of the first scenario (each is drawn from (seed, its number) alone: a "
+                 "campaign's scenario K is rerun with --first-scenario K --scenarios 1)")
+      ->check(CLI::Range(0, 100000000));
   app.add_option("--sets", opt.sets, "window sets per scenario")->check(CLI::Range(1, 100000000));
   app.add_option("--threads", opt.threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   app.add_option("--forward-every", opt.forward_every,
@@ -482,6 +548,10 @@ int main(int argc, char** argv) {
   app.add_option("--csv", opt.csv_path, "one CSV row per failure");
   app.add_option("--answers", opt.answers_path,
                  "one CSV row per solve: status and energy (to compare two builds)");
+  app.add_flag("--allow-known", opt.allow_known,
+               std::string("exit 0 when every failure is of the documented class ") + kKnownClass +
+                   " (a follower not_converged whose earliest time within 1 ms of its latest-run"
+                   " bound stalls with the final block a peak); any other failure still fails");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -497,7 +567,8 @@ int main(int argc, char** argv) {
   std::vector<std::thread> pool;
   for (int w = 0; w < threads; ++w) {
     pool.emplace_back([&, w] {
-      for (int k; (k = next.fetch_add(1)) < opt.scenarios;) run_scenario(opt, k, solver, tallies[w]);
+      for (int k; (k = next.fetch_add(1)) < opt.scenarios;)
+        run_scenario(opt, opt.first_scenario + k, solver, tallies[w]);
     });
   }
   for (auto& th : pool) th.join();
@@ -536,10 +607,13 @@ int main(int argc, char** argv) {
   }
   if (!opt.csv_path.empty()) {
     std::ofstream out(opt.csv_path);
-    out << "scenario,set,train,class,mode,bound_distance_s,kind,message\n";
+    out << "scenario,set,train,class,mode,bound_distance_s,window_bound_distance_s,known_class,"
+           "kind,message\n";
     for (const auto& f : total.failures)
       out << f.scenario << "," << f.set << "," << f.train << "," << f.cls << "," << f.mode << ","
-          << number(f.distance_s) << "," << csv_field(f.kind) << "," << csv_field(f.message) << "\n";
+          << number(f.distance_s) << "," << number(f.window_distance_s) << "," << f.known << ","
+          << csv_field(f.kind) << ","
+          << csv_field(f.message) << "\n";
     if (!out) {
       std::cerr << "ttsep_random_windows: error: --csv: cannot write " << opt.csv_path << "\n";
       return 2;
@@ -573,5 +647,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  return total.failures.empty() ? 0 : 1;
+  long outside = static_cast<long>(total.failures.size());
+  for (const auto& [k, v] : total.known) outside -= v;
+  return (opt.allow_known ? outside == 0 : total.failures.empty()) ? 0 : 1;
 }
