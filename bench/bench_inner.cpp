@@ -30,8 +30,11 @@ void BM_SeedTwoTrainEvaluation(benchmark::State& state) {
 BENCHMARK(BM_SeedTwoTrainEvaluation)->Unit(benchmark::kMicrosecond);
 
 // As inside an outer search: each evaluation moves the free times a little and restarts
-// both trains from the previous evaluation's strategies.
-void BM_SeedTwoTrainEvaluationWarm(benchmark::State& state) {
+// both trains from the previous evaluation's strategies, either as new results from their warm
+// starts (solve) or re-solved in place (SingleTrainSolver::resolve: the new result takes over
+// the old one's storage, as an evaluation loop that keeps one strategy per train would). Both
+// give the same answers.
+void seed_two_train_warm_loop(benchmark::State& state, bool in_place) {
   const Train tr{3.0, 0.3, 6.75e-3, 0.0, 5e-5};
   const Track tk{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
   std::vector<double> s{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0};
@@ -43,33 +46,21 @@ void BM_SeedTwoTrainEvaluationWarm(benchmark::State& state) {
     std::vector<double> t = s;
     t[2] += 5.0 * std::sin(0.7 * static_cast<double>(k));
     t[3] += 5.0 * std::cos(0.3 * static_cast<double>(k++));
-    lead = solver.solve(tr, tk, TimeWindows::leader({t.begin(), t.begin() + 5}), lead.warm_start);
-    follow = solver.solve(tr, tk, TimeWindows::follower(t), follow.warm_start);
+    const TimeWindows lw = TimeWindows::leader({t.begin(), t.begin() + 5});
+    const TimeWindows fw = TimeWindows::follower(t);
+    if (in_place) {
+      solver.resolve(tr, tk, lw, lead);
+      solver.resolve(tr, tk, fw, follow);
+    } else {
+      lead = solver.solve(tr, tk, lw, lead.warm_start);
+      follow = solver.solve(tr, tk, fw, follow.warm_start);
+    }
     benchmark::DoNotOptimize(lead.energy + follow.energy);
   }
 }
+void BM_SeedTwoTrainEvaluationWarm(benchmark::State& state) { seed_two_train_warm_loop(state, false); }
 BENCHMARK(BM_SeedTwoTrainEvaluationWarm)->Unit(benchmark::kMicrosecond);
-
-// The same, each train's strategy re-solved in place (SingleTrainSolver::resolve), as an
-// evaluation loop that keeps one strategy per train would: the new result takes over the old
-// one's storage. The same answers as BM_SeedTwoTrainEvaluationWarm.
-void BM_SeedTwoTrainEvaluationWarmInPlace(benchmark::State& state) {
-  const Train tr{3.0, 0.3, 6.75e-3, 0.0, 5e-5};
-  const Track tk{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
-  std::vector<double> s{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0};
-  const SingleTrainSolver solver;
-  Strategy lead = solver.solve(tr, tk, TimeWindows::leader({s.begin(), s.begin() + 5}));
-  Strategy follow = solver.solve(tr, tk, TimeWindows::follower(s));
-  long k = 0;
-  for (auto _ : state) {
-    std::vector<double> t = s;
-    t[2] += 5.0 * std::sin(0.7 * static_cast<double>(k));
-    t[3] += 5.0 * std::cos(0.3 * static_cast<double>(k++));
-    solver.resolve(tr, tk, TimeWindows::leader({t.begin(), t.begin() + 5}), lead);
-    solver.resolve(tr, tk, TimeWindows::follower(t), follow);
-    benchmark::DoNotOptimize(lead.energy + follow.energy);
-  }
-}
+void BM_SeedTwoTrainEvaluationWarmInPlace(benchmark::State& state) { seed_two_train_warm_loop(state, true); }
 BENCHMARK(BM_SeedTwoTrainEvaluationWarmInPlace)->Unit(benchmark::kMicrosecond);
 
 using bench::Line;
