@@ -14,7 +14,9 @@
 // forward (tests/forward_integration.hpp).
 //
 // Results depend on --seed, --scenarios and --sets only, never on --threads: scenario k is
-// drawn from its own generator seeded by (seed, k).
+// drawn from its own generator seeded by (seed, k). Each failure is also tested against the
+// one documented class of unsolved input (known_class(), from the failing solve's message and
+// the window's distance to its bound); with --allow-known those do not fail the run.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
