@@ -896,6 +896,86 @@ TEST(GradedTrack, BindingWindowOnALineWithASpeedLimit) {
   }
 }
 
+// Every limit kept on a level line: each phase's speed is monotone, so its highest speed on each
+// limit's stretch is at an end of the part inside it; where a phase crosses a limit change, its
+// speed there from the level closed forms (the distance of a power, coast or brake arc is
+// monotone in its end speed: bisection).
+void expect_keeps_the_limits(const Train& train, const Track& track, const Strategy& st) {
+  ASSERT_TRUE(track.is_level());
+  const PhaseIntegrals I(train);
+  auto speed_at = [&](const Phase& ph, double x) {
+    if (ph.kind == PhaseKind::kHold) return ph.v_start_mps;
+    auto dist = [&](double v) {
+      return ph.kind == PhaseKind::kPower ? I.power(ph.v_start_mps, v).distance_m
+             : ph.kind == PhaseKind::kCoast ? I.coast(ph.v_start_mps, v).distance_m
+                                            : I.brake(ph.v_start_mps, v).distance_m;
+    };
+    double lo = std::min(ph.v_start_mps, ph.v_end_mps), hi = std::max(ph.v_start_mps, ph.v_end_mps);
+    const bool rising = ph.v_end_mps > ph.v_start_mps;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      ((dist(mid) < x - ph.x_start_m) == rising ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  for (const Phase& ph : st.phases) {
+    std::vector<double> cuts = {ph.x_start_m};
+    for (const SpeedLimitChange& c : track.speed_limits)
+      if (c.start_m > ph.x_start_m && c.start_m < ph.x_end_m) cuts.push_back(c.start_m);
+    cuts.push_back(ph.x_end_m);
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const double v0 = i == 0 ? ph.v_start_mps : speed_at(ph, cuts[i]);
+      const double v1 = i + 2 == cuts.size() ? ph.v_end_mps : speed_at(ph, cuts[i + 1]);
+      const double cap = std::min(train.max_speed_mps, track.speed_limit_mps_at(0.5 * (cuts[i] + cuts[i + 1])));
+      EXPECT_LE(std::max(v0, v1), cap * (1.0 + 1e-12)) << to_string(ph.kind) << " from x = " << ph.x_start_m;
+    }
+  }
+}
+
+// Every signal from 24 to 36 km, a latest or an earliest time 5, 20 or 60 s from the run alone,
+// at three journey times: each window is solved (forward-integrated, the bound met, every limit
+// kept) or refused by name (a field in the message: a limit, the maximum speed or the window),
+// never a wrong answer. Counted, so that a change in what is solved shows here.
+TEST(GradedTrack, BindingWindowsOnALineWithASpeedLimitAreSolvedOrRefusedByName) {
+  const SingleTrainSolver solver;
+  const Train train = ttobench_virm6();
+  const Track track = ttobench_speed_limit_line(120.0);
+  int solved = 0, refused = 0;
+  for (double T : {1600.0, 1669.0, 1750.0}) {
+    const TimeWindows free = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+    const Strategy alone = solver.solve(train, track, free);
+    ASSERT_TRUE(alone.ok()) << alone.message;
+    for (int j = 12; j <= 18; ++j)
+      for (bool latest : {true, false})
+        for (double shift : {5.0, 20.0, 60.0}) {
+          SCOPED_TRACE("T = " + std::to_string(T) + ", " + (latest ? "latest" : "earliest") + " at signal " +
+                       std::to_string(j) + " shifted " + std::to_string(shift) + " s");
+          TimeWindows w = free;
+          double& bound = latest ? w.latest_s[j] : w.earliest_s[j];
+          bound = alone.signal_times_s[j] + (latest ? -shift : shift);
+          const Strategy st = solver.solve(train, track, w);
+          if (!st.ok()) {
+            ++refused;
+            EXPECT_TRUE(st.status == SolveStatus::kInvalidInput || st.status == SolveStatus::kNotConverged)
+                << to_string(st.status);
+            const bool named = st.message.find("track.speed_limit") != std::string::npos ||
+                               st.message.find("train.max_speed") != std::string::npos ||
+                               st.message.find("windows.") != std::string::npos;
+            EXPECT_TRUE(named || st.message.find("misses its times") != std::string::npos) << st.message;
+            continue;
+          }
+          ++solved;
+          expect_matches_forward(train, track, w, st);
+          EXPECT_CLOSE(st.signal_times_s[j], bound, 0.0, 1e-7);
+          expect_keeps_the_limits(train, track, st);
+        }
+  }
+  ::testing::Test::RecordProperty("refused", refused);
+  std::cout << "binding windows on the 120 km/h line: " << solved << " solved, " << refused << " refused\n";
+  EXPECT_EQ(solved, 94);  // the other 32: shapes at the limit not yet solved in a pinned run
+  EXPECT_EQ(refused, 32);
+}
+
 #ifdef TTSEP_GRADED_WITH_REFERENCE
 // The same runs against the IPOPT transcription with the same window: ttsep's energy at or
 // below the reference's at K = 20 and within its mesh error |J(10) - J(20)|, one case of each
