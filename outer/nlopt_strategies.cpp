@@ -840,6 +840,12 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
           c.guide_stop = GuideStop::kNone;
           c.enlarge.clear();
         }
+      }
+      // The check above is at the best point: where it nearly holds, NLopt's stop stands.
+      const bool nearly_certified = c.certified_energy == c.best_energy && c.last_certificate.probe_ok &&
+                                    c.last_certificate.kkt_residual_rel <= options.refocus_kkt_rel;
+      if (c.guided && c.stop_kkt_rel > 0.0 && options.refocus && own_stop && c.has_best &&
+          !nearly_certified) {
         const double tiny = 1e-12 * std::abs(c.best_energy);  // below this, not worth a round
         restarted_from_stop = true;
         const bool improved = !c.focus_round || c.best_energy < focus_start_energy - tiny;

@@ -149,6 +149,9 @@ std::string OuterSearchOptions::validate() const {
   if (!(restart_step_rel > 0.0 && restart_step_rel <= 0.5)) {
     return "restart_step_rel = " + number(restart_step_rel) + ": must be in (0, 0.5]";
   }
+  if (!(refocus_kkt_rel >= 0.0) || !std::isfinite(refocus_kkt_rel)) {
+    return "refocus_kkt_rel = " + number(refocus_kkt_rel) + ": must be finite and >= 0";
+  }
   if (!(certified_stop_kkt_rel >= 0.0) || !std::isfinite(certified_stop_kkt_rel)) {
     return "certified_stop_kkt_rel = " + number(certified_stop_kkt_rel) + ": must be finite and >= 0 (0: off)";
   }

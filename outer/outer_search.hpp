@@ -41,6 +41,11 @@ struct OuterSearchOptions {
   // time's range). false: the search ends at NLopt's stop.
   bool refocus = true;
   double restart_step_rel = 0.01;
+  // No focus round where the certificate at NLopt's stop nearly holds: its probe passed and its
+  // KKT residual is <= refocus_kkt_rel. There J is at the optimum far below the benchmark's
+  // 1e-9 (the campaigns' optima agree to 2e-12 with and without the rounds), and the rounds
+  // would cost 2-4x the search for nothing; the kinks they are for leave residuals of 1e-2.
+  double refocus_kkt_rel = 1e-4;
   std::string run_id;             // names the run in progress messages; empty: generated
   std::string scenario;           // the scenario's name, for progress and result messages
   CertificateOptions certificate;

@@ -831,6 +831,34 @@ TEST(GuidedSearch, StopCertificateIsTheResultsCertificate) {
   EXPECT_EQ(r.certificate.kkt_components, again.kkt_components);
 }
 
+// Where NLopt's own stop is at a point whose certificate nearly holds (probe passed, KKT
+// residual <= refocus_kkt_rel), no focus round runs: the seed's line with the follower leaving
+// at 2700 s (the headway-sweep campaign's point) stops by xtol at KKT ~4e-6, and focus rounds
+// there (refocus_kkt_rel = 0) spend evaluations without lowering J by 1e-12 relative.
+TEST(GuidedSearch, NoFocusRoundWhereTheStopsCertificateNearlyHolds) {
+  TwoTrainLine line = seed_line();
+  line.follower_depart_s = 2700.0;
+  line.reference_times_s.reset();
+  const SeparationProblem p(line);
+  OuterSearchOptions o;
+  o.strategy = "cobyla";
+  o.max_evals = 300;
+  const SearchSummary gated = run_outer_search(p, o);
+  ASSERT_EQ(gated.status, SearchStatus::kConverged) << gated.short_report();
+  EXPECT_EQ(gated.starts[0].focus_rounds, 0);
+  EXPECT_TRUE(gated.certificate.probe_ok);
+  EXPECT_LE(gated.certificate.kkt_residual_rel, o.refocus_kkt_rel);
+  o.refocus_kkt_rel = 0.0;
+  const SearchSummary rounds = run_outer_search(p, o);
+  ASSERT_EQ(rounds.status, SearchStatus::kConverged) << rounds.short_report();
+  EXPECT_GE(rounds.starts[0].focus_rounds, 1);
+  EXPECT_GT(rounds.evaluations, gated.evaluations);
+  EXPECT_GE(rounds.best.total_energy, gated.best.total_energy * (1.0 - 1e-12));
+  o = {};
+  o.refocus_kkt_rel = -1.0;
+  EXPECT_NE(o.validate().find("refocus_kkt_rel = -1"), std::string::npos) << o.validate();
+}
+
 // The guide can be switched off: then cobyla is NLopt's alone (all free times, its own stop).
 TEST(GuidedSearch, OffMeansPlainNlopt) {
   const SeparationProblem& p = bench_problem("line16-tight");
