@@ -11,6 +11,7 @@
 #include <map>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "expect_close.hpp"
 #include "forward_integration.hpp"
@@ -31,6 +32,25 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using testing::integrate_forward;
 
 Train seed_train() { return Train{3.0, 0.3, 6.75e-3, 0.0, 5e-5}; }
+
+// dJ/d(one time of the windows) by a central difference of step h_s; `failure` holds the
+// solver's messages when either shifted solve fails.
+struct EnergySlope {
+  double slope = std::numeric_limits<double>::quiet_NaN();
+  std::string failure;
+};
+EnergySlope energy_slope(const SingleTrainSolver& solver, const Train& train, const Track& track,
+                         const TimeWindows& w, const std::function<double&(TimeWindows&)>& time,
+                         double h_s) {
+  TimeWindows wp = w, wm = w;
+  time(wp) += h_s;
+  time(wm) -= h_s;
+  const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
+  EnergySlope d;
+  if (!sp.ok() || !sm.ok()) d.failure = sp.message + " / " + sm.message;
+  else d.slope = (sp.energy - sm.energy) / (2.0 * h_s);
+  return d;
+}
 
 #ifdef TTSEP_GRADED_WITH_REFERENCE
 // One train alone for the IPOPT transcription (reference/): every gradient, limit and train
@@ -676,18 +696,14 @@ TEST(GradedTrack, SteepStretchInAPinnedBlock) {
     }
     // Central differences (h = 0.01 s, as in BindingWindowsOnRollingLine...).
     const double h = 0.01;
-    TimeWindows wp = w, wm = w;
-    (c.latest ? wp.latest_s : wp.earliest_s)[1] += h;
-    (c.latest ? wm.latest_s : wm.earliest_s)[1] -= h;
-    const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
-    ASSERT_TRUE(sp.ok() && sm.ok()) << sp.message << " / " << sm.message;
-    EXPECT_CLOSE((sp.energy - sm.energy) / (2.0 * h), mult, 1e-6);
-    TimeWindows ap = w, am = w;
-    ap.arrive_s += h;
-    am.arrive_s -= h;
-    const Strategy tp = solver.solve(train, track, ap), tm = solver.solve(train, track, am);
-    ASSERT_TRUE(tp.ok() && tm.ok()) << tp.message << " / " << tm.message;
-    EXPECT_CLOSE((tp.energy - tm.energy) / (2.0 * h), st.d_energy_d_arrive, 1e-6);
+    const EnergySlope at_pin = energy_slope(
+        solver, train, track, w, [&](TimeWindows& v) -> double& { return (c.latest ? v.latest_s : v.earliest_s)[1]; }, h);
+    ASSERT_TRUE(at_pin.failure.empty()) << at_pin.failure;
+    EXPECT_CLOSE(at_pin.slope, mult, 1e-6);
+    const EnergySlope at_arrival =
+        energy_slope(solver, train, track, w, [](TimeWindows& v) -> double& { return v.arrive_s; }, h);
+    ASSERT_TRUE(at_arrival.failure.empty()) << at_arrival.failure;
+    EXPECT_CLOSE(at_arrival.slope, st.d_energy_d_arrive, 1e-6);
   }
 }
 
@@ -875,24 +891,19 @@ TEST(GradedTrack, BindingWindowOnALineWithASpeedLimit) {
     EXPECT_CLOSE(st.d_energy_d_arrive, -st.blocks[1].mu, 1e-12);
     // Central differences (h = 0.01 s, as in BindingWindowsOnRollingLine...).
     const double h = 0.01;
-    TimeWindows wp = w, wm = w;
-    (c.latest ? wp.latest_s : wp.earliest_s)[c.signal] += h;
-    (c.latest ? wm.latest_s : wm.earliest_s)[c.signal] -= h;
-    const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
-    ASSERT_TRUE(sp.ok() && sm.ok()) << sp.message << " / " << sm.message;
-    EXPECT_CLOSE((sp.energy - sm.energy) / (2.0 * h), mult, 1e-6);
-    TimeWindows ap = w, am = w;
-    ap.arrive_s += h;
-    am.arrive_s -= h;
-    const Strategy tp = solver.solve(train, track, ap), tm = solver.solve(train, track, am);
-    ASSERT_TRUE(tp.ok() && tm.ok()) << tp.message << " / " << tm.message;
-    EXPECT_CLOSE((tp.energy - tm.energy) / (2.0 * h), st.d_energy_d_arrive, 1e-6);
-    TimeWindows dp = w, dm = w;
-    dp.depart_s += h;
-    dm.depart_s -= h;
-    const Strategy up = solver.solve(train, track, dp), um = solver.solve(train, track, dm);
-    ASSERT_TRUE(up.ok() && um.ok()) << up.message << " / " << um.message;
-    EXPECT_CLOSE((up.energy - um.energy) / (2.0 * h), st.d_energy_d_depart, 1e-6);
+    const EnergySlope at_pin = energy_slope(
+        solver, train, track, w,
+        [&](TimeWindows& v) -> double& { return (c.latest ? v.latest_s : v.earliest_s)[c.signal]; }, h);
+    ASSERT_TRUE(at_pin.failure.empty()) << at_pin.failure;
+    EXPECT_CLOSE(at_pin.slope, mult, 1e-6);
+    const EnergySlope at_arrival =
+        energy_slope(solver, train, track, w, [](TimeWindows& v) -> double& { return v.arrive_s; }, h);
+    ASSERT_TRUE(at_arrival.failure.empty()) << at_arrival.failure;
+    EXPECT_CLOSE(at_arrival.slope, st.d_energy_d_arrive, 1e-6);
+    const EnergySlope at_departure =
+        energy_slope(solver, train, track, w, [](TimeWindows& v) -> double& { return v.depart_s; }, h);
+    ASSERT_TRUE(at_departure.failure.empty()) << at_departure.failure;
+    EXPECT_CLOSE(at_departure.slope, st.d_energy_d_depart, 1e-6);
   }
 }
 
@@ -1152,19 +1163,15 @@ TEST(GradedTrack, BindingWindowsOnRollingLineMatchForwardIntegrationAndDifferenc
         // noise in J (~1e-12 J) over 2h; 1e-6 relative is above both and far below a wrong
         // multiplier (mu2 - mu1 changes by percent over the shifts tested).
         const double h = 0.01;
-        TimeWindows wp = w, wm = w;
-        (latest ? wp.latest_s[j] : wp.earliest_s[j]) += h;
-        (latest ? wm.latest_s[j] : wm.earliest_s[j]) -= h;
-        const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
-        ASSERT_TRUE(sp.ok() && sm.ok()) << sp.message << " / " << sm.message;
-        EXPECT_CLOSE((sp.energy - sm.energy) / (2.0 * h), m, 1e-6) << "j " << j << " latest " << latest;
+        const EnergySlope at_pin = energy_slope(
+            solver, train, track, w, [&](TimeWindows& v) -> double& { return latest ? v.latest_s[j] : v.earliest_s[j]; }, h);
+        ASSERT_TRUE(at_pin.failure.empty()) << at_pin.failure;
+        EXPECT_CLOSE(at_pin.slope, m, 1e-6) << "j " << j << " latest " << latest;
         // dJ/dt_n against a difference too: the second block's price of time.
-        TimeWindows ap = w, am = w;
-        ap.arrive_s += h;
-        am.arrive_s -= h;
-        const Strategy tp = solver.solve(train, track, ap), tm = solver.solve(train, track, am);
-        ASSERT_TRUE(tp.ok() && tm.ok());
-        EXPECT_CLOSE((tp.energy - tm.energy) / (2.0 * h), st.d_energy_d_arrive, 1e-6);
+        const EnergySlope at_arrival =
+            energy_slope(solver, train, track, w, [](TimeWindows& v) -> double& { return v.arrive_s; }, h);
+        ASSERT_TRUE(at_arrival.failure.empty()) << at_arrival.failure;
+        EXPECT_CLOSE(at_arrival.slope, st.d_energy_d_arrive, 1e-6);
       }
     }
   }
@@ -1242,12 +1249,10 @@ TEST(GradedTrack, SeveralBindingWindows) {
       const double m = (latest ? st.d_energy_d_latest : st.d_energy_d_earliest)[j];
       EXPECT_TRUE(latest ? m < 0.0 : m > 0.0) << m;
       const double h = 0.01;  // as in BindingWindowsOnRollingLine...
-      TimeWindows wp = w, wm = w;
-      (latest ? wp.latest_s : wp.earliest_s)[j] += h;
-      (latest ? wm.latest_s : wm.earliest_s)[j] -= h;
-      const Strategy sp = solver.solve(train, track, wp), sm = solver.solve(train, track, wm);
-      ASSERT_TRUE(sp.ok() && sm.ok()) << sp.message << " / " << sm.message;
-      EXPECT_CLOSE((sp.energy - sm.energy) / (2.0 * h), m, 1e-6) << "j " << j;
+      const EnergySlope at_pin = energy_slope(
+          solver, train, track, w, [&](TimeWindows& v) -> double& { return (latest ? v.latest_s : v.earliest_s)[j]; }, h);
+      ASSERT_TRUE(at_pin.failure.empty()) << at_pin.failure;
+      EXPECT_CLOSE(at_pin.slope, m, 1e-6) << "j " << j;
     }
   }
 }
