@@ -421,6 +421,12 @@ class Run {
       }
       int last = k;
       if (!group(k, last)) return RunStatus::kUnsupported;
+      if (held_cap(seg(k).x0_m, seg(last).x1_m) != nullptr) {
+        // Inside a cap below V that add_caps() holds: the train is at W there, not at V (a
+        // stretch steep at W is crossed by a dip and a braking hold, hold_zone()).
+        k = last + 1;
+        continue;
+      }
       if (last + 1 >= n_seg) {
         // The hold cannot resume before x_n: the final coast must begin before the stretch.
         coast_limit_ = seg(k).x0_m;
@@ -1467,6 +1473,149 @@ class Run {
     return RunStatus::kOk;
   }
 
+  // The cap below V that add_caps() holds on all of [x0, x1) (x0 after its start): a cap after
+  // the power from rest, ending before x_n, with no adjacent cap below V; nullptr where none.
+  const CapStretch* held_cap(double x0, double x1) const {
+    if (!caps_) return nullptr;
+    const double x_end = line_->segments.back().x1_m;
+    for (size_t i = 0; i < caps_->size(); ++i) {
+      const CapStretch& c = (*caps_)[i];
+      if (!(c.limit_mps < V_) || c.x0_m < x_power_end_ || !(c.x1_m < x_end)) continue;
+      if ((i > 0 && (*caps_)[i - 1].limit_mps < V_) ||
+          (i + 1 < caps_->size() && (*caps_)[i + 1].limit_mps < V_))
+        continue;
+      if (c.x0_m < x0 && x1 <= c.x1_m) return &c;
+    }
+    return nullptr;
+  }
+
+  // The coast from the hold at W at x_a (alpha = W: the line through phi_a(W), slope
+  // (phi_a(W) + mu) / W; the Hamiltonian is continuous where it leaves the hold inside a
+  // segment), below W on the segments before the stretch steep at W from segment j0, until the
+  // speed is W again on that stretch (before x_stretch_end): alpha there, which the braking hold
+  // at W after it needs to be 0 (its entry inside a segment, as for the braking hold at a cap
+  // >= V, finish_cap()). nullopt where the coast stops or does not return to W on the stretch.
+  std::optional<double> dip_residual(std::vector<Arc>& arcs, double x_a, int j0, double x_stretch_end,
+                                     double W, double& p) const {
+    arcs.clear();
+    const int n_seg = static_cast<int>(line_->segments.size());
+    int k = segment_from(x_a);
+    double x = x_a, v = W, alpha = W;
+    double lambda = (line_->of(line_->segments[k]).train().phi(W) + mu_) / W;
+    for (; k < n_seg && x < x_stretch_end; ++k) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      if (k >= j0) {
+        // On the stretch steep at W (v_eq > W): the coast speeds up towards v_eq through W.
+        if (!(v < W)) {
+          p = x;
+          return alpha;
+        }
+        const ArcIntegrals c = I.coast(v, W);
+        if (c.distance_m <= len) {
+          arcs.push_back({PhaseKind::kCoast, k, x, x + c.distance_m, v, W, c.time_s, 0.0, lambda});
+          p = x + c.distance_m;
+          return (lambda * W - mu_) / I.train().resistance(W);
+        }
+      }
+      if (!(len > 0.0)) continue;
+      const double r_in = I.train().resistance(v);
+      double w = v;
+      if (r_in != 0.0) {
+        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len, line_->equilibrium_of(s));
+        if (!z) return std::nullopt;
+        w = *z;
+      }
+      if (w > W) return std::nullopt;  // (not on a segment where W holds without the brake)
+      const ArcIntegrals c = I.coast(v, w);
+      arcs.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, w, r_in != 0.0 ? c.time_s : len / v, 0.0, lambda});
+      if (w != v) alpha = (lambda * w - mu_) / I.train().resistance(w);
+      x = s.x1_m;
+      v = w;
+      if (k + 1 < n_seg) lambda -= alpha / w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+    }
+    return std::nullopt;
+  }
+
+  // The hold at a cap W < V on [x0, x1) (hold_at), where a stretch steep at W (a downhill where
+  // r_a(W) < 0: the partial-power hold cannot keep W) is crossed as the hold at V crosses a steep
+  // downhill, at hold speed W: a coast from x_a on the hold at W that dips below W and is back at
+  // W on the stretch where alpha = 0 (dip_residual, one root in x_a), then the brake holds W
+  // (q = a - r(W), no traction; the constraint's multiplier mu / W^2 > 0) to the end of the
+  // stretch steep at W (or x1), and the hold at W resumes there (on the constraint the costate
+  // may jump). false with why where this does not close: a steep uphill at W, a stretch steep at
+  // W where the hold at W begins (entered on the brake), no root, or a brake too weak.
+  bool hold_zone(std::vector<Arc>& arcs, double x0, double x1, double W, std::string& why) const {
+    const int n_seg = static_cast<int>(line_->segments.size());
+    auto seg = [&](int k) -> const Segment& { return line_->segments[k]; };
+    auto steep_at_w = [&](int k) { return line_->of(seg(k)).train().resistance(W) < 0.0; };
+    double x_hold = x0;  // the hold at W (re)starts here
+    while (x_hold < x1) {
+      // The next segment steep at W (downhill) inside [x_hold, x1).
+      int j0 = segment_from(x_hold);
+      while (j0 < n_seg && seg(j0).x0_m < x1 && !steep_at_w(j0)) ++j0;
+      const double x_steep = j0 < n_seg && seg(j0).x0_m < x1 ? std::max(seg(j0).x0_m, x_hold) : x1;
+      if (!hold_at(arcs, x_hold, x_steep, W)) {
+        why = "the hold at the limit is on a segment steep (uphill) at the limit";
+        return false;
+      }
+      if (!(x_steep < x1)) return true;
+      const std::string at = "the hold at the limit meets the downhill steep at it from x = " + fmt(x_steep) + " m";
+      if (!(x_steep > x_hold)) {
+        why = at + " where the hold begins (a braking hold entered on the brake)";
+        return false;
+      }
+      int j1 = j0;
+      while (j1 + 1 < n_seg && seg(j1 + 1).x0_m < x1 && steep_at_w(j1 + 1)) ++j1;
+      const double x_stretch_end = std::min(seg(j1).x1_m, x1);
+      std::vector<Arc> dip;
+      double p = kNoValue;
+      auto F = [&](double x_a) { return dip_residual(dip, x_a, j0, x_stretch_end, W, p); };
+      const auto f0 = F(x_steep);
+      if (!f0 || !(*f0 > 0.0)) {
+        why = at + ": no coast from the hold at the limit enters its braking hold";
+        return false;
+      }
+      const BackBracket br = bracket_backwards(F, x_steep, *f0, x_hold, 60);
+      auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+      const auto x_a = br.found() ? root(Fv, br.x_out, br.x_in, br.f_out, br.f_in) : std::nullopt;
+      const auto f_root = x_a ? F(*x_a) : std::nullopt;
+      if (!f_root || !(std::abs(*f_root) <= 1e-6 * W) || dip.empty()) {
+        why = at + ": no coast point on the hold at the limit before it reaches the limit again on it with "
+                   "alpha = 0 (the braking hold's entry)";
+        return false;
+      }
+      // The hold at W (hold_at above, to x_steep) ends at x_a instead.
+      while (!arcs.empty() && arcs.back().kind == PhaseKind::kHold && !arcs.back().braking &&
+             arcs.back().x0_m >= *x_a && arcs.back().x0_m >= x_hold)
+        arcs.pop_back();
+      if (!arcs.empty() && arcs.back().kind == PhaseKind::kHold && !arcs.back().braking && arcs.back().x1_m > *x_a) {
+        Arc& h = arcs.back();
+        const ArcIntegrals hi = line_->of(seg(h.segment)).hold(W, *x_a - h.x0_m);
+        h.x1_m = *x_a;
+        h.time_s = hi.time_s;
+        h.energy = hi.energy;
+      }
+      arcs.insert(arcs.end(), dip.begin(), dip.end());
+      // The braking hold from p to the end of the stretch.
+      const double Q = train_->brake_mps2;
+      double x = p;
+      for (int k = segment_from(p); k <= j1 && x < x_stretch_end; ++k) {
+        const double e = std::min(seg(k).x1_m, x_stretch_end);
+        if (!(Q + line_->of(seg(k)).train().resistance(W) >= 0.0)) {
+          why = at + ": the brake cannot hold the limit on it";
+          return false;
+        }
+        if (e > x)
+          arcs.push_back({PhaseKind::kHold, k, x, e, W, W, (e - x) / W, 0.0, mu_ / W, false, kNoValue, true});
+        x = std::max(x, e);
+      }
+      x_hold = x_stretch_end;
+    }
+    return true;
+  }
+
   // Every cap stretch below V after the power from rest (and ending before x_n) as an
   // interruption of the hold; a cap the run does not reach at V (on the power from rest, in the
   // final coast or brake) is left to the certificate, which refuses the run where it exceeds it.
@@ -1516,8 +1665,9 @@ class Run {
       arcs.back().x1_m = c.x0_m;  // W exactly where the cap begins (the root's rounding)
       in.x_a_m = *x_a;
       in.arcs = arcs;
-      if (!hold_at(in.arcs, c.x0_m, c.x1_m, c.limit_mps)) {
-        message_ = where + ": the hold at the limit is on a segment steep at the limit" + tail;
+      std::string why;
+      if (!hold_zone(in.arcs, c.x0_m, c.x1_m, c.limit_mps, why)) {
+        message_ = where + ": " + why + tail;
         return RunStatus::kUnsupported;
       }
       const auto x_b = leave_cap(in.arcs, c.x1_m, c.limit_mps);
@@ -1529,7 +1679,9 @@ class Run {
       in.x_b_m = *x_b;
       // No steep segment (at V) within the piece: its interruptions are not merged with it.
       for (const Segment& s : line_->segments) {
-        if (s.x1_m > in.x_a_m && s.x0_m < in.x_b_m && steep(s)) {
+        // (Inside the cap the train holds W: a stretch there is hold_zone()'s.)
+        const bool in_zone = s.x0_m >= c.x0_m && s.x1_m <= c.x1_m;
+        if (s.x1_m > in.x_a_m && s.x0_m < in.x_b_m && steep(s) && !in_zone) {
           message_ = where + ": a segment steep at the hold speed " + fmt(V_) +
                      " m/s from x = " + fmt(s.x0_m) + " m lies between the coast before it and the power after it" +
                      tail;

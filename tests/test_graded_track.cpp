@@ -1782,4 +1782,90 @@ TEST(GradedTrack, BrakingHoldsOnRandomSteepDownhillsUnderLimits) {
   EXPECT_GE(braking, 4);
 }
 
+
+// A zone W < V with a downhill steep at W inside it (zone14): the hold at W is left by a coast
+// that dips below W, is back at W on the downhill where alpha = 0 (the braking hold's entry, H
+// continuous inside a segment), the brake holds W to the downhill's end, and the hold at W
+// resumes (then full power to V after the zone). Forward integration, the limit kept, the shape,
+// dJ/dT against central differences, and the transcription within its mesh step.
+Track zone_with_a_steep_downhill(double permille) {
+  Track t{{0.0, 25000.0, 50000.0}};
+  t.gradients = {{0.0, 0.0}, {18500.0, permille}, {20000.0, 0.0}};
+  t.speed_limits = {{0.0, kInf}, {14000.0, 20.0}, {22000.0, kInf}};
+  return t;
+}
+
+TEST(GradedTrack, BrakingHoldInsideAZoneBelowTheHoldSpeed) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  const double W = 20.0;
+  for (const double g : {-10.0, -14.0}) {
+    for (const double T : {2000.0, 2100.0}) {
+      SCOPED_TRACE(std::to_string(g) + " per mille, T = " + std::to_string(T) + " s");
+      const Track track = zone_with_a_steep_downhill(g);
+      ASSERT_LT(train.resistance(W), train.gradient_accel_mps2(g));  // steep at W
+      const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
+      const Strategy st = solver.solve(train, track, w);
+      ASSERT_TRUE(st.ok()) << st.message;
+      expect_matches_forward(train, track, w, st);
+      const double V = st.hold_speeds_mps[0];
+      EXPECT_GT(V, W);
+      for (const Phase& ph : st.phases)
+        EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+      // hold W (traction) -> coast below W -> braking hold at W from inside the downhill to its
+      // end -> hold W (traction) on the level inside the zone.
+      int bh = -1;
+      for (int i = 1; i < static_cast<int>(st.phases.size()); ++i)
+        if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].energy == 0.0 && st.phases[i].x_start_m >= 18500.0) {
+          bh = i;
+          break;
+        }
+      ASSERT_GT(bh, 1);
+      const Phase& hb = st.phases[bh];
+      EXPECT_EQ(hb.v_start_mps, W);
+      EXPECT_GT(hb.x_start_m, 18500.0);
+      EXPECT_EQ(hb.x_end_m, 20000.0);
+      int c0 = bh - 1;
+      while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+      ASSERT_EQ(st.phases[c0].kind, PhaseKind::kCoast);
+      EXPECT_EQ(st.phases[c0].v_start_mps, W);
+      EXPECT_GT(st.phases[c0].x_start_m, 14000.0);
+      EXPECT_LT(st.phases[c0].x_start_m, 18500.0);
+      EXPECT_CLOSE(st.phases[bh - 1].v_end_mps, W, 1e-12);
+      double v_min = W;
+      for (int i = c0; i < bh; ++i) v_min = std::min(v_min, st.phases[i].v_end_mps);
+      EXPECT_LT(v_min, W - 0.01);
+      const Phase& held_before = st.phases[c0 - 1];
+      EXPECT_EQ(held_before.kind, PhaseKind::kHold);
+      EXPECT_EQ(held_before.v_start_mps, W);
+      EXPECT_GT(held_before.energy, 0.0);
+      const Phase& after = st.phases[bh + 1];
+      EXPECT_EQ(after.kind, PhaseKind::kHold);
+      EXPECT_EQ(after.v_start_mps, W);
+      EXPECT_EQ(after.x_start_m, 20000.0);
+      EXPECT_GT(after.energy, 0.0);
+      EXPECT_LT(train.gradient_accel_mps2(g) - train.resistance(W), train.brake_mps2);
+
+      // dJ/dT against a central difference.
+      const double h = 0.1;
+      const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
+      const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
+      ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+      EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+      std::cout << "braking hold inside a zone, " << g << " per mille, T = " << T << " s: exact " << st.energy
+                << ", V = " << V << ", coast from " << st.phases[c0].x_start_m << " m, dip to " << v_min
+                << " m/s, braking hold from " << hb.x_start_m << " m\n";
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+      const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+      ASSERT_EQ(e.size(), 2u);
+      EXPECT_LT(e[1], e[0]);
+      EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+      EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+      std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+    }
+  }
+}
+
 }  // namespace ttsep
