@@ -60,4 +60,9 @@ std::vector<double> times_to_unit_box(const SeparationProblem& problem, const st
 std::vector<double> unit_box_gradient(const SeparationProblem& problem, const std::vector<double>& u,
                                       const std::vector<double>& grad_x, double min_gap_s);
 
+// Subplex's variable order for one NLopt run on the moved times index (increasing): the
+// positions k in index by decreasing |progress_s[index[k]]|, ties in increasing order;
+// exposed for tests.
+std::vector<int> subplex_variable_order(const std::vector<int>& index, const std::vector<double>& progress_s);
+
 }  // namespace ttsep::outer::detail

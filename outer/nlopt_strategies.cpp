@@ -17,6 +17,8 @@
 // - each time the best point improves, its KKT residual is checked (no evaluation); when every
 //   component is small (no kink allowance), the full certificate (probes) runs, at most once per as many search evaluations as
 //   the last one cost, and a passing certificate stops the search (stop code "certified").
+// - Subplex restarted on a new set of times gets its variables ordered by the last run's
+//   progress (subplex_variable_order), as its own cycles order them.
 
 #include <nlopt.hpp>
 
@@ -250,6 +252,12 @@ struct Context {
   };
   std::vector<MovedCoupling> couplings;
   bool in_optimize = false;        // opt->force_stop only while NLopt runs
+  std::vector<int> nlopt_order;    // NLopt's variable q is the subspace's position nlopt_order[q]
+  std::vector<double> to_subspace(const double* w, unsigned n) const {
+    std::vector<double> v(w, w + n);
+    for (unsigned q = 0; q < nlopt_order.size() && q < n; ++q) v[static_cast<std::size_t>(nlopt_order[q])] = w[q];
+    return v;
+  }
 
   // The guide (guided strategies only; see the file comment).
   bool guided = false, subset = false;
@@ -412,7 +420,7 @@ struct Context {
 double objective(unsigned n, const double* v, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
   try {
-    const std::vector<double> vv(v, v + n);
+    const std::vector<double> vv = c->to_subspace(v, n);
     const SeparationEvaluation& e = c->evaluate(vv);
     if (!e.feasible) {
       if (grad) std::fill(grad, grad + n, 0.0);
@@ -425,7 +433,7 @@ double objective(unsigned n, const double* v, double* grad, void* data) {
       } else {
         for (unsigned k = 0; k < n; ++k) g[k] = e.gradient[c->sub->index[k]];
       }
-      std::copy(g.begin(), g.end(), grad);
+      for (unsigned q = 0; q < n; ++q) grad[q] = g[c->nlopt_order.empty() ? q : static_cast<unsigned>(c->nlopt_order[q])];
     }
     return e.total_energy;
   } catch (...) {
@@ -520,6 +528,17 @@ std::vector<int> focus_set(const SeparationProblem& problem, const std::vector<d
 }
 
 }  // namespace
+
+std::vector<int> subplex_variable_order(const std::vector<int>& index, const std::vector<double>& progress_s) {
+  std::vector<int> order(index.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  auto progress = [&](int k) {
+    const std::size_t i = static_cast<std::size_t>(index[static_cast<std::size_t>(k)]);
+    return i < progress_s.size() ? std::abs(progress_s[i]) : 0.0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return progress(a) > progress(b); });
+  return order;
+}
 
 std::vector<double> unit_box_to_times(const SeparationProblem& problem, const std::vector<double>& u,
                                       double min_gap_s) {
@@ -661,6 +680,7 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
         std::fill(c.moved.begin(), c.moved.end(), 1);
       }
     }
+    std::vector<double> round_start_x = x;  // where the last NLopt run began (Subplex's order)
     double focus_start_energy = 0.0;
     bool restarted_from_stop = false;
     double general_start_energy = std::numeric_limits<double>::infinity();
@@ -740,7 +760,28 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
           opt.add_inequality_constraint(inner_feasibility_constraint, &c, 0.0);
         }
       }
-      if (!strategy.global) opt.set_initial_step(step);
+      // Subplex runs Nelder-Mead on subspaces of its variables taken in order of their progress
+      // in its last cycle (ties, as in its first cycle, in their order), ~7 evaluations per
+      // variable a cycle. A restart (an enlargement, a focus round) forgets that progress: on
+      // fleet-k8-n64 the times that had lowered J most then waited at the end of each new
+      // first cycle while the others were polished. So NLopt's variables are relabelled, the
+      // moved times by how far the run before moved them first: every step is still
+      // Subplex's. (COBYLA's first simplex steps each variable once: it keeps the order.)
+      c.nlopt_order.clear();
+      if (strategy.name == "sbplx" && c.formulation == Formulation::kUnitBox) {
+        std::vector<double> progress_s(m, 0.0);
+        for (unsigned i = 0; i < m; ++i) progress_s[i] = x[i] - round_start_x[i];
+        c.nlopt_order = subplex_variable_order(index, progress_s);
+      }
+      round_start_x = x;
+      std::vector<double> w0 = v0, step_w = step;  // unit box: the bounds are the same for all
+      if (!c.nlopt_order.empty()) {
+        for (unsigned q = 0; q < n; ++q) {
+          w0[q] = v0[static_cast<std::size_t>(c.nlopt_order[q])];
+          step_w[q] = step[static_cast<std::size_t>(c.nlopt_order[q])];
+        }
+      }
+      if (!strategy.global) opt.set_initial_step(step_w);
       const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
       if (c.evaluations >= options.max_evals) return finish(LocalStop::kLimit, "maxeval_reached", "stopped at max_evals");
       if (elapsed >= options.max_time_s) return finish(LocalStop::kLimit, "maxtime_reached", "stopped at max_time_s");
@@ -765,7 +806,7 @@ LocalSearchOutput run_nlopt_search(const LocalSearchInput& input) {
       if (c.guide_stop == GuideStop::kNone && !c.hit_limit && !c.error) {
         c.in_optimize = true;
         try {
-          r = opt.optimize(v0, f);
+          r = opt.optimize(w0, f);
           code = result_name(r);
         } catch (const nlopt::roundoff_limited&) {
           r = nlopt::ROUNDOFF_LIMITED;

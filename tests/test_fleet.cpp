@@ -412,6 +412,25 @@ TEST(FleetProblem, PartialResolveIsBitIdenticalToAFullEvaluation) {
   }
 }
 
+TEST(FleetProblem, SubplexRestartsWithTheLastRunsProgressFirst) {
+  // Issue 15: Subplex visits its variables in order of their progress in its last cycle, and on
+  // its first cycle (no progress yet, all tie) in their order. A restart after an enlargement
+  // keeps that: NLopt's variables are ordered by how far each moved time went in the run
+  // before (seconds), ties and unmoved ones in increasing order; times outside index are
+  // ignored.
+  const std::vector<int> index = {3, 5, 6, 9, 12};
+  std::vector<double> progress_s(13, 0.0);
+  progress_s[4] = 7.0;    // not moved: no position
+  progress_s[6] = -2.0;   // position 2
+  progress_s[9] = 2.0;    // position 3: the same |progress|, after 2
+  progress_s[12] = 0.5;   // position 4
+  EXPECT_EQ(outer::detail::subplex_variable_order(index, progress_s), (std::vector<int>{2, 3, 4, 0, 1}));
+  // No progress (the first run): the subspace's own order.
+  EXPECT_EQ(outer::detail::subplex_variable_order(index, std::vector<double>(13, 0.0)),
+            (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_TRUE(outer::detail::subplex_variable_order({}, progress_s).empty());
+}
+
 TEST(FleetProblem, UnitBoxPointsAreFeasible) {
   // Every point a bound-only strategy tries: the unit box maps onto the coupled feasible set.
   const SeparationProblem p(fleet_of(fleet_toml(kLine8, mixed(4, 215.0, 1350.0))));
