@@ -470,7 +470,15 @@ bool PinOperations::wait_late_at_end(PinnedChain& st) {
   if (!(motion_s < spec.time_s)) return false;
   trial.z.w(k) = u_b / u_in;
   trial.z.sigma(k) = (spec.time_s - motion_s) / spec.time_s;
-  if (!ctx_.newton(trial) || !ctx_.valid(trial)) return false;
+  // Not refused by the work budget: the loop tries this once, from a guess that is exact but
+  // for the line of the block before, and it is often reached only by an exchange after the
+  // failed adds of a window that this run meets (a leader's latest time after an earlier
+  // latest pin, passed in time by the coast: seed 11, scenario 211 of
+  // results/bench/random-windows.md), whose fallbacks spent the budget.
+  // Only in the cold pass with brake exits, the solve's last: where an earlier pass spent its
+  // budget the later ones answer as before, bit for bit.
+  const bool budgeted = !ctx_.brake_exits || ctx_.quick_adds;
+  if (!ctx_.newton(trial, 0, budgeted) || !ctx_.valid(trial)) return false;
   st = trial;
   return true;
 }

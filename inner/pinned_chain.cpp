@@ -74,10 +74,10 @@ bool same_start(const ChainContext::FailedRun& f, const PinnedChain& st) {
 
 }  // namespace
 
-bool ChainContext::newton(PinnedChain& st, int max_iterations) {
+bool ChainContext::newton(PinnedChain& st, int max_iterations, bool budgeted) {
   // A work budget: a failing solve must not cost a search seconds (a failure is reported as
   // not converged).
-  if (newton_iterations >
+  if (budgeted && newton_iterations >
       budget_per_section * (track.n_sections() + tol.newton_budget_extra_sections))
     return false;
   auto specs = specs_for(st.pins);

@@ -177,7 +177,9 @@ class ChainContext {
   }
 
   // Newton on the chain's unknowns (max_iterations > 0: a tighter budget than the options').
-  bool newton(PinnedChain& st, int max_iterations = 0);
+  // budgeted = false: run even where the work budget is spent (one run from an exact guess
+  // that a pass tries at most once; PinOperations::wait_late_at_end).
+  bool newton(PinnedChain& st, int max_iterations = 0, bool budgeted = true);
   // The trajectory; locating the inactive signals (a root solve each) is skipped when only
   // the blocks are needed.
   Evaluated evaluate(const PinnedChain& st, bool locate_signals = true) const;

@@ -1279,6 +1279,64 @@ TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsOnItsBrakeIsSolved) {
   EXPECT_NEAR(central(&TimeWindows::arrive_s, -1, 1.0), 0.0, 1e-6);
 }
 
+// Seed 11, scenario 211, window set 2 of the random campaign (tests/random_windows/
+// within-1s-leader-late-final-run.toml): the latest time at x_2 leaves 0.93 s over the fastest
+// run's; after it the train needs no traction, and the coast passes x_4 before its latest time.
+// With brake exits the loop pins 4L first (the single journey misses it), cannot add 2L to it,
+// and its fallbacks spend the work budget; the exchange reaches {2L} with a zero-price final
+// block that brakes first and passes x_4 late, and the run that passes it earliest (coast,
+// brake to rest, wait: wait_late_at_end) was refused by the spent budget. It is not any more.
+TEST(SingleTrainSolver, LatePinThenTheEarliestPassingRunAfterASpentBudget) {
+  const Train tr{4.7695639652575892, 0.758367199801942, 0.0036370362446204894, 0.0,
+                 5.4976409444597195e-06};
+  const Track tk{{0.0, 208.90000000000001, 599.20000000000005, 1275.9000000000001,
+                  2045.8000000000002, 2174.0}};
+  const TimeWindows w = TimeWindows::leader({0.0, 39.426000000000002, 44.98683130500298,
+                                             130.48283671107606, 138.65959566178807,
+                                             178.66200000000001});
+  const Strategy st = SingleTrainSolver().solve(tr, tk, w);
+  ASSERT_TRUE(st.ok()) << st.short_report();
+  ASSERT_EQ(st.active, std::vector<int>{2});
+  ASSERT_EQ(st.blocks.size(), 2u);
+  EXPECT_EQ(st.signal_times_s[2], w.latest_s[2]);
+  for (int j = 1; j < 5; ++j) EXPECT_LE(st.signal_times_s[j], w.latest_s[j]) << j;
+  EXPECT_LT(st.signal_times_s[4], w.latest_s[4] - 1.0);  // the coast passes x_4 in time
+  expect_forward_agrees(tr, tk, w, st);
+  // Pontryagin: block 0 powers to w and coasts into x_2 on the line through (w, phi(w)),
+  // steeper than phi there, whose value at x_2 is zero (continuity of the costate L / r of a
+  // coast into the zero-price block after it); that block coasts, brakes to rest and waits.
+  ASSERT_EQ(st.phases.size(), 5u);
+  const PhaseKind kinds[5] = {PhaseKind::kPower, PhaseKind::kCoast, PhaseKind::kCoast,
+                              PhaseKind::kBrake, PhaseKind::kWait};
+  for (int p = 0; p < 5; ++p) EXPECT_EQ(st.phases[p].kind, kinds[p]) << p;
+  const Block& b0 = st.blocks[0];
+  const double ws = st.phases[0].v_end_mps, v2 = st.signal_speeds_mps[2];
+  EXPECT_CLOSE(b0.lambda * ws - b0.mu, tr.phi(ws), 1e-9);
+  EXPECT_GT(b0.lambda, tr.phi_slope(ws));
+  EXPECT_NEAR(b0.lambda * v2 - b0.mu, 0.0, 1e-9 * b0.mu);
+  EXPECT_EQ(st.blocks[1].lambda, 0.0);
+  EXPECT_EQ(st.blocks[1].mu, 0.0);
+  EXPECT_GT(st.phases[4].t_end_s - st.phases[4].t_start_s, 1.0);
+  EXPECT_LT(st.d_energy_d_latest[2], 0.0);
+  // Central differences of the energy in the pinned time, the departure and the arrival.
+  auto central = [&](double TimeWindows::*field, int j, double step) {
+    double e[2];
+    for (int k = 0; k < 2; ++k) {
+      TimeWindows v = w;
+      double& t = j < 0 ? v.*field : v.latest_s[j];
+      t += k == 0 ? step : -step;
+      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
+      EXPECT_TRUE(s.ok()) << s.short_report();
+      e[k] = s.energy;
+    }
+    return (e[0] - e[1]) / (2.0 * step);
+  };
+  EXPECT_CLOSE(st.d_energy_d_latest[2], central(nullptr, 2, 1e-3), 1e-4);
+  EXPECT_CLOSE(st.d_energy_d_depart, central(&TimeWindows::depart_s, -1, 1e-3), 1e-4);
+  EXPECT_EQ(st.d_energy_d_arrive, 0.0);
+  EXPECT_NEAR(central(&TimeWindows::arrive_s, -1, 1.0), 0.0, 1e-6);
+}
+
 // The mirror image: an earliest time at the latest possible time at a signal passed under
 // full power leaves the latest run, a wait at x_0 and then the fastest run.
 TEST(SingleTrainSolver, EarliestTimeAtTheLatestPossibleTimeGivesTheLatestRun) {
