@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <random>
 
 #include <Eigen/Dense>
@@ -29,6 +30,22 @@ const Track kSeedTrack{{0.0, 20000.0, 84000.0, 132000.0, 144000.0}};
 const std::vector<double> kSeedTimes{0.0, 1200.0, 3600.0, 6000.0, 7200.0, 8400.0};
 
 Train seed_train() { return Train{3.0, 0.3, 6.75e-3, 0.0, 5e-5}; }
+
+// dJ/d(one time of w) by a central difference of step step_s; each shifted solve must succeed.
+double central_energy_slope(const Train& tr, const Track& tk, const TimeWindows& w,
+                            const std::function<double&(TimeWindows&)>& time, double step_s) {
+  double e[2];
+  for (int k = 0; k < 2; ++k) {
+    TimeWindows v = w;
+    time(v) += k == 0 ? step_s : -step_s;
+    const Strategy s = SingleTrainSolver().solve(tr, tk, v);
+    EXPECT_TRUE(s.ok()) << s.short_report();
+    e[k] = s.energy;
+  }
+  return (e[0] - e[1]) / (2.0 * step_s);
+}
+double& depart_of(TimeWindows& v) { return v.depart_s; }
+double& arrive_of(TimeWindows& v) { return v.arrive_s; }
 
 // Printed digits: |a - b| <= half a unit of the last printed digit.
 void expect_printed(double value, double printed, double unit) {
@@ -1180,34 +1197,14 @@ TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsIsSolvedPastTheFold) {
   // |J'| (h / delta)^2 / 8 (2e-3 at h = delta / 8), and the rounding of each energy (below)
   // adds 4 J/kg/s (1.5e-4 of |J'|) over 2 h = 7 us.
   const double h = delta_s / 8.0;
-  auto central = [&](double TimeWindows::*field, double step) {
-    double e[2];
-    for (int k = 0; k < 2; ++k) {
-      TimeWindows v = w;
-      v.*field += k == 0 ? step : -step;
-      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
-      EXPECT_TRUE(s.ok()) << s.short_report();
-      e[k] = s.energy;
-    }
-    return (e[0] - e[1]) / (2.0 * step);
-  };
-  {
-    double e[2];
-    for (int k = 0; k < 2; ++k) {
-      TimeWindows v = w;
-      v.latest_s[2] += k == 0 ? h : -h;
-      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
-      EXPECT_TRUE(s.ok()) << s.short_report();
-      e[k] = s.energy;
-    }
-    EXPECT_CLOSE(st.d_energy_d_latest[2], (e[0] - e[1]) / (2.0 * h), 3e-3);
-  }
+  EXPECT_CLOSE(st.d_energy_d_latest[2],
+               central_energy_slope(tr, tk, w, [](TimeWindows& v) -> double& { return v.latest_s[2]; }, h), 3e-3);
   // The departure moves the fastest run's time with it (the same fold); the arrival only the
   // zero-price tail's, which costs nothing.
-  EXPECT_CLOSE(st.d_energy_d_depart, central(&TimeWindows::depart_s, h), 3e-3);
+  EXPECT_CLOSE(st.d_energy_d_depart, central_energy_slope(tr, tk, w, depart_of, h), 3e-3);
   // Each energy carries |dJ/ds_2| (2.7e4 J/kg/s) times the rounding of the pin's block time
   // (the residual tolerance 1e-12 of its 1e3 s): 3e-5 J/kg, 1.5e-5 J/kg/s over 2 s.
-  EXPECT_NEAR(st.d_energy_d_arrive, central(&TimeWindows::arrive_s, 1.0), 1.5e-5);
+  EXPECT_NEAR(st.d_energy_d_arrive, central_energy_slope(tr, tk, w, arrive_of, 1.0), 1.5e-5);
 }
 
 // A latest time 0.7 ms above the fastest run's time at a signal the fastest run passes on its
@@ -1260,23 +1257,12 @@ TEST(SingleTrainSolver, LatestTimeJustAboveTheFastestRunsOnItsBrakeIsSolved) {
   // ~2e-3 of |J'| (see the test above); each energy carries |dJ/ds_4| (9e2 J/kg/s) times the
   // time rounding of its block (1e-12 of 1e2 s), 1e-7 J/kg, 1e-3 J/kg/s over 2 h.
   const double h = delta_s / 8.0;
-  auto central = [&](double TimeWindows::*field, int j, double step) {
-    double e[2];
-    for (int k = 0; k < 2; ++k) {
-      TimeWindows v = w;
-      double& t = j < 0 ? v.*field : v.latest_s[j];
-      t += k == 0 ? step : -step;
-      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
-      EXPECT_TRUE(s.ok()) << s.short_report();
-      e[k] = s.energy;
-    }
-    return (e[0] - e[1]) / (2.0 * step);
-  };
-  EXPECT_CLOSE(st.d_energy_d_latest[4], central(nullptr, 4, h), 3e-3);
-  EXPECT_CLOSE(st.d_energy_d_depart, central(&TimeWindows::depart_s, -1, h), 3e-3);
+  EXPECT_CLOSE(st.d_energy_d_latest[4],
+               central_energy_slope(tr, tk, w, [](TimeWindows& v) -> double& { return v.latest_s[4]; }, h), 3e-3);
+  EXPECT_CLOSE(st.d_energy_d_depart, central_energy_slope(tr, tk, w, depart_of, h), 3e-3);
   // The wait at x_n absorbs a later arrival: no cost.
   EXPECT_EQ(st.d_energy_d_arrive, 0.0);
-  EXPECT_NEAR(central(&TimeWindows::arrive_s, -1, 1.0), 0.0, 1e-6);
+  EXPECT_NEAR(central_energy_slope(tr, tk, w, arrive_of, 1.0), 0.0, 1e-6);
 }
 
 // Seed 11, scenario 211, window set 2 of the random campaign (tests/random_windows/
@@ -1319,22 +1305,11 @@ TEST(SingleTrainSolver, LatePinThenTheEarliestPassingRunAfterASpentBudget) {
   EXPECT_GT(st.phases[4].t_end_s - st.phases[4].t_start_s, 1.0);
   EXPECT_LT(st.d_energy_d_latest[2], 0.0);
   // Central differences of the energy in the pinned time, the departure and the arrival.
-  auto central = [&](double TimeWindows::*field, int j, double step) {
-    double e[2];
-    for (int k = 0; k < 2; ++k) {
-      TimeWindows v = w;
-      double& t = j < 0 ? v.*field : v.latest_s[j];
-      t += k == 0 ? step : -step;
-      const Strategy s = SingleTrainSolver().solve(tr, tk, v);
-      EXPECT_TRUE(s.ok()) << s.short_report();
-      e[k] = s.energy;
-    }
-    return (e[0] - e[1]) / (2.0 * step);
-  };
-  EXPECT_CLOSE(st.d_energy_d_latest[2], central(nullptr, 2, 1e-3), 1e-4);
-  EXPECT_CLOSE(st.d_energy_d_depart, central(&TimeWindows::depart_s, -1, 1e-3), 1e-4);
+  EXPECT_CLOSE(st.d_energy_d_latest[2],
+               central_energy_slope(tr, tk, w, [](TimeWindows& v) -> double& { return v.latest_s[2]; }, 1e-3), 1e-4);
+  EXPECT_CLOSE(st.d_energy_d_depart, central_energy_slope(tr, tk, w, depart_of, 1e-3), 1e-4);
   EXPECT_EQ(st.d_energy_d_arrive, 0.0);
-  EXPECT_NEAR(central(&TimeWindows::arrive_s, -1, 1.0), 0.0, 1e-6);
+  EXPECT_NEAR(central_energy_slope(tr, tk, w, arrive_of, 1.0), 0.0, 1e-6);
 }
 
 // The mirror image: an earliest time at the latest possible time at a signal passed under
