@@ -332,9 +332,4 @@ bool shape_fits(BlockShape shape, int k, int n, BlockShape next) {
   return p.middle && (!p.zero_line_after || shape_row(next).may_follow_zero_price);
 }
 
-BlockTrajectory shape_trajectory(BlockShape shape, TrajectoryBuilder& tb) {
-  shape_row(shape).trajectory(tb);
-  return tb.t;
-}
-
 }  // namespace ttsep::detail

@@ -131,7 +131,4 @@ inline bool unbounded_price(BlockShape s) { return shape_row(s).unbounded_price;
 // for the final block).
 bool shape_fits(BlockShape shape, int k, int n, BlockShape next);
 
-// The trajectory of one block of the given shape.
-BlockTrajectory shape_trajectory(BlockShape shape, TrajectoryBuilder& tb);
-
 }  // namespace ttsep::detail
