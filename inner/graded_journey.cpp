@@ -132,11 +132,31 @@ std::optional<double> root(const F& f, double lo, double hi, double f_lo, double
   if (!(std::isfinite(f_lo) && std::isfinite(f_hi)) || (f_lo < 0.0) == (f_hi < 0.0))
     return std::nullopt;
   std::uintmax_t max_iter = 200;
+  // TOMS748 ends on points it evaluated (or lo, hi): the last few values are kept, so that the
+  // choice of the end does not evaluate f there again (f is a whole arc or run: most of a root's
+  // cost is its evaluations). Recorded values are f's own, so the choice is unchanged.
+  constexpr int kKept = 8;
+  double kept_x[kKept], kept_f[kKept];
+  int n_kept = 0;
+  auto g = [&](double x) {
+    const double y = f(x);
+    kept_x[n_kept % kKept] = x;
+    kept_f[n_kept % kKept] = y;
+    ++n_kept;
+    return y;
+  };
+  auto value_at = [&](double x) {
+    if (x == lo) return f_lo;
+    if (x == hi) return f_hi;
+    for (int i = std::min(n_kept, kKept) - 1; i >= 0; --i)
+      if (kept_x[i] == x) return kept_f[i];
+    return f(x);
+  };
   try {
     const auto r = boost::math::tools::toms748_solve(
-        f, lo, hi, f_lo, f_hi,
+        g, lo, hi, f_lo, f_hi,
         boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits), max_iter);
-    return std::abs(f(r.first)) <= std::abs(f(r.second)) ? r.first : r.second;
+    return std::abs(value_at(r.first)) <= std::abs(value_at(r.second)) ? r.first : r.second;
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -2885,12 +2905,16 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
                         fmt(train.brake_mps2) + " m/s^2)");
   }
   // T(V) decreases in V. Bracket from the mean speed (T(X/T) > T: the run also accelerates and
-  // brakes) up by 5 % steps, so that every run tried has a hold speed near the answer; then
-  // bisection down to adjacent doubles. A hold speed whose run has a shape not yet solved
+  // brakes) up by 5 % steps, so that every run tried has a hold speed near the answer; then a
+  // bracketing root of T(V) - T (TOMS 748: superlinear where T(V) is smooth, bisection steps
+  // where it is not) down to adjacent doubles. A hold speed whose run has a shape not yet solved
   // refuses the journey (never a wrong answer).
   double v_max = 0.0;
   for (const Segment& s : line.segments) v_max = std::max(v_max, line.of(s).top_speed_mps());
   Run run(line, train, 0.0);
+  // The runs at the two ends of the bracket, kept: the answer is one of them.
+  Run run_lo(line, train, 0.0), run_hi(line, train, 0.0);
+  RunResult res_lo, res_hi;
   const std::vector<CapStretch> caps = cap_stretches(train, track);
   // Where the cap at x_0 is the highest on the line and below V, the run holds it (and every
   // lower cap) and never V: V is then only the speed whose psi is mu (docs/inner-solver.md).
@@ -2945,6 +2969,8 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       // make the run faster than its hold speed: search downwards, by 5 % steps as upwards (so
       // that every run tried has a hold speed near the answer).
       hi = lo;
+      std::swap(run, run_hi);
+      res_hi = r;
       for (int i = 0; i < 200 && r.time_s < T; ++i) {
         lo *= 0.95;
         run = make_run(lo);
@@ -2954,14 +2980,20 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
         if (q.time_s >= T) {
           if (auto bound = binding_too_slow(run, lo)) return *bound;
           t_lo = q.time_s;
+          std::swap(run, run_lo);
+          res_lo = q;
           break;
         }
         hi = lo;
+        std::swap(run, run_hi);
+        res_hi = q;
       }
       if (std::isnan(t_lo)) return failed(SolveStatus::kInvalidInput, too_short);
     } else {
       if (auto bound = binding_too_slow(run, lo)) return *bound;
       t_lo = r.time_s;
+      std::swap(run, run_lo);
+      res_lo = r;
       for (double V = lo * 1.05;; V *= 1.05) {
         if (!(V < v_max)) V = 0.5 * (lo + v_max);
         run = make_run(V);
@@ -2969,66 +3001,166 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
         if (q.status == RunStatus::kUnsupported) {
           hi = V;
           unsupported_hi = q;
+          std::swap(run, run_hi);
+          res_hi = q;
           break;
         }
         if (q.status == RunStatus::kFailed) return not_closed(V);
         if (q.status == RunStatus::kNoHold || q.time_s < T) {
           hi = V;
           no_hold_hi = q.status == RunStatus::kNoHold;
+          std::swap(run, run_hi);
+          res_hi = q;
           break;
         }
         if (auto bound = binding_too_slow(run, V)) return *bound;
         lo = V;
         t_lo = q.time_s;
+        std::swap(run, run_lo);
+        res_lo = q;
         if (v_max - lo < 1e-9 * v_max) return failed(SolveStatus::kInvalidInput, too_short);
       }
     }
   }
-  for (int it = 0; it < 200; ++it) {
-    const double V = 0.5 * (lo + hi);
-    if (!(V > lo && V < hi)) break;
+  // One run inside (lo, hi): it moves lo (too slow) or hi (too fast, no hold, or a shape not yet
+  // solved above the last too slow run: the answer may lie below it), or ends the search with a
+  // refusal (stop). Its value is T(V) - T, and for a run without a time a stand-in of the sign
+  // of a too fast run (-(t_lo - T): the next secant step is a bisection).
+  std::optional<Strategy> stop;
+  auto try_speed = [&](double V) -> double {
     run = make_run(V);
     const RunResult r = run_at(line, run);
     if (r.status == RunStatus::kUnsupported && unsupported_hi) {
+      const double stand_in = -(t_lo - T);
       hi = V;
       unsupported_hi = r;
-      continue;
+      std::swap(run, run_hi);
+      res_hi = r;
+      return stand_in;
     }
-    if (r.status == RunStatus::kUnsupported) return refuse(r, V);
-    if (r.status == RunStatus::kFailed) return not_closed(V);
+    if (r.status == RunStatus::kUnsupported) {
+      stop = refuse(r, V);
+      return 0.0;
+    }
+    if (r.status == RunStatus::kFailed) {
+      stop = not_closed(V);
+      return 0.0;
+    }
     if (r.status == RunStatus::kNoHold || r.time_s < T) {
+      const double f = r.status == RunStatus::kOk ? r.time_s - T : -(t_lo - T);
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
       unsupported_hi.reset();
-    } else {
-      if (auto bound = binding_too_slow(run, V)) return *bound;
-      lo = V;
-      t_lo = r.time_s;
+      std::swap(run, run_hi);
+      res_hi = r;
+      return f;
     }
+    if (auto bound = binding_too_slow(run, V)) {
+      stop = *bound;
+      return 0.0;
+    }
+    lo = V;
+    t_lo = r.time_s;
+    std::swap(run, run_lo);
+    res_lo = r;
+    return r.time_s - T;
+  };
+  auto adjacent = [&] {
+    const double V = 0.5 * (lo + hi);
+    return !(V > lo && V < hi);
+  };
+  // Two passes. TOMS 748 locates the sign change of T(V) - T to a few ulps [A, B]: its bracket
+  // is (lo, hi) throughout (it keeps c as its lower end where T(c) - T > 0 and as its upper end
+  // where it is < 0, as try_speed does; a 0 ends it: a run meeting T exactly, or a stop). Then
+  // the bisection from the search's bracket down to adjacent doubles is replayed: its midpoints
+  // more than kWindowUlps ulps from [A, B] take the side the first pass found (T(V) decreases),
+  // the others are run. The rounding of a run's time makes T(V) - T change sign more than once
+  // within a few ulps of the root; the replay ends on the pair of adjacent hold speeds the
+  // bisection alone ends on (the same answer, bit for bit), at a few runs instead of ~50.
+  constexpr double kWindowUlps = 64.0;
+  const double lo0 = lo, hi0 = hi, t_lo0 = t_lo;
+  const bool no_hold_hi0 = no_hold_hi;
+  const std::optional<RunResult> unsupported_hi0 = unsupported_hi;
+  const Run run_lo0 = run_lo, run_hi0 = run_hi;
+  const RunResult res_lo0 = res_lo, res_hi0 = res_hi;
+  auto ulp = [](double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()) - x; };
+  if (t_lo > T && !adjacent()) {
+    const double a = lo, b = hi;
+    const double f_b = res_hi.status == RunStatus::kOk ? res_hi.time_s - T : -(t_lo - T);
+    std::uintmax_t max_iter = 200;
+    try {
+      boost::math::tools::toms748_solve(
+          try_speed, a, b, t_lo - T, f_b,
+          [&](double, double) { return stop.has_value() || adjacent() || hi - lo <= kWindowUlps * ulp(hi); },
+          max_iter);
+    } catch (const std::exception&) {
+      return not_closed(0.5 * (lo + hi));
+    }
+    if (stop) return *stop;
+  }
+  const double A = lo - kWindowUlps * ulp(lo), B = hi + kWindowUlps * ulp(hi);
+  lo = lo0;
+  hi = hi0;
+  t_lo = t_lo0;
+  no_hold_hi = no_hold_hi0;
+  unsupported_hi = unsupported_hi0;
+  run_lo = run_lo0;
+  run_hi = run_hi0;
+  res_lo = res_lo0;
+  res_hi = res_hi0;
+  bool lo_run = true, hi_run = true;  // run_lo, run_hi are the runs at lo, hi
+  for (int it = 0; it < 200; ++it) {
+    const double V = 0.5 * (lo + hi);
+    if (!(V > lo && V < hi)) break;
+    if (V < A) {
+      lo = V;
+      lo_run = false;
+    } else if (V > B) {
+      hi = V;
+      hi_run = false;
+    } else {
+      try_speed(V);
+      if (stop) return *stop;
+      (lo == V ? lo_run : hi_run) = true;
+    }
+  }
+  if (!lo_run) {
+    // Outside the window only where the first pass's bracket and the replay's lower end are
+    // within a window's width of each other at its edge (a hold speed too slow, as found).
+    run = make_run(lo);
+    const RunResult q = run_at(line, run);
+    if (q.status != RunStatus::kOk || !(q.time_s >= T)) return not_closed(lo);
+    if (auto bound = binding_too_slow(run, lo)) return *bound;
+    t_lo = q.time_s;
+    std::swap(run, run_lo);
+    res_lo = q;
+  }
+  if (!hi_run) {
+    run = make_run(hi);
+    const RunResult q = run_at(line, run);
+    if (q.status == RunStatus::kFailed || (q.status == RunStatus::kOk && q.time_s >= T)) return not_closed(hi);
+    no_hold_hi = q.status == RunStatus::kNoHold;
+    if (q.status == RunStatus::kUnsupported)
+      unsupported_hi = q;
+    else
+      unsupported_hi.reset();
+    std::swap(run, run_hi);
+    res_hi = q;
   }
   if (unsupported_hi && !(std::abs(t_lo - T) <= options.residual_tolerance * T + 1e-9))
     return refuse(*unsupported_hi, hi);
   if (no_hold_hi && t_lo - T > options.residual_tolerance * T + 1e-9)
     return failed(SolveStatus::kInvalidInput, too_short);
-  // Of the two adjacent hold speeds, the one whose time is nearer T.
-  double V = lo;
-  run = make_run(V);
-  RunResult r = run_at(line, run);
-  {
-    Run other = make_run(hi);
-    const RunResult rh = run_at(line, other);
-    if (rh.status == RunStatus::kOk && std::abs(rh.time_s - T) < std::abs(r.time_s - T)) {
-      V = hi;
-      run = make_run(V);
-      r = run_at(line, run);
-    }
-  }
+  // Of the two adjacent hold speeds, the one whose time is nearer T (their runs are kept).
+  const bool at_hi =
+      res_hi.status == RunStatus::kOk && std::abs(res_hi.time_s - T) < std::abs(res_lo.time_s - T);
+  const double V = at_hi ? hi : lo;
+  const RunResult r = at_hi ? res_hi : res_lo;
   if (r.status != RunStatus::kOk || !(std::abs(r.time_s - T) <= options.residual_tolerance * T + 1e-9)) {
     // T(V) jumps where V passes a cap the run does not hold at (a shape not yet solved: from
     // there on the run exceeds it): the run just above the jump names that limit.
-    Run above = make_run(hi);
-    if (run_at(line, above).status == RunStatus::kOk)
-      if (auto bound = binding_limit(train, track, above.arcs(), hi, "hold speed " + fmt(hi), &line)) {
+    if (res_hi.status == RunStatus::kOk)
+      if (auto bound = binding_limit(train, track, run_hi.arcs(), hi, "hold speed " + fmt(hi), &line)) {
         bound->message += " (the journey time lies in the jump of the run's time where the hold speed passes it)";
         return *bound;
       }
@@ -3037,6 +3169,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     return failed(SolveStatus::kNotConverged,
                   "graded track: the hold speed's run misses the journey time by " +
                       fmt(r.time_s - T) + " s");
+  std::swap(run, at_hi ? run_hi : run_lo);
 
   RunBlocks rb;
   rb.arcs = run.arcs();
