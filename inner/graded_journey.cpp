@@ -781,6 +781,10 @@ class Run {
       Arc& a = power_[i];
       a.lambda = lambda;
       if (i == 0) break;
+      // The power after a cap the power from rest holds (power_capped_) begins where the cap
+      // ends, a limit change: the costate may jump there, so its lines end at the hold at W
+      // (whose own lines, and the power's before it, are the cap's).
+      if (power_capped_ && power_[i - 1].kind != PhaseKind::kPower) break;
       const Train& sh = line_->of(line_->segments[a.segment]).train();
       const double u = a.v0_mps;
       const double alpha = u * (traction(u) - (lambda * u - mu_)) / (traction(u) - sh.phi(u));
@@ -1021,9 +1025,10 @@ class Run {
     auto F = [&](double x_a) { return interruption_residual(in, x_a); };
     blocked_by_previous_ = false;
     // The first interruption may start on the power from rest (a power - coast switch).
-    const bool first = !power_capped_ && interruptions_.empty() && in.kind == PhaseKind::kCoast;
+    const bool first = interruptions_.empty() && in.kind == PhaseKind::kCoast;
     const double x_start = first && g_s <= x_power_end_ ? x_power_end_ : g_s;
-    if (first) x_free = line_->segments.front().x0_m;
+    // (After a cap the power from rest holds, on the power after it: power_after_cap_x0_.)
+    if (first) x_free = power_capped_ ? power_after_cap_x0_ : line_->segments.front().x0_m;
     const auto f0 = F(x_start);
     if (!f0) {
       message_ = where + ": the hold does not resume after it";
@@ -1365,7 +1370,10 @@ class Run {
   // Full power from (x2, W) until v = V, its lines carried back from the tangent at V where it
   // ends (alpha = V there: the hold resumes); nullopt where the speed does not reach V on a
   // segment the hold can resume on, before x_n, or where the force limit would bind.
-  std::optional<double> leave_cap(std::vector<Arc>& arcs, double x2, double W) const {
+  // With steep_down_end, V may be reached on a steep downhill (the power after the cap the power
+  // from rest holds: the coast across that stretch then begins on it, prepare()).
+  std::optional<double> leave_cap(std::vector<Arc>& arcs, double x2, double W,
+                                  bool steep_down_end = false) const {
     const int n_seg = static_cast<int>(line_->segments.size());
     if (W < force_speed()) return std::nullopt;
     double x = x2, v = W;
@@ -1377,7 +1385,7 @@ class Run {
       if (V_ < I.top_speed_mps() && v < V_) {
         const ArcIntegrals full = I.power(v, V_);
         if (full.distance_m <= len) {
-          if (steep(s)) return std::nullopt;
+          if (steep(s) && !(steep_down_end && steep_down(s))) return std::nullopt;
           arcs.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, V_, full.time_s, full.energy});
           // The lines backwards (as set_power_lines for the power from rest).
           double lam = hold_lambda(s);
@@ -1456,7 +1464,7 @@ class Run {
                    " (a hold at the limit, not yet solved here)";
         return RunStatus::kUnsupported;
       }
-      const auto x_b = leave_cap(rest, c.x1_m, W);
+      const auto x_b = leave_cap(rest, c.x1_m, W, true);
       if (!x_b) {
         message_ = where + ": full power after it does not reach the hold speed " + fmt(V_) +
                    " m/s on a segment where the hold can resume (a hold at the limit, not yet solved here)";
@@ -1468,6 +1476,7 @@ class Run {
       power_capped_ = true;
       capped_power_w_ = W;
       capped_power_x0_ = c.x0_m;
+      power_after_cap_x0_ = c.x1_m;
       break;
     }
     return RunStatus::kOk;
@@ -1748,6 +1757,7 @@ class Run {
   bool capped_ = false;  // V_ is the highest cap, below the speed whose psi is mu_
   bool power_capped_ = false;  // power_ holds a cap it passes and powers to V after it
   double capped_power_w_ = kNoValue, capped_power_x0_ = kNoValue;  // that cap
+  double power_after_cap_x0_ = kNoValue;  // its end, where the power after it begins
   std::vector<CapStretch> block_caps_;  // interrupt_block_at_caps: the caps before its x_stop
 };
 

@@ -1953,4 +1953,69 @@ TEST(GradedTrack, BrakingHoldInsideAZoneBelowTheHoldSpeed) {
   }
 }
 
+// The power from rest holds a cap W < V on [300, 2500) m; a steep downhill (-6 per mille) begins
+// 200 m after it, before the power after the cap reaches V: the coast across the downhill begins
+// on that power (alpha = v where it switches, the line through phi_a(v); the costate may jump at
+// the cap's end, a limit change) and returns to V after the stretch with alpha = V
+// (SE_Vasteras_Kolback's 130 km/h zone before its 1.7-3.1 km downhills with the KISS).
+TEST(GradedTrack, CoastAcrossASteepDownhillFromThePowerAfterACap) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  Track track{{0.0, 5000.0, 10000.0, 20000.0}};
+  track.gradients = {{0.0, 0.0}, {2700.0, -6.0}, {4200.0, 0.0}};
+  track.speed_limits = {{0.0, kInf}, {300.0, 15.0}, {2500.0, kInf}};
+  const double W = 15.0;
+  for (const double T : {1000.0, 1100.0}) {
+    SCOPED_TRACE("T = " + std::to_string(T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    const double V = st.hold_speeds_mps[0];
+    ASSERT_GT(V, W + 1.0);
+    ASSERT_LT(train.resistance(V), train.gradient_accel_mps2(-6.0));  // steep at V
+    for (const Phase& ph : st.phases)
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    // power to W -> hold W to 2500 m -> power below V -> coast across the downhill -> hold V.
+    ASSERT_GE(st.phases.size(), 5u);
+    EXPECT_EQ(st.phases[0].kind, PhaseKind::kPower);
+    EXPECT_EQ(st.phases[0].v_end_mps, W);
+    EXPECT_EQ(st.phases[1].kind, PhaseKind::kHold);
+    EXPECT_EQ(st.phases[1].v_start_mps, W);
+    EXPECT_EQ(st.phases[1].x_end_m, 2500.0);
+    int c = 2;
+    while (c < static_cast<int>(st.phases.size()) && st.phases[c].kind == PhaseKind::kPower) ++c;
+    ASSERT_GT(c, 2);
+    ASSERT_LT(c, static_cast<int>(st.phases.size()));
+    const Phase& coast = st.phases[c];
+    EXPECT_EQ(coast.kind, PhaseKind::kCoast);
+    EXPECT_GT(coast.x_start_m, 2500.0);
+    EXPECT_LT(coast.x_start_m, 4200.0);
+    EXPECT_LT(coast.v_start_mps, V - 0.01);  // no hold at V before the coast
+    int h = c;
+    while (h < static_cast<int>(st.phases.size()) && st.phases[h].kind == PhaseKind::kCoast) ++h;
+    ASSERT_LT(h, static_cast<int>(st.phases.size()));
+    EXPECT_EQ(st.phases[h].kind, PhaseKind::kHold);
+    EXPECT_EQ(st.phases[h].v_start_mps, V);
+    EXPECT_GT(st.phases[h].x_start_m, 4200.0);
+
+    const double dt = 0.1;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + dt));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - dt));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * dt), 1e-6);
+    std::cout << "coast from the power after a cap, T = " << T << " s: exact " << st.energy << ", V = " << V
+              << ", coast from " << coast.x_start_m << " m at " << coast.v_start_mps << " m/s, hold from "
+              << st.phases[h].x_start_m << " m\n";
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LT(e[1], e[0]);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+  }
+}
+
 }  // namespace ttsep
