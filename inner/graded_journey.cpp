@@ -240,6 +240,20 @@ struct Interruption {
   // x_a across the first coast that touches the cap, where it is 0.
   double cap_margin = kNoValue;
   int cap_segment = 0;
+  // A coast that enters a limit drop from above (Run::brake_into_drop): it switches to the full
+  // brake where alpha = 0 on the full brake's curve back from (x1, W), so that the speed is W
+  // exactly where the lower limit W begins (cap_entry_m = x1); alpha on the brake at x1 (<= 0) is
+  // brake_alpha_m, which the costate's jump there (the limit's atom) must not lower.
+  bool brake_entry = false;
+  double brake_alpha_m = kNoValue;
+};
+
+// The full brake's speeds back from (x1, W) where a cap W begins below the cap before it (a
+// limit drop): v_b at the segment starts before x1 (xs descending from x1, vs rising from W),
+// until the curve passes the cap before the drop (its last point then where it meets it).
+struct BrakeCurve {
+  double x1_m = 0.0, limit_mps = 0.0;
+  std::vector<double> xs, vs;
 };
 
 // A stretch of constant speed cap: the lower of the track's limit and the train's maximum speed
@@ -921,7 +935,7 @@ class Run {
   std::optional<double> interruption_residual(Interruption& in, double x_a) const {
     in.arcs.clear();
     in.crossed_last = in.stretch_last;
-    in.capped = in.touch = false;
+    in.capped = in.touch = in.brake_entry = false;
     in.cap_margin = kNoValue;
     const int n_seg = static_cast<int>(line_->segments.size());
     const double x_resume = line_->segments[in.stretch_last].x1_m;
@@ -958,6 +972,12 @@ class Run {
       }
       const auto w = arc_end_speed(I, in.kind, v, len, line_->equilibrium_of(s));
       if (!w) return std::nullopt;
+      if (cap_coasts_ && in.kind == PhaseKind::kCoast) {
+        double res = kNoValue;
+        const int entered = brake_into_drop(in, k, x, v, *w, alpha, lambda, res);
+        if (entered < 0) return std::nullopt;
+        if (entered > 0) return res;
+      }
       if (cap_coasts_ && in.kind == PhaseKind::kCoast && *w > v) {
         // The coast speeds up past the cap W on this segment (steep at W): it ends where the
         // speed is W, and the residual is alpha there (a braking hold at W begins inside the
@@ -1009,9 +1029,45 @@ class Run {
       const RunStatus st = interrupt_at(in, x_free);
       cap_coasts_ = false;
       if (st == RunStatus::kOk) return st;
+      const bool blocked = blocked_by_previous_;
+      const std::string capped_message = message_;
       in = given;
+      const RunStatus st_free = interrupt_at(in, x_free);
+      if (blocked && st_free == RunStatus::kOk && passes_a_cap(in.arcs)) {
+        // The coast that keeps the caps would have to begin before the previous interruption
+        // resumes (the one that passes a cap begins after it): the caller merges the two into one
+        // coast, as for two steep downhills, instead of taking the run that passes the cap.
+        in = given;
+        blocked_by_previous_ = true;
+        message_ = capped_message;
+        return RunStatus::kUnsupported;
+      }
+      return st_free;
     }
     return interrupt_at(in, x_free);
+  }
+
+  // Whether a coast's arcs exceed a cap somewhere (a coast arc's speed is monotone on its
+  // segment: the highest on each cap's part of it is at one of that part's ends).
+  bool passes_a_cap(const std::vector<Arc>& arcs) const {
+    if (!caps_) return false;
+    for (const Arc& a : arcs) {
+      if (a.kind != PhaseKind::kCoast || !(a.x1_m > a.x0_m)) continue;
+      const Segment& s = line_->segments[a.segment];
+      const PhaseIntegrals& I = line_->of(s);
+      auto speed_at = [&](double xq) {
+        if (xq <= a.x0_m) return a.v0_mps;
+        if (xq >= a.x1_m) return a.v1_mps;
+        if (a.v0_mps == a.v1_mps) return a.v0_mps;
+        return arc_end_speed(I, PhaseKind::kCoast, a.v0_mps, xq - a.x0_m, line_->equilibrium_of(s)).value_or(a.v1_mps);
+      };
+      for (const CapStretch& c : *caps_) {
+        if (!(c.x1_m > a.x0_m) || !(c.x0_m < a.x1_m)) continue;
+        const double lo = std::max(c.x0_m, a.x0_m), hi = std::min(c.x1_m, a.x1_m);
+        if (std::max(speed_at(lo), speed_at(hi)) > c.limit_mps) return true;
+      }
+    }
+    return false;
   }
   RunStatus interrupt_at(Interruption& in, double x_free) {
     const double g_s = line_->segments[in.stretch_first].x0_m;
@@ -1184,6 +1240,166 @@ class Run {
     return RunStatus::kOk;
   }
 
+  // The brake curves of the limit drops (BrakeCurve), once per run where a coast first needs them
+  // (they depend on the line and the brake only).
+  const std::vector<BrakeCurve>& brake_curves() const {
+    if (curves_done_) return curves_;
+    curves_done_ = true;
+    if (!caps_) return curves_;
+    const double Q = train_->brake_mps2;
+    for (size_t i = 1; i < caps_->size(); ++i) {
+      const CapStretch& c = (*caps_)[i];
+      const CapStretch& before = (*caps_)[i - 1];
+      // (A drop below V is a zone the run holds at W, add_caps(): not entered by this brake.)
+      if (!(c.limit_mps < before.limit_mps) || before.x1_m != c.x0_m || !(c.x0_m > x_power_end_) ||
+          !(c.limit_mps >= V_) || capped_)
+        continue;
+      BrakeCurve b;
+      b.x1_m = c.x0_m;
+      b.limit_mps = c.limit_mps;
+      b.xs.push_back(c.x0_m);
+      b.vs.push_back(c.limit_mps);
+      int j = segment_from(c.x0_m);
+      if (line_->segments[j].x0_m >= c.x0_m) --j;
+      double e = c.x0_m, ve = c.limit_mps;
+      for (; j >= 0; --j) {
+        const Segment& s = line_->segments[j];
+        const PhaseIntegrals& I = line_->of(s);
+        // The highest cap on [s.x0, e): the curve ends where it passes it.
+        double top = 0.0;
+        for (const CapStretch& o : *caps_)
+          if (o.x0_m < e && o.x1_m > s.x0_m) top = std::max(top, o.limit_mps);
+        top = std::min(top, 3.0 * c.limit_mps);
+        if (!(top > ve) || !(Q + I.train().resistance(ve) > 0.0) || !(Q + I.train().resistance(top) > 0.0)) break;
+        const double len = e - s.x0_m;
+        const ArcIntegrals at_top = I.brake(top, ve);
+        if (at_top.distance_m < len) {
+          b.xs.push_back(e - at_top.distance_m);
+          b.vs.push_back(top);
+          break;
+        }
+        auto g = [&](double u) { return I.brake(u, ve).distance_m - len; };
+        const auto u = root(g, ve, top, -len, at_top.distance_m - len);
+        if (!u) break;
+        e = s.x0_m;
+        ve = *u;
+        b.xs.push_back(e);
+        b.vs.push_back(ve);
+      }
+      curves_.push_back(std::move(b));
+    }
+    return curves_;
+  }
+
+  // A coast on segment k from (x, v) (alpha, lambda; w its speed at the segment's end) that meets
+  // the brake curve of the next limit drop x1 (BrakeCurve) before x1: it coasts to the curve at
+  // speed u and brakes along it to W exactly at x1 (the lower limit begins there). The switch
+  // lies inside a segment, where H is continuous: alpha = 0 there (v = mu / lambda, the
+  // coast-brake switch), so the residual is alpha at the crossing (as for the braking hold's
+  // entry, a coast begun too late has alpha > 0 there). The brake carries lambda across the
+  // gradient changes to x1 (alpha = L / (Q + r_a)); finish_cap() holds W from x1 on. Returns 1
+  // with the residual in res (in.capped, in.brake_entry), 0 where the coast does not meet the
+  // curve on this segment (it passes x1 below W: in.cap_margin gets its speed there minus W), -1
+  // where an arc does not close.
+  int brake_into_drop(Interruption& in, int k, double x, double v, double w, double alpha, double lambda,
+                      double& res) const {
+    const Segment& s = line_->segments[k];
+    const PhaseIntegrals& I = line_->of(s);
+    const BrakeCurve* d = nullptr;
+    for (const BrakeCurve& c : brake_curves())
+      if (c.x1_m > x) {
+        d = &c;
+        break;
+      }
+    if (!d || !(d->xs.back() < s.x1_m)) return 0;
+    const double e = std::min(s.x1_m, d->x1_m), W = d->limit_mps;
+    auto node = [&](double at) {
+      const auto it = std::find(d->xs.begin(), d->xs.end(), at);
+      return it == d->xs.end() ? kNoValue : d->vs[it - d->xs.begin()];
+    };
+    const double vb = e < d->x1_m ? node(e) : W;
+    if (std::isnan(vb)) return 0;
+    double we = w;
+    if (e < s.x1_m) {
+      const auto z = I.train().resistance(v) != 0.0 ? arc_end_speed(I, PhaseKind::kCoast, v, e - x, line_->equilibrium_of(s))
+                                                     : std::optional<double>(v);
+      if (!z) return -1;
+      we = *z;
+    }
+    if (!(we >= vb)) {
+      if (!(e == d->x1_m)) return 0;
+      in.cap_margin = std::isnan(in.cap_margin) ? we - W : std::max(in.cap_margin, we - W);
+      if (!(e < s.x1_m && w > W)) return 0;
+      // Below W at x1, the coast reaches W from below on the rest of this segment (steep at W):
+      // the braking hold's entry inside a segment, alpha = 0 there (finish_cap), as where the cap
+      // does not change inside the segment (interruption_residual); continuous with the brake's
+      // entry above where the coast reaches x1 at W.
+      const ArcIntegrals c = I.coast(v, W);
+      const double p = std::min(x + c.distance_m, s.x1_m);
+      in.arcs.push_back({PhaseKind::kCoast, k, x, p, v, W, c.time_s, 0.0, lambda});
+      in.capped = true;
+      in.cap_entry_m = p;
+      in.cap_mps = W;
+      in.cap_alpha_in = (lambda * W - mu_) / I.train().resistance(W);
+      in.cap_segment = k;
+      int j = k;
+      while (j + 1 < static_cast<int>(line_->segments.size()) &&
+             line_->of(line_->segments[j + 1]).train().resistance(W) < 0.0)
+        ++j;
+      in.cap_margin = line_->segments[j].x1_m - p;
+      res = in.cap_alpha_in;
+      return 1;
+    }
+    // The crossing speed u: the coast's distance to u plus the brake's from u to vb is e - x.
+    auto h = [&](double u) { return I.coast(v, u).distance_m + I.brake(u, vb).distance_m - (e - x); };
+    const double lo = std::max(std::min(v, we), vb), hi = std::max(v, we);
+    const double far = v < we ? lo : hi;  // the coast's entry end (h < 0 where it enters below the curve)
+    const double near = v < we ? hi : lo;  // its speed at e (h = brake distance >= 0)
+    const double h_far = h(far), h_near = h(near);
+    double u = far;
+    if (h_far < 0.0) {
+      const auto z = root(h, far, near, h_far, h_near);
+      if (!z) return -1;
+      u = *z;
+    } else if (!(far == v && v >= vb)) {
+      return -1;  // entered above the curve (a cap the coast passes before it: the certificate's)
+    }
+    const double x_s = std::min(x + I.coast(v, u).distance_m, e);
+    double a_s = alpha;
+    if (x_s > x) {
+      const ArcIntegrals c = I.coast(v, u);
+      in.arcs.push_back({PhaseKind::kCoast, k, x, x_s, v, u, c.time_s, 0.0, lambda});
+      if (u != v) a_s = (lambda * u - mu_) / I.train().resistance(u);
+    }
+    const double Q = train_->brake_mps2;
+    double lam = lambda, bx = x_s, bv = u, be = e, bve = vb, alpha_b = kNoValue;
+    for (int kk = k;;) {
+      const Segment& sk = line_->segments[kk];
+      const PhaseIntegrals& Ik = line_->of(sk);
+      const ArcIntegrals b = Ik.brake(bv, bve);
+      if (be > bx) in.arcs.push_back({PhaseKind::kBrake, kk, bx, be, bv, bve, b.time_s, 0.0, lam});
+      alpha_b = (lam * bve - mu_) / (Q + Ik.train().resistance(bve));
+      if (!(be < d->x1_m)) break;
+      const Segment& sn = line_->segments[kk + 1];
+      lam -= alpha_b / bve * (sn.accel_mps2 - sk.accel_mps2);
+      ++kk;
+      bx = be;
+      bv = bve;
+      be = std::min(sn.x1_m, d->x1_m);
+      bve = be < d->x1_m ? node(be) : W;
+      if (std::isnan(bve)) return -1;
+    }
+    in.capped = in.brake_entry = true;
+    in.brake_alpha_m = alpha_b;
+    in.cap_entry_m = d->x1_m;
+    in.cap_mps = W;
+    in.cap_alpha_in = a_s;
+    in.cap_segment = segment_from(d->x1_m);
+    in.cap_margin = d->x1_m - x_s;
+    res = a_s;
+    return 1;
+  }
+
   // A coast that ended at a cap W (Interruption::capped, at x_a its root or the touch): the brake
   // holds W to the end of the stretch steep at W, then a coast returns to V (its lines carried
   // back from the tangent at V where the hold resumes; held at the line's highest cap, the hold
@@ -1216,6 +1432,7 @@ class Run {
       x = s.x1_m;
     }
     if (k >= n_seg) return unsupported("the braking hold at it reaches x_n");
+    const double held_m = x - in.cap_entry_m;  // the braking hold's length
     in.crossed_last = std::max(in.crossed_last, k - 1);
     if (in.touch && !(x - in.cap_entry_m <= 1e-6)) return unsupported("touches it before the end of the stretch steep at it");
     double alpha_out = V_;
@@ -1245,9 +1462,10 @@ class Run {
         if (steep_down(s)) in.crossed_last = k;
         const auto w = arc_end_speed(I, PhaseKind::kCoast, v, len, line_->equilibrium_of(s));
         if (!w) return unsupported("the coast after the braking hold does not return to the hold speed");
-        if (*w > v && !(cap_on(x, s.x1_m) >= *w)) return unsupported("the coast after the braking hold passes a cap");
         const ArcIntegrals c = I.coast(v, *w);
         out.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, *w, c.time_s, 0.0, 0.0});
+        // (Where the cap changes on the segment, the speed on each cap's part of it.)
+        if (*w > v && passes_a_cap({out.back()})) return unsupported("the coast after the braking hold passes a cap");
         x = s.x1_m;
         v = *w;
       }
@@ -1267,6 +1485,13 @@ class Run {
     }
     if (in.touch && !(alpha_out >= in.cap_alpha_in - 1e-9 * V_))
       return unsupported("touches it where alpha would jump down (" + fmt(in.cap_alpha_in) + " to " + fmt(alpha_out) + ")");
+    if (in.brake_entry) {
+      // Braked into the limit's start: alpha jumps there from the brake's (<= 0) to the braking
+      // hold's 0 or, where none follows, to the coast's; the limit's atom is >= 0.
+      const double after = held_m > 0.0 ? 0.0 : alpha_out;
+      if (!(after >= in.brake_alpha_m - 1e-9 * V_))
+        return unsupported("is braked into it where alpha would jump down (" + fmt(in.brake_alpha_m) + " to " + fmt(after) + ")");
+    }
     return RunStatus::kOk;
   }
 
@@ -1749,6 +1974,8 @@ class Run {
   bool power_capped_ = false;  // power_ holds a cap it passes and powers to V after it
   double capped_power_w_ = kNoValue, capped_power_x0_ = kNoValue;  // that cap
   std::vector<CapStretch> block_caps_;  // interrupt_block_at_caps: the caps before its x_stop
+  mutable std::vector<BrakeCurve> curves_;  // brake_curves(), once
+  mutable bool curves_done_ = false;
 };
 
 struct RunResult {

@@ -1953,4 +1953,102 @@ TEST(GradedTrack, BrakingHoldInsideAZoneBelowTheHoldSpeed) {
   }
 }
 
+// A steep downhill (-10 per mille on [10, 14) km) with a limit drop inside it: 30 m/s before
+// 12 km, 24 m/s on [12, 16) km. The coast from the hold at V < 24 m/s is above 24 m/s at 12 km:
+// it brakes (from alpha = 0) to 24 m/s exactly at 12 km, the brake holds 24 m/s to the downhill's
+// end, and a coast returns to V on the level.
+Track downhill_with_a_limit_drop() {
+  Track t{{0.0, 15000.0, 30000.0}};
+  t.gradients = {{0.0, 0.0}, {10000.0, -10.0}, {14000.0, 0.0}};
+  t.speed_limits = {{0.0, 40.0}, {13000.0, 24.0}, {16000.0, 40.0}};
+  return t;
+}
+
+TEST(GradedTrack, BrakeIntoALimitDropOnASteepDownhill) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  const Track track = downhill_with_a_limit_drop();
+  const double W = 24.0, x1 = 13000.0, x_end_steep = 14000.0;
+  ASSERT_LT(train.resistance(W), train.gradient_accel_mps2(-10.0));  // steep at W
+  struct Case {
+    double T;
+    bool braked;  // braked into x1 (else below W there: the coast meets W after it, on the downhill)
+  };
+  for (const Case& c : {Case{1500.0, true}, Case{1700.0, true}, Case{1800.0, true}, Case{2000.0, false}}) {
+    SCOPED_TRACE("T = " + std::to_string(c.T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, c.T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    const double V = st.hold_speeds_mps[0];
+    EXPECT_LT(V, W);
+    // Every limit kept (each arc is monotone in speed on its segment, and the ones that cross x1
+    // end there).
+    for (const Phase& ph : st.phases)
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    // hold V -> coast (before the downhill) -> [brake from inside the downhill to W exactly at
+    // x1] -> braking hold at W to the downhill's end -> coast back to V -> hold V.
+    int bh = -1;
+    for (int i = 1; i < static_cast<int>(st.phases.size()); ++i)
+      if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].energy == 0.0 && st.phases[i].x_start_m >= 10000.0) {
+        bh = i;
+        break;
+      }
+    ASSERT_GT(bh, 1);
+    const Phase& hb = st.phases[bh];
+    EXPECT_EQ(hb.v_start_mps, W);
+    EXPECT_EQ(hb.x_end_m, x_end_steep);
+    int c0 = bh - 1;
+    if (c.braked) {
+      EXPECT_EQ(hb.x_start_m, x1);
+      const Phase& br = st.phases[bh - 1];
+      ASSERT_EQ(br.kind, PhaseKind::kBrake);
+      EXPECT_EQ(br.x_end_m, x1);
+      EXPECT_EQ(br.v_end_mps, W);
+      EXPECT_GT(br.v_start_mps, W);
+      EXPECT_GT(br.x_start_m, 10000.0);
+      c0 = bh - 2;
+    } else {
+      EXPECT_GT(hb.x_start_m, x1);
+      EXPECT_CLOSE(st.phases[bh - 1].v_end_mps, W, 1e-12);
+    }
+    while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+    ASSERT_EQ(st.phases[c0].kind, PhaseKind::kCoast);
+    EXPECT_EQ(st.phases[c0].v_start_mps, V);
+    EXPECT_LT(st.phases[c0].x_start_m, 10000.0);
+    ASSERT_EQ(st.phases[c0 - 1].kind, PhaseKind::kHold);
+    EXPECT_EQ(st.phases[c0 - 1].v_start_mps, V);
+    const Phase& after = st.phases[bh + 1];
+    EXPECT_EQ(after.kind, PhaseKind::kCoast);
+    EXPECT_EQ(after.x_start_m, x_end_steep);
+    EXPECT_EQ(after.v_start_mps, W);
+    EXPECT_LT(train.gradient_accel_mps2(-10.0) - train.resistance(W), train.brake_mps2);
+
+    // dJ/dT against a central difference (the same shape on both sides).
+    const double h = 0.1;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    EXPECT_CLOSE(st.d_energy_d_depart, -st.d_energy_d_arrive, 1e-12);
+    std::cout << "brake into a limit drop, T = " << c.T << " s: exact " << st.energy << ", V = " << V
+              << ", coast from " << st.phases[c0].x_start_m << " m, "
+              << (c.braked ? "brake from " + std::to_string(st.phases[bh - 1].x_start_m) + " m at " +
+                                 std::to_string(st.phases[bh - 1].v_start_mps) + " m/s"
+                           : "W from below at " + std::to_string(hb.x_start_m) + " m")
+              << "\n";
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    // The transcription (v <= W(x) at every node) approaches the exact energy from above, within
+    // its last mesh step.
+    const std::vector<double> e = reference_energies(reference_problem(train, track, c.T), {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LT(e[1], e[0]);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+  }
+}
+
 }  // namespace ttsep
