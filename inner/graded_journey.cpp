@@ -3027,9 +3027,16 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   // refusal (stop). Its value is T(V) - T, and for a run without a time a stand-in of the sign
   // of a too fast run (-(t_lo - T): the next secant step is a bisection).
   std::optional<Strategy> stop;
+  // In the replay below: hi was given its side without its run, so whether it is a shape not yet
+  // solved is not known; a run of that status inside then needs it (lost: the replay is undone).
+  bool hi_unknown = false, lost = false;
   auto try_speed = [&](double V) -> double {
     run = make_run(V);
     const RunResult r = run_at(line, run);
+    if (r.status == RunStatus::kUnsupported && hi_unknown) {
+      lost = true;
+      return 0.0;
+    }
     if (r.status == RunStatus::kUnsupported && unsupported_hi) {
       const double stand_in = -(t_lo - T);
       hi = V;
@@ -3051,6 +3058,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
       unsupported_hi.reset();
+      hi_unknown = false;
       std::swap(run, run_hi);
       res_hi = r;
       return f;
@@ -3076,7 +3084,9 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   // more than kWindowUlps ulps from [A, B] take the side the first pass found (T(V) decreases),
   // the others are run. The rounding of a run's time makes T(V) - T change sign more than once
   // within a few ulps of the root; the replay ends on the pair of adjacent hold speeds the
-  // bisection alone ends on (the same answer, bit for bit), at a few runs instead of ~50.
+  // bisection alone ends on (the same answer, bit for bit), at a dozen runs instead of ~50. A
+  // run at the window's edge on the wrong side (sign changes farther out) replays it again,
+  // running every midpoint: the bisection itself.
   constexpr double kWindowUlps = 64.0;
   const double lo0 = lo, hi0 = hi, t_lo0 = t_lo;
   const bool no_hold_hi0 = no_hold_hi;
@@ -3094,59 +3104,80 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
           [&](double, double) { return stop.has_value() || adjacent() || hi - lo <= kWindowUlps * ulp(hi); },
           max_iter);
     } catch (const std::exception&) {
-      return not_closed(0.5 * (lo + hi));
-    }
-    if (stop) return *stop;
-  }
-  const double A = lo - kWindowUlps * ulp(lo), B = hi + kWindowUlps * ulp(hi);
-  lo = lo0;
-  hi = hi0;
-  t_lo = t_lo0;
-  no_hold_hi = no_hold_hi0;
-  unsupported_hi = unsupported_hi0;
-  run_lo = run_lo0;
-  run_hi = run_hi0;
-  res_lo = res_lo0;
-  res_hi = res_hi0;
-  bool lo_run = true, hi_run = true;  // run_lo, run_hi are the runs at lo, hi
-  for (int it = 0; it < 200; ++it) {
-    const double V = 0.5 * (lo + hi);
-    if (!(V > lo && V < hi)) break;
-    if (V < A) {
-      lo = V;
-      lo_run = false;
-    } else if (V > B) {
-      hi = V;
-      hi_run = false;
-    } else {
-      try_speed(V);
-      if (stop) return *stop;
-      (lo == V ? lo_run : hi_run) = true;
+      stop = not_closed(0.5 * (lo + hi));
     }
   }
-  if (!lo_run) {
-    // Outside the window only where the first pass's bracket and the replay's lower end are
-    // within a window's width of each other at its edge (a hold speed too slow, as found).
-    run = make_run(lo);
-    const RunResult q = run_at(line, run);
-    if (q.status != RunStatus::kOk || !(q.time_s >= T)) return not_closed(lo);
-    if (auto bound = binding_too_slow(run, lo)) return *bound;
-    t_lo = q.time_s;
-    std::swap(run, run_lo);
-    res_lo = q;
-  }
-  if (!hi_run) {
-    run = make_run(hi);
-    const RunResult q = run_at(line, run);
-    if (q.status == RunStatus::kFailed || (q.status == RunStatus::kOk && q.time_s >= T)) return not_closed(hi);
-    no_hold_hi = q.status == RunStatus::kNoHold;
-    if (q.status == RunStatus::kUnsupported)
-      unsupported_hi = q;
-    else
+  // A stop in the first pass (a refusal at a hold speed the bisection may not try) is left to
+  // the replay of every midpoint, as is a window that does not hold.
+  const bool located = !stop;
+  stop.reset();
+  // The replay. false where a run outside the window contradicts the side given to it (the
+  // sign changes farther from the root than the window): the replay is then done again running
+  // every midpoint (the bisection itself).
+  auto replay = [&](double A, double B) {
+    lo = lo0;
+    hi = hi0;
+    t_lo = t_lo0;
+    no_hold_hi = no_hold_hi0;
+    unsupported_hi = unsupported_hi0;
+    run_lo = run_lo0;
+    run_hi = run_hi0;
+    res_lo = res_lo0;
+    res_hi = res_hi0;
+    hi_unknown = lost = false;
+    bool lo_run = true, hi_run = true;  // run_lo, run_hi are the runs at lo, hi
+    for (int it = 0; it < 200; ++it) {
+      const double V = 0.5 * (lo + hi);
+      if (!(V > lo && V < hi)) break;
+      if (V < A) {
+        lo = V;
+        lo_run = false;
+      } else if (V > B) {
+        hi = V;
+        hi_run = false;
+        hi_unknown = true;
+      } else {
+        try_speed(V);
+        if (lost) return false;
+        if (stop) return true;
+        (lo == V ? lo_run : hi_run) = true;
+      }
+    }
+    // An end outside the window (the replay's last steps at its edge): its run, which must be on
+    // the side given to it.
+    if (!lo_run) {
+      run = make_run(lo);
+      const RunResult q = run_at(line, run);
+      if (q.status != RunStatus::kOk || !(q.time_s >= T)) return false;
+      if (auto bound = binding_too_slow(run, lo)) {
+        stop = *bound;
+        return true;
+      }
+      t_lo = q.time_s;
+      std::swap(run, run_lo);
+      res_lo = q;
+    }
+    if (!hi_run) {
+      run = make_run(hi);
+      const RunResult q = run_at(line, run);
+      if (q.status == RunStatus::kFailed || q.status == RunStatus::kUnsupported ||
+          (q.status == RunStatus::kOk && q.time_s >= T))
+        return false;
+      no_hold_hi = q.status == RunStatus::kNoHold;
       unsupported_hi.reset();
-    std::swap(run, run_hi);
-    res_hi = q;
+      hi_unknown = false;
+      std::swap(run, run_hi);
+      res_hi = q;
+    }
+    return true;
+  };
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!located || !replay(lo - kWindowUlps * ulp(lo), hi + kWindowUlps * ulp(hi))) {
+    stop.reset();
+    replay(-kInf, kInf);
   }
+  hi_unknown = false;
+  if (stop) return *stop;
   if (unsupported_hi && !(std::abs(t_lo - T) <= options.residual_tolerance * T + 1e-9))
     return refuse(*unsupported_hi, hi);
   if (no_hold_hi && t_lo - T > options.residual_tolerance * T + 1e-9)
