@@ -3024,9 +3024,10 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   }
   // One run inside (lo, hi): it moves lo (too slow) or hi (too fast, no hold, or a shape not yet
   // solved above the last too slow run: the answer may lie below it), or ends the search with a
-  // refusal (stop). Its value is T(V) - T, and for a run without a time a stand-in of the sign
-  // of a too fast run (-(t_lo - T): the next secant step is a bisection).
+  // refusal (stop). Its value is T(V) - T; a run without a time (no hold, or a shape not yet
+  // solved) has none: it ends TOMS 748 (timeless, 0) and the bisection is replayed in full.
   std::optional<Strategy> stop;
+  bool timeless = false;
   // In the replay below: hi was given its side without its run, so whether it is a shape not yet
   // solved is not known; a run of that status inside then needs it (lost: the replay is undone).
   bool hi_unknown = false, lost = false;
@@ -3038,12 +3039,12 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       return 0.0;
     }
     if (r.status == RunStatus::kUnsupported && unsupported_hi) {
-      const double stand_in = -(t_lo - T);
       hi = V;
       unsupported_hi = r;
       std::swap(run, run_hi);
       res_hi = r;
-      return stand_in;
+      timeless = true;
+      return 0.0;
     }
     if (r.status == RunStatus::kUnsupported) {
       stop = refuse(r, V);
@@ -3054,7 +3055,8 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       return 0.0;
     }
     if (r.status == RunStatus::kNoHold || r.time_s < T) {
-      const double f = r.status == RunStatus::kOk ? r.time_s - T : -(t_lo - T);
+      timeless = r.status != RunStatus::kOk;
+      const double f = timeless ? 0.0 : r.time_s - T;
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
       unsupported_hi.reset();
@@ -3094,22 +3096,27 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   const Run run_lo0 = run_lo, run_hi0 = run_hi;
   const RunResult res_lo0 = res_lo, res_hi0 = res_hi;
   auto ulp = [](double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()) - x; };
-  if (t_lo > T && !adjacent()) {
+  timeless = res_hi.status != RunStatus::kOk;
+  if (t_lo > T && !adjacent() && !timeless) {
+    // At most a dozen runs (T(V) smooth near the root takes 5 to 8): where it jumps (a shape
+    // changes), TOMS 748 shrinks the bracket more slowly than the bisection, which the replay
+    // then runs inside what it reached.
     const double a = lo, b = hi;
-    const double f_b = res_hi.status == RunStatus::kOk ? res_hi.time_s - T : -(t_lo - T);
-    std::uintmax_t max_iter = 200;
+    std::uintmax_t max_iter = 12;
     try {
       boost::math::tools::toms748_solve(
-          try_speed, a, b, t_lo - T, f_b,
-          [&](double, double) { return stop.has_value() || adjacent() || hi - lo <= kWindowUlps * ulp(hi); },
+          try_speed, a, b, t_lo - T, res_hi.time_s - T,
+          [&](double, double) {
+            return stop.has_value() || timeless || adjacent() || hi - lo <= kWindowUlps * ulp(hi);
+          },
           max_iter);
     } catch (const std::exception&) {
       stop = not_closed(0.5 * (lo + hi));
     }
   }
-  // A stop in the first pass (a refusal at a hold speed the bisection may not try) is left to
-  // the replay of every midpoint, as is a window that does not hold.
-  const bool located = !stop;
+  // A stop in the first pass (a refusal at a hold speed the bisection may not try) or a run
+  // without a time is left to the replay of every midpoint, as is a window that does not hold.
+  const bool located = !stop && !timeless;
   stop.reset();
   // The replay. false where a run outside the window contradicts the side given to it (the
   // sign changes farther from the root than the window): the replay is then done again running
@@ -3172,7 +3179,9 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     return true;
   };
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (!located || !replay(lo - kWindowUlps * ulp(lo), hi + kWindowUlps * ulp(hi))) {
+  // A run meeting T exactly ends TOMS 748 with hi where it was: the root is at lo.
+  const double x_hi = t_lo == T ? lo : hi;
+  if (!located || !replay(lo - kWindowUlps * ulp(lo), x_hi + kWindowUlps * ulp(x_hi))) {
     stop.reset();
     replay(-kInf, kInf);
   }
