@@ -3089,7 +3089,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   // bisection alone ends on (the same answer, bit for bit), at a dozen runs instead of ~50. A
   // run at the window's edge on the wrong side (sign changes farther out) replays it again,
   // running every midpoint: the bisection itself.
-  constexpr double kWindowUlps = 64.0;
+  constexpr double kWindowUlps = 32.0;
   const double lo0 = lo, hi0 = hi, t_lo0 = t_lo;
   const bool no_hold_hi0 = no_hold_hi;
   const std::optional<RunResult> unsupported_hi0 = unsupported_hi;
