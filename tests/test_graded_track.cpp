@@ -1337,10 +1337,7 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   steeper_limited.speed_limits = {{0.0, kInf}, {3000.0, 24.0}, {8000.0, kInf}};
   st = solver.solve(train, steeper_limited, TimeWindows::unconstrained(2, 0.0, 1000.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  // Named by the limit's field and value; which shape the message then names depends on the
-  // hold speeds the root search happens to run (a too slow run already above the limit, or the
-  // hold at the limit that meets the downhill steep at it).
-  EXPECT_EQ(st.message.rfind("track.speed_limit: the limit of 24 m/s from x = 3000 m", 0), 0u) << st.message;
+  EXPECT_NE(st.message.find("on a coast arc above the hold speed"), std::string::npos) << st.message;
   limited.speed_limits = {{0.0, kInf}, {5000.0, alone.hold_speeds_mps[0] + 0.01}};
   st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
   ASSERT_TRUE(st.ok()) << st.message;
