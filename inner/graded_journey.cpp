@@ -1026,10 +1026,18 @@ class Run {
     blocked_by_previous_ = false;
     // The first interruption may start on the power from rest (a power - coast switch).
     const bool first = interruptions_.empty() && in.kind == PhaseKind::kCoast;
-    const double x_start = first && g_s <= x_power_end_ ? x_power_end_ : g_s;
+    double x_start = first && g_s <= x_power_end_ ? x_power_end_ : g_s;
     // (After a cap the power from rest holds, on the power after it: power_after_cap_x0_.)
     if (first) x_free = power_capped_ ? power_after_cap_x0_ : line_->segments.front().x0_m;
-    const auto f0 = F(x_start);
+    auto f0 = F(x_start);
+    // On the power from rest (or after a cap it holds) the coast from its latest point may not
+    // return to V where the hold can resume (it reaches V only on a steep uphill after the
+    // stretch) while one begun earlier, slower, returns before it: the bracket then starts at
+    // the latest point of the power, in steps that double back, where the residual is defined.
+    for (double d = 1.0; !f0 && first && x_start - d > x_free; d *= 2.0) {
+      f0 = F(x_start - d);
+      if (f0) x_start -= d;
+    }
     if (!f0) {
       message_ = where + ": the hold does not resume after it";
       return RunStatus::kUnsupported;
@@ -2999,7 +3007,9 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     if (!(V > lo && V < hi)) break;
     run = make_run(V);
     const RunResult r = run_at(line, run);
-    if (r.status == RunStatus::kUnsupported && unsupported_hi) {
+    // A shape not yet solved inside the bracket bounds it from above as one found while
+    // bracketing does (the answer is refused with its message unless a run below it meets T).
+    if (r.status == RunStatus::kUnsupported) {
       hi = V;
       unsupported_hi = r;
       continue;

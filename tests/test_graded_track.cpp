@@ -2018,4 +2018,87 @@ TEST(GradedTrack, CoastAcrossASteepDownhillFromThePowerAfterACap) {
   }
 }
 
+// SE_Vasteras_Kolback (TTOBench, data/ttobench/tracks/SE_Vasteras_Kolback.json as `ttsep import
+// ttobench --block-length 1750` reads it) with the VIRM6 at 1.2 x its fastest run: the power from
+// rest reaches V on the -10.8 to -16.7 per mille stretch from 1.7 km, so the coast across it
+// begins on the power (alpha = v there). The coast from the power's end would still be above V
+// where the 10.7 per mille uphill at 3.35 km begins (steep at V) and reach V on it, where the hold
+// cannot resume; the one that returns to V before it begins earlier, slower: the bracket for x_a
+// starts where the residual is defined, back from the power's end. The hold resumes on the level
+// before the uphill, and full power crosses the uphill (below V on it) back to V, as the
+// reference's profile does (power to 33.8 m/s at 2.63 km, coast to 3.3 km, power to 4.1 km).
+TEST(GradedTrack, PowerFromRestCoastsAcrossASteepDownhillBeforeASteepUphill) {
+  const SingleTrainSolver solver;
+  const double m = 391000.0 * 1.06;
+  Train train{2157e3 / m, 0.66, 5854.0 / m, 74.16 / m, 12.96 / m};
+  train.force_limit_mps2 = 213.9e3 / m;
+  train.max_speed_mps = 140.0 / 3.6;
+  train.rotating_mass_factor = 0.06;
+  train.mass_kg = 391000.0;
+  Track track;
+  for (int j = 0; j <= 12; ++j) track.signals_m.push_back(19305.4 * j / 12.0);
+  track.gradients = {{0.0, 10.8}, {205.4, 9.4}, {679.3, 9.8}, {868.9, -1.2}, {1169.0, -2.6}, {1453.4, -4.1}, {1722.0, -10.8}, {1927.3, -8.4}, {2148.5, -10.4}, {2970.0, -16.7}, {3080.6, 0.0}, {3349.1, 10.7}, {4107.4, 1.6}, {4344.4, -1.2}, {4644.5, -2.4}, {5102.7, -2.0}, {5829.4, -2.6}, {6255.9, 0.0}, {6840.4, -8.7}, {7393.4, -3.1}, {7630.3, -6.7}, {7851.5, 0.0}, {8167.5, -3.3}, {8720.4, -1.9}, {9494.5, -0.7}, {10015.8, 0.0}, {10742.5, 2.5}, {11042.7, -0.9}, {11469.2, -3.9}, {11658.8, -12.5}, {12164.3, -2.6}, {12306.5, -11.7}, {12590.8, 0.0}, {12954.2, 8.4}, {13349.1, 3.3}, {13459.7, 8.7}, {14739.3, 0.0}, {15418.6, 0.7}, {15924.2, -3.2}, {16508.7, 1.6}, {16745.7, 4.3}, {17172.2, 1.6}, {17409.2, 10.4}, {17835.7, 3.9}, {18025.3, 3.2}, {18720.4, 2.5}};
+  track.speed_limits = {{0.0, 160.0 / 3.6},     {363.1, 130.0 / 3.6},   {1326.0, 195.0 / 3.6},
+                        {15311.8, 200.0 / 3.6}, {16890.3, 160.0 / 3.6}, {18926.6, 110.0 / 3.6}};
+  const double T = 716.0565005928412;
+  const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+  const Strategy st = solver.solve(train, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(train, track, w, st);
+  const double V = st.hold_speeds_mps[0];
+  ASSERT_LT(train.resistance(V), train.gradient_accel_mps2(-10.4));  // steep downhill at V
+  ASSERT_GE(train.phi(V) - train.gradient_accel_mps2(10.7) * V, train.power_w_per_kg);  // steep uphill
+  for (const Phase& ph : st.phases)
+    EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+  // power from rest -> coast from the power on the downhill -> V on the level at 3.08-3.35 km ->
+  // hold -> full power across the uphill (below V on it) -> V after 4.1 km -> hold V.
+  int c = 0;
+  while (c < static_cast<int>(st.phases.size()) && st.phases[c].kind == PhaseKind::kPower) ++c;
+  ASSERT_LT(c, static_cast<int>(st.phases.size()));
+  EXPECT_EQ(st.phases[c].kind, PhaseKind::kCoast);
+  EXPECT_LT(st.phases[c].v_start_mps, V);
+  EXPECT_GT(st.phases[c].x_start_m, 1722.0);
+  EXPECT_LT(st.phases[c].x_start_m, 3080.6);
+  int h = c;
+  double v_top = 0.0;
+  while (h < static_cast<int>(st.phases.size()) && st.phases[h].kind == PhaseKind::kCoast)
+    v_top = std::max(v_top, st.phases[h++].v_end_mps);
+  EXPECT_GT(v_top, V + 0.1);
+  ASSERT_LT(h + 1, static_cast<int>(st.phases.size()));
+  EXPECT_EQ(st.phases[h].kind, PhaseKind::kHold);
+  EXPECT_EQ(st.phases[h].v_start_mps, V);
+  EXPECT_GT(st.phases[h].x_start_m, 3080.6);
+  EXPECT_LT(st.phases[h].x_end_m, 3349.1);
+  int p = h + 1;
+  EXPECT_EQ(st.phases[p].kind, PhaseKind::kPower);
+  EXPECT_LT(st.phases[p].x_start_m, 3349.1);
+  double v_min = V;
+  while (p < static_cast<int>(st.phases.size()) && st.phases[p].kind == PhaseKind::kPower)
+    v_min = std::min(v_min, st.phases[p++].v_end_mps);
+  EXPECT_LT(v_min, V - 0.01);
+  ASSERT_LT(p, static_cast<int>(st.phases.size()));
+  EXPECT_EQ(st.phases[p].kind, PhaseKind::kHold);
+  EXPECT_EQ(st.phases[p].v_start_mps, V);
+  EXPECT_GT(st.phases[p].x_start_m, 4107.4);
+
+  // dJ/dT by a central difference (the shape holds for about a second of T either side; further
+  // out the runs near it are refused by name, not yet solved).
+  const double dt = 0.1;
+  const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + dt));
+  const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - dt));
+  ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+  EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * dt), 1e-6);
+  std::cout << "power from rest, coast across the downhill, power up the uphill: exact " << st.energy
+            << ", V = " << V << ", coast from " << st.phases[c].x_start_m << " m, hold from "
+            << st.phases[h].x_start_m << " m, up to " << v_top << ", down to " << v_min << " m/s\n";
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+  const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_LT(e[1], e[0]);
+  EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+  EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+  std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+}
+
 }  // namespace ttsep
