@@ -184,7 +184,9 @@ print(f"Acceptance (at or below the reference, within its mesh error): **{ok} of
 if ratios:
     print(f"Speed ratio (reference wall at K = {k2} / exact solve): median {statistics.median(ratios):.0f}×, "
           f"min {min(ratios):.0f}×, max {max(ratios):.0f}×; "
-          f"{sum(x >= 100 for x in ratios)} of {len(ratios)} cases ≥ 100×.\n")
+          f"{sum(x >= 100 for x in ratios)} of {len(ratios)} cases ≥ 100× (the reference's median wall time at "
+          f"K = {k2} in this run: {statistics.median([ref(r, 1)['wall_s'] for r in solved if ref(r, 1)]):.2f} s; "
+          "it moves by about 2× with the shared machine's load, and the ratio with it).\n")
 
 print("## Solved cases\n")
 print(f"| line | train | factor | journey [s] | J exact [J/kg] | kWh | exact solve [ms] | J_ref K={k1} | J_ref K={k2} | J_ref(K2) − J | J_ref(K1) − J_ref(K2) | ref wall K={k2} [s] | ratio | pass |")
