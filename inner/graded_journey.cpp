@@ -510,6 +510,13 @@ class Run {
         message_ = first_message;
         return st;
       }
+      if (in.x_b_m <= seg(in.stretch_last).x0_m) {
+        // Merged for a later stretch, the coast that keeps a cap resumes the hold before it (and
+        // the stretch's own coast would have to begin before that): no progress, refused.
+        message_ = first_message + "; the coast before it that keeps the speed limits resumes the hold at x = " +
+                   fmt(in.x_b_m) + " m, before it (not yet solved here)";
+        return RunStatus::kUnsupported;
+      }
       commit(in);
       k = in.crossed_last + 1;
     }

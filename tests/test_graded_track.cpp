@@ -2051,4 +2051,73 @@ TEST(GradedTrack, BrakeIntoALimitDropOnASteepDownhill) {
   }
 }
 
+// Two steep downhills too close for the hold to resume between them (-10 per mille on [8, 9) km
+// and [9.6, 13.6) km, level between) with the limit drop from 40 to 24 m/s at 12.6 km on the
+// second: one coast from before the first, braked into the drop.
+Track two_downhills_with_a_limit_drop() {
+  Track t{{0.0, 15000.0, 30000.0}};
+  t.gradients = {{0.0, 0.0}, {8000.0, -10.0}, {9000.0, 0.0}, {9600.0, -10.0}, {13600.0, 0.0}};
+  t.speed_limits = {{0.0, 40.0}, {12600.0, 24.0}, {16000.0, 40.0}};
+  return t;
+}
+
+TEST(GradedTrack, OneCoastAcrossTwoSteepDownhillsBrakedIntoALimitDrop) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  const Track track = two_downhills_with_a_limit_drop();
+  const double W = 24.0, x1 = 12600.0;
+  for (const double T : {1500.0, 1600.0, 1700.0}) {
+    SCOPED_TRACE("T = " + std::to_string(T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    const double V = st.hold_speeds_mps[0];
+    EXPECT_LT(V, W);
+    for (const Phase& ph : st.phases)
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    // hold V -> one coast from before the first downhill across the gap (below V) and on the
+    // second -> brake to W exactly at x1 -> braking hold to 13.6 km -> coast back to V.
+    int br = -1;
+    for (int i = 1; i < static_cast<int>(st.phases.size()); ++i)
+      if (st.phases[i].kind == PhaseKind::kBrake && st.phases[i].x_end_m == x1) br = i;
+    ASSERT_GT(br, 1);
+    EXPECT_EQ(st.phases[br].v_end_mps, W);
+    int c0 = br;
+    while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+    EXPECT_LT(st.phases[c0].x_start_m, 8000.0);
+    EXPECT_EQ(st.phases[c0].v_start_mps, V);
+    EXPECT_EQ(st.phases[c0 - 1].kind, PhaseKind::kHold);
+    double v_gap = 0.0;
+    for (int i = c0; i < br; ++i)
+      if (st.phases[i].x_start_m == 9000.0) v_gap = st.phases[i].v_start_mps;
+    EXPECT_GT(v_gap, 0.0);
+    EXPECT_LT(v_gap, V);  // the coast dips below V between the downhills: no hold there
+    const Phase& hb = st.phases[br + 1];
+    EXPECT_EQ(hb.kind, PhaseKind::kHold);
+    EXPECT_EQ(hb.energy, 0.0);
+    EXPECT_EQ(hb.x_start_m, x1);
+    EXPECT_EQ(hb.x_end_m, 13600.0);
+    EXPECT_EQ(st.phases[br + 2].kind, PhaseKind::kCoast);
+
+    const double h = 0.1;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    std::cout << "one coast across two downhills braked into a limit drop, T = " << T << " s: exact " << st.energy
+              << ", V = " << V << ", coast from " << st.phases[c0].x_start_m << " m, " << v_gap
+              << " m/s at 9 km, brake from " << st.phases[br].x_start_m << " m\n";
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LT(e[1], e[0]);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+  }
+}
+
 }  // namespace ttsep
