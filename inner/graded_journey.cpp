@@ -500,6 +500,7 @@ class Run {
       k = in.crossed_last + 1;
     }
     x_free_ = x_free;
+    if (caps_) coast_into_zones();
     if (caps_) {
       const RunStatus st = add_caps();
       if (st != RunStatus::kOk) return st;
@@ -694,6 +695,22 @@ class Run {
         const bool reachable = r_in > 0.0 ? (u <= v && u > v_eq) : (u >= v && u < v_eq);
         if (reachable && I.coast(v, u).distance_m <= len) switch_speed = u;
       }
+      if (caps_ && final_caps_ && alpha > 0.0 && r_in < 0.0) {
+        // The final coast meets a cap from below on a downhill steep at it before its line
+        // reaches zero: the braking hold there and the tail after it (fribourg14); where that
+        // does not close, the coast goes on as before (the certificate refuses a run that
+        // passes the cap).
+        double W = cap_on(x, s.x1_m);
+        if (std::isnan(W)) W = cap_met_inside(I, x, s.x1_m, v);
+        if (std::isfinite(W) && v < W && I.train().resistance(W) < 0.0 && !(switch_speed && *switch_speed <= W) &&
+            I.coast(v, W).distance_m <= len) {
+          final_caps_met_ = true;
+          const size_t n_tail = tail_.size();
+          const double r = final_coast_into_cap(k, x, v, lambda, W);
+          if (!std::isnan(r)) return r;
+          tail_.resize(n_tail);
+        }
+      }
       if (switch_speed) {
         const ArcIntegrals c = I.coast(v, *switch_speed);
         if (c.distance_m > 0.0)
@@ -741,6 +758,207 @@ class Run {
     }
   }
 
+  // ---- Speed limits in the final coast (docs/inner-solver.md "Graded track", "the final
+  // coast into a limit"; fribourg14) ----
+  //
+  // The final coast from x_c meets a cap W from below at p on a downhill steep at W (segment k,
+  // from (x, v) with line lambda): the brake holds W from p (alpha = 0 at p, H continuous at the
+  // entry inside a segment) to the end of the stretch steep at W, and from there the tail has no
+  // free parameter: each piece begins where a constraint arc ends (a gradient change, where alpha
+  // may jump up) and is a coast then a full brake whose switch (alpha = 0, v = mu / lambda) is
+  // fixed by where it must end: at rest at x_n, or, where that would pass a lower cap ahead, at
+  // that cap's speed exactly where it begins (the costate may jump there), followed by the braking
+  // hold at it on a downhill steep at it. The run's residual is then alpha at p (scaled by 1 s to
+  // the stop residual's metres: continuous and increasing in x_c, a coast begun too late has
+  // alpha > 0 where it reaches W). NaN where the tail does not close.
+  double final_coast_into_cap(int k, double x, double v, double lambda, double W) {
+    const int n_seg = static_cast<int>(line_->segments.size());
+    const Segment& s = line_->segments[k];
+    const PhaseIntegrals& I = line_->of(s);
+    const ArcIntegrals c = I.coast(v, W);
+    const double p = x + c.distance_m;
+    if (c.distance_m > 0.0) tail_.push_back({PhaseKind::kCoast, k, x, p, v, W, c.time_s, 0.0, lambda});
+    const double alpha_p = (lambda * W - mu_) / I.train().resistance(W);
+    double xx = p, vv = W;
+    int kk = k;
+    for (int piece = 0; piece < 8; ++piece) {
+      // The braking hold at vv from xx to the end of the stretch steep at it (one cap).
+      const double e = braking_hold_end(kk, xx, vv);
+      if (!(e < line_->segments.back().x1_m)) return kNoValue;
+      for (; kk < n_seg && line_->segments[kk].x0_m < e; ++kk) {
+        const Segment& sj = line_->segments[kk];
+        const double e_j = std::min(sj.x1_m, e);
+        if (!(cap_on(std::max(xx, sj.x0_m), e_j) == vv) || !(line_->of(sj).train().resistance(vv) < 0.0) ||
+            !(train_->brake_mps2 + line_->of(sj).train().resistance(vv) >= 0.0))
+          return kNoValue;
+        if (e_j > xx) tail_.push_back({PhaseKind::kHold, kk, xx, e_j, vv, vv, (e_j - xx) / vv, 0.0, mu_ / vv, false, kNoValue, true});
+        xx = std::max(xx, e_j);
+        if (sj.x1_m > e) break;
+      }
+      kk = segment_from(xx);
+      // To rest at x_n, unless that passes a lower cap ahead.
+      std::vector<Arc> arcs;
+      if (!coast_brake_to(arcs, xx, vv, 0.0, line_->segments.back().x1_m)) return kNoValue;
+      // (A cap beginning after xx: where it passes the one it starts in as well, the brake to the
+      // next lower one's start is the remedy, checked below.)
+      const CapStretch* passed = first_cap_passed(arcs, xx);
+      if (passed == nullptr && first_cap_passed(arcs) == nullptr) {
+        tail_.insert(tail_.end(), arcs.begin(), arcs.end());
+        for (const Arc& a : arcs)
+          if (a.kind == PhaseKind::kBrake) {
+            brake_speed_ = a.v0_mps;
+            break;
+          }
+        return alpha_p * 1.0;
+      }
+      // To the lower cap's speed where it begins, then its braking hold.
+      if (passed == nullptr) return kNoValue;
+      const double Wc = passed->limit_mps, xc = passed->x0_m;
+      if (!(Wc < vv) || !(xc > xx)) return kNoValue;
+      if (!coast_brake_to(arcs, xx, vv, Wc, xc)) return kNoValue;
+      if (first_cap_passed(arcs) != nullptr) return kNoValue;
+      tail_.insert(tail_.end(), arcs.begin(), arcs.end());
+      xx = xc;
+      vv = Wc;
+      kk = segment_from(xc);
+      if (!(line_->of(line_->segments[kk]).train().resistance(vv) < 0.0)) return kNoValue;
+    }
+    return kNoValue;
+  }
+
+  // A coast from (x0, v0) then a full brake to speed v_end exactly at x_target (v_end = 0: at rest
+  // there), the switch x_u its root (the end moves forward with x_u); the lines from alpha = 0 at
+  // the switch (lambda = mu / u), carried back over the coast and forward over the brake (alpha
+  // continuous at every gradient change). false where no switch closes it (the brake from x0 ends
+  // after x_target, or the coast alone ends before it).
+  bool coast_brake_to(std::vector<Arc>& arcs, double x0, double v0, double v_end, double x_target) const {
+    const int n_seg = static_cast<int>(line_->segments.size());
+    const double Q = train_->brake_mps2;
+    // Where the speed is v_end along the coast to x_u and the brake after it; nullopt where the
+    // coast stops or passes x_n first.
+    auto end_of = [&](double x_u, std::vector<Arc>* out) -> std::optional<double> {
+      if (out) out->clear();
+      double x = x0, v = v0;
+      int k = segment_from(x0);
+      for (; k < n_seg; ++k) {
+        const Segment& s = line_->segments[k];
+        const PhaseIntegrals& I = line_->of(s);
+        const double e = std::min(s.x1_m, x_u);
+        if (!(e > x)) {
+          if (x_u <= s.x1_m) break;
+          continue;
+        }
+        if (v_end > 0.0 && I.train().resistance(v) > 0.0 && v > v_end) {
+          const ArcIntegrals cw = I.coast(v, v_end);
+          if (x + cw.distance_m <= e) {
+            if (out) out->push_back({PhaseKind::kCoast, k, x, x + cw.distance_m, v, v_end, cw.time_s, 0.0, 0.0});
+            return x + cw.distance_m;
+          }
+        }
+        double w = v;
+        if (I.train().resistance(v) != 0.0) {
+          const auto z = arc_end_speed(I, PhaseKind::kCoast, v, e - x, line_->equilibrium_of(s));
+          if (!z) return std::nullopt;
+          w = *z;
+        }
+        const ArcIntegrals a = I.coast(v, w);
+        if (out) out->push_back({PhaseKind::kCoast, k, x, e, v, w, w != v ? a.time_s : (e - x) / v, 0.0, 0.0});
+        x = e;
+        v = w;
+        if (x_u <= s.x1_m) break;
+      }
+      if (k >= n_seg) return std::nullopt;
+      for (; k < n_seg; ++k) {
+        const Segment& s = line_->segments[k];
+        const PhaseIntegrals& I = line_->of(s);
+        const double len = s.x1_m - x;
+        if (!(len > 0.0) && k + 1 < n_seg) continue;
+        const ArcIntegrals full = I.brake(v, v_end);
+        if (full.distance_m <= len || k + 1 == n_seg) {
+          if (out) out->push_back({PhaseKind::kBrake, k, x, std::min(x + full.distance_m, s.x1_m), v, v_end, full.time_s, 0.0, 0.0});
+          return x + full.distance_m;
+        }
+        auto g = [&](double z) { return I.brake(v, z).distance_m - len; };
+        const auto w = root(g, v_end, v, full.distance_m - len, -len);
+        if (!w) return std::nullopt;
+        const ArcIntegrals b = I.brake(v, *w);
+        if (out) out->push_back({PhaseKind::kBrake, k, x, s.x1_m, v, *w, b.time_s, 0.0, 0.0});
+        x = s.x1_m;
+        v = *w;
+      }
+      return std::nullopt;
+    };
+    auto F = [&](double x_u) { return end_of(x_u, nullptr).value_or(kNoValue) - x_target; };
+    const double f_lo = F(x0);
+    if (!(f_lo <= 0.0)) return false;
+    // The latest switch: x_target (the coast alone must end after it).
+    const double f_hi = F(x_target);
+    if (!(f_hi >= 0.0)) return false;
+    const auto x_u = root(F, x0, x_target, f_lo, f_hi);
+    if (!x_u) return false;
+    const auto end = end_of(*x_u, &arcs);
+    if (!end || !(std::abs(*end - x_target) <= 1e-9 * std::max(1.0, x_target))) return false;
+    // The switch: the first brake arc's start.
+    int i_b = 0;
+    while (i_b < static_cast<int>(arcs.size()) && arcs[i_b].kind != PhaseKind::kBrake) ++i_b;
+    if (i_b == static_cast<int>(arcs.size()) || !(arcs[i_b].v0_mps > 0.0)) return false;
+    // Snap the end to the target (the root's rounding).
+    arcs.back().x1_m = x_target;
+    const double u = arcs[i_b].v0_mps;
+    double lam = mu_ / u;
+    arcs[i_b].lambda = lam;
+    for (int i = i_b + 1; i < static_cast<int>(arcs.size()); ++i) {
+      const Segment& sp = line_->segments[arcs[i - 1].segment];
+      const Segment& sn = line_->segments[arcs[i].segment];
+      const double w = arcs[i].v0_mps;
+      const double al = (lam * w - mu_) / (Q + line_->of(sp).train().resistance(w));
+      lam -= al / w * (sn.accel_mps2 - sp.accel_mps2);
+      arcs[i].lambda = lam;
+    }
+    lam = mu_ / u;
+    int k_next = arcs[i_b].segment;
+    for (int i = i_b - 1; i >= 0; --i) {
+      const Segment& si = line_->segments[arcs[i].segment];
+      if (arcs[i].segment != k_next) {
+        const Segment& sn = line_->segments[k_next];
+        const double w = arcs[i].v1_mps;
+        const double al = (lam * w - mu_) / line_->of(sn).train().resistance(w);
+        lam += al / w * (sn.accel_mps2 - si.accel_mps2);
+        k_next = arcs[i].segment;
+      }
+      arcs[i].lambda = lam;
+    }
+    return true;
+  }
+
+  // The first cap (beginning after x_after) the arcs exceed (each arc's speed is monotone: its
+  // speed at the cap's edges inside it, or at its ends); nullptr where they keep every such cap.
+  const CapStretch* first_cap_passed(const std::vector<Arc>& arcs, double x_after = -std::numeric_limits<double>::infinity()) const {
+    for (const Arc& a : arcs) {
+      for (const CapStretch& c : *caps_) {
+        if (!(c.x1_m > a.x0_m) || !(c.x0_m < a.x1_m) || !(c.x0_m > x_after)) continue;
+        double v_top = std::max(a.v0_mps, a.v1_mps);
+        if (c.x0_m > a.x0_m || c.x1_m < a.x1_m) {
+          const double x_top = a.v0_mps >= a.v1_mps ? a.x0_m : a.x1_m;
+          if (!(x_top >= c.x0_m && x_top <= c.x1_m)) {
+            const double x_edge = x_top < c.x0_m ? c.x0_m : c.x1_m;
+            if (a.kind == PhaseKind::kCoast) {
+              const Segment& s = line_->segments[a.segment];
+              v_top = arc_end_speed(line_->of(s), a.kind, a.v0_mps, x_edge - a.x0_m, line_->equilibrium_of(s))
+                          .value_or(v_top);
+            } else {
+              const Segment& s = line_->segments[a.segment];
+              auto g = [&](double z) { return line_->of(s).brake(a.v0_mps, z).distance_m - (x_edge - a.x0_m); };
+              v_top = root(g, a.v1_mps, a.v0_mps, g(a.v1_mps), g(a.v0_mps)).value_or(v_top);
+            }
+          }
+        }
+        if (v_top > c.limit_mps * (1.0 + 1e-12)) return &c;
+      }
+    }
+    return nullptr;
+  }
+
   double time_s() const {
     double t = 0.0;
     for (const Arc& a : power_) t += a.time_s;
@@ -753,6 +971,10 @@ class Run {
     return all;
   }
   double brake_speed_mps() const { return brake_speed_; }
+  // Whether finish() met a cap in the final coast from below (final_coast_into_cap()), and the
+  // run without that shape (run_at() falls back to it where the stop residual jumps).
+  bool final_caps_met() const { return final_caps_ && final_caps_met_; }
+  void stop_final_caps() { final_caps_ = false; }
   double lambda_coast_start() const { return lambda_coast_start_; }
 
  private:
@@ -763,6 +985,52 @@ class Run {
     for (const CapStretch& c : *caps_)
       if (c.x0_m <= x0 && x0 < c.x1_m) return x1 <= c.x1_m ? c.limit_mps : kNoValue;
     return std::numeric_limits<double>::infinity();
+  }
+
+  // Where the cap W that holds at x rises to a higher one inside (x, x1): that point (the end of
+  // a braking hold at W on a segment steep at W; the costate may jump there, a limit change); NaN
+  // where the cap on [x, x1) is not W up to one rise (fribourg14).
+  double cap_rise_inside(double x, double x1, double W) const {
+    if (!caps_) return kNoValue;
+    for (size_t i = 0; i < caps_->size(); ++i) {
+      const CapStretch& c = (*caps_)[i];
+      if (!(c.x0_m <= x && x < c.x1_m)) continue;
+      if (!(c.limit_mps == W) || !(c.x1_m < x1) || i + 1 >= caps_->size()) return kNoValue;
+      const CapStretch& n = (*caps_)[i + 1];
+      if (!(n.limit_mps > W) || !(n.x1_m >= x1)) return kNoValue;
+      return c.x1_m;
+    }
+    return kNoValue;
+  }
+
+  // Where the cap changes inside [x, x1) (one segment, I its forms): the cap of the piece in
+  // which a coast from (x, v), speeding up, reaches it from below (W there, a braking hold's entry
+  // as on a segment of one cap; fribourg14); NaN where it reaches none.
+  double cap_met_inside(const PhaseIntegrals& I, double x, double x1, double v) const {
+    if (!caps_) return kNoValue;
+    for (const CapStretch& c : *caps_) {
+      if (!(c.x1_m > x) || !(c.x0_m < x1)) continue;
+      const double Wc = c.limit_mps;
+      if (!(v < Wc) || !(I.train().resistance(Wc) < 0.0)) continue;
+      const double p = x + I.coast(v, Wc).distance_m;
+      if (p >= std::max(c.x0_m, x) && p < std::min(c.x1_m, x1)) return Wc;
+    }
+    return kNoValue;
+  }
+
+  // The end of the braking hold at W from p on segment k: the end of the stretch steep at W, or
+  // where the cap W rises before it (cap_rise_inside), as finish_cap() holds it.
+  double braking_hold_end(int k, double p, double W) const {
+    const int n_seg = static_cast<int>(line_->segments.size());
+    int e = k;
+    while (e + 1 < n_seg && line_->of(line_->segments[e + 1]).train().resistance(W) < 0.0) ++e;
+    double x = p;
+    for (int j = k; j <= e; ++j) {
+      const double r = cap_rise_inside(x, line_->segments[j].x1_m, W);
+      if (!std::isnan(r)) return r;
+      x = line_->segments[j].x1_m;
+    }
+    return line_->segments[e].x1_m;
   }
 
   // The segment that starts at or contains x.
@@ -963,7 +1231,8 @@ class Run {
         // speed is W, and the residual is alpha there (a braking hold at W begins inside the
         // segment, where H is continuous: alpha = 0). A cap that changes inside the segment, or
         // a coast already above it, is left to the certificate.
-        const double W = cap_on(x, s.x1_m);
+        double W = cap_on(x, s.x1_m);
+        if (std::isnan(W)) W = cap_met_inside(I, x, s.x1_m, v);
         if (std::isfinite(W) && !(*w > W))
           in.cap_margin = std::isnan(in.cap_margin) ? *w - W : std::max(in.cap_margin, *w - W);
         if (*w > W && !(v > W)) {
@@ -980,9 +1249,7 @@ class Run {
           in.cap_mps = W;
           in.cap_alpha_in = alpha_in;
           in.cap_segment = k;
-          int e = k;
-          while (e + 1 < n_seg && line_->of(line_->segments[e + 1]).train().resistance(W) < 0.0) ++e;
-          in.cap_margin = line_->segments[e].x1_m - p;
+          in.cap_margin = braking_hold_end(k, p, W) - p;
           return alpha_in;
         }
       }
@@ -1204,22 +1471,38 @@ class Run {
     };
     int k = in.cap_segment;
     double x = in.cap_entry_m;
+    bool at_cap_end = false;  // the braking hold ends where the cap rises, inside segment k
     for (; k < n_seg; ++k) {
       const Segment& s = seg(k);
       const Train& sh = line_->of(s).train();
       if (!(sh.resistance(W) < 0.0)) break;
-      if (!(cap_on(x, s.x1_m) == W)) return unsupported("the cap changes on the braking hold at it");
+      double e = s.x1_m;
+      if (!(cap_on(x, s.x1_m) == W)) {
+        e = cap_rise_inside(x, s.x1_m, W);
+        if (std::isnan(e)) return unsupported("the cap changes on the braking hold at it");
+        at_cap_end = true;
+      }
       if (!(Q + sh.resistance(W) >= 0.0)) return unsupported("the brake cannot hold it");
-      if (s.x1_m > x)
-        in.arcs.push_back({PhaseKind::kHold, k, x, s.x1_m, W, W, (s.x1_m - x) / W, 0.0, mu_ / W, false,
+      if (e > x)
+        in.arcs.push_back({PhaseKind::kHold, k, x, e, W, W, (e - x) / W, 0.0, mu_ / W, false,
                            kNoValue, true});
-      x = s.x1_m;
+      x = e;
+      if (at_cap_end) break;
     }
     if (k >= n_seg) return unsupported("the braking hold at it reaches x_n");
     in.crossed_last = std::max(in.crossed_last, k - 1);
     if (in.touch && !(x - in.cap_entry_m <= 1e-6)) return unsupported("touches it before the end of the stretch steep at it");
     double alpha_out = V_;
-    if (capped_) {
+    std::vector<Arc> power_out;
+    const auto x_b_power = at_cap_end && W < V_ && !capped_ ? power_out_of_zone(power_out, x, W) : std::nullopt;
+    if (x_b_power) {
+      // Left where a cap W < V rises (the zone's end): full power back to V (fribourg14). Where
+      // none closes, the coast below (which the certificate checks: alpha <= v where it begins).
+      for (const Arc& a : power_out)
+        if (steep_down(seg(a.segment))) in.crossed_last = std::max(in.crossed_last, a.segment);
+      in.x_b_m = *x_b_power;
+      in.arcs.insert(in.arcs.end(), power_out.begin(), power_out.end());
+    } else if (capped_) {
       // The hold at the line's highest cap resumes where the stretch steep at it ends.
       if (steep(seg(k))) return unsupported("the hold at it does not resume after the braking hold");
       in.x_b_m = x;
@@ -1241,7 +1524,9 @@ class Run {
             break;
           }
         }
-        if (steep_up(s) || !(v > V_)) return unsupported("the coast after the braking hold does not return to the hold speed");
+        // Below V (a cap W < V, left where it rises) only a downhill steep at V brings it back.
+        if (steep_up(s) || !(v > V_ || (at_cap_end && steep_down(s))))
+          return unsupported("the coast after the braking hold does not return to the hold speed");
         if (steep_down(s)) in.crossed_last = k;
         const auto w = arc_end_speed(I, PhaseKind::kCoast, v, len, line_->equilibrium_of(s));
         if (!w) return unsupported("the coast after the braking hold does not return to the hold speed");
@@ -1443,6 +1728,11 @@ class Run {
       const ArcIntegrals part = power_arc(a, a.v0_mps, W);
       const double x_w = a.x0_m + part.distance_m;
       if (!(x_w >= c.x0_m && x_w < c.x1_m)) break;
+      // Where the power reaches W on a downhill steep at W, no hold at W with traction can
+      // follow: the power is left as it is, for the power - coast switch of the steep downhill
+      // (its interruption cuts the power before W); a run that still passes W is refused by the
+      // certificate (fribourg14).
+      if (power_reaches_cap_on_a_steep_downhill(a, W)) break;
       const std::string where = "track.speed_limit: the limit of " + fmt(W) + " m/s from x = " + fmt(c.x0_m) + " m";
       power_.resize(i + 1);
       power_.back().x1_m = x_w;
@@ -1471,6 +1761,16 @@ class Run {
       break;
     }
     return RunStatus::kOk;
+  }
+
+  // The power from rest's arc `a` reaches the cap W on a segment steep at W (r_a(W) < 0), and a
+  // steep downhill begins before the power's end at V (its interruption may cut the power into a
+  // coast: the power - coast switch, which is then the run's shape instead of a hold at W).
+  bool power_reaches_cap_on_a_steep_downhill(const Arc& a, double W) const {
+    if (a.force || !(line_->of(line_->segments[a.segment]).train().resistance(W) < 0.0)) return false;
+    for (int k = a.segment; k <= power_end_segment_; ++k)
+      if (steep_down(line_->segments[k])) return true;
+    return false;
   }
 
   // The cap below V that add_caps() holds on all of [x0, x1) (x0 after its start): a cap after
@@ -1616,6 +1916,285 @@ class Run {
     return true;
   }
 
+  // ---- A coast across steep downhills into a zone below V (docs/inner-solver.md "Graded
+  // track", "a coast into a zone below the hold speed"; fribourg14) ----
+  //
+  // Where an interruption of the hold at V (a coast across steep downhills, dipping below V on
+  // the uphills between them) would pass the start of a zone W < V, the hold at W cannot begin
+  // there (the train is not at V). The run then coasts from x_a on the hold at V (alpha = V, the
+  // tangent line) into the zone below W, meets W at p on a downhill steep at W inside it, and the
+  // brake holds W from p to the zone's end, where the cap rises (finish_cap(): alpha = 0 at p,
+  // H continuous at the entry inside a segment; alpha may jump up where the limit changes); a coast
+  // from there returns to V. x_a is the root of alpha(p).
+
+  // The coast from (x_a, V) until it meets W inside the zone c on a segment steep at W: alpha
+  // there (the braking hold needs 0). nullopt where x_a is not on a hold at V, the coast stops,
+  // enters the zone at or above W, or leaves it without meeting W.
+  std::optional<double> zone_entry_residual(Interruption& in, double x_a, const CapStretch& c) const {
+    in.arcs.clear();
+    in.capped = in.touch = false;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    const double W = c.limit_mps;
+    int k = segment_from(x_a);
+    if (steep(line_->segments[k])) return std::nullopt;
+    double x = x_a, v = V_, alpha = V_;
+    double lambda = hold_lambda(line_->segments[k]);
+    for (; k < n_seg; ++k) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      if (!(len > 0.0)) continue;
+      const double veq = line_->equilibrium_of(s);
+      if (x < c.x0_m && c.x0_m < s.x1_m) {
+        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, c.x0_m - x, veq);
+        if (!z || !(*z < W)) return std::nullopt;
+      }
+      if (s.x1_m > c.x0_m && I.train().resistance(W) < 0.0 && v < W) {
+        const ArcIntegrals cw = I.coast(v, W);
+        const double p = x + cw.distance_m;
+        if (p >= c.x0_m && p <= std::min(s.x1_m, c.x1_m)) {
+          in.arcs.push_back({PhaseKind::kCoast, k, x, p, v, W, cw.time_s, 0.0, lambda});
+          in.capped = true;
+          in.cap_entry_m = p;
+          in.cap_mps = W;
+          in.cap_segment = k;
+          in.cap_alpha_in = (lambda * W - mu_) / I.train().resistance(W);
+          in.crossed_last = k;
+          return in.cap_alpha_in;
+        }
+      }
+      double w = v;
+      if (I.train().resistance(v) != 0.0) {
+        const auto z = arc_end_speed(I, PhaseKind::kCoast, v, len, veq);
+        if (!z) return std::nullopt;
+        w = *z;
+      }
+      const ArcIntegrals a = I.coast(v, w);
+      in.arcs.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, w, w != v ? a.time_s : len / v, 0.0, lambda});
+      if (w != v) alpha = (lambda * w - mu_) / I.train().resistance(w);
+      x = s.x1_m;
+      v = w;
+      if (!(x < c.x1_m) || k + 1 >= n_seg) return std::nullopt;
+      lambda -= alpha / w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+    }
+    return std::nullopt;
+  }
+
+  // Full power from (x2, W), W < V, where the brake held W to the zone's end x2 (the costate
+  // may jump there, a limit change): to V on a segment the hold can resume on (leave_cap(), the
+  // lines back from the tangent at V), or, where the power would reach V on a downhill steep at
+  // V, to x_s and a coast from there (alpha = v at x_s: H continuous at the switch inside a
+  // segment, the line through phi_a(v_s)) that passes V on the downhill and is back at V with
+  // alpha = V (x_s its root, as the power - coast switch from rest). The arcs and x_b; nullopt
+  // where neither closes.
+  std::optional<double> power_out_of_zone(std::vector<Arc>& out, double x2, double W) const {
+    out.clear();
+    if (const auto x_b = leave_cap(out, x2, W)) return x_b;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    if (W < force_speed()) return std::nullopt;
+    // Full power from (x2, W) up to V: where it reaches V (on a steep downhill at V).
+    double x = x2, v = W;
+    int k_v = -1;
+    double x_v = kNoValue;
+    for (int k = segment_from(x2); k < n_seg && k_v < 0; ++k) {
+      const Segment& s = line_->segments[k];
+      const PhaseIntegrals& I = line_->of(s);
+      const double len = s.x1_m - x;
+      if (!(len > 0.0)) continue;
+      if (!(V_ < I.top_speed_mps())) return std::nullopt;
+      const ArcIntegrals full = I.power(v, V_);
+      if (full.distance_m <= len) {
+        if (!steep_down(s)) return std::nullopt;  // leave_cap's case (it failed otherwise)
+        k_v = k;
+        x_v = x + full.distance_m;
+        break;
+      }
+      const auto w = arc_end_speed(I, PhaseKind::kPower, v, len, line_->equilibrium_of(s));
+      if (!w) return std::nullopt;
+      x = s.x1_m;
+      v = *w;
+    }
+    if (k_v < 0) return std::nullopt;
+    // The power to x_s, then the coast; alpha - V where the coast is back at V.
+    std::vector<Arc> arcs;
+    double x_b = kNoValue;
+    auto F = [&](double x_s) -> std::optional<double> {
+      arcs.clear();
+      double xx = x2, vv = W;
+      int k = segment_from(x2);
+      for (; k < n_seg; ++k) {
+        const Segment& s = line_->segments[k];
+        const PhaseIntegrals& I = line_->of(s);
+        const double e = std::min(s.x1_m, x_s);
+        if (e > xx) {
+          const auto w = arc_end_speed(I, PhaseKind::kPower, vv, e - xx, line_->equilibrium_of(s));
+          if (!w) return std::nullopt;
+          const ArcIntegrals a = I.power(vv, *w);
+          arcs.push_back({PhaseKind::kPower, k, xx, e, vv, *w, a.time_s, a.energy});
+          xx = e;
+          vv = *w;
+        }
+        if (!(xx < x_s)) break;
+      }
+      if (k >= n_seg || !(vv > 0.0)) return std::nullopt;
+      if (xx >= line_->segments[k].x1_m) ++k;
+      const size_t n_power = arcs.size();
+      double lambda = (line_->of(line_->segments[k]).train().phi(vv) + mu_) / vv, alpha = vv;
+      const double lambda_s = lambda;
+      const int k_s = k;
+      for (; k < n_seg; ++k) {
+        const Segment& s = line_->segments[k];
+        const PhaseIntegrals& I = line_->of(s);
+        const double len = s.x1_m - xx;
+        if (!(len > 0.0)) continue;
+        if (!steep(s) && vv > V_) {
+          const ArcIntegrals c = I.coast(vv, V_);
+          if (c.distance_m <= len) {
+            arcs.push_back({PhaseKind::kCoast, k, xx, xx + c.distance_m, vv, V_, c.time_s, 0.0, lambda});
+            x_b = xx + c.distance_m;
+            // The power's lines back from the switch (alpha continuous across the changes).
+            double lam = lambda_s;
+            int k_prev = k_s;
+            for (int i = static_cast<int>(n_power) - 1; i >= 0; --i) {
+              Arc& a = arcs[i];
+              const Segment& si = line_->segments[a.segment];
+              if (a.segment != k_prev) {
+                const double u = a.v1_mps;
+                const Train& sh_next = line_->of(line_->segments[k_prev]).train();
+                const double al = u * (traction(u) - (lam * u - mu_)) / (traction(u) - sh_next.phi(u));
+                lam += al / u * (line_->segments[k_prev].accel_mps2 - si.accel_mps2);
+                k_prev = a.segment;
+              }
+              a.lambda = lam;
+            }
+            return (lambda * V_ - mu_) / I.train().resistance(V_) - V_;
+          }
+        }
+        if (steep_up(s) || (!steep(s) && !(vv > V_))) return std::nullopt;
+        const auto w = arc_end_speed(I, PhaseKind::kCoast, vv, len, line_->equilibrium_of(s));
+        if (!w) return std::nullopt;
+        const ArcIntegrals c = I.coast(vv, *w);
+        arcs.push_back({PhaseKind::kCoast, k, xx, s.x1_m, vv, *w, c.time_s, 0.0, lambda});
+        if (*w != vv) alpha = (lambda * *w - mu_) / I.train().resistance(*w);
+        xx = s.x1_m;
+        vv = *w;
+        if (k + 1 < n_seg) lambda -= alpha / *w * (line_->segments[k + 1].accel_mps2 - s.accel_mps2);
+      }
+      return std::nullopt;
+    };
+    const auto f0 = F(x_v);
+    if (!f0) return std::nullopt;
+    const BackBracket br = bracket_backwards(F, x_v, *f0, x2, 60);
+    if (!br.found()) return std::nullopt;
+    auto Fv = [&](double xs) { return F(xs).value_or(kNoValue); };
+    const auto x_s = root(Fv, br.x_out, br.x_in, br.f_out, br.f_in);
+    if (!x_s) return std::nullopt;
+    const auto f_root = F(*x_s);
+    if (!f_root || !(std::abs(*f_root) <= 1e-6 * V_)) return std::nullopt;
+    out = arcs;
+    return x_b;
+  }
+
+  // A coast arc of `arcs` above the cap c inside it (the speed at the cap's edges where an arc
+  // crosses one: every arc's speed is monotone).
+  bool coast_exceeds(const std::vector<Arc>& arcs, const CapStretch& c) const {
+    for (const Arc& a : arcs) {
+      if (a.kind != PhaseKind::kCoast || !(a.x1_m > c.x0_m) || !(a.x0_m < c.x1_m)) continue;
+      const Segment& s = line_->segments[a.segment];
+      auto at = [&](double x) {
+        if (x <= a.x0_m) return a.v0_mps;
+        if (x >= a.x1_m) return a.v1_mps;
+        return arc_end_speed(line_->of(s), PhaseKind::kCoast, a.v0_mps, x - a.x0_m, line_->equilibrium_of(s))
+            .value_or(std::max(a.v0_mps, a.v1_mps));
+      };
+      if (std::max(at(c.x0_m), at(c.x1_m)) > c.limit_mps) return true;
+    }
+    return false;
+  }
+
+  // Every zone W < V (after the power from rest, before x_n, no adjacent zone below V) with a
+  // downhill steep at W whose start an interruption passes: where the coast into it closes (a
+  // root of zone_entry_residual, the braking hold to the zone's end and the coast back to V), it
+  // replaces the interruptions it overlaps. Where it does not, the run is left as it was (add_caps()
+  // or the certificate refuses it by name, as before).
+  void coast_into_zones() {
+    const double x_end = line_->segments.back().x1_m;
+    const int n_seg = static_cast<int>(line_->segments.size());
+    for (size_t i = 0; i < caps_->size(); ++i) {
+      const CapStretch& c = (*caps_)[i];
+      const double W = c.limit_mps;
+      if (!std::isfinite(W) || c.x0_m < x_power_end_ || !(c.x1_m < x_end)) continue;
+      if ((i > 0 && (*caps_)[i - 1].limit_mps < V_) || (i + 1 < caps_->size() && (*caps_)[i + 1].limit_mps < V_))
+        continue;
+      // Below V: an interruption passes the zone's start (the hold at V does not reach it). At or
+      // above V: an interruption's coast exceeds W inside the zone (the braking hold of
+      // finish_cap() did not close on it).
+      const bool passed = std::any_of(interruptions_.begin(), interruptions_.end(), [&](const Interruption& p) {
+        if (p.at_cap || p.capped || !(p.x_a_m < c.x0_m)) return false;
+        return W < V_ ? p.x_b_m > c.x0_m : coast_exceeds(p.arcs, c);
+      });
+      if (!passed) continue;
+      // The coast begins after the power from rest (and after a first interruption that cuts it)
+      // and after the last zone below V before this one (its hold at W and power back to V).
+      double x_floor = x_power_end_;
+      if (!uncut_power_.empty() && !interruptions_.empty()) x_floor = std::max(x_floor, interruptions_.front().x_b_m);
+      for (size_t j = 0; j < i; ++j)
+        if ((*caps_)[j].limit_mps < V_) x_floor = std::max(x_floor, (*caps_)[j].x1_m);
+      if (!(x_floor < c.x0_m)) continue;
+      Interruption in;
+      in.kind = PhaseKind::kCoast;
+      in.stretch_first = in.stretch_last = segment_from(c.x0_m);
+      auto F = [&](double x_a) { return zone_entry_residual(in, x_a, c); };
+      auto Fv = [&](double x_a) { return F(x_a).value_or(kNoValue); };
+      // Back from the zone's start in steps of 50 m to the first sign change between two points
+      // where the coast meets W in the zone (it is undefined nearer the zone, where the coast
+      // enters it above W, and further back, where it no longer meets W).
+      const double step = 50.0;
+      std::optional<double> x_root;
+      double x_prev = kNoValue, f_prev = kNoValue;
+      for (double x_a = c.x0_m - step; x_a > x_floor - step && !x_root; x_a -= step) {
+        x_a = std::max(x_a, x_floor);
+        const auto f = F(x_a);
+        if (f && !std::isnan(f_prev) && (*f < 0.0) != (f_prev < 0.0))
+          x_root = root(Fv, x_a, x_prev, *f, f_prev);
+        x_prev = f ? x_a : kNoValue;
+        f_prev = f ? *f : kNoValue;
+        if (x_a <= x_floor) break;
+      }
+      if (!x_root) continue;
+      const auto f_root = F(*x_root);
+      if (!f_root || !in.capped || !(std::abs(*f_root) <= 1e-6 * W)) continue;
+      in.x_a_m = *x_root;
+      in.x_free_m = x_floor;
+      const std::string saved_message = message_;
+      const std::string where = "the zone of " + fmt(W) + " m/s from x = " + fmt(c.x0_m) + " m";
+      if (finish_cap(in, where) != RunStatus::kOk) {
+        message_ = saved_message;
+        continue;
+      }
+      // The interruptions it overlaps are replaced; the hold at V between it and the next one
+      // must not be steep.
+      std::vector<Interruption> kept;
+      for (const Interruption& p : interruptions_)
+        if (p.x_b_m <= in.x_a_m || p.x_a_m >= in.x_b_m) kept.push_back(p);
+      double x_next = coast_limit_;
+      for (const Interruption& p : kept)
+        if (p.x_a_m >= in.x_b_m) x_next = std::min(x_next, p.x_a_m);
+      bool steep_hold = !(in.x_b_m < x_next);
+      for (int k = segment_from(in.x_b_m); k < n_seg && line_->segments[k].x0_m < x_next && !steep_hold; ++k)
+        if (steep(line_->segments[k]) && held_cap(line_->segments[k].x0_m, line_->segments[k].x1_m) == nullptr)
+          steep_hold = true;
+      if (steep_hold) {
+        message_ = saved_message;
+        continue;
+      }
+      auto pos = std::find_if(kept.begin(), kept.end(), [&](const Interruption& p) { return p.x_a_m > in.x_a_m; });
+      kept.insert(pos, std::move(in));
+      interruptions_ = std::move(kept);
+      x_free_ = std::max(x_power_end_, interruptions_.back().x_b_m);
+    }
+  }
+
   // Every cap stretch below V after the power from rest (and ending before x_n) as an
   // interruption of the hold; a cap the run does not reach at V (on the power from rest, in the
   // final coast or brake) is left to the certificate, which refuses the run where it exceeds it.
@@ -1631,6 +2210,13 @@ class Run {
         // Adjacent caps both below V: not yet a solved shape (the certificate refuses it).
         continue;
       }
+      // A coast across steep downhills that enters the cap below W and meets W inside it (a
+      // braking hold at W to where the cap rises, finish_cap()) holds it already (fribourg14).
+      if (std::any_of(interruptions_.begin(), interruptions_.end(), [&](const Interruption& p) {
+            return p.capped && p.cap_mps == c.limit_mps && p.x_a_m < c.x0_m && p.cap_entry_m >= c.x0_m &&
+                   p.cap_entry_m < c.x1_m;
+          }))
+        continue;
       const std::string where = "track.speed_limit: the limit of " + fmt(c.limit_mps) +
                                 " m/s from x = " + fmt(c.x0_m) + " m";
       Interruption in;
@@ -1744,6 +2330,7 @@ class Run {
   double brake_speed_ = kNoValue;
   double lambda_coast_start_ = kNoValue;
   std::string message_;
+  bool final_caps_ = true, final_caps_met_ = false;  // final_coast_into_cap() (fribourg14)
   const std::vector<CapStretch>* caps_ = nullptr;
   bool capped_ = false;  // V_ is the highest cap, below the speed whose psi is mu_
   bool power_capped_ = false;  // power_ holds a cap it passes and powers to V after it
@@ -1788,7 +2375,16 @@ RunResult run_at(const Line& line, Run& run) {
   const auto xc = root(f, x_free, x_hi, f_lo, f_hi);
   if (!xc) return out;
   const double miss = run.finish(*xc);
-  if (!(std::abs(miss) <= 1e-9 * (x_end - line.segments.front().x0_m))) return out;
+  if (!(std::abs(miss) <= 1e-9 * (x_end - line.segments.front().x0_m))) {
+    // The stop residual jumps where the final coast begins to meet a cap (a tail that does not
+    // close for the first coasts that reach it, or a touch): the run without the final coast's
+    // braking holds, as before (the certificate refuses it where it passes the cap; fribourg14).
+    if (run.final_caps_met()) {
+      run.stop_final_caps();
+      return run_at(line, run);
+    }
+    return out;
+  }
   out.status = RunStatus::kOk;
   out.x_coast_m = *xc;
   out.time_s = run.time_s();
@@ -1907,6 +2503,22 @@ std::optional<Strategy> binding_limit(const Train& train, const Track& track,
     }
   }
   return std::nullopt;
+}
+
+// Whether the arcs exceed a cap (at an arc's end inside it, a conservative test) whose stretch
+// contains a downhill steep at it (r_a(W) < 0): a cap that a braking hold may keep (fribourg14).
+bool exceeds_a_limit_over_a_steep_downhill(const Line& line, const std::vector<CapStretch>& caps,
+                                           const std::vector<Arc>& arcs) {
+  for (const CapStretch& c : caps) {
+    if (!std::isfinite(c.limit_mps)) continue;
+    bool exceeded = false;
+    for (const Arc& a : arcs)
+      if (a.x1_m > c.x0_m && a.x0_m < c.x1_m && std::max(a.v0_mps, a.v1_mps) > c.limit_mps) exceeded = true;
+    if (!exceeded) continue;
+    for (const Segment& s : line.segments)
+      if (s.x1_m > c.x0_m && s.x0_m < c.x1_m && line.of(s).train().resistance(c.limit_mps) < 0.0) return true;
+  }
+  return false;
 }
 
 // Pontryagin's conditions on every arc, the limits kept, every window met (but a pinned one),
@@ -2919,7 +3531,10 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   // arcs from rest and the brake into x_n do not depend on V; the holds, and the coasts that start
   // from them, are higher), so the answer's run exceeds the limit too, and the certificate would
   // refuse it after the whole search (on CH_StGallen_Wil that search is most of a second).
-  auto binding_too_slow = [&](const Run& slow, double V) {
+  auto binding_too_slow = [&](const Run& slow, double V) -> std::optional<Strategy> {
+    // Not where a limit it exceeds has a downhill steep at it: a faster run may meet that limit
+    // from below and hold it by the brake there (a braking hold), keeping it (fribourg14).
+    if (exceeds_a_limit_over_a_steep_downhill(line, caps, slow.arcs())) return std::nullopt;
     auto bound = binding_limit(train, track, slow.arcs(), V, "hold speed " + fmt(V), &line);
     if (bound) bound->message += " (a run too slow for the journey; the answer's hold speed is higher)";
     return bound;

@@ -1353,11 +1353,18 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   st = solver.solve(slow, steep_line(-6.0), TimeWindows::unconstrained(2, 0.0, 1000.0));
   ASSERT_TRUE(st.ok()) << st.message;
   expect_matches_forward(slow, steep_line(-6.0), TimeWindows::unconstrained(2, 0.0, 1000.0), st);
-  // The final coast across a steep downhill that passes the maximum speed: refused by name.
+  // The final coast across a steep downhill that passes the maximum speed: now held there by the
+  // brake (docs/inner-solver.md "a final coast into limits"); where the downhill reaches x_n (the
+  // braking hold would too), refused by name.
   slow.max_speed_mps = 24.0;
   Track final_steep{{0.0, 10000.0, 20000.0}};
   final_steep.gradients = {{0.0, 0.0}, {7000.0, -10.0}, {10000.0, 0.0}};
   st = solver.solve(slow, final_steep, TimeWindows::unconstrained(2, 0.0, 1100.0));
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(slow, final_steep, TimeWindows::unconstrained(2, 0.0, 1100.0), st);
+  for (const Phase& ph : st.phases) EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), 24.0 * (1.0 + 1e-12));
+  final_steep.gradients = {{0.0, 0.0}, {16000.0, -10.0}};
+  st = solver.solve(slow, final_steep, TimeWindows::unconstrained(2, 0.0, 1050.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
   Track level{graded.signals_m};
@@ -1951,6 +1958,157 @@ TEST(GradedTrack, BrakingHoldInsideAZoneBelowTheHoldSpeed) {
 #endif
     }
   }
+}
+
+// TTOBench's CH_Stadler_KISS_SBB (data/ttobench/trains/CH_Stadler_KISS_SBB.json as `ttsep import
+// ttobench` reads it: 297 t, rho = 0.1, 6 MW, 400 kN, brake 1.1 m/s^2, the Davis terms with r2
+// halved), per unit effective mass.
+Train ttobench_kiss() {
+  const double m = 297000.0 * 1.1;
+  Train train{6e6 / m, 1.1, 5672.025 / m, 91.61829 / m, 7.8475392 / m};
+  train.force_limit_mps2 = 4e5 / m;
+  train.max_speed_mps = 160.0 / 3.6;
+  train.rotating_mass_factor = 0.1;
+  train.mass_kg = 297000.0;
+  return train;
+}
+
+// Every limit kept on graded track: each phase lies on one segment (one gradient) and its speed
+// is monotone, so its highest speed on each limit's stretch is at an end of the part inside it;
+// where a phase crosses a limit change, its speed there from the closed forms of its gradient (the
+// distance of a power, coast or brake arc is monotone in its end speed: bisection). A power arc
+// at the force limit (below P / F) is held to its top speed.
+void expect_keeps_the_limits_on_grades(const Train& train, const Track& track, const Strategy& st) {
+  for (const Phase& ph : st.phases) {
+    const double a = train.gradient_accel_mps2(track.permille_at(ph.x_start_m));
+    const PhaseIntegrals I = PhaseIntegrals::on_gradient(train, a);
+    const bool force = ph.kind == PhaseKind::kPower &&
+                       std::min(ph.v_start_mps, ph.v_end_mps) < train.power_w_per_kg / train.force_limit_mps2;
+    auto speed_at = [&](double x) {
+      if (ph.kind == PhaseKind::kHold) return ph.v_start_mps;
+      if (force) return std::max(ph.v_start_mps, ph.v_end_mps);
+      auto dist = [&](double v) {
+        return ph.kind == PhaseKind::kPower ? I.power(ph.v_start_mps, v).distance_m
+               : ph.kind == PhaseKind::kCoast ? I.coast(ph.v_start_mps, v).distance_m
+                                              : I.brake(ph.v_start_mps, v).distance_m;
+      };
+      double lo = std::min(ph.v_start_mps, ph.v_end_mps), hi = std::max(ph.v_start_mps, ph.v_end_mps);
+      const bool rising = ph.v_end_mps > ph.v_start_mps;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        ((dist(mid) < x - ph.x_start_m) == rising ? lo : hi) = mid;
+      }
+      return 0.5 * (lo + hi);
+    };
+    std::vector<double> cuts = {ph.x_start_m};
+    for (const SpeedLimitChange& c : track.speed_limits)
+      if (c.start_m > ph.x_start_m && c.start_m < ph.x_end_m) cuts.push_back(c.start_m);
+    cuts.push_back(ph.x_end_m);
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const double v0 = i == 0 ? ph.v_start_mps : speed_at(cuts[i]);
+      const double v1 = i + 2 == cuts.size() ? ph.v_end_mps : speed_at(cuts[i + 1]);
+      const double cap = std::min(train.max_speed_mps, track.speed_limit_mps_at(0.5 * (cuts[i] + cuts[i + 1])));
+      EXPECT_LE(std::max(v0, v1), cap * (1.0 + 1e-12)) << to_string(ph.kind) << " from x = " << ph.x_start_m;
+    }
+  }
+}
+
+// CH_Fribourg_Bern (data/ttobench/tracks/CH_Fribourg_Bern.json as `ttsep import ttobench
+// --block-length 1750` writes it: 31.2 km, 116 gradient rows, 17 limits; signals every 1735.6 m).
+Track ch_fribourg_bern() {
+  Track t;
+  for (int j = 0; j <= 18; ++j) t.signals_m.push_back(31240.7 * j / 18.0);
+  t.signals_m.back() = 31240.7;
+  t.gradients = {{0, -2.4}, {222.7, -16.9}, {381.8, -13.5}, {540.8, -10.1}, {699.9, -13.5}, {859, -11.3}, {1049.8, -12.1}, {1272.5, -12.7}, {1527, -12.1}, {1749.7, -9.7}, {1972.4, -12.1}, {2195.1, -10.6}, {2449.6, -11.3}, {2640.5, -2.4}, {2863.2, 0}, {3165.4, -5.3}, {3467.6, 0}, {3785.8, -0.6}, {4708.4, -2.8}, {5090.1, -3.8}, {5376.4, 1.7}, {5694.6, 0}, {6044.5, 1.7}, {6362.7, 6.8}, {6680.8, -1.5}, {7030.7, 1.1}, {7507.9, 1.5}, {7857.9, 3.1}, {8207.8, 5.6}, {8494.2, 4.2}, {8875.9, 4.6}, {9225.9, 3.8}, {9512.2, 4.8}, {9734.9, -2.8}, {9925.8, -11.3}, {10116.6, -8.5}, {10530.2, -11.8}, {10689.3, 0}, {10912, 8.5}, {11166.5, 7.2}, {11389.2, 11.3}, {11580.1, 6.8}, {11739.1, 0}, {11930, 2.8}, {12120.9, 6.8}, {12279.9, -7.2}, {12502.6, -11.3}, {12693.5, -8.5}, {12948, -7.2}, {13170.7, -12.7}, {13298, -8.5}, {13488.9, -11.3}, {13679.7, -9.7}, {13902.4, -8.5}, {14156.9, -14.5}, {14379.6, -8.5}, {14888.6, -14.1}, {15079.5, -9.2}, {15429.5, -7.5}, {15715.8, -14.5}, {15938.5, -6.8}, {16097.6, -11.3}, {16288.4, -13.5}, {16447.5, -7.2}, {16670.2, -8.5}, {16861.1, -11.3}, {17052, -13.5}, {17211, -11.3}, {17401.9, -7.2}, {17624.6, -10.1}, {17783.7, -8.5}, {17974.5, -0.5}, {18547.2, 11.8}, {18706.2, 8.5}, {18928.9, 10}, {19278.9, 8.5}, {19469.8, 10.8}, {19819.7, 11.3}, {20010.6, 10.6}, {20265.1, 7.2}, {20487.8, 9.7}, {20710.5, 8.5}, {20901.4, 14.1}, {21092.2, 8.5}, {21283.1, 14.1}, {21474, 8.5}, {21664.9, 10.1}, {21824, 6.8}, {21983, -2.8}, {22364.8, -8.5}, {22555.7, -10.2}, {22714.7, -10.1}, {22873.8, -9.7}, {23319.2, -8.5}, {23573.7, -5.6}, {24337.2, -2.6}, {24750.8, -0.6}, {25673.4, -2.1}, {25927.9, -5.6}, {26214.2, -6.3}, {26468.7, -6.8}, {26627.8, 0}, {26786.8, -8.5}, {26977.7, -1.2}, {27423.1, -1.9}, {27709.4, -10.1}, {27868.5, -9.7}, {28091.2, -11.3}, {28472.9, -10.1}, {28632, -0.9}, {29236.5, -2.4}, {29459.2, -9.7}, {29904.6, -13.5}, {30063.6, -3.4}, {30222.7, -8.5}, {30540.8, 0}};
+  t.speed_limits = {{0, 95 / 3.6}, {413.6, 110 / 3.6}, {5790.1, 100 / 3.6}, {6140, 95 / 3.6}, {6426.3, 110 / 3.6}, {7667.1, 105 / 3.6}, {8080.6, 110 / 3.6}, {11834.6, 100 / 3.6}, {12486.8, 105 / 3.6}, {15493.2, 95 / 3.6}, {17879.2, 110 / 3.6}, {19851.6, 100 / 3.6}, {21219.6, 110 / 3.6}, {21569.5, 140 / 3.6}, {28441.2, 90 / 3.6}, {28886.6, 80 / 3.6}, {30286.4, 40 / 3.6}};
+  return t;
+}
+
+// The KISS on CH_Fribourg_Bern at 1.3 times its fastest run (the acceptance case of issue 14):
+// the power from rest switches to a coast under the 95 km/h limit of the first 414 m (the power
+// would pass it on the -16.9 per mille downhill); the coast from the hold at V ~ 27 m/s at ~7 km
+// across the downhills and the uphill between them enters the 95 km/h zone of [15.5, 17.9) km
+// below the limit, meets it on the downhill inside (alpha = 0 there), the brake holds it to the
+// zone's end and full power (then a coast on the downhill) takes the train back to V; the final
+// coast meets the 80 km/h limit on the downhill before x_n, the brake holds it to the end of the
+// stretch steep at it, a coast and full brake reach 40 km/h exactly where that limit begins, the
+// brake holds it on the downhill there, and a coast and brake stop the train at x_n. Forward
+// integration, every limit kept, the shape, dJ/dT against central differences, and the
+// transcription at K = 10, 20 within its last mesh step.
+TEST(GradedTrack, CoastIntoAZoneBelowTheHoldSpeedAndAFinalCoastIntoLimits) {
+  const SingleTrainSolver solver;
+  const Train train = ttobench_kiss();
+  const Track track = ch_fribourg_bern();
+  const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
+  ASSERT_TRUE(fr.ok()) << fr.message;
+  const double T = 1.3 * fr.journey_time_s();
+  const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+  const Strategy st = solver.solve(train, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(train, track, w, st);
+  expect_keeps_the_limits_on_grades(train, track, st);
+  const double V = st.hold_speeds_mps[0];
+  const double W95 = 95.0 / 3.6, W80 = 80.0 / 3.6, W40 = 40.0 / 3.6;
+  EXPECT_GT(V, W95);
+  auto braking_hold = [&](double x0, double x1) {
+    for (int i = 0; i < static_cast<int>(st.phases.size()); ++i) {
+      const Phase& ph = st.phases[i];
+      if (ph.kind == PhaseKind::kHold && ph.energy == 0.0 && ph.x_start_m >= x0 && ph.x_start_m < x1) return i;
+    }
+    return -1;
+  };
+  // The start: power, then a coast from before 413.6 m (the power - coast switch).
+  ASSERT_EQ(st.phases[0].kind, PhaseKind::kPower);
+  int c_start = 0;
+  while (st.phases[c_start].kind == PhaseKind::kPower) ++c_start;
+  EXPECT_EQ(st.phases[c_start].kind, PhaseKind::kCoast);
+  EXPECT_LT(st.phases[c_start].x_start_m, 413.6);
+  // The zone: a braking hold at 95 km/h from inside it to its end, after one coast from a hold at
+  // V before 8 km, and full power from the zone's end.
+  const int bz = braking_hold(15493.2, 17879.2);
+  ASSERT_GT(bz, 0);
+  EXPECT_EQ(st.phases[bz].v_start_mps, W95);
+  int last_bz = bz;
+  while (st.phases[last_bz + 1].kind == PhaseKind::kHold && st.phases[last_bz + 1].energy == 0.0) ++last_bz;
+  EXPECT_EQ(st.phases[last_bz].x_end_m, 17879.2);
+  EXPECT_EQ(st.phases[last_bz + 1].kind, PhaseKind::kPower);
+  int c0 = bz - 1;
+  while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+  EXPECT_EQ(st.phases[c0 - 1].kind, PhaseKind::kHold);
+  EXPECT_EQ(st.phases[c0].v_start_mps, V);
+  EXPECT_LT(st.phases[c0].x_start_m, 8000.0);
+  EXPECT_CLOSE(st.phases[bz - 1].v_end_mps, W95, 1e-12);
+  // The end: braking holds at 80 km/h and at 40 km/h (from where that limit begins), then coast
+  // and brake.
+  const int b80 = braking_hold(28886.6, 30286.4), b40 = braking_hold(30286.4, 31240.7);
+  ASSERT_GT(b80, 0);
+  ASSERT_GT(b40, b80);
+  EXPECT_EQ(st.phases[b80].v_start_mps, W80);
+  EXPECT_EQ(st.phases[b40].v_start_mps, W40);
+  EXPECT_EQ(st.phases[b40].x_start_m, 30286.4);
+  EXPECT_EQ(st.phases[b40 - 1].kind, PhaseKind::kBrake);
+  EXPECT_CLOSE(st.phases[b40 - 1].v_end_mps, W40, 1e-12);
+  EXPECT_EQ(st.phases.back().kind, PhaseKind::kBrake);
+  for (int i = b80; i < static_cast<int>(st.phases.size()); ++i) EXPECT_NE(st.phases[i].kind, PhaseKind::kPower);
+
+  // dJ/dT against a central difference (the same shape on both sides).
+  const double h = 0.1;
+  const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
+  const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
+  ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+  EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+  EXPECT_CLOSE(st.d_energy_d_depart, -st.d_energy_d_arrive, 1e-12);
+  std::cout << "CH_Fribourg_Bern, KISS, T = " << T << " s: exact " << st.energy << " J/kg, V = " << V
+            << ", coast into the zone from " << st.phases[c0].x_start_m << " m, braking hold from "
+            << st.phases[bz].x_start_m << " m\n";
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+  const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_LT(e[1], e[0]);
+  EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+  EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+  std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
 }
 
 }  // namespace ttsep
