@@ -7,6 +7,7 @@
 
 #include "inner/fastest_run.hpp"
 #include "inner/forced_run.hpp"
+#include "inner/graded_journey.hpp"
 #include "inner/pin_operations.hpp"
 #include "inner/single_journey.hpp"
 #include "inner/two_sided_windows.hpp"
@@ -66,6 +67,22 @@ WarmStart WarmStartAccess::fastest_only(const WarmStart& start) {
   w.workspace_ = start.workspace_;
   return w;
 }
+
+}  // namespace ttsep::detail
+
+namespace ttsep {
+
+WarmStart WarmStart::cold() const {
+  // Level track: nothing (its warm parts steer the active-set iteration); graded track: all
+  // but the pinned rounds.
+  WarmStart w;
+  w.graded_ = detail::cold_part(graded_);
+  return w;
+}
+
+}  // namespace ttsep
+
+namespace ttsep::detail {
 
 bool WarmStartAccess::chain(const WarmStart& start, const TimeWindows& windows, int n,
                             PinnedChain& st) {

@@ -48,6 +48,11 @@ struct WarmStartAccess {
   // The warm start's trajectories handed to ctx's next Newton solve, the one of the chain
   // that chain() made, where they were drawn for this train and line.
   static void prime_newton(const WarmStart& start, ChainContext& ctx, const PinnedChain& st);
+  // Graded track's part (inner/graded_journey.cpp; null: none).
+  static const std::shared_ptr<const GradedStart>& graded(const WarmStart& start) { return start.graded_; }
+  static void set_graded(WarmStart& start, std::shared_ptr<const GradedStart> graded) {
+    start.graded_ = std::move(graded);
+  }
 };
 
 Strategy failed(SolveStatus status, std::string message);

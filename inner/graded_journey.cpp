@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -2357,6 +2358,64 @@ struct PinnedRun {
   std::string message;
 };
 
+}  // namespace
+
+// What a graded solve leaves for the next solve of the same train on the same line (the
+// warm start's graded part, strategy.hpp). Never changed once made: solves on several threads
+// may start from one copy.
+struct GradedAlone {
+  Train train;
+  Track track;
+  double residual_tolerance = 0.0;  // the options' (the bisection's acceptance)
+  Line line;
+  FastestRun fastest;
+  // The run alone at the journey time: the bisection's hold speed depends on the train, the
+  // line and the journey time only, so a solve of another timetable with the same journey
+  // time starts from its blocks (bit-identical to the bisection's run at that speed).
+  double journey_s = kNoValue;
+  double hold_speed_mps = kNoValue;
+  RunBlocks rb;
+};
+
+// One round of solve_pinned_windows: its pins and their times, where Newton's method ended
+// (the hold speeds, the last Jacobian of the times in them, 0 x 0 where it took no step) and
+// the run there (a pinned run is a function of its hold speeds and times: a round with the
+// same ones takes it instead of running it again).
+struct PinnedRound {
+  std::vector<GradedPin> pins;
+  std::vector<double> pin_times_s;
+  std::vector<double> hold_speeds_mps;
+  Eigen::MatrixXd jacobian;
+  PinnedRun run;
+};
+
+struct GradedStart {
+  std::shared_ptr<const GradedAlone> alone;
+  std::vector<PinnedRound> rounds;
+};
+
+namespace {
+
+bool same_pins(const std::vector<GradedPin>& a, const std::vector<GradedPin>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].signal != b[i].signal || a[i].bound != b[i].bound) return false;
+  return true;
+}
+
+// The graded part of `start` where it was made for this train on this line with these
+// options (else null).
+const GradedStart* graded_start_for(const WarmStart& start, const SingleTrainSolver::Options& options,
+                                    const Train& train, const Track& track) {
+  const GradedStart* g = WarmStartAccess::graded(start).get();
+  if (!g || !g->alone) return nullptr;
+  const GradedAlone& a = *g->alone;
+  const bool same = a.residual_tolerance == options.residual_tolerance && a.train == train &&
+                    a.track.signals_m == track.signals_m && a.track.gradients == track.gradients &&
+                    a.track.speed_limits == track.speed_limits;
+  return same ? g : nullptr;
+}
+
 // The line up to x_pin (block 0's, for Run::prepare): a prefix of the segments, the same
 // closed forms.
 Line line_before(const Line& line, double x_pin) {
@@ -2674,9 +2733,13 @@ PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train
 // speeds solve the pins' and the journey's times by Newton's method with a finite-difference
 // Jacobian (each evaluation a nest of bracketed 1-D roots). Refused by name where a block's
 // shape is not one of these.
+// warm: an earlier solve's rounds (may be null): a round that pins the same windows begins
+// Newton's method at its hold speeds with its Jacobian (Broyden's updates while that
+// converges, a fresh one where it stops helping). record: this solve's rounds are appended.
 Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const Train& train,
                               const Track& track, const TimeWindows& windows, const Line& line,
-                              double V_alone, const Strategy& refused) {
+                              double V_alone, const Strategy& refused, const GradedStart* warm,
+                              GradedStart* record) {
   const double T = windows.arrive_s - windows.depart_s;
   const double X = track.length_m();
   std::vector<GradedPin> pins;
@@ -2710,47 +2773,66 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
     auto eval = [&](const std::vector<double>& v) {
       return pinned_run(line, head_line, train, track, caps, pins, times, v, T);
     };
-    std::vector<double> z(m + 1, V_alone);
-    for (int b = 1; b <= m; ++b) z[b] = z[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
-    PinnedRun cur = eval(z);
-    if (cur.status != RunStatus::kOk) {
-      std::vector<double> y(m + 1);
-      for (int b = 0; b <= m; ++b) {
-        const double x0 = b == 0 ? 0.0 : track.signals_m[pins[b - 1].signal] - track.signals_m.front();
-        const double x1 = b == m ? X : track.signals_m[pins[b].signal] - track.signals_m.front();
-        const double t0 = b == 0 ? 0.0 : times[b - 1], t1 = b == m ? T : times[b];
-        y[b] = V_alone * ((x1 - x0) / (t1 - t0)) / (X / T);
-      }
-      PinnedRun other = eval(y);
-      if (other.status == RunStatus::kOk || cur.status != RunStatus::kUnsupported) {
-        z = y;
-        cur = std::move(other);
-      }
-    }
-    // Steep stretches make a block's shape depend on its hold speed (an interruption that
-    // resumes before the pin, a final coast that overshoots x_n): where neither guess has one,
-    // smaller steps across the pins.
-    for (double step : {0.995, 0.999}) {
-      if (cur.status != RunStatus::kUnsupported) break;
-      std::vector<double> y(m + 1, V_alone);
-      for (int b = 1; b <= m; ++b) y[b] = y[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? step : 1.0 / step);
-      PinnedRun other = eval(y);
-      if (other.status == RunStatus::kOk) {
-        z = y;
-        cur = std::move(other);
+    const PinnedRound* prior = nullptr;
+    if (warm)
+      for (const PinnedRound& r : warm->rounds)
+        if (same_pins(r.pins, pins) && r.hold_speeds_mps.size() == static_cast<size_t>(m + 1)) prior = &r;
+    std::vector<double> z;
+    PinnedRun cur;
+    // The prior round's own run where its pins' times are these (the same hold speeds and
+    // times give the same run): no run at all.
+    bool reused = prior && prior->pin_times_s == times;
+    if (prior) {
+      z = prior->hold_speeds_mps;
+      cur = reused ? prior->run : eval(z);
+      if (cur.status != RunStatus::kOk) {  // then the first guesses of a cold solve
+        prior = nullptr;
+        reused = false;
       }
     }
-    // A final block without a hold exists only for some prices of its time: the last hold
-    // speed (its tangent point) stepped further across the last pin.
-    for (double step : {0.99, 0.97, 0.95, 0.9, 0.85, 0.8}) {
-      if (cur.status != RunStatus::kUnsupported) break;
-      std::vector<double> y(m + 1, V_alone);
-      for (int b = 1; b < m; ++b) y[b] = y[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
-      y[m] = y[m - 1] * (pins[m - 1].bound == BoundKind::kLatest ? step : 1.0 / step);
-      PinnedRun other = eval(y);
-      if (other.status == RunStatus::kOk) {
-        z = y;
-        cur = std::move(other);
+    if (!prior) {
+      z.assign(m + 1, V_alone);
+      for (int b = 1; b <= m; ++b) z[b] = z[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
+      cur = eval(z);
+      if (cur.status != RunStatus::kOk) {
+        std::vector<double> y(m + 1);
+        for (int b = 0; b <= m; ++b) {
+          const double x0 = b == 0 ? 0.0 : track.signals_m[pins[b - 1].signal] - track.signals_m.front();
+          const double x1 = b == m ? X : track.signals_m[pins[b].signal] - track.signals_m.front();
+          const double t0 = b == 0 ? 0.0 : times[b - 1], t1 = b == m ? T : times[b];
+          y[b] = V_alone * ((x1 - x0) / (t1 - t0)) / (X / T);
+        }
+        PinnedRun other = eval(y);
+        if (other.status == RunStatus::kOk || cur.status != RunStatus::kUnsupported) {
+          z = y;
+          cur = std::move(other);
+        }
+      }
+      // Steep stretches make a block's shape depend on its hold speed (an interruption that
+      // resumes before the pin, a final coast that overshoots x_n): where neither guess has one,
+      // smaller steps across the pins.
+      for (double step : {0.995, 0.999}) {
+        if (cur.status != RunStatus::kUnsupported) break;
+        std::vector<double> y(m + 1, V_alone);
+        for (int b = 1; b <= m; ++b) y[b] = y[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? step : 1.0 / step);
+        PinnedRun other = eval(y);
+        if (other.status == RunStatus::kOk) {
+          z = y;
+          cur = std::move(other);
+        }
+      }
+      // A final block without a hold exists only for some prices of its time: the last hold
+      // speed (its tangent point) stepped further across the last pin.
+      for (double step : {0.99, 0.97, 0.95, 0.9, 0.85, 0.8}) {
+        if (cur.status != RunStatus::kUnsupported) break;
+        std::vector<double> y(m + 1, V_alone);
+        for (int b = 1; b < m; ++b) y[b] = y[b - 1] * (pins[b - 1].bound == BoundKind::kLatest ? 0.98 : 1.02);
+        y[m] = y[m - 1] * (pins[m - 1].bound == BoundKind::kLatest ? step : 1.0 / step);
+        PinnedRun other = eval(y);
+        if (other.status == RunStatus::kOk) {
+          z = y;
+          cur = std::move(other);
+        }
       }
     }
     if (cur.status == RunStatus::kUnsupported) return refuse(added, cur.message);
@@ -2761,10 +2843,38 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
       return e;
     };
     int blocked = 0;
+    // From an earlier solve's round: its Jacobian (the times move little between nearby
+    // timetables), kept up by Broyden's updates while its steps lower the residual; where one
+    // does not, a fresh forward-difference Jacobian as in a cold solve.
+    Eigen::MatrixXd J;
+    bool carried = prior && prior->jacobian.rows() == m + 1 && prior->jacobian.cols() == m + 1;
+    if (carried) J = prior->jacobian;
     for (int it = 0; it < 60 && norm(cur) > tol; ++it) {
-      Eigen::MatrixXd J(m + 1, m + 1);
       Eigen::VectorXd r(m + 1);
       for (int i = 0; i <= m; ++i) r[i] = cur.residual_s[i];
+      if (carried) {
+        const Eigen::VectorXd step = J.fullPivLu().solve(-r);
+        bool moved = false;
+        for (double s = 1.0; s >= 0.25 && !moved && step.allFinite(); s *= 0.5) {
+          std::vector<double> y = z;
+          for (int c = 0; c <= m; ++c) y[c] += s * step[c];
+          PinnedRun t = eval(y);
+          if (t.status == RunStatus::kOk && norm(t) < norm(cur)) {
+            Eigen::VectorXd dz(m + 1), dr(m + 1);
+            for (int c = 0; c <= m; ++c) {
+              dz[c] = y[c] - z[c];
+              dr[c] = t.residual_s[c] - cur.residual_s[c];
+            }
+            J += (dr - J * dz) * dz.transpose() / dz.squaredNorm();
+            z = y;
+            cur = std::move(t);
+            moved = true;
+          }
+        }
+        if (!moved) carried = false;  // the next iteration from a fresh Jacobian
+        continue;
+      }
+      J.resize(m + 1, m + 1);
       for (int c = 0; c <= m; ++c) {
         double h = 1e-7 * z[c];
         std::vector<double> zz = z;
@@ -2811,6 +2921,24 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
       return failed(SolveStatus::kNotConverged,
                     "graded track: the run with " + std::to_string(m) + " pinned windows misses its times by " +
                         fmt(norm(cur)) + " s");
+    // Newton's tolerance met: a few more steps with the last Jacobian (one run each) while each
+    // halves the residual, down to the times' round-off. The energies and sensitivities then
+    // depend on the timetable only, not on where Newton began: a warm start's answer is the
+    // cold one's to round-off, and a derivative-free outer search, which compares energies
+    // of nearby timetables, sees no jumps of the tolerance's size (mu times 1e-12 T) in J.
+    for (int k = 0; k < 4 && !reused && J.rows() == m + 1 && norm(cur) > 1e-15 * T; ++k) {
+      Eigen::VectorXd r(m + 1);
+      for (int i = 0; i <= m; ++i) r[i] = cur.residual_s[i];
+      const Eigen::VectorXd step = J.fullPivLu().solve(-r);
+      if (!step.allFinite()) break;
+      std::vector<double> y = z;
+      for (int c = 0; c <= m; ++c) y[c] += step[c];
+      PinnedRun t = eval(y);
+      if (!(t.status == RunStatus::kOk && norm(t) <= 0.5 * norm(cur))) break;
+      z = y;
+      cur = std::move(t);
+    }
+    if (record) record->rounds.push_back({pins, times, z, J, cur});
     // A multiplier mu+ - mu- (= dJ/d(bound)) of the wrong sign: the pin is released (then the
     // run without it must meet the window: otherwise refused).
     for (int i = 0; i < m; ++i) {
@@ -2837,45 +2965,82 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
   return last;
 }
 
+// Infeasible input is reported as such (from the fastest run, inner/fastest_run.hpp), before any
+// shape is tried: a journey below the fastest run, a window no run can meet.
+std::optional<Strategy> infeasible_windows(const SingleTrainSolver::Options& options, const Track& track,
+                                           const TimeWindows& windows, const FastestRun& fr) {
+  const int n = track.n_sections();
+  const double T = windows.arrive_s - windows.depart_s;
+  if (!fr.ok()) return failed(SolveStatus::kInfeasible, fr.message);
+  Violation worst;
+  auto consider = [&](int signal, BoundKind bound, double seconds) {
+    if (seconds > worst.seconds) worst = Violation{signal, bound, seconds};
+  };
+  consider(n, BoundKind::kArrival, fr.journey_time_s() - T);
+  for (int j = 1; j < n; ++j) {
+    if (windows.has_latest(j))
+      consider(j, BoundKind::kLatest, windows.depart_s + fr.signal_times_s[j] - windows.latest_s[j]);
+    if (windows.has_earliest(j))
+      consider(j, BoundKind::kEarliest,
+               windows.earliest_s[j] - (windows.arrive_s - (fr.journey_time_s() - fr.signal_times_s[j])));
+  }
+  if (worst.seconds > options.window_tolerance_s) {
+    Strategy out = failed(SolveStatus::kInfeasible,
+                          worst.bound == BoundKind::kArrival
+                              ? "journey time " + fmt(T, 10) + " s is not above the minimum " +
+                                    fmt(fr.journey_time_s(), 10) + " s (short by " +
+                                    fmt(worst.seconds, 10) + " s)"
+                              : "signal " + std::to_string(worst.signal) + ": " +
+                                    to_string(worst.bound) + " time cannot be met; missed by at least " +
+                                    fmt(worst.seconds, 10) + " s");
+    out.violation = worst;
+    return out;
+  }
+  return std::nullopt;
+}
+
+// The run alone certified against the windows; where it misses one, the pinned rounds
+// (from warm's where they pin the same windows). The result's warm start is this solve's.
+Strategy solve_from_alone(const SingleTrainSolver::Options& options, const Train& train, const Track& track,
+                          const TimeWindows& windows, std::shared_ptr<const GradedAlone> alone,
+                          const GradedStart* warm) {
+  auto record = std::make_shared<GradedStart>();
+  record->alone = std::move(alone);
+  const GradedAlone& a = *record->alone;
+  Strategy st = certify_and_build(options, train, track, windows, a.line, a.rb);
+  if (st.status == SolveStatus::kInvalidInput && st.violation.signal > 0)
+    st = solve_pinned_windows(options, train, track, windows, a.line, a.hold_speed_mps, st, warm, record.get());
+  WarmStartAccess::set_graded(st.warm_start, std::move(record));
+  return st;
+}
+
 }  // namespace
+
+std::shared_ptr<const GradedStart> cold_part(const std::shared_ptr<const GradedStart>& start) {
+  if (!start || start->rounds.empty()) return start;
+  auto out = std::make_shared<GradedStart>();
+  out->alone = start->alone;
+  return out;
+}
 
 Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const Train& train,
                               const Track& track, const TimeWindows& windows) {
-  const int n = track.n_sections();
-  const Line line(train, track);
-  const double T = windows.arrive_s - windows.depart_s;
-  const std::string refuse_tail = "; the exact solver does not yet solve it (`ttsep reference` does)";
+  return solve_graded_journey(options, train, track, windows, WarmStart{});
+}
 
-  // Infeasible input is reported as such (from the fastest run, inner/fastest_run.hpp), before any
-  // shape is tried: a journey below the fastest run, a window no run can meet.
-  {
-    const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
-    if (!fr.ok()) return failed(SolveStatus::kInfeasible, fr.message);
-    Violation worst;
-    auto consider = [&](int signal, BoundKind bound, double seconds) {
-      if (seconds > worst.seconds) worst = Violation{signal, bound, seconds};
-    };
-    consider(n, BoundKind::kArrival, fr.journey_time_s() - T);
-    for (int j = 1; j < n; ++j) {
-      if (windows.has_latest(j))
-        consider(j, BoundKind::kLatest, windows.depart_s + fr.signal_times_s[j] - windows.latest_s[j]);
-      if (windows.has_earliest(j))
-        consider(j, BoundKind::kEarliest,
-                 windows.earliest_s[j] - (windows.arrive_s - (fr.journey_time_s() - fr.signal_times_s[j])));
-    }
-    if (worst.seconds > options.window_tolerance_s) {
-      Strategy out = failed(SolveStatus::kInfeasible,
-                            worst.bound == BoundKind::kArrival
-                                ? "journey time " + fmt(T, 10) + " s is not above the minimum " +
-                                      fmt(fr.journey_time_s(), 10) + " s (short by " +
-                                      fmt(worst.seconds, 10) + " s)"
-                                : "signal " + std::to_string(worst.signal) + ": " +
-                                      to_string(worst.bound) + " time cannot be met; missed by at least " +
-                                      fmt(worst.seconds, 10) + " s");
-      out.violation = worst;
-      return out;
-    }
+Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const Train& train,
+                              const Track& track, const TimeWindows& windows, const WarmStart& start) {
+  const double T = windows.arrive_s - windows.depart_s;
+  // The same train, line and journey time as the start's run alone: that run, certified.
+  if (const GradedStart* warm = graded_start_for(start, options, train, track);
+      warm && warm->alone->journey_s == T) {
+    if (auto bad = infeasible_windows(options, track, windows, warm->alone->fastest)) return *bad;
+    return solve_from_alone(options, train, track, windows, warm->alone, warm);
   }
+  const Line line(train, track);
+  const std::string refuse_tail = "; the exact solver does not yet solve it (`ttsep reference` does)";
+  const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
+  if (auto bad = infeasible_windows(options, track, windows, fr)) return *bad;
   // The brake must stop the train on every downhill.
   for (const Segment& s : line.segments) {
     if (!(train.brake_mps2 + train.r0_mps2 - s.accel_mps2 > 0.0))
@@ -3038,15 +3203,14 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
                   "graded track: the hold speed's run misses the journey time by " +
                       fmt(r.time_s - T) + " s");
 
-  RunBlocks rb;
+  auto alone = std::make_shared<GradedAlone>(GradedAlone{train, track, options.residual_tolerance, line, fr, T, V, {}});
+  RunBlocks& rb = alone->rb;
   rb.arcs = run.arcs();
   rb.mu = {train.psi(V)};
   rb.hold_speed = {V};
   rb.brake_speed = run.brake_speed_mps();
   rb.lambda = {run.lambda_coast_start()};
-  Strategy st = certify_and_build(options, train, track, windows, line, rb);
-  if (st.status != SolveStatus::kInvalidInput || st.violation.signal <= 0) return st;
-  return solve_pinned_windows(options, train, track, windows, line, V, st);
+  return solve_from_alone(options, train, track, windows, std::move(alone), nullptr);
 }
 
 }  // namespace ttsep::detail

@@ -7,6 +7,7 @@
 // survives a non-steep gradient, docs/theory.md §6), the arcs crossing gradient changes with the
 // costate jump lambda+ - lambda- = -(alpha/v) (a+ - a-). Everything else is refused by name.
 
+#include <memory>
 #include <string>
 
 #include "inner/single_train_solver.hpp"
@@ -20,5 +21,16 @@ namespace ttsep::detail {
 // hold, binding speed limits) otherwise.
 Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const Train& train,
                               const Track& track, const TimeWindows& windows);
+// The same from an earlier graded solve's warm start (any other start is ignored), of the same
+// train on the same line with the same options: the line's segments, the fastest run and, for
+// the same journey time, the run alone are taken from it (bit-identical to computing them),
+// and a round that pins the windows one of its rounds pinned begins Newton's method at that
+// round's hold speeds and Jacobian (the answer the same to the Newton tolerance). The result's
+// warm start is this solve's.
+Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const Train& train,
+                              const Track& track, const TimeWindows& windows, const WarmStart& start);
+
+// A graded warm start without its pinned rounds (WarmStart::cold).
+std::shared_ptr<const GradedStart> cold_part(const std::shared_ptr<const GradedStart>& start);
 
 }  // namespace ttsep::detail

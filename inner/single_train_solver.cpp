@@ -109,7 +109,7 @@ Strategy SingleTrainSolver::solve_once(const Train& train, const Track& track,
   if (auto e = validate_all(options_, train, track, windows); !e.empty())
     return failed(SolveStatus::kInvalidInput, e);
   // Graded track has its own path (level track never reaches it, so its results are unchanged).
-  if (real_line(train, track)) return detail::solve_graded_journey(options_, train, track, windows);
+  if (real_line(train, track)) return detail::solve_graded_journey(options_, train, track, windows, start);
   return detail::solve_active_set(options_, train, track, windows, start, brake_exits, storage,
                                   recycle);
 }

@@ -60,6 +60,7 @@ struct BlockTrajectory;       // inner/block_trajectory.hpp
 struct WarmStartAccess;       // inner/active_set.hpp
 struct SolveWorkspace;        // inner/pinned_chain.hpp
 struct CarriedJacobian;       // inner/newton.hpp
+struct GradedStart;           // inner/graded_journey.cpp
 }  // namespace detail
 
 // What the solver needs to restart from a strategy when the windows move a little (as in
@@ -68,6 +69,10 @@ struct CarriedJacobian;       // inner/newton.hpp
 class WarmStart {
  public:
   bool empty() const { return unknowns_.empty(); }
+  // The part of it whose use never changes a result, only the work (the train's fastest run
+  // and closed forms; on graded track the line's segments and the run alone at its journey
+  // time): a solve from it is bit-identical to a cold one.
+  WarmStart cold() const;
 
  private:
   friend struct detail::WarmStartAccess;
@@ -91,6 +96,11 @@ class WarmStart {
   // The factorised Jacobian its last Newton solve converged with, for the next solve's first
   // steps (null where there is none to carry).
   std::shared_ptr<const detail::CarriedJacobian> jacobian_;
+  // Graded track (inner/graded_journey.cpp): the line's segments, the train's fastest run, the
+  // run alone at the journey time and each pinned round's hold speeds and Jacobian, for the
+  // next solve of the same train on the same line (shared and never changed, as the closed
+  // forms: solves on several threads may start from one copy).
+  std::shared_ptr<const detail::GradedStart> graded_;
 };
 
 struct Strategy {

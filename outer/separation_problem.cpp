@@ -131,6 +131,8 @@ void SeparationProblem::build() {
     alone_[static_cast<std::size_t>(i)] =
         solver_.solve(t.train, fleet_.track, TimeWindows::unconstrained(n, t.depart_s, t.arrive_s()));
   });
+  cold_starts_.clear();
+  for (const Strategy& s : alone_) cold_starts_.push_back(s.warm_start.cold());
 }
 
 // Each pair alone (docs/theory.md §4.3): the fixed times and the box of every free time.
@@ -594,7 +596,7 @@ SeparationEvaluation SeparationProblem::evaluate_full(const std::vector<double>&
   e.trains.resize(static_cast<std::size_t>(k));
   const WarmStart none;
   pool_->run(k, [&](int i) {
-    const WarmStart* w = &none;
+    const WarmStart* w = static_cast<std::size_t>(i) < cold_starts_.size() ? &cold_starts_[static_cast<std::size_t>(i)] : &none;
     if (warm && static_cast<std::size_t>(i) < warm->trains.size()) w = &warm->trains[static_cast<std::size_t>(i)];
     const FleetTrain& t = fleet_.trains[static_cast<std::size_t>(i)];
     e.trains[static_cast<std::size_t>(i)] = solver_.solve(t.train, fleet_.track, timetable_.windows(i, s), *w);
@@ -630,7 +632,8 @@ SeparationEvaluation SeparationProblem::evaluate_near(const std::vector<double>&
   pool_->run(static_cast<int>(solve.size()), [&](int q) {
     const std::size_t i = static_cast<std::size_t>(solve[static_cast<std::size_t>(q)]);
     const FleetTrain& t = fleet_.trains[i];
-    e.trains[i] = solver_.solve(t.train, fleet_.track, windows[i], warm ? base.trains[i].warm_start : none);
+    const WarmStart& cold = i < cold_starts_.size() ? cold_starts_[i] : none;
+    e.trains[i] = solver_.solve(t.train, fleet_.track, windows[i], warm ? base.trains[i].warm_start : cold);
   });
   return assemble(std::move(e), box);
 }

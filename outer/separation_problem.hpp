@@ -233,6 +233,9 @@ class SeparationProblem {
   FreeBounds bounds_;
   FeasibilityCheck feasibility_;
   std::vector<Strategy> alone_;
+  // Per train: what a cold solve may start from without any change to its result (the alone
+  // solve's WarmStart::cold(): on graded track its line and run alone at the journey time).
+  std::vector<WarmStart> cold_starts_;
   std::vector<Coupling> coupling_;
   std::vector<SpeedCoupling> speed_coupling_;
   bool speed_bounds_closed_ = false;  // the bounds contain every speed cut at the other's bound

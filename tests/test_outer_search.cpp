@@ -991,3 +991,67 @@ TEST(OuterSearchRealLine, RefusedInnerProblemStopsTheSearchWithItsMessage) {
     EXPECT_LT(r.evaluations, 20);
   }
 }
+
+namespace {
+
+// Graded track: an evaluation warm-started from a nearby one (the search's trial points, the
+// certificate's probes) reuses each train's run alone and begins each pinned round's Newton
+// method at the earlier hold speeds and Jacobian. The answer is the cold one's: the same
+// active windows, energies and sensitivities to the Newton tolerance. TTOBench's +5 per mille
+// line with the VIRM6 leading and the FLIRT following 120 s behind (results/bench/
+// real-lines-optimize.md): the leader's latest time at x_13 and the follower's earliest at x_12
+// bind; moves of s_13 (the pinned time itself), of s_10 (a window that does not bind) and of
+// both, from 1 ms to 20 s.
+TEST(OuterSearchRealLine, WarmStartedEvaluationsGiveTheColdAnswer) {
+  app::ImportArgs args;
+  const std::string data = std::string(TTSEP_SOURCE_DIR) + "/data/ttobench/";
+  args.track_path = data + "tracks/00_var_gradient_plus_5.json";
+  args.train_path = data + "trains/NL_Intercity_VIRM6.json";
+  args.follower_train_path = data + "trains/CH_Stadler_FLIRT_TPF.json";
+  args.signals = "2000,4000,6000,8000,10000,12000,14000,16000,18000,20000,22000,24000,"
+                 "30000,32000,34000,36000,38000,40000,42000,44000,46000,48000";
+  args.journey_factor = 1.2;
+  args.follower_journey_factor = 1.25;
+  args.follower_depart_s = 120.0;
+  const app::Scenario sc = app::parse_scenario(app::import_ttobench(args), "plus5-virm6-flirt-120");
+  const SeparationProblem p(app::line_of(sc));
+  ASSERT_TRUE(p.feasibility().ok) << p.feasibility().message;
+  // Near the optimum (slsqp's, rounded to 1 ms).
+  const std::vector<double> x0 = p.free_times(app::parse_times_list(
+      "0,120,169.111,229.289,289.466,349.644,409.821,469.998,530.176,590.353,650.531,710.708,770.885,915.658,"
+      "1011.595,1071.772,1131.950,1192.127,1252.759,1318.672,1392.202,1475.084,1569.866,1611.5378716494183,"
+      "1723.5443296117433"));
+  const SeparationEvaluation base = p.evaluate(x0);
+  ASSERT_TRUE(base.feasible) << base.message;
+  ASSERT_EQ(base.leader.active, std::vector<int>{13});
+  ASSERT_EQ(base.follower.active, std::vector<int>{12});
+  for (const auto& [i13, i10] : std::vector<std::pair<double, double>>{{1e-3, 0}, {0.5, 0}, {-0.5, 0}, {5, 0}, {-20, 0},
+                                                                        {0, 0.5}, {0, -3}, {0.5, 0.5}, {-2, 3}}) {
+    std::vector<double> x = x0;
+    x[11] += i13;
+    x[8] += i10;
+    SCOPED_TRACE("s_13 + " + std::to_string(i13) + ", s_10 + " + std::to_string(i10));
+    const SeparationEvaluation cold = p.evaluate(x);
+    const SeparationEvaluation warm = p.evaluate_near(x, base);
+    ASSERT_TRUE(cold.feasible) << cold.message;
+    ASSERT_TRUE(warm.feasible) << warm.message;
+    EXPECT_EQ(warm.leader.active, cold.leader.active);
+    EXPECT_EQ(warm.follower.active, cold.follower.active);
+    // Both end Newton's method at the times' round-off (a few steps past its tolerance).
+    EXPECT_CLOSE(warm.total_energy, cold.total_energy, 1e-13);
+    for (std::size_t k = 0; k < x.size(); ++k) EXPECT_CLOSE(warm.gradient[k], cold.gradient[k], 1e-10, 1e-12) << k;
+    // A cold evaluation starts from each train's run alone (WarmStart::cold): bit-identical
+    // to a solve from nothing.
+    const SingleTrainSolver solver;
+    for (int i = 0; i < 2; ++i) {
+      const Train& train = i == 0 ? sc.leader : sc.follower;
+      const Strategy none = solver.solve(train, sc.track, p.timetable().windows(i, cold.s));
+      const Strategy& from_alone = cold.trains[static_cast<std::size_t>(i)];
+      EXPECT_EQ(from_alone.energy, none.energy) << i;
+      EXPECT_EQ(from_alone.hold_speeds_mps, none.hold_speeds_mps) << i;
+      EXPECT_EQ(from_alone.d_energy_d_latest, none.d_energy_d_latest) << i;
+    }
+  }
+}
+
+}  // namespace
