@@ -2354,9 +2354,22 @@ struct PinnedRun {
   const char* final_shape = nullptr;  // the final block's shape where it has no hold (else nullptr)
   double final_tangent_mps = kNoValue;  // and its line's tangent point after the pin
   std::vector<double> residual_s;  // pins, then the journey
+  // The times at the pins (NaN where no arc ends at one) and at x_n: the run itself does not
+  // depend on the pins' times, only its residuals do (set_residuals).
+  std::vector<double> pass_s;
   RunBlocks rb;
   std::string message;
 };
+
+// The residuals of `run` for the pins' times `pin_times_s` and the journey time T, as pinned_run
+// computes them.
+void set_residuals(PinnedRun& run, const std::vector<double>& pin_times_s, double T) {
+  const size_t m = pin_times_s.size();
+  run.residual_s.assign(m + 1, 0.0);
+  for (size_t i = 0; i < m; ++i)
+    if (!std::isnan(run.pass_s[i])) run.residual_s[i] = run.pass_s[i] - pin_times_s[i];
+  run.residual_s[m] = run.pass_s[m] - T;
+}
 
 }  // namespace
 
@@ -2709,15 +2722,16 @@ PinnedRun pinned_run(const Line& line, const Line& head_line, const Train& train
       if (kind == PhaseKind::kPower && a.kind == PhaseKind::kPower) out.final_tangent_mps = a.v1_mps;
     lambda_at_hold.push_back(lambda_after);
   }
-  out.residual_s.assign(m + 1, 0.0);
+  out.pass_s.assign(m + 1, kNoValue);
   double t = 0.0;
   for (Arc& a : out.rb.arcs) {
     if (std::isnan(a.mu)) a.mu = train.psi(V[m]);  // the final block's hold, coast and brake
     t += a.time_s;
     for (int i = 0; i < m; ++i)
-      if (a.x1_m == x_pin(i)) out.residual_s[i] = t - pin_times_s[i];
+      if (a.x1_m == x_pin(i)) out.pass_s[i] = t;
   }
-  out.residual_s[m] = t - T;
+  out.pass_s[m] = t;
+  set_residuals(out, pin_times_s, T);
   for (double v : V) out.rb.mu.push_back(train.psi(v));
   out.rb.hold_speed = V;
   out.rb.lambda = lambda_at_hold;
@@ -2779,12 +2793,14 @@ Strategy solve_pinned_windows(const SingleTrainSolver::Options& options, const T
         if (same_pins(r.pins, pins) && r.hold_speeds_mps.size() == static_cast<size_t>(m + 1)) prior = &r;
     std::vector<double> z;
     PinnedRun cur;
-    // The prior round's own run where its pins' times are these (the same hold speeds and
-    // times give the same run): no run at all.
+    // From the prior round's hold speeds, whose run is the prior round's own (a run does not
+    // depend on the pins' times, only its residuals do): no run at all. Where the times are
+    // the same too, that round's answer is this one's (its residual already at round-off).
     bool reused = prior && prior->pin_times_s == times;
     if (prior) {
       z = prior->hold_speeds_mps;
-      cur = reused ? prior->run : eval(z);
+      cur = prior->run;
+      set_residuals(cur, times, T);
       if (cur.status != RunStatus::kOk) {  // then the first guesses of a cold solve
         prior = nullptr;
         reused = false;

@@ -184,15 +184,18 @@ p(f"Regenerate: `scripts/bench-real-optimize.sh` ({day}). Raw records: `real-lin
 p("Columns: *status* of `ttsep optimize` (certified: stopped by the certificate, relative KKT residual "
   "≤ 1e-6 and the probe passed; xtol: stopped by the strategy's tolerance, the certificate's KKT residual "
   "given); *binds*: the active windows (signal indices) of leader and follower at the optimum; "
-  "*evaluations*: the search's (the certificate adds 2 per free time); *search*: the search's share of "
-  "the run (`starts[0].wall_seconds`), the rest is the certificate and start-up.\n")
-p(f"| case | line | sections | strategy | status | binds (leader; follower) | evaluations | ttsep wall [s] fastest (median) | of it search [s] | J [J/kg] | J_ref K={k1} | J_ref K={k2} | J_ref(K2) − J | J_ref(K1) − J_ref(K2) | pass | ref wall K={k1}, K={k2} [s] | ratio K={k1}, K={k2} |")
-p("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+  "*evaluations*: the search's (the certificate adds 2 per free time); *search + certificate*: the "
+  "run's own `wall_seconds` (from the start's evaluation to the certificate's end), of it *search* "
+  "(`starts[0].wall_seconds`, with the certificate where a guided search stopped by it); the rest of the process wall time is its start-up (loading the "
+  "libraries, parsing, the fastest runs and each train alone) and output.\n")
+p(f"| case | line | sections | strategy | status | binds (leader; follower) | evaluations | ttsep wall [s] fastest (median) | of it search + certificate [s] | of it search [s] | J [J/kg] | J_ref K={k1} | J_ref K={k2} | J_ref(K2) − J | J_ref(K1) − J_ref(K2) | pass | ref wall K={k1}, K={k2} [s] | ratio K={k1}, K={k2} |")
+p("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for r in records:
     a, b = r["reference"]
     ok_ref = a["status"] == "optimal" and b["status"] == "optimal"
     best = fastest(r)
     search = r["search_wall_s"][r["process_wall_s"].index(best)]
+    inside = r["json_wall_s"][r["process_wall_s"].index(best)]
     gap = mesh = None
     passed = "–"
     if ok_ref and r["total_energy"] is not None:
@@ -210,7 +213,7 @@ for r in records:
             f" ({r.get('nlopt_result') or '?'}; KKT {r['kkt_residual_rel']:.2g}, probe {'passed' if r['probe_ok'] else 'failed'})")
     p(f"| {r['case']} | {r['what']}; {r['gradient_rows']} gradient rows, {r['speed_limit_rows']} limit rows | "
       f"{r['sections']} | {r['strategy']} | {status} | {binds} | {r['evaluations']} | {best:.3f} "
-      f"({statistics.median(r['process_wall_s']):.3f}) | {f(search)} | {f(r['total_energy'])} | {f(a['energy'])} | "
+      f"({statistics.median(r['process_wall_s']):.3f}) | {f(inside)} | {f(search)} | {f(r['total_energy'])} | {f(a['energy'])} | "
       f"{f(b['energy'])} | {f(gap, 4)} | {f(mesh, 4)} | {passed} | {f(a['wall_s'], 2)}, {f(b['wall_s'], 2)} | {ratio} |")
 
 for r in records:
@@ -278,38 +281,51 @@ for strategy in STRATEGIES:
 # Why, from the figures above.
 cb = [r for r in binding if r["strategy"] == "cobyla"]
 sb = [r for r in binding if r["strategy"] == "slsqp"]
-def per_eval(rs):
-    # The run's evaluations: the search's plus the certificate's (2 per free time, 42 here).
-    return [fastest(r) / (r["evaluations"] + 42) for r in rs]
-p("\n## Where the targets are missed, and why\n")
+def at_fastest(r, key):
+    return r[key][r["process_wall_s"].index(fastest(r))]
+def span(xs, d=3):
+    return f"{min(xs):.{d}f}–{max(xs):.{d}f}"
+p("\n## Where the time goes, and where the targets are missed\n")
 if cb and sb:
-    pe = per_eval(cb + sb)
-    p(f"- **Where the separation binds**, a run costs its evaluations times the price of one "
-      f"evaluation. One evaluation is two exact solves with the windows pinned (inner/graded_journey.*), "
-      f"{min(pe) * 1e3:.0f}–{max(pe) * 1e3:.0f} ms here, against a few ms for a train alone "
-      "(results/bench/real-lines.md). cobyla spends "
-      f"{min(r['evaluations'] for r in cb)}–{max(r['evaluations'] for r in cb)} evaluations on the 21 free "
-      "times (it moves only s₁₃, the one that binds). slsqp, which uses the sensitivities, spends "
-      f"{min(r['evaluations'] for r in sb)}–{max(r['evaluations'] for r in sb)}. The certificate then "
-      "spends 42, more than slsqp's search: with slsqp the search is "
-      f"{min(r['search_wall_s'][r['process_wall_s'].index(fastest(r))] for r in sb):.2f}–"
-      f"{max(r['search_wall_s'][r['process_wall_s'].index(fastest(r))] for r in sb):.2f} s, and the run "
-      f"{min(fastest(r) for r in sb):.2f}–{max(fastest(r) for r in sb):.2f} s. So ≤ 1 s is met by "
-      f"slsqp in {sum(fastest(r) <= 1.0 for r in sb)} of {len(sb)} cases and by cobyla, the default, in "
-      f"{sum(fastest(r) <= 1.0 for r in cb)} of {len(cb)}.")
+    for name, rs in (("cobyla", cb), ("slsqp", sb)):
+        p(f"- **Where the separation binds, {name}** ({len(rs)} cases on the reference line's variants, 23 "
+          f"sections): process wall {span([fastest(r) for r in rs])} s; of it the search "
+          f"{span([at_fastest(r, 'search_wall_s') for r in rs])} s "
+          f"({min(r['evaluations'] for r in rs)}–{max(r['evaluations'] for r in rs)} evaluations; a guided "
+          "search that stops certified has the certificate's 42 probes inside it), the rest of the run "
+          f"{span([at_fastest(r, 'json_wall_s') - at_fastest(r, 'search_wall_s') for r in rs])} s (the start's "
+          "evaluation, and the certificate where the search did not stop by one), "
+          f"and start-up and output {span([fastest(r) - at_fastest(r, 'json_wall_s') for r in rs])} s. "
+          f"≤ 1 s in {sum(fastest(r) <= 1.0 for r in rs)} of {len(rs)}.")
+    p("- **What an evaluation costs** (instruction counts, `valgrind --tool=callgrind build/app/ttsep optimize "
+      "--no-lcm --threads 1 --quiet --json --strategy slsqp` on plus5-virm6-flirt-120, 2026-12-22). Before the "
+      "graded warm starts (main at 2a86f16): 1.66e9 instructions, 108 single-train solves of about 15e6 each, "
+      "every one cold: the bisection on the hold speed of the run alone (55 runs of 0.21e6: 76 % of the "
+      "total) and, the separation binding, the pinned Newton solve (13 runs of 0.24e6: 20 %; forward-difference "
+      "Jacobian, about 4 iterations). By phase (solves): the certificate's 42 probes 84 (78 %), the search 20 "
+      "(18 %), the set-up (each train alone) 2, the start 2; the process start-up, parsing and output under 1 %. "
+      "Now: 0.077e9 (22×): a solve of the same train starts from the evaluation's warm start (inner/graded_journey.cpp "
+      "`GradedStart`: the run alone is not computed again; a round pinning the same windows starts at the "
+      "earlier hold speeds, whose run is the earlier one, with the earlier Jacobian and Broyden's updates; "
+      "docs/inner-solver.md \"Past the tolerance, and warm starts\"), so a probe of a time that does not bind "
+      "costs two certifications and no run, and one of the pinned time 2–4 runs. The two trains alone now "
+      "take 24e6 (32 %), the dynamic loader 7.5e6 (10 %: 24 shared libraries, the IPOPT and MUMPS stack "
+      "among them), the start 7e6 (9 %), the search about 20e6, the certificate 14e6 (18 %), the JSON 3.5e6.")
     pairs = [(c, d) for c in cb for d in sb if c["case"] == d["case"]]
     if pairs:
         worst = max(abs(c["total_energy"] - d["total_energy"]) / c["total_energy"] for c, d in pairs)
         p(f"- Both strategies reach the same optima: the largest relative difference is {worst:.1e}.")
     ratio = lambda rs: [r["reference"][0]["wall_s"] / fastest(r) for r in rs]
-    p("- **≥ 100× is missed by far where the separation binds.** The joint transcription solves both "
+    p("- **≥ 100× where the separation binds.** The joint transcription solves both "
       f"trains at once in one NLP of {min(r['reference'][0]['wall_s'] for r in cb):.1f}–"
-      f"{max(r['reference'][1]['wall_s'] for r in cb):.1f} s (K = {k1} to {k2}). ttsep's run is dozens "
-      "of pinned single-train solves. The ratio at K = " + k1 + f" is {min(ratio(cb)):.1f}–{max(ratio(cb)):.1f}× "
-      f"with cobyla and {min(ratio(sb)):.1f}–{max(ratio(sb)):.1f}× with slsqp. It is large only where "
-      "the separation does not bind (one evaluation). The levers are cheaper pinned solves "
-      "(inner/graded_journey.*), and a certificate that reuses the search's sensitivities instead "
-      "of probing each free time twice (outer/).")
+      f"{max(r['reference'][1]['wall_s'] for r in cb):.1f} s (K = {k1} to {k2}). The ratio at K = " + k1 +
+      f" is {min(ratio(cb)):.1f}–{max(ratio(cb)):.1f}× with cobyla and {min(ratio(sb)):.1f}–{max(ratio(sb)):.1f}× "
+      f"with slsqp ({sum(x >= 100 for x in ratio(cb))} and {sum(x >= 100 for x in ratio(sb))} of them ≥ 100×). "
+      "What is left of ttsep's run: the process start-up (about 16 ms for `ttsep --help` on this machine), each "
+      "train alone (the bisection on the hold speed, a few ms per train, results/bench/real-lines.md), and "
+      "cobyla's evaluations: it compares J at nearby timetables, and near its optimum their differences "
+      "reach J's round-off (about 1e-11 J/kg), so where its certificate's KKT residual does not fall below "
+      "1e-6 first it runs on to its xtol stop.")
 p("- **The target's line itself is refused.** CH_StGallen_Wil and CH_Fribourg_Bern (20 sections) are "
   "refused by the exact solver for one train already (a binding speed limit: a coast on a steep "
   "downhill exceeds it, results/bench/real-lines.md), so no two-train time exists for them. The stand-in with halved "
