@@ -133,11 +133,31 @@ std::optional<double> root(const F& f, double lo, double hi, double f_lo, double
   if (!(std::isfinite(f_lo) && std::isfinite(f_hi)) || (f_lo < 0.0) == (f_hi < 0.0))
     return std::nullopt;
   std::uintmax_t max_iter = 200;
+  // TOMS748 ends on points it evaluated (or lo, hi): the last few values are kept, so that the
+  // choice of the end does not evaluate f there again (f is a whole arc or run: most of a root's
+  // cost is its evaluations). Recorded values are f's own, so the choice is unchanged.
+  constexpr int kKept = 8;
+  double kept_x[kKept], kept_f[kKept];
+  int n_kept = 0;
+  auto g = [&](double x) {
+    const double y = f(x);
+    kept_x[n_kept % kKept] = x;
+    kept_f[n_kept % kKept] = y;
+    ++n_kept;
+    return y;
+  };
+  auto value_at = [&](double x) {
+    if (x == lo) return f_lo;
+    if (x == hi) return f_hi;
+    for (int i = std::min(n_kept, kKept) - 1; i >= 0; --i)
+      if (kept_x[i] == x) return kept_f[i];
+    return f(x);
+  };
   try {
     const auto r = boost::math::tools::toms748_solve(
-        f, lo, hi, f_lo, f_hi,
+        g, lo, hi, f_lo, f_hi,
         boost::math::tools::eps_tolerance<double>(std::numeric_limits<double>::digits), max_iter);
-    return std::abs(f(r.first)) <= std::abs(f(r.second)) ? r.first : r.second;
+    return std::abs(value_at(r.first)) <= std::abs(value_at(r.second)) ? r.first : r.second;
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -241,6 +261,20 @@ struct Interruption {
   // x_a across the first coast that touches the cap, where it is 0.
   double cap_margin = kNoValue;
   int cap_segment = 0;
+  // A coast that enters a limit drop from above (Run::brake_into_drop): it switches to the full
+  // brake where alpha = 0 on the full brake's curve back from (x1, W), so that the speed is W
+  // exactly where the lower limit W begins (cap_entry_m = x1); alpha on the brake at x1 (<= 0) is
+  // brake_alpha_m, which the costate's jump there (the limit's atom) must not lower.
+  bool brake_entry = false;
+  double brake_alpha_m = kNoValue;
+};
+
+// The full brake's speeds back from (x1, W) where a cap W begins below the cap before it (a
+// limit drop): v_b at the segment starts before x1 (xs descending from x1, vs rising from W),
+// until the curve passes the cap before the drop (its last point then where it meets it).
+struct BrakeCurve {
+  double x1_m = 0.0, limit_mps = 0.0;
+  std::vector<double> xs, vs;
 };
 
 // A stretch of constant speed cap: the lower of the track's limit and the train's maximum speed
@@ -782,6 +816,10 @@ class Run {
       Arc& a = power_[i];
       a.lambda = lambda;
       if (i == 0) break;
+      // The power after a cap the power from rest holds (power_capped_) begins where the cap
+      // ends, a limit change: the costate may jump there, so its lines end at the hold at W
+      // (whose own lines, and the power's before it, are the cap's).
+      if (power_capped_ && power_[i - 1].kind != PhaseKind::kPower) break;
       const Train& sh = line_->of(line_->segments[a.segment]).train();
       const double u = a.v0_mps;
       const double alpha = u * (traction(u) - (lambda * u - mu_)) / (traction(u) - sh.phi(u));
@@ -922,7 +960,7 @@ class Run {
   std::optional<double> interruption_residual(Interruption& in, double x_a) const {
     in.arcs.clear();
     in.crossed_last = in.stretch_last;
-    in.capped = in.touch = false;
+    in.capped = in.touch = in.brake_entry = false;
     in.cap_margin = kNoValue;
     const int n_seg = static_cast<int>(line_->segments.size());
     const double x_resume = line_->segments[in.stretch_last].x1_m;
@@ -959,6 +997,12 @@ class Run {
       }
       const auto w = arc_end_speed(I, in.kind, v, len, line_->equilibrium_of(s));
       if (!w) return std::nullopt;
+      if (cap_coasts_ && in.kind == PhaseKind::kCoast) {
+        double res = kNoValue;
+        const int entered = brake_into_drop(in, k, x, v, *w, alpha, lambda, res);
+        if (entered < 0) return std::nullopt;
+        if (entered > 0) return res;
+      }
       if (cap_coasts_ && in.kind == PhaseKind::kCoast && *w > v) {
         // The coast speeds up past the cap W on this segment (steep at W): it ends where the
         // speed is W, and the residual is alpha there (a braking hold at W begins inside the
@@ -1010,9 +1054,45 @@ class Run {
       const RunStatus st = interrupt_at(in, x_free);
       cap_coasts_ = false;
       if (st == RunStatus::kOk) return st;
+      const bool blocked = blocked_by_previous_;
+      const std::string capped_message = message_;
       in = given;
+      const RunStatus st_free = interrupt_at(in, x_free);
+      if (blocked && st_free == RunStatus::kOk && passes_a_cap(in.arcs)) {
+        // The coast that keeps the caps would have to begin before the previous interruption
+        // resumes (the one that passes a cap begins after it): the caller merges the two into one
+        // coast, as for two steep downhills, instead of taking the run that passes the cap.
+        in = given;
+        blocked_by_previous_ = true;
+        message_ = capped_message;
+        return RunStatus::kUnsupported;
+      }
+      return st_free;
     }
     return interrupt_at(in, x_free);
+  }
+
+  // Whether a coast's arcs exceed a cap somewhere (a coast arc's speed is monotone on its
+  // segment: the highest on each cap's part of it is at one of that part's ends).
+  bool passes_a_cap(const std::vector<Arc>& arcs) const {
+    if (!caps_) return false;
+    for (const Arc& a : arcs) {
+      if (a.kind != PhaseKind::kCoast || !(a.x1_m > a.x0_m)) continue;
+      const Segment& s = line_->segments[a.segment];
+      const PhaseIntegrals& I = line_->of(s);
+      auto speed_at = [&](double xq) {
+        if (xq <= a.x0_m) return a.v0_mps;
+        if (xq >= a.x1_m) return a.v1_mps;
+        if (a.v0_mps == a.v1_mps) return a.v0_mps;
+        return arc_end_speed(I, PhaseKind::kCoast, a.v0_mps, xq - a.x0_m, line_->equilibrium_of(s)).value_or(a.v1_mps);
+      };
+      for (const CapStretch& c : *caps_) {
+        if (!(c.x1_m > a.x0_m) || !(c.x0_m < a.x1_m)) continue;
+        const double lo = std::max(c.x0_m, a.x0_m), hi = std::min(c.x1_m, a.x1_m);
+        if (std::max(speed_at(lo), speed_at(hi)) > c.limit_mps) return true;
+      }
+    }
+    return false;
   }
   RunStatus interrupt_at(Interruption& in, double x_free) {
     const double g_s = line_->segments[in.stretch_first].x0_m;
@@ -1022,9 +1102,10 @@ class Run {
     auto F = [&](double x_a) { return interruption_residual(in, x_a); };
     blocked_by_previous_ = false;
     // The first interruption may start on the power from rest (a power - coast switch).
-    const bool first = !power_capped_ && interruptions_.empty() && in.kind == PhaseKind::kCoast;
+    const bool first = interruptions_.empty() && in.kind == PhaseKind::kCoast;
     const double x_start = first && g_s <= x_power_end_ ? x_power_end_ : g_s;
-    if (first) x_free = line_->segments.front().x0_m;
+    // (After a cap the power from rest holds, on the power after it: power_after_cap_x0_.)
+    if (first) x_free = power_capped_ ? power_after_cap_x0_ : line_->segments.front().x0_m;
     const auto f0 = F(x_start);
     if (!f0) {
       message_ = where + ": the hold does not resume after it";
@@ -1185,6 +1266,166 @@ class Run {
     return RunStatus::kOk;
   }
 
+  // The brake curves of the limit drops (BrakeCurve), once per run where a coast first needs them
+  // (they depend on the line and the brake only).
+  const std::vector<BrakeCurve>& brake_curves() const {
+    if (curves_done_) return curves_;
+    curves_done_ = true;
+    if (!caps_) return curves_;
+    const double Q = train_->brake_mps2;
+    for (size_t i = 1; i < caps_->size(); ++i) {
+      const CapStretch& c = (*caps_)[i];
+      const CapStretch& before = (*caps_)[i - 1];
+      // (A drop below V is a zone the run holds at W, add_caps(): not entered by this brake.)
+      if (!(c.limit_mps < before.limit_mps) || before.x1_m != c.x0_m || !(c.x0_m > x_power_end_) ||
+          !(c.limit_mps >= V_) || capped_)
+        continue;
+      BrakeCurve b;
+      b.x1_m = c.x0_m;
+      b.limit_mps = c.limit_mps;
+      b.xs.push_back(c.x0_m);
+      b.vs.push_back(c.limit_mps);
+      int j = segment_from(c.x0_m);
+      if (line_->segments[j].x0_m >= c.x0_m) --j;
+      double e = c.x0_m, ve = c.limit_mps;
+      for (; j >= 0; --j) {
+        const Segment& s = line_->segments[j];
+        const PhaseIntegrals& I = line_->of(s);
+        // The highest cap on [s.x0, e): the curve ends where it passes it.
+        double top = 0.0;
+        for (const CapStretch& o : *caps_)
+          if (o.x0_m < e && o.x1_m > s.x0_m) top = std::max(top, o.limit_mps);
+        top = std::min(top, 3.0 * c.limit_mps);
+        if (!(top > ve) || !(Q + I.train().resistance(ve) > 0.0) || !(Q + I.train().resistance(top) > 0.0)) break;
+        const double len = e - s.x0_m;
+        const ArcIntegrals at_top = I.brake(top, ve);
+        if (at_top.distance_m < len) {
+          b.xs.push_back(e - at_top.distance_m);
+          b.vs.push_back(top);
+          break;
+        }
+        auto g = [&](double u) { return I.brake(u, ve).distance_m - len; };
+        const auto u = root(g, ve, top, -len, at_top.distance_m - len);
+        if (!u) break;
+        e = s.x0_m;
+        ve = *u;
+        b.xs.push_back(e);
+        b.vs.push_back(ve);
+      }
+      curves_.push_back(std::move(b));
+    }
+    return curves_;
+  }
+
+  // A coast on segment k from (x, v) (alpha, lambda; w its speed at the segment's end) that meets
+  // the brake curve of the next limit drop x1 (BrakeCurve) before x1: it coasts to the curve at
+  // speed u and brakes along it to W exactly at x1 (the lower limit begins there). The switch
+  // lies inside a segment, where H is continuous: alpha = 0 there (v = mu / lambda, the
+  // coast-brake switch), so the residual is alpha at the crossing (as for the braking hold's
+  // entry, a coast begun too late has alpha > 0 there). The brake carries lambda across the
+  // gradient changes to x1 (alpha = L / (Q + r_a)); finish_cap() holds W from x1 on. Returns 1
+  // with the residual in res (in.capped, in.brake_entry), 0 where the coast does not meet the
+  // curve on this segment (it passes x1 below W: in.cap_margin gets its speed there minus W), -1
+  // where an arc does not close.
+  int brake_into_drop(Interruption& in, int k, double x, double v, double w, double alpha, double lambda,
+                      double& res) const {
+    const Segment& s = line_->segments[k];
+    const PhaseIntegrals& I = line_->of(s);
+    const BrakeCurve* d = nullptr;
+    for (const BrakeCurve& c : brake_curves())
+      if (c.x1_m > x) {
+        d = &c;
+        break;
+      }
+    if (!d || !(d->xs.back() < s.x1_m)) return 0;
+    const double e = std::min(s.x1_m, d->x1_m), W = d->limit_mps;
+    auto node = [&](double at) {
+      const auto it = std::find(d->xs.begin(), d->xs.end(), at);
+      return it == d->xs.end() ? kNoValue : d->vs[it - d->xs.begin()];
+    };
+    const double vb = e < d->x1_m ? node(e) : W;
+    if (std::isnan(vb)) return 0;
+    double we = w;
+    if (e < s.x1_m) {
+      const auto z = I.train().resistance(v) != 0.0 ? arc_end_speed(I, PhaseKind::kCoast, v, e - x, line_->equilibrium_of(s))
+                                                     : std::optional<double>(v);
+      if (!z) return -1;
+      we = *z;
+    }
+    if (!(we >= vb)) {
+      if (!(e == d->x1_m)) return 0;
+      in.cap_margin = std::isnan(in.cap_margin) ? we - W : std::max(in.cap_margin, we - W);
+      if (!(e < s.x1_m && w > W)) return 0;
+      // Below W at x1, the coast reaches W from below on the rest of this segment (steep at W):
+      // the braking hold's entry inside a segment, alpha = 0 there (finish_cap), as where the cap
+      // does not change inside the segment (interruption_residual); continuous with the brake's
+      // entry above where the coast reaches x1 at W.
+      const ArcIntegrals c = I.coast(v, W);
+      const double p = std::min(x + c.distance_m, s.x1_m);
+      in.arcs.push_back({PhaseKind::kCoast, k, x, p, v, W, c.time_s, 0.0, lambda});
+      in.capped = true;
+      in.cap_entry_m = p;
+      in.cap_mps = W;
+      in.cap_alpha_in = (lambda * W - mu_) / I.train().resistance(W);
+      in.cap_segment = k;
+      int j = k;
+      while (j + 1 < static_cast<int>(line_->segments.size()) &&
+             line_->of(line_->segments[j + 1]).train().resistance(W) < 0.0)
+        ++j;
+      in.cap_margin = line_->segments[j].x1_m - p;
+      res = in.cap_alpha_in;
+      return 1;
+    }
+    // The crossing speed u: the coast's distance to u plus the brake's from u to vb is e - x.
+    auto h = [&](double u) { return I.coast(v, u).distance_m + I.brake(u, vb).distance_m - (e - x); };
+    const double lo = std::max(std::min(v, we), vb), hi = std::max(v, we);
+    const double far = v < we ? lo : hi;  // the coast's entry end (h < 0 where it enters below the curve)
+    const double near = v < we ? hi : lo;  // its speed at e (h = brake distance >= 0)
+    const double h_far = h(far), h_near = h(near);
+    double u = far;
+    if (h_far < 0.0) {
+      const auto z = root(h, far, near, h_far, h_near);
+      if (!z) return -1;
+      u = *z;
+    } else if (!(far == v && v >= vb)) {
+      return -1;  // entered above the curve (a cap the coast passes before it: the certificate's)
+    }
+    const double x_s = std::min(x + I.coast(v, u).distance_m, e);
+    double a_s = alpha;
+    if (x_s > x) {
+      const ArcIntegrals c = I.coast(v, u);
+      in.arcs.push_back({PhaseKind::kCoast, k, x, x_s, v, u, c.time_s, 0.0, lambda});
+      if (u != v) a_s = (lambda * u - mu_) / I.train().resistance(u);
+    }
+    const double Q = train_->brake_mps2;
+    double lam = lambda, bx = x_s, bv = u, be = e, bve = vb, alpha_b = kNoValue;
+    for (int kk = k;;) {
+      const Segment& sk = line_->segments[kk];
+      const PhaseIntegrals& Ik = line_->of(sk);
+      const ArcIntegrals b = Ik.brake(bv, bve);
+      if (be > bx) in.arcs.push_back({PhaseKind::kBrake, kk, bx, be, bv, bve, b.time_s, 0.0, lam});
+      alpha_b = (lam * bve - mu_) / (Q + Ik.train().resistance(bve));
+      if (!(be < d->x1_m)) break;
+      const Segment& sn = line_->segments[kk + 1];
+      lam -= alpha_b / bve * (sn.accel_mps2 - sk.accel_mps2);
+      ++kk;
+      bx = be;
+      bv = bve;
+      be = std::min(sn.x1_m, d->x1_m);
+      bve = be < d->x1_m ? node(be) : W;
+      if (std::isnan(bve)) return -1;
+    }
+    in.capped = in.brake_entry = true;
+    in.brake_alpha_m = alpha_b;
+    in.cap_entry_m = d->x1_m;
+    in.cap_mps = W;
+    in.cap_alpha_in = a_s;
+    in.cap_segment = segment_from(d->x1_m);
+    in.cap_margin = d->x1_m - x_s;
+    res = a_s;
+    return 1;
+  }
+
   // A coast that ended at a cap W (Interruption::capped, at x_a its root or the touch): the brake
   // holds W to the end of the stretch steep at W, then a coast returns to V (its lines carried
   // back from the tangent at V where the hold resumes; held at the line's highest cap, the hold
@@ -1217,6 +1458,7 @@ class Run {
       x = s.x1_m;
     }
     if (k >= n_seg) return unsupported("the braking hold at it reaches x_n");
+    const double held_m = x - in.cap_entry_m;  // the braking hold's length
     in.crossed_last = std::max(in.crossed_last, k - 1);
     if (in.touch && !(x - in.cap_entry_m <= 1e-6)) return unsupported("touches it before the end of the stretch steep at it");
     double alpha_out = V_;
@@ -1246,9 +1488,10 @@ class Run {
         if (steep_down(s)) in.crossed_last = k;
         const auto w = arc_end_speed(I, PhaseKind::kCoast, v, len, line_->equilibrium_of(s));
         if (!w) return unsupported("the coast after the braking hold does not return to the hold speed");
-        if (*w > v && !(cap_on(x, s.x1_m) >= *w)) return unsupported("the coast after the braking hold passes a cap");
         const ArcIntegrals c = I.coast(v, *w);
         out.push_back({PhaseKind::kCoast, k, x, s.x1_m, v, *w, c.time_s, 0.0, 0.0});
+        // (Where the cap changes on the segment, the speed on each cap's part of it.)
+        if (*w > v && passes_a_cap({out.back()})) return unsupported("the coast after the braking hold passes a cap");
         x = s.x1_m;
         v = *w;
       }
@@ -1268,6 +1511,13 @@ class Run {
     }
     if (in.touch && !(alpha_out >= in.cap_alpha_in - 1e-9 * V_))
       return unsupported("touches it where alpha would jump down (" + fmt(in.cap_alpha_in) + " to " + fmt(alpha_out) + ")");
+    if (in.brake_entry) {
+      // Braked into the limit's start: alpha jumps there from the brake's (<= 0) to the braking
+      // hold's 0 or, where none follows, to the coast's; the limit's atom is >= 0.
+      const double after = held_m > 0.0 ? 0.0 : alpha_out;
+      if (!(after >= in.brake_alpha_m - 1e-9 * V_))
+        return unsupported("is braked into it where alpha would jump down (" + fmt(in.brake_alpha_m) + " to " + fmt(after) + ")");
+    }
     return RunStatus::kOk;
   }
 
@@ -1366,7 +1616,10 @@ class Run {
   // Full power from (x2, W) until v = V, its lines carried back from the tangent at V where it
   // ends (alpha = V there: the hold resumes); nullopt where the speed does not reach V on a
   // segment the hold can resume on, before x_n, or where the force limit would bind.
-  std::optional<double> leave_cap(std::vector<Arc>& arcs, double x2, double W) const {
+  // With steep_down_end, V may be reached on a steep downhill (the power after the cap the power
+  // from rest holds: the coast across that stretch then begins on it, prepare()).
+  std::optional<double> leave_cap(std::vector<Arc>& arcs, double x2, double W,
+                                  bool steep_down_end = false) const {
     const int n_seg = static_cast<int>(line_->segments.size());
     if (W < force_speed()) return std::nullopt;
     double x = x2, v = W;
@@ -1378,7 +1631,7 @@ class Run {
       if (V_ < I.top_speed_mps() && v < V_) {
         const ArcIntegrals full = I.power(v, V_);
         if (full.distance_m <= len) {
-          if (steep(s)) return std::nullopt;
+          if (steep(s) && !(steep_down_end && steep_down(s))) return std::nullopt;
           arcs.push_back({PhaseKind::kPower, k, x, x + full.distance_m, v, V_, full.time_s, full.energy});
           // The lines backwards (as set_power_lines for the power from rest).
           double lam = hold_lambda(s);
@@ -1457,7 +1710,7 @@ class Run {
                    " (a hold at the limit, not yet solved here)";
         return RunStatus::kUnsupported;
       }
-      const auto x_b = leave_cap(rest, c.x1_m, W);
+      const auto x_b = leave_cap(rest, c.x1_m, W, true);
       if (!x_b) {
         message_ = where + ": full power after it does not reach the hold speed " + fmt(V_) +
                    " m/s on a segment where the hold can resume (a hold at the limit, not yet solved here)";
@@ -1469,6 +1722,7 @@ class Run {
       power_capped_ = true;
       capped_power_w_ = W;
       capped_power_x0_ = c.x0_m;
+      power_after_cap_x0_ = c.x1_m;
       break;
     }
     return RunStatus::kOk;
@@ -1749,7 +2003,10 @@ class Run {
   bool capped_ = false;  // V_ is the highest cap, below the speed whose psi is mu_
   bool power_capped_ = false;  // power_ holds a cap it passes and powers to V after it
   double capped_power_w_ = kNoValue, capped_power_x0_ = kNoValue;  // that cap
+  double power_after_cap_x0_ = kNoValue;  // its end, where the power after it begins
   std::vector<CapStretch> block_caps_;  // interrupt_block_at_caps: the caps before its x_stop
+  mutable std::vector<BrakeCurve> curves_;  // brake_curves(), once
+  mutable bool curves_done_ = false;
 };
 
 struct RunResult {
@@ -3066,12 +3323,16 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
                         fmt(train.brake_mps2) + " m/s^2)");
   }
   // T(V) decreases in V. Bracket from the mean speed (T(X/T) > T: the run also accelerates and
-  // brakes) up by 5 % steps, so that every run tried has a hold speed near the answer; then
-  // bisection down to adjacent doubles. A hold speed whose run has a shape not yet solved
+  // brakes) up by 5 % steps, so that every run tried has a hold speed near the answer; then a
+  // bracketing root of T(V) - T (TOMS 748: superlinear where T(V) is smooth, bisection steps
+  // where it is not) down to adjacent doubles. A hold speed whose run has a shape not yet solved
   // refuses the journey (never a wrong answer).
   double v_max = 0.0;
   for (const Segment& s : line.segments) v_max = std::max(v_max, line.of(s).top_speed_mps());
   Run run(line, train, 0.0);
+  // The runs at the two ends of the bracket, kept: the answer is one of them.
+  Run run_lo(line, train, 0.0), run_hi(line, train, 0.0);
+  RunResult res_lo, res_hi;
   const std::vector<CapStretch> caps = cap_stretches(train, track);
   // Where the cap at x_0 is the highest on the line and below V, the run holds it (and every
   // lower cap) and never V: V is then only the speed whose psi is mu (docs/inner-solver.md).
@@ -3126,6 +3387,8 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       // make the run faster than its hold speed: search downwards, by 5 % steps as upwards (so
       // that every run tried has a hold speed near the answer).
       hi = lo;
+      std::swap(run, run_hi);
+      res_hi = r;
       for (int i = 0; i < 200 && r.time_s < T; ++i) {
         lo *= 0.95;
         run = make_run(lo);
@@ -3135,14 +3398,20 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
         if (q.time_s >= T) {
           if (auto bound = binding_too_slow(run, lo)) return *bound;
           t_lo = q.time_s;
+          std::swap(run, run_lo);
+          res_lo = q;
           break;
         }
         hi = lo;
+        std::swap(run, run_hi);
+        res_hi = q;
       }
       if (std::isnan(t_lo)) return failed(SolveStatus::kInvalidInput, too_short);
     } else {
       if (auto bound = binding_too_slow(run, lo)) return *bound;
       t_lo = r.time_s;
+      std::swap(run, run_lo);
+      res_lo = r;
       for (double V = lo * 1.05;; V *= 1.05) {
         if (!(V < v_max)) V = 0.5 * (lo + v_max);
         run = make_run(V);
@@ -3150,66 +3419,185 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
         if (q.status == RunStatus::kUnsupported) {
           hi = V;
           unsupported_hi = q;
+          std::swap(run, run_hi);
+          res_hi = q;
           break;
         }
         if (q.status == RunStatus::kFailed) return not_closed(V);
         if (q.status == RunStatus::kNoHold || q.time_s < T) {
           hi = V;
           no_hold_hi = q.status == RunStatus::kNoHold;
+          std::swap(run, run_hi);
+          res_hi = q;
           break;
         }
         if (auto bound = binding_too_slow(run, V)) return *bound;
         lo = V;
         t_lo = q.time_s;
+        std::swap(run, run_lo);
+        res_lo = q;
         if (v_max - lo < 1e-9 * v_max) return failed(SolveStatus::kInvalidInput, too_short);
       }
     }
   }
-  for (int it = 0; it < 200; ++it) {
-    const double V = 0.5 * (lo + hi);
-    if (!(V > lo && V < hi)) break;
+  // One run inside (lo, hi): it moves lo (too slow) or hi (too fast, no hold, or a shape not yet
+  // solved above the last too slow run: the answer may lie below it), or ends the search with a
+  // refusal (stop). Its value is T(V) - T, and for a run without a time a stand-in of the sign
+  // of a too fast run (-(t_lo - T): the next secant step is a bisection).
+  std::optional<Strategy> stop;
+  auto try_speed = [&](double V) -> double {
     run = make_run(V);
     const RunResult r = run_at(line, run);
     if (r.status == RunStatus::kUnsupported && unsupported_hi) {
+      const double stand_in = -(t_lo - T);
       hi = V;
       unsupported_hi = r;
-      continue;
+      std::swap(run, run_hi);
+      res_hi = r;
+      return stand_in;
     }
-    if (r.status == RunStatus::kUnsupported) return refuse(r, V);
-    if (r.status == RunStatus::kFailed) return not_closed(V);
+    if (r.status == RunStatus::kUnsupported) {
+      stop = refuse(r, V);
+      return 0.0;
+    }
+    if (r.status == RunStatus::kFailed) {
+      stop = not_closed(V);
+      return 0.0;
+    }
     if (r.status == RunStatus::kNoHold || r.time_s < T) {
+      const double f = r.status == RunStatus::kOk ? r.time_s - T : -(t_lo - T);
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
       unsupported_hi.reset();
-    } else {
-      if (auto bound = binding_too_slow(run, V)) return *bound;
-      lo = V;
-      t_lo = r.time_s;
+      std::swap(run, run_hi);
+      res_hi = r;
+      return f;
+    }
+    if (auto bound = binding_too_slow(run, V)) {
+      stop = *bound;
+      return 0.0;
+    }
+    lo = V;
+    t_lo = r.time_s;
+    std::swap(run, run_lo);
+    res_lo = r;
+    return r.time_s - T;
+  };
+  auto adjacent = [&] {
+    const double V = 0.5 * (lo + hi);
+    return !(V > lo && V < hi);
+  };
+  // Two passes. TOMS 748 locates the sign change of T(V) - T to a few ulps [A, B]: its bracket
+  // is (lo, hi) throughout (it keeps c as its lower end where T(c) - T > 0 and as its upper end
+  // where it is < 0, as try_speed does; a 0 ends it: a run meeting T exactly, or a stop). Then
+  // the bisection from the search's bracket down to adjacent doubles is replayed: its midpoints
+  // more than kWindowUlps ulps from [A, B] take the side the first pass found (T(V) decreases),
+  // the others are run. The rounding of a run's time makes T(V) - T change sign more than once
+  // within a few ulps of the root; the replay ends on the pair of adjacent hold speeds the
+  // bisection alone ends on (the same answer, bit for bit), at a dozen runs instead of ~50. A
+  // run at the window's edge on the wrong side (sign changes farther out) replays it again,
+  // running every midpoint: the bisection itself.
+  constexpr double kWindowUlps = 64.0;
+  const double lo0 = lo, hi0 = hi, t_lo0 = t_lo;
+  const bool no_hold_hi0 = no_hold_hi;
+  const std::optional<RunResult> unsupported_hi0 = unsupported_hi;
+  const Run run_lo0 = run_lo, run_hi0 = run_hi;
+  const RunResult res_lo0 = res_lo, res_hi0 = res_hi;
+  auto ulp = [](double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()) - x; };
+  if (t_lo > T && !adjacent()) {
+    const double a = lo, b = hi;
+    const double f_b = res_hi.status == RunStatus::kOk ? res_hi.time_s - T : -(t_lo - T);
+    std::uintmax_t max_iter = 200;
+    try {
+      boost::math::tools::toms748_solve(
+          try_speed, a, b, t_lo - T, f_b,
+          [&](double, double) { return stop.has_value() || adjacent() || hi - lo <= kWindowUlps * ulp(hi); },
+          max_iter);
+    } catch (const std::exception&) {
+      stop = not_closed(0.5 * (lo + hi));
     }
   }
+  // A stop in the first pass (a refusal at a hold speed the bisection may not try) is left to
+  // the replay of every midpoint, as is a window that does not hold.
+  const bool located = !stop;
+  stop.reset();
+  // The replay. false where a run outside the window contradicts the side given to it (the
+  // sign changes farther from the root than the window): the replay is then done again running
+  // every midpoint (the bisection itself).
+  auto replay = [&](double A, double B) {
+    lo = lo0;
+    hi = hi0;
+    t_lo = t_lo0;
+    no_hold_hi = no_hold_hi0;
+    unsupported_hi = unsupported_hi0;
+    run_lo = run_lo0;
+    run_hi = run_hi0;
+    res_lo = res_lo0;
+    res_hi = res_hi0;
+    bool lo_run = true, hi_run = true;  // run_lo, run_hi are the runs at lo, hi
+    for (int it = 0; it < 200; ++it) {
+      const double V = 0.5 * (lo + hi);
+      if (!(V > lo && V < hi)) break;
+      if (V < A) {
+        lo = V;
+        lo_run = false;
+      } else if (V > B) {
+        hi = V;
+        hi_run = false;
+        no_hold_hi = false;
+        unsupported_hi.reset();
+      } else {
+        try_speed(V);
+        if (stop) return true;
+        (lo == V ? lo_run : hi_run) = true;
+      }
+    }
+    // An end outside the window (the replay's last steps at its edge): its run, which must be on
+    // the side given to it.
+    if (!lo_run) {
+      run = make_run(lo);
+      const RunResult q = run_at(line, run);
+      if (q.status != RunStatus::kOk || !(q.time_s >= T)) return false;
+      if (auto bound = binding_too_slow(run, lo)) {
+        stop = *bound;
+        return true;
+      }
+      t_lo = q.time_s;
+      std::swap(run, run_lo);
+      res_lo = q;
+    }
+    if (!hi_run) {
+      run = make_run(hi);
+      const RunResult q = run_at(line, run);
+      if (q.status == RunStatus::kFailed || q.status == RunStatus::kUnsupported ||
+          (q.status == RunStatus::kOk && q.time_s >= T))
+        return false;
+      no_hold_hi = q.status == RunStatus::kNoHold;
+      std::swap(run, run_hi);
+      res_hi = q;
+    }
+    return true;
+  };
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!located || !replay(lo - kWindowUlps * ulp(lo), hi + kWindowUlps * ulp(hi))) {
+    stop.reset();
+    replay(-kInf, kInf);
+  }
+  if (stop) return *stop;
   if (unsupported_hi && !(std::abs(t_lo - T) <= options.residual_tolerance * T + 1e-9))
     return refuse(*unsupported_hi, hi);
   if (no_hold_hi && t_lo - T > options.residual_tolerance * T + 1e-9)
     return failed(SolveStatus::kInvalidInput, too_short);
-  // Of the two adjacent hold speeds, the one whose time is nearer T.
-  double V = lo;
-  run = make_run(V);
-  RunResult r = run_at(line, run);
-  {
-    Run other = make_run(hi);
-    const RunResult rh = run_at(line, other);
-    if (rh.status == RunStatus::kOk && std::abs(rh.time_s - T) < std::abs(r.time_s - T)) {
-      V = hi;
-      run = make_run(V);
-      r = run_at(line, run);
-    }
-  }
+  // Of the two adjacent hold speeds, the one whose time is nearer T (their runs are kept).
+  const bool at_hi =
+      res_hi.status == RunStatus::kOk && std::abs(res_hi.time_s - T) < std::abs(res_lo.time_s - T);
+  const double V = at_hi ? hi : lo;
+  const RunResult r = at_hi ? res_hi : res_lo;
   if (r.status != RunStatus::kOk || !(std::abs(r.time_s - T) <= options.residual_tolerance * T + 1e-9)) {
     // T(V) jumps where V passes a cap the run does not hold at (a shape not yet solved: from
     // there on the run exceeds it): the run just above the jump names that limit.
-    Run above = make_run(hi);
-    if (run_at(line, above).status == RunStatus::kOk)
-      if (auto bound = binding_limit(train, track, above.arcs(), hi, "hold speed " + fmt(hi), &line)) {
+    if (res_hi.status == RunStatus::kOk)
+      if (auto bound = binding_limit(train, track, run_hi.arcs(), hi, "hold speed " + fmt(hi), &line)) {
         bound->message += " (the journey time lies in the jump of the run's time where the hold speed passes it)";
         return *bound;
       }
@@ -3218,6 +3606,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     return failed(SolveStatus::kNotConverged,
                   "graded track: the hold speed's run misses the journey time by " +
                       fmt(r.time_s - T) + " s");
+  std::swap(run, at_hi ? run_hi : run_lo);
 
   auto alone = std::make_shared<GradedAlone>(GradedAlone{train, track, options.residual_tolerance, line, fr, T, V, {}});
   RunBlocks& rb = alone->rb;
