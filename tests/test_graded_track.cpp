@@ -2111,4 +2111,213 @@ TEST(GradedTrack, CoastIntoAZoneBelowTheHoldSpeedAndAFinalCoastIntoLimits) {
 #endif
 }
 
+// A run too slow for the journey that passes a limit over a downhill steep at it no longer refuses
+// the journey at once (the seed train with a maximum speed of 24 m/s, 20 km, 3 km of -10 per mille
+// from 7 km; refused so before): the answer's run holds the limit there by the brake (the coast
+// before the downhill reaches 24 m/s on it where alpha = 0, the brake holds it to the downhill's
+// end, a coast back to V; at T = 1100 s that coast begins on the power from rest). Forward
+// integration, the limit kept, the shape, dJ/dT against central differences, and the
+// transcription at K = 10, 20 within its last mesh step.
+TEST(GradedTrack, SlowRunPassingALimitOverASteepDownhillDoesNotRefuseTheJourney) {
+  const SingleTrainSolver solver;
+  Train train = seed_train();
+  train.max_speed_mps = 24.0;
+  Track track{{0.0, 10000.0, 20000.0}};
+  track.gradients = {{0.0, 0.0}, {7000.0, -10.0}, {10000.0, 0.0}};
+  ASSERT_LT(train.resistance(24.0), train.gradient_accel_mps2(-10.0));  // steep at the limit
+  for (const double T : {1100.0, 1150.0}) {
+    SCOPED_TRACE("T = " + std::to_string(T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    expect_keeps_the_limits_on_grades(train, track, st);
+    int bh = -1;
+    for (int i = 0; i < static_cast<int>(st.phases.size()); ++i)
+      if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].energy == 0.0) bh = bh < 0 ? i : bh;
+    ASSERT_GT(bh, 0);
+    const Phase& hb = st.phases[bh];
+    EXPECT_EQ(hb.v_start_mps, 24.0);
+    EXPECT_GT(hb.x_start_m, 7000.0);
+    EXPECT_EQ(hb.x_end_m, 10000.0);
+    int c0 = bh - 1;
+    while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+    EXPECT_LT(st.phases[c0].x_start_m, 7000.0);
+    EXPECT_CLOSE(st.phases[bh - 1].v_end_mps, 24.0, 1e-12);
+    // After it: a coast back to V, the hold at V, the final coast and brake.
+    const double V = st.hold_speeds_mps[0];
+    ASSERT_EQ(st.phases.size(), static_cast<size_t>(bh + 5));
+    EXPECT_EQ(st.phases[bh + 1].kind, PhaseKind::kCoast);
+    EXPECT_EQ(st.phases[bh + 1].v_end_mps, V);
+    EXPECT_EQ(st.phases[bh + 2].kind, PhaseKind::kHold);
+    EXPECT_EQ(st.phases[bh + 2].v_start_mps, V);
+    EXPECT_EQ(st.phases[bh + 3].kind, PhaseKind::kCoast);
+    EXPECT_EQ(st.phases[bh + 4].kind, PhaseKind::kBrake);
+    const double h = 0.1;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    std::cout << "a limit over a steep downhill, T = " << T << " s: exact " << st.energy << ", V = " << st.hold_speeds_mps[0]
+              << ", coast from " << st.phases[c0].x_start_m << " m, braking hold from " << hb.x_start_m << " m\n";
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LT(e[1], e[0]);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+  }
+}
+
+// The final coast into limits on a synthetic line (the seed train, 20 km): a 20 m/s zone from
+// 15 km over 2 km of -10 per mille from 16 km, and 12 m/s on the last 1.5 km, which begins on
+// 600 m of -10 per mille from 18.4 km. The final coast from the hold at V enters the zone below
+// 20 m/s and meets it on the downhill where alpha = 0, the brake holds it to the downhill's end,
+// a coast and full brake (alpha = 0 at the switch) reach 12 m/s exactly where that limit begins,
+// the brake holds it to the second downhill's end, and a coast and brake stop the train at x_n.
+// Forward integration, the limits kept, the shape, dJ/dT against central differences, and the
+// transcription at K = 10, 20 within its last mesh step. (At T = 950 s the same shape has alpha < 0
+// after the second braking hold: the certificate refuses it, eta outside [-1, 0].)
+TEST(GradedTrack, FinalCoastIntoLimitsOnASyntheticLine) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  Track track{{0.0, 10000.0, 20000.0}};
+  track.gradients = {{0.0, 0.0}, {16000.0, -10.0}, {18000.0, 0.0}, {18400.0, -10.0}, {19000.0, 0.0}};
+  track.speed_limits = {{0.0, kInf}, {15000.0, 20.0}, {18500.0, 12.0}};
+  ASSERT_LT(train.resistance(20.0), train.gradient_accel_mps2(-10.0));  // steep at both limits
+  for (const double T : {1100.0, 1200.0}) {
+    SCOPED_TRACE("T = " + std::to_string(T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    expect_keeps_the_limits_on_grades(train, track, st);
+    const double V = st.hold_speeds_mps[0];  // above 20 m/s at T = 1100 s, below at 1200 s
+    std::vector<int> holds;
+    for (int i = 0; i < static_cast<int>(st.phases.size()); ++i)
+      if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].energy == 0.0) holds.push_back(i);
+    ASSERT_EQ(holds.size(), 2u);
+    const Phase &h20 = st.phases[holds[0]], &h12 = st.phases[holds[1]];
+    EXPECT_EQ(h20.v_start_mps, 20.0);
+    EXPECT_GT(h20.x_start_m, 16000.0);
+    EXPECT_EQ(h20.x_end_m, 18000.0);
+    EXPECT_EQ(st.phases[holds[0] - 1].kind, PhaseKind::kCoast);
+    EXPECT_CLOSE(st.phases[holds[0] - 1].v_end_mps, 20.0, 1e-12);
+    EXPECT_EQ(h12.v_start_mps, 12.0);
+    EXPECT_EQ(h12.x_start_m, 18500.0);
+    EXPECT_EQ(h12.x_end_m, 19000.0);
+    EXPECT_EQ(st.phases[holds[1] - 1].kind, PhaseKind::kBrake);
+    EXPECT_CLOSE(st.phases[holds[1] - 1].v_end_mps, 12.0, 1e-12);
+    // One final coast from the hold at V (before the zone) to the first braking hold; no power
+    // after it; the train stops by the brake.
+    int c0 = holds[0] - 1;
+    while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+    EXPECT_EQ(st.phases[c0 - 1].kind, PhaseKind::kHold);
+    EXPECT_EQ(st.phases[c0].v_start_mps, V);
+    EXPECT_LT(st.phases[c0].x_start_m, 15000.0);
+    for (int i = c0; i < static_cast<int>(st.phases.size()); ++i) {
+      EXPECT_NE(st.phases[i].kind, PhaseKind::kPower);
+      if (i != holds[0] && i != holds[1]) {
+        EXPECT_NE(st.phases[i].kind, PhaseKind::kHold);
+      }
+    }
+    EXPECT_EQ(st.phases.back().kind, PhaseKind::kBrake);
+    const double h = 0.1;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    std::cout << "final coast into limits, T = " << T << " s: exact " << st.energy << ", V = " << V
+              << ", coast from " << st.phases[c0].x_start_m << " m, braking holds from " << h20.x_start_m << " and "
+              << h12.x_start_m << " m\n";
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LT(e[1], e[0]);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+  }
+}
+
+// A coast into a zone below the hold speed on a synthetic line (the seed train, 30 km): 2 km of
+// +5 per mille from 8 km, then 4 km of -10 per mille, and an 18 m/s zone on [10.5, 13) km. The
+// hold at V cannot reach the zone (the coast before the downhill passes its start); the coast from
+// the hold at V before the uphill enters the zone below 18 m/s, meets the limit on the downhill
+// where alpha = 0, the brake holds it to the zone's end, and full power takes the train back to V:
+// at T = 1350 s to V on the level after the downhill, at 1450 s to x_s on the downhill and a coast
+// from there above V and back (alpha = v at the switch). Forward integration, the limit kept, the
+// shape, dJ/dT against central differences, and the transcription at K = 10, 20 within its last
+// mesh step.
+TEST(GradedTrack, CoastIntoAZoneBelowTheHoldSpeedOnASyntheticLine) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  Track track{{0.0, 10000.0, 20000.0, 30000.0}};
+  track.gradients = {{0.0, 0.0}, {8000.0, 5.0}, {10000.0, -10.0}, {14000.0, 0.0}};
+  track.speed_limits = {{0.0, kInf}, {10500.0, 18.0}, {13000.0, kInf}};
+  ASSERT_LT(train.resistance(18.0), train.gradient_accel_mps2(-10.0));  // steep at the limit
+  for (const double T : {1350.0, 1450.0}) {
+    SCOPED_TRACE("T = " + std::to_string(T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(3, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    expect_keeps_the_limits_on_grades(train, track, st);
+    const double V = st.hold_speeds_mps[0];
+    EXPECT_GT(V, 18.0);
+    int bh = -1;
+    for (int i = 0; i < static_cast<int>(st.phases.size()); ++i)
+      if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].energy == 0.0) {
+        ASSERT_LT(bh, 0);
+        bh = i;
+      }
+    ASSERT_GT(bh, 1);
+    const Phase& hb = st.phases[bh];
+    EXPECT_EQ(hb.v_start_mps, 18.0);
+    EXPECT_GT(hb.x_start_m, 10500.0);
+    EXPECT_EQ(hb.x_end_m, 13000.0);
+    int c0 = bh - 1;
+    while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+    EXPECT_EQ(st.phases[c0 - 1].kind, PhaseKind::kHold);
+    EXPECT_EQ(st.phases[c0].v_start_mps, V);
+    EXPECT_LT(st.phases[c0].x_start_m, 8000.0);
+    EXPECT_CLOSE(st.phases[bh - 1].v_end_mps, 18.0, 1e-12);
+    double v_min = V;
+    for (int i = c0; i < bh; ++i) v_min = std::min(v_min, st.phases[i].v_end_mps);
+    EXPECT_LT(v_min, 18.0 - 1.0);  // the coast enters the zone below the limit
+    // Full power from the zone's end, then (at 1450 s) a coast above V, and the hold at V.
+    EXPECT_EQ(st.phases[bh + 1].kind, PhaseKind::kPower);
+    EXPECT_EQ(st.phases[bh + 1].x_start_m, 13000.0);
+    int r = bh + 1;
+    while (st.phases[r].kind == PhaseKind::kPower) ++r;
+    if (T == 1450.0) {
+      EXPECT_EQ(st.phases[r].kind, PhaseKind::kCoast);
+      EXPECT_LT(st.phases[r].x_start_m, 14000.0);
+      double v_top = 0.0;
+      while (st.phases[r].kind == PhaseKind::kCoast) v_top = std::max(v_top, st.phases[r++].v_end_mps);
+      EXPECT_GT(v_top, V);
+    }
+    EXPECT_EQ(st.phases[r].kind, PhaseKind::kHold);
+    EXPECT_EQ(st.phases[r].v_start_mps, V);
+    const double h = 0.1;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(3, 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(3, 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    std::cout << "coast into a zone below V, T = " << T << " s: exact " << st.energy << ", V = " << V << ", coast from "
+              << st.phases[c0].x_start_m << " m, dip to " << v_min << " m/s, braking hold from " << hb.x_start_m << " m\n";
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LT(e[1], e[0]);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+  }
+}
+
 }  // namespace ttsep
