@@ -304,13 +304,14 @@ if cb and sb:
       "total) and, the separation binding, the pinned Newton solve (13 runs of 0.24e6: 20 %; forward-difference "
       "Jacobian, about 4 iterations). By phase (solves): the certificate's 42 probes 84 (78 %), the search 20 "
       "(18 %), the set-up (each train alone) 2, the start 2; the process start-up, parsing and output under 1 %. "
-      "Now: 0.077e9 (22×): a solve of the same train starts from the evaluation's warm start (inner/graded_journey.cpp "
+      "Now (with the TOMS 748 hold-speed root of the run alone, main at cbec68f): 0.056e9 (30×): a solve of the same train starts from the evaluation's warm start (inner/graded_journey.cpp "
       "`GradedStart`: the run alone is not computed again; a round pinning the same windows starts at the "
       "earlier hold speeds, whose run is the earlier one, with the earlier Jacobian and Broyden's updates; "
       "docs/inner-solver.md \"Past the tolerance, and warm starts\"), so a probe of a time that does not bind "
       "costs two certifications and no run, and one of the pinned time 2–4 runs. The two trains alone now "
-      "take 24e6 (32 %), the dynamic loader 7.5e6 (10 %: 24 shared libraries, the IPOPT and MUMPS stack "
-      "among them), the start 7e6 (9 %), the search about 20e6, the certificate 14e6 (18 %), the JSON 3.5e6.")
+      "take 10.7e6 (19 %), the dynamic loader 7.5e6 (14 %: 24 shared libraries, the IPOPT and MUMPS stack "
+      "among them), the start 5.7e6 (10 %), the search about 11e6 (20 %), the certificate 12e6 (22 %), the "
+      "JSON 4.5e6 (8 %).")
     pairs = [(c, d) for c in cb for d in sb if c["case"] == d["case"]]
     if pairs:
         worst = max(abs(c["total_energy"] - d["total_energy"]) / c["total_energy"] for c, d in pairs)
@@ -321,7 +322,11 @@ if cb and sb:
       f"{max(r['reference'][1]['wall_s'] for r in cb):.1f} s (K = {k1} to {k2}). The ratio at K = " + k1 +
       f" is {min(ratio(cb)):.1f}–{max(ratio(cb)):.1f}× with cobyla and {min(ratio(sb)):.1f}–{max(ratio(sb)):.1f}× "
       f"with slsqp ({sum(x >= 100 for x in ratio(cb))} and {sum(x >= 100 for x in ratio(sb))} of them ≥ 100×). "
-      "What is left of ttsep's run: the process start-up (about 16 ms for `ttsep --help` on this machine), each "
+      "In-process times alone (the reference's `wall_s` over ttsep's `wall_seconds`, both without the "
+      "process start-up, ttsep's also without each train alone): "
+      f"{span([r['reference'][0]['wall_s'] / max(at_fastest(r, 'json_wall_s'), 1e-6) for r in cb], 0)}× with cobyla, "
+      f"{span([r['reference'][0]['wall_s'] / max(at_fastest(r, 'json_wall_s'), 1e-6) for r in sb], 0)}× with slsqp. "
+      "What is left of ttsep's process: its start-up (about 16 ms for `ttsep --help` on this machine), each "
       "train alone (the bisection on the hold speed, a few ms per train, results/bench/real-lines.md), and "
       "cobyla's evaluations: it compares J at nearby timetables, and near its optimum their differences "
       "reach J's round-off (about 1e-11 J/kg), so where its certificate's KKT residual does not fall below "
