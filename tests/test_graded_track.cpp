@@ -1337,10 +1337,7 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   steeper_limited.speed_limits = {{0.0, kInf}, {3000.0, 24.0}, {8000.0, kInf}};
   st = solver.solve(train, steeper_limited, TimeWindows::unconstrained(2, 0.0, 1000.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
-  // Named by the limit's field and value; which shape the message then names depends on the
-  // hold speeds the root search happens to run (a too slow run already above the limit, or the
-  // hold at the limit that meets the downhill steep at it).
-  EXPECT_EQ(st.message.rfind("track.speed_limit: the limit of 24 m/s from x = 3000 m", 0), 0u) << st.message;
+  EXPECT_NE(st.message.find("on a coast arc above the hold speed"), std::string::npos) << st.message;
   limited.speed_limits = {{0.0, kInf}, {5000.0, alone.hold_speeds_mps[0] + 0.01}};
   st = solver.solve(train, limited, TimeWindows::unconstrained(2, 0.0, 1200.0));
   ASSERT_TRUE(st.ok()) << st.message;
@@ -1356,11 +1353,18 @@ TEST(GradedTrack, UnsupportedInputIsRefusedByName) {
   st = solver.solve(slow, steep_line(-6.0), TimeWindows::unconstrained(2, 0.0, 1000.0));
   ASSERT_TRUE(st.ok()) << st.message;
   expect_matches_forward(slow, steep_line(-6.0), TimeWindows::unconstrained(2, 0.0, 1000.0), st);
-  // The final coast across a steep downhill that passes the maximum speed: refused by name.
+  // The final coast across a steep downhill that passes the maximum speed: now held there by the
+  // brake (docs/inner-solver.md "a final coast into limits"); where the downhill reaches x_n (the
+  // braking hold would too), refused by name.
   slow.max_speed_mps = 24.0;
   Track final_steep{{0.0, 10000.0, 20000.0}};
   final_steep.gradients = {{0.0, 0.0}, {7000.0, -10.0}, {10000.0, 0.0}};
   st = solver.solve(slow, final_steep, TimeWindows::unconstrained(2, 0.0, 1100.0));
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(slow, final_steep, TimeWindows::unconstrained(2, 0.0, 1100.0), st);
+  for (const Phase& ph : st.phases) EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), 24.0 * (1.0 + 1e-12));
+  final_steep.gradients = {{0.0, 0.0}, {16000.0, -10.0}};
+  st = solver.solve(slow, final_steep, TimeWindows::unconstrained(2, 0.0, 1050.0));
   EXPECT_EQ(st.status, SolveStatus::kInvalidInput);
   EXPECT_NE(st.message.find("train.max_speed"), std::string::npos) << st.message;
   Track level{graded.signals_m};
@@ -2117,6 +2121,309 @@ TEST(GradedTrack, BrakeIntoALimitDropOnASteepDownhill) {
     std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
 #endif
   }
+}
+
+// SE_Vasteras_Kolback (TTOBench, data/ttobench/tracks/SE_Vasteras_Kolback.json as `ttsep import
+// ttobench --block-length 1750` reads it) with the VIRM6 at 1.2 x its fastest run: the power from
+// rest reaches V on the -10.8 to -16.7 per mille stretch from 1.7 km, so the coast across it
+// begins on the power (alpha = v there). The coast from the power's end would still be above V
+// where the 10.7 per mille uphill at 3.35 km begins (steep at V) and reach V on it, where the hold
+// cannot resume; the one that returns to V before it begins earlier, slower: the bracket for x_a
+// starts where the residual is defined, back from the power's end. The hold resumes on the level
+// before the uphill, and full power crosses the uphill (below V on it) back to V, as the
+// reference's profile does (power to 33.8 m/s at 2.63 km, coast to 3.3 km, power to 4.1 km).
+TEST(GradedTrack, PowerFromRestCoastsAcrossASteepDownhillBeforeASteepUphill) {
+  const SingleTrainSolver solver;
+  const double m = 391000.0 * 1.06;
+  Train train{2157e3 / m, 0.66, 5854.0 / m, 74.16 / m, 12.96 / m};
+  train.force_limit_mps2 = 213.9e3 / m;
+  train.max_speed_mps = 140.0 / 3.6;
+  train.rotating_mass_factor = 0.06;
+  train.mass_kg = 391000.0;
+  Track track;
+  for (int j = 0; j <= 12; ++j) track.signals_m.push_back(19305.4 * j / 12.0);
+  track.gradients = {{0.0, 10.8}, {205.4, 9.4}, {679.3, 9.8}, {868.9, -1.2}, {1169.0, -2.6}, {1453.4, -4.1}, {1722.0, -10.8}, {1927.3, -8.4}, {2148.5, -10.4}, {2970.0, -16.7}, {3080.6, 0.0}, {3349.1, 10.7}, {4107.4, 1.6}, {4344.4, -1.2}, {4644.5, -2.4}, {5102.7, -2.0}, {5829.4, -2.6}, {6255.9, 0.0}, {6840.4, -8.7}, {7393.4, -3.1}, {7630.3, -6.7}, {7851.5, 0.0}, {8167.5, -3.3}, {8720.4, -1.9}, {9494.5, -0.7}, {10015.8, 0.0}, {10742.5, 2.5}, {11042.7, -0.9}, {11469.2, -3.9}, {11658.8, -12.5}, {12164.3, -2.6}, {12306.5, -11.7}, {12590.8, 0.0}, {12954.2, 8.4}, {13349.1, 3.3}, {13459.7, 8.7}, {14739.3, 0.0}, {15418.6, 0.7}, {15924.2, -3.2}, {16508.7, 1.6}, {16745.7, 4.3}, {17172.2, 1.6}, {17409.2, 10.4}, {17835.7, 3.9}, {18025.3, 3.2}, {18720.4, 2.5}};
+  track.speed_limits = {{0.0, 160.0 / 3.6},     {363.1, 130.0 / 3.6},   {1326.0, 195.0 / 3.6},
+                        {15311.8, 200.0 / 3.6}, {16890.3, 160.0 / 3.6}, {18926.6, 110.0 / 3.6}};
+  const double T = 716.0565005928412;
+  const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+  const Strategy st = solver.solve(train, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(train, track, w, st);
+  const double V = st.hold_speeds_mps[0];
+  ASSERT_LT(train.resistance(V), train.gradient_accel_mps2(-10.4));  // steep downhill at V
+  ASSERT_GE(train.phi(V) - train.gradient_accel_mps2(10.7) * V, train.power_w_per_kg);  // steep uphill
+  for (const Phase& ph : st.phases)
+    EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+  // power from rest -> coast from the power on the downhill -> V on the level at 3.08-3.35 km ->
+  // hold -> full power across the uphill (below V on it) -> V after 4.1 km -> hold V.
+  int c = 0;
+  while (c < static_cast<int>(st.phases.size()) && st.phases[c].kind == PhaseKind::kPower) ++c;
+  ASSERT_LT(c, static_cast<int>(st.phases.size()));
+  EXPECT_EQ(st.phases[c].kind, PhaseKind::kCoast);
+  EXPECT_LT(st.phases[c].v_start_mps, V);
+  EXPECT_GT(st.phases[c].x_start_m, 1722.0);
+  EXPECT_LT(st.phases[c].x_start_m, 3080.6);
+  int h = c;
+  double v_top = 0.0;
+  while (h < static_cast<int>(st.phases.size()) && st.phases[h].kind == PhaseKind::kCoast)
+    v_top = std::max(v_top, st.phases[h++].v_end_mps);
+  EXPECT_GT(v_top, V + 0.1);
+  ASSERT_LT(h + 1, static_cast<int>(st.phases.size()));
+  EXPECT_EQ(st.phases[h].kind, PhaseKind::kHold);
+  EXPECT_EQ(st.phases[h].v_start_mps, V);
+  EXPECT_GT(st.phases[h].x_start_m, 3080.6);
+  EXPECT_LT(st.phases[h].x_end_m, 3349.1);
+  int p = h + 1;
+  EXPECT_EQ(st.phases[p].kind, PhaseKind::kPower);
+  EXPECT_LT(st.phases[p].x_start_m, 3349.1);
+  double v_min = V;
+  while (p < static_cast<int>(st.phases.size()) && st.phases[p].kind == PhaseKind::kPower)
+    v_min = std::min(v_min, st.phases[p++].v_end_mps);
+  EXPECT_LT(v_min, V - 0.01);
+  ASSERT_LT(p, static_cast<int>(st.phases.size()));
+  EXPECT_EQ(st.phases[p].kind, PhaseKind::kHold);
+  EXPECT_EQ(st.phases[p].v_start_mps, V);
+  EXPECT_GT(st.phases[p].x_start_m, 4107.4);
+
+  // dJ/dT by a central difference (the shape holds for about a second of T either side; further
+  // out the runs near it are refused by name, not yet solved).
+  const double dt = 0.1;
+  const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + dt));
+  const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - dt));
+  ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+  EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * dt), 1e-6);
+  std::cout << "power from rest, coast across the downhill, power up the uphill: exact " << st.energy
+            << ", V = " << V << ", coast from " << st.phases[c].x_start_m << " m, hold from "
+            << st.phases[h].x_start_m << " m, up to " << v_top << ", down to " << v_min << " m/s\n";
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+  const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_LT(e[1], e[0]);
+  EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+  EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+  std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+}
+
+// Two steep downhills too close for the hold to resume between them (-10 per mille on [8, 9) km
+// and [9.6, 13.6) km, level between) with the limit drop from 40 to 24 m/s at 12.6 km on the
+// second: one coast from before the first, braked into the drop.
+Track two_downhills_with_a_limit_drop() {
+  Track t{{0.0, 15000.0, 30000.0}};
+  t.gradients = {{0.0, 0.0}, {8000.0, -10.0}, {9000.0, 0.0}, {9600.0, -10.0}, {13600.0, 0.0}};
+  t.speed_limits = {{0.0, 40.0}, {12600.0, 24.0}, {16000.0, 40.0}};
+  return t;
+}
+
+TEST(GradedTrack, OneCoastAcrossTwoSteepDownhillsBrakedIntoALimitDrop) {
+  const SingleTrainSolver solver;
+  const Train train = seed_train();
+  const Track track = two_downhills_with_a_limit_drop();
+  const double W = 24.0, x1 = 12600.0;
+  for (const double T : {1500.0, 1600.0, 1700.0}) {
+    SCOPED_TRACE("T = " + std::to_string(T) + " s");
+    const TimeWindows w = TimeWindows::unconstrained(2, 0.0, T);
+    const Strategy st = solver.solve(train, track, w);
+    ASSERT_TRUE(st.ok()) << st.message;
+    expect_matches_forward(train, track, w, st);
+    const double V = st.hold_speeds_mps[0];
+    EXPECT_LT(V, W);
+    for (const Phase& ph : st.phases)
+      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    // hold V -> one coast from before the first downhill across the gap (below V) and on the
+    // second -> brake to W exactly at x1 -> braking hold to 13.6 km -> coast back to V.
+    int br = -1;
+    for (int i = 1; i < static_cast<int>(st.phases.size()); ++i)
+      if (st.phases[i].kind == PhaseKind::kBrake && st.phases[i].x_end_m == x1) br = i;
+    ASSERT_GT(br, 1);
+    EXPECT_EQ(st.phases[br].v_end_mps, W);
+    int c0 = br;
+    while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+    EXPECT_LT(st.phases[c0].x_start_m, 8000.0);
+    EXPECT_EQ(st.phases[c0].v_start_mps, V);
+    EXPECT_EQ(st.phases[c0 - 1].kind, PhaseKind::kHold);
+    double v_gap = 0.0;
+    for (int i = c0; i < br; ++i)
+      if (st.phases[i].x_start_m == 9000.0) v_gap = st.phases[i].v_start_mps;
+    EXPECT_GT(v_gap, 0.0);
+    EXPECT_LT(v_gap, V);  // the coast dips below V between the downhills: no hold there
+    const Phase& hb = st.phases[br + 1];
+    EXPECT_EQ(hb.kind, PhaseKind::kHold);
+    EXPECT_EQ(hb.energy, 0.0);
+    EXPECT_EQ(hb.x_start_m, x1);
+    EXPECT_EQ(hb.x_end_m, 13600.0);
+    EXPECT_EQ(st.phases[br + 2].kind, PhaseKind::kCoast);
+
+    const double h = 0.1;
+    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
+    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
+    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    std::cout << "one coast across two downhills braked into a limit drop, T = " << T << " s: exact " << st.energy
+              << ", V = " << V << ", coast from " << st.phases[c0].x_start_m << " m, " << v_gap
+              << " m/s at 9 km, brake from " << st.phases[br].x_start_m << " m\n";
+
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_LT(e[1], e[0]);
+    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
+  }
+}
+
+// TTOBench's CH_Stadler_KISS_SBB (data/ttobench/trains/CH_Stadler_KISS_SBB.json as `ttsep import
+// ttobench` reads it: 297 t, rho = 0.1, 6 MW, 400 kN, brake 1.1 m/s^2, the Davis terms with r2
+// halved), per unit effective mass.
+Train ttobench_kiss() {
+  const double m = 297000.0 * 1.1;
+  Train train{6e6 / m, 1.1, 5672.025 / m, 91.61829 / m, 7.8475392 / m};
+  train.force_limit_mps2 = 4e5 / m;
+  train.max_speed_mps = 160.0 / 3.6;
+  train.rotating_mass_factor = 0.1;
+  train.mass_kg = 297000.0;
+  return train;
+}
+
+// Every limit kept on graded track: each phase lies on one segment (one gradient) and its speed
+// is monotone, so its highest speed on each limit's stretch is at an end of the part inside it;
+// where a phase crosses a limit change, its speed there from the closed forms of its gradient (the
+// distance of a power, coast or brake arc is monotone in its end speed: bisection). A power arc
+// at the force limit (below P / F) is held to its top speed.
+void expect_keeps_the_limits_on_grades(const Train& train, const Track& track, const Strategy& st) {
+  for (const Phase& ph : st.phases) {
+    const double a = train.gradient_accel_mps2(track.permille_at(ph.x_start_m));
+    const PhaseIntegrals I = PhaseIntegrals::on_gradient(train, a);
+    const bool force = ph.kind == PhaseKind::kPower &&
+                       std::min(ph.v_start_mps, ph.v_end_mps) < train.power_w_per_kg / train.force_limit_mps2;
+    auto speed_at = [&](double x) {
+      if (ph.kind == PhaseKind::kHold) return ph.v_start_mps;
+      if (force) return std::max(ph.v_start_mps, ph.v_end_mps);
+      auto dist = [&](double v) {
+        return ph.kind == PhaseKind::kPower ? I.power(ph.v_start_mps, v).distance_m
+               : ph.kind == PhaseKind::kCoast ? I.coast(ph.v_start_mps, v).distance_m
+                                              : I.brake(ph.v_start_mps, v).distance_m;
+      };
+      double lo = std::min(ph.v_start_mps, ph.v_end_mps), hi = std::max(ph.v_start_mps, ph.v_end_mps);
+      const bool rising = ph.v_end_mps > ph.v_start_mps;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        ((dist(mid) < x - ph.x_start_m) == rising ? lo : hi) = mid;
+      }
+      return 0.5 * (lo + hi);
+    };
+    std::vector<double> cuts = {ph.x_start_m};
+    for (const SpeedLimitChange& c : track.speed_limits)
+      if (c.start_m > ph.x_start_m && c.start_m < ph.x_end_m) cuts.push_back(c.start_m);
+    cuts.push_back(ph.x_end_m);
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const double v0 = i == 0 ? ph.v_start_mps : speed_at(cuts[i]);
+      const double v1 = i + 2 == cuts.size() ? ph.v_end_mps : speed_at(cuts[i + 1]);
+      const double cap = std::min(train.max_speed_mps, track.speed_limit_mps_at(0.5 * (cuts[i] + cuts[i + 1])));
+      EXPECT_LE(std::max(v0, v1), cap * (1.0 + 1e-12)) << to_string(ph.kind) << " from x = " << ph.x_start_m;
+    }
+  }
+}
+
+// CH_Fribourg_Bern (data/ttobench/tracks/CH_Fribourg_Bern.json as `ttsep import ttobench
+// --block-length 1750` writes it: 31.2 km, 116 gradient rows, 17 limits; signals every 1735.6 m).
+Track ch_fribourg_bern() {
+  Track t;
+  for (int j = 0; j <= 18; ++j) t.signals_m.push_back(31240.7 * j / 18.0);
+  t.signals_m.back() = 31240.7;
+  t.gradients = {{0, -2.4}, {222.7, -16.9}, {381.8, -13.5}, {540.8, -10.1}, {699.9, -13.5}, {859, -11.3}, {1049.8, -12.1}, {1272.5, -12.7}, {1527, -12.1}, {1749.7, -9.7}, {1972.4, -12.1}, {2195.1, -10.6}, {2449.6, -11.3}, {2640.5, -2.4}, {2863.2, 0}, {3165.4, -5.3}, {3467.6, 0}, {3785.8, -0.6}, {4708.4, -2.8}, {5090.1, -3.8}, {5376.4, 1.7}, {5694.6, 0}, {6044.5, 1.7}, {6362.7, 6.8}, {6680.8, -1.5}, {7030.7, 1.1}, {7507.9, 1.5}, {7857.9, 3.1}, {8207.8, 5.6}, {8494.2, 4.2}, {8875.9, 4.6}, {9225.9, 3.8}, {9512.2, 4.8}, {9734.9, -2.8}, {9925.8, -11.3}, {10116.6, -8.5}, {10530.2, -11.8}, {10689.3, 0}, {10912, 8.5}, {11166.5, 7.2}, {11389.2, 11.3}, {11580.1, 6.8}, {11739.1, 0}, {11930, 2.8}, {12120.9, 6.8}, {12279.9, -7.2}, {12502.6, -11.3}, {12693.5, -8.5}, {12948, -7.2}, {13170.7, -12.7}, {13298, -8.5}, {13488.9, -11.3}, {13679.7, -9.7}, {13902.4, -8.5}, {14156.9, -14.5}, {14379.6, -8.5}, {14888.6, -14.1}, {15079.5, -9.2}, {15429.5, -7.5}, {15715.8, -14.5}, {15938.5, -6.8}, {16097.6, -11.3}, {16288.4, -13.5}, {16447.5, -7.2}, {16670.2, -8.5}, {16861.1, -11.3}, {17052, -13.5}, {17211, -11.3}, {17401.9, -7.2}, {17624.6, -10.1}, {17783.7, -8.5}, {17974.5, -0.5}, {18547.2, 11.8}, {18706.2, 8.5}, {18928.9, 10}, {19278.9, 8.5}, {19469.8, 10.8}, {19819.7, 11.3}, {20010.6, 10.6}, {20265.1, 7.2}, {20487.8, 9.7}, {20710.5, 8.5}, {20901.4, 14.1}, {21092.2, 8.5}, {21283.1, 14.1}, {21474, 8.5}, {21664.9, 10.1}, {21824, 6.8}, {21983, -2.8}, {22364.8, -8.5}, {22555.7, -10.2}, {22714.7, -10.1}, {22873.8, -9.7}, {23319.2, -8.5}, {23573.7, -5.6}, {24337.2, -2.6}, {24750.8, -0.6}, {25673.4, -2.1}, {25927.9, -5.6}, {26214.2, -6.3}, {26468.7, -6.8}, {26627.8, 0}, {26786.8, -8.5}, {26977.7, -1.2}, {27423.1, -1.9}, {27709.4, -10.1}, {27868.5, -9.7}, {28091.2, -11.3}, {28472.9, -10.1}, {28632, -0.9}, {29236.5, -2.4}, {29459.2, -9.7}, {29904.6, -13.5}, {30063.6, -3.4}, {30222.7, -8.5}, {30540.8, 0}};
+  t.speed_limits = {{0, 95 / 3.6}, {413.6, 110 / 3.6}, {5790.1, 100 / 3.6}, {6140, 95 / 3.6}, {6426.3, 110 / 3.6}, {7667.1, 105 / 3.6}, {8080.6, 110 / 3.6}, {11834.6, 100 / 3.6}, {12486.8, 105 / 3.6}, {15493.2, 95 / 3.6}, {17879.2, 110 / 3.6}, {19851.6, 100 / 3.6}, {21219.6, 110 / 3.6}, {21569.5, 140 / 3.6}, {28441.2, 90 / 3.6}, {28886.6, 80 / 3.6}, {30286.4, 40 / 3.6}};
+  return t;
+}
+
+// The KISS on CH_Fribourg_Bern at 1.3 times its fastest run (the acceptance case of issue 14):
+// the power from rest switches to a coast under the 95 km/h limit of the first 414 m (the power
+// would pass it on the -16.9 per mille downhill); the coast from the hold at V ~ 27 m/s at ~7 km
+// across the downhills and the uphill between them enters the 95 km/h zone of [15.5, 17.9) km
+// below the limit, meets it on the downhill inside (alpha = 0 there), the brake holds it to the
+// zone's end and full power (then a coast on the downhill) takes the train back to V; the final
+// coast meets the 80 km/h limit on the downhill before x_n, the brake holds it to the end of the
+// stretch steep at it, a coast and full brake reach 40 km/h exactly where that limit begins, the
+// brake holds it on the downhill there, and a coast and brake stop the train at x_n. Forward
+// integration, every limit kept, the shape, dJ/dT against central differences, and the
+// transcription at K = 10, 20 within its last mesh step.
+TEST(GradedTrack, CoastIntoAZoneBelowTheHoldSpeedAndAFinalCoastIntoLimits) {
+  const SingleTrainSolver solver;
+  const Train train = ttobench_kiss();
+  const Track track = ch_fribourg_bern();
+  const FastestRun fr = fastest_run(PhaseIntegrals(train), track);
+  ASSERT_TRUE(fr.ok()) << fr.message;
+  const double T = 1.3 * fr.journey_time_s();
+  const TimeWindows w = TimeWindows::unconstrained(track.n_sections(), 0.0, T);
+  const Strategy st = solver.solve(train, track, w);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_matches_forward(train, track, w, st);
+  expect_keeps_the_limits_on_grades(train, track, st);
+  const double V = st.hold_speeds_mps[0];
+  const double W95 = 95.0 / 3.6, W80 = 80.0 / 3.6, W40 = 40.0 / 3.6;
+  EXPECT_GT(V, W95);
+  auto braking_hold = [&](double x0, double x1) {
+    for (int i = 0; i < static_cast<int>(st.phases.size()); ++i) {
+      const Phase& ph = st.phases[i];
+      if (ph.kind == PhaseKind::kHold && ph.energy == 0.0 && ph.x_start_m >= x0 && ph.x_start_m < x1) return i;
+    }
+    return -1;
+  };
+  // The start: power, then a coast from before 413.6 m (the power - coast switch).
+  ASSERT_EQ(st.phases[0].kind, PhaseKind::kPower);
+  int c_start = 0;
+  while (st.phases[c_start].kind == PhaseKind::kPower) ++c_start;
+  EXPECT_EQ(st.phases[c_start].kind, PhaseKind::kCoast);
+  EXPECT_LT(st.phases[c_start].x_start_m, 413.6);
+  // The zone: a braking hold at 95 km/h from inside it to its end, after one coast from a hold at
+  // V before 8 km, and full power from the zone's end.
+  const int bz = braking_hold(15493.2, 17879.2);
+  ASSERT_GT(bz, 0);
+  EXPECT_EQ(st.phases[bz].v_start_mps, W95);
+  int last_bz = bz;
+  while (st.phases[last_bz + 1].kind == PhaseKind::kHold && st.phases[last_bz + 1].energy == 0.0) ++last_bz;
+  EXPECT_EQ(st.phases[last_bz].x_end_m, 17879.2);
+  EXPECT_EQ(st.phases[last_bz + 1].kind, PhaseKind::kPower);
+  int c0 = bz - 1;
+  while (c0 > 0 && st.phases[c0 - 1].kind == PhaseKind::kCoast) --c0;
+  EXPECT_EQ(st.phases[c0 - 1].kind, PhaseKind::kHold);
+  EXPECT_EQ(st.phases[c0].v_start_mps, V);
+  EXPECT_LT(st.phases[c0].x_start_m, 8000.0);
+  EXPECT_CLOSE(st.phases[bz - 1].v_end_mps, W95, 1e-12);
+  // The end: braking holds at 80 km/h and at 40 km/h (from where that limit begins), then coast
+  // and brake.
+  const int b80 = braking_hold(28886.6, 30286.4), b40 = braking_hold(30286.4, 31240.7);
+  ASSERT_GT(b80, 0);
+  ASSERT_GT(b40, b80);
+  EXPECT_EQ(st.phases[b80].v_start_mps, W80);
+  EXPECT_EQ(st.phases[b40].v_start_mps, W40);
+  EXPECT_EQ(st.phases[b40].x_start_m, 30286.4);
+  EXPECT_EQ(st.phases[b40 - 1].kind, PhaseKind::kBrake);
+  EXPECT_CLOSE(st.phases[b40 - 1].v_end_mps, W40, 1e-12);
+  EXPECT_EQ(st.phases.back().kind, PhaseKind::kBrake);
+  for (int i = b80; i < static_cast<int>(st.phases.size()); ++i) EXPECT_NE(st.phases[i].kind, PhaseKind::kPower);
+
+  // dJ/dT against a central difference (the same shape on both sides).
+  const double h = 0.1;
+  const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
+  const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
+  ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
+  EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+  EXPECT_CLOSE(st.d_energy_d_depart, -st.d_energy_d_arrive, 1e-12);
+  std::cout << "CH_Fribourg_Bern, KISS, T = " << T << " s: exact " << st.energy << " J/kg, V = " << V
+            << ", coast into the zone from " << st.phases[c0].x_start_m << " m, braking hold from "
+            << st.phases[bz].x_start_m << " m\n";
+#ifdef TTSEP_GRADED_WITH_REFERENCE
+  const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_LT(e[1], e[0]);
+  EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
+  EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
+  std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+#endif
 }
 
 }  // namespace ttsep
