@@ -304,14 +304,14 @@ if cb and sb:
       "total) and, the separation binding, the pinned Newton solve (13 runs of 0.24e6: 20 %; forward-difference "
       "Jacobian, about 4 iterations). By phase (solves): the certificate's 42 probes 84 (78 %), the search 20 "
       "(18 %), the set-up (each train alone) 2, the start 2; the process start-up, parsing and output under 1 %. "
-      "Now (with the TOMS 748 hold-speed root of the run alone, main at cbec68f): 0.056e9 (30×): a solve of the same train starts from the evaluation's warm start (inner/graded_journey.cpp "
+      "Now (with the TOMS 748 hold-speed root of the run alone, main at 667d389): 0.051e9 (32×): a solve of the same train starts from the evaluation's warm start (inner/graded_journey.cpp "
       "`GradedStart`: the run alone is not computed again; a round pinning the same windows starts at the "
       "earlier hold speeds, whose run is the earlier one, with the earlier Jacobian and Broyden's updates; "
       "docs/inner-solver.md \"Past the tolerance, and warm starts\"), so a probe of a time that does not bind "
       "costs two certifications and no run, and one of the pinned time 2–4 runs. The two trains alone now "
-      "take 10.7e6 (19 %), the dynamic loader 7.5e6 (14 %: 24 shared libraries, the IPOPT and MUMPS stack "
-      "among them), the start 5.7e6 (10 %), the search about 11e6 (20 %), the certificate 12e6 (22 %), the "
-      "JSON 4.5e6 (8 %).")
+      "take 6.6e6 (13 %), the dynamic loader 7.5e6 (15 %: 24 shared libraries, the IPOPT and MUMPS stack "
+      "among them), the start 5.7e6 (11 %), the search about 11e6 (22 %), the certificate 12e6 (23 %), the "
+      "JSON 4.5e6 (9 %).")
     pairs = [(c, d) for c in cb for d in sb if c["case"] == d["case"]]
     if pairs:
         worst = max(abs(c["total_energy"] - d["total_energy"]) / c["total_energy"] for c, d in pairs)
