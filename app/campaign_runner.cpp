@@ -103,7 +103,8 @@ JobRecord run_job(const CampaignJob& job, const CampaignLimits& limits) {
       return finish();
     }
     options.scenario = sc.name;
-    const outer::SeparationProblem problem(fleet_of(sc), options.inner, options.bound_margin_s);
+    // One thread per job, its evaluations' pool too: the campaign's own pool keeps the cores busy.
+    const outer::SeparationProblem problem(fleet_of(sc), options.inner, options.bound_margin_s, 1);
     if (problem.alone_ok()) {
       r.has_unconstrained = true;
       r.unconstrained_energy = problem.alone_energy();

@@ -172,7 +172,9 @@ int optimize(const OptimizeArgs& args, std::ostream& out, std::ostream& err) {
   }
 
   options.scenario = sc.name;
-  const outer::SeparationProblem problem(fleet_of(sc), options.inner, options.bound_margin_s);
+  // --threads bounds the evaluation's pool too (it solves the trains of one timetable at once):
+  // `--threads 1` runs on one thread.
+  const outer::SeparationProblem problem(fleet_of(sc), options.inner, options.bound_margin_s, args.threads);
   const bool two = sc.n_trains() == 2;
   // Comparisons: the scenario's timetable and each train alone (the lower bound of J).
   const bool alone_ok = problem.alone_ok();
