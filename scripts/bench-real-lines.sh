@@ -241,25 +241,25 @@ for o in opts:
           f"{(o['message'] or '')[:200]} | {met} |")
 fast = [r["exact"]["solve_s"] for r in solved] or [0.0]
 refw = [ref(r, 1)["wall_s"] for r in solved if ref(r, 1)] or [0.0]
-print("\nWhy: the 30 km target line is refused by the exact solver today: its steep downhills are "
-      "solved shapes now (one coast across several stretches), and a limit below the hold speed is held "
-      "(a zone entered from the hold, the line's highest cap, the power from rest through one), but on "
-      "every case of it a limit binds on a coast across a steep downhill, or lies where the hold at V "
-      "does not resume between a steep stretch and the limit, which is not yet a solved shape: a braking "
-      "hold at the limit is solved where the limit is above the hold speed (the coast reaches it with "
-      "alpha = 0, or touches it, and returns to V: the -10 per mille variant), but these lines hold "
-      "limits below the hold speed across segments steep at them (a braking hold inside the zone), "
-      "brake from one limit to a lower one on such a hold and hold limits in the final coast and "
-      "brake (their reference profiles), so no solve time exists for it; its refusal is quick (the first run "
-      "too slow for the journey that exceeds a limit refuses it: the run's speeds rise with the hold "
-      "speed). The graded path (inner/graded_journey.*): "
-      "its time varies "
-      f"{min(fast)*1e3:.1f}–{max(fast)*1e3:.0f} ms between the solved cases (the slow ones on −10 ‰, at "
-      "long journeys and on SE_Vasteras_Kolback's many steep downhills), while the reference at K = 10 takes "
-      f"{min(refw):.2f}–{max(refw):.2f} s, so the ratio is below 100× wherever the exact solve takes "
-      "more than a few ms. Binding windows on graded track are solved where every block between "
-      "pins has a hold (inner/graded_journey.cpp); a pin too close to the end for a hold after it, "
-      "as in the binding case above, is refused (`invalid_input`, exit 1).\n")
+slow = sorted(((r["exact"]["solve_s"], os.path.basename(r["file"])[:-5]) for r in solved), reverse=True)[:4]
+print("\nWhy: on the 30 km target line (CH_StGallen_Wil) the exact solver solves one acceptance case "
+      "(FLIRT 1.4) and none of the three target cases: its steep downhills, a coast braked into a limit "
+      "drop on one and the braking hold at a limit are solved shapes now, but these runs also begin "
+      "with a short power and a coast with no hold before the descent, hold 105 km/h by braking and "
+      "brake from it to the lower limit, enter a zone below the hold speed from an interruption's coast, "
+      "or need the hold at V to resume before the 90 km/h zone (1.05, 1.1), which are not yet solved "
+      "shapes (VIRM6 1.2: the certificate refuses the run the catalogue builds, eta outside [-1, 0] on "
+      "a coast arc, `not_converged`). A refusal there costs up to a few hundred ms: a run too slow for "
+      "the journey that exceeds a limit over a downhill steep at it no longer refuses at once (the "
+      "answer's run may keep it by a braking hold). The graded path (inner/graded_journey.*): "
+      f"median {statistics.median(fast)*1e3:.2f} ms, {min(fast)*1e3:.2f}–{max(fast)*1e3:.0f} ms between "
+      "the solved cases; the slowest "
+      + ", ".join(f"{n} ({t*1e3:.0f} ms)" for t, n in slow)
+      + " (the CH lines' solved cases re-walk a coast of 10–17 km at every trial of the hold speed and "
+      f"of its start), while the reference at K = 10 takes {min(refw):.2f}–{max(refw):.2f} s, so the "
+      "ratio is below 100× wherever the exact solve takes more than a ms or two. Binding windows on "
+      "graded track are solved where every block between pins has a hold (inner/graded_journey.cpp); "
+      "a pin too close to the end for a hold after it is refused (`invalid_input`, exit 1).\n")
 print("| target | case | measured | met |\n|---|---|---|---|")
 if ratios:
     print(f"| ≥ 100× faster than the reference at no higher energy | the {len(ratios)} solved cases | "
