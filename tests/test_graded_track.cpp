@@ -52,6 +52,15 @@ EnergySlope energy_slope(const SingleTrainSolver& solver, const Train& train, co
   return d;
 }
 
+// dJ/dT of `st` (the solve at w) against a central difference of step h_s in the arrival time.
+void expect_arrival_slope(const SingleTrainSolver& solver, const Train& train, const Track& track,
+                          const TimeWindows& w, const Strategy& st, double h_s) {
+  const EnergySlope d =
+      energy_slope(solver, train, track, w, [](TimeWindows& v) -> double& { return v.arrive_s; }, h_s);
+  ASSERT_TRUE(d.failure.empty()) << d.failure;
+  EXPECT_CLOSE(st.d_energy_d_arrive, d.slope, 1e-6);
+}
+
 #ifdef TTSEP_GRADED_WITH_REFERENCE
 // One train alone for the IPOPT transcription (reference/): every gradient, limit and train
 // field the transcription knows, from x_0 at 0 s to x_n at arrive_s, no windows.
@@ -90,6 +99,18 @@ std::vector<double> reference_energies(const reference::ReferenceProblem& p,
     e.push_back(r.total_energy);
   }
   return e;
+}
+
+// The exact energy against the transcription at K = 10 and 20 points per km: at or below the
+// finer one (to round-off) and within the last mesh step, the meshes approaching from above.
+void expect_within_reference_mesh(const Train& train, const Track& track, double arrive_s,
+                                  double energy) {
+  const std::vector<double> e = reference_energies(reference_problem(train, track, arrive_s), {10.0, 20.0});
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_LT(e[1], e[0]);
+  EXPECT_LE(energy, e[1] * (1.0 + 1e-9));
+  EXPECT_LE(e[1] - energy, e[0] - e[1]) << energy << " " << e[1];
+  std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
 }
 #endif
 
@@ -240,10 +261,7 @@ TEST(GradedTrack, SensitivitiesMatchCentralDifferences) {
     ASSERT_TRUE(st.ok()) << st.message;
     // h = 0.5 s: truncation h^2 |J'''| / 6 ~ 1e-9 J/kg/s, rounding 1e-12 J / h ~ 1e-8.
     const double h = 0.5;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
-    ASSERT_TRUE(up.ok() && dn.ok());
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T), st, h);
     const Strategy late = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), h, T));
     const Strategy early = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), -h, T));
     ASSERT_TRUE(late.ok() && early.ok());
@@ -395,10 +413,7 @@ TEST(GradedTrack, SteepSectionsInterruptTheHold) {
 
     // dJ/dT against a central difference.
     const double h = 0.5;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
-    ASSERT_TRUE(up.ok() && dn.ok());
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, c.T), st, h);
 
     // Brute force: the interruption started earlier or later (its controls unchanged, the hold
     // after it relaxing back to V) costs more, symmetrically to first order.
@@ -442,10 +457,7 @@ TEST(GradedTrack, FinalCoastAcrossASteepDownhill) {
     EXPECT_LT(last_hold_end, 16000.0);
     EXPECT_TRUE(speeds_up);
     const double h = 0.5;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
-    ASSERT_TRUE(up.ok() && dn.ok());
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, T), st, h);
     const double V = st.hold_speeds_mps[0];
     auto hold_at = [V](std::vector<Phase>& phases, double dv) {
       for (Phase& ph : phases)
@@ -507,10 +519,7 @@ TEST(GradedTrack, OneCoastAcrossTwoSteepDownhills) {
 
     // dJ/dT against a central difference.
     const double h = 0.5;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, c.T), st, h);
 
     // Brute force: the coast started earlier or later (the hold after it relaxing back to V)
     // costs more, symmetrically to first order: its start is where alpha = V after the second
@@ -579,10 +588,7 @@ TEST(GradedTrack, ForceLimitedStart) {
     ASSERT_FALSE(st.phases.empty());
     EXPECT_LE(st.phases[0].v_end_mps, 10.0 + 1e-9);
     const double h = 0.5;
-    const Strategy up = solver.solve(train, c.track, TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T + h));
-    const Strategy dn = solver.solve(train, c.track, TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T - h));
-    ASSERT_TRUE(up.ok() && dn.ok());
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, c.track, TimeWindows::unconstrained(c.track.n_sections(), 0.0, c.T), st, h);
     const double V = st.hold_speeds_mps[0];
     auto hold_at = [V](std::vector<Phase>& phases, double dv) {
       for (Phase& ph : phases)
@@ -1460,10 +1466,7 @@ TEST(GradedTrack, HoldAtASpeedLimitBelowTheHoldSpeed) {
     // 9.5e-7 at 0.25, 1.5e-5 at 1: truncation, the third derivative larger with the cap),
     // rounding 1e-12 J / h.
     const double h = 0.125;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, c.T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, c.T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, c.T), st, h);
     const Strategy late = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), h, c.T));
     const Strategy early = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), -h, c.T));
     ASSERT_TRUE(late.ok() && early.ok());
@@ -1590,10 +1593,7 @@ TEST(GradedTrack, HoldAtTheLinesHighestSpeedLimit) {
     EXPECT_GT(-st.d_energy_d_arrive, train.psi(W));
     // h = 0.125 s as in HoldAtASpeedLimitBelowTheHoldSpeed.
     const double h = 0.125;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T), st, h);
     // Holding dv below the cap everywhere (the final coast and brake moved to keep the stop and
     // the arrival): feasible, and dearer at first order.
     auto below = [&track, W](std::vector<Phase>& phases, double dv) {
@@ -1650,10 +1650,7 @@ TEST(GradedTrack, PowerFromRestHoldsACapItPasses) {
     for (const Phase& ph : st.phases)
       EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
     const double h = 0.125;  // as in HoldAtASpeedLimitBelowTheHoldSpeed
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
-    ASSERT_TRUE(up.ok() && dn.ok());
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T), st, h);
     // Hold W - dv on the cap: the power from rest ends at W - dv, the power after the cap from it.
     const PhaseIntegrals I(train);
     auto below = [&](std::vector<Phase>& phases, double dv) {
@@ -1794,10 +1791,7 @@ TEST(GradedTrack, BrakingHoldAtASpeedLimitOnASteepDownhill) {
     // the cap, mu moves fast with T (dmu/dT ~ 7e-3 /s), and the difference's h^2 error at 0.5 s
     // is 2e-6 relative (at 0.1 s 1e-7; 0.25, 0.1, 0.02 s converge to mu as h^2).
     const double h = 0.1;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, c.T), st, h);
     EXPECT_CLOSE(st.d_energy_d_depart, -st.d_energy_d_arrive, 1e-12);
 
 #ifdef TTSEP_GRADED_WITH_REFERENCE
@@ -1940,21 +1934,13 @@ TEST(GradedTrack, BrakingHoldInsideAZoneBelowTheHoldSpeed) {
 
       // dJ/dT against a central difference.
       const double h = 0.1;
-      const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
-      const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
-      ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-      EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+      expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, T), st, h);
       std::cout << "braking hold inside a zone, " << g << " per mille, T = " << T << " s: exact " << st.energy
                 << ", V = " << V << ", coast from " << st.phases[c0].x_start_m << " m, dip to " << v_min
                 << " m/s, braking hold from " << hb.x_start_m << " m\n";
 
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-      const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
-      ASSERT_EQ(e.size(), 2u);
-      EXPECT_LT(e[1], e[0]);
-      EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-      EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-      std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+      expect_within_reference_mesh(train, track, T, st.energy);
 #endif
     }
   }
@@ -2007,20 +1993,12 @@ TEST(GradedTrack, CoastAcrossASteepDownhillFromThePowerAfterACap) {
     EXPECT_GT(st.phases[h].x_start_m, 4200.0);
 
     const double dt = 0.1;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + dt));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - dt));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * dt), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T), st, dt);
     std::cout << "coast from the power after a cap, T = " << T << " s: exact " << st.energy << ", V = " << V
               << ", coast from " << coast.x_start_m << " m at " << coast.v_start_mps << " m/s, hold from "
               << st.phases[h].x_start_m << " m\n";
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
-    ASSERT_EQ(e.size(), 2u);
-    EXPECT_LT(e[1], e[0]);
-    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+    expect_within_reference_mesh(train, track, T, st.energy);
 #endif
   }
 }
@@ -2098,10 +2076,7 @@ TEST(GradedTrack, BrakeIntoALimitDropOnASteepDownhill) {
 
     // dJ/dT against a central difference (the same shape on both sides).
     const double h = 0.1;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, c.T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, c.T), st, h);
     EXPECT_CLOSE(st.d_energy_d_depart, -st.d_energy_d_arrive, 1e-12);
     std::cout << "brake into a limit drop, T = " << c.T << " s: exact " << st.energy << ", V = " << V
               << ", coast from " << st.phases[c0].x_start_m << " m, "
@@ -2113,12 +2088,7 @@ TEST(GradedTrack, BrakeIntoALimitDropOnASteepDownhill) {
 #ifdef TTSEP_GRADED_WITH_REFERENCE
     // The transcription (v <= W(x) at every node) approaches the exact energy from above, within
     // its last mesh step.
-    const std::vector<double> e = reference_energies(reference_problem(train, track, c.T), {10.0, 20.0});
-    ASSERT_EQ(e.size(), 2u);
-    EXPECT_LT(e[1], e[0]);
-    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+    expect_within_reference_mesh(train, track, c.T, st.energy);
 #endif
   }
 }
@@ -2189,20 +2159,12 @@ TEST(GradedTrack, PowerFromRestCoastsAcrossASteepDownhillBeforeASteepUphill) {
   // dJ/dT by a central difference (the shape holds for about a second of T either side; further
   // out the runs near it are refused by name, not yet solved).
   const double dt = 0.1;
-  const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + dt));
-  const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - dt));
-  ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-  EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * dt), 1e-6);
+  expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T), st, dt);
   std::cout << "power from rest, coast across the downhill, power up the uphill: exact " << st.energy
             << ", V = " << V << ", coast from " << st.phases[c].x_start_m << " m, hold from "
             << st.phases[h].x_start_m << " m, up to " << v_top << ", down to " << v_min << " m/s\n";
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-  const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
-  ASSERT_EQ(e.size(), 2u);
-  EXPECT_LT(e[1], e[0]);
-  EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-  EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-  std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+  expect_within_reference_mesh(train, track, T, st.energy);
 #endif
 }
 
@@ -2256,21 +2218,13 @@ TEST(GradedTrack, OneCoastAcrossTwoSteepDownhillsBrakedIntoALimitDrop) {
     EXPECT_EQ(st.phases[br + 2].kind, PhaseKind::kCoast);
 
     const double h = 0.1;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, T), st, h);
     std::cout << "one coast across two downhills braked into a limit drop, T = " << T << " s: exact " << st.energy
               << ", V = " << V << ", coast from " << st.phases[c0].x_start_m << " m, " << v_gap
               << " m/s at 9 km, brake from " << st.phases[br].x_start_m << " m\n";
 
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
-    ASSERT_EQ(e.size(), 2u);
-    EXPECT_LT(e[1], e[0]);
-    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+    expect_within_reference_mesh(train, track, T, st.energy);
 #endif
   }
 }
@@ -2408,21 +2362,13 @@ TEST(GradedTrack, CoastIntoAZoneBelowTheHoldSpeedAndAFinalCoastIntoLimits) {
 
   // dJ/dT against a central difference (the same shape on both sides).
   const double h = 0.1;
-  const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T + h));
-  const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T - h));
-  ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-  EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+  expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T), st, h);
   EXPECT_CLOSE(st.d_energy_d_depart, -st.d_energy_d_arrive, 1e-12);
   std::cout << "CH_Fribourg_Bern, KISS, T = " << T << " s: exact " << st.energy << " J/kg, V = " << V
             << ", coast into the zone from " << st.phases[c0].x_start_m << " m, braking hold from "
             << st.phases[bz].x_start_m << " m\n";
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-  const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
-  ASSERT_EQ(e.size(), 2u);
-  EXPECT_LT(e[1], e[0]);
-  EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-  EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-  std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+  expect_within_reference_mesh(train, track, T, st.energy);
 #endif
 }
 
@@ -2469,19 +2415,11 @@ TEST(GradedTrack, SlowRunPassingALimitOverASteepDownhillDoesNotRefuseTheJourney)
     EXPECT_EQ(st.phases[bh + 3].kind, PhaseKind::kCoast);
     EXPECT_EQ(st.phases[bh + 4].kind, PhaseKind::kBrake);
     const double h = 0.1;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, T), st, h);
     std::cout << "a limit over a steep downhill, T = " << T << " s: exact " << st.energy << ", V = " << st.hold_speeds_mps[0]
               << ", coast from " << st.phases[c0].x_start_m << " m, braking hold from " << hb.x_start_m << " m\n";
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
-    ASSERT_EQ(e.size(), 2u);
-    EXPECT_LT(e[1], e[0]);
-    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+    expect_within_reference_mesh(train, track, T, st.energy);
 #endif
   }
 }
@@ -2540,20 +2478,12 @@ TEST(GradedTrack, FinalCoastIntoLimitsOnASyntheticLine) {
     }
     EXPECT_EQ(st.phases.back().kind, PhaseKind::kBrake);
     const double h = 0.1;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(2, 0.0, T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(2, 0.0, T), st, h);
     std::cout << "final coast into limits, T = " << T << " s: exact " << st.energy << ", V = " << V
               << ", coast from " << st.phases[c0].x_start_m << " m, braking holds from " << h20.x_start_m << " and "
               << h12.x_start_m << " m\n";
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
-    ASSERT_EQ(e.size(), 2u);
-    EXPECT_LT(e[1], e[0]);
-    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+    expect_within_reference_mesh(train, track, T, st.energy);
 #endif
   }
 }
@@ -2618,19 +2548,11 @@ TEST(GradedTrack, CoastIntoAZoneBelowTheHoldSpeedOnASyntheticLine) {
     EXPECT_EQ(st.phases[r].kind, PhaseKind::kHold);
     EXPECT_EQ(st.phases[r].v_start_mps, V);
     const double h = 0.1;
-    const Strategy up = solver.solve(train, track, TimeWindows::unconstrained(3, 0.0, T + h));
-    const Strategy dn = solver.solve(train, track, TimeWindows::unconstrained(3, 0.0, T - h));
-    ASSERT_TRUE(up.ok() && dn.ok()) << up.message << " / " << dn.message;
-    EXPECT_CLOSE(st.d_energy_d_arrive, (up.energy - dn.energy) / (2.0 * h), 1e-6);
+    expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(3, 0.0, T), st, h);
     std::cout << "coast into a zone below V, T = " << T << " s: exact " << st.energy << ", V = " << V << ", coast from "
               << st.phases[c0].x_start_m << " m, dip to " << v_min << " m/s, braking hold from " << hb.x_start_m << " m\n";
 #ifdef TTSEP_GRADED_WITH_REFERENCE
-    const std::vector<double> e = reference_energies(reference_problem(train, track, T), {10.0, 20.0});
-    ASSERT_EQ(e.size(), 2u);
-    EXPECT_LT(e[1], e[0]);
-    EXPECT_LE(st.energy, e[1] * (1.0 + 1e-9));
-    EXPECT_LE(e[1] - st.energy, e[0] - e[1]) << st.energy << " " << e[1];
-    std::cout << "  reference K = 10, 20: " << e[0] << ", " << e[1] << "\n";
+    expect_within_reference_mesh(train, track, T, st.energy);
 #endif
   }
 }
