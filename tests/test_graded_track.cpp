@@ -61,6 +61,22 @@ void expect_arrival_slope(const SingleTrainSolver& solver, const Train& train, c
   EXPECT_CLOSE(st.d_energy_d_arrive, d.slope, 1e-6);
 }
 
+// Every phase within the limit where it starts, to round-off (each arc is monotone in speed on
+// its segment, and one that crosses a limit change ends there).
+void expect_limits_kept(const Track& track, const Strategy& st) {
+  for (const Phase& ph : st.phases)
+    EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+}
+
+// The first braking hold (a hold of no traction energy) after the first phase that begins at or
+// after x_m; -1 where there is none.
+int braking_hold_from(const Strategy& st, double x_m) {
+  for (int i = 1; i < static_cast<int>(st.phases.size()); ++i)
+    if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].energy == 0.0 && st.phases[i].x_start_m >= x_m)
+      return i;
+  return -1;
+}
+
 #ifdef TTSEP_GRADED_WITH_REFERENCE
 // One train alone for the IPOPT transcription (reference/): every gradient, limit and train
 // field the transcription knows, from x_0 at 0 s to x_n at arrive_s, no windows.
@@ -1647,8 +1663,7 @@ TEST(GradedTrack, PowerFromRestHoldsACapItPasses) {
     EXPECT_EQ(st.phases[1].x_end_m, 2500.0);
     EXPECT_EQ(st.phases[2].kind, PhaseKind::kPower);
     EXPECT_EQ(st.phases[2].v_end_mps, V);
-    for (const Phase& ph : st.phases)
-      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    expect_limits_kept(track, st);
     const double h = 0.125;  // as in HoldAtASpeedLimitBelowTheHoldSpeed
     expect_arrival_slope(solver, train, track, TimeWindows::unconstrained(track.n_sections(), 0.0, T), st, h);
     // Hold W - dv on the cap: the power from rest ends at W - dv, the power after the cap from it.
@@ -1896,16 +1911,10 @@ TEST(GradedTrack, BrakingHoldInsideAZoneBelowTheHoldSpeed) {
       expect_matches_forward(train, track, w, st);
       const double V = st.hold_speeds_mps[0];
       EXPECT_GT(V, W);
-      for (const Phase& ph : st.phases)
-        EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+      expect_limits_kept(track, st);
       // hold W (traction) -> coast below W -> braking hold at W from inside the downhill to its
       // end -> hold W (traction) on the level inside the zone.
-      int bh = -1;
-      for (int i = 1; i < static_cast<int>(st.phases.size()); ++i)
-        if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].energy == 0.0 && st.phases[i].x_start_m >= 18500.0) {
-          bh = i;
-          break;
-        }
+      const int bh = braking_hold_from(st, 18500.0);
       ASSERT_GT(bh, 1);
       const Phase& hb = st.phases[bh];
       EXPECT_EQ(hb.v_start_mps, W);
@@ -1967,8 +1976,7 @@ TEST(GradedTrack, CoastAcrossASteepDownhillFromThePowerAfterACap) {
     const double V = st.hold_speeds_mps[0];
     ASSERT_GT(V, W + 1.0);
     ASSERT_LT(train.resistance(V), train.gradient_accel_mps2(-6.0));  // steep at V
-    for (const Phase& ph : st.phases)
-      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    expect_limits_kept(track, st);
     // power to W -> hold W to 2500 m -> power below V -> coast across the downhill -> hold V.
     ASSERT_GE(st.phases.size(), 5u);
     EXPECT_EQ(st.phases[0].kind, PhaseKind::kPower);
@@ -2034,16 +2042,10 @@ TEST(GradedTrack, BrakeIntoALimitDropOnASteepDownhill) {
     EXPECT_LT(V, W);
     // Every limit kept (each arc is monotone in speed on its segment, and the ones that cross x1
     // end there).
-    for (const Phase& ph : st.phases)
-      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    expect_limits_kept(track, st);
     // hold V -> coast (before the downhill) -> [brake from inside the downhill to W exactly at
     // x1] -> braking hold at W to the downhill's end -> coast back to V -> hold V.
-    int bh = -1;
-    for (int i = 1; i < static_cast<int>(st.phases.size()); ++i)
-      if (st.phases[i].kind == PhaseKind::kHold && st.phases[i].energy == 0.0 && st.phases[i].x_start_m >= 10000.0) {
-        bh = i;
-        break;
-      }
+    const int bh = braking_hold_from(st, 10000.0);
     ASSERT_GT(bh, 1);
     const Phase& hb = st.phases[bh];
     EXPECT_EQ(hb.v_start_mps, W);
@@ -2123,8 +2125,7 @@ TEST(GradedTrack, PowerFromRestCoastsAcrossASteepDownhillBeforeASteepUphill) {
   const double V = st.hold_speeds_mps[0];
   ASSERT_LT(train.resistance(V), train.gradient_accel_mps2(-10.4));  // steep downhill at V
   ASSERT_GE(train.phi(V) - train.gradient_accel_mps2(10.7) * V, train.power_w_per_kg);  // steep uphill
-  for (const Phase& ph : st.phases)
-    EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+  expect_limits_kept(track, st);
   // power from rest -> coast from the power on the downhill -> V on the level at 3.08-3.35 km ->
   // hold -> full power across the uphill (below V on it) -> V after 4.1 km -> hold V.
   int c = 0;
@@ -2191,8 +2192,7 @@ TEST(GradedTrack, OneCoastAcrossTwoSteepDownhillsBrakedIntoALimitDrop) {
     expect_matches_forward(train, track, w, st);
     const double V = st.hold_speeds_mps[0];
     EXPECT_LT(V, W);
-    for (const Phase& ph : st.phases)
-      EXPECT_LE(std::max(ph.v_start_mps, ph.v_end_mps), track.speed_limit_mps_at(ph.x_start_m) * (1.0 + 1e-12));
+    expect_limits_kept(track, st);
     // hold V -> one coast from before the first downhill across the gap (below V) and on the
     // second -> brake to W exactly at x1 -> braking hold to 13.6 km -> coast back to V.
     int br = -1;
