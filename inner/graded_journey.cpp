@@ -649,7 +649,7 @@ class Run {
   // W, full power back to V before x_stop), with the block's mu = psi(V). Only the caps that end
   // before x_stop are seen: one that reaches a pin is the pinned run's (its junction may leave the
   // hold at W, approach_cap), and a cap the block does not reach at V (on the junction's arc) is
-  // left to the certificate. Additive (junction14).
+  // left to the certificate.
   RunStatus interrupt_block_at_caps(const std::vector<CapStretch>& caps, double x_stop) {
     block_caps_.clear();
     for (const CapStretch& c : caps) {
@@ -666,7 +666,7 @@ class Run {
   // The coast (then brake) from the hold at V to the cap W < V at x_cap, beginning at or after
   // x_lo: its arcs (mu = psi(V)) and x_a, as add_caps() approaches a cap, but the hold at W after
   // it is the caller's (a cap that reaches a pin: the junction leaves the hold at W). false with
-  // message() where no coast point after x_lo reaches W at x_cap. Additive (junction14).
+  // message() where no coast point after x_lo reaches W at x_cap.
   bool approach_cap(double x_cap, double W, double x_lo, Interruption& in) {
     const std::string where = "track.speed_limit: the limit of " + fmt(W) + " m/s from x = " + fmt(x_cap) + " m";
     if (!(x_lo < x_cap) || !(W < V_)) {
@@ -739,7 +739,7 @@ class Run {
       }
       if (caps_ && final_caps_ && alpha > 0.0 && r_in < 0.0) {
         // The final coast meets a cap from below on a downhill steep at it before its line
-        // reaches zero: the braking hold there and the tail after it (fribourg14); where that
+        // reaches zero: the braking hold there and the tail after it; where that
         // does not close, the coast goes on as before (the certificate refuses a run that
         // passes the cap).
         double W = cap_on(x, s.x1_m);
@@ -801,7 +801,7 @@ class Run {
   }
 
   // ---- Speed limits in the final coast (docs/inner-solver.md "Graded track", "the final
-  // coast into a limit"; fribourg14) ----
+  // coast into a limit") ----
   //
   // The final coast from x_c meets a cap W from below at p on a downhill steep at W (segment k,
   // from (x, v) with line lambda): the brake holds W from p (alpha = 0 at p, H continuous at the
@@ -1031,7 +1031,7 @@ class Run {
 
   // Where the cap W that holds at x rises to a higher one inside (x, x1): that point (the end of
   // a braking hold at W on a segment steep at W; the costate may jump there, a limit change); NaN
-  // where the cap on [x, x1) is not W up to one rise (fribourg14).
+  // where the cap on [x, x1) is not W up to one rise.
   double cap_rise_inside(double x, double x1, double W) const {
     if (!caps_) return kNoValue;
     for (size_t i = 0; i < caps_->size(); ++i) {
@@ -1047,7 +1047,7 @@ class Run {
 
   // Where the cap changes inside [x, x1) (one segment, I its forms): the cap of the piece in
   // which a coast from (x, v), speeding up, reaches it from below (W there, a braking hold's entry
-  // as on a segment of one cap; fribourg14); NaN where it reaches none.
+  // as on a segment of one cap); NaN where it reaches none.
   double cap_met_inside(const PhaseIntegrals& I, double x, double x1, double v) const {
     if (!caps_) return kNoValue;
     for (const CapStretch& c : *caps_) {
@@ -1754,7 +1754,7 @@ class Run {
     std::vector<Arc> power_out;
     const auto x_b_power = at_cap_end && W < V_ && !capped_ ? power_out_of_zone(power_out, x, W) : std::nullopt;
     if (x_b_power) {
-      // Left where a cap W < V rises (the zone's end): full power back to V (fribourg14). Where
+      // Left where a cap W < V rises (the zone's end): full power back to V. Where
       // none closes, the coast below (which the certificate checks: alpha <= v where it begins).
       for (const Arc& a : power_out)
         if (steep_down(seg(a.segment))) in.crossed_last = std::max(in.crossed_last, a.segment);
@@ -2000,7 +2000,7 @@ class Run {
       // Where the power reaches W on a downhill steep at W, no hold at W with traction can
       // follow: the power is left as it is, for the power - coast switch of the steep downhill
       // (its interruption cuts the power before W); a run that still passes W is refused by the
-      // certificate (fribourg14).
+      // certificate.
       if (power_reaches_cap_on_a_steep_downhill(a, W)) break;
       const std::string where = "track.speed_limit: the limit of " + fmt(W) + " m/s from x = " + fmt(c.x0_m) + " m";
       power_.resize(i + 1);
@@ -2187,7 +2187,7 @@ class Run {
   }
 
   // ---- A coast across steep downhills into a zone below V (docs/inner-solver.md "Graded
-  // track", "a coast into a zone below the hold speed"; fribourg14) ----
+  // track", "a coast into a zone below the hold speed") ----
   //
   // Where an interruption of the hold at V (a coast across steep downhills, dipping below V on
   // the uphills between them) would pass the start of a zone W < V, the hold at W cannot begin
@@ -2481,7 +2481,7 @@ class Run {
         continue;
       }
       // A coast across steep downhills that enters the cap below W and meets W inside it (a
-      // braking hold at W to where the cap rises, finish_cap()) holds it already (fribourg14).
+      // braking hold at W to where the cap rises, finish_cap()) holds it already.
       if (std::any_of(interruptions_.begin(), interruptions_.end(), [&](const Interruption& p) {
             return p.capped && p.cap_mps == c.limit_mps && p.x_a_m < c.x0_m && p.cap_entry_m >= c.x0_m &&
                    p.cap_entry_m < c.x1_m;
@@ -2600,7 +2600,7 @@ class Run {
   double brake_speed_ = kNoValue;
   double lambda_coast_start_ = kNoValue;
   std::string message_;
-  bool final_caps_ = true, final_caps_met_ = false;  // final_coast_into_cap() (fribourg14)
+  bool final_caps_ = true, final_caps_met_ = false;  // final_coast_into_cap()
   const std::vector<CapStretch>* caps_ = nullptr;
   bool capped_ = false;  // V_ is the highest cap, below the speed whose psi is mu_
   bool power_capped_ = false;  // power_ holds a cap it passes and powers to V after it
@@ -2651,7 +2651,7 @@ RunResult run_at(const Line& line, Run& run) {
   if (!(std::abs(miss) <= 1e-9 * (x_end - line.segments.front().x0_m))) {
     // The stop residual jumps where the final coast begins to meet a cap (a tail that does not
     // close for the first coasts that reach it, or a touch): the run without the final coast's
-    // braking holds, as before (the certificate refuses it where it passes the cap; fribourg14).
+    // braking holds, as before (the certificate refuses it where it passes the cap).
     if (run.final_caps_met()) {
       run.stop_final_caps();
       return run_at(line, run);
@@ -2779,7 +2779,7 @@ std::optional<Strategy> binding_limit(const Train& train, const Track& track,
 }
 
 // Whether the arcs exceed a cap (at an arc's end inside it, a conservative test) whose stretch
-// contains a downhill steep at it (r_a(W) < 0): a cap that a braking hold may keep (fribourg14).
+// contains a downhill steep at it (r_a(W) < 0): a cap that a braking hold may keep.
 bool exceeds_a_limit_over_a_steep_downhill(const Line& line, const std::vector<CapStretch>& caps,
                                            const std::vector<Arc>& arcs) {
   for (const CapStretch& c : caps) {
@@ -3990,7 +3990,7 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   // refuse it after the whole search (on CH_StGallen_Wil that search is most of a second).
   auto binding_too_slow = [&](const Run& slow, double V) -> std::optional<Strategy> {
     // Not where a limit it exceeds has a downhill steep at it: a faster run may meet that limit
-    // from below and hold it by the brake there (a braking hold), keeping it (fribourg14).
+    // from below and hold it by the brake there (a braking hold), keeping it.
     if (exceeds_a_limit_over_a_steep_downhill(line, caps, slow.arcs())) return std::nullopt;
     auto bound = binding_limit(train, track, slow.arcs(), V, "hold speed " + fmt(V), &line);
     if (bound) bound->message += " (a run too slow for the journey; the answer's hold speed is higher)";
@@ -4076,17 +4076,9 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
   // solved) has none: it ends TOMS 748 (timeless, 0) and the bisection is replayed in full.
   std::optional<Strategy> stop;
   bool timeless = false;
-  // In the replay below: hi was given its side without its run, so whether it is a shape not yet
-  // solved is not known; a run of that status inside then undoes the replay (lost), which runs
-  // again in full (conservative: such a run bounds the bracket from above either way).
-  bool hi_unknown = false, lost = false;
   auto try_speed = [&](double V) -> double {
     run = make_run(V);
     const RunResult r = run_at(line, run);
-    if (r.status == RunStatus::kUnsupported && hi_unknown) {
-      lost = true;
-      return 0.0;
-    }
     // A shape not yet solved inside the bracket bounds it from above as one found while
     // bracketing does (the answer is refused with its message unless a run below it meets T).
     if (r.status == RunStatus::kUnsupported) {
@@ -4107,7 +4099,6 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       hi = V;
       no_hold_hi = r.status == RunStatus::kNoHold;
       unsupported_hi.reset();
-      hi_unknown = false;
       std::swap(run, run_hi);
       res_hi = r;
       return f;
@@ -4178,7 +4169,6 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     run_hi = run_hi0;
     res_lo = res_lo0;
     res_hi = res_hi0;
-    hi_unknown = lost = false;
     bool lo_run = true, hi_run = true;  // run_lo, run_hi are the runs at lo, hi
     for (int it = 0; it < 200; ++it) {
       const double V = 0.5 * (lo + hi);
@@ -4189,10 +4179,8 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
       } else if (V > B) {
         hi = V;
         hi_run = false;
-        hi_unknown = true;
       } else {
         try_speed(V);
-        if (lost) return false;
         if (stop) return true;
         (lo == V ? lo_run : hi_run) = true;
       }
@@ -4219,7 +4207,6 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
         return false;
       no_hold_hi = q.status == RunStatus::kNoHold;
       unsupported_hi.reset();
-      hi_unknown = false;
       std::swap(run, run_hi);
       res_hi = q;
     }
@@ -4232,7 +4219,6 @@ Strategy solve_graded_journey(const SingleTrainSolver::Options& options, const T
     stop.reset();
     replay(-kInf, kInf);
   }
-  hi_unknown = false;
   if (stop) return *stop;
   if (unsupported_hi && !(std::abs(t_lo - T) <= options.residual_tolerance * T + 1e-9))
     return refuse(*unsupported_hi, hi);

@@ -1884,7 +1884,7 @@ TEST(GradedTrack, BrakingHoldsOnRandomSteepDownhillsUnderLimits) {
 }
 
 
-// A zone W < V with a downhill steep at W inside it (zone14): the hold at W is left by a coast
+// A zone W < V with a downhill steep at W inside it: the hold at W is left by a coast
 // that dips below W, is back at W on the downhill where alpha = 0 (the braking hold's entry, H
 // continuous inside a segment), the brake holds W to the downhill's end, and the hold at W
 // resumes (then full power to V after the zone). Forward integration, the limit kept, the shape,
